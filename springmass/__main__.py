@@ -1,0 +1,5 @@
+"""``python -m springmass``."""
+
+from springmass.cli import main
+
+main()

@@ -1,0 +1,117 @@
+"""The integrator registry, keyed by the names scenario files use.
+
+==============  =====  =============  ==========  ========
+name            order  kind           symplectic  stepping
+==============  =====  =============  ==========  ========
+euler           1      explicit       no          fixed
+euler-cromer    1      semi-implicit  yes         fixed
+rk2             2      explicit       no          fixed
+rk4             4      explicit       no          fixed
+verlet          2      semi-implicit  yes         fixed
+newmark         2      implicit       no          fixed
+rk45            5(4)   explicit       no          adaptive
+dop853          8(5,3) explicit       no          adaptive
+radau           5      implicit       no          adaptive
+lsoda           1-12   switching      no          adaptive
+exact           exact  closed form    --          exact
+==============  =====  =============  ==========  ========
+
+``verlet`` and ``euler-cromer`` are symplectic for undamped systems; ``newmark`` (average
+acceleration) conserves the energy of a linear undamped system exactly, being the trapezoidal
+rule, though it is not symplectic in the canonical variables.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import partial
+
+from .fixed_step import StepFunction
+from .second_order import euler_cromer_step, newmark_step, verlet_step
+from .tableaux import EULER, MIDPOINT, RK4, rk_step
+
+
+@dataclass(frozen=True)
+class Method:
+    """One entry of the registry.
+
+    Attributes
+    ----------
+    name : str
+        The key used in scenario files and on the command line.
+    order : int or None
+        Order of accuracy used for convergence checks (``None`` for ``lsoda`` and ``exact``).
+    order_label : str
+        The order as printed in the table (``"5(4)"`` for an embedded pair).
+    kind : str
+        ``"explicit"``, ``"semi-implicit"``, ``"implicit"``, ``"switching"`` or ``"closed form"``.
+    symplectic : bool
+        Whether the method preserves the symplectic form of an undamped system.
+    stepping : str
+        ``"fixed"``, ``"adaptive"`` or ``"exact"``.
+    step : callable or None
+        The fixed-step function ``step(problem, t, y, h) -> y_next``.
+    evaluations_per_step : int
+        Force (right-hand-side) evaluations per fixed step, for work-precision comparisons.
+    scipy_name : str or None
+        The ``solve_ivp`` method of an adaptive entry.
+    description : str
+        One line for the table.
+    """
+
+    name: str
+    order: int | None
+    order_label: str
+    kind: str
+    symplectic: bool
+    stepping: str
+    description: str
+    step: StepFunction | None = None
+    evaluations_per_step: int = 0
+    scipy_name: str | None = None
+
+
+def _fixed(name, order, kind, symplectic, step, evaluations, description):
+    return Method(name, order, str(order), kind, symplectic, "fixed", description, step,
+                  evaluations)
+
+
+def _adaptive(name, order, label, kind, scipy_name, description):
+    return Method(name, order, label, kind, False, "adaptive", description, scipy_name=scipy_name)
+
+
+INTEGRATORS: dict[str, Method] = {
+    m.name: m
+    for m in (
+        _fixed("euler", 1, "explicit", False, partial(rk_step, EULER), 1,
+               "forward Euler"),
+        _fixed("euler-cromer", 1, "semi-implicit", True, euler_cromer_step, 1,
+               "semi-implicit Euler: v first, then x with the new v"),
+        _fixed("rk2", 2, "explicit", False, partial(rk_step, MIDPOINT), 2,
+               "explicit midpoint Runge-Kutta"),
+        _fixed("rk4", 4, "explicit", False, partial(rk_step, RK4), 4,
+               "classical fourth-order Runge-Kutta"),
+        _fixed("verlet", 2, "semi-implicit", True, verlet_step, 1,
+               "velocity Verlet, damping force averaged over the step"),
+        _fixed("newmark", 2, "implicit", False, newmark_step, 1,
+               "Newmark average acceleration (beta 1/4, gamma 1/2)"),
+        _adaptive("rk45", 5, "5(4)", "explicit", "RK45", "scipy Dormand-Prince 5(4)"),
+        _adaptive("dop853", 8, "8(5,3)", "explicit", "DOP853", "scipy Dormand-Prince 8(5,3)"),
+        _adaptive("radau", 5, "5", "implicit", "Radau", "scipy Radau IIA, exact Jacobian"),
+        _adaptive("lsoda", None, "1-12", "switching", "LSODA",
+                  "scipy LSODA, Adams/BDF switching"),
+        Method("exact", None, "exact", "closed form", False, "exact",
+               "matrix exponential of the linear system: the reference"),
+    )
+}
+
+__all__ = ["INTEGRATORS", "Method", "get_method"]
+
+
+def get_method(name: str) -> Method:
+    """The registry entry ``name``; ``ValueError`` listing the known names otherwise."""
+    try:
+        return INTEGRATORS[name]
+    except KeyError:
+        known = ", ".join(INTEGRATORS)
+        raise ValueError(f"unknown integrator {name!r}; choose one of: {known}") from None

@@ -1,0 +1,121 @@
+"""One loop for every fixed-step method, and the same method as a one-step linear map.
+
+For a linear system under harmonic forcing, any of the step functions here is linear in the
+augmented state ``Y = [x, v, cos wt, sin wt]``: ``Y_{k+1} = T Y_k`` with a constant matrix
+``T`` of shape (2n + 2, 2n + 2). :func:`one_step_map` obtains ``T`` by applying the step
+function itself to the columns of the identity, so the map *is* the textbook method, stage
+by stage; :func:`propagate` then produces the whole trajectory ``Y_k = T^k Y_0`` with
+``log2(N)`` matrix products instead of a Python loop over ``N`` steps.
+
+Array layout: trajectories are returned as ``(2n, n_points, m)`` (state, time, trajectory).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+
+from ..system import HarmonicForce, LinearSystem
+from .problem import LinearProblem, harmonic_force, phasor_force, rotation
+
+StepFunction = Callable[[LinearProblem, float, np.ndarray, float], np.ndarray]
+
+
+def _quadrature(system: LinearSystem, force: HarmonicForce | None) -> tuple[np.ndarray, float]:
+    if force is None:
+        return np.zeros((system.n_dof, 2)), 0.0
+    return force.quadrature, force.omega
+
+
+def integrate_loop(
+    step: StepFunction,
+    system: LinearSystem,
+    force: HarmonicForce | None,
+    y0: np.ndarray,
+    h: float,
+    n_steps: int,
+) -> tuple[np.ndarray, int]:
+    """Advance ``y0`` (shape (2n, m)) by ``n_steps`` steps of ``h``, one step at a time.
+
+    Returns
+    -------
+    y : ndarray, shape (2n, n_steps + 1, m)
+        The states at ``t_k = k h`` (state, time, trajectory); times after a non-finite
+        state are left ``nan``.
+    completed : int
+        Number of steps taken before the state stopped being finite (``n_steps`` on success).
+    """
+    quadrature, omega = _quadrature(system, force)
+    p = LinearProblem(system, harmonic_force(quadrature, omega))
+    y = np.full((y0.shape[0], n_steps + 1, y0.shape[1]), np.nan)
+    y[:, 0] = y0
+    state = y0
+    with np.errstate(over="ignore", invalid="ignore"):
+        for k in range(n_steps):
+            state = step(p, k * h, state, h)
+            if not np.all(np.isfinite(state)):
+                return y, k
+            y[:, k + 1] = state
+    return y, n_steps
+
+
+def one_step_map(step: StepFunction, system: LinearSystem, force: HarmonicForce | None, h: float):
+    """The matrix ``T`` (shape (2n + 2, 2n + 2)) with ``Y_{k+1} = T Y_k`` for ``step``.
+
+    ``Y = [x, v, cos(omega t), sin(omega t)]``. The top rows are ``step`` applied to the
+    columns of the identity, with the force written as ``[Fc, Fs] R(omega s) z``
+    (``s`` measured from the start of the step); the bottom rows rotate ``z`` by ``omega h``.
+    """
+    quadrature, omega = _quadrature(system, force)
+    n2 = 2 * system.n_dof
+    basis = np.eye(n2 + 2)
+    p = LinearProblem(system, phasor_force(quadrature, omega, basis[n2:]))
+    T = np.zeros((n2 + 2, n2 + 2))
+    T[:n2] = step(p, 0.0, basis[:n2], h)
+    T[n2:, n2:] = rotation(omega * h)
+    return T
+
+
+def propagate(T: np.ndarray, Y0: np.ndarray, n_steps: int, powers=None) -> np.ndarray:
+    """All of ``Y_k = T^k Y_0`` for ``k = 0..n_steps`` by doubling.
+
+    Parameters
+    ----------
+    T : ndarray, shape (d, d)
+        One-step map.
+    Y0 : ndarray, shape (d, m)
+        Initial augmented states as columns.
+    n_steps : int
+        Number of steps ``N``.
+    powers : callable, optional
+        ``powers(j) -> T^(2^j)``; by default repeated squaring of ``T``. The exact solution
+        passes ``expm(2^j h G)`` so that no power is formed by squaring.
+
+    Returns
+    -------
+    ndarray, shape (d, n_steps + 1, m)
+        ``Y_k`` for every ``k`` (state, time, trajectory).
+
+    Notes
+    -----
+    After filling ``Y_0..Y_{p-1}``, the next block is ``Y_{p+j} = T^p Y_j``; ``p`` doubles
+    each round, so ``N`` states cost ``ceil(log2(N + 1))`` products of ``T^p`` with a
+    ``(d, p m)`` block, which BLAS does at full speed.
+    """
+    d, m = Y0.shape
+    out = np.empty((d, (n_steps + 1) * m))
+    out[:, :m] = Y0
+    filled, j = 1, 0
+    P = T
+    with np.errstate(over="ignore", invalid="ignore"):
+        while filled < n_steps + 1:
+            if powers is not None:
+                P = powers(j)
+            count = min(filled, n_steps + 1 - filled)
+            np.matmul(P, out[:, : count * m], out=out[:, filled * m : (filled + count) * m])
+            filled += count
+            j += 1
+            if powers is None and filled < n_steps + 1:
+                P = P @ P
+    return out.reshape(d, n_steps + 1, m)

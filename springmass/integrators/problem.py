@@ -1,0 +1,79 @@
+"""The problem a fixed-step method advances: ``M x'' + C x' + K x = f(t)`` in column form.
+
+States are stacked as columns: ``y`` has shape ``(2n, m)`` for ``m`` trajectories advanced
+together (``x = y[:n]``, ``v = y[n:]``), and forces have shape ``(n, m)`` or ``(n, 1)``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+import scipy.linalg
+
+from ..system import LinearSystem
+
+
+class LinearProblem:
+    """A linear system with a force history, as the step functions see it.
+
+    Parameters
+    ----------
+    system : LinearSystem
+        ``M``, ``C``, ``K`` of shape (n, n).
+    force : callable
+        ``force(t) -> ndarray`` of shape (n, 1) or (n, m) [N] at time ``t`` [s].
+    """
+
+    def __init__(self, system: LinearSystem, force: Callable[[float], np.ndarray]):
+        self.system = system
+        self.n = system.n_dof
+        self.M, self.C, self.K = system.M, system.C, system.K
+        self.A, self.B = system.state_matrices()
+        self.Minv = self.B[self.n :]
+        self.force = force
+        self._factors: dict[tuple[float, float], tuple] = {}
+
+    def rhs(self, t: float, y: np.ndarray) -> np.ndarray:
+        """``y' = A y + B f(t)``, shape (2n, m)."""
+        return self.A @ y + self.B @ self.force(t)
+
+    def accel(self, t: float, x: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """``a = M^-1 (f(t) - C v - K x)`` [m/s^2], shape (n, m)."""
+        return self.Minv @ (self.force(t) - self.C @ v - self.K @ x)
+
+    def solve_shifted(self, alpha: float, beta: float, rhs: np.ndarray) -> np.ndarray:
+        """Solve ``(M + alpha C + beta K) u = rhs`` (the matrix factorised once per shift)."""
+        key = (alpha, beta)
+        if key not in self._factors:
+            self._factors[key] = scipy.linalg.lu_factor(self.M + alpha * self.C + beta * self.K)
+        return scipy.linalg.lu_solve(self._factors[key], rhs)
+
+
+def rotation(angle: float) -> np.ndarray:
+    """``[[cos a, -sin a], [sin a, cos a]]``: advances ``[cos wt, sin wt]`` by ``a = w dt``."""
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([[c, -s], [s, c]])
+
+
+def harmonic_force(quadrature: np.ndarray, omega: float) -> Callable[[float], np.ndarray]:
+    """``f(t) = Fc cos(omega t) + Fs sin(omega t)`` as a column, from ``quadrature = [Fc, Fs]``."""
+
+    def force(t: float) -> np.ndarray:
+        return quadrature @ np.array([[np.cos(omega * t)], [np.sin(omega * t)]])
+
+    return force
+
+
+def phasor_force(quadrature: np.ndarray, omega: float, z: np.ndarray):
+    """Force ``[Fc, Fs] R(omega t) z`` for columns ``z = [cos wt0, sin wt0]`` at step start.
+
+    With ``t`` measured from the start of a step, this is the same force as
+    :func:`harmonic_force` but linear in ``z``: it is how a step function is turned into
+    its one-step linear map.
+    """
+
+    def force(t: float) -> np.ndarray:
+        return quadrature @ rotation(omega * t) @ z
+
+    return force

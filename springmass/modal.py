@@ -1,0 +1,159 @@
+"""Modal analysis: natural frequencies, mode shapes, damping ratios and damping regime.
+
+All arrays are ordered by mode from the lowest undamped natural frequency up.
+Pure core: numpy/scipy only.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg
+
+from .system import LinearSystem
+
+#: Relative tolerance within which a damping ratio counts as exactly 1 (critical) or 0.
+CRITICAL_RTOL = 1e-12
+#: Relative tolerance on off-diagonal modal damping for damping to count as proportional.
+PROPORTIONAL_RTOL = 1e-9
+
+REGIMES = ("undamped", "underdamped", "critically damped", "overdamped")
+
+
+@dataclass(frozen=True, eq=False)
+class ModalResult:
+    """Modes of a :class:`~springmass.system.LinearSystem`.
+
+    Attributes
+    ----------
+    natural_frequencies : ndarray, shape (n,)
+        Undamped natural frequencies ``omega_n`` [rad/s], ascending (0 for a rigid-body mode).
+    mode_shapes : ndarray, shape (n, n)
+        Mass-normalised undamped mode shapes as columns (``Phi.T @ M @ Phi = I``), each
+        signed so that its largest-magnitude entry is positive.
+    damping_ratios : ndarray, shape (n,)
+        Damping ratio ``zeta`` of each mode; ``nan`` for a rigid-body mode.
+    eigenvalues : ndarray, shape (n, 2), complex
+        The two state-space eigenvalues ``s`` [1/s] of each mode (``s = -zeta omega_n +/-
+        omega_n sqrt(zeta^2 - 1)``); for non-proportional damping these come from the
+        eigenvalues of the ``2n x 2n`` state matrix.
+    damped_frequencies : ndarray, shape (n,)
+        ``omega_d = |Im s|`` [rad/s]; 0 for modes at or beyond critical damping.
+    proportional : bool
+        Whether the undamped modes diagonalise ``C`` (classical, proportional damping).
+    regimes : tuple of str
+        Per mode, one of :data:`REGIMES`.
+    """
+
+    natural_frequencies: np.ndarray
+    mode_shapes: np.ndarray
+    damping_ratios: np.ndarray
+    eigenvalues: np.ndarray
+    damped_frequencies: np.ndarray
+    proportional: bool
+    regimes: tuple[str, ...]
+
+    @property
+    def regime(self) -> str:
+        """The common regime of all modes, or ``"mixed"`` when they differ."""
+        return self.regimes[0] if len(set(self.regimes)) == 1 else "mixed"
+
+    @property
+    def lowest_frequency(self) -> float:
+        """The lowest non-zero natural frequency [rad/s], or 0 when every mode is rigid."""
+        positive = self.natural_frequencies[self.natural_frequencies > 0]
+        return float(positive[0]) if positive.size else 0.0
+
+
+def _classify(zeta: float, damped: bool) -> str:
+    if not damped:
+        return "undamped"
+    if np.isnan(zeta) or zeta > 1 + CRITICAL_RTOL:
+        return "overdamped"
+    if zeta < 1 - CRITICAL_RTOL:
+        return "underdamped"
+    return "critically damped"
+
+
+def _pair_roots(omega_n: float, zeta: float) -> tuple[complex, complex]:
+    """``s = -zeta omega_n +/- omega_n sqrt(zeta^2 - 1)``, the root with ``Im s >= 0`` first."""
+    disc = omega_n * np.emath.sqrt(zeta * zeta - 1.0)
+    return complex(-zeta * omega_n + disc), complex(-zeta * omega_n - disc)
+
+
+def modal_analysis(system: LinearSystem) -> ModalResult:
+    """Undamped modes and damped eigenvalues of ``system``.
+
+    Proportional damping uses the modal damping ``phi_i^T C phi_i = 2 zeta_i omega_i``
+    exactly. Otherwise (the paper's 2-DOF ``C`` is not proportional to ``K``) the damping
+    ratio of each mode comes from the eigenvalues ``s`` of the state matrix, paired into
+    modes: ``omega_n = sqrt(s1 s2)`` and ``zeta = -(s1 + s2) / (2 omega_n)``.
+    """
+    M, C, K = system.M, system.C, system.K
+    n = system.n_dof
+    lam, phi = scipy.linalg.eigh(K, M)
+    scale = max(float(np.max(np.abs(lam))), 1.0) * n * np.finfo(float).eps * 16
+    lam = np.where(np.abs(lam) <= scale, 0.0, lam)
+    omega = np.sqrt(np.clip(lam, 0.0, None))
+    biggest = np.argmax(np.abs(phi), axis=0)
+    phi = phi * np.sign(phi[biggest, np.arange(n)])
+
+    modal_c = phi.T @ C @ phi
+    c_scale = max(float(np.max(np.abs(modal_c))), np.finfo(float).tiny)
+    off = modal_c - np.diag(np.diag(modal_c))
+    proportional = bool(np.max(np.abs(off)) <= PROPORTIONAL_RTOL * c_scale)
+    has_damping = bool(np.any(C != 0))
+
+    if proportional or n == 1:
+        c_ii = np.diag(modal_c)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            zeta = np.where(omega > 0, c_ii / (2.0 * np.where(omega > 0, omega, 1.0)), np.nan)
+        damped = np.abs(c_ii) > 0
+        if n == 1:  # zeta = c / (2 sqrt(k m)) directly, so that c = 2 sqrt(km) is exactly 1
+            m, c, k = M[0, 0], C[0, 0], K[0, 0]
+            zeta = np.array([c / (2.0 * np.sqrt(k * m)) if k > 0 else np.nan])
+        roots = np.array(
+            [_pair_roots(w, z if np.isfinite(z) else 0.0) for w, z in zip(omega, zeta)]
+        )
+        for i in np.flatnonzero(omega == 0):
+            roots[i] = (0.0, -c_ii[i])  # rigid-body mode: s = 0 and s = -c_ii
+    else:
+        A, _ = system.state_matrices()
+        roots, zeta, omega_d, damped = _state_space_modes(A, n)
+        order = np.argsort(np.abs(np.sqrt(np.abs(roots[:, 0] * roots[:, 1]))), kind="stable")
+        roots, zeta, damped = roots[order], zeta[order], damped[order]
+    omega_d = np.abs(roots[:, 0].imag)
+    regimes = tuple(_classify(float(z), has_damping and bool(d)) for z, d in zip(zeta, damped))
+    return ModalResult(
+        natural_frequencies=omega,
+        mode_shapes=phi,
+        damping_ratios=np.asarray(zeta, dtype=float),
+        eigenvalues=roots,
+        damped_frequencies=omega_d,
+        proportional=proportional,
+        regimes=regimes,
+    )
+
+
+def _state_space_modes(A: np.ndarray, n: int):
+    """Pair the ``2n`` eigenvalues of the state matrix into ``n`` modes.
+
+    Complex eigenvalues pair with their conjugates; real eigenvalues (overdamped modes) are
+    sorted and paired neighbour with neighbour, which is exact for one overdamped mode and a
+    documented heuristic for several.
+    """
+    s = np.linalg.eigvals(A)
+    tol = 1e-9 * max(float(np.max(np.abs(s))), 1.0)
+    complex_s = np.sort_complex(s[s.imag > tol])
+    real_s = np.sort(s[np.abs(s.imag) <= tol].real)
+    pairs = [(z, np.conj(z)) for z in complex_s]
+    pairs += [(complex(real_s[i]), complex(real_s[i + 1])) for i in range(0, real_s.size - 1, 2)]
+    roots = np.array(pairs[:n], dtype=complex).reshape(-1, 2)
+    prod = (roots[:, 0] * roots[:, 1]).real
+    total = (roots[:, 0] + roots[:, 1]).real
+    omega_n = np.sqrt(np.clip(prod, 0.0, None))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        zeta = np.where(omega_n > 0, -total / (2 * np.where(omega_n > 0, omega_n, 1.0)), np.nan)
+    damped = np.abs(total) > tol
+    return roots, zeta, np.abs(roots[:, 0].imag), damped

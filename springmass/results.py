@@ -1,0 +1,86 @@
+"""Result objects of the numerical core: raw arrays plus named, documented properties.
+
+Axis order, once for all time results: ``[initial_state, time, dof]``. Units are SI:
+time [s], displacement [m], velocity [m/s], energy [J].
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .modal import ModalResult
+from .system import HarmonicForce, LinearSystem
+
+
+@dataclass(frozen=True, eq=False)
+class TimeSeries:
+    """A simulated run of one system from one or more initial states.
+
+    Attributes
+    ----------
+    system : LinearSystem
+    force : HarmonicForce or None
+    modes : ModalResult
+    integrator : str
+        Registry name of the method that produced ``x`` and ``v``.
+    step : float
+        Output (and fixed-method) step [s].
+    t : ndarray, shape (k,)
+        Output times ``t_j = j * step`` [s].
+    x, v : ndarray, shape (m, k, n)
+        Displacement [m] and velocity [m/s] for ``m`` initial states, ``k`` times, ``n`` DOF.
+    x_exact, v_exact : ndarray, shape (m, k, n)
+        The exact solution on the same grid (the matrix exponential).
+    evaluations : int
+        Force (right-hand-side) evaluations spent by the method over all initial states.
+    warnings : tuple of str
+        Things the user should know about this run (a truncated duration, a coarse step).
+    """
+
+    system: LinearSystem
+    force: HarmonicForce | None
+    modes: ModalResult
+    integrator: str
+    step: float
+    t: np.ndarray
+    x: np.ndarray
+    v: np.ndarray
+    x_exact: np.ndarray
+    v_exact: np.ndarray
+    evaluations: int
+    warnings: tuple[str, ...] = field(default=())
+
+    @property
+    def steps(self) -> int:
+        """Number of steps from the first output time to the last."""
+        return self.t.size - 1
+
+    @property
+    def n_dof(self) -> int:
+        return self.x.shape[2]
+
+    @property
+    def n_initial(self) -> int:
+        return self.x.shape[0]
+
+    @property
+    def error(self) -> np.ndarray:
+        """Displacement error ``x - x_exact`` [m], shape (m, k, n)."""
+        return self.x - self.x_exact
+
+    @property
+    def max_error(self) -> float:
+        """Largest absolute displacement error [m] over every time, DOF and initial state."""
+        return float(np.max(np.abs(self.error))) if self.integrator != "exact" else 0.0
+
+    @property
+    def energy(self) -> np.ndarray:
+        """Mechanical energy ``(v'Mv + x'Kx)/2`` [J] of the numerical solution, shape (m, k)."""
+        return self.system.energy(self.x, self.v)
+
+    @property
+    def energy_exact(self) -> np.ndarray:
+        """Mechanical energy [J] of the exact solution, shape (m, k)."""
+        return self.system.energy(self.x_exact, self.v_exact)

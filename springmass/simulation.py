@@ -1,0 +1,222 @@
+"""Time simulation: the output grid, the engines, and the error against the exact solution."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .integrators import get_method
+from .integrators.adaptive import AdaptiveFailure, integrate_adaptive
+from .integrators.exact import exact_trajectory
+from .integrators.fixed_step import integrate_loop, one_step_map, propagate
+from .modal import modal_analysis
+from .results import TimeSeries
+from .system import HarmonicForce, LinearSystem
+
+#: Most output times a run may hold (each a row of ``timeseries.csv`` per initial state).
+MAX_POINTS = 1_000_000
+#: Fewest steps per period of the highest natural frequency before a run is called coarse.
+MIN_STEPS_PER_PERIOD = 20
+#: Defaults for the adaptive solvers.
+DEFAULT_RTOL = 1e-9
+DEFAULT_ATOL = 1e-12
+
+
+class SimulationDiverged(ArithmeticError):
+    """The numerical state stopped being finite.
+
+    Attributes
+    ----------
+    time_reached : float
+        The last time [s] at which the state was finite.
+    hint : str
+        What to change (a smaller step, a stable method).
+    """
+
+    def __init__(self, message: str, time_reached: float, hint: str):
+        super().__init__(f"{message} at t = {time_reached:g} s; {hint}")
+        self.time_reached = time_reached
+        self.hint = hint
+
+
+def output_grid(duration: float, step: float) -> tuple[np.ndarray, str | None]:
+    """Times ``t_k = k * step`` for ``k = 0..N``, ``N = floor(duration / step)``.
+
+    A duration within ``1e-9`` steps of a whole number of steps counts as whole. Otherwise
+    the run ends at the last whole step before ``duration`` and a warning says so: the grid
+    stays uniform and every method sees the same times.
+    """
+    if not (np.isfinite(step) and step > 0):
+        raise ValueError(f"`step` must be a finite number > 0; got {step}")
+    if not (np.isfinite(duration) and duration > 0):
+        raise ValueError(f"`duration` must be a finite number > 0; got {duration}")
+    ratio = duration / step
+    n = int(np.floor(ratio + 1e-9))
+    if n < 1:
+        raise ValueError(f"`step` ({step:g} s) must not exceed `duration` ({duration:g} s)")
+    if n > MAX_POINTS:
+        raise ValueError(
+            f"`step` gives {n + 1} output times, more than the limit of {MAX_POINTS}; "
+            f"use a step of at least {duration / MAX_POINTS:.3g} s or a shorter duration"
+        )
+    t = np.arange(n + 1) * step
+    warning = None
+    if abs(ratio - n) > 1e-9:
+        warning = (
+            f"duration {duration:g} s is not a whole number of steps of {step:g} s: "
+            f"the run ends at t = {t[-1]:g} s"
+        )
+    return t, warning
+
+
+def integrate(
+    system: LinearSystem,
+    force: HarmonicForce | None,
+    x0: np.ndarray,
+    v0: np.ndarray,
+    duration: float,
+    step: float,
+    integrator: str = "rk4",
+    rtol: float = DEFAULT_RTOL,
+    atol: float = DEFAULT_ATOL,
+    engine: str = "map",
+) -> TimeSeries:
+    """Simulate ``system`` from each initial state and compare with the exact solution.
+
+    Parameters
+    ----------
+    system : LinearSystem
+    force : HarmonicForce or None
+        ``None`` for free vibration.
+    x0, v0 : array_like, shape (m, n)
+        Initial displacements [m] and velocities [m/s] of ``m`` initial states.
+    duration, step : float
+        Length of the run and output step [s]; see :func:`output_grid`.
+    integrator : str
+        A key of :data:`springmass.integrators.INTEGRATORS`.
+    rtol, atol : float
+        Tolerances of the adaptive solvers (unused by fixed-step methods).
+    engine : {"map", "loop"}
+        Fixed-step methods only: ``"map"`` forms the method's one-step linear map and
+        propagates it without a Python loop over steps; ``"loop"`` calls the step function
+        once per step. Both give the same numbers to rounding.
+
+    Raises
+    ------
+    SimulationDiverged
+        When the state of a fixed-step method overflows.
+    AdaptiveFailure
+        When an adaptive solver gives up.
+    """
+    method = get_method(integrator)
+    n = system.n_dof
+    x0 = np.atleast_2d(np.asarray(x0, dtype=float))
+    v0 = np.atleast_2d(np.asarray(v0, dtype=float))
+    if x0.shape != v0.shape or x0.shape[1] != n:
+        raise ValueError(
+            f"initial `displacement` and `velocity` must both have shape (m, {n}); "
+            f"got {x0.shape} and {v0.shape}"
+        )
+    if force is not None and force.amplitude.size != n:
+        raise ValueError(f"force `amplitude` must have {n} entries; got {force.amplitude.size}")
+    t, grid_warning = output_grid(duration, step)
+    n_steps = t.size - 1
+    modes = modal_analysis(system)
+    y0 = np.concatenate((x0, v0), axis=1).T  # (2n, m)
+    Y0 = np.vstack((y0, np.tile([[1.0], [0.0]], (1, y0.shape[1]))))
+
+    exact = exact_trajectory(system, force, Y0, step, n_steps)[: 2 * n]
+    if method.stepping == "exact":
+        y, evaluations = exact, 0
+    elif method.stepping == "adaptive":
+        y, evaluations = integrate_adaptive(method.scipy_name, system, force, y0, t, rtol, atol)
+    else:
+        y = None
+        if engine == "map":
+            T = one_step_map(method.step, system, force, step)
+            y = propagate(T, Y0, n_steps)[: 2 * n]
+            if not np.all(np.isfinite(y)):
+                y = None  # locate the first non-finite state exactly with the step loop
+        if y is None:
+            y, completed = integrate_loop(method.step, system, force, y0, step, n_steps)
+            if completed < n_steps:
+                raise SimulationDiverged(
+                    f"{integrator} diverged: the state overflowed",
+                    float(t[completed]),
+                    stability_hint(integrator, system, step),
+                )
+        evaluations = method.evaluations_per_step * n_steps * y0.shape[1]
+
+    warnings = [grid_warning] if grid_warning else []
+    omega_max = float(modes.natural_frequencies[-1])
+    if method.stepping == "fixed" and omega_max > 0:
+        per_period = 2 * np.pi / (omega_max * step)
+        if per_period < MIN_STEPS_PER_PERIOD:
+            warnings.append(
+                f"step {step:g} s gives only {per_period:.1f} steps per period of the highest "
+                f"natural frequency ({omega_max:.4g} rad/s); use step <= "
+                f"{2 * np.pi / (omega_max * MIN_STEPS_PER_PERIOD):.3g} s for accurate results"
+            )
+
+    def split(states):  # (2n, k, m) -> x, v of shape (m, k, n)
+        return states[:n].transpose(2, 1, 0), states[n:].transpose(2, 1, 0)
+
+    x, v = split(y)
+    x_exact, v_exact = split(exact)
+    return TimeSeries(
+        system=system, force=force, modes=modes, integrator=integrator, step=float(step),
+        t=t, x=x, v=v, x_exact=x_exact, v_exact=v_exact, evaluations=int(evaluations),
+        warnings=tuple(warnings),
+    )
+
+
+def spectral_radius(integrator: str, system: LinearSystem, step: float) -> float:
+    """Spectral radius of the free one-step map of a fixed-step method (> 1: unstable)."""
+    T = one_step_map(get_method(integrator).step, system, None, step)
+    n2 = 2 * system.n_dof
+    return float(np.max(np.abs(np.linalg.eigvals(T[:n2, :n2]))))
+
+
+def largest_stable_step(integrator: str, system: LinearSystem, step: float) -> float | None:
+    """The largest step [s] below ``step`` at which the method's free map is stable.
+
+    Found by bisection on the spectral radius of the one-step map, so it holds for every
+    fixed-step method (``2 / omega_max`` for Verlet and Euler-Cromer undamped, about
+    ``2.83 / omega_max`` for RK4). ``None`` when only steps below ``1e-3 / omega_max`` are
+    stable (forward Euler on an undamped system is unstable at every step).
+    """
+    tol = 1e-12
+    omega_max = max(float(modal_analysis(system).natural_frequencies[-1]), 1e-300)
+    if spectral_radius(integrator, system, step) <= 1 + tol:
+        return step
+    lo = step
+    while spectral_radius(integrator, system, lo) > 1 + tol:
+        lo /= 2
+        if lo * omega_max < 1e-3:
+            return None  # "stable" only at steps far too small to be of use
+    hi = 2 * lo
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        if spectral_radius(integrator, system, mid) > 1 + tol:
+            hi = mid
+        else:
+            lo = mid
+        if hi - lo <= 1e-6 * lo:
+            break
+    return lo
+
+
+def stability_hint(integrator: str, system: LinearSystem, step: float) -> str:
+    """A sentence saying which step would be stable, or which method to use instead."""
+    limit = largest_stable_step(integrator, system, step)
+    if limit is None:
+        return (
+            f"{integrator} is unstable at every step for this system; "
+            "use euler-cromer, verlet, newmark, rk4 or exact"
+        )
+    return (
+        f"{integrator} is stable here only for step < {limit:.4g} s (step is {step:g} s); "
+        "use a smaller step, or newmark or exact, which are stable at any step"
+    )
+
+
+__all__ = ["MAX_POINTS", "AdaptiveFailure", "SimulationDiverged", "integrate", "output_grid"]

@@ -1,0 +1,253 @@
+"""Linear mechanical systems ``M x'' + C x' + K x = f(t)`` and their harmonic forcing.
+
+Conventions used throughout the numerical core
+----------------------------------------------
+* ``n`` is the number of degrees of freedom (DOF).
+* Matrices ``M`` [kg], ``C`` [N s/m] and ``K`` [N/m] have shape ``(n, n)``.
+* The first-order state is ``y = [x, v]`` with shape ``(2n,)``; displacements ``x`` [m]
+  first, velocities ``v`` [m/s] second.
+* A harmonic force is ``f(t) = F cos(omega t + phase)`` with ``F`` [N] of shape ``(n,)``,
+  ``omega`` [rad/s] and ``phase`` [rad].  Equivalently ``f(t) = Fc cos(omega t) +
+  Fs sin(omega t)`` with ``Fc = F cos(phase)`` and ``Fs = -F sin(phase)``.
+
+This module is part of the pure core: numpy/scipy only, no I/O.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+#: Relative tolerance used to accept a matrix as symmetric and as (semi-)definite.
+SYMMETRY_RTOL = 1e-9
+
+
+def _as_matrix(name: str, value) -> np.ndarray:
+    a = np.array(value, dtype=float)
+    if a.ndim == 0:
+        a = a.reshape(1, 1)
+    if a.ndim != 2 or a.shape[0] != a.shape[1]:
+        raise ValueError(f"`{name}` must be a square matrix; got shape {a.shape}")
+    if a.shape[0] == 0:
+        raise ValueError(f"`{name}` must have at least one row")
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"`{name}` must contain only finite numbers")
+    return a
+
+
+def _check_definite(name: str, a: np.ndarray, positive: bool) -> None:
+    scale = max(float(np.max(np.abs(a))), np.finfo(float).tiny)
+    asym = float(np.max(np.abs(a - a.T)))
+    if asym > SYMMETRY_RTOL * scale:
+        raise ValueError(
+            f"`{name}` must be symmetric; largest |a_ij - a_ji| is {asym:.3g} "
+            f"(relative {asym / scale:.3g})"
+        )
+    eigenvalues = np.linalg.eigvalsh(0.5 * (a + a.T))
+    lowest = float(eigenvalues[0])
+    if positive and lowest <= SYMMETRY_RTOL * scale:
+        raise ValueError(
+            f"`{name}` must be positive definite; its smallest eigenvalue is {lowest:.6g}"
+        )
+    if not positive and lowest < -SYMMETRY_RTOL * scale * a.shape[0]:
+        raise ValueError(
+            f"`{name}` must be positive semi-definite; its smallest eigenvalue is {lowest:.6g}"
+        )
+
+
+@dataclass(frozen=True, eq=False)
+class LinearSystem:
+    """A linear, time-invariant mechanical system ``M x'' + C x' + K x = f(t)``.
+
+    Parameters
+    ----------
+    M : array_like, shape (n, n)
+        Mass matrix [kg]; symmetric positive definite.
+    C : array_like, shape (n, n)
+        Viscous damping matrix [N s/m]; symmetric positive semi-definite.
+    K : array_like, shape (n, n)
+        Stiffness matrix [N/m]; symmetric positive semi-definite.
+
+    Raises
+    ------
+    ValueError
+        Naming the offending matrix (``M``, ``C`` or ``K``) and the rule it breaks.
+    """
+
+    M: np.ndarray
+    C: np.ndarray
+    K: np.ndarray
+
+    def __post_init__(self):
+        M = _as_matrix("M", self.M)
+        C = _as_matrix("C", self.C)
+        K = _as_matrix("K", self.K)
+        if not (M.shape == C.shape == K.shape):
+            raise ValueError(
+                f"`M`, `C` and `K` must have the same size; got {M.shape}, {C.shape}, {K.shape}"
+            )
+        _check_definite("M", M, positive=True)
+        _check_definite("C", C, positive=False)
+        _check_definite("K", K, positive=False)
+        for name, a in (("M", M), ("C", C), ("K", K)):
+            a = 0.5 * (a + a.T)
+            a.setflags(write=False)
+            object.__setattr__(self, name, a)
+
+    @classmethod
+    def single(cls, mass: float, damping: float, stiffness: float) -> LinearSystem:
+        """One degree of freedom: ``m x'' + c x' + k x = f``. Units kg, N s/m, N/m."""
+        return cls([[mass]], [[damping]], [[stiffness]])
+
+    @classmethod
+    def chain(cls, masses, springs, dampers=None) -> LinearSystem:
+        """A chain ``wall - k1/c1 - m1 - k2/c2 - m2 - ... [- k_{n+1}/c_{n+1} - wall]``.
+
+        Parameters
+        ----------
+        masses : array_like, shape (n,)
+            Masses [kg], left to right.
+        springs : array_like, shape (n,) or (n + 1,)
+            Spring stiffnesses [N/m]. ``n`` springs: the chain hangs from the left wall and
+            its right end is free; ``n + 1``: walls at both ends.
+        dampers : array_like, same shape as ``springs``, optional
+            Dashpot coefficients [N s/m] in parallel with the springs; default zero.
+        """
+        m = np.asarray(masses, dtype=float).ravel()
+        k = np.asarray(springs, dtype=float).ravel()
+        c = np.zeros_like(k) if dampers is None else np.asarray(dampers, dtype=float).ravel()
+        n = m.size
+        if k.size not in (n, n + 1):
+            raise ValueError(
+                f"`springs` must have {n} (left wall only) or {n + 1} (walls at both ends) "
+                f"entries for {n} masses; got {k.size}"
+            )
+        if c.size != k.size:
+            raise ValueError(
+                f"`dampers` must have as many entries as `springs` ({k.size}); got {c.size}"
+            )
+        for name, a in (("masses", m), ("springs", k), ("dampers", c)):
+            if np.any(a < 0) or not np.all(np.isfinite(a)):
+                raise ValueError(f"`{name}` must be finite and >= 0")
+        return cls(np.diag(m), chain_matrix(c, n), chain_matrix(k, n))
+
+    @property
+    def n_dof(self) -> int:
+        """Number of degrees of freedom ``n``."""
+        return self.M.shape[0]
+
+    def state_matrices(self) -> tuple[np.ndarray, np.ndarray]:
+        """First-order form ``y' = A y + B f(t)`` with ``y = [x, v]``.
+
+        Returns
+        -------
+        A : ndarray, shape (2n, 2n)
+            ``[[0, I], [-M^-1 K, -M^-1 C]]`` [1/s].
+        B : ndarray, shape (2n, n)
+            ``[[0], [M^-1]]`` [1/kg].
+        """
+        n = self.n_dof
+        Minv = np.linalg.inv(self.M)
+        A = np.zeros((2 * n, 2 * n))
+        A[:n, n:] = np.eye(n)
+        A[n:, :n] = -Minv @ self.K
+        A[n:, n:] = -Minv @ self.C
+        B = np.zeros((2 * n, n))
+        B[n:, :] = Minv
+        return A, B
+
+    def energy(self, x: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """Mechanical energy ``(v^T M v + x^T K x) / 2`` [J].
+
+        ``x`` and ``v`` have shape ``(..., n)``; the result has shape ``(...)``.
+        """
+        kinetic = 0.5 * np.einsum("...i,ij,...j->...", v, self.M, v)
+        potential = 0.5 * np.einsum("...i,ij,...j->...", x, self.K, x)
+        return kinetic + potential
+
+
+def chain_matrix(values: np.ndarray, n: int) -> np.ndarray:
+    """Assemble the tridiagonal matrix of springs (or dampers) of a chain of ``n`` masses.
+
+    ``values[i]`` connects mass ``i - 1`` (the left wall for ``i = 0``) to mass ``i``;
+    an ``(n + 1)``-th value connects the last mass to the right wall.
+    """
+    values = np.asarray(values, dtype=float)
+    out = np.zeros((n, n))
+    idx = np.arange(n)
+    right = np.zeros(n)
+    right[: n - 1] = values[1:n]
+    if values.size == n + 1:
+        right[n - 1] = values[n]
+    out[idx, idx] = values[:n] + right
+    out[idx[:-1], idx[1:]] = -values[1:n]
+    out[idx[1:], idx[:-1]] = -values[1:n]
+    return out
+
+
+def rayleigh_damping(M, K, alpha: float, beta: float) -> np.ndarray:
+    """Rayleigh (proportional) damping ``C = alpha M + beta K``; alpha [1/s], beta [s]."""
+    return alpha * np.asarray(M, dtype=float) + beta * np.asarray(K, dtype=float)
+
+
+def modal_damping(M, K, ratios) -> np.ndarray:
+    """The damping matrix that gives mode ``i`` the damping ratio ``ratios[i]``.
+
+    ``C = M Phi diag(2 zeta_i omega_i) Phi^T M`` with mass-normalised undamped modes
+    ``Phi`` (lowest frequency first). ``ratios`` is one value for every mode or one per mode.
+    """
+    import scipy.linalg
+
+    M = _as_matrix("M", M)
+    K = _as_matrix("K", K)
+    _check_definite("M", M, positive=True)
+    lam, phi = scipy.linalg.eigh(K, M)
+    omega = np.sqrt(np.clip(lam, 0.0, None))
+    zeta = np.broadcast_to(np.asarray(ratios, dtype=float), omega.shape)
+    MPhi = M @ phi
+    return MPhi @ np.diag(2.0 * zeta * omega) @ MPhi.T
+
+
+@dataclass(frozen=True, eq=False)
+class HarmonicForce:
+    """``f(t) = amplitude * cos(omega t + phase)``.
+
+    Parameters
+    ----------
+    amplitude : array_like, shape (n,)
+        Force amplitude per DOF [N].
+    omega : float
+        Angular frequency [rad/s], >= 0 (0 is a constant load).
+    phase : float
+        Phase [rad].
+    """
+
+    amplitude: np.ndarray
+    omega: float
+    phase: float = 0.0
+
+    def __post_init__(self):
+        amplitude = np.atleast_1d(np.asarray(self.amplitude, dtype=float))
+        if amplitude.ndim != 1 or not np.all(np.isfinite(amplitude)):
+            raise ValueError("`amplitude` must be a finite vector of shape (n,)")
+        if not np.isfinite(self.omega) or self.omega < 0:
+            raise ValueError(f"`omega` must be finite and >= 0; got {self.omega}")
+        if not np.isfinite(self.phase):
+            raise ValueError("`phase` must be finite")
+        amplitude.setflags(write=False)
+        object.__setattr__(self, "amplitude", amplitude)
+        object.__setattr__(self, "omega", float(self.omega))
+        object.__setattr__(self, "phase", float(self.phase))
+
+    @property
+    def quadrature(self) -> np.ndarray:
+        """``[Fc, Fs]`` stacked as columns, shape (n, 2): ``f(t) = [Fc, Fs] @ [cos wt, sin wt]``."""
+        return np.column_stack(
+            (self.amplitude * np.cos(self.phase), -self.amplitude * np.sin(self.phase))
+        )
+
+    def __call__(self, t) -> np.ndarray:
+        """Force at times ``t`` (scalar or shape (k,)): shape (n,) or (k, n) [N]."""
+        t = np.asarray(t, dtype=float)
+        return np.multiply.outer(np.cos(self.omega * t + self.phase), self.amplitude)

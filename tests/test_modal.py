@@ -1,0 +1,81 @@
+"""Modal analysis against hand-derived frequencies and damping ratios."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from springmass.modal import modal_analysis
+from springmass.system import LinearSystem
+
+
+@pytest.mark.parametrize(
+    ("m", "c", "k", "regime", "zeta"),
+    [
+        (1, 0.2, 1.01, "underdamped", 0.1 / np.sqrt(1.01)),
+        (1, 2, 1, "critically damped", 1.0),
+        (4, 8, 4, "critically damped", 1.0),  # c = 2 sqrt(k m) = 8
+        (1, 3, 2, "overdamped", 3 / (2 * np.sqrt(2))),
+        (1, 0, 1, "undamped", 0.0),
+    ],
+)
+def test_one_dof_regime_and_ratio(m, c, k, regime, zeta):
+    modes = modal_analysis(LinearSystem.single(m, c, k))
+    assert modes.regime == regime
+    np.testing.assert_allclose(modes.damping_ratios, [zeta], rtol=1e-14)
+    np.testing.assert_allclose(modes.natural_frequencies, [np.sqrt(k / m)], rtol=1e-14)
+
+
+def test_critical_damping_is_exact_not_approximate():
+    k, m = 3.7, 1.9
+    c = 2 * np.sqrt(k * m)
+    assert modal_analysis(LinearSystem.single(m, c, k)).regime == "critically damped"
+    assert modal_analysis(LinearSystem.single(m, c * (1 + 1e-9), k)).regime == "overdamped"
+    assert modal_analysis(LinearSystem.single(m, c * (1 - 1e-9), k)).regime == "underdamped"
+
+
+def test_underdamped_eigenvalues():
+    # x'' + 0.2x' + 1.01x = 0 has roots -0.1 +/- i (NOTES.md 1)
+    modes = modal_analysis(LinearSystem.single(1, 0.2, 1.01))
+    np.testing.assert_allclose(modes.eigenvalues[0], [-0.1 + 1j, -0.1 - 1j], rtol=1e-14)
+    np.testing.assert_allclose(modes.damped_frequencies, [1.0], rtol=1e-14)
+
+
+def test_overdamped_roots():
+    modes = modal_analysis(LinearSystem.single(1, 3, 2))
+    np.testing.assert_allclose(sorted(modes.eigenvalues[0].real), [-2, -1], rtol=1e-14)
+    np.testing.assert_allclose(modes.damped_frequencies, [0.0], atol=0)
+
+
+def test_paper_two_dof(paper_two_dof):
+    # det(K - w^2 M) = (2 - 2 w^2)(1 - 3 w^2) - 1 = 6 w^4 - 8 w^2 + 1 = 0
+    w2 = np.array([(8 - np.sqrt(64 - 24)) / 12, (8 + np.sqrt(64 - 24)) / 12])
+    modes = modal_analysis(paper_two_dof)
+    np.testing.assert_allclose(modes.natural_frequencies, np.sqrt(w2), rtol=1e-13)
+    phi = modes.mode_shapes
+    np.testing.assert_allclose(phi.T @ paper_two_dof.M @ phi, np.eye(2), atol=1e-13)
+    # NOTES.md 7: C is not proportional, the ratios come from the state-space eigenvalues
+    assert not modes.proportional
+    A, _ = paper_two_dof.state_matrices()
+    s = np.linalg.eigvals(A)
+    s = s[s.imag > 0]
+    s = s[np.argsort(np.abs(s))]
+    np.testing.assert_allclose(modes.damping_ratios, -s.real / np.abs(s), rtol=1e-10)
+    np.testing.assert_allclose(modes.damped_frequencies, s.imag, rtol=1e-10)
+    assert modes.regime == "underdamped"
+
+
+def test_proportional_damping_detected(paper_two_dof):
+    s = LinearSystem(paper_two_dof.M, 0.01 * paper_two_dof.K, paper_two_dof.K)
+    modes = modal_analysis(s)
+    assert modes.proportional
+    # Rayleigh beta K: zeta_i = beta omega_i / 2
+    np.testing.assert_allclose(modes.damping_ratios, 0.01 * modes.natural_frequencies / 2,
+                               rtol=1e-12)
+
+
+def test_free_mass_mode():
+    modes = modal_analysis(LinearSystem.single(1, 0, 0))
+    assert modes.natural_frequencies[0] == 0.0
+    assert modes.lowest_frequency == 0.0
+    assert np.isnan(modes.damping_ratios[0])
