@@ -1,0 +1,659 @@
+"""Scenario files: pydantic models of the YAML contract and :func:`load_scenario`.
+
+This is the only module that knows about YAML and pydantic. A :class:`Scenario` is plain
+validated data; :meth:`Scenario.system_model` and friends turn it into the numerical core's
+objects, re-raising the core's ``ValueError`` as a :class:`~springmass.errors.ConfigError`
+that names the field.
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+import numpy as np
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    ConfigDict,
+    Discriminator,
+    Field,
+    PlainValidator,
+    PrivateAttr,
+    Tag,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
+from pydantic_core import PydanticCustomError
+
+from .errors import ConfigError, Problem
+from .integrators import INTEGRATORS
+from .simulation import MAX_POINTS
+from .system import HarmonicForce, LinearSystem, modal_damping, rayleigh_damping
+from .yaml_source import parse, read_text
+
+# --------------------------------------------------------------------------- value types
+
+
+def _describe(value: Any) -> str:
+    if isinstance(value, bool):
+        return f"the boolean {str(value).lower()}"
+    if isinstance(value, str):
+        return f"the string {value!r}"
+    if value is None:
+        return "nothing (null)"
+    if isinstance(value, dict):
+        return "a mapping"
+    if isinstance(value, list):
+        return "a list"
+    return f"{value!r}"
+
+
+def _number(value: Any) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        hint = " (write numbers without quotes)" if isinstance(value, str) else ""
+        raise PydanticCustomError(
+            "number", "must be a number, not {got}{hint}", {"got": _describe(value), "hint": hint}
+        )
+    if not math.isfinite(value):
+        raise PydanticCustomError("finite", "must be a finite number, not {got}",
+                                  {"got": repr(value)})
+    return float(value)
+
+
+def _positive(value: float) -> float:
+    if value <= 0:
+        raise PydanticCustomError("positive", "must be > 0 (got {got})", {"got": value})
+    return value
+
+
+def _non_negative(value: float) -> float:
+    if value < 0:
+        raise PydanticCustomError("non_negative", "must be >= 0 (got {got})", {"got": value})
+    return value
+
+
+def _vector(value: Any) -> list[float]:
+    if isinstance(value, list):
+        if not value:
+            raise PydanticCustomError("vector", "must not be an empty list")
+        return [_element(v, "a list of numbers") for v in value]
+    return [_number(value)]
+
+
+def _element(value: Any, what: str) -> float:
+    try:
+        return _number(value)
+    except PydanticCustomError:
+        raise PydanticCustomError(
+            "vector", "must be a number or {what}; found {got} in it",
+            {"what": what, "got": _describe(value)},
+        ) from None
+
+
+def _matrix(value: Any) -> list[list[float]]:
+    if not isinstance(value, list):
+        return [[_number(value)]]
+    if not value or not all(isinstance(row, list) for row in value):
+        raise PydanticCustomError(
+            "matrix", "must be a square matrix written as a list of rows, e.g. [[2, 0], [0, 3]]"
+        )
+    rows = [[_element(v, "a matrix of numbers") for v in row] for row in value]
+    n = len(rows)
+    if any(len(row) != n for row in rows):
+        shape = "x".join(str(len(r)) for r in rows)
+        raise PydanticCustomError(
+            "matrix", "must be square: {n} rows but row lengths {shape}", {"n": n, "shape": shape}
+        )
+    return rows
+
+
+Number = Annotated[float, PlainValidator(_number)]
+Positive = Annotated[float, PlainValidator(_number), AfterValidator(_positive)]
+NonNegative = Annotated[float, PlainValidator(_number), AfterValidator(_non_negative)]
+Vector = Annotated[list[float], PlainValidator(_vector)]
+Matrix = Annotated[list[list[float]], PlainValidator(_matrix)]
+
+
+def _field_error(field: str, message: str) -> PydanticCustomError:
+    """An error reported at ``<model path> -> field`` from inside a model validator."""
+    return PydanticCustomError("field", "{message}", {"message": message, "field": field})
+
+
+class Model(BaseModel):
+    """Base of every scenario model: unknown keys are errors, models are immutable."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True)
+
+
+# --------------------------------------------------------------------------- system
+
+
+class OneDofSystem(Model):
+    """One degree of freedom, by ``mass``/``damping``/``stiffness`` or by
+    ``natural_frequency``/``damping_ratio`` (and ``mass``, default 1 kg)."""
+
+    mass: Positive | None = None
+    damping: NonNegative | None = None
+    stiffness: NonNegative | None = None
+    natural_frequency: Positive | None = None
+    damping_ratio: NonNegative | None = None
+
+    @model_validator(mode="after")
+    def _one_form(self):
+        modal = self.natural_frequency is not None or self.damping_ratio is not None
+        physical = self.stiffness is not None or self.damping is not None
+        if modal and physical:
+            raise PydanticCustomError(
+                "system_form",
+                "give either stiffness/damping or natural_frequency/damping_ratio, not both",
+            )
+        if modal and self.natural_frequency is None:
+            raise PydanticCustomError(
+                "system_form", "damping_ratio needs natural_frequency (rad/s) beside it"
+            )
+        if not modal:
+            if self.stiffness is None:
+                raise PydanticCustomError(
+                    "system_form",
+                    "needs stiffness (N/m) with mass (kg), or natural_frequency (rad/s)",
+                )
+            if self.mass is None:
+                raise PydanticCustomError("system_form", "needs mass (kg) beside stiffness")
+        return self
+
+    def build(self) -> LinearSystem:
+        m = 1.0 if self.mass is None else self.mass
+        if self.natural_frequency is not None:
+            k = m * self.natural_frequency**2
+            c = 2.0 * (self.damping_ratio or 0.0) * math.sqrt(k * m)
+            return LinearSystem.single(m, c, k)
+        return LinearSystem.single(m, self.damping or 0.0, self.stiffness)
+
+
+class RayleighCoefficients(Model):
+    alpha: NonNegative = 0.0
+    beta: NonNegative = 0.0
+
+
+class RayleighDamping(Model):
+    """``C = alpha M + beta K``."""
+
+    rayleigh: RayleighCoefficients
+
+
+class ModalDamping(Model):
+    """The same damping ratio for every mode, or one per mode (lowest first)."""
+
+    modal: Vector
+
+    @field_validator("modal")
+    @classmethod
+    def _ratios(cls, value):
+        if any(z < 0 for z in value):
+            raise PydanticCustomError("non_negative", "damping ratios must be >= 0")
+        return value
+
+
+def _damping_kind(value: Any) -> str | None:
+    if isinstance(value, dict):
+        if "rayleigh" in value:
+            return "rayleigh"
+        if "modal" in value:
+            return "modal"
+        return None
+    return "matrix"
+
+
+DampingSpec = Annotated[
+    Annotated[Matrix, Tag("matrix")]
+    | Annotated[RayleighDamping, Tag("rayleigh")]
+    | Annotated[ModalDamping, Tag("modal")],
+    Discriminator(
+        _damping_kind,
+        custom_error_type="damping_form",
+        custom_error_message="must be a matrix, {rayleigh: {alpha: .., beta: ..}} or "
+        "{modal: ratio or [ratios]}",
+    ),
+]
+
+
+class MatrixSystem(Model):
+    """N degrees of freedom by matrices (lists of rows, SI units)."""
+
+    mass: Matrix
+    stiffness: Matrix
+    damping: DampingSpec | None = None
+
+    def build(self) -> LinearSystem:
+        n = len(self.mass)
+        for name, a in (("stiffness", self.stiffness), ("damping", self.damping)):
+            if isinstance(a, list) and len(a) != n:
+                raise _FieldError(
+                    (name,), f"must be {n}x{n} like mass; got {len(a)}x{len(a)}"
+                )
+        M, K = np.array(self.mass), np.array(self.stiffness)
+        damping = self.damping
+        if damping is None:
+            C = np.zeros_like(M)
+        elif isinstance(damping, RayleighDamping):
+            C = rayleigh_damping(M, K, damping.rayleigh.alpha, damping.rayleigh.beta)
+        elif isinstance(damping, ModalDamping):
+            if len(damping.modal) not in (1, n):
+                raise _FieldError(
+                    ("damping", "modal"), f"must be one ratio or {n} (one per mode); "
+                    f"got {len(damping.modal)}"
+                )
+            C = _core(("mass",), lambda: modal_damping(M, K, damping.modal))
+        else:
+            C = np.array(damping)
+        return _core((), lambda: LinearSystem(M, C, K), names=_MATRIX_FIELDS)
+
+
+_MATRIX_FIELDS = {"`M`": "mass", "`C`": "damping", "`K`": "stiffness"}
+
+
+class ChainSpec(Model):
+    masses: Vector
+    springs: Vector
+    dampers: Vector | None = None
+
+
+class ChainSystem(Model):
+    """``wall - k1/c1 - m1 - k2/c2 - m2 ... [- k_{n+1}/c_{n+1} - wall]``."""
+
+    chain: ChainSpec
+
+    def build(self) -> LinearSystem:
+        c = self.chain
+        for name, values in (("masses", c.masses), ("springs", c.springs),
+                             ("dampers", c.dampers or [])):
+            if any(v < 0 for v in values):
+                raise _FieldError(("chain", name), "must all be >= 0")
+        if any(v == 0 for v in c.masses):
+            raise _FieldError(("chain", "masses"), "must all be > 0")
+        n = len(c.masses)
+        if len(c.springs) not in (n, n + 1):
+            raise _FieldError(
+                ("chain", "springs"),
+                f"needs {n} entries (left wall only) or {n + 1} (walls at both ends) for "
+                f"{n} masses; got {len(c.springs)}",
+            )
+        if c.dampers is not None and len(c.dampers) != len(c.springs):
+            raise _FieldError(
+                ("chain", "dampers"),
+                f"needs as many entries as springs ({len(c.springs)}); got {len(c.dampers)}",
+            )
+        return LinearSystem.chain(c.masses, c.springs, c.dampers)
+
+
+def _system_kind(value: Any) -> str | None:
+    if not isinstance(value, dict):
+        return None
+    if "chain" in value:
+        return "chain"
+    if isinstance(value.get("mass"), list) or isinstance(value.get("stiffness"), list):
+        return "matrices"
+    return "one-dof"
+
+
+SystemSpec = Annotated[
+    Annotated[OneDofSystem, Tag("one-dof")]
+    | Annotated[MatrixSystem, Tag("matrices")]
+    | Annotated[ChainSystem, Tag("chain")],
+    Discriminator(
+        _system_kind,
+        custom_error_type="system_form",
+        custom_error_message="must be a mapping: mass/damping/stiffness, "
+        "natural_frequency/damping_ratio, matrices, or chain",
+    ),
+]
+_UNION_TAGS = {"one-dof", "matrices", "chain", "matrix", "rayleigh", "modal-damping"}
+
+
+# --------------------------------------------------------------------------- the rest
+
+
+class Forcing(Model):
+    """``F(t) = amplitude * cos(omega t + phase)``; ``omega`` given directly or as a ratio."""
+
+    amplitude: Vector
+    frequency: NonNegative | None = None
+    frequency_ratio: Positive | None = None
+    phase: Number = 0.0
+
+    @model_validator(mode="after")
+    def _one_frequency(self):
+        if (self.frequency is None) == (self.frequency_ratio is None):
+            which = "both" if self.frequency is not None else "neither"
+            raise PydanticCustomError(
+                "frequency_form",
+                "give exactly one of frequency (rad/s) or frequency_ratio (omega / omega_n); "
+                "{which} given",
+                {"which": which},
+            )
+        return self
+
+
+class InitialState(Model):
+    displacement: Vector = Field(default_factory=lambda: [0.0])
+    velocity: Vector = Field(default_factory=lambda: [0.0])
+
+
+def _integrator(value: Any) -> str:
+    if not isinstance(value, str):
+        raise PydanticCustomError("integrator", "must be an integrator name, not {got}",
+                                  {"got": _describe(value)})
+    if value not in INTEGRATORS:
+        close = difflib.get_close_matches(value, INTEGRATORS, n=1)
+        hint = f"did you mean {close[0]!r}? " if close else ""
+        raise PydanticCustomError(
+            "integrator", "unknown integrator '{got}'; {hint}choose one of: {known}",
+            {"got": value, "hint": hint, "known": ", ".join(INTEGRATORS)},
+        )
+    return value
+
+
+IntegratorName = Annotated[str, PlainValidator(_integrator)]
+
+
+class Simulation(Model):
+    duration: Positive
+    step: Positive
+    integrator: IntegratorName = "rk4"
+    rtol: Positive = 1e-9
+    atol: Positive = 1e-12
+
+    @model_validator(mode="after")
+    def _grid(self):
+        if self.step > self.duration * (1 + 1e-9):
+            raise _field_error("step", f"({self.step:g} s) must not exceed duration "
+                                       f"({self.duration:g} s)")
+        points = int(self.duration / self.step) + 1
+        if points > MAX_POINTS + 1:
+            raise _field_error(
+                "step",
+                f"gives {points} output times, over the limit of {MAX_POINTS}; use a step of "
+                f"at least {self.duration / MAX_POINTS:.3g} s or a shorter duration",
+            )
+        return self
+
+
+class Range(Model):
+    start: Positive
+    stop: Positive
+    points: int = Field(default=1000)
+    spacing: Literal["linear", "log"] = "linear"
+
+    @field_validator("points", mode="before")
+    @classmethod
+    def _points(cls, value):
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise PydanticCustomError("points", "must be a whole number, not {got}",
+                                      {"got": _describe(value)})
+        if value < 2:
+            raise PydanticCustomError("points", "must be >= 2 (got {got})", {"got": value})
+        return value
+
+    @model_validator(mode="after")
+    def _ordered(self):
+        if self.start >= self.stop:
+            raise _field_error("stop", f"({self.stop:g}) must be greater than start "
+                                       f"({self.start:g})")
+        return self
+
+
+class Sweep(Model):
+    ratio: Range | None = None
+    frequency: Range | None = None
+    reference: Positive | None = None
+
+    @model_validator(mode="after")
+    def _one_range(self):
+        if (self.ratio is None) == (self.frequency is None):
+            raise PydanticCustomError(
+                "sweep_form",
+                "give exactly one of ratio (omega / reference) or frequency (rad/s) ranges",
+            )
+        return self
+
+
+#: Scenario names: letters, digits, '-' and '_', and single dots inside (``ratio-1.5``), so
+#: that a name is always one safe folder name: never ``..``, never a path.
+NAME_PATTERN = r"^[A-Za-z0-9_-]+(\.[A-Za-z0-9_-]+)*$"
+
+
+class Scenario(Model):
+    """A whole scenario file. See the README for every key and its unit."""
+
+    name: str | None = None
+    title: str | None = None
+    system: SystemSpec
+    forcing: Forcing | None = None
+    initial: InitialState | list[InitialState] = Field(default_factory=InitialState)
+    simulation: Simulation | None = None
+    sweep: Sweep | None = None
+    _source: str = PrivateAttr(default="<memory>")
+
+    @property
+    def source(self) -> str:
+        """The file the scenario came from (``"<memory>"`` when built from data)."""
+        return self._source
+
+    @field_validator("name")
+    @classmethod
+    def _name(cls, value):
+        import re
+
+        if not re.fullmatch(NAME_PATTERN, value or ""):
+            raise PydanticCustomError(
+                "name",
+                "must be letters, digits, '-', '_' and single inner dots only (it names the "
+                "output folder); got '{got}'",
+                {"got": value},
+            )
+        return value
+
+    @field_validator("initial")
+    @classmethod
+    def _states(cls, value):
+        if isinstance(value, list) and not value:
+            raise PydanticCustomError("initial", "must hold at least one state")
+        return value
+
+    @model_validator(mode="after")
+    def _something_to_do(self):
+        if self.simulation is None and self.sweep is None:
+            raise PydanticCustomError(
+                "analysis", "needs a `simulation:` section, a `sweep:` section, or both"
+            )
+        return self
+
+    @property
+    def initial_states(self) -> list[InitialState]:
+        return self.initial if isinstance(self.initial, list) else [self.initial]
+
+    # -- to the numerical core ------------------------------------------------------
+
+    def system_model(self) -> LinearSystem:
+        """The :class:`LinearSystem` described by ``system:``."""
+        try:
+            return self.system.build()
+        except _FieldError as exc:
+            raise ConfigError(
+                self.source, [Problem(("system",) + exc.path, exc.message)]
+            ) from None
+
+    def force_model(self, system: LinearSystem) -> HarmonicForce | None:
+        """The :class:`HarmonicForce` of ``forcing:``, or ``None`` for free vibration."""
+        f = self.forcing
+        if f is None:
+            return None
+        amplitude = _broadcast(f.amplitude, system.n_dof, ("forcing", "amplitude"), self.source)
+        omega = f.frequency
+        if omega is None:
+            from .modal import modal_analysis
+
+            omega_n = modal_analysis(system).lowest_frequency
+            if omega_n <= 0:
+                raise ConfigError(self.source, [Problem(
+                    ("forcing", "frequency_ratio"),
+                    "needs a natural frequency, but this system has none (zero stiffness: a "
+                    "free mass); give frequency in rad/s instead",
+                )])
+            omega = f.frequency_ratio * omega_n
+        return HarmonicForce(amplitude, omega, math.radians(f.phase))
+
+    def initial_arrays(self, system: LinearSystem) -> tuple[np.ndarray, np.ndarray]:
+        """Initial displacements and velocities, each of shape (m, n)."""
+        n = system.n_dof
+        states = self.initial_states
+        x0, v0 = [], []
+        for i, s in enumerate(states):
+            base = ("initial", i) if isinstance(self.initial, list) else ("initial",)
+            x0.append(_broadcast(s.displacement, n, base + ("displacement",), self.source))
+            v0.append(_broadcast(s.velocity, n, base + ("velocity",), self.source))
+        return np.array(x0), np.array(v0)
+
+    def check(self) -> None:
+        """Run every cross-field check (sizes, physics) now; raise one ConfigError for all."""
+        problems: list[Problem] = []
+        try:
+            system = self.system_model()
+        except ConfigError as exc:
+            raise ConfigError(self.source, exc.problems) from None
+        for build in (lambda: self.force_model(system), lambda: self.initial_arrays(system)):
+            try:
+                build()
+            except ConfigError as exc:
+                problems.extend(exc.problems)
+        if problems:
+            raise ConfigError(self.source, problems)
+
+
+class _FieldError(ValueError):
+    def __init__(self, path: tuple, message: str):
+        super().__init__(message)
+        self.path, self.message = path, message
+
+
+def _core(path: tuple, build, names: dict[str, str] | None = None):
+    """Call into the core; turn its ``ValueError`` into a field error at ``path``.
+
+    ``names`` maps the core's parameter names (the message's first word, e.g. ``"`M`"``)
+    to scenario keys, so that ``"`K` must be symmetric"`` lands on ``stiffness``.
+    """
+    try:
+        return build()
+    except ValueError as exc:
+        message = str(exc)
+        for core_name, field in (names or {}).items():
+            if message.startswith(core_name):
+                raise _FieldError(path + (field,), message[len(core_name):].strip()) from None
+        raise _FieldError(path, message) from None
+
+
+def _broadcast(values: list[float], n: int, path: tuple, source: str) -> np.ndarray:
+    if len(values) == n:
+        return np.array(values)
+    if len(values) == 1 and n > 1 and values[0] == 0:
+        return np.zeros(n)
+    raise ConfigError(source, [Problem(
+        path, f"must have {n} entries, one per degree of freedom; got {len(values)}"
+    )])
+
+
+# --------------------------------------------------------------------------- loading
+
+_KNOWN_KEYS = sorted(
+    {name for model in (Scenario, OneDofSystem, MatrixSystem, ChainSystem, ChainSpec,
+                        RayleighDamping, RayleighCoefficients, ModalDamping, Forcing,
+                        InitialState, Simulation, Range, Sweep)
+     for name in model.model_fields}
+)
+
+
+def _problem(error: dict, lines: dict[tuple, int]) -> Problem:
+    path = tuple(p for p in error["loc"] if p not in _UNION_TAGS)
+    kind = error["type"]
+    field = (error.get("ctx") or {}).get("field")
+    if field:
+        path += (field,)
+    if kind == "extra_forbidden":
+        key = str(path[-1]) if path else ""
+        close = difflib.get_close_matches(key, _KNOWN_KEYS, n=1)
+        hint = f"; did you mean {close[0]!r}?" if close else "; remove it"
+        message = f"unknown key {key!r}{hint}"
+    elif kind == "missing":
+        message = "is required"
+    elif kind in ("model_type", "model_attributes_type", "dict_type"):
+        message = f"must be a mapping of keys to values, not {_describe(error.get('input'))}"
+    elif kind == "list_type":
+        message = f"must be a list, not {_describe(error.get('input'))}"
+    elif kind == "string_type":
+        message = f"must be text, not {_describe(error.get('input'))}"
+    elif kind == "literal_error":
+        expected = error.get("ctx", {}).get("expected", "")
+        message = f"must be one of {expected}, not {_describe(error.get('input'))}"
+    else:
+        message = error["msg"]
+        if message.startswith("Value error, "):
+            message = message[len("Value error, "):]
+    line = None
+    for cut in range(len(path), -1, -1):
+        if path[:cut] in lines:
+            line = lines[path[:cut]]
+            break
+    return Problem(path, message, line)
+
+
+def scenario_from_data(data: Any, source: str = "<memory>", lines=None,
+                       default_name: str = "scenario") -> Scenario:
+    """Validate already-parsed data (a dict) into a checked :class:`Scenario`."""
+    lines = lines or {}
+    if not isinstance(data, dict):
+        raise ConfigError(source, [Problem(
+            (), f"must be a mapping of sections (system:, simulation:, ...), not "
+                f"{_describe(data)}", 1)])
+    try:
+        scenario = Scenario.model_validate({"name": default_name, **data})
+    except ValidationError as exc:
+        problems = [_problem(e, lines) for e in exc.errors(include_url=False)]
+        raise ConfigError(source, problems) from None
+    scenario._source = source
+    try:
+        scenario.check()
+    except ConfigError as exc:
+        problems = [Problem(p.path, p.message, p.line or _line_of(p.path, lines))
+                    for p in exc.problems]
+        raise ConfigError(source, problems) from None
+    return scenario
+
+
+def _line_of(path: tuple, lines: dict) -> int | None:
+    for cut in range(len(path), -1, -1):
+        if path[:cut] in lines:
+            return lines[path[:cut]]
+    return None
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read, parse and validate one scenario file.
+
+    Raises
+    ------
+    ConfigError
+        With one :class:`~springmass.errors.Problem` per thing wrong, each naming the file,
+        the line where known, the field path and the fix.
+    """
+    path = Path(path)
+    source = str(path)
+    data, lines = parse(read_text(path), source)
+    return scenario_from_data(data, source, lines, default_name=_stem_name(path))
+
+
+def _stem_name(path: Path) -> str:
+    return path.stem

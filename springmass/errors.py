@@ -1,0 +1,47 @@
+"""Errors raised by the edges (scenario files, output folders) and shown by the CLI.
+
+The numerical core raises plain ``ValueError`` naming the parameter; the edges turn those
+into :class:`ConfigError` problems that carry the file, the line and the field path.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Problem:
+    """One thing wrong with a scenario.
+
+    Attributes
+    ----------
+    path : tuple of str or int
+        Field path from the top of the document, e.g. ``("system", "mass")``; ``()`` for
+        the document as a whole.
+    message : str
+        What is wrong and how to fix it, starting with the rule ("must be > 0 ...").
+    line : int or None
+        1-based line in the file, where known.
+    """
+
+    path: tuple
+    message: str
+    line: int | None = None
+
+    def format(self, source: str) -> str:
+        where = f"{source}:{self.line}" if self.line else source
+        field = " -> ".join(str(p) for p in self.path)
+        return f"{where}: [{field}] {self.message}" if field else f"{where}: {self.message}"
+
+
+class ConfigError(ValueError):
+    """A scenario that cannot be used; one :class:`Problem` per thing wrong with it."""
+
+    def __init__(self, source: str, problems: list[Problem]):
+        self.source = source
+        self.problems = list(problems)
+        super().__init__("\n".join(p.format(source) for p in self.problems))
+
+
+class OutputError(OSError):
+    """An output folder or file that cannot be written."""

@@ -1,0 +1,169 @@
+"""Scenario loading: every shipped config, the contract's keys, and precise error messages."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from springmass.config import load_scenario, scenario_from_data
+from springmass.errors import ConfigError
+
+CONFIGS = sorted((Path(__file__).parent.parent / "configs").glob("*.yaml"))
+
+SIM = {"duration": 10.0, "step": 0.01}
+
+
+def build(**sections):
+    data = {"system": {"mass": 1.0, "stiffness": 1.0}, "simulation": dict(SIM)}
+    data.update(sections)
+    return scenario_from_data(data, "test.yaml")
+
+
+def problems(**sections) -> str:
+    with pytest.raises(ConfigError) as info:
+        build(**sections)
+    return str(info.value)
+
+
+@pytest.mark.parametrize("path", CONFIGS, ids=lambda p: p.stem)
+def test_shipped_configs_load(path):
+    scenario = load_scenario(path)
+    assert scenario.name == path.stem
+    assert scenario.title
+
+
+def test_name_defaults_to_file_stem(tmp_path):
+    path = tmp_path / "my-case.yaml"
+    path.write_text("system: {mass: 1, stiffness: 4}\nsimulation: {duration: 1, step: 0.1}\n")
+    assert load_scenario(path).name == "my-case"
+
+
+def test_natural_frequency_form():
+    s = build(system={"natural_frequency": 2.0, "damping_ratio": 0.1, "mass": 3.0})
+    system = s.system_model()
+    # k = m w^2 = 12, c = 2 zeta sqrt(k m) = 2 * 0.1 * 6 = 1.2
+    np.testing.assert_allclose([system.K[0, 0], system.C[0, 0]], [12.0, 1.2], rtol=1e-15)
+
+
+def test_frequency_ratio_uses_natural_frequency():
+    s = build(system={"mass": 4.0, "stiffness": 16.0},
+              forcing={"amplitude": 1.0, "frequency_ratio": 0.9, "phase": 90})
+    force = s.force_model(s.system_model())
+    assert force.omega == pytest.approx(0.9 * 2.0, rel=1e-15)
+    assert force.phase == pytest.approx(math.pi / 2, rel=1e-15)
+
+
+def test_several_initial_states():
+    s = build(initial=[{"displacement": 1.0}, {"velocity": -2.0}])
+    x0, v0 = s.initial_arrays(s.system_model())
+    np.testing.assert_array_equal(x0, [[1.0], [0.0]])
+    np.testing.assert_array_equal(v0, [[0.0], [-2.0]])
+
+
+def test_matrix_and_chain_forms_agree():
+    chain = build(system={"chain": {"masses": [2, 3], "springs": [1, 1],
+                                     "dampers": [0.002, 0.001]}})
+    matrices = build(system={"mass": [[2, 0], [0, 3]], "stiffness": [[2, -1], [-1, 1]],
+                             "damping": [[0.003, -0.001], [-0.001, 0.001]]})
+    a, b = chain.system_model(), matrices.system_model()
+    np.testing.assert_allclose(a.K, b.K)
+    np.testing.assert_allclose(a.C, b.C, atol=1e-18)
+
+
+def test_rayleigh_and_modal_damping():
+    base = {"mass": [[2, 0], [0, 3]], "stiffness": [[2, -1], [-1, 1]]}
+    s = build(system={**base, "damping": {"rayleigh": {"alpha": 0.1, "beta": 0.01}}})
+    np.testing.assert_allclose(s.system_model().C, 0.1 * np.diag([2, 3]) + 0.01 * np.array(
+        [[2, -1], [-1, 1]]), rtol=1e-15)
+    s = build(system={**base, "damping": {"modal": 0.02}})
+    from springmass.modal import modal_analysis
+
+    np.testing.assert_allclose(modal_analysis(s.system_model()).damping_ratios, [0.02, 0.02],
+                               rtol=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("sections", "fragment"),
+    [
+        ({"system": {"mass": -1, "stiffness": 1}}, "[system -> mass] must be > 0 (got -1.0)"),
+        ({"system": {"mass": 1, "stiffnes": 1}}, "did you mean 'stiffness'?"),
+        ({"system": {"mass": "1", "stiffness": 1}}, "must be a number, not the string '1'"),
+        ({"system": {"mass": True, "stiffness": 1}}, "not the boolean true"),
+        ({"system": {"mass": 1, "stiffness": float("inf")}}, "must be a finite number"),
+        ({"system": {"mass": 1, "stiffness": 1, "natural_frequency": 1}}, "not both"),
+        ({"system": {"mass": 1, "damping": -0.1, "stiffness": 1}}, "must be >= 0"),
+        ({"forcing": {"amplitude": 1, "frequency": 1, "frequency_ratio": 1}}, "both given"),
+        ({"forcing": {"amplitude": 1}}, "neither given"),
+        ({"simulation": {"duration": 1, "step": 0.1, "integrator": "rk5"}}, "did you mean 'rk45'"),
+        ({"simulation": {"duration": 1, "step": 2}}, "[simulation -> step] (2 s) must not exceed"),
+        ({"simulation": {"duration": 1, "step": 0}}, "[simulation -> step] must be > 0"),
+        ({"simulation": {"step": 0.1}}, "[simulation -> duration] is required"),
+        ({"name": "../escape"}, "[name] must be letters"),
+        ({"name": "a/b"}, "[name] must be letters"),
+        ({"system": [1, 2]}, "[system] must be a mapping"),
+        ({"system": {"mass": [[1, 0], [0, 1]], "stiffness": [[1, 2], [0, 1]]}},
+         "[system -> stiffness] must be symmetric"),
+        ({"system": {"mass": [[1, 0], [0, 1]], "stiffness": [[1, 0], [0, 1, 2]]}},
+         "[system -> stiffness] must be square"),
+        ({"system": {"chain": {"masses": [1, 1], "springs": [1]}}},
+         "[system -> chain -> springs] needs 2 entries"),
+        ({"system": {"mass": 1, "stiffness": 0}, "forcing": {"amplitude": 1, "frequency_ratio": 1}},
+         "a free mass"),
+        ({"initial": {"displacement": [1, 2]}}, "[initial -> displacement] must have 1 entries"),
+        ({"initial": []}, "[initial] must hold at least one state"),
+        ({"simulation": None}, "needs a `simulation:` section, a `sweep:` section, or both"),
+    ],
+)
+def test_bad_input_messages(sections, fragment):
+    assert fragment in problems(**sections)
+
+
+def test_all_problems_reported_at_once():
+    text = problems(system={"mass": -1, "stiffness": -1}, simulation={"duration": -1, "step": 1})
+    assert "[system -> mass]" in text and "[system -> stiffness]" in text
+    assert "[simulation -> duration]" in text
+
+
+def test_error_names_file_and_line(tmp_path):
+    path = tmp_path / "bad.yaml"
+    path.write_text("system:\n  mass: 1\n  stiffness: -3\nsimulation: {duration: 1, step: 0.1}\n")
+    with pytest.raises(ConfigError) as info:
+        load_scenario(path)
+    assert f"{path}:3: [system -> stiffness] must be >= 0" in str(info.value)
+
+
+@pytest.mark.parametrize(
+    ("text", "fragment"),
+    [
+        ("system: [1, 2\n", "is not valid YAML (line 2, column 1)"),
+        ("", "is empty"),
+        ("- 1\n- 2\n", "must be a mapping of sections"),
+        ("42\n", "must be a mapping of sections"),
+        ("system: !!python/object/apply:os.system ['echo hacked']\n", "is not valid YAML"),
+        ("system: {mass: 1, mass: 2}\n", "[system -> mass] appears twice"),
+        ("a: &a [1, 2]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
+         "c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b]\nd: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c]\n"
+         "e: &e [*d, *d, *d, *d, *d, *d, *d, *d, *d]\nf: &f [*e, *e, *e, *e, *e, *e, *e, *e, *e]\n"
+         "g: [*f, *f, *f, *f, *f, *f, *f, *f, *f]\n", "expands to more than"),
+    ],
+)
+def test_bad_files(tmp_path, text, fragment):
+    path = tmp_path / "case.yaml"
+    path.write_text(text)
+    with pytest.raises(ConfigError) as info:
+        load_scenario(path)
+    assert fragment in str(info.value)
+
+
+def test_non_utf8_missing_and_directory(tmp_path):
+    bad = tmp_path / "latin.yaml"
+    bad.write_bytes(b"title: caf\xe9\n")
+    with pytest.raises(ConfigError, match="is not UTF-8 text"):
+        load_scenario(bad)
+    with pytest.raises(ConfigError, match="no such file"):
+        load_scenario(tmp_path / "missing.yaml")
+    with pytest.raises(ConfigError, match="is not a file"):
+        load_scenario(tmp_path)
