@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from ..system import HarmonicForce, LinearSystem
 
@@ -31,6 +30,8 @@ def integrate_adaptive(
     The implicit methods are given the exact Jacobian ``A``, so none are spent on finite
     differences.
     """
+    from scipy.integrate import solve_ivp  # imported here: it costs ~0.1 s at start-up
+
     A, B = system.state_matrices()
     if force is None:
         def fun(s, y):

@@ -1,0 +1,153 @@
+"""The ``springmass`` command line: thin commands over :mod:`springmass.runner`, and the one
+error boundary.
+
+Exit codes: 0 success; 1 a numerical failure (a diverging method, a failing solver) or an
+output that cannot be written; 2 bad input (a scenario file, an option), with one line per
+problem and no traceback. Heavy modules are imported inside the commands so that
+``springmass --help`` stays fast.
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Callable
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+app = typer.Typer(
+    name="springmass",
+    help="Simulate spring-mass-damper oscillators from YAML scenario files.",
+    add_completion=False,
+    no_args_is_help=True,
+    pretty_exceptions_enable=False,
+    rich_markup_mode=None,
+)
+
+EXIT_NUMERICAL = 1
+EXIT_BAD_INPUT = 2
+
+Configs = Annotated[list[Path], typer.Argument(help="Scenario files (.yaml).", show_default=False)]
+Out = Annotated[Path, typer.Option("--out", "-o", help="Output folder; results go to OUT/<name>/.")]
+
+
+def _fail(code: int, lines: list[str]) -> None:
+    for line in lines:
+        typer.echo(f"error: {line}", err=True)
+    raise typer.Exit(code)
+
+
+def guarded(action: Callable[[], None]) -> None:
+    """Run ``action``, turning every expected failure into a message and an exit code."""
+    from .errors import ConfigError, OutputError
+    from .integrators.adaptive import AdaptiveFailure
+    from .simulation import SimulationDiverged
+
+    try:
+        action()
+    except ConfigError as exc:
+        _fail(EXIT_BAD_INPUT, [p.format(exc.source) for p in exc.problems])
+    except (SimulationDiverged, AdaptiveFailure) as exc:
+        _fail(EXIT_NUMERICAL, [str(exc)])
+    except OutputError as exc:
+        _fail(EXIT_NUMERICAL, [str(exc)])
+    except KeyboardInterrupt:
+        _fail(130, ["interrupted; files already written are complete, none is partial"])
+
+
+def load_all(paths: list[Path]):
+    """Load every scenario, collecting all problems of all files before failing."""
+    from .config import load_scenario
+    from .errors import ConfigError
+
+    scenarios, problems = [], []
+    for path in paths:
+        try:
+            scenarios.append(load_scenario(path))
+        except ConfigError as exc:
+            problems.extend(p.format(exc.source) for p in exc.problems)
+    if problems:
+        _fail(EXIT_BAD_INPUT, problems)
+    return scenarios
+
+
+def _report(paths) -> None:
+    for path in paths:
+        typer.echo(f"wrote {path}")
+
+
+def _warn(scenario_name: str, warnings) -> None:
+    for warning in warnings:
+        typer.echo(f"warning: {scenario_name}: {warning}", err=True)
+
+
+@app.command()
+def run(
+    configs: Configs,
+    out: Out = Path("outputs"),
+    integrator: Annotated[
+        Optional[str], typer.Option(help="Override the scenario's integrator.")  # noqa: UP045
+    ] = None,
+) -> None:
+    """Simulate scenarios in time (CSV, JSON, PNG).
+
+    Writes OUT/<name>/timeseries.csv, summary.json, displacement.png, phase_portrait.png
+    and energy.png for each scenario; all scenarios are validated before anything is run.
+    """
+
+    def action():
+        from . import runner
+        from .integrators import INTEGRATORS
+
+        if integrator is not None and integrator not in INTEGRATORS:
+            _fail(EXIT_BAD_INPUT, [f"--integrator: unknown integrator {integrator!r}; choose "
+                                   f"one of: {', '.join(INTEGRATORS)}"])
+        scenarios = load_all(configs)
+        missing = [f"{s.source}: has no `simulation:` section; add one, or use "
+                   "`springmass sweep`" for s in scenarios if s.simulation is None]
+        if missing:
+            _fail(EXIT_BAD_INPUT, missing)
+        for scenario in scenarios:
+            ts = runner.simulate(scenario, integrator)
+            _warn(scenario.name, ts.warnings)
+            _report(runner.write_files(out / scenario.name, runner.simulation_files(scenario, ts)))
+
+    guarded(action)
+
+
+@app.command()
+def validate(configs: Configs) -> None:
+    """Check scenario files without running them."""
+
+    def action():
+        for scenario in load_all(configs):
+            typer.echo(f"ok {scenario.source} ({scenario.name})")
+
+    guarded(action)
+
+
+@app.command()
+def integrators() -> None:
+    """List the integrators and their properties."""
+    from .integrators import INTEGRATORS
+
+    rows = [("name", "order", "kind", "symplectic", "stepping", "description")]
+    rows += [
+        (m.name, m.order_label, m.kind,
+         "--" if m.stepping == "exact" else ("yes" if m.symplectic else "no"), m.stepping,
+         m.description)
+        for m in INTEGRATORS.values()
+    ]
+    widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]) - 1)]
+    for row in rows:
+        typer.echo("  ".join(c.ljust(w) for c, w in zip(row, widths)) + "  " + row[-1])
+
+
+def main() -> None:
+    """Entry point of the ``springmass`` console script."""
+    try:
+        app()
+    except BrokenPipeError:  # `springmass integrators | head`
+        sys.stderr.close()
+        sys.exit(0)

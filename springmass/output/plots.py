@@ -1,0 +1,701 @@
+"""Figures of time runs, frequency sweeps and modes: matplotlib ``Figure`` objects on Agg.
+
+An edge module: it imports matplotlib (never pyplot, so there is no global figure state)
+and is itself imported lazily by the runner and the CLI. Every figure has the same fixed
+size (:data:`FIGSIZE` at :data:`DPI`: 1600 x 1000 px), a title band (scenario title and a
+one-line subtitle), units on every axis and a legend outside the data, on the right.
+
+Colours mean the same in every figure: :func:`dof_color` gives DOF ``j`` its colour (time
+plots of one initial state, amplitude and phase responses); several initial states, or
+several modes, take ordered shades of "viridis" instead. Numerical results are wide, pale
+and solid; the exact (analytic) solution is dashed on top in a darker shade of the same
+colour; envelopes and natural frequencies are dotted.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+from matplotlib import colormaps
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.colors import to_rgb
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+from matplotlib.transforms import blended_transform_factory
+
+if TYPE_CHECKING:
+    from ..modal import ModalResult
+    from ..results import TimeSeries
+
+__all__ = [
+    "amplitude_figure",
+    "displacement_figure",
+    "dof_color",
+    "energy_figure",
+    "mode_shapes_figure",
+    "phase_figure",
+    "phase_response_figure",
+    "save_figure",
+]
+
+#: Figure size [in] and resolution [dots per inch]: 1600 x 1000 px.
+FIGSIZE = (16.0, 10.0)
+DPI = 100
+#: Font sizes [pt].
+TITLE_SIZE, SUBTITLE_SIZE, LABEL_SIZE, TICK_SIZE, LEGEND_SIZE, NOTE_SIZE = 20, 13, 15, 12, 12, 11
+#: Fraction of the figure height kept for the title and the subtitle.
+TITLE_BAND = 0.095
+#: Most DOF panels, initial states and modes in one figure; beyond that an even spread.
+MAX_PANELS, MAX_STATES, MAX_MODES = 6, 8, 6
+#: Most decades of amplitude shown below the highest finite amplitude of a sweep.
+MAX_DECADES = 9.0
+#: A phase jump bigger than this [deg] between neighbouring frequencies breaks the line.
+PHASE_JUMP = 120.0
+
+#: One colour per DOF (matplotlib's "tab10"), repeated after ten DOF.
+DOF_PALETTE = (
+    "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+    "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf",
+)
+#: Numerical curves: wide and pale; exact curves: thin, dashed, darker, drawn on top.
+NUMERIC = dict(lw=5.0, alpha=0.4, solid_capstyle="butt")
+EXACT = dict(lw=1.7, ls="--")
+DOTTED = dict(lw=1.5, ls=":")
+#: Markers of resonances (filled in the DOF colour) and antiresonances (hollow).
+RESONANCE = dict(marker="o", ms=10, mew=1.5)
+ANTIRESONANCE = dict(marker="v", ms=11, mew=2.2)
+#: Colour of legend entries that stand for every colour of the figure.
+NEUTRAL = "0.35"
+SEPARATOR = "   |   "
+
+
+def dof_color(j: int) -> str:
+    """The colour of DOF ``j`` (0-based) in every figure."""
+    return DOF_PALETTE[j % len(DOF_PALETTE)]
+
+
+def _sequence_colors(count: int) -> list:
+    """``count`` ordered colours (initial states, modes) from the "viridis" map."""
+    return [colormaps["viridis"](f) for f in np.linspace(0.0, 0.8, count)] if count > 1 else [
+        colormaps["viridis"](0.0)
+    ]
+
+
+def _darker(color, share: float = 0.45) -> tuple:
+    """``color`` mixed with ``share`` of black: the exact curve beside a numerical one."""
+    return tuple((1.0 - share) * c for c in to_rgb(color))
+
+
+def _spread(count: int, limit: int) -> np.ndarray:
+    """At most ``limit`` indices of ``range(count)``, evenly spread, first and last included."""
+    if count <= limit:
+        return np.arange(count)
+    return np.unique(np.round(np.linspace(0, count - 1, limit)).astype(int))
+
+
+def _g(value: float, digits: int = 4) -> str:
+    """``value`` to ``digits`` significant figures."""
+    return f"{value:.{digits}g}"
+
+
+def _count(count: int, noun: str) -> str:
+    """``1 resonance``, ``2 resonances``."""
+    return f"{count} {noun}{'' if count == 1 else 's'}"
+
+
+def _vector(values, unit: str) -> str:
+    """``1 m`` or ``(1, 0, ...) m``: a short label for a value per DOF."""
+    values = np.asarray(values, dtype=float).ravel()
+    if values.size == 1:
+        return f"{_g(values[0])} {unit}"
+    shown = ", ".join(_g(v) for v in values[:4]) + (", ..." if values.size > 4 else "")
+    return f"({shown}) {unit}"
+
+
+# --- layout and style ----------------------------------------------------------------------
+
+
+def _new_figure(title: str, subtitle: str) -> Figure:
+    """An empty figure on the Agg canvas with the title band filled in."""
+    fig = Figure(figsize=FIGSIZE, dpi=DPI, layout="constrained")
+    FigureCanvasAgg(fig)
+    fig.get_layout_engine().set(rect=(0.0, 0.0, 1.0, 1.0 - TITLE_BAND), h_pad=0.06, w_pad=0.08)
+    fig.suptitle(title, y=0.985, va="top", fontsize=TITLE_SIZE, fontweight="bold",
+                 in_layout=False)
+    fig.text(0.5, 0.985 - 0.5 * TITLE_BAND, subtitle, ha="center", va="top",
+             fontsize=SUBTITLE_SIZE, color="0.3")
+    return fig
+
+
+def _style(ax, xlabel: str | None, ylabel: str) -> None:
+    """Labels, grid and font sizes of one axes (``xlabel=None``: an inner panel)."""
+    if xlabel is None:
+        ax.tick_params(labelbottom=False)
+    else:
+        ax.set_xlabel(xlabel, fontsize=LABEL_SIZE)
+    ax.set_ylabel(ylabel, fontsize=LABEL_SIZE)
+    ax.tick_params(labelsize=TICK_SIZE)
+    ax.grid(True, which="major", color="0.85", linewidth=0.8)
+    if ax.get_yscale() == "log":
+        ax.grid(True, which="minor", axis="y", color="0.94", linewidth=0.5)
+    ax.set_axisbelow(True)
+
+
+def _legend(ax, handles: list) -> None:
+    """The figure's one legend, outside ``ax`` (the top-right panel) on its right."""
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0,
+              fontsize=LEGEND_SIZE, framealpha=0.95)
+
+
+def _note(ax, text: str) -> None:
+    """A short remark above the top-left corner of a panel."""
+    ax.set_title(text, loc="left", fontsize=NOTE_SIZE, color="0.3")
+
+
+def _panels(fig: Figure, count: int, sharex: bool) -> tuple[list, list, object]:
+    """``count`` panels filled column by column: one column up to three, else two.
+
+    Returns the axes, whether each is the lowest of its column, and the top-right axes
+    (which carries the legend).
+    """
+    cols = 1 if count <= 3 else 2
+    rows = -(-count // cols)
+    grid = fig.add_gridspec(rows, cols)
+    axes = []
+    for p in range(count):
+        share = axes[0] if axes and sharex else None
+        axes.append(fig.add_subplot(grid[p % rows, p // rows], sharex=share))
+    bottom = [p % rows == rows - 1 or p == count - 1 for p in range(count)]
+    return axes, bottom, axes[rows * (cols - 1)]
+
+
+# --- time runs -----------------------------------------------------------------------------
+
+
+def _run_subtitle(ts: TimeSeries, extra: tuple[str, ...] = ()) -> str:
+    """Method, step, error against the exact solution, forcing and regime of a run."""
+    if ts.integrator == "exact":
+        parts = [f"exact solution (matrix exponential), step {_g(ts.step)} s"]
+    else:
+        parts = [f"{ts.integrator}, step {_g(ts.step)} s",
+                 f"max $|x - x_{{exact}}|$ = {ts.max_error:.2e} m"]
+    if ts.force is None:
+        parts.append("free vibration")
+    else:
+        parts.append(f"forced: F = {_vector(ts.force.amplitude, 'N')} at "
+                     f"$\\omega$ = {_g(ts.force.omega)} rad/s")
+    regime = ts.modes.regime
+    if ts.n_dof == 1 and ts.modes.natural_frequencies[0] > 0:
+        regime += (f" ($\\omega_n$ = {_g(ts.modes.natural_frequencies[0])} rad/s, "
+                   f"$\\zeta$ = {_g(ts.modes.damping_ratios[0], 3)})")
+    return SEPARATOR.join(parts + [regime] + list(extra))
+
+
+def _time_layout(ts: TimeSeries) -> tuple[np.ndarray, np.ndarray, tuple[str, ...]]:
+    """The initial states and DOFs a time figure shows, and a note when some are left out."""
+    states, dofs = _spread(ts.n_initial, MAX_STATES), _spread(ts.n_dof, MAX_PANELS)
+    notes = []
+    if dofs.size < ts.n_dof:
+        notes.append(f"DOF {', '.join(str(j + 1) for j in dofs)} of {ts.n_dof}")
+    if states.size < ts.n_initial:
+        notes.append(f"{states.size} of {ts.n_initial} initial states")
+    return states, dofs, tuple(notes)
+
+
+def _numeric_and_exact(ax, ts: TimeSeries, x, y, x_exact, y_exact, color) -> None:
+    """A numerical curve (wide, pale) with the exact one (dashed, darker) on top of it."""
+    if ts.integrator != "exact":
+        ax.plot(x, y, color=color, zorder=2, **NUMERIC)
+    ax.plot(x_exact, y_exact, color=_darker(color), zorder=3, **EXACT)
+
+
+def _time_legend(ax, ts: TimeSeries, states: np.ndarray, color, extra: tuple = ()) -> None:
+    """Line styles (numerical, exact, ``extra``) and, for several states, their colours.
+
+    ``color`` draws the style entries: the colour of the only curve, else neutral.
+    """
+    handles = []
+    if ts.integrator != "exact":
+        handles.append(Line2D([], [], color=color, label=ts.integrator, **NUMERIC))
+    handles.append(Line2D([], [], color=_darker(color), label="exact", **EXACT))
+    handles += list(extra)
+    if ts.n_initial > 1:
+        for i, c in zip(states, _sequence_colors(states.size)):
+            label = f"$x_0$ = {_vector(ts.x[i, 0], 'm')},  $v_0$ = {_vector(ts.v[i, 0], 'm/s')}"
+            handles.append(Line2D([], [], color=c, lw=3.0, label=label))
+    _legend(ax, handles)
+
+
+def _envelope(ts: TimeSeries, i: int) -> np.ndarray | None:
+    """``A exp(-zeta omega_n t)`` [m] of free underdamped 1-DOF motion, else ``None``.
+
+    ``A = sqrt(x0^2 + ((v0 + zeta omega_n x0) / omega_d)^2)`` is the amplitude of the free
+    response ``x = A exp(-zeta omega_n t) cos(omega_d t - psi)`` from ``(x0, v0)``.
+    """
+    if ts.force is not None or ts.n_dof != 1 or ts.modes.regimes[0] != "underdamped":
+        return None
+    zeta = float(ts.modes.damping_ratios[0])
+    omega_n = float(ts.modes.natural_frequencies[0])
+    omega_d = float(ts.modes.damped_frequencies[0])
+    x0, v0 = float(ts.x_exact[i, 0, 0]), float(ts.v_exact[i, 0, 0])
+    amplitude = np.hypot(x0, (v0 + zeta * omega_n * x0) / omega_d)
+    return amplitude * np.exp(-zeta * omega_n * ts.t)
+
+
+def _dof_figure(ts: TimeSeries, title: str, labels, draw, share_time: bool):
+    """One panel per shown DOF, one colour per shown initial state.
+
+    ``draw(ax, i, j, color)`` adds initial state ``i`` to the panel of DOF ``j``;
+    ``labels(j, bottom)`` gives that panel's axis labels (``bottom``: lowest of its column).
+    Returns the figure, its axes, the legend's axes, the shown states and the colour of the
+    legend's style entries.
+    """
+    states, dofs, notes = _time_layout(ts)
+    fig = _new_figure(title, _run_subtitle(ts, notes))
+    axes, bottom, legend_ax = _panels(fig, dofs.size, sharex=share_time)
+    for ax, j, is_bottom in zip(axes, dofs, bottom):
+        colors = [dof_color(j)] if ts.n_initial == 1 else _sequence_colors(states.size)
+        for i, color in zip(states, colors):
+            draw(ax, i, j, color)
+        _style(ax, *labels(j, is_bottom))
+        ax.axhline(0.0, color="0.5", lw=0.8, zorder=1)
+        if ts.n_dof > 1:
+            _note(ax, f"DOF {j + 1}")
+    color = dof_color(0) if ts.n_initial == 1 and ts.n_dof == 1 else NEUTRAL
+    return fig, axes, legend_ax, states, color
+
+
+def displacement_figure(ts: TimeSeries, title: str) -> Figure:
+    """Displacement against time: numerical solid, exact dashed, decay envelope dotted.
+
+    Parameters
+    ----------
+    ts : TimeSeries
+        The run: one panel per DOF (at most :data:`MAX_PANELS`, evenly spread), one colour
+        per initial state (at most :data:`MAX_STATES`) or, for one state, per DOF.
+    title : str
+        Scenario title; the subtitle gives the method, step and largest error [m].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Free underdamped 1-DOF motion also shows ``+/- A exp(-zeta omega_n t)``, dotted.
+    """
+    def draw(ax, i, j, color):
+        _numeric_and_exact(ax, ts, ts.t, ts.x[i, :, j], ts.t, ts.x_exact[i, :, j], color)
+        envelope = _envelope(ts, i)
+        if envelope is not None:
+            ax.plot(ts.t, envelope, color=color, zorder=1, **DOTTED)
+            ax.plot(ts.t, -envelope, color=color, zorder=1, **DOTTED)
+
+    def labels(j, bottom):
+        name = "x" if ts.n_dof == 1 else f"$x_{{{j + 1}}}$"
+        return ("time t [s]" if bottom else None), f"displacement {name} [m]"
+
+    fig, axes, legend_ax, states, color = _dof_figure(ts, title, labels, draw, share_time=True)
+    axes[0].set_xlim(ts.t[0], ts.t[-1])
+    extra = ()
+    if _envelope(ts, 0) is not None:
+        extra = (Line2D([], [], color=color, label=r"envelope $\pm A\,e^{-\zeta\omega_n t}$",
+                        **DOTTED),)
+    _time_legend(legend_ax, ts, states, color, extra)
+    return fig
+
+
+def phase_figure(ts: TimeSeries, title: str) -> Figure:
+    """Phase portrait: velocity against displacement, exact dashed, start point marked.
+
+    Parameters
+    ----------
+    ts : TimeSeries
+        The run: one panel per DOF, colours as in :func:`displacement_figure`.
+    title : str
+        Scenario title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    start = dict(ls="none", marker="o", ms=11, mec="k", mew=1.5)
+
+    def draw(ax, i, j, color):
+        _numeric_and_exact(ax, ts, ts.x[i, :, j], ts.v[i, :, j],
+                           ts.x_exact[i, :, j], ts.v_exact[i, :, j], color)
+        ax.plot(ts.x_exact[i, 0, j], ts.v_exact[i, 0, j], mfc=color, zorder=4, **start)
+
+    def labels(j, bottom):
+        x, v = ("x", "v") if ts.n_dof == 1 else (f"$x_{{{j + 1}}}$", f"$v_{{{j + 1}}}$")
+        return f"displacement {x} [m]", f"velocity {v} [m/s]"
+
+    fig, axes, legend_ax, states, color = _dof_figure(ts, title, labels, draw, share_time=False)
+    for ax in axes:
+        ax.axvline(0.0, color="0.5", lw=0.8, zorder=1)
+    marker = Line2D([], [], mfc=color, label="start ($x_0$, $v_0$)", **start)
+    _time_legend(legend_ax, ts, states, color, (marker,))
+    return fig
+
+
+def energy_figure(ts: TimeSeries, title: str) -> Figure:
+    """Mechanical energy ``(v'Mv + x'Kx)/2`` [J] against time, numerical and exact.
+
+    A second panel shows the relative energy error ``(E - E_exact) / max E_exact`` of each
+    initial state: its magnitude on a log scale when it keeps one sign (a drift), else
+    signed on a linear scale. The exact method (no error) has only the first panel.
+
+    Parameters
+    ----------
+    ts : TimeSeries
+    title : str
+        Scenario title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    states, _, notes = _time_layout(ts)
+    fig = _new_figure(title, _run_subtitle(ts, notes))
+    numeric = ts.integrator != "exact"
+    axes = np.atleast_1d(fig.subplots(2 if numeric else 1, 1, sharex=True,
+                                      height_ratios=[3, 2] if numeric else None))
+    colors = _sequence_colors(states.size)
+    energy, exact = ts.energy[states], ts.energy_exact[states]
+    ax = axes[0]
+    for row, row_exact, color in zip(energy, exact, colors):
+        _numeric_and_exact(ax, ts, ts.t, row, ts.t, row_exact, color)
+    top = max(float(np.max(energy)), float(np.max(exact)))
+    ax.set_xlim(ts.t[0], ts.t[-1])
+    ax.set_ylim(0.0, 1.08 * top if top > 0 else 1.0)
+    ax.ticklabel_format(axis="y", useOffset=False)
+    _style(ax, None if numeric else "time t [s]", "mechanical energy E [J]")
+    _note(ax, r"$E = (v^T M v + x^T K x)\,/\,2$")
+    if numeric:
+        _energy_error_panel(axes[1], ts.t, energy, exact, colors)
+    _time_legend(ax, ts, states, colors[0] if ts.n_initial == 1 else NEUTRAL)
+    return fig
+
+
+def _energy_error_panel(ax, t, energy: np.ndarray, exact: np.ndarray, colors: list) -> None:
+    """Relative energy error of each initial state (rows of ``energy``) against time."""
+    scale = np.max(np.abs(exact), axis=1, keepdims=True)
+    relative = (energy - exact) / np.where(scale > 0, scale, 1.0)
+    nonzero = relative[relative != 0]
+    if nonzero.size and (np.all(nonzero > 0) or np.all(nonzero < 0)):
+        sign = 1.0 if nonzero[0] > 0 else -1.0
+        relative = np.where(relative != 0, sign * relative, np.nan)
+        ax.set_yscale("log")
+        verb = "gains" if sign > 0 else "loses"
+        _note(ax, rf"$|E - E_{{exact}}|\,/\,\max E_{{exact}}$: the numerical solution {verb} "
+              "energy")
+        ylabel = "relative energy drift [-]"
+    else:
+        _note(ax, r"$(E - E_{exact})\,/\,\max E_{exact}$")
+        ylabel = "relative energy error [-]"
+        ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 4), useMathText=True)
+        ax.axhline(0.0, color="0.5", lw=0.8, zorder=1)
+    for row, color in zip(relative, colors):
+        ax.plot(t, row, color=color, lw=2.2)
+    _style(ax, "time t [s]", ylabel)
+
+
+# --- frequency sweeps ----------------------------------------------------------------------
+
+
+def _sweep_axes(sweep, title: str, reference: float | None):
+    """Figure, axes, reference [rad/s] and ratio grid shared by the two sweep figures."""
+    reference = float(sweep.reference if reference is None else reference)
+    ratio = np.asarray(sweep.ratio, dtype=float)
+    subtitle = SEPARATOR.join([
+        f"reference $\\omega_{{ref}}$ = {_g(reference)} rad/s",
+        f"{ratio.size} frequencies, ratio {_g(ratio[0], 3)} to {_g(ratio[-1], 3)}",
+        f"{_count(len(sweep.resonances), 'resonance')}, "
+        f"{_count(len(sweep.antiresonances), 'antiresonance')}",
+    ])
+    fig = _new_figure(title, subtitle)
+    ax = fig.add_subplot()
+    if ratio[0] > 0 and ratio[-1] / ratio[0] > 100:
+        ax.set_xscale("log")
+    ax.set_xlim(ratio[0], ratio[-1])
+    return fig, ax, reference, ratio
+
+
+def _dof_curve(ax, j: int, n: int, ratio: np.ndarray, values: np.ndarray):
+    """The line of DOF ``j`` (0-based) of ``n`` in its colour; ``nan`` values leave gaps.
+
+    Lower DOFs are drawn wider, so that a line that coincides with a later one still shows.
+    """
+    width = 2.0 + 1.6 * (n - 1 - j) / max(n - 1, 1)
+    return ax.plot(ratio, values, color=dof_color(j), lw=width, label=f"DOF {j + 1}")[0]
+
+
+def _natural_frequency_lines(ax, natural_frequencies, reference: float) -> list:
+    """Dotted lines at ``omega_i / reference`` inside the sweep, named on a top axis.
+
+    Returns the legend entry (none when no natural frequency lies in the sweep).
+    """
+    if natural_frequencies is None:
+        return []
+    lo, hi = ax.get_xlim()
+    ratios = np.asarray(natural_frequencies, dtype=float) / reference
+    inside = [(i, r) for i, r in enumerate(ratios) if lo <= r <= hi]
+    if not inside:
+        return []
+    style = dict(color="0.35", lw=1.4, ls=":")
+    for _, r in inside:
+        ax.axvline(r, zorder=1, **style)
+    top = ax.secondary_xaxis("top")
+    names = [f"$\\omega_{{{i + 1}}}$" for i, _ in inside] if len(inside) <= 12 else None
+    top.set_xticks([r for _, r in inside], labels=names or [""] * len(inside))
+    top.tick_params(labelsize=TICK_SIZE + 3, length=6, color="0.35")
+    return [Line2D([], [], label=r"natural frequencies $\omega_i\,/\,\omega_{ref}$", **style)]
+
+
+def _amplitude_limits(amplitude: np.ndarray) -> tuple[float, float]:
+    """Log-axis limits [m]: all finite positive amplitudes (within MAX_DECADES) and room
+    for the labels."""
+    finite = amplitude[np.isfinite(amplitude) & (amplitude > 0)]
+    if finite.size == 0:
+        return 1e-3, 1.0
+    hi = float(finite.max())
+    lo = max(float(finite.min()), hi * 10.0 ** -MAX_DECADES)
+    span = max(np.log10(hi / lo), 1.0)
+    return lo * 10.0 ** (-0.12 * span), hi * 10.0 ** (0.2 * span)
+
+
+def _groups(points, width: float) -> list[list]:
+    """Resonances (or antiresonances) by ratio, grouped when closer than ``width``."""
+    groups = []
+    for p in sorted(points, key=lambda p: (p.ratio, p.dof)):
+        if groups and p.ratio - groups[-1][-1].ratio < width:
+            if all((q.dof, q.ratio) != (p.dof, p.ratio) for q in groups[-1]):
+                groups[-1].append(p)
+        else:
+            groups.append([p])
+    return groups
+
+
+def _amplitude_text(amplitude: float) -> str:
+    return "$\\infty$" if not np.isfinite(amplitude) else f"{amplitude:.3g} m"
+
+
+def _group_label(group: list, amplitudes: bool) -> str:
+    """``ratio r`` and, with ``amplitudes``, one ``|X_j| = ...`` line per DOF of ``group``."""
+    ratios = sorted({f"{p.ratio:.3g}" for p in group}, key=float)
+    lines = [f"ratio {', '.join(ratios)}"]
+    if amplitudes:
+        lines += [f"$|X_{{{p.dof}}}|$ = {_amplitude_text(p.amplitude)}"
+                  + (f" at {p.ratio:.3g}" if len(ratios) > 1 else "") for p in group]
+    return "\n".join(lines)
+
+
+def _position(ax, point, lims) -> tuple[tuple, object, int]:
+    """Where to draw ``point``: ``(xy, transform, pinned)``.
+
+    ``pinned`` is 0 inside the amplitude limits (data coordinates), +1 on the top edge for
+    an infinite or too large amplitude, -1 on the bottom edge for a too small one.
+    """
+    lo, hi = lims
+    if np.isfinite(point.amplitude) and lo < point.amplitude < hi:
+        return (point.ratio, point.amplitude), ax.transData, 0
+    pinned = 1 if not np.isfinite(point.amplitude) or point.amplitude >= hi else -1
+    edge = blended_transform_factory(ax.transData, ax.transAxes)
+    return (point.ratio, 0.985 if pinned > 0 else 0.015), edge, pinned
+
+
+def _placement(ax, x: float, pinned: int, above: bool) -> dict:
+    """Offset and alignment of a label at ratio ``x``: above or below its marker, or beside
+    it when the marker is pinned to an edge; kept inside the axes near the left and right."""
+    x_frac = ax.transLimits.transform((x, ax.get_ylim()[0]))[0]
+    if pinned:
+        ha = "right" if x_frac > 0.7 else "left"
+        return dict(xytext=(-14 if ha == "right" else 14, -4 * pinned), ha=ha,
+                    va="top" if pinned > 0 else "bottom")
+    ha = "left" if x_frac < 0.08 else ("right" if x_frac > 0.92 else "center")
+    return dict(xytext=(0, 14 if above else -14), ha=ha, va="bottom" if above else "top")
+
+
+def _mark_group(ax, group: list, lims, resonance: bool) -> None:
+    """A marker per point of ``group`` and one label by its highest (resonances) or lowest
+    (antiresonances) point."""
+    anchors = []
+    for p in group:
+        xy, transform, pinned = _position(ax, p, lims)
+        color = dof_color(p.dof - 1)
+        style = ({**RESONANCE, "mfc": color, "mec": _darker(color)} if resonance
+                 else {**ANTIRESONANCE, "mfc": "white", "mec": color})
+        if pinned:
+            style["marker"] = "^" if pinned > 0 else "v"
+        ax.plot(*xy, transform=transform, ls="none", clip_on=False, zorder=5, **style)
+        height = pinned * np.inf if pinned else np.log10(p.amplitude)
+        anchors.append((height, xy, transform, pinned))
+    _, xy, transform, pinned = (max if resonance else min)(anchors, key=lambda a: a[0])
+    color = _darker(dof_color(group[0].dof - 1)) if len(group) == 1 else "0.15"
+    ax.annotate(_group_label(group, amplitudes=resonance), xy, xycoords=transform,
+                textcoords="offset points", fontsize=NOTE_SIZE, color=color, zorder=6,
+                bbox=dict(boxstyle="round,pad=0.25", fc="white", ec="0.8", alpha=0.9),
+                annotation_clip=False, **_placement(ax, xy[0], pinned, above=resonance))
+
+
+def amplitude_figure(sweep, title: str, natural_frequencies=None,
+                     reference: float | None = None) -> Figure:
+    """Amplitude ``|X|`` [m] of each DOF against the frequency ratio, on a log axis.
+
+    Parameters
+    ----------
+    sweep : FrequencySweep
+        Anything with ``ratio`` (k,), ``amplitude`` (k, n) [m] (``inf`` and 0 allowed:
+        left out of the curve), ``reference`` [rad/s] and lists ``resonances`` and
+        ``antiresonances`` of objects with ``dof`` (1-based), ``ratio`` and ``amplitude``.
+    title : str
+        Scenario title.
+    natural_frequencies : array_like, optional
+        Undamped natural frequencies [rad/s], drawn dotted at ``omega_i / reference``.
+    reference : float, optional
+        Reference frequency [rad/s] of the ratio; default ``sweep.reference``.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Resonances are filled circles labelled with ratio and amplitude (a triangle on the
+        top edge when the amplitude is infinite); antiresonances are hollow triangles.
+    """
+    fig, ax, reference, ratio = _sweep_axes(sweep, title, reference)
+    amplitude = np.asarray(sweep.amplitude, dtype=float)
+    lims = _amplitude_limits(amplitude)
+    ax.set_yscale("log")
+    ax.set_ylim(*lims)
+    shown = np.where(np.isfinite(amplitude) & (amplitude > 0), amplitude, np.nan)
+    n = shown.shape[1]
+    handles = [_dof_curve(ax, j, n, ratio, shown[:, j]) for j in range(n)]
+    handles += _natural_frequency_lines(ax, natural_frequencies, reference)
+    width = 0.05 * (ratio[-1] - ratio[0])
+    for points, resonance in ((sweep.resonances, True), (sweep.antiresonances, False)):
+        for group in _groups(points, width):
+            _mark_group(ax, group, lims, resonance)
+    proxy = dict(ls="none", mec=NEUTRAL)
+    handles.append(Line2D([], [], mfc="0.7", label="resonance (ratio, |X|)",
+                          **{**RESONANCE, **proxy}))
+    handles.append(Line2D([], [], mfc="white", label="antiresonance (ratio)",
+                          **{**ANTIRESONANCE, **proxy}))
+    if any(not np.isfinite(p.amplitude) for p in sweep.resonances):
+        handles.append(Line2D([], [], mfc="0.7", label=r"$|X| = \infty$ (undamped): top edge",
+                              **{**RESONANCE, **proxy, "marker": "^"}))
+    _style(ax, r"frequency ratio $\omega\,/\,\omega_{ref}$ [-]", "amplitude |X| [m]")
+    _legend(ax, handles)
+    return fig
+
+
+def _break_jumps(ratio: np.ndarray, phase: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``ratio`` and ``phase`` [deg] with ``nan`` inserted where the phase jumps > PHASE_JUMP."""
+    jumps = np.flatnonzero(np.abs(np.diff(phase)) > PHASE_JUMP) + 1
+    return np.insert(ratio, jumps, np.nan), np.insert(phase, jumps, np.nan)
+
+
+def phase_response_figure(sweep, title: str, natural_frequencies=None,
+                          reference: float | None = None) -> Figure:
+    """Phase [deg] of each DOF's response against the frequency ratio.
+
+    Parameters
+    ----------
+    sweep : FrequencySweep
+        Anything with ``ratio`` (k,), ``phase`` (k, n) [deg] in (-180, 180], ``reference``
+        [rad/s], ``resonances`` and ``antiresonances``.
+    title : str
+        Scenario title.
+    natural_frequencies : array_like, optional
+        Undamped natural frequencies [rad/s], drawn dotted at ``omega_i / reference``.
+    reference : float, optional
+        Reference frequency [rad/s] of the ratio; default ``sweep.reference``.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Jumps of more than :data:`PHASE_JUMP` degrees (wrapping at +/-180 degrees, or the
+        sudden flip of an undamped system) break the line rather than draw a vertical stroke.
+    """
+    fig, ax, reference, ratio = _sweep_axes(sweep, title, reference)
+    phase = np.asarray(sweep.phase, dtype=float)
+    n = phase.shape[1]
+    handles = [_dof_curve(ax, j, n, *_break_jumps(ratio, phase[:, j])) for j in range(n)]
+    handles += _natural_frequency_lines(ax, natural_frequencies, reference)
+    ax.set_ylim(-195.0, 195.0)
+    ax.set_yticks(np.arange(-180, 181, 90))
+    _style(ax, r"frequency ratio $\omega\,/\,\omega_{ref}$ [-]", r"phase $\varphi$ [deg]")
+    _note(ax, r"phase of the response $X_j$ relative to the force")
+    _legend(ax, handles)
+    return fig
+
+
+# --- modes ---------------------------------------------------------------------------------
+
+
+def _mode_label(modes: ModalResult, i: int) -> str:
+    omega = float(modes.natural_frequencies[i])
+    zeta = float(modes.damping_ratios[i])
+    if omega == 0:
+        return f"mode {i + 1}: rigid body ($\\omega$ = 0)"
+    text = f"mode {i + 1}: $\\omega$ = {_g(omega)} rad/s"
+    return text + (f", $\\zeta$ = {_g(zeta, 3)}" if np.isfinite(zeta) else "")
+
+
+def mode_shapes_figure(modes: ModalResult, title: str) -> Figure:
+    """Mass-normalised undamped mode shapes across the DOF index, one panel per mode.
+
+    Parameters
+    ----------
+    modes : ModalResult
+        At most :data:`MAX_MODES` modes are drawn: the lowest ones.
+    title : str
+        Scenario title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    phi = np.asarray(modes.mode_shapes, dtype=float)
+    n = phi.shape[0]
+    shown = np.arange(min(n, MAX_MODES))
+    damping = ("proportional damping: the modes diagonalise C" if modes.proportional else
+               r"non-proportional damping: $\zeta$ from the state-space eigenvalues")
+    parts = [f"{n} DOF, mass-normalised ($\\Phi^T M \\Phi = I$)", damping, modes.regime]
+    if shown.size < n:
+        parts.append(f"lowest {shown.size} of {n} modes")
+    fig = _new_figure(title, SEPARATOR.join(parts))
+    axes, bottom, legend_ax = _panels(fig, shown.size, sharex=True)
+    dof = np.arange(1, n + 1)
+    limit = 1.15 * float(np.max(np.abs(phi[:, shown])))
+    handles = []
+    for ax, is_bottom, i, color in zip(axes, bottom, shown, _sequence_colors(shown.size)):
+        ax.axhline(0.0, color="0.4", lw=1.0, zorder=1)
+        ax.vlines(dof, 0.0, phi[:, i], color=color, lw=3.0, alpha=0.45, zorder=2)
+        handles += ax.plot(dof, phi[:, i], color=color, lw=2.4, marker="o", ms=10, mec="k",
+                           mew=1.0, zorder=3, label=_mode_label(modes, i))
+        ax.set_ylim(-limit, limit)
+        _style(ax, "degree of freedom j (mass index) [-]" if is_bottom else None,
+               r"mode shape $\varphi_j$ [kg$^{-1/2}$]")
+        _note(ax, f"mode {i + 1}")
+    axes[0].set_xlim(0.6, n + 0.4)
+    axes[0].set_xticks(dof if n <= 20 else np.unique(np.linspace(1, n, 11).round()))
+    _legend(legend_ax, handles)
+    return fig
+
+
+# --- files ---------------------------------------------------------------------------------
+
+
+def save_figure(fig: Figure, path) -> None:
+    """Save ``fig`` as a PNG of fixed size whose bytes depend only on the figure.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+    path : str, os.PathLike or binary file object
+        Where to write; a file object (``io.BytesIO``, or a temporary file opened ``"wb"``)
+        lets the caller write atomically.
+
+    Notes
+    -----
+    No "Software" or date metadata is written, so building and saving the same figure
+    twice gives identical bytes.
+    """
+    fig.savefig(path, format="png", dpi=DPI, metadata={"Software": None})

@@ -1,0 +1,157 @@
+"""The command line: every command, exit codes, and bad input that writes nothing."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from springmass.cli import app
+
+ROOT = Path(__file__).parent.parent
+runner = CliRunner()
+
+GOOD = """\
+name: good
+system: {mass: 1.0, damping: 0.1, stiffness: 4.0}
+forcing: {amplitude: 1.0, frequency_ratio: 0.5}
+initial: {displacement: 0.1, velocity: 0.0}
+simulation: {duration: 5.0, step: 0.01, integrator: rk4}
+"""
+
+
+def invoke(*args):
+    return runner.invoke(app, [str(a) for a in args])
+
+
+def write(tmp_path: Path, text: str, name: str = "case.yaml") -> Path:
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+def test_run_writes_every_file_and_says_where(tmp_path):
+    result = invoke("run", write(tmp_path, GOOD), "--out", tmp_path / "out")
+    assert result.exit_code == 0, result.output
+    folder = tmp_path / "out" / "good"
+    names = {"timeseries.csv", "summary.json", "displacement.png", "phase_portrait.png",
+             "energy.png"}
+    assert {p.name for p in folder.iterdir()} == names
+    for name in names:
+        assert f"wrote {folder / name}" in result.output
+    summary = json.loads((folder / "summary.json").read_text())
+    assert summary["integrator"] == "rk4" and summary["steps"] == 500
+    assert summary["regime"] == "underdamped"
+    assert 0 < summary["max_error"] < 1e-8
+    header = (folder / "timeseries.csv").read_text().splitlines()[0]
+    assert header.startswith("t,x1,v1")
+
+
+def test_run_integrator_override(tmp_path):
+    result = invoke("run", write(tmp_path, GOOD), "--out", tmp_path, "--integrator", "exact")
+    assert result.exit_code == 0, result.output
+    summary = json.loads((tmp_path / "good" / "summary.json").read_text())
+    assert summary["integrator"] == "exact" and summary["max_error"] == 0.0
+
+
+def test_unknown_integrator_option_is_bad_input(tmp_path):
+    result = invoke("run", write(tmp_path, GOOD), "--out", tmp_path / "out", "--integrator", "rk5")
+    assert result.exit_code == 2
+    assert "--integrator: unknown integrator 'rk5'" in result.output
+    assert not (tmp_path / "out").exists()
+
+
+def test_validate(tmp_path):
+    result = invoke("validate", write(tmp_path, GOOD))
+    assert result.exit_code == 0 and "ok " in result.output
+
+
+def test_integrators_table():
+    result = invoke("integrators")
+    assert result.exit_code == 0
+    lines = result.output.splitlines()
+    assert lines[0].split()[:5] == ["name", "order", "kind", "symplectic", "stepping"]
+    rows = {line.split()[0]: line.split() for line in lines[1:]}
+    assert rows["rk4"][1:5] == ["4", "explicit", "no", "fixed"]
+    assert rows["verlet"][3] == "yes"
+    assert rows["rk45"][4] == "adaptive"
+    assert set(rows) >= {"euler", "euler-cromer", "rk2", "newmark", "dop853", "radau", "lsoda",
+                         "exact"}
+
+
+BAD = {
+    "malformed YAML": ("system: [1, 2\n", "is not valid YAML"),
+    "wrong type": ("system: {mass: one, stiffness: 1}\nsimulation: {duration: 1, step: 0.1}\n",
+                   "[system -> mass] must be a number"),
+    "missing key": ("system: {mass: 1, stiffness: 1}\nsimulation: {step: 0.1}\n",
+                    "[simulation -> duration] is required"),
+    "unknown key": ("system: {mass: 1, stiffness: 1}\nsimulation: {duration: 1, stpe: 0.1}\n",
+                    "did you mean 'step'?"),
+    "negative mass": ("system: {mass: -1, stiffness: 1}\nsimulation: {duration: 1, step: 0.1}\n",
+                      "[system -> mass] must be > 0"),
+    "both frequency forms": (
+        "system: {mass: 1, stiffness: 1}\nforcing: {amplitude: 1, frequency: 1, "
+        "frequency_ratio: 1}\nsimulation: {duration: 1, step: 0.1}\n", "both given"),
+    "unknown integrator": (
+        "system: {mass: 1, stiffness: 1}\nsimulation: {duration: 1, step: 0.1, "
+        "integrator: runge}\n", "unknown integrator 'runge'"),
+    "no simulation": ("system: {mass: 1, stiffness: 1}\n", "needs a `simulation:` section"),
+    "NaN": ("system: {mass: 1, stiffness: .nan}\nsimulation: {duration: 1, step: 0.1}\n",
+            "must be a finite number"),
+    "python tag": ("system: !!python/object/apply:os.system ['true']\n", "is not valid YAML"),
+    "escaping name": ("name: ../../x\nsystem: {mass: 1, stiffness: 1}\n"
+                      "simulation: {duration: 1, step: 0.1}\n", "[name] must be letters"),
+    "step > duration": ("system: {mass: 1, stiffness: 1}\nsimulation: {duration: 1, step: 3}\n",
+                        "must not exceed duration"),
+}
+
+
+@pytest.mark.parametrize("kind", BAD)
+def test_bad_input_exit_2_message_and_nothing_written(tmp_path, kind):
+    text, fragment = BAD[kind]
+    path = write(tmp_path, text)
+    out = tmp_path / "out"
+    result = invoke("run", path, "--out", out)
+    assert result.exit_code == 2, result.output
+    assert fragment in result.output
+    assert str(path) in result.output
+    assert "Traceback" not in result.output
+    assert not out.exists()
+
+
+def test_one_bad_file_among_good_ones_writes_nothing(tmp_path):
+    good = write(tmp_path, GOOD, "good.yaml")
+    bad = write(tmp_path, BAD["negative mass"][0], "bad.yaml")
+    result = invoke("run", good, bad, "--out", tmp_path / "out")
+    assert result.exit_code == 2
+    assert not (tmp_path / "out").exists()
+
+
+def test_divergence_exit_1_with_time_and_stability_limit(tmp_path):
+    text = GOOD.replace("integrator: rk4", "integrator: euler").replace("step: 0.01", "step: 1.2")
+    text = text.replace("duration: 5.0", "duration: 5000.0")
+    result = invoke("run", write(tmp_path, text), "--out", tmp_path / "out")
+    assert result.exit_code == 1, result.output
+    assert "euler diverged" in result.output and "at t = " in result.output
+    assert "stable here only for step <" in result.output
+    assert "Traceback" not in result.output
+
+
+def test_coarse_step_warns(tmp_path):
+    text = GOOD.replace("step: 0.01", "step: 0.2")
+    result = invoke("run", write(tmp_path, text), "--out", tmp_path)
+    assert result.exit_code == 0
+    assert "steps per period" in result.output
+    summary = json.loads((tmp_path / "good" / "summary.json").read_text())
+    assert any("steps per period" in w for w in summary["warnings"])
+
+
+def test_python_dash_m_and_console_script_help():
+    out = subprocess.run([sys.executable, "-m", "springmass", "--help"], capture_output=True,
+                         text=True, check=True)
+    for command in ("run", "validate", "integrators"):
+        assert command in out.stdout

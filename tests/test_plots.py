@@ -1,0 +1,369 @@
+"""Figures of springmass.output.plots: labels with units, legends, dashed exact curves,
+consistent DOF colours, robustness to infinite amplitudes and byte-identical PNGs."""
+
+from __future__ import annotations
+
+import io
+import subprocess
+import sys
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+from matplotlib.colors import to_rgb
+from matplotlib.figure import Figure
+
+from springmass.modal import modal_analysis
+from springmass.output import plots
+from springmass.simulation import integrate
+from springmass.system import HarmonicForce, LinearSystem
+
+PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+PAPER_2DOF = dict(M=[[2, 0], [0, 3]], C=[[0.003, -0.001], [-0.001, 0.001]], K=[[2, -1], [-1, 1]])
+
+
+@pytest.fixture(scope="module")
+def runs():
+    """Small time runs: 1-DOF free, 2-DOF forced, 1-DOF from four initial states, exact."""
+    sdof = LinearSystem.single(1, 0.2, 1.01)
+    return {
+        "sdof": integrate(sdof, None, [[1.0]], [[0.0]], 20.0, 0.05, "rk4"),
+        "2dof": integrate(LinearSystem(**PAPER_2DOF), HarmonicForce([2.0, 1.0], 0.5),
+                          [[0.0, 0.0]], [[0.0, 0.0]], 40.0, 0.05, "rk4"),
+        "states": integrate(sdof, None, [[1.0], [0.5], [-0.5], [0.0]],
+                            [[0.0], [1.0], [0.0], [-1.0]], 20.0, 0.05, "rk4"),
+        "exact": integrate(sdof, None, [[1.0]], [[0.0]], 20.0, 0.05, "exact"),
+        "chain": integrate(LinearSystem.chain(np.ones(8), np.ones(9)), None,
+                           [np.linspace(1.0, 0.0, 8)], [np.zeros(8)], 10.0, 0.05, "rk4"),
+    }
+
+
+def _point(**fields):
+    return SimpleNamespace(**fields)
+
+
+def analytic_sweep(system: LinearSystem, F, ratio: np.ndarray, reference: float):
+    """A stand-in for ``FrequencySweep``: ``X = (K - w^2 M + i w C)^-1 F`` on the grid.
+
+    Where ``K - w^2 M + i w C`` is singular (undamped, exactly at a natural frequency) the
+    amplitude is ``inf``; peaks and dips of each DOF are the grid's local extrema.
+    """
+    omega = ratio * reference
+    response = np.empty((ratio.size, system.n_dof), dtype=complex)
+    for k, w in enumerate(omega):
+        D = system.K - w * w * system.M + 1j * w * system.C
+        singular = abs(np.linalg.det(D)) < 1e-12
+        response[k] = np.inf if singular else np.linalg.solve(D, F)
+    amplitude = np.abs(response)
+    with np.errstate(invalid="ignore"):
+        phase = np.where(np.isfinite(amplitude), np.degrees(np.angle(response)), 0.0)
+    phase = np.where(phase <= -180.0, phase + 360.0, phase)
+    resonances, antiresonances = [], []
+    for j in range(system.n_dof):
+        a = amplitude[:, j]
+        for k in range(1, ratio.size - 1):
+            common = dict(dof=j + 1, omega=omega[k], ratio=ratio[k], amplitude=a[k])
+            if not np.isfinite(a[k]) or a[k - 1] < a[k] > a[k + 1]:
+                resonances.append(_point(bandwidth=None, q=None, **common))
+            elif a[k - 1] > a[k] < a[k + 1]:
+                antiresonances.append(_point(**common))
+    return SimpleNamespace(omega=omega, ratio=ratio, reference=reference, response=response,
+                           amplitude=amplitude, phase=phase, resonances=resonances,
+                           antiresonances=antiresonances)
+
+
+@pytest.fixture(scope="module")
+def sweeps():
+    damped = LinearSystem(**PAPER_2DOF)
+    undamped = LinearSystem(PAPER_2DOF["M"], np.zeros((2, 2)), PAPER_2DOF["K"])
+    w_damped = modal_analysis(damped).natural_frequencies
+    w_undamped = modal_analysis(undamped).natural_frequencies
+    on_natural = np.sort(np.concatenate([np.linspace(0.02, 3.0, 150),
+                                         w_undamped / w_undamped[0]]))
+    sdof = LinearSystem.single(1.0, 0.0, 1.0)
+    return {
+        "damped": (analytic_sweep(damped, [2.0, 1.0], np.linspace(0.05, 2.5, 300),
+                                  w_damped[0]), w_damped),
+        "undamped": (analytic_sweep(undamped, [2.0, 1.0], on_natural, w_undamped[0]),
+                     w_undamped),
+        "sdof-undamped": (analytic_sweep(sdof, [1.0], np.linspace(0.0, 2.0, 201), 1.0),
+                          np.array([1.0])),
+    }
+
+
+def all_time_figures(runs):
+    for name, ts in runs.items():
+        for kind in ("displacement", "phase", "energy"):
+            yield f"{name}-{kind}", getattr(plots, f"{kind}_figure")(ts, f"{name} {kind}")
+
+
+def all_sweep_figures(sweeps):
+    for name, (sweep, w) in sweeps.items():
+        yield f"{name}-amplitude", plots.amplitude_figure(sweep, name, w, sweep.reference)
+        yield f"{name}-phase", plots.phase_response_figure(sweep, name, w, sweep.reference)
+
+
+def legend_texts(fig: Figure) -> list[str]:
+    legends = [ax.get_legend() for ax in fig.axes if ax.get_legend()] + list(fig.legends)
+    return [t.get_text() for legend in legends for t in legend.get_texts()]
+
+
+def check_common(fig: Figure, title: str) -> None:
+    """Title, units on every labelled axis, a legend, the fixed size."""
+    assert isinstance(fig, Figure)
+    assert fig.get_suptitle() == title
+    assert legend_texts(fig), "figure has no legend"
+    units = ("[s]", "[m]", "[m/s]", "[J]", "[-]", "[deg]", "[kg$^{-1/2}$]")
+    for ax in fig.axes:
+        for label in (ax.get_xlabel(), ax.get_ylabel()):
+            assert not label or any(u in label for u in units), f"no unit in {label!r}"
+        assert ax.get_ylabel(), "every panel names its y axis"
+    assert any(ax.get_xlabel() for ax in fig.axes)
+    assert tuple(fig.get_size_inches() * fig.dpi) == (1600.0, 1000.0)
+
+
+def curves(ax, size: int, linestyle: str | None = None) -> list:
+    """The lines of ``ax`` with ``size`` points (the data, not axhline/axvline guides)."""
+    return [line for line in ax.get_lines() if np.size(line.get_xdata()) == size
+            and linestyle in (None, line.get_linestyle())]
+
+
+def dashed_lines(fig: Figure) -> list:
+    return [line for ax in fig.axes for line in ax.get_lines() if line.get_linestyle() == "--"]
+
+
+# --- time figures --------------------------------------------------------------------------
+
+
+def test_time_figures_have_title_units_legend_and_dashed_exact(runs):
+    for name, fig in all_time_figures(runs):
+        kind = name.split("-")[-1]
+        check_common(fig, f"{name.rsplit('-', 1)[0]} {kind}")
+        assert dashed_lines(fig), f"{name}: no dashed exact curve"
+        assert "exact" in legend_texts(fig)
+
+
+@pytest.mark.parametrize("kind", ["displacement", "phase"])
+def test_numerical_solid_beside_exact_dashed_with_legend_names(runs, kind):
+    fig = getattr(plots, f"{kind}_figure")(runs["sdof"], "t")
+    (ax,) = fig.axes
+    styles = [line.get_linestyle() for line in ax.get_lines()]
+    assert "-" in styles and "--" in styles
+    assert {"rk4", "exact"} <= set(legend_texts(fig))
+
+
+def test_displacement_axis_labels_and_subtitle(runs):
+    fig = plots.displacement_figure(runs["sdof"], "Underdamped")
+    (ax,) = fig.axes
+    assert ax.get_xlabel() == "time t [s]"
+    assert ax.get_ylabel() == "displacement x [m]"
+    subtitle = " ".join(t.get_text() for t in fig.texts)
+    assert "rk4" in subtitle and "step 0.05 s" in subtitle
+    assert f"{runs['sdof'].max_error:.2e} m" in subtitle
+
+
+def test_displacement_envelope_of_free_underdamped_motion(runs):
+    """The dotted envelope is +/- A exp(-zeta omega_n t), A from (x0, v0) = (1, 0)."""
+    ts = runs["sdof"]
+    (ax,) = plots.displacement_figure(ts, "t").axes
+    dotted = [line for line in ax.get_lines() if line.get_linestyle() == ":"]
+    assert len(dotted) == 2
+    zeta, omega_n = ts.modes.damping_ratios[0], ts.modes.natural_frequencies[0]
+    omega_d = ts.modes.damped_frequencies[0]
+    A = np.hypot(1.0, zeta * omega_n / omega_d)
+    expected = A * np.exp(-zeta * omega_n * ts.t)
+    np.testing.assert_allclose(dotted[0].get_ydata(), expected, rtol=1e-12)
+    np.testing.assert_allclose(dotted[1].get_ydata(), -expected, rtol=1e-12)
+    # the envelope bounds the exact motion and touches it near each extremum
+    assert np.all(np.abs(ts.x_exact[0, :, 0]) <= expected + 1e-12)
+
+
+def test_no_envelope_for_forced_or_multi_dof_runs(runs):
+    for name in ("2dof", "chain"):
+        fig = plots.displacement_figure(runs[name], "t")
+        assert not [line for ax in fig.axes for line in ax.get_lines()
+                    if line.get_linestyle() == ":"]
+
+
+def test_one_panel_per_dof_in_its_colour(runs):
+    fig = plots.displacement_figure(runs["2dof"], "t")
+    assert len(fig.axes) == 2
+    for j, ax in enumerate(fig.axes):
+        assert f"x_{{{j + 1}}}" in ax.get_ylabel() and "[m]" in ax.get_ylabel()
+        solid = curves(ax, runs["2dof"].t.size, "-")
+        assert to_rgb(solid[0].get_color()) == to_rgb(plots.dof_color(j))
+
+
+def test_many_dof_show_an_even_spread_of_panels(runs):
+    fig = plots.displacement_figure(runs["chain"], "chain")
+    assert len(fig.axes) == plots.MAX_PANELS
+    assert "of 8" in " ".join(t.get_text() for t in fig.texts)
+    assert sum(bool(ax.get_xlabel()) for ax in fig.axes) == 2  # bottom of each column
+
+
+def test_several_initial_states_one_colour_each(runs):
+    ts = runs["states"]
+    fig = plots.displacement_figure(ts, "states")
+    (ax,) = fig.axes
+    solid = curves(ax, ts.t.size, "-")
+    assert len(solid) == ts.n_initial
+    assert len({to_rgb(line.get_color()) for line in solid}) == ts.n_initial
+    texts = legend_texts(fig)
+    assert sum("$x_0$" in t for t in texts) == ts.n_initial
+
+
+def test_phase_portrait_marks_the_start(runs):
+    ts = runs["states"]
+    (ax,) = plots.phase_figure(ts, "t").axes
+    assert ax.get_xlabel() == "displacement x [m]" and ax.get_ylabel() == "velocity v [m/s]"
+    starts = [line for line in ax.get_lines() if line.get_marker() == "o"]
+    got = sorted((float(line.get_xdata()[0]), float(line.get_ydata()[0])) for line in starts)
+    assert got == sorted(zip(ts.x[:, 0, 0], ts.v[:, 0, 0]))
+
+
+def test_energy_figure_panels(runs):
+    fig = plots.energy_figure(runs["sdof"], "t")
+    energy_ax, error_ax = fig.axes
+    assert energy_ax.get_ylabel() == "mechanical energy E [J]"
+    assert "[-]" in error_ax.get_ylabel()
+    assert energy_ax.get_ylim()[0] == 0.0
+    assert len(plots.energy_figure(runs["exact"], "t").axes) == 1  # no error to show
+
+
+def test_energy_drift_of_undamped_rk4_on_log_scale():
+    """RK4 loses energy on an undamped oscillator: one sign, so a log scale of |drift|."""
+    ts = integrate(LinearSystem.single(1, 0, 1), None, [[1.0]], [[0.0]], 50.0, 0.5, "rk4")
+    _, error_ax = plots.energy_figure(ts, "t").axes
+    assert error_ax.get_yscale() == "log"
+    assert "loses" in error_ax.get_title(loc="left")
+
+
+def test_exact_integrator_draws_only_the_dashed_solution(runs):
+    (ax,) = plots.displacement_figure(runs["exact"], "t").axes
+    styles = {line.get_linestyle() for line in curves(ax, runs["exact"].t.size)}
+    assert styles == {"--", ":"}
+
+
+# --- sweeps and modes ----------------------------------------------------------------------
+
+
+def test_sweep_figures_have_title_units_legend(sweeps):
+    for name, fig in all_sweep_figures(sweeps):
+        check_common(fig, name.rsplit("-", 1)[0])
+
+
+def test_amplitude_figure_axes_and_dof_colours(sweeps):
+    sweep, w = sweeps["damped"]
+    fig = plots.amplitude_figure(sweep, "t", w, sweep.reference)
+    (ax,) = fig.axes
+    assert ax.get_yscale() == "log"
+    assert ax.get_ylabel() == "amplitude |X| [m]"
+    assert "frequency ratio" in ax.get_xlabel() and "omega_{ref}" in ax.get_xlabel()
+    dof_lines = curves(ax, sweep.ratio.size)
+    assert [to_rgb(c.get_color()) for c in dof_lines] == [to_rgb(plots.dof_color(j))
+                                                          for j in range(2)]
+    # natural frequencies inside the sweep are dotted vertical lines at omega_i / reference
+    verticals = [line.get_xdata()[0] for line in ax.get_lines() if line.get_linestyle() == ":"]
+    inside = (w / sweep.reference)[(w / sweep.reference) <= sweep.ratio[-1]]
+    np.testing.assert_allclose(verticals, inside, rtol=1e-12)
+    labels = [t.get_text() for t in ax.texts]
+    assert any("|X_{1}|" in t and "m" in t for t in labels)  # resonance label with amplitude
+    assert {"resonance (ratio, |X|)", "antiresonance (ratio)"} <= set(legend_texts(fig))
+
+
+@pytest.mark.parametrize("name", ["undamped", "sdof-undamped"])
+def test_infinite_amplitudes_do_not_break_the_plot(sweeps, name):
+    sweep, w = sweeps[name]
+    assert np.isinf(sweep.amplitude).any()
+    fig = plots.amplitude_figure(sweep, name, w, sweep.reference)
+    (ax,) = fig.axes
+    lo, hi = ax.get_ylim()
+    assert np.isfinite(lo) and np.isfinite(hi) and 0 < lo < hi
+    assert any("infty" in t.get_text() for t in ax.texts)
+    plots.save_figure(fig, io.BytesIO())  # renders without error
+    plots.save_figure(plots.phase_response_figure(sweep, name, w, sweep.reference),
+                      io.BytesIO())
+
+
+def test_amplitude_figure_without_natural_frequencies_or_extrema():
+    ratio = np.linspace(0.1, 0.5, 20)
+    amplitude = 1.0 / np.abs(1.0 - ratio**2)[:, None]
+    sweep = SimpleNamespace(ratio=ratio, reference=1.0, amplitude=amplitude,
+                            phase=np.zeros_like(amplitude), resonances=[], antiresonances=[])
+    for fig in (plots.amplitude_figure(sweep, "t"), plots.phase_response_figure(sweep, "t")):
+        check_common(fig, "t")
+
+
+def test_phase_response_ticks_and_wraps(sweeps):
+    sweep, w = sweeps["damped"]
+    (ax,) = plots.phase_response_figure(sweep, "t", w, sweep.reference).axes
+    np.testing.assert_array_equal(ax.get_yticks(), [-180, -90, 0, 90, 180])
+    assert ax.get_ylabel() == r"phase $\varphi$ [deg]"
+    for line in ax.get_lines():
+        y = np.asarray(line.get_ydata(), dtype=float)
+        if y.size > 2:  # no stroke across a wrap from -180 to 180
+            finite = np.abs(np.diff(y))
+            assert np.all(finite[np.isfinite(finite)] <= plots.PHASE_JUMP)
+
+
+def test_mode_shapes_figure():
+    modes = modal_analysis(LinearSystem(**PAPER_2DOF))
+    fig = plots.mode_shapes_figure(modes, "modes")
+    check_common(fig, "modes")
+    texts = legend_texts(fig)
+    assert len(texts) == 2
+    assert texts[0].startswith("mode 1: $\\omega$ = 0.3737 rad/s")
+    assert "zeta" in texts[0]
+    for i, ax in enumerate(fig.axes):
+        (shape,) = [line for line in ax.get_lines() if line.get_marker() == "o"]
+        np.testing.assert_allclose(shape.get_ydata(), modes.mode_shapes[:, i], rtol=1e-12)
+    assert "non-proportional" in " ".join(t.get_text() for t in fig.texts)
+
+
+def test_mode_shapes_of_one_dof():
+    check_common(plots.mode_shapes_figure(modal_analysis(LinearSystem.single(1, 0, 4)), "m"),
+                 "m")
+
+
+# --- files ---------------------------------------------------------------------------------
+
+
+def test_save_figure_png_is_byte_identical(tmp_path, runs, sweeps):
+    sweep, w = sweeps["damped"]
+    builders = {
+        "displacement": lambda: plots.displacement_figure(runs["2dof"], "t"),
+        "amplitude": lambda: plots.amplitude_figure(sweep, "t", w, sweep.reference),
+    }
+    for name, build in builders.items():
+        first, second = tmp_path / f"{name}1.png", tmp_path / f"{name}2.png"
+        plots.save_figure(build(), first)
+        plots.save_figure(build(), str(second))
+        data = first.read_bytes()
+        assert data.startswith(PNG_MAGIC)
+        assert data == second.read_bytes()
+        buffer = io.BytesIO()
+        plots.save_figure(build(), buffer)  # a binary file object, as for atomic writes
+        assert buffer.getvalue() == data
+    assert b"Software" not in data and b"matplotlib" not in data.lower()
+
+
+def test_png_size_is_fixed(runs):
+    buffer = io.BytesIO()
+    plots.save_figure(plots.phase_figure(runs["sdof"], "t"), buffer)
+    width, height = np.frombuffer(buffer.getvalue()[16:24], dtype=">u4")
+    assert (width, height) == (1600, 1000)
+
+
+def test_dof_colors_are_distinct_and_stable():
+    colors = [plots.dof_color(j) for j in range(10)]
+    assert len(set(colors)) == 10
+    assert plots.dof_color(10) == plots.dof_color(0)
+
+
+def test_plots_use_no_pyplot():
+    code = ("import sys; import springmass.output.plots as p; "
+            "from springmass.system import LinearSystem; from springmass.simulation import "
+            "integrate; p.displacement_figure(integrate(LinearSystem.single(1, 0.2, 1), None, "
+            "[[1.0]], [[0.0]], 1.0, 0.1, 'rk4'), 't'); "
+            "assert 'matplotlib.pyplot' not in sys.modules")
+    subprocess.run([sys.executable, "-c", code], check=True)
