@@ -93,8 +93,10 @@ def modal_analysis(system: LinearSystem) -> ModalResult:
     M, C, K = system.M, system.C, system.K
     n = system.n_dof
     lam, phi = scipy.linalg.eigh(K, M)
-    scale = max(float(np.max(np.abs(lam))), 1.0) * n * np.finfo(float).eps * 16
-    lam = np.where(np.abs(lam) <= scale, 0.0, lam)
+    # an eigenvalue is zero (a rigid-body mode) when it is rounding noise relative to the
+    # largest one: a relative cutoff, so that the answer does not depend on the units
+    cutoff = float(np.max(np.abs(lam))) * n * np.finfo(float).eps * 16
+    lam = np.where(np.abs(lam) <= cutoff, 0.0, lam)
     omega = np.sqrt(np.clip(lam, 0.0, None))
     biggest = np.argmax(np.abs(phi), axis=0)
     phi = phi * np.sign(phi[biggest, np.arange(n)])

@@ -79,3 +79,13 @@ def test_free_mass_mode():
     assert modes.natural_frequencies[0] == 0.0
     assert modes.lowest_frequency == 0.0
     assert np.isnan(modes.damping_ratios[0])
+
+
+def test_tiny_stiffness_is_not_a_rigid_mode():
+    # regression: the zero cutoff was 16 n eps max(|lambda|, 1), which depends on units and
+    # reported k/m = 1e-16 s^-2 as a rigid-body mode
+    modes = modal_analysis(LinearSystem.single(1.0, 0.0, 1e-16))
+    np.testing.assert_allclose(modes.natural_frequencies, [1e-8], rtol=1e-12)
+    big = modal_analysis(LinearSystem(1e6 * np.eye(2), np.zeros((2, 2)),
+                                      [[2e-9, -1e-9], [-1e-9, 2e-9]]))
+    assert np.all(big.natural_frequencies > 0)
