@@ -47,8 +47,9 @@ def read_text(path: Path) -> str:
 
 def parse(text: str, source: str) -> tuple[object, dict[tuple, int]]:
     """Parse one YAML document into plain data and a map from field path to 1-based line."""
-    loader = yaml.SafeLoader(text)
+    loader = None
     try:
+        loader = yaml.SafeLoader(text)  # its reader already refuses control characters
         node = loader.get_single_node()
         if node is None:
             raise ConfigError(
@@ -65,10 +66,17 @@ def parse(text: str, source: str) -> tuple[object, dict[tuple, int]]:
         what = exc.problem or exc.context or "invalid YAML"
         problem = Problem((), f"is not valid YAML{where}: {what}", line)
         raise ConfigError(source, [problem]) from None
+    except yaml.reader.ReaderError as exc:
+        line = text[: exc.position].count("\n") + 1
+        code = exc.character if isinstance(exc.character, int) else ord(exc.character)
+        problem = Problem((), f"is not valid YAML: {exc.reason} (character U+{code:04X} at "
+                              f"line {line}); remove it", line)
+        raise ConfigError(source, [problem]) from None
     except yaml.YAMLError as exc:
         raise ConfigError(source, [Problem((), f"is not valid YAML: {exc}")]) from None
     finally:
-        loader.dispose()
+        if loader is not None:
+            loader.dispose()
     return data, lines
 
 

@@ -144,6 +144,9 @@ def test_error_names_file_and_line(tmp_path):
         ("42\n", "must be a mapping of sections"),
         ("system: !!python/object/apply:os.system ['echo hacked']\n", "is not valid YAML"),
         ("system: {mass: 1, mass: 2}\n", "[system -> mass] appears twice"),
+        # regression: the reader's error escaped parse() as a traceback
+        ("title: \"a\x07b\"\nsystem: {mass: 1}\n", "special characters are not allowed "
+         "(character U+0007 at line 1)"),
         ("a: &a [1, 2]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
          "c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b]\nd: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c]\n"
          "e: &e [*d, *d, *d, *d, *d, *d, *d, *d, *d]\nf: &f [*e, *e, *e, *e, *e, *e, *e, *e, *e]\n"
