@@ -92,8 +92,9 @@ def run(
 ) -> None:
     """Simulate scenarios in time (CSV, JSON, PNG).
 
-    Writes OUT/<name>/timeseries.csv, summary.json, displacement.png, phase_portrait.png
-    and energy.png for each scenario; all scenarios are validated before anything is run.
+    Writes OUT/<name>/timeseries.csv, summary.json, displacement.png, phase_portrait.png,
+    energy.png, modes.csv and mode_shapes.png for each scenario; all scenarios are
+    validated before anything is run.
     """
 
     def action():
@@ -111,7 +112,36 @@ def run(
         for scenario in scenarios:
             ts = runner.simulate(scenario, integrator)
             _warn(scenario.name, ts.warnings)
-            _report(runner.write_files(out / scenario.name, runner.simulation_files(scenario, ts)))
+            _report(runner.write_results(out, scenario, ts=ts))
+
+    guarded(action)
+
+
+@app.command()
+def sweep(
+    configs: Configs,
+    out: Out = Path("outputs"),
+    points: Annotated[
+        Optional[int],  # noqa: UP045
+        typer.Option(min=3, help="Override the number of frequencies of each sweep."),
+    ] = None,
+) -> None:
+    """Frequency sweep: steady-state amplitude and phase, resonances, anti-resonances.
+
+    Writes OUT/<name>/sweep.csv, summary.json, sweep_amplitude.png, sweep_phase.png,
+    modes.csv and mode_shapes.png for each scenario.
+    """
+
+    def action():
+        from . import runner
+
+        scenarios = load_all(configs)
+        missing = [f"{s.source}: has no `sweep:` section; add one, or use `springmass run`"
+                   for s in scenarios if s.sweep is None]
+        if missing:
+            _fail(EXIT_BAD_INPUT, missing)
+        for scenario in scenarios:
+            _report(runner.write_results(out, scenario, sw=runner.sweep(scenario, points)))
 
     guarded(action)
 
@@ -145,9 +175,22 @@ def integrators() -> None:
 
 
 def main() -> None:
-    """Entry point of the ``springmass`` console script."""
+    """Entry point of the ``springmass`` console script.
+
+    The problems springmass solves are small matrices: one BLAS thread is fastest, and
+    numpy's and scipy's separate OpenBLAS pools otherwise contend for the cores (measured:
+    a 4x4 expm taking 8 ms instead of 10 us). A user's own setting wins. At exit, the heap
+    is frozen so the interpreter does not walk matplotlib's objects one last time.
+    """
+    import gc
+    import os
+
+    for variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ.setdefault(variable, "1")
     try:
         app()
     except BrokenPipeError:  # `springmass integrators | head`
         sys.stderr.close()
         sys.exit(0)
+    finally:
+        gc.freeze()

@@ -7,7 +7,7 @@ import numpy as np
 from .integrators import get_method
 from .integrators.adaptive import AdaptiveFailure, integrate_adaptive
 from .integrators.exact import exact_trajectory
-from .integrators.fixed_step import integrate_loop, one_step_map, propagate
+from .integrators.fixed_step import augment, integrate_loop, one_step_map, propagate
 from .modal import modal_analysis
 from .results import TimeSeries
 from .system import HarmonicForce, LinearSystem
@@ -122,7 +122,7 @@ def integrate(
     n_steps = t.size - 1
     modes = modal_analysis(system)
     y0 = np.concatenate((x0, v0), axis=1).T  # (2n, m)
-    Y0 = np.vstack((y0, np.tile([[1.0], [0.0]], (1, y0.shape[1]))))
+    Y0 = augment(y0, force)
 
     exact = exact_trajectory(system, force, Y0, step, n_steps)[: 2 * n]
     if method.stepping == "exact":

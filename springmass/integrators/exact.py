@@ -17,31 +17,33 @@ import numpy as np
 import scipy.linalg
 
 from ..system import HarmonicForce, LinearSystem
-from .fixed_step import propagate
+from .fixed_step import doubling_rounds, propagate
 
 
 def generator(system: LinearSystem, force: HarmonicForce | None) -> np.ndarray:
-    """The augmented matrix ``G`` (shape (2n + 2, 2n + 2)) with ``Y' = G Y`` [1/s]."""
+    """The matrix ``G`` with ``Y' = G Y`` [1/s]: ``A`` (2n, 2n) when free, else augmented."""
     n2 = 2 * system.n_dof
     A, B = system.state_matrices()
+    if force is None:
+        return A
     G = np.zeros((n2 + 2, n2 + 2))
     G[:n2, :n2] = A
-    if force is not None:
-        G[:n2, n2:] = B @ force.quadrature
-        G[n2, n2 + 1] = -force.omega
-        G[n2 + 1, n2] = force.omega
+    G[:n2, n2:] = B @ force.quadrature
+    G[n2, n2 + 1] = -force.omega
+    G[n2 + 1, n2] = force.omega
     return G
 
 
 def exact_trajectory(
     system: LinearSystem, force: HarmonicForce | None, Y0: np.ndarray, h: float, n_steps: int
 ) -> np.ndarray:
-    """``Y(t_k)`` at ``t_k = k h``, shape (2n + 2, n_steps + 1, m), for ``Y0`` of shape (2n + 2, m).
+    """``Y(t_k)`` at ``t_k = k h``, shape (d, n_steps + 1, m), for ``Y0`` of shape (d, m).
 
-    Each doubling block uses ``expm(2^j h G)`` computed directly, so no power of the
-    one-step map is formed by repeated squaring and the error stays at rounding level.
+    ``Y`` is as in :func:`generator` (``d = 2n`` free, ``2n + 2`` forced). Each doubling block
+    uses ``expm(2^j h G)`` computed directly (one batched call), so no power of the one-step
+    map is formed by repeated squaring and the error stays at rounding level.
     """
     G = generator(system, force)
-    return propagate(
-        scipy.linalg.expm(h * G), Y0, n_steps, powers=lambda j: scipy.linalg.expm((2.0**j * h) * G)
-    )
+    scales = h * 2.0 ** np.arange(doubling_rounds(n_steps))
+    powers = scipy.linalg.expm(scales[:, None, None] * G)
+    return propagate(powers[0], Y0, n_steps, powers=powers)

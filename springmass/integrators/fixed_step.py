@@ -22,10 +22,11 @@ from .problem import LinearProblem, harmonic_force, phasor_force, rotation
 StepFunction = Callable[[LinearProblem, float, np.ndarray, float], np.ndarray]
 
 
-def _quadrature(system: LinearSystem, force: HarmonicForce | None) -> tuple[np.ndarray, float]:
+def augment(y0: np.ndarray, force: HarmonicForce | None) -> np.ndarray:
+    """The state the linear maps act on: ``y0`` (free), or ``[y0; cos 0; sin 0]`` (forced)."""
     if force is None:
-        return np.zeros((system.n_dof, 2)), 0.0
-    return force.quadrature, force.omega
+        return y0
+    return np.vstack((y0, np.tile([[1.0], [0.0]], (1, y0.shape[1]))))
 
 
 def integrate_loop(
@@ -46,8 +47,8 @@ def integrate_loop(
     completed : int
         Number of steps taken before the state stopped being finite (``n_steps`` on success).
     """
-    quadrature, omega = _quadrature(system, force)
-    p = LinearProblem(system, harmonic_force(quadrature, omega))
+    forcing = None if force is None else harmonic_force(force.quadrature, force.omega)
+    p = LinearProblem(system, forcing)
     y = np.full((y0.shape[0], n_steps + 1, y0.shape[1]), np.nan)
     y[:, 0] = y0
     state = y0
@@ -61,20 +62,28 @@ def integrate_loop(
 
 
 def one_step_map(step: StepFunction, system: LinearSystem, force: HarmonicForce | None, h: float):
-    """The matrix ``T`` (shape (2n + 2, 2n + 2)) with ``Y_{k+1} = T Y_k`` for ``step``.
+    """The matrix ``T`` with ``Y_{k+1} = T Y_k`` for ``step``.
 
-    ``Y = [x, v, cos(omega t), sin(omega t)]``. The top rows are ``step`` applied to the
-    columns of the identity, with the force written as ``[Fc, Fs] R(omega s) z``
-    (``s`` measured from the start of the step); the bottom rows rotate ``z`` by ``omega h``.
+    Free vibration: ``Y = [x, v]`` and ``T`` has shape (2n, 2n). Forced: ``Y = [x, v,
+    cos(omega t), sin(omega t)]`` and ``T`` has shape (2n + 2, 2n + 2). The rows of ``x, v``
+    are ``step`` applied to the columns of the identity, with the force written as
+    ``[Fc, Fs] R(omega s) z`` (``s`` measured from the start of the step); the last two rows
+    rotate ``z`` by ``omega h``.
     """
-    quadrature, omega = _quadrature(system, force)
     n2 = 2 * system.n_dof
+    if force is None:
+        return step(LinearProblem(system, None), 0.0, np.eye(n2), h)
     basis = np.eye(n2 + 2)
-    p = LinearProblem(system, phasor_force(quadrature, omega, basis[n2:]))
+    p = LinearProblem(system, phasor_force(force.quadrature, force.omega, basis[n2:]))
     T = np.zeros((n2 + 2, n2 + 2))
     T[:n2] = step(p, 0.0, basis[:n2], h)
-    T[n2:, n2:] = rotation(omega * h)
+    T[n2:, n2:] = rotation(force.omega * h)
     return T
+
+
+def doubling_rounds(n_steps: int) -> int:
+    """How many products :func:`propagate` needs for ``n_steps`` steps."""
+    return max(int(n_steps).bit_length(), 1) if n_steps > 0 else 0
 
 
 def propagate(T: np.ndarray, Y0: np.ndarray, n_steps: int, powers=None) -> np.ndarray:
@@ -88,9 +97,9 @@ def propagate(T: np.ndarray, Y0: np.ndarray, n_steps: int, powers=None) -> np.nd
         Initial augmented states as columns.
     n_steps : int
         Number of steps ``N``.
-    powers : callable, optional
-        ``powers(j) -> T^(2^j)``; by default repeated squaring of ``T``. The exact solution
-        passes ``expm(2^j h G)`` so that no power is formed by squaring.
+    powers : ndarray, shape (doubling_rounds(n_steps), d, d), optional
+        ``powers[j] = T^(2^j)``; by default formed by repeated squaring of ``T``. The exact
+        solution passes ``expm(2^j h G)`` so that no power is formed by squaring.
 
     Returns
     -------
@@ -111,7 +120,7 @@ def propagate(T: np.ndarray, Y0: np.ndarray, n_steps: int, powers=None) -> np.nd
     with np.errstate(over="ignore", invalid="ignore"):
         while filled < n_steps + 1:
             if powers is not None:
-                P = powers(j)
+                P = powers[j]
             count = min(filled, n_steps + 1 - filled)
             np.matmul(P, out[:, : count * m], out=out[:, filled * m : (filled + count) * m])
             filled += count

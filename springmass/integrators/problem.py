@@ -21,25 +21,31 @@ class LinearProblem:
     ----------
     system : LinearSystem
         ``M``, ``C``, ``K`` of shape (n, n).
-    force : callable
-        ``force(t) -> ndarray`` of shape (n, 1) or (n, m) [N] at time ``t`` [s].
+    force : callable or None
+        ``force(t) -> ndarray`` of shape (n, 1) or (n, m) [N] at time ``t`` [s]; ``None``
+        for free vibration (the force terms are then skipped, not added as zeros).
     """
 
-    def __init__(self, system: LinearSystem, force: Callable[[float], np.ndarray]):
+    def __init__(self, system: LinearSystem, force: Callable[[float], np.ndarray] | None):
         self.system = system
         self.n = system.n_dof
         self.M, self.C, self.K = system.M, system.C, system.K
         self.A, self.B = system.state_matrices()
         self.Minv = self.B[self.n :]
-        self.force = force
+        self.force = force if force is not None else _no_force
+        self.free = force is None
         self._factors: dict[tuple[float, float], tuple] = {}
 
     def rhs(self, t: float, y: np.ndarray) -> np.ndarray:
         """``y' = A y + B f(t)``, shape (2n, m)."""
+        if self.free:
+            return self.A @ y
         return self.A @ y + self.B @ self.force(t)
 
     def accel(self, t: float, x: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``a = M^-1 (f(t) - C v - K x)`` [m/s^2], shape (n, m)."""
+        if self.free:
+            return -(self.Minv @ (self.C @ v + self.K @ x))
         return self.Minv @ (self.force(t) - self.C @ v - self.K @ x)
 
     def solve_shifted(self, alpha: float, beta: float, rhs: np.ndarray) -> np.ndarray:
@@ -48,6 +54,10 @@ class LinearProblem:
         if key not in self._factors:
             self._factors[key] = scipy.linalg.lu_factor(self.M + alpha * self.C + beta * self.K)
         return scipy.linalg.lu_solve(self._factors[key], rhs)
+
+
+def _no_force(t: float) -> float:
+    return 0.0
 
 
 def rotation(angle: float) -> np.ndarray:

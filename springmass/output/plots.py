@@ -42,6 +42,8 @@ __all__ = [
 #: Figure size [in] and resolution [dots per inch]: 1600 x 1000 px.
 FIGSIZE = (16.0, 10.0)
 DPI = 100
+#: zlib level of the PNGs: 1 is ~3x faster to write than the default 6, ~15% larger.
+PNG_COMPRESSION = 1
 #: Font sizes [pt].
 TITLE_SIZE, SUBTITLE_SIZE, LABEL_SIZE, TICK_SIZE, LEGEND_SIZE, NOTE_SIZE = 20, 13, 15, 12, 12, 11
 #: Fraction of the figure height kept for the title and the subtitle.
@@ -698,4 +700,5 @@ def save_figure(fig: Figure, path) -> None:
     No "Software" or date metadata is written, so building and saving the same figure
     twice gives identical bytes.
     """
-    fig.savefig(path, format="png", dpi=DPI, metadata={"Software": None})
+    fig.savefig(path, format="png", dpi=DPI, metadata={"Software": None},
+                pil_kwargs={"compress_level": PNG_COMPRESSION})

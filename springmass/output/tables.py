@@ -46,7 +46,8 @@ def timeseries_csv(ts: TimeSeries) -> bytes:
 
 
 def clean(value):
-    """Make ``value`` JSON-safe: numpy to Python, non-finite floats to ``None`` (null)."""
+    """Make ``value`` JSON-safe: numpy to Python, non-finite floats to the strings ``"inf"``,
+    ``"-inf"`` and ``"nan"`` (strict JSON has no such numbers; ``null`` would hide them)."""
     if isinstance(value, dict):
         return {str(k): clean(v) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
@@ -55,7 +56,7 @@ def clean(value):
         return clean(value.tolist())
     if isinstance(value, (np.floating, float)):
         value = float(value)
-        return value if math.isfinite(value) else None
+        return value if math.isfinite(value) else repr(value)  # "inf", "-inf", "nan"
     if isinstance(value, np.integer):
         return int(value)
     if isinstance(value, np.bool_):
