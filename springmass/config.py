@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import difflib
 import math
+import typing
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
@@ -199,19 +200,23 @@ class ModalDamping(Model):
 
 
 def _damping_kind(value: Any) -> str | None:
+    if isinstance(value, RayleighDamping):
+        return "damping-rayleigh"
+    if isinstance(value, ModalDamping):
+        return "damping-modal"
     if isinstance(value, dict):
         if "rayleigh" in value:
-            return "rayleigh"
+            return "damping-rayleigh"
         if "modal" in value:
-            return "modal"
+            return "damping-modal"
         return None
-    return "matrix"
+    return "damping-matrix"
 
 
 DampingSpec = Annotated[
-    Annotated[Matrix, Tag("matrix")]
-    | Annotated[RayleighDamping, Tag("rayleigh")]
-    | Annotated[ModalDamping, Tag("modal")],
+    Annotated[Matrix, Tag("damping-matrix")]
+    | Annotated[RayleighDamping, Tag("damping-rayleigh")]
+    | Annotated[ModalDamping, Tag("damping-modal")],
     Discriminator(
         _damping_kind,
         custom_error_type="damping_form",
@@ -291,19 +296,22 @@ class ChainSystem(Model):
 
 
 def _system_kind(value: Any) -> str | None:
+    if isinstance(value, BaseModel):
+        return {OneDofSystem: "system-one-dof", MatrixSystem: "system-matrices",
+                ChainSystem: "system-chain"}.get(type(value))
     if not isinstance(value, dict):
         return None
     if "chain" in value:
-        return "chain"
+        return "system-chain"
     if isinstance(value.get("mass"), list) or isinstance(value.get("stiffness"), list):
-        return "matrices"
-    return "one-dof"
+        return "system-matrices"
+    return "system-one-dof"
 
 
 SystemSpec = Annotated[
-    Annotated[OneDofSystem, Tag("one-dof")]
-    | Annotated[MatrixSystem, Tag("matrices")]
-    | Annotated[ChainSystem, Tag("chain")],
+    Annotated[OneDofSystem, Tag("system-one-dof")]
+    | Annotated[MatrixSystem, Tag("system-matrices")]
+    | Annotated[ChainSystem, Tag("system-chain")],
     Discriminator(
         _system_kind,
         custom_error_type="system_form",
@@ -311,14 +319,23 @@ SystemSpec = Annotated[
         "natural_frequency/damping_ratio, matrices, or chain",
     ),
 ]
-_UNION_TAGS = {"one-dof", "matrices", "chain", "matrix", "rayleigh", "modal-damping"}
+#: Union members by the tag pydantic puts in an error's location.
+_TAGGED = {
+    "system-one-dof": "OneDofSystem", "system-matrices": "MatrixSystem",
+    "system-chain": "ChainSystem", "damping-matrix": None,
+    "damping-rayleigh": "RayleighDamping", "damping-modal": "ModalDamping",
+    "initial-one": "InitialState", "initial-list": "InitialState",
+}
 
 
 # --------------------------------------------------------------------------- the rest
 
 
 class Forcing(Model):
-    """``F(t) = amplitude * cos(omega t + phase)``; ``omega`` given directly or as a ratio."""
+    """``F(t) = amplitude * cos(omega t + phase)``; ``omega`` given directly or as a ratio.
+
+    A scenario with only a ``sweep:`` may leave the frequency out: the sweep supplies it.
+    """
 
     amplitude: Vector
     frequency: NonNegative | None = None
@@ -327,20 +344,47 @@ class Forcing(Model):
 
     @model_validator(mode="after")
     def _one_frequency(self):
-        if (self.frequency is None) == (self.frequency_ratio is None):
-            which = "both" if self.frequency is not None else "neither"
+        if self.frequency is not None and self.frequency_ratio is not None:
             raise PydanticCustomError(
                 "frequency_form",
                 "give exactly one of frequency (rad/s) or frequency_ratio (omega / omega_n); "
-                "{which} given",
-                {"which": which},
+                "both given",
             )
         return self
+
+    def check_frequency(self):
+        """The time simulation needs a frequency; a sweep alone does not."""
+        if self.frequency is None and self.frequency_ratio is None:
+            raise PydanticCustomError(
+                "frequency_form",
+                "needs frequency (rad/s) or frequency_ratio (omega / omega_n) for the time "
+                "simulation; neither given",
+            )
 
 
 class InitialState(Model):
     displacement: Vector = Field(default_factory=lambda: [0.0])
     velocity: Vector = Field(default_factory=lambda: [0.0])
+
+
+def _initial_kind(value: Any) -> str | None:
+    if isinstance(value, (dict, InitialState)):
+        return "initial-one"
+    if isinstance(value, list):
+        return "initial-list"
+    return None
+
+
+InitialSpec = Annotated[
+    Annotated[InitialState, Tag("initial-one")]
+    | Annotated[list[InitialState], Tag("initial-list")],
+    Discriminator(
+        _initial_kind,
+        custom_error_type="initial_form",
+        custom_error_message="must be one state {displacement: .., velocity: ..} or a list of "
+        "such states",
+    ),
+]
 
 
 def _integrator(value: Any) -> str:
@@ -383,7 +427,9 @@ class Simulation(Model):
 
 
 class Range(Model):
-    start: Positive
+    """A grid from ``start`` to ``stop`` (both included) of ``points`` values."""
+
+    start: NonNegative
     stop: Positive
     points: int = Field(default=1000)
     spacing: Literal["linear", "log"] = "linear"
@@ -394,8 +440,10 @@ class Range(Model):
         if isinstance(value, bool) or not isinstance(value, int):
             raise PydanticCustomError("points", "must be a whole number, not {got}",
                                       {"got": _describe(value)})
-        if value < 2:
-            raise PydanticCustomError("points", "must be >= 2 (got {got})", {"got": value})
+        if value < 3:
+            raise PydanticCustomError(
+                "points", "must be >= 3 so that peaks can be found (got {got})", {"got": value}
+            )
         return value
 
     @model_validator(mode="after")
@@ -403,7 +451,15 @@ class Range(Model):
         if self.start >= self.stop:
             raise _field_error("stop", f"({self.stop:g}) must be greater than start "
                                        f"({self.start:g})")
+        if self.spacing == "log" and self.start <= 0:
+            raise _field_error("start", "must be > 0 for log spacing")
         return self
+
+    def grid(self) -> np.ndarray:
+        """The values, shape (points,)."""
+        if self.spacing == "log":
+            return np.geomspace(self.start, self.stop, self.points)
+        return np.linspace(self.start, self.stop, self.points)
 
 
 class Sweep(Model):
@@ -433,15 +489,23 @@ class Scenario(Model):
     title: str | None = None
     system: SystemSpec
     forcing: Forcing | None = None
-    initial: InitialState | list[InitialState] = Field(default_factory=InitialState)
+    initial: InitialSpec = Field(default_factory=InitialState)
     simulation: Simulation | None = None
     sweep: Sweep | None = None
     _source: str = PrivateAttr(default="<memory>")
+    _document: dict = PrivateAttr(default_factory=dict)
 
     @property
     def source(self) -> str:
         """The file the scenario came from (``"<memory>"`` when built from data)."""
         return self._source
+
+    @property
+    def document(self) -> dict:
+        """The parsed YAML document the scenario was validated from (a deep copy)."""
+        import copy
+
+        return copy.deepcopy(self._document)
 
     @field_validator("name")
     @classmethod
@@ -469,6 +533,15 @@ class Scenario(Model):
         if self.simulation is None and self.sweep is None:
             raise PydanticCustomError(
                 "analysis", "needs a `simulation:` section, a `sweep:` section, or both"
+            )
+        if self.simulation is not None and self.forcing is not None:
+            try:
+                self.forcing.check_frequency()
+            except PydanticCustomError as exc:
+                raise _field_error("forcing", exc.message()) from None
+        if self.sweep is not None and self.forcing is None:
+            raise _field_error(
+                "forcing", "is required by `sweep:`: give forcing.amplitude, the force vector [N]"
             )
         return self
 
@@ -507,6 +580,39 @@ class Scenario(Model):
             omega = f.frequency_ratio * omega_n
         return HarmonicForce(amplitude, omega, math.radians(f.phase))
 
+    def force_amplitude(self, system: LinearSystem) -> np.ndarray:
+        """The force vector [N], shape (n,), that a sweep applies at every frequency."""
+        if self.forcing is None:
+            raise ConfigError(self.source, [Problem(("forcing",), "is required by `sweep:`")])
+        return _broadcast(self.forcing.amplitude, system.n_dof, ("forcing", "amplitude"),
+                          self.source)
+
+    def sweep_grid(self, system: LinearSystem, points: int | None = None):
+        """``(omega, reference)``: the sweep's angular frequencies [rad/s] and reference.
+
+        ``points`` overrides the scenario's number of points.
+        """
+        sweep = self.sweep
+        if sweep is None:
+            raise ConfigError(self.source, [Problem((), "has no `sweep:` section")])
+        reference = sweep.reference
+        if reference is None:
+            from .modal import modal_analysis
+
+            reference = modal_analysis(system).lowest_frequency
+            if reference <= 0:
+                raise ConfigError(self.source, [Problem(
+                    ("sweep", "reference"),
+                    "is required: the system has no natural frequency (a free mass) to take "
+                    "frequency ratios against; give reference in rad/s",
+                )])
+        grid = sweep.ratio or sweep.frequency
+        if points is not None:
+            grid = grid.model_copy(update={"points": points})
+        values = grid.grid()
+        omega = values * reference if sweep.ratio is not None else values
+        return omega, reference
+
     def initial_arrays(self, system: LinearSystem) -> tuple[np.ndarray, np.ndarray]:
         """Initial displacements and velocities, each of shape (m, n)."""
         n = system.n_dof
@@ -525,7 +631,12 @@ class Scenario(Model):
             system = self.system_model()
         except ConfigError as exc:
             raise ConfigError(self.source, exc.problems) from None
-        for build in (lambda: self.force_model(system), lambda: self.initial_arrays(system)):
+        checks = [lambda: self.initial_arrays(system)]
+        if self.simulation is not None:
+            checks.append(lambda: self.force_model(system))
+        if self.sweep is not None:
+            checks += [lambda: self.force_amplitude(system), lambda: self.sweep_grid(system)]
+        for build in checks:
             try:
                 build()
             except ConfigError as exc:
@@ -568,24 +679,39 @@ def _broadcast(values: list[float], n: int, path: tuple, source: str) -> np.ndar
 
 # --------------------------------------------------------------------------- loading
 
-_KNOWN_KEYS = sorted(
-    {name for model in (Scenario, OneDofSystem, MatrixSystem, ChainSystem, ChainSpec,
-                        RayleighDamping, RayleighCoefficients, ModalDamping, Forcing,
-                        InitialState, Simulation, Range, Sweep)
-     for name in model.model_fields}
-)
+def _models_in(annotation) -> list[type[BaseModel]]:
+    """Every model class an annotation can hold (through Optional, unions, lists)."""
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return [annotation]
+    return [m for arg in typing.get_args(annotation) for m in _models_in(arg)]
+
+
+def _keys_at(loc: tuple) -> list[str]:
+    """The keys allowed in the mapping at ``loc`` (an error location, tags included)."""
+    models: list[type[BaseModel]] = [Scenario]
+    for part in loc:
+        if isinstance(part, int):
+            continue
+        if part in _TAGGED:
+            models = [m for m in models if m.__name__ == _TAGGED[part]]
+            continue
+        models = [m for model in models if part in model.model_fields
+                  for m in _models_in(model.model_fields[part].annotation)]
+    return sorted({name for model in models for name in model.model_fields})
 
 
 def _problem(error: dict, lines: dict[tuple, int]) -> Problem:
-    path = tuple(p for p in error["loc"] if p not in _UNION_TAGS)
+    path = tuple(p for p in error["loc"] if p not in _TAGGED)
     kind = error["type"]
     field = (error.get("ctx") or {}).get("field")
     if field:
         path += (field,)
     if kind == "extra_forbidden":
         key = str(path[-1]) if path else ""
-        close = difflib.get_close_matches(key, _KNOWN_KEYS, n=1)
-        hint = f"; did you mean {close[0]!r}?" if close else "; remove it"
+        allowed = _keys_at(tuple(error["loc"][:-1]))
+        close = difflib.get_close_matches(key, allowed, n=1)
+        hint = (f"; did you mean {close[0]!r}?" if close
+                else f"; remove it (allowed here: {', '.join(allowed)})")
         message = f"unknown key {key!r}{hint}"
     elif kind == "missing":
         message = "is required"
@@ -624,6 +750,7 @@ def scenario_from_data(data: Any, source: str = "<memory>", lines=None,
         problems = [_problem(e, lines) for e in exc.errors(include_url=False)]
         raise ConfigError(source, problems) from None
     scenario._source = source
+    scenario._document = data
     try:
         scenario.check()
     except ConfigError as exc:

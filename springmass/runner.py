@@ -9,12 +9,17 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
+
 from . import __version__
 from .config import Scenario
-from .output.files import write_files
+from .output.files import ensure_folder, write_files
 
-__all__ = ["run", "simulate", "simulation_files", "write_files"]
-from .output.tables import json_bytes, timeseries_csv
+__all__ = [
+    "modal_analysis", "run", "run_sweep", "simulate", "simulation_files", "sweep",
+    "sweep_files", "write_files", "write_results",
+]
+from .output.tables import csv_bytes, json_bytes, timeseries_csv
 from .results import TimeSeries
 from .simulation import integrate
 
@@ -42,12 +47,42 @@ def simulate(scenario: Scenario, integrator: str | None = None) -> TimeSeries:
     )
 
 
+def sweep(scenario: Scenario, points: int | None = None):
+    """Run the scenario's ``sweep:`` section; a :class:`springmass.frequency.FrequencySweep`.
+
+    The force vector is ``forcing.amplitude`` with its phase left out, so that every phase
+    is that of the response relative to the force's own cosine.
+    """
+    from .frequency import sweep as frequency_sweep
+
+    system = scenario.system_model()
+    omega, reference = scenario.sweep_grid(system, points)
+    return frequency_sweep(system, scenario.force_amplitude(system), omega, reference)
+
+
+def modal_analysis(scenario: Scenario):
+    """Modes of the scenario's system: a :class:`springmass.modal.ModalResult`."""
+    from .modal import modal_analysis as modes_of
+
+    return modes_of(scenario.system_model())
+
+
+def fingerprint(scenario: Scenario) -> str:
+    """sha256 of the validated scenario's content (not of its file path or formatting)."""
+    import hashlib
+    import json
+
+    text = json.dumps([scenario.name, scenario.document], sort_keys=True)
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
 def scenario_header(scenario: Scenario) -> dict:
     """The fields every summary starts with."""
     return {
         "name": scenario.name,
         "title": scenario.title or scenario.name,
         "source": scenario.source,
+        "scenario_sha256": fingerprint(scenario),
         "springmass_version": __version__,
     }
 
@@ -66,13 +101,10 @@ def modal_summary(modes) -> dict:
 
 
 def simulation_summary(scenario: Scenario, ts: TimeSeries) -> dict:
-    """``summary.json`` of a time simulation."""
+    """The keys of ``summary.json`` that a time simulation owns."""
     sim = scenario.simulation
     force = ts.force
     return {
-        **scenario_header(scenario),
-        "n_dof": ts.n_dof,
-        **modal_summary(ts.modes),
         "forcing": None if force is None else {
             "amplitude": force.amplitude, "omega": force.omega, "phase_rad": force.phase,
         },
@@ -101,21 +133,155 @@ def png(figure) -> bytes:
     return buffer.getvalue()
 
 
+def sweep_summary(sw) -> dict:
+    """The keys of ``summary.json`` that a frequency sweep owns."""
+    return {
+        "sweep": {
+            "points": int(sw.omega.size),
+            "omega_start": float(sw.omega[0]),
+            "omega_stop": float(sw.omega[-1]),
+            "reference": sw.reference,
+        },
+        "resonances": [
+            {"dof": r.dof, "omega": r.omega, "ratio": r.ratio, "amplitude": r.amplitude,
+             "bandwidth": r.bandwidth, "q": r.q}
+            for r in sw.resonances
+        ],
+        "antiresonances": [
+            {"dof": a.dof, "omega": a.omega, "ratio": a.ratio, "amplitude": a.amplitude}
+            for a in sw.antiresonances
+        ],
+    }
+
+
+#: The ``summary.json`` keys each analysis owns; the rest (header, modes) are shared.
+OWNED_KEYS = {
+    "simulation": ("forcing", "integrator", "step", "steps", "duration", "end_time",
+                   "initial_states", "max_error", "max_error_per_initial_state",
+                   "evaluations", "warnings"),
+    "sweep": ("sweep", "resonances", "antiresonances"),
+}
+
+
+def summary(scenario: Scenario, modes, ts: TimeSeries | None = None, sw=None) -> dict:
+    """``summary.json``: header, modal results, then what each analysis given produced."""
+    document = {**scenario_header(scenario), "n_dof": int(modes.natural_frequencies.size),
+                **modal_summary(modes)}
+    if ts is not None:
+        document.update(simulation_summary(scenario, ts))
+    if sw is not None:
+        document.update(sweep_summary(sw))
+    return document
+
+
+def modes_csv(modes) -> bytes:
+    """``modes.csv``: one row per mode, lowest first, with its mass-normalised shape."""
+    n = modes.natural_frequencies.size
+    header = ["mode", "natural_frequency", "damping_ratio", "damped_frequency",
+              *(f"phi_{j}" for j in range(1, n + 1))]
+    columns = [np.arange(1, n + 1), modes.natural_frequencies, modes.damping_ratios,
+               modes.damped_frequencies, *modes.mode_shapes]
+    return csv_bytes(header, columns)
+
+
+def sweep_csv(sw) -> bytes:
+    """``sweep.csv``: ``omega,ratio,amplitude_1..n,phase_1..n,real_1..n,imag_1..n``.
+
+    omega [rad/s], ratio [-], amplitude [m], phase [deg] in (-180, 180] relative to the
+    force's cosine, and the complex response's real and imaginary parts [m].
+    """
+    n = sw.n_dof
+    dofs = range(1, n + 1)
+    header = ["omega", "ratio", *(f"amplitude_{j}" for j in dofs), *(f"phase_{j}" for j in dofs),
+              *(f"real_{j}" for j in dofs), *(f"imag_{j}" for j in dofs)]
+    X = sw.response
+    columns = [sw.omega, sw.ratio, *sw.amplitude.T, *sw.phase.T, *X.real.T, *X.imag.T]
+    return csv_bytes(header, columns)
+
+
+def modal_files(scenario: Scenario, modes) -> dict[str, bytes]:
+    """``modes.csv`` and ``mode_shapes.png``."""
+    from .output import plots
+
+    title = scenario.title or scenario.name
+    return {"modes.csv": modes_csv(modes),
+            "mode_shapes.png": png(plots.mode_shapes_figure(modes, title))}
+
+
 def simulation_files(scenario: Scenario, ts: TimeSeries) -> dict[str, bytes]:
-    """Every file of ``springmass run``, rendered in memory."""
+    """The files of ``springmass run`` but ``summary.json``, rendered in memory."""
     from .output import plots
 
     title = scenario.title or scenario.name
     return {
         "timeseries.csv": timeseries_csv(ts),
-        "summary.json": json_bytes(simulation_summary(scenario, ts)),
         "displacement.png": png(plots.displacement_figure(ts, title)),
         "phase_portrait.png": png(plots.phase_figure(ts, title)),
         "energy.png": png(plots.energy_figure(ts, title)),
     }
 
 
+def sweep_files(scenario: Scenario, sw, modes) -> dict[str, bytes]:
+    """The files of ``springmass sweep`` but ``summary.json``, rendered in memory."""
+    from .output import plots
+
+    title = scenario.title or scenario.name
+    omega_n = modes.natural_frequencies
+    return {
+        "sweep.csv": sweep_csv(sw),
+        "sweep_amplitude.png": png(plots.amplitude_figure(sw, title, omega_n, sw.reference)),
+        "sweep_phase.png": png(plots.phase_response_figure(sw, title, omega_n, sw.reference)),
+    }
+
+
+def merge_summary(folder: Path, document: dict, owned: tuple[str, ...]) -> dict:
+    """Keep what another analysis of the *same* scenario wrote into ``summary.json``.
+
+    ``springmass run`` and ``springmass sweep`` share one ``summary.json``. A key the other
+    command owns survives only when the existing file describes a scenario with the same
+    fingerprint; a stale or unreadable summary is replaced whole.
+    """
+    import json
+
+    path = folder / "summary.json"
+    try:
+        old = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return document
+    if not isinstance(old, dict) or old.get("scenario_sha256") != document["scenario_sha256"]:
+        return document
+    others = [k for keys in OWNED_KEYS.values() for k in keys if k not in owned]
+    return {**document, **{k: old[k] for k in others if k in old and k not in document}}
+
+
+def write_results(out: Path, scenario: Scenario, ts: TimeSeries | None = None, sw=None,
+                  extra: dict[str, bytes] | None = None) -> list[Path]:
+    """Render every file of the analyses given and write them into ``out / name``.
+
+    Everything is rendered before the first file is written; each file is written
+    atomically, ``summary.json`` last.
+    """
+    modes = ts.modes if ts is not None else modal_analysis(scenario)
+    files = modal_files(scenario, modes)
+    owned: tuple[str, ...] = ()
+    if ts is not None:
+        files.update(simulation_files(scenario, ts))
+        owned += OWNED_KEYS["simulation"]
+    if sw is not None:
+        files.update(sweep_files(scenario, sw, modes))
+        owned += OWNED_KEYS["sweep"]
+    files.update(extra or {})
+    folder = ensure_folder(Path(out) / scenario.name)
+    document = merge_summary(folder, summary(scenario, modes, ts, sw), owned)
+    files["summary.json"] = json_bytes(document)
+    return write_files(folder, files)
+
+
 def run(scenario: Scenario, out: Path = DEFAULT_OUT, integrator: str | None = None):
     """Simulate ``scenario`` and write its files into ``out / name``; return the paths."""
-    ts = simulate(scenario, integrator)
-    return write_files(Path(out) / scenario.name, simulation_files(scenario, ts))
+    return write_results(out, scenario, ts=simulate(scenario, integrator))
+
+
+def run_sweep(scenario: Scenario, out: Path = DEFAULT_OUT, points: int | None = None):
+    """Sweep ``scenario`` and write its files into ``out / name``; return the paths."""
+    return write_results(out, scenario, sw=sweep(scenario, points))

@@ -1,0 +1,23 @@
+title: "Vibration absorber: a small undamped mass tuned to the forcing frequency holds the main mass still"
+# Main mass m = 1 kg on k = 1 N/m would resonate at 1 rad/s. The absorber m_a = 0.1 kg on
+# k_a = m_a w^2 = 0.1 N/m is tuned to w = 1 rad/s: at that frequency the main mass's
+# response X_1 = (k_a - m_a w^2) F / det is exactly zero (an anti-resonance) and the
+# absorber moves with X_2 = -F / k_a = -10 m, its spring force cancelling the load.
+system:
+  chain:
+    masses: [1.0, 0.1]             # main mass, absorber
+    springs: [1.0, 0.1]            # wall - k - m - k_a - m_a (free end)
+    dampers: [0.0, 0.0]
+forcing:
+  amplitude: [1.0, 0.0]            # N on the main mass
+  frequency: 1.0                   # rad/s: the absorber's tuning
+initial:
+  displacement: [0, 0]
+  velocity: [0, 0]
+simulation:
+  duration: 200.0
+  step: 0.02
+  integrator: exact
+sweep:
+  reference: 1.0                   # ratio = omega / (main mass's own 1 rad/s)
+  ratio: {start: 0.5, stop: 1.5, points: 1000, spacing: linear}

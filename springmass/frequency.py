@@ -1,0 +1,974 @@
+"""Steady-state frequency response, resonances and anti-resonances of a linear system.
+
+Conventions used in this module
+-------------------------------
+* ``n`` is the number of degrees of freedom (DOF); ``k`` the number of frequencies.
+* ``omega`` [rad/s] has shape ``(k,)``; ``ratio = omega / reference`` [-] with a reference
+  angular frequency ``reference`` [rad/s] (by default the lowest non-zero undamped natural
+  frequency).
+* ``force`` is the complex amplitude (phasor) ``F`` [N] of shape ``(n,)`` of the load
+  ``f(t) = Re(F exp(i omega t))``; a real ``F`` is ``F cos(omega t)`` and
+  ``F = amplitude * exp(1j * phase)`` is :class:`~springmass.system.HarmonicForce`
+  ``amplitude * cos(omega t + phase)`` (a ``HarmonicForce`` is accepted wherever a force is;
+  its own ``omega`` is ignored).
+* ``response`` is the complex amplitude ``X`` [m] of the steady state
+  ``x(t) = Re(X exp(i omega t))``, solution of ``(K - omega^2 M + i omega C) X = F``; arrays of
+  responses have shape ``(k, n)``, axis order ``[frequency, dof]``.
+* Amplitude ``|X|`` is in metres (not dB); phase ``angle(X)`` is in degrees in ``(-180, 180]``,
+  measured against ``cos(omega t)`` (so against the force itself when ``F`` is real and
+  positive): ``0`` below a resonance, ``-90`` at it, towards ``-180`` above it.
+* DOFs in :class:`Resonance` / :class:`Antiresonance` are numbered from 1; array columns from 0.
+* Where the dynamic stiffness ``K - omega^2 M + i omega C`` is singular to working precision
+  (an undamped system exactly at a natural frequency, or ``omega = 0`` with a rigid-body mode)
+  every entry of the response at that frequency is ``inf + 0j``; no error is raised and no
+  numpy warning is emitted.
+
+Pure core: numpy/scipy only, no I/O.
+"""
+
+from __future__ import annotations
+
+import math
+import operator
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg
+from scipy.linalg import lapack
+
+from .modal import modal_analysis
+from .system import HarmonicForce, LinearSystem
+
+__all__ = [
+    "Antiresonance",
+    "FrequencySweep",
+    "Resonance",
+    "find_resonances",
+    "frequency_response",
+    "ratio_grid",
+    "sweep",
+]
+
+#: A frequency is treated as singular (response ``inf``) when
+#: ``max|X| * (||K|| + omega^2 ||M|| + omega ||C||) * SINGULAR_RTOL > max|F|``, i.e. when the
+#: response amplifies the load by more than ``1 / SINGULAR_RTOL`` relative to the size of the
+#: terms of the dynamic stiffness: beyond that the solution carries no significant digit.
+#: The corresponding quality factor (~4.5e12) is far beyond any physical damping.
+SINGULAR_RTOL = 1e3 * np.finfo(float).eps
+#: Relative size below which a modal residue ``phi_j (phi^T F)`` counts as zero (the DOF does
+#: not take part in the mode), and below which ``C phi`` counts as zero (undamped mode).
+PARTICIPATION_RTOL = 1e-10
+#: Natural frequencies closer than this (relative) are one repeated frequency.
+CLUSTER_RTOL = 1e-9
+#: Relative tolerance on the frequency at which the refinement of a peak or a notch stops;
+#: the amplitude is then exact to rounding (its error is quadratic in the frequency error).
+REFINE_RTOL = 1e-10
+#: DOFs whose largest finite amplitude is below this fraction of the largest amplitude of all
+#: DOFs are rounding noise (e.g. a DOF decoupled from the load) and get no peaks or notches.
+NOISE_RTOL = 1e-12
+
+_EPS = np.finfo(float).eps
+#: Memory budget (number of complex entries) of one batch of frequencies.
+_CHUNK_ENTRIES = 1 << 20
+
+
+# --------------------------------------------------------------------------------------------
+# results
+
+
+@dataclass(frozen=True)
+class Resonance:
+    """A local maximum of the amplitude ``|X_j(omega)|`` of one DOF.
+
+    Attributes
+    ----------
+    dof : int
+        DOF number, from 1.
+    omega : float
+        Frequency of the maximum [rad/s].
+    ratio : float
+        ``omega / reference`` [-].
+    amplitude : float
+        Peak amplitude ``|X_j|`` [m]; ``inf`` at an undamped natural frequency.
+    bandwidth : float or None
+        Half-power (-3 dB) bandwidth [rad/s]: distance between the frequencies on either side
+        of the peak where ``|X_j| = amplitude / sqrt(2)``; ``None`` when the peak is undamped
+        or when the curve does not fall to that level on one side (within the sweep, and
+        before rising again).
+    q : float or None
+        Quality factor ``omega / bandwidth`` [-]; ``None`` when ``bandwidth`` is.
+    """
+
+    dof: int
+    omega: float
+    ratio: float
+    amplitude: float
+    bandwidth: float | None = None
+    q: float | None = None
+
+
+@dataclass(frozen=True)
+class Antiresonance:
+    """A local minimum (notch) of the amplitude ``|X_j(omega)|`` of one DOF.
+
+    Attributes
+    ----------
+    dof : int
+        DOF number, from 1.
+    omega : float
+        Frequency of the minimum [rad/s]; for an undamped system with a load of uniform phase,
+        a zero of the (real) response.
+    ratio : float
+        ``omega / reference`` [-].
+    amplitude : float
+        ``|X_j|`` at the minimum [m] (rounding-level for a true zero).
+    """
+
+    dof: int
+    omega: float
+    ratio: float
+    amplitude: float
+
+
+@dataclass(frozen=True, eq=False)
+class FrequencySweep:
+    """Steady-state response over a grid of frequencies, with its peaks and notches.
+
+    Attributes
+    ----------
+    omega : ndarray, shape (k,)
+        Angular frequencies [rad/s], strictly increasing.
+    ratio : ndarray, shape (k,)
+        ``omega / reference`` [-].
+    reference : float
+        Reference angular frequency [rad/s].
+    response : ndarray, shape (k, n), complex
+        Complex amplitudes ``X`` [m], axis order ``[frequency, dof]``.
+    resonances : tuple of Resonance
+        Every local maximum of every DOF, sorted by DOF then frequency.
+    antiresonances : tuple of Antiresonance
+        Every local minimum of every DOF, sorted by DOF then frequency.
+    """
+
+    omega: np.ndarray
+    ratio: np.ndarray
+    reference: float
+    response: np.ndarray
+    resonances: tuple[Resonance, ...] = ()
+    antiresonances: tuple[Antiresonance, ...] = ()
+
+    def __post_init__(self):
+        omega = np.array(self.omega, dtype=float)
+        ratio = np.array(self.ratio, dtype=float)
+        response = np.array(self.response, dtype=complex)
+        if omega.ndim != 1 or ratio.shape != omega.shape:
+            raise ValueError(
+                f"`omega` and `ratio` must have the same shape (k,); got {omega.shape}, "
+                f"{ratio.shape}"
+            )
+        if response.ndim != 2 or response.shape[0] != omega.size:
+            raise ValueError(
+                f"`response` must have shape (k, n) = ({omega.size}, n); got {response.shape}"
+            )
+        for name, a in (("omega", omega), ("ratio", ratio), ("response", response)):
+            a.setflags(write=False)
+            object.__setattr__(self, name, a)
+        object.__setattr__(self, "reference", float(self.reference))
+        object.__setattr__(self, "resonances", tuple(self.resonances))
+        object.__setattr__(self, "antiresonances", tuple(self.antiresonances))
+
+    @property
+    def n_dof(self) -> int:
+        """Number of degrees of freedom ``n``."""
+        return self.response.shape[1]
+
+    @property
+    def amplitude(self) -> np.ndarray:
+        """``|X|``, shape (k, n) [m]."""
+        return np.abs(self.response)
+
+    @property
+    def phase(self) -> np.ndarray:
+        """Phase of ``X`` against ``cos(omega t)``, shape (k, n) [deg], in ``(-180, 180]``."""
+        return _phase_degrees(self.response)
+
+
+def _phase_degrees(x: np.ndarray) -> np.ndarray:
+    deg = np.degrees(np.angle(x))
+    return np.where(deg <= -180.0, deg + 360.0, deg)
+
+
+# --------------------------------------------------------------------------------------------
+# input validation
+
+
+def _check_system(system) -> LinearSystem:
+    if not isinstance(system, LinearSystem):
+        raise TypeError(f"`system` must be a LinearSystem; got {type(system).__name__}")
+    return system
+
+
+def _as_force(force, n: int) -> np.ndarray:
+    if isinstance(force, HarmonicForce):
+        force = force.amplitude * np.exp(1j * force.phase)
+    try:
+        f = np.atleast_1d(np.asarray(force, dtype=complex))
+    except (TypeError, ValueError):
+        raise ValueError("`force` must be an array of numbers of shape (n,)") from None
+    if f.shape != (n,):
+        raise ValueError(f"`force` must have shape ({n},) for {n} DOF; got {f.shape}")
+    if not np.all(np.isfinite(f)):
+        raise ValueError("`force` must contain only finite numbers")
+    return f
+
+
+def _as_omega(omega, increasing: bool) -> np.ndarray:
+    try:
+        w = np.asarray(omega, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError("`omega` must be an array of numbers of shape (k,)") from None
+    if w.ndim == 0:
+        w = w.reshape(1)
+    if w.ndim != 1 or w.size == 0:
+        raise ValueError(f"`omega` must be a non-empty vector of shape (k,); got shape {w.shape}")
+    if not np.all(np.isfinite(w)) or np.any(w < 0):
+        raise ValueError("`omega` must contain only finite values >= 0")
+    if increasing:
+        if w.size < 3:
+            raise ValueError(f"`omega` must have at least 3 points to find peaks; got {w.size}")
+        if np.any(np.diff(w) <= 0):
+            raise ValueError("`omega` must be strictly increasing")
+    return w
+
+
+def _as_reference(reference, modes: _Modes | None) -> float:
+    if reference is None:
+        if modes is None or modes.lowest == 0.0:
+            raise ValueError(
+                "`reference` must be given: the system has no non-zero natural frequency"
+            )
+        return modes.lowest
+    try:
+        ref = float(reference)
+    except (TypeError, ValueError):
+        raise ValueError(f"`reference` must be a number [rad/s]; got {reference!r}") from None
+    if not (np.isfinite(ref) and ref > 0):
+        raise ValueError(f"`reference` must be finite and > 0 [rad/s]; got {reference}")
+    return ref
+
+
+def ratio_grid(start: float, stop: float, points: int, spacing: str = "linear") -> np.ndarray:
+    """Grid of frequency ratios ``omega / reference``.
+
+    Parameters
+    ----------
+    start, stop : float
+        First and last ratio [-]; ``0 <= start < stop`` (``start > 0`` for log spacing).
+    points : int
+        Number of points, >= 2.
+    spacing : {"linear", "log"}
+        Equal steps, or equal steps of ``log(ratio)``.
+
+    Returns
+    -------
+    ndarray, shape (points,)
+        Strictly increasing ratios, ``start`` and ``stop`` included.
+    """
+    if spacing not in ("linear", "log"):
+        raise ValueError(f"`spacing` must be 'linear' or 'log'; got {spacing!r}")
+    try:
+        points = operator.index(points)
+    except TypeError:
+        raise ValueError(f"`points` must be an integer >= 2; got {points!r}") from None
+    if points < 2:
+        raise ValueError(f"`points` must be an integer >= 2; got {points}")
+    start, stop = float(start), float(stop)
+    if not np.isfinite(start) or start < 0:
+        raise ValueError(f"`start` must be finite and >= 0; got {start}")
+    if spacing == "log" and start <= 0:
+        raise ValueError(f"`start` must be > 0 for log spacing; got {start}")
+    if not np.isfinite(stop) or stop <= start:
+        raise ValueError(f"`stop` must be finite and greater than `start` ({start}); got {stop}")
+    if spacing == "log":
+        return np.geomspace(start, stop, points)
+    return np.linspace(start, stop, points)
+
+
+# --------------------------------------------------------------------------------------------
+# the solver
+
+
+def _complex(real: np.ndarray, imag: np.ndarray) -> np.ndarray:
+    out = np.empty(np.broadcast_shapes(np.shape(real), np.shape(imag)), dtype=complex)
+    out.real = real
+    out.imag = imag
+    return out
+
+
+def _row_max_abs(x: np.ndarray) -> np.ndarray:
+    """``max_j |x[:, j]|`` (nan-propagating); a column loop is much faster for few columns."""
+    if x.shape[1] > 8:
+        return np.max(np.abs(x), axis=1)
+    biggest = np.abs(x[:, 0])
+    for j in range(1, x.shape[1]):
+        np.maximum(biggest, np.abs(x[:, j]), out=biggest)
+    return biggest
+
+
+def _bandwidth(*matrices: np.ndarray) -> int:
+    rows, cols = np.nonzero(np.logical_or.reduce([a != 0 for a in matrices]))
+    return int(np.max(np.abs(rows - cols))) if rows.size else 0
+
+
+def _gtsv_batched(dl: np.ndarray, d: np.ndarray, du: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Tridiagonal solve with partial pivoting, vectorised over the last axis.
+
+    The algorithm of LAPACK ``?gtsv`` (elimination with row interchanges, one fill-in
+    super-super-diagonal; rows are exchanged where ``|dl| > |d|``), looping over the ``n``
+    rows and vectorised over ``k`` systems. Without the interchanges (plain Thomas) a zero or
+    tiny leading pivot, which ``K - omega^2 M`` has at the natural frequencies of its leading
+    sub-chains, would ruin the solution.
+
+    Parameters
+    ----------
+    dl, du : ndarray, shape (n - 1, k), complex
+        Sub- and super-diagonals (``A[i + 1, i]``, ``A[i, i + 1]``); overwritten.
+    d : ndarray, shape (n, k), complex
+        Diagonal; overwritten.
+    b : ndarray, shape (n, k), complex
+        Right-hand sides; overwritten by the solutions, which are returned.
+    """
+    n, k = d.shape
+    du = np.concatenate([du, np.zeros((1, k), dtype=complex)])
+    du2 = np.zeros((n, k), dtype=complex)
+    for i in range(n - 1):
+        swap = np.abs(dl[i]) > np.abs(d[i])
+        if swap.any():  # rows i, i + 1 exchanged where the sub-diagonal is larger
+            piv, oth = np.where(swap, dl[i], d[i]), np.where(swap, d[i], dl[i])
+            p1, o1 = np.where(swap, d[i + 1], du[i]), np.where(swap, du[i], d[i + 1])
+            p2, o2 = np.where(swap, du[i + 1], 0.0), np.where(swap, 0.0, du[i + 1])
+            pb, ob = np.where(swap, b[i + 1], b[i]), np.where(swap, b[i], b[i + 1])
+            mult = oth / piv
+            d[i], du[i], du2[i], b[i] = piv, p1, p2, pb
+            d[i + 1] = o1 - mult * p1
+            du[i + 1] = o2 - mult * p2
+            b[i + 1] = ob - mult * pb
+        else:
+            mult = dl[i] / d[i]
+            d[i + 1] -= mult * du[i]
+            b[i + 1] -= mult * b[i]
+    b[n - 1] /= d[n - 1]
+    b[n - 2] = (b[n - 2] - du[n - 2] * b[n - 1]) / d[n - 2]
+    for i in range(n - 3, -1, -1):
+        b[i] = (b[i] - du[i] * b[i + 1] - du2[i] * b[i + 2]) / d[i]
+    return b
+
+
+def _batched_thomas_is_cheaper(n: int, k: int) -> bool:
+    """Cost model [us] measured on numpy 2 / LAPACK: vectorised loop over the DOFs versus one
+    LAPACK ``zgtsv`` call per frequency."""
+    return n * (20.0 + 0.085 * k) < k * (3.0 + 0.03 * n)
+
+
+class _DynamicStiffness:
+    """``A(omega) = K - omega^2 M + i omega C`` of one system, and ``A(omega)^-1 F``.
+
+    The structure is detected once: 1 DOF and 2 DOF are solved in closed form (Cramer's rule,
+    vectorised over frequency); diagonal and tridiagonal systems by division and by
+    tridiagonal elimination with partial pivoting (vectorised over frequency, or one LAPACK
+    ``zgtsv`` per frequency, whichever the cost model favours); other banded systems with
+    ``n >= 64`` by ``scipy.linalg.solve_banded`` per frequency; everything else by batched
+    dense LU (``np.linalg.solve``).
+    """
+
+    def __init__(self, system: LinearSystem, force: np.ndarray):
+        self.M, self.C, self.K = system.M, system.C, system.K
+        self.n = n = system.n_dof
+        self.force = force = np.asarray(force, dtype=complex)
+        self.force_norm = float(np.max(np.abs(force)))
+        self.damped = bool(np.any(self.C != 0))
+        self.norms = tuple(  # infinity norms of K, M, C
+            float(np.max(np.sum(np.abs(a), axis=1))) for a in (self.K, self.M, self.C)
+        )
+        p = _bandwidth(self.M, self.C, self.K)
+        if n <= 2:
+            self.kind = ("scalar", "2x2")[n - 1]
+        elif p == 0:
+            self.kind = "diagonal"
+        elif p == 1:
+            self.kind = "tridiagonal"
+        elif n >= 64 and p <= n // 8:
+            self.kind = "banded"
+        else:
+            self.kind = "dense"
+        if self.kind in ("diagonal", "tridiagonal"):
+            # (sub, main, super) x (K, M, C)
+            self.diagonals = tuple(
+                tuple(np.diagonal(a, o).copy() for a in (self.K, self.M, self.C))
+                for o in (-1, 0, 1)
+            )
+        if self.kind == "banded":
+            self.p = p
+            self.bands = tuple(_band_storage(a, p) for a in (self.K, self.M, self.C))
+
+    # -- batches ---------------------------------------------------------------------------
+    def solve(self, omega: np.ndarray) -> np.ndarray:
+        """Response ``X``, shape (k, n) [m], at ``omega`` of shape (k,) [rad/s]."""
+        omega = np.asarray(omega, dtype=float).ravel()
+        k, n = omega.size, self.n
+        out = np.zeros((k, n), dtype=complex)
+        if k == 0 or self.force_norm == 0.0:
+            return out
+        chunk = max(1, _CHUNK_ENTRIES // (n * n if self.kind == "dense" else n))
+        with np.errstate(all="ignore"):
+            for start in range(0, k, chunk):
+                sl = slice(start, start + chunk)
+                out[sl] = self._solve(omega[sl])
+            norm_k, norm_m, norm_c = self.norms
+            terms = norm_k + omega * omega * norm_m + omega * norm_c
+            biggest = _row_max_abs(out)
+            singular = ~np.isfinite(biggest) | (biggest * terms * SINGULAR_RTOL > self.force_norm)
+        out[singular] = complex(np.inf, 0.0)
+        return out
+
+    def entries(self, omega: np.ndarray, dofs: np.ndarray) -> np.ndarray:
+        """``X[dofs[p]]`` at ``omega[p]`` for each ``p``, shape (P,), complex."""
+        out = np.empty(omega.size, dtype=complex)
+        chunk = max(1, _CHUNK_ENTRIES // self.n)
+        for start in range(0, omega.size, chunk):
+            sl = slice(start, start + chunk)
+            x = self.solve(omega[sl])
+            out[sl] = x[np.arange(x.shape[0]), dofs[sl]]
+        return out
+
+    def _solve(self, omega: np.ndarray) -> np.ndarray:
+        w2 = omega * omega
+        F = self.force
+        M, C, K = self.M, self.C, self.K
+        if self.kind == "scalar":
+            a = _complex(K[0, 0] - w2 * M[0, 0], omega * C[0, 0])
+            return (F[0] / a)[:, None]
+        if self.kind == "2x2":
+            a = _complex(K[0, 0] - w2 * M[0, 0], omega * C[0, 0])
+            b = _complex(K[0, 1] - w2 * M[0, 1], omega * C[0, 1])  # A is symmetric
+            d = _complex(K[1, 1] - w2 * M[1, 1], omega * C[1, 1])
+            inv_det = 1.0 / (a * d - b * b)
+            out = np.empty((omega.size, 2), dtype=complex)
+            out[:, 0] = (d * F[0] - b * F[1]) * inv_det
+            out[:, 1] = (a * F[1] - b * F[0]) * inv_det
+            return out
+        if self.kind == "diagonal":
+            kd, md, cd = self.diagonals[1]
+            return F / _complex(kd - w2[:, None] * md, omega[:, None] * cd)
+        if self.kind == "tridiagonal":
+            return self._solve_tridiagonal(omega, w2)
+        if self.kind == "banded":
+            return self._solve_banded(omega, w2)
+        A = K - w2[:, None, None] * M + (1j * omega)[:, None, None] * C
+        rhs = np.broadcast_to(F[:, None], (omega.size, self.n, 1))
+        try:
+            return np.linalg.solve(A, rhs)[..., 0]
+        except np.linalg.LinAlgError:  # an exactly singular matrix in the batch
+            out = np.empty((omega.size, self.n), dtype=complex)
+            for i in range(omega.size):
+                try:
+                    out[i] = np.linalg.solve(A[i], F)
+                except np.linalg.LinAlgError:
+                    out[i] = np.inf
+            return out
+
+    def _solve_tridiagonal(self, omega: np.ndarray, w2: np.ndarray) -> np.ndarray:
+        (kl, ml, cl), (kd, md, cd), (ku, mu, cu) = self.diagonals
+        n, k = self.n, omega.size
+        if _batched_thomas_is_cheaper(n, k):
+            col_w, col_w2 = omega[None, :], w2[None, :]
+            dl = _complex(kl[:, None] - col_w2 * ml[:, None], col_w * cl[:, None])
+            d = _complex(kd[:, None] - col_w2 * md[:, None], col_w * cd[:, None])
+            du = _complex(ku[:, None] - col_w2 * mu[:, None], col_w * cu[:, None])
+            b = np.repeat(self.force[:, None], k, axis=1)
+            return _gtsv_batched(dl, d, du, b).T
+        row_w, row_w2 = omega[:, None], w2[:, None]
+        dl = _complex(kl - row_w2 * ml, row_w * cl)
+        d = _complex(kd - row_w2 * md, row_w * cd)
+        du = _complex(ku - row_w2 * mu, row_w * cu)
+        out = np.empty((k, n), dtype=complex)
+        gtsv = lapack.zgtsv
+        for i in range(k):
+            *_, x, info = gtsv(dl[i], d[i], du[i], self.force, 1, 1, 1, 0)
+            out[i] = x if info == 0 else np.inf
+        return out
+
+    def _solve_banded(self, omega: np.ndarray, w2: np.ndarray) -> np.ndarray:
+        band_k, band_m, band_c = self.bands
+        out = np.empty((omega.size, self.n), dtype=complex)
+        for i, (w, ww) in enumerate(zip(omega, w2)):
+            ab = _complex(band_k - ww * band_m, w * band_c)
+            try:
+                out[i] = scipy.linalg.solve_banded(
+                    (self.p, self.p), ab, self.force, overwrite_ab=True, check_finite=False
+                )
+            except np.linalg.LinAlgError:
+                out[i] = np.inf
+        return out
+
+
+def _band_storage(a: np.ndarray, p: int) -> np.ndarray:
+    """LAPACK band storage ``ab[p + i - j, j] = a[i, j]``, shape (2p + 1, n)."""
+    n = a.shape[0]
+    ab = np.zeros((2 * p + 1, n))
+    for offset in range(-p, p + 1):  # diagonal a[i, i + offset]
+        diag = np.diagonal(a, offset)
+        if offset >= 0:
+            ab[p - offset, offset:] = diag
+        else:
+            ab[p - offset, : n + offset] = diag
+    return ab
+
+
+def frequency_response(system: LinearSystem, force, omega) -> np.ndarray:
+    """Steady-state complex amplitude ``X(omega) = (K - omega^2 M + i omega C)^-1 F``.
+
+    Parameters
+    ----------
+    system : LinearSystem
+        ``M`` [kg], ``C`` [N s/m], ``K`` [N/m], shape (n, n); ``C = 0`` is allowed.
+    force : array_like, shape (n,), real or complex, or HarmonicForce
+        Force phasor ``F`` [N]: the load is ``Re(F exp(i omega t))``.
+    omega : array_like, shape (k,)
+        Angular frequencies [rad/s], finite and >= 0, in any order (a scalar is shape (1,)).
+
+    Returns
+    -------
+    ndarray, shape (k, n), complex
+        ``X`` [m], axis order ``[frequency, dof]``: ``x(t) = Re(X exp(i omega t))``. At a
+        frequency where the dynamic stiffness is singular to working precision (see
+        :data:`SINGULAR_RTOL`) every entry is ``inf + 0j``.
+
+    Notes
+    -----
+    No modal superposition is used (it loses small entries to cancellation): every frequency
+    is a direct solve. 1- and 2-DOF systems use closed forms vectorised over frequency;
+    tridiagonal systems (chains) tridiagonal elimination with partial pivoting; see
+    :class:`_DynamicStiffness` for the full dispatch.
+    """
+    system = _check_system(system)
+    F = _as_force(force, system.n_dof)
+    w = _as_omega(omega, increasing=False)
+    return _DynamicStiffness(system, F).solve(w)
+
+
+# --------------------------------------------------------------------------------------------
+# peaks and notches
+
+
+@dataclass(frozen=True, eq=False)
+class _Modes:
+    """Undamped natural frequencies grouped by multiplicity, with per-DOF participation."""
+
+    omega: np.ndarray  # (g,) [rad/s], > 0, ascending
+    undamped: np.ndarray  # (g,) bool: C phi = 0, the dynamic stiffness is singular there
+    zeta: np.ndarray  # (g,) modal damping ratio estimate phi^T C phi / (2 omega)
+    participates: np.ndarray  # (g, n) bool: residue phi_j (phi^T F) non-zero
+    lowest: float
+
+
+def _modes(system: LinearSystem, force: np.ndarray) -> _Modes:
+    # The undamped modes do not depend on C; analysing the undamped copy keeps to the
+    # symmetric eigenproblem (no 2n x 2n state-space eigenvalues for non-proportional C).
+    modal = modal_analysis(LinearSystem(system.M, np.zeros_like(system.C), system.K))
+    w, phi = modal.natural_frequencies, modal.mode_shapes
+    c_norm = float(np.max(np.abs(system.C)))
+    c_phi = system.C @ phi
+    modal_c = np.einsum("ij,ij->j", phi, c_phi)  # phi_i^T C phi_i = 2 zeta_i omega_i
+    groups, start = [], 0
+    for i in range(1, w.size + 1):
+        if i == w.size or w[i] - w[start] > CLUSTER_RTOL * w[i]:
+            groups.append(np.arange(start, i))
+            start = i
+    omega, undamped, zeta, participates = [], [], [], []
+    for idx in groups:
+        w_g = float(np.mean(w[idx]))
+        if w_g <= 0:
+            continue  # rigid-body modes: singular only at omega = 0, never inside a sweep
+        shapes = phi[:, idx]
+        shape_max = float(np.max(np.abs(shapes)))
+        residue = shapes @ (shapes.T @ force)
+        scale = shape_max**2 * float(np.sum(np.abs(force)))
+        omega.append(w_g)
+        undamped.append(np.max(np.abs(c_phi[:, idx])) <= PARTICIPATION_RTOL * c_norm * shape_max)
+        zeta.append(float(np.max(modal_c[idx])) / (2.0 * w_g))
+        participates.append(np.abs(residue) > PARTICIPATION_RTOL * scale)
+    return _Modes(
+        omega=np.array(omega, dtype=float),
+        undamped=np.array(undamped, dtype=bool),
+        zeta=np.array(zeta, dtype=float),
+        participates=np.array(participates, dtype=bool).reshape(len(omega), system.n_dof),
+        lowest=modal.lowest_frequency,
+    )
+
+
+def _seed_frequencies(omega: np.ndarray, modes: _Modes) -> np.ndarray:
+    """Extra frequencies around each natural frequency inside the sweep.
+
+    A coarse grid can step over a lightly damped peak, or hold a peak and a notch between two
+    samples. Damped modes get ``omega_i`` and ``omega_i (1 +/- 4^m zeta_i)``; undamped modes
+    (poles) get ``omega_i (1 +/- 10^-e)``, e = 2, 4, ..., 12, so that zeros near a pole are
+    bracketed (a zero closer than 1e-12 to a pole is indistinguishable from it). Only
+    offsets smaller than the local grid spacing are added.
+    """
+    lo, hi = omega[0], omega[-1]
+    seeds = []
+    for w_i, undamped, zeta in zip(modes.omega, modes.undamped, modes.zeta):
+        if not lo < w_i < hi:
+            continue
+        j = int(np.searchsorted(omega, w_i))
+        spacing = (omega[j] - omega[j - 1]) / w_i
+        if undamped:
+            offsets = 10.0 ** -np.arange(12.0, 0.0, -2.0)
+        else:
+            seeds.append(w_i)
+            offsets = max(zeta, 1e-12) * 4.0 ** np.arange(0.0, 30.0)
+        offsets = offsets[offsets < spacing]
+        seeds.extend(w_i * (1.0 - offsets))
+        seeds.extend(w_i * (1.0 + offsets))
+    seeds = np.unique(np.asarray(seeds, dtype=float))
+    return seeds[(seeds > lo) & (seeds < hi) & ~np.isin(seeds, omega)]
+
+
+_PEAK, _NOTCH, _DIP, _LEVEL, _ZERO = range(5)
+
+
+class _Objective:
+    """Batched real functions of ``X_j(omega)``, one per task, by task code.
+
+    ``_PEAK``: ``1 / |X_j|^2`` (minimised at a peak; exactly quadratic in ``omega^2`` for one
+    DOF, so parabolic steps converge at once); ``_NOTCH``: ``|X_j|^2``; ``_DIP``:
+    ``s Re(X_j rot)``; ``_LEVEL``: ``|X_j|^2 - level^2``; ``_ZERO``: ``Re(X_j rot)``, where
+    ``rot`` turns the load's phase to 0 (the response is then real for ``C = 0``).
+    """
+
+    def __init__(self, engine, rot, dofs, codes, scale):
+        self.engine, self.rot = engine, rot
+        self.dofs = np.asarray(dofs, dtype=int)
+        self.codes = np.asarray(codes, dtype=int)
+        self.scale = np.asarray(scale, dtype=float)
+
+    def __call__(self, omega: np.ndarray, tasks: np.ndarray | None = None) -> np.ndarray:
+        """Values at ``omega[i]`` for task ``tasks[i]`` (all tasks when ``tasks`` is None)."""
+        if tasks is None:
+            tasks = np.arange(self.dofs.size)
+        x = self.engine.entries(omega, self.dofs[tasks])
+        codes, scale = self.codes[tasks], self.scale[tasks]
+        with np.errstate(all="ignore"):
+            a2 = x.real**2 + x.imag**2
+            re = (x * self.rot).real
+            value = np.select(
+                [codes == _PEAK, codes == _NOTCH, codes == _DIP, codes == _LEVEL],
+                [1.0 / a2, a2, scale * re, a2 - scale**2],
+                default=re,
+            )
+        return np.where(np.isfinite(x), value, np.inf)  # a singular point is never a best
+
+
+_CGOLD = 0.5 * (3.0 - math.sqrt(5.0))
+
+
+def _brent_min(fun, a, b, x):
+    """Batched Brent minimisation (parabolic steps, golden-section fallback).
+
+    Each task ``p`` is minimised on ``[a[p], b[p]]`` from the interior point ``x[p]``, whose
+    value must not exceed those at the ends; the result is never worse than ``x[p]``.
+    Converged tasks stop being evaluated. Returns the minimisers and minima.
+    """
+    a, b, x = (np.array(t, dtype=float) for t in (a, b, x))
+    fx = fun(x)
+    v, w, fv, fw = x.copy(), x.copy(), fx.copy(), fx.copy()
+    d, e = np.zeros_like(x), np.zeros_like(x)
+    active = np.ones(x.size, dtype=bool)
+    for _ in range(200):
+        xm = 0.5 * (a + b)
+        tol1 = REFINE_RTOL * np.abs(x) + 1e-300
+        tol2 = 2.0 * tol1
+        active &= np.abs(x - xm) > tol2 - 0.5 * (b - a)
+        i = np.flatnonzero(active)
+        if i.size == 0:
+            break
+        ai, bi, xi, wi, vi, xmi, t1, t2 = a[i], b[i], x[i], w[i], v[i], xm[i], tol1[i], tol2[i]
+        fxi, fwi, fvi, di, ei = fx[i], fw[i], fv[i], d[i], e[i]
+        with np.errstate(all="ignore"):
+            r = (xi - wi) * (fxi - fvi)
+            q = (xi - vi) * (fxi - fwi)
+            p = (xi - vi) * q - (xi - wi) * r
+            q = 2.0 * (q - r)
+            p = np.where(q > 0, -p, p)
+            q = np.abs(q)
+            parabolic = (
+                (np.abs(ei) > t1)
+                & (np.abs(p) < np.abs(0.5 * q * ei))
+                & (p > q * (ai - xi))
+                & (p < q * (bi - xi))
+            )
+            step = p / q
+        u = xi + step
+        step = np.where((u - ai < t2) | (bi - u < t2), np.copysign(t1, xmi - xi), step)
+        e_gold = np.where(xi >= xmi, ai - xi, bi - xi)
+        d_new = np.where(parabolic, step, _CGOLD * e_gold)
+        e[i] = np.where(parabolic, di, e_gold)
+        d[i] = d_new
+        u = np.where(np.abs(d_new) >= t1, xi + d_new, xi + np.copysign(t1, d_new))
+        fu = fun(u, i)
+        better = fu <= fxi
+        a[i] = np.where(better, np.where(u >= xi, xi, ai), np.where(u < xi, u, ai))
+        b[i] = np.where(better, np.where(u >= xi, bi, xi), np.where(u < xi, bi, u))
+        to_w = ~better & ((fu <= fwi) | (wi == xi))
+        to_v = ~better & ~to_w & ((fu <= fvi) | (vi == xi) | (vi == wi))
+        v[i] = np.where(better | to_w, wi, np.where(to_v, u, vi))
+        fv[i] = np.where(better | to_w, fwi, np.where(to_v, fu, fvi))
+        w[i] = np.where(better, xi, np.where(to_w, u, wi))
+        fw[i] = np.where(better, fxi, np.where(to_w, fu, fwi))
+        x[i] = np.where(better, u, xi)
+        fx[i] = np.where(better, fu, fxi)
+    return x, fx
+
+
+def _illinois(fun, lo, hi):
+    """Batched Illinois (modified regula falsi) root finding in brackets ``[lo, hi]``.
+
+    ``fun`` changes sign in each bracket; the brackets shrink to rounding (superlinearly).
+    """
+    a, b = np.array(lo, dtype=float), np.array(hi, dtype=float)
+    fa, fb = fun(a), fun(b)
+    done = (fa == 0) | (fb == 0)
+    for _ in range(200):
+        active = ~done & (np.abs(b - a) > 4.0 * _EPS * np.maximum(np.abs(a), np.abs(b)))
+        i = np.flatnonzero(active)
+        if i.size == 0:
+            break
+        ai, bi, fai, fbi = a[i], b[i], fa[i], fb[i]
+        with np.errstate(all="ignore"):
+            c = bi - fbi * (bi - ai) / (fbi - fai)
+        inside = (c > np.minimum(ai, bi)) & (c < np.maximum(ai, bi))
+        c = np.where(inside, c, 0.5 * (ai + bi))  # rounding: fall back to bisection
+        fc = fun(c, i)
+        flip = np.sign(fc) != np.sign(fbi)  # the root lies between b and c
+        a[i] = np.where(flip, bi, ai)
+        fa[i] = np.where(flip, fbi, 0.5 * fai)  # Illinois: halve the end kept twice
+        b[i], fb[i] = c, fc
+        done[i] |= fc == 0
+    return np.where(np.abs(fb) <= np.abs(fa), b, a)
+
+
+def _half_power_bracket(g, a, seg, omega_p, amp_p, side):
+    """Bracket of the first crossing of ``amp_p / sqrt(2)`` on one side of a peak, or None."""
+    target = amp_p / math.sqrt(2.0)
+    segment = seg[min(int(np.searchsorted(g, omega_p)), g.size - 1)]
+    if side < 0:
+        s = int(np.searchsorted(g, omega_p, side="left")) - 1
+    else:
+        s = int(np.searchsorted(g, omega_p, side="right"))
+    prev_w, prev_a = omega_p, amp_p
+    while 0 <= s < g.size and seg[s] == segment:
+        if a[s] <= target:
+            return (g[s], prev_w) if side < 0 else (prev_w, g[s])
+        if a[s] > prev_a:
+            return None  # rises again into another peak before reaching half power
+        prev_w, prev_a = g[s], a[s]
+        s += side
+    return None
+
+
+def find_resonances(
+    system: LinearSystem, force, omega, response=None, reference: float | None = None
+) -> tuple[tuple[Resonance, ...], tuple[Antiresonance, ...]]:
+    """Every resonance (local maximum) and anti-resonance (local minimum) of every DOF.
+
+    Parameters
+    ----------
+    system : LinearSystem
+        The system, ``n`` DOF.
+    force : array_like, shape (n,), real or complex, or HarmonicForce
+        Force phasor ``F`` [N].
+    omega : array_like, shape (k,)
+        Strictly increasing sweep frequencies [rad/s], at least 3; peaks and notches are
+        searched strictly inside ``(omega[0], omega[-1])``.
+    response : array_like, shape (k, n), complex, optional
+        ``frequency_response(system, force, omega)`` if already computed.
+    reference : float, optional
+        Reference frequency [rad/s] for the ratios; default the lowest non-zero natural
+        frequency.
+
+    Returns
+    -------
+    resonances : tuple of Resonance
+    antiresonances : tuple of Antiresonance
+        Sorted by DOF, then frequency.
+
+    Notes
+    -----
+    The grid is augmented with points around every natural frequency (see
+    :func:`_seed_frequencies`); every local extremum of ``|X_j|`` on it is refined by Brent's
+    method (batched over all extrema) on the exact response, not an interpolant, so peak
+    amplitudes are exact to rounding even on a coarse grid; a peak's frequency is located to
+    about ``sqrt(eps)`` times its bandwidth, where ``|X_j|`` is flat. Half-power points are
+    roots of ``|X_j|^2 - peak^2 / 2`` (Illinois method). Natural frequencies of undamped modes
+    are poles: they are reported with ``amplitude = inf`` for each DOF whose residue
+    ``phi_j (phi^T F)`` is non-zero, and they split the curve into segments searched
+    separately. For an undamped system (``C = 0``) under a load of uniform phase the response
+    is real, and its notches are its zeros, found between sign changes. Every local extremum
+    counts, including broad ones not tied to a mode (e.g. a maximum of ``|X_j|`` between an
+    anti-resonance and the end of the sweep). Features narrower than the augmented grid
+    spacing that leave no trace on its samples can be missed. The cost grows as
+    ``n * n_extrema``: fine for tens of DOF, slow for hundreds.
+    """
+    system = _check_system(system)
+    F = _as_force(force, system.n_dof)
+    w = _as_omega(omega, increasing=True)
+    engine = _DynamicStiffness(system, F)
+    if response is None:
+        response = engine.solve(w)
+    else:
+        response = np.asarray(response, dtype=complex)
+        if response.shape != (w.size, system.n_dof):
+            raise ValueError(
+                f"`response` must have shape ({w.size}, {system.n_dof}); got {response.shape}"
+            )
+    modes = _modes(system, F)
+    ref = _as_reference(reference, modes)
+    return _find_extrema(engine, w, response, modes, ref)
+
+
+def _find_extrema(engine, omega, response, modes, ref):
+    n, F = engine.n, engine.force
+    resonances, antiresonances = [], []
+    if engine.force_norm == 0.0:
+        return (), ()
+    seeds = _seed_frequencies(omega, modes)
+    grid = np.concatenate([omega, seeds])
+    values = np.concatenate([response, engine.solve(seeds)])
+    order = np.argsort(grid, kind="stable")
+    grid, values = grid[order], values[order]
+
+    iref = int(np.argmax(np.abs(F)))
+    rot = np.conj(F[iref]) / abs(F[iref])
+    real = not engine.damped and bool(np.all(np.abs((F * rot).imag) <= 16 * _EPS * abs(F[iref])))
+    lo, hi = omega[0], omega[-1]
+    inside = (modes.omega > lo) & (modes.omega < hi) & modes.undamped
+    with np.errstate(invalid="ignore"):
+        amplitude = np.abs(values)
+    finite_max = float(np.max(amplitude, where=np.isfinite(amplitude), initial=0.0))
+
+    samples = {}
+    minimise = []  # (dof, lo, hi, x0, code, scale)
+    zeros = []  # (dof, lo, hi)
+    for j in range(n):
+        poles = modes.omega[inside & modes.participates[:, j]]
+        resonances.extend(Resonance(j + 1, float(p), float(p / ref), math.inf) for p in poles)
+        ok = np.isfinite(values[:, j])
+        g, x, a = grid[ok], values[ok, j], amplitude[ok, j]
+        if g.size < 3 or a.max() <= NOISE_RTOL * finite_max:
+            continue
+        seg = np.searchsorted(poles, g)
+        samples[j] = (g, a, seg)
+        inner = (seg[1:-1] == seg[:-2]) & (seg[1:-1] == seg[2:])
+        left, mid, right = a[:-2], a[1:-1], a[2:]
+        for i in np.flatnonzero(inner & (mid > left) & (mid >= right)) + 1:
+            minimise.append((j, g[i - 1], g[i + 1], g[i], _PEAK, 0.0))
+        minima = np.flatnonzero(inner & (mid < left) & (mid <= right)) + 1
+        if not real:
+            minimise.extend((j, g[i - 1], g[i + 1], g[i], _NOTCH, 0.0) for i in minima)
+            continue
+        xr = (x * rot).real
+        s = np.sign(xr)
+        for i in np.flatnonzero((seg[:-1] == seg[1:]) & (s[:-1] * s[1:] < 0)):
+            zeros.append((j, g[i], g[i + 1]))
+        for i in minima:
+            if s[i] == 0:
+                antiresonances.append(Antiresonance(j + 1, float(g[i]), float(g[i] / ref), 0.0))
+            elif s[i - 1] == s[i] == s[i + 1]:  # a dip that may or may not cross zero
+                minimise.append((j, g[i - 1], g[i + 1], g[i], _DIP, s[i]))
+
+    peaks, notches, half_power = [], [], []
+    if minimise:
+        dof, m_lo, m_hi, x0, code, scale = (np.array(c) for c in zip(*minimise))
+        best_x, best_f = _brent_min(_Objective(engine, rot, dof, code, scale), m_lo, m_hi, x0)
+        for p in range(dof.size):
+            j, w_p, f_p = int(dof[p]), float(best_x[p]), float(best_f[p])
+            if code[p] == _PEAK:
+                peaks.append((j, w_p, f_p**-0.5))
+            elif code[p] == _NOTCH or f_p >= 0:  # notch, or a dip that stays on one side
+                notches.append((j, w_p))
+            else:  # the dip crosses zero twice
+                zeros.extend([(j, float(m_lo[p]), w_p), (j, w_p, float(m_hi[p]))])
+    for p, (j, w_p, f_p) in enumerate(peaks):
+        g, a, seg = samples[j]
+        for side in (-1, 1):
+            bracket = _half_power_bracket(g, a, seg, w_p, f_p, side)
+            if bracket is not None:
+                half_power.append((p, side, j, bracket[0], bracket[1], f_p / math.sqrt(2.0)))
+
+    roots = [(j, z_lo, z_hi, _ZERO, 0.0) for j, z_lo, z_hi in zeros]
+    roots += [(j, h_lo, h_hi, _LEVEL, level) for _, _, j, h_lo, h_hi, level in half_power]
+    edges = {}
+    if roots:
+        dof, r_lo, r_hi, code, scale = (np.array(c) for c in zip(*roots))
+        found = _illinois(_Objective(engine, rot, dof, code, scale), r_lo, r_hi)
+        notches.extend((j, float(w_z)) for (j, _, _), w_z in zip(zeros, found[: len(zeros)]))
+        for (p, side, *_), w_h in zip(half_power, found[len(zeros) :]):
+            edges[p, side] = float(w_h)
+
+    for p, (j, w_p, f_p) in enumerate(peaks):
+        bandwidth = q = None
+        if (p, -1) in edges and (p, 1) in edges:
+            bandwidth = edges[p, 1] - edges[p, -1]
+            q = w_p / bandwidth if bandwidth > 0 else None
+        resonances.append(Resonance(j + 1, w_p, w_p / ref, f_p, bandwidth, q))
+    if notches:
+        dof = np.array([j for j, _ in notches])
+        where = np.array([w_n for _, w_n in notches])
+        depth = np.abs(engine.entries(where, dof))
+        for j, w_n, amp in zip(dof, where, depth):
+            antiresonances.append(
+                Antiresonance(int(j) + 1, float(w_n), float(w_n / ref), float(amp))
+            )
+    resonances.sort(key=lambda r: (r.dof, r.omega))
+    antiresonances.sort(key=lambda r: (r.dof, r.omega))
+    return tuple(resonances), tuple(antiresonances)
+
+
+def sweep(system: LinearSystem, force, omega, reference: float | None = None) -> FrequencySweep:
+    """Frequency response over ``omega`` with every resonance and anti-resonance.
+
+    Parameters
+    ----------
+    system : LinearSystem
+        The system, ``n`` DOF.
+    force : array_like, shape (n,), real or complex, or HarmonicForce
+        Force phasor ``F`` [N].
+    omega : array_like, shape (k,)
+        Strictly increasing angular frequencies [rad/s], at least 3, all >= 0 (build them as
+        ``reference * ratio_grid(...)``).
+    reference : float, optional
+        Reference angular frequency [rad/s] of ``ratio``; default the lowest non-zero
+        undamped natural frequency.
+
+    Returns
+    -------
+    FrequencySweep
+        ``response`` of shape (k, n) [m], peaks and notches from :func:`find_resonances`.
+    """
+    system = _check_system(system)
+    F = _as_force(force, system.n_dof)
+    w = _as_omega(omega, increasing=True)
+    modes = _modes(system, F)
+    ref = _as_reference(reference, modes)
+    engine = _DynamicStiffness(system, F)
+    response = engine.solve(w)
+    resonances, antiresonances = _find_extrema(engine, w, response, modes, ref)
+    return FrequencySweep(
+        omega=w,
+        ratio=w / ref,
+        reference=ref,
+        response=response,
+        resonances=resonances,
+        antiresonances=antiresonances,
+    )

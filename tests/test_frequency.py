@@ -1,0 +1,425 @@
+"""Tests of springmass.frequency: steady-state response, resonances and anti-resonances."""
+
+from __future__ import annotations
+
+import ast
+import dataclasses
+import math
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import springmass.frequency as frequency
+from springmass.frequency import (
+    FrequencySweep,
+    Resonance,
+    find_resonances,
+    frequency_response,
+    ratio_grid,
+    sweep,
+)
+from springmass.modal import modal_analysis
+from springmass.system import HarmonicForce, LinearSystem, chain_matrix
+
+# The 2-DOF system of the paper.
+M2 = np.diag([2.0, 3.0])
+K2 = np.array([[2.0, -1.0], [-1.0, 1.0]])
+C2 = np.array([[0.003, -0.001], [-0.001, 0.001]])
+F2 = np.array([2.0, 1.0])
+
+
+def dense_response(system: LinearSystem, force, omega) -> np.ndarray:
+    """Reference: one dense ``np.linalg.solve`` per frequency, shape (k, n)."""
+    return np.array(
+        [np.linalg.solve(system.K - w * w * system.M + 1j * w * system.C, force) for w in omega]
+    )
+
+
+def assert_entries_close(x, reference, rtol, floor=1e-8):
+    """Relative agreement per entry, for entries above ``floor`` times the row's largest."""
+    big = np.abs(reference) > floor * np.max(np.abs(reference), axis=1, keepdims=True)
+    np.testing.assert_allclose(x[big], reference[big], rtol=rtol, atol=0)
+
+
+def single(zeta: float, m: float = 2.0, k: float = 50.0) -> LinearSystem:
+    return LinearSystem.single(m, 2.0 * zeta * math.sqrt(k * m), k)
+
+
+def wrap_degrees(deg):
+    deg = np.asarray(deg, dtype=float)
+    return np.where(deg <= -180.0, deg + 360.0, deg)
+
+
+# --------------------------------------------------------------------------------------------
+# single DOF: exact magnification factor and phase
+
+
+@pytest.mark.parametrize("zeta", [0.0, 1e-3, 0.01, 0.1, 0.5, 1.0, 2.0])
+def test_single_dof_magnification_and_phase(zeta):
+    m, k, f = 2.0, 50.0, 3.0
+    r = np.array([0.01, 0.1, 0.5, 0.9, 0.99, 1.0, 1.01, 1.5, 3.0, 10.0])
+    if zeta == 0.0:
+        r = r[r != 1.0]  # singular there; tested separately
+    omega = r * math.sqrt(k / m)
+    sw = sweep(single(zeta, m, k), [f], omega)
+    expected_amp = 1.0 / np.sqrt((1.0 - r**2) ** 2 + (2.0 * zeta * r) ** 2)
+    expected_phase = wrap_degrees(-np.degrees(np.arctan2(2.0 * zeta * r, 1.0 - r**2)))
+    np.testing.assert_allclose(sw.amplitude[:, 0] * k / f, expected_amp, rtol=1e-12, atol=0)
+    np.testing.assert_allclose(sw.phase[:, 0], expected_phase, rtol=1e-12, atol=1e-12)
+
+
+def test_phase_range_and_quadrants():
+    m, k = 1.0, 4.0
+    omega = np.array([0.5, 2.0, 5.0])
+    damped = sweep(single(0.05, m, k), [1.0], omega)
+    np.testing.assert_allclose(damped.phase[1, 0], -90.0, rtol=1e-12)  # at omega_n
+    assert -180.0 < damped.phase[2, 0] < -90.0 < damped.phase[0, 0] < 0.0
+    undamped = sweep(single(0.0, m, k), [1.0], omega)  # exactly out of phase above omega_n
+    np.testing.assert_array_equal(undamped.phase[[0, 2], 0], [0.0, 180.0])
+    x = np.array([[-1.0 - 0.0j, -1.0 + 0.0j, 1j, -1j]])
+    np.testing.assert_array_equal(frequency._phase_degrees(x), [[180.0, 180.0, 90.0, -90.0]])
+
+
+def test_complex_phasor_and_harmonic_force_convention():
+    """``x(t) = Re(X exp(i omega t))`` solves ``M x'' + C x' + K x = a cos(omega t + phase)``."""
+    system = LinearSystem(M2, C2, K2)
+    load = HarmonicForce([1.5, -0.5], omega=0.8, phase=0.6)
+    X = frequency_response(system, load, [load.omega])[0]
+    np.testing.assert_allclose(
+        X, frequency_response(system, load.amplitude * np.exp(0.6j), [0.8])[0], rtol=1e-15
+    )
+    t = np.linspace(0.0, 10.0, 7)
+    e = np.exp(1j * load.omega * t)[:, None]
+    x, v, a = (X * e).real, (1j * load.omega * X * e).real, (-(load.omega**2) * X * e).real
+    residual = a @ system.M + v @ system.C + x @ system.K - load(t)
+    np.testing.assert_allclose(residual, 0.0, atol=1e-12)
+
+
+# --------------------------------------------------------------------------------------------
+# the paper's 2-DOF system
+
+
+def test_two_dof_response_equals_dense_solve():
+    system = LinearSystem(M2, C2, K2)
+    wn = modal_analysis(system).natural_frequencies
+    omega = np.concatenate(
+        [np.linspace(0.0, 2.0, 801), wn, wn * (1 + 1e-4), wn * (1 - 1e-4), [2**-0.5, 2**0.5]]
+    )
+    X = frequency_response(system, F2, omega)
+    assert X.shape == (omega.size, 2) and X.dtype == complex
+    np.testing.assert_allclose(X, dense_response(system, F2, omega), rtol=1e-12, atol=0)
+
+
+def test_two_dof_resonances_near_natural_frequencies_and_exact():
+    system = LinearSystem(M2, C2, K2)
+    wn = modal_analysis(system).natural_frequencies
+    sw = sweep(system, F2, np.linspace(0.05, 2.0, 200))
+    for dof in (1, 2):
+        peaks = [r for r in sw.resonances if r.dof == dof]
+        for w in wn:  # one peak per mode and DOF, next to the undamped natural frequency
+            (peak,) = [r for r in peaks if abs(r.omega - w) < 1e-3 * w]
+            np.testing.assert_allclose(peak.omega, w, rtol=1e-4)
+            np.testing.assert_allclose(peak.ratio, peak.omega / wn[0], rtol=1e-15)
+            # brute force: the maximum over a very fine grid around the peak
+            fine = np.linspace(peak.omega * (1 - 5e-3), peak.omega * (1 + 5e-3), 200_001)
+            brute = np.max(np.abs(frequency_response(system, F2, fine)[:, dof - 1]))
+            np.testing.assert_allclose(peak.amplitude, brute, rtol=1e-6)
+            assert peak.amplitude >= brute * (1 - 1e-14)
+            assert peak.bandwidth is not None and peak.q == peak.omega / peak.bandwidth
+    # DOF 2 also has a broad maximum above its anti-resonance sqrt(2) (see the undamped test).
+    extra = [r for r in sw.resonances if r.dof == 2 and r.omega > 1.5]
+    assert len(extra) == 1 and extra[0].bandwidth is None  # |X| never halves before omega=2
+    assert len(sw.resonances) == 5
+
+
+def test_two_dof_undamped_inf_at_natural_frequencies_and_exact_antiresonances():
+    system = LinearSystem(M2, np.zeros((2, 2)), K2)
+    wn = modal_analysis(system).natural_frequencies
+    omega = np.sort(np.concatenate([np.linspace(0.05, 2.0, 60), wn]))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        X = frequency_response(system, F2, wn)
+        sw = sweep(system, F2, omega)
+    assert np.all(np.isinf(X.real)) and np.all(X.imag == 0)
+    assert np.all(np.isinf(sw.amplitude[np.isin(omega, wn)]))
+    for dof in (1, 2):
+        poles = [r for r in sw.resonances if r.dof == dof and math.isinf(r.amplitude)]
+        np.testing.assert_array_equal([r.omega for r in poles], wn)
+        assert all(r.bandwidth is None and r.q is None for r in poles)
+    # X = adj(A) F / det(A) with A = K - w^2 M = [[2 - 2w^2, -1], [-1, 1 - 3w^2]]:
+    #   adj(A) = [[1 - 3w^2, 1], [1, 2 - 2w^2]], F = [2, 1]
+    #   X_1 ~ 2 (1 - 3w^2) + 1 = 3 - 6w^2          -> zero at w^2 = 1/2
+    #   X_2 ~ 2 + (2 - 2w^2) = 4 - 2w^2            -> zero at w^2 = 2
+    #   det = 6w^4 - 8w^2 + 1, so |X_2| = (2u - 4) / (6u^2 - 8u + 1) for u = w^2 > 2, whose
+    #   maximum (d/du = 0: u^2 - 4u + 5/2 = 0) is at u = 2 + sqrt(3/2).
+    notches = {r.dof: r for r in sw.antiresonances if r.amplitude < 1e-12}
+    np.testing.assert_allclose(notches[1].omega, math.sqrt(0.5), rtol=1e-14)
+    np.testing.assert_allclose(notches[2].omega, math.sqrt(2.0), rtol=1e-14)
+    (broad,) = [r for r in sw.resonances if r.dof == 2 and math.isfinite(r.amplitude)]
+    np.testing.assert_allclose(broad.omega, math.sqrt(2 + math.sqrt(1.5)), rtol=1e-7)
+    u = broad.omega**2
+    np.testing.assert_allclose(broad.amplitude, (2 * u - 4) / (6 * u * u - 8 * u + 1), rtol=1e-13)
+
+
+def test_two_dof_damped_notch_refined_near_undamped_antiresonance():
+    system = LinearSystem(M2, C2, K2)
+    omega = np.linspace(0.05, 2.0, 50)
+    sw = sweep(system, F2, omega)
+    (notch,) = [a for a in sw.antiresonances if a.dof == 1]
+    np.testing.assert_allclose(notch.omega, math.sqrt(0.5), rtol=1e-3)
+    fine = np.linspace(notch.omega * 0.999, notch.omega * 1.001, 20_001)
+    brute = np.min(np.abs(frequency_response(system, F2, fine)[:, 0]))
+    np.testing.assert_allclose(notch.amplitude, brute, rtol=1e-6)
+    assert notch.amplitude < 0.05 * np.min(sw.amplitude[:, 0])
+
+
+def test_non_participating_dof_has_no_pole():
+    """3 equal masses between walls, load on mass 1: mode 2 = [1, 0, -1] misses mass 2."""
+    system = LinearSystem.chain([1.0, 1.0, 1.0], [1.0, 1.0, 1.0, 1.0])
+    wn = modal_analysis(system).natural_frequencies
+    omega = np.sort(np.concatenate([np.linspace(0.1, 2.5, 50), wn]))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        sw = sweep(system, [1.0, 0.0, 0.0], omega)
+    poles = {d: [r.omega for r in sw.resonances if r.dof == d] for d in (1, 2, 3)}
+    np.testing.assert_array_equal(poles[1], wn)
+    np.testing.assert_array_equal(poles[2], wn[[0, 2]])
+    np.testing.assert_array_equal(poles[3], wn)
+    zeros = [a.omega for a in sw.antiresonances if a.dof == 1]  # mass 2 clamped: 1 and sqrt(3)
+    np.testing.assert_allclose(zeros, [1.0, math.sqrt(3.0)], rtol=1e-14)
+
+
+# --------------------------------------------------------------------------------------------
+# chains: the tridiagonal and banded solvers against dense LU
+
+
+def damped_chain(n: int, rng=None) -> LinearSystem:
+    """Chain between two walls, dashpots in the springs and to the ground.
+
+    The ground dashpots keep the low modes damped: with springs-only dashpots (proportional
+    damping) the low modes of a long chain have zeta ~ 1e-5 and any double-precision solve,
+    dense or banded, is ill-conditioned to ~1e-7 there.
+    """
+    if rng is None:
+        masses, springs = np.ones(n), np.full(n + 1, 1e4)
+    else:
+        masses, springs = rng.uniform(0.5, 2.0, n), rng.uniform(0.5e4, 2e4, n + 1)
+    C = chain_matrix(np.full(n + 1, 0.1), n) + 0.1 * np.eye(n)
+    return LinearSystem(np.diag(masses), C, chain_matrix(springs, n))
+
+
+@pytest.mark.parametrize("batched", [True, False])
+def test_ten_mass_chain_equals_dense(batched, monkeypatch):
+    monkeypatch.setattr(frequency, "_batched_thomas_is_cheaper", lambda n, k: batched)
+    rng = np.random.default_rng(42)
+    system = damped_chain(10, rng)
+    force = rng.normal(size=10) + 1j * rng.normal(size=10)
+    wn = modal_analysis(system).natural_frequencies
+    omega = np.concatenate([np.linspace(0.0, 300.0, 301), wn, wn * (1 + 1e-3)])
+    assert frequency._DynamicStiffness(system, force).kind == "tridiagonal"
+    X = frequency_response(system, force, omega)
+    assert_entries_close(X, dense_response(system, force, omega), rtol=1e-9)
+
+
+def test_thousand_mass_chain_equals_dense_including_resonances():
+    n = 1000
+    system = damped_chain(n)
+    force = np.zeros(n)
+    force[0] = 1.0
+    # exact natural frequencies of the uniform fixed-fixed chain (m = 1, k = 1e4)
+    wn = 200.0 * np.sin(np.array([1, 2, 3, 500, 1000]) * np.pi / (2 * (n + 1)))
+    omega = np.concatenate([[0.0, 150.0, 250.0], wn[[0, 1, 3, 4]]])
+    X = frequency_response(system, force, omega)
+    assert_entries_close(X, dense_response(system, force, omega), rtol=1e-9)
+
+
+@pytest.mark.parametrize("batched", [True, False])
+def test_tridiagonal_zero_leading_pivot_needs_pivoting(batched, monkeypatch):
+    """At omega = 2 the first pivot 2 - 4 * 0.5 is exactly 0 (the matrix is regular): plain
+    Thomas elimination would divide by zero."""
+    monkeypatch.setattr(frequency, "_batched_thomas_is_cheaper", lambda n, k: batched)
+    system = LinearSystem(
+        np.diag([0.5, 1.0, 1.0]), np.zeros((3, 3)), [[2, -1, 0], [-1, 3, -1], [0, -1, 1]]
+    )
+    force = np.array([1.0, 2.0, -1.0])
+    X = frequency_response(system, force, [2.0, 2.0])
+    np.testing.assert_allclose(X, dense_response(system, force, [2.0, 2.0]), rtol=1e-14)
+
+
+@pytest.mark.parametrize(("n", "kind"), [(5, "dense"), (80, "banded"), (12, "diagonal")])
+def test_other_structures_equal_dense(n, kind):
+    rng = np.random.default_rng(n)
+    if kind == "diagonal":
+        M, C, K = (np.diag(rng.uniform(1, 2, n)) for _ in range(3))
+    else:
+        p = n if kind == "dense" else 2  # pentadiagonal
+        band = np.abs(np.subtract.outer(np.arange(n), np.arange(n))) <= p
+        A = rng.normal(size=(n, n)) * band
+        K = A @ A.T * band + n * np.eye(n)  # symmetric, diagonally dominant, banded
+        M = np.eye(n) + 0.1 * np.diag(rng.uniform(size=n))
+        C = 0.01 * K
+    system = LinearSystem(M, C, K)
+    assert frequency._DynamicStiffness(system, np.ones(n)).kind == kind
+    omega = np.linspace(0.0, 3.0 * math.sqrt(np.max(np.diag(K))), 97)
+    X = frequency_response(system, np.ones(n), omega)
+    assert_entries_close(X, dense_response(system, np.ones(n), omega), rtol=1e-9)
+
+
+def test_singular_frequencies_are_inf_without_warnings():
+    free = LinearSystem(np.eye(2), np.zeros((2, 2)), [[1.0, -1.0], [-1.0, 1.0]])  # rigid mode
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        X = frequency_response(free, [1.0, 0.0], [0.0, math.sqrt(2.0), 0.5])
+        X1 = frequency_response(single(0.0), [1.0], [5.0])  # omega_n = sqrt(50 / 2)
+    assert np.all(np.isinf(X[:2])) and np.all(np.isfinite(X[2]))
+    assert np.isinf(X1[0, 0]) and X1[0, 0].imag == 0
+    assert np.all(frequency_response(free, [0.0, 0.0], [0.0, 1.0]) == 0)
+
+
+# --------------------------------------------------------------------------------------------
+# peaks: half-power bandwidth, coarse grids, tuned mass damper
+
+
+@pytest.mark.parametrize("zeta", [1e-3, 1e-2, 0.05])
+def test_single_dof_half_power_bandwidth_and_q(zeta):
+    m, k = 2.0, 50.0
+    wn = math.sqrt(k / m)
+    sw = sweep(single(zeta, m, k), [1.0], wn * np.linspace(0.5, 1.5, 101))
+    (peak,) = sw.resonances
+    # |H|^2 = 1 / ((1 - u)^2 + 4 zeta^2 u), u = r^2, peaks at u = 1 - 2 zeta^2 with
+    # |H|^2 = 1 / (4 zeta^2 (1 - zeta^2)); half power: (1 - u)^2 + 4 zeta^2 u
+    # = 8 zeta^2 (1 - zeta^2)  =>  u = 1 - 2 zeta^2 +/- 2 zeta sqrt(1 - zeta^2).
+    s = 2 * zeta * math.sqrt(1 - zeta**2)
+    bandwidth = wn * (math.sqrt(1 - 2 * zeta**2 + s) - math.sqrt(1 - 2 * zeta**2 - s))
+    omega_peak = wn * math.sqrt(1 - 2 * zeta**2)
+    # |X| is flat at the peak: its frequency is only defined to ~sqrt(eps) * bandwidth
+    np.testing.assert_allclose(peak.omega, omega_peak, rtol=1e-8)
+    np.testing.assert_allclose(peak.bandwidth, bandwidth, rtol=1e-9)
+    np.testing.assert_allclose(peak.q, omega_peak / bandwidth, rtol=1e-8)
+    np.testing.assert_allclose(peak.q, 1 / (2 * zeta), rtol=3 * zeta**2)  # Q = 1/(2 zeta) + O(zeta)
+    np.testing.assert_allclose(peak.amplitude * k, 1 / s, rtol=1e-12)
+
+
+def test_coarse_grid_resolves_light_damping():
+    zeta, m, k, f = 1e-3, 2.0, 50.0, 3.0
+    wn = math.sqrt(k / m)
+    omega = wn * ratio_grid(0.5, 1.5, 40)
+    sw = sweep(single(zeta, m, k), [f], omega)
+    (peak,) = sw.resonances
+    exact = f / k / (2 * zeta * math.sqrt(1 - zeta**2))
+    assert np.max(sw.amplitude) < 0.1 * exact  # the grid itself misses the peak
+    np.testing.assert_allclose(peak.amplitude, exact, rtol=1e-9)  # asked: 1e-3
+    assert sw.antiresonances == ()
+
+
+def test_tuned_mass_damper_equal_peaks():
+    """Den Hartog: mu = 0.05, f = 1/(1 + mu), zeta = sqrt(3 mu / (8 (1 + mu)^3))."""
+    mu, m1, k1 = 0.05, 1.0, 1.0
+    tuning, zeta = 1 / (1 + mu), math.sqrt(3 * mu / (8 * (1 + mu) ** 3))
+    m2 = mu * m1
+    omega_a = tuning * math.sqrt(k1 / m1)
+    system = LinearSystem.chain([m1, m2], [k1, m2 * omega_a**2], [0.0, 2 * zeta * m2 * omega_a])
+    sw = sweep(system, [1.0, 0.0], np.linspace(0.5, 1.5, 60), reference=math.sqrt(k1 / m1))
+    low, high = (r for r in sw.resonances if r.dof == 1)
+    assert low.omega < 1.0 < high.omega
+    np.testing.assert_allclose(low.amplitude, high.amplitude, rtol=0.01)  # equal within 1 %
+    fixed_point_height = math.sqrt(1 + 2 / mu)  # |X1| k1 / F at Den Hartog's fixed points
+    np.testing.assert_allclose([low.amplitude, high.amplitude], fixed_point_height, rtol=0.02)
+    (notch,) = [a for a in sw.antiresonances if a.dof == 1]
+    assert low.omega < notch.omega < high.omega and notch.amplitude < low.amplitude
+
+
+def test_find_resonances_matches_sweep_and_reuses_response():
+    system = LinearSystem(M2, C2, K2)
+    omega = np.linspace(0.05, 2.0, 150)
+    sw = sweep(system, F2, omega)
+    res, anti = find_resonances(system, F2, omega, response=sw.response)
+    assert res == sw.resonances and anti == sw.antiresonances
+    assert all(isinstance(r, Resonance) for r in res)
+    assert all(omega[0] < r.omega < omega[-1] for r in res + anti)  # never the end points
+
+
+# --------------------------------------------------------------------------------------------
+# result objects, grids and validation
+
+
+def test_frequency_sweep_is_frozen_and_documented_shapes():
+    omega = np.linspace(0.1, 2.0, 30)
+    sw = sweep(LinearSystem(M2, C2, K2), F2, omega, reference=0.5)
+    assert isinstance(sw, FrequencySweep) and sw.reference == 0.5 and sw.n_dof == 2
+    np.testing.assert_allclose(sw.ratio, omega / 0.5, rtol=1e-15)
+    assert sw.amplitude.shape == sw.phase.shape == sw.response.shape == (30, 2)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        sw.reference = 1.0
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        sw.resonances[0].omega = 1.0
+    with pytest.raises(ValueError, match="read-only"):
+        sw.response[0, 0] = 0.0
+
+
+def test_ratio_grid():
+    np.testing.assert_allclose(ratio_grid(0.0, 2.0, 5), [0, 0.5, 1, 1.5, 2], rtol=0, atol=1e-15)
+    np.testing.assert_allclose(ratio_grid(0.1, 10.0, 3, "log"), [0.1, 1, 10], rtol=1e-14)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        ({"start": 0.0, "stop": 1.0, "points": 10, "spacing": "log"}, "`start` must be > 0"),
+        ({"start": -1.0, "stop": 1.0, "points": 10}, "`start` must be finite and >= 0"),
+        ({"start": 1.0, "stop": 1.0, "points": 10}, "`stop` must be finite and greater"),
+        ({"start": 0.0, "stop": 1.0, "points": 1}, "`points` must be an integer >= 2"),
+        ({"start": 0.0, "stop": 1.0, "points": 2.5}, "`points` must be an integer"),
+        ({"start": 0.0, "stop": 1.0, "points": 9, "spacing": "geom"}, "`spacing` must be"),
+    ],
+)
+def test_ratio_grid_rejects(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        ratio_grid(**kwargs)
+
+
+@pytest.mark.parametrize(
+    ("force", "omega", "match"),
+    [
+        ([1.0, 2.0, 3.0], [1.0], r"`force` must have shape \(2,\)"),
+        ([1.0, np.nan], [1.0], "`force` must contain only finite"),
+        (["a", "b"], [1.0], "`force` must be an array of numbers"),
+        ([1.0, 0.0], [1.0, -1.0], "`omega` must contain only finite values >= 0"),
+        ([1.0, 0.0], [1.0, np.inf], "`omega` must contain only finite values >= 0"),
+        ([1.0, 0.0], [[1.0, 2.0]], "`omega` must be a non-empty vector"),
+        ([1.0, 0.0], [], "`omega` must be a non-empty vector"),
+    ],
+)
+def test_frequency_response_rejects(force, omega, match):
+    with pytest.raises(ValueError, match=match):
+        frequency_response(LinearSystem(M2, C2, K2), force, omega)
+
+
+def test_sweep_and_find_resonances_reject():
+    system = LinearSystem(M2, C2, K2)
+    with pytest.raises(TypeError, match="`system` must be a LinearSystem"):
+        frequency_response((M2, C2, K2), F2, [1.0])
+    with pytest.raises(ValueError, match="`omega` must be strictly increasing"):
+        sweep(system, F2, [1.0, 0.5, 2.0])
+    with pytest.raises(ValueError, match="`omega` must have at least 3 points"):
+        sweep(system, F2, [1.0, 2.0])
+    with pytest.raises(ValueError, match="`reference` must be finite and > 0"):
+        sweep(system, F2, [0.5, 1.0, 2.0], reference=0.0)
+    with pytest.raises(ValueError, match=r"`response` must have shape \(3, 2\)"):
+        find_resonances(system, F2, [0.5, 1.0, 2.0], response=np.zeros((3, 3)))
+    rigid = LinearSystem(np.eye(1), np.eye(1), np.zeros((1, 1)))
+    with pytest.raises(ValueError, match="`reference` must be given"):
+        sweep(rigid, [1.0], [0.5, 1.0, 2.0])
+
+
+def test_core_imports_only_numpy_and_scipy():
+    tree = ast.parse(Path(frequency.__file__).read_text())
+    modules = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            modules.update(alias.name.split(".")[0] for alias in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.level == 0:
+            modules.add(node.module.split(".")[0])
+    assert modules <= {"__future__", "dataclasses", "math", "operator", "numpy", "scipy"}

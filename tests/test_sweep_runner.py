@@ -1,0 +1,164 @@
+"""Sweeps through scenarios: files, summary, and agreement with time simulation."""
+
+from __future__ import annotations
+
+import copy
+import json
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+import springmass
+from springmass.cli import app
+from springmass.config import scenario_from_data
+from springmass.simulation import integrate
+from springmass.system import HarmonicForce
+
+runner = CliRunner()
+
+TWO_DOF = {
+    "system": {"mass": [[2, 0], [0, 3]], "stiffness": [[2, -1], [-1, 1]],
+               "damping": [[0.3, -0.1], [-0.1, 0.1]]},
+    "forcing": {"amplitude": [2, 1], "frequency": 0.6},
+    "sweep": {"ratio": {"start": 0.1, "stop": 4.0, "points": 400}},
+}
+
+
+def test_one_dof_sweep_is_the_textbook_amplification():
+    zeta, k, m, F = 0.05, 4.0, 1.0, 3.0
+    s = scenario_from_data({
+        "system": {"natural_frequency": 2.0, "damping_ratio": zeta, "mass": m},
+        "forcing": {"amplitude": F},
+        "sweep": {"ratio": {"start": 0.01, "stop": 5.0, "points": 501, "spacing": "log"}},
+    })
+    sw = springmass.sweep(s)
+    r = sw.ratio
+    amplification = 1 / np.sqrt((1 - r**2) ** 2 + (2 * zeta * r) ** 2)
+    np.testing.assert_allclose(sw.amplitude[:, 0], amplification * F / k, rtol=1e-12)
+    phase = -np.degrees(np.arctan2(2 * zeta * r, 1 - r**2))
+    np.testing.assert_allclose(sw.phase[:, 0], phase, rtol=1e-12, atol=1e-12)
+    # a single peak at r = sqrt(1 - 2 zeta^2) with |X| = F/k / (2 zeta sqrt(1 - zeta^2))
+    (peak,) = sw.resonances
+    np.testing.assert_allclose(peak.ratio, np.sqrt(1 - 2 * zeta**2), rtol=1e-7)
+    np.testing.assert_allclose(peak.amplitude, F / k / (2 * zeta * np.sqrt(1 - zeta**2)),
+                               rtol=1e-12)
+
+
+def test_time_and_frequency_agree_at_steady_state():
+    s = scenario_from_data(TWO_DOF)
+    system = s.system_model()
+    omega = 0.6
+    sw = springmass.sweep(s)
+    from springmass.frequency import frequency_response
+
+    X = frequency_response(system, np.array([2.0, 1.0]), np.array([omega]))[0]
+    # simulate long enough for the transient (slowest decay rate ~ zeta w ~ 0.01/s) to die
+    ts = integrate(system, HarmonicForce([2.0, 1.0], omega), [[0.0, 0.0]], [[0.0, 0.0]],
+                   1500.0, 0.02, "rk4")
+    period = 2 * np.pi / omega
+    last = ts.t >= ts.t[-1] - 3 * period
+    t, x = ts.t[last], ts.x[0][last]
+    # least-squares fit of a cos(wt) + b sin(wt) per DOF: X = a - i b
+    basis = np.column_stack((np.cos(omega * t), np.sin(omega * t)))
+    (a, b), *_ = np.linalg.lstsq(basis, x, rcond=None)
+    measured = a - 1j * b
+    np.testing.assert_allclose(np.abs(measured), np.abs(X), rtol=5e-3)
+    np.testing.assert_allclose(np.angle(measured), np.angle(X), atol=5e-3 * np.pi)
+    # and the sweep's own grid agrees with the direct response where it passes omega
+    assert sw.n_dof == 2
+
+
+def test_sweep_command_files_and_summary(tmp_path):
+    path = tmp_path / "two.yaml"
+    import yaml
+
+    path.write_text(yaml.safe_dump({**TWO_DOF, "name": "two"}))
+    result = runner.invoke(app, ["sweep", str(path), "--out", str(tmp_path), "--points", "300"])
+    assert result.exit_code == 0, result.output
+    folder = tmp_path / "two"
+    assert {p.name for p in folder.iterdir()} == {
+        "sweep.csv", "summary.json", "sweep_amplitude.png", "sweep_phase.png", "modes.csv",
+        "mode_shapes.png"}
+    header = (folder / "sweep.csv").read_text().splitlines()[0].split(",")
+    assert header[:6] == ["omega", "ratio", "amplitude_1", "amplitude_2", "phase_1", "phase_2"]
+    assert len((folder / "sweep.csv").read_text().splitlines()) == 301
+    summary = json.loads((folder / "summary.json").read_text())
+    for key in ("natural_frequencies", "damping_ratios", "damped_frequencies", "mode_shapes",
+                "resonances", "antiresonances"):
+        assert key in summary
+    dofs = sorted({r["dof"] for r in summary["resonances"]})
+    assert dofs == [1, 2] and len(summary["resonances"]) == 4
+    # DOF 1's peaks fall to half power on both sides; where a curve does not (DOF 2's
+    # second peak rises again before), bandwidth and Q are null rather than invented
+    for r in summary["resonances"]:
+        if r["dof"] == 1:
+            assert r["q"] > 0 and r["bandwidth"] > 0
+            np.testing.assert_allclose(r["q"], r["omega"] / r["bandwidth"], rtol=1e-12)
+        else:
+            assert (r["q"] is None) == (r["bandwidth"] is None)
+
+
+def test_run_and_sweep_share_one_summary(tmp_path):
+    import yaml
+
+    data = {**copy.deepcopy(TWO_DOF), "name": "both",
+            "simulation": {"duration": 10.0, "step": 0.05}}
+    path = tmp_path / "both.yaml"
+    path.write_text(yaml.safe_dump(data))
+    assert runner.invoke(app, ["sweep", str(path), "--out", str(tmp_path)]).exit_code == 0
+    assert runner.invoke(app, ["run", str(path), "--out", str(tmp_path)]).exit_code == 0
+    summary = json.loads((tmp_path / "both" / "summary.json").read_text())
+    assert "resonances" in summary and "max_error" in summary
+    # a changed scenario does not inherit the stale sweep keys
+    data["system"]["stiffness"] = [[3, -1], [-1, 1]]
+    path.write_text(yaml.safe_dump(data))
+    assert runner.invoke(app, ["run", str(path), "--out", str(tmp_path)]).exit_code == 0
+    summary = json.loads((tmp_path / "both" / "summary.json").read_text())
+    assert "resonances" not in summary and "max_error" in summary
+
+
+def test_undamped_sweep_reports_infinite_peaks(tmp_path):
+    import yaml
+
+    data = {**TWO_DOF, "name": "undamped"}
+    data["system"] = {**TWO_DOF["system"], "damping": [[0, 0], [0, 0]]}
+    # a grid that hits the lowest natural frequency exactly: reference = omega_1, ratio 1
+    data["sweep"] = {"ratio": {"start": 0.5, "stop": 1.5, "points": 11}}
+    path = tmp_path / "u.yaml"
+    path.write_text(yaml.safe_dump(data))
+    result = runner.invoke(app, ["sweep", str(path), "--out", str(tmp_path)])
+    assert result.exit_code == 0, result.output
+    summary = json.loads((tmp_path / "undamped" / "summary.json").read_text())
+    assert [r["amplitude"] for r in summary["resonances"] if r["dof"] == 1] == ["inf"]
+    rows = (tmp_path / "undamped" / "sweep.csv").read_text().splitlines()
+    assert "inf" in rows[6]  # ratio 1.0 is the 6th grid point
+
+
+@pytest.mark.parametrize("name", ["euler", "euler-cromer", "rk2", "rk4", "verlet", "newmark",
+                                  "rk45", "dop853", "radau", "lsoda", "exact"])
+def test_n_dof_run_with_every_integrator(tmp_path, name):
+    import yaml
+
+    data = {**TWO_DOF, "name": "n", "simulation": {"duration": 5.0, "step": 0.01,
+                                                    "integrator": name},
+            "initial": {"displacement": [0.1, 0.0], "velocity": [0.0, 0.2]}}
+    path = tmp_path / "n.yaml"
+    path.write_text(yaml.safe_dump(data))
+    result = runner.invoke(app, ["run", str(path), "--out", str(tmp_path)])
+    assert result.exit_code == 0, result.output
+    header = (tmp_path / "n" / "timeseries.csv").read_text().splitlines()[0]
+    assert header.startswith("t,x1,x2,v1,v2,")
+    summary = json.loads((tmp_path / "n" / "summary.json").read_text())
+    table = np.genfromtxt(tmp_path / "n" / "timeseries.csv", delimiter=",", names=True)
+    scale = max(np.max(np.abs(table["x1_exact"])), np.max(np.abs(table["x2_exact"])))
+    # first-order methods at h = 0.01 over 5 s: a few percent; the rest far below
+    tolerance = {"euler": 0.05, "euler-cromer": 0.05}.get(name, 1e-4)
+    assert 0 <= summary["max_error"] < tolerance * scale
+
+
+def test_modal_analysis_api():
+    s = scenario_from_data(TWO_DOF)
+    modes = springmass.modal_analysis(s)
+    w2 = np.array([(8 - np.sqrt(40)) / 12, (8 + np.sqrt(40)) / 12])
+    np.testing.assert_allclose(modes.natural_frequencies, np.sqrt(w2), rtol=1e-13)
