@@ -72,8 +72,15 @@ class TimeSeries:
 
     @property
     def max_error(self) -> float:
-        """Largest absolute displacement error [m] over every time, DOF and initial state."""
-        return float(np.max(np.abs(self.error))) if self.integrator != "exact" else 0.0
+        """Largest absolute displacement error [m] over every time, DOF and initial state.
+
+        ``nan`` states (after an adaptive solver gave up, see :attr:`warnings`) are left out;
+        ``nan`` only when no state was solved at all.
+        """
+        if self.integrator == "exact":
+            return 0.0
+        error = np.abs(self.error)
+        return float(np.nanmax(error)) if np.any(np.isfinite(error)) else float("nan")
 
     @property
     def energy(self) -> np.ndarray:

@@ -104,8 +104,10 @@ def integrate(
     ------
     SimulationDiverged
         When the state of a fixed-step method overflows.
-    AdaptiveFailure
-        When an adaptive solver gives up.
+    Notes
+    -----
+    An adaptive solver that gives up does not raise: the states after the last time it
+    reached are ``nan`` and :attr:`TimeSeries.warnings` says so.
     """
     method = get_method(integrator)
     n = system.n_dof
@@ -128,7 +130,9 @@ def integrate(
     if method.stepping == "exact":
         y, evaluations = exact, 0
     elif method.stepping == "adaptive":
-        y, evaluations = integrate_adaptive(method.scipy_name, system, force, y0, t, rtol, atol)
+        y, evaluations, failures = integrate_adaptive(
+            method.scipy_name, system, force, y0, t, rtol, atol, label=integrator
+        )
     else:
         y = None
         if engine == "map":
@@ -147,6 +151,8 @@ def integrate(
         evaluations = method.evaluations_per_step * n_steps * y0.shape[1]
 
     warnings = [grid_warning] if grid_warning else []
+    if method.stepping == "adaptive":
+        warnings += failures
     omega_max = float(modes.natural_frequencies[-1])
     if method.stepping == "fixed" and omega_max > 0:
         per_period = 2 * np.pi / (omega_max * step)

@@ -8,7 +8,11 @@ from ..system import HarmonicForce, LinearSystem
 
 
 class AdaptiveFailure(RuntimeError):
-    """``solve_ivp`` stopped before the end of the run."""
+    """``solve_ivp`` stopped before the end of the run.
+
+    Not raised by :func:`integrate_adaptive`, which returns what was solved; kept for callers
+    that must treat a partial run as an error.
+    """
 
     def __init__(self, message: str, time_reached: float):
         super().__init__(message)
@@ -23,12 +27,15 @@ def integrate_adaptive(
     t: np.ndarray,
     rtol: float,
     atol: float,
-) -> tuple[np.ndarray, int]:
+    label: str | None = None,
+) -> tuple[np.ndarray, int, list[str]]:
     """Solve from each column of ``y0`` (shape (2n, m)) and sample at ``t`` (shape (k,)).
 
-    Returns the states, shape (2n, k, m), and the number of right-hand-side evaluations.
-    The implicit methods are given the exact Jacobian ``A``, so none are spent on finite
-    differences.
+    Returns the states, shape (2n, k, m), the number of right-hand-side evaluations, and one
+    message per initial state whose solver gave up: its states after the last time reached
+    are ``nan`` (never extrapolated, never silently dropped). The implicit methods are given
+    the exact Jacobian ``A``, so no evaluations are spent on finite differences. ``label``
+    names the method in those messages (default: scipy's name).
     """
     from scipy.integrate import solve_ivp  # imported here: it costs ~0.1 s at start-up
 
@@ -43,15 +50,22 @@ def integrate_adaptive(
             return A @ y + Bf * np.cos(w * s + phase)
 
     options = {"jac": lambda s, y: A} if method in ("Radau", "BDF", "LSODA") else {}
-    out = np.empty((y0.shape[0], t.size, y0.shape[1]))
+    out = np.full((y0.shape[0], t.size, y0.shape[1]), np.nan)
     evaluations = 0
+    failures = []
     for i in range(y0.shape[1]):
         sol = solve_ivp(
             fun, (t[0], t[-1]), y0[:, i], method=method, t_eval=t, rtol=rtol, atol=atol, **options
         )
         evaluations += sol.nfev
-        if sol.status != 0 or sol.y.shape[1] != t.size:
+        solved = sol.y.shape[1]
+        out[:, :solved, i] = sol.y
+        if sol.status != 0 or solved != t.size:
             reached = float(sol.t[-1]) if sol.t.size else float(t[0])
-            raise AdaptiveFailure(f"{method} failed: {sol.message}", reached)
-        out[:, :, i] = sol.y
-    return out, evaluations
+            which = f" from initial state {i + 1}" if y0.shape[1] > 1 else ""
+            failures.append(
+                f"{label or method} failed{which} at t = {reached:g} s ({sol.message}); its values "
+                "after that time are nan. Try looser rtol/atol, another adaptive method, or "
+                "a fixed-step method such as rk4"
+            )
+    return out, evaluations, failures

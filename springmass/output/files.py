@@ -25,28 +25,53 @@ def ensure_folder(folder: Path) -> Path:
     return folder
 
 
-def atomic_write(path: Path, data: bytes) -> Path:
-    """Write ``data`` to ``path`` atomically; return ``path``."""
-    folder = ensure_folder(path.parent)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
+def _temporary(folder: Path, name: str, data: bytes) -> str:
+    """Write ``data`` to a new hidden temporary file in ``folder``, flushed to disk."""
+    fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=folder)
     try:
         with os.fdopen(fd, "wb") as handle:
             handle.write(data)
             handle.flush()
             os.fsync(handle.fileno())
-        os.replace(tmp, path)
-    except BaseException as exc:
+    except BaseException:
+        _discard([tmp])
+        raise
+    return tmp
+
+
+def _discard(paths) -> None:
+    for tmp in paths:
         try:
             os.unlink(tmp)
         except OSError:
             pass
-        if isinstance(exc, OSError):
-            raise OutputError(f"cannot write {path}: {exc.strerror or exc}") from None
-        raise
-    return path
 
 
 def write_files(folder: Path, files: dict[str, bytes]) -> list[Path]:
-    """Write each ``name -> bytes`` into ``folder`` atomically; return the paths in order."""
-    ensure_folder(folder)
-    return [atomic_write(folder / name, data) for name, data in files.items()]
+    """Write each ``name -> bytes`` into ``folder``; return the paths in order.
+
+    Two phases: every file is first written in full to a temporary file beside its
+    destination; only when all of them are on disk are they renamed into place, one
+    ``os.replace`` each. A failure while writing (a full disk, Ctrl-C) therefore leaves every
+    previous file as it was and removes the temporaries; the renames that follow are
+    metadata operations that cannot run out of space.
+    """
+    folder = ensure_folder(folder)
+    staged: list[tuple[str, Path]] = []
+    try:
+        for name, data in files.items():
+            staged.append((_temporary(folder, name, data), folder / name))
+        for i, (tmp, path) in enumerate(staged):
+            os.replace(tmp, path)
+            staged[i] = ("", path)
+    except BaseException as exc:
+        _discard(tmp for tmp, _ in staged if tmp)
+        if isinstance(exc, OSError):
+            raise OutputError(f"cannot write {folder}: {exc.strerror or exc}") from None
+        raise
+    return [path for _, path in staged]
+
+
+def atomic_write(path: Path, data: bytes) -> Path:
+    """Write one file atomically (see :func:`write_files`); return ``path``."""
+    return write_files(path.parent, {path.name: data})[0]

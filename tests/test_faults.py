@@ -1,0 +1,191 @@
+"""Faults: a failure while writing never costs earlier results; clear errors for the rest."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from springmass.cli import app
+from springmass.output import files as output_files
+
+runner = CliRunner()
+
+GOOD = """\
+name: case
+system: {mass: 1.0, damping: 0.1, stiffness: 4.0}
+initial: {displacement: 0.1}
+simulation: {duration: 5.0, step: 0.01, integrator: rk4}
+"""
+
+
+def invoke(*args):
+    return runner.invoke(app, [str(a) for a in args])
+
+
+def hashes(folder: Path) -> dict[str, str]:
+    return {p.name: hashlib.sha256(p.read_bytes()).hexdigest() for p in sorted(folder.iterdir())}
+
+
+@pytest.fixture
+def done(tmp_path):
+    """A scenario already run once into tmp_path/out/case."""
+    config = tmp_path / "case.yaml"
+    config.write_text(GOOD)
+    assert invoke("run", config, "--out", tmp_path / "out").exit_code == 0
+    return config, tmp_path / "out" / "case"
+
+
+def test_full_disk_mid_write_keeps_every_old_file(done, monkeypatch):
+    config, folder = done
+    before = hashes(folder)
+    config.write_text(GOOD.replace("damping: 0.1", "damping: 0.2"))
+    real_fdopen = os.fdopen
+    opened = []
+
+    class FullDisk:
+        def __init__(self, handle):
+            self.handle = handle
+
+        def __enter__(self):
+            return self
+
+        def __exit__(self, *exc):
+            self.handle.close()
+
+        def write(self, data):
+            self.handle.write(data[: len(data) // 2])  # half the file reaches the disk
+            raise OSError(28, "No space left on device")
+
+    def fdopen(fd, mode):
+        opened.append(fd)
+        handle = real_fdopen(fd, mode)
+        return FullDisk(handle) if len(opened) == 3 else handle
+
+    monkeypatch.setattr(output_files.os, "fdopen", fdopen)
+    result = invoke("run", config, "--out", folder.parent)
+    assert result.exit_code == 1
+    assert "No space left on device" in result.output and "Traceback" not in result.output
+    assert hashes(folder) == before  # every old file whole, no temporary left behind
+
+
+def test_crash_during_renames_leaves_only_whole_files(done, monkeypatch):
+    config, folder = done
+    before = hashes(folder)
+    config.write_text(GOOD.replace("damping: 0.1", "damping: 0.2"))
+    real_replace = os.replace
+    calls = []
+
+    def replace_then_crash(src, dst):
+        calls.append(dst)
+        if len(calls) == 3:
+            raise OSError(5, "Input/output error")
+        real_replace(src, dst)
+
+    monkeypatch.setattr(output_files.os, "replace", replace_then_crash)
+    assert invoke("run", config, "--out", folder.parent).exit_code == 1
+    after = hashes(folder)
+    assert set(after) == set(before)  # no temporary file left behind
+    # the two files renamed before the crash are whole new versions (as a clean run of the
+    # changed scenario writes them); every other file is the whole old version
+    clean = folder.parent.parent / "clean"
+    monkeypatch.setattr(output_files.os, "replace", real_replace)
+    assert invoke("run", config, "--out", clean).exit_code == 0
+    fresh = hashes(clean / "case")
+    renamed = {Path(p).name for p in calls[:2]}
+    for name, digest in after.items():
+        assert digest == (fresh[name] if name in renamed else before[name]), name
+    assert before["timeseries.csv"] != fresh["timeseries.csv"]
+
+
+def test_interrupt_while_writing_leaves_no_partial_file(done, monkeypatch):
+    config, folder = done
+    before = hashes(folder)
+
+    def interrupted(fd, data):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(output_files.os, "fsync", lambda fd: interrupted(fd, None))
+    result = invoke("run", config, "--out", folder.parent)
+    assert result.exit_code == 130
+    assert "interrupted" in result.output
+    assert hashes(folder) == before
+
+
+def test_render_failure_writes_nothing(done, monkeypatch):
+    config, folder = done
+    before = hashes(folder)
+    from springmass.output import plots
+
+    def broken(*args, **kwargs):
+        raise OSError(5, "Input/output error")
+
+    monkeypatch.setattr(plots, "energy_figure", broken)
+    config.write_text(GOOD.replace("damping: 0.1", "damping: 0.3"))
+    result = invoke("run", config, "--out", folder.parent)
+    assert result.exit_code != 0
+    assert hashes(folder) == before  # everything is rendered before anything is written
+
+
+def test_unwritable_output_folder_is_a_clear_error(tmp_path):
+    config = tmp_path / "case.yaml"
+    config.write_text(GOOD)
+    blocker = tmp_path / "file"
+    blocker.write_text("not a folder")
+    result = invoke("run", config, "--out", blocker / "out")
+    assert result.exit_code == 1
+    assert "cannot create output folder" in result.output
+    assert "Traceback" not in result.output
+
+
+def test_divergence_keeps_previous_outputs(done):
+    config, folder = done
+    before = hashes(folder)
+    config.write_text(GOOD.replace("integrator: rk4", "integrator: euler")
+                      .replace("step: 0.01", "step: 0.9").replace("duration: 5.0",
+                                                                  "duration: 9000.0"))
+    result = invoke("run", config, "--out", folder.parent)
+    assert result.exit_code == 1
+    assert "euler diverged: the state overflowed at t = " in result.output
+    assert "stable here only for step < 0.9" in result.output or "step <" in result.output
+    assert hashes(folder) == before
+
+
+def test_adaptive_failure_is_a_warning_with_nan_after(tmp_path, monkeypatch):
+    import scipy.integrate
+
+    real = scipy.integrate.solve_ivp
+
+    def gives_up_half_way(fun, span, y0, t_eval, **kw):
+        sol = real(fun, span, y0, t_eval=t_eval[: t_eval.size // 2], **kw)
+        sol.status, sol.message = -1, "Required step size is less than spacing between numbers."
+        return sol
+
+    monkeypatch.setattr(scipy.integrate, "solve_ivp", gives_up_half_way)
+    config = tmp_path / "case.yaml"
+    config.write_text(GOOD.replace("integrator: rk4", "integrator: rk45"))
+    result = invoke("run", config, "--out", tmp_path / "out")
+    assert result.exit_code == 0
+    assert "warning: case: rk45 failed at t = " in result.output
+    summary = json.loads((tmp_path / "out" / "case" / "summary.json").read_text())
+    assert any("rk45 failed" in w for w in summary["warnings"])
+    assert np.isfinite(summary["max_error"])
+    table = np.genfromtxt(tmp_path / "out" / "case" / "timeseries.csv", delimiter=",",
+                          names=True)
+    assert np.isnan(table["x1"][-1]) and np.isfinite(table["x1_exact"][-1])
+
+
+def test_atomic_write_leaves_no_temporary_on_error(tmp_path, monkeypatch):
+    target = tmp_path / "x.csv"
+    target.write_text("old")
+    monkeypatch.setattr(output_files.os, "replace", lambda a, b: (_ for _ in ()).throw(
+        OSError(13, "Permission denied")))
+    with pytest.raises(output_files.OutputError, match=r"cannot write .*: Permission denied"):
+        output_files.atomic_write(target, b"new")
+    assert target.read_text() == "old"
+    assert [p.name for p in tmp_path.iterdir()] == ["x.csv"]
