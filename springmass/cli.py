@@ -147,6 +147,92 @@ def sweep(
 
 
 @app.command()
+def batch(
+    paths: Annotated[
+        Optional[list[Path]],  # noqa: UP045
+        typer.Argument(help="Scenario files or folders [default: configs].", show_default=False),
+    ] = None,
+    out: Out = Path("outputs"),
+    jobs: Annotated[
+        Optional[int],  # noqa: UP045
+        typer.Option("--jobs", "-j", min=1, help="Parallel processes [default: one per core]."),
+    ] = None,
+    check: Annotated[bool, typer.Option(
+        "--check", help="Regenerate into a temporary folder and compare with OUT; change "
+        "nothing.")] = False,
+) -> None:
+    """Run every analysis of every scenario, in parallel; write OUT/index.json.
+
+    One failing scenario does not stop the others: they finish, the failures are listed
+    and the exit code is 1. With --check, exit 0 when every regenerated file matches OUT
+    (numbers within a relative 1e-9), else 1 with the files that differ.
+    """
+
+    def action():
+        from . import batch as batch_module
+
+        targets = paths or [Path("configs")]
+        with _progress() as progress:
+            if check:
+                report, differences = batch_module.check(targets, out, jobs, progress)
+            else:
+                report, differences = batch_module.run(targets, out, jobs, progress), []
+        _batch_summary(report)
+        if check:
+            for line in differences:
+                typer.echo(f"differs: {line}")
+            if not differences and not report.failures:
+                count = sum(len(o.files) for o in report.outcomes)
+                typer.echo(f"check: all {count} files match {out}")
+        if report.failures or differences:
+            raise typer.Exit(EXIT_NUMERICAL)
+
+    guarded(action)
+
+
+def _batch_summary(report) -> None:
+    for outcome in report.outcomes:
+        for warning in outcome.warnings:
+            typer.echo(f"warning: {outcome.name}: {warning}", err=True)
+    if report.failures:
+        width = max(len(o.name) for o in report.failures)
+        typer.echo(f"\n{len(report.failures)} of {len(report.outcomes)} scenarios failed:",
+                   err=True)
+        typer.echo(f"  {'scenario'.ljust(width)}  message", err=True)
+        for outcome in report.failures:
+            typer.echo(f"  {outcome.name.ljust(width)}  {outcome.error}", err=True)
+
+
+class _progress:
+    """A rich progress bar on a terminal; one plain line per scenario otherwise."""
+
+    def __enter__(self):
+        from .batch import is_terminal
+
+        self.bar = None
+        if is_terminal():
+            from rich.progress import Progress
+
+            self.bar = Progress(transient=True)
+            self.bar.start()
+            self.task = self.bar.add_task("scenarios", total=None)
+        return self
+
+    def __call__(self, outcome, done: int, total: int) -> None:
+        status = "FAILED" if outcome.error else f"{len(outcome.files)} files"
+        if self.bar is not None:
+            self.bar.update(self.task, completed=done, total=total,
+                            description=f"{outcome.name}: {status}")
+        else:
+            typer.echo(f"[{done}/{total}] {outcome.name}: {status}")
+
+    def __exit__(self, *exc):
+        if self.bar is not None:
+            self.bar.stop()
+        return False
+
+
+@app.command()
 def validate(configs: Configs) -> None:
     """Check scenario files without running them."""
 

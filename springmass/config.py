@@ -325,6 +325,7 @@ _TAGGED = {
     "system-chain": "ChainSystem", "damping-matrix": None,
     "damping-rayleigh": "RayleighDamping", "damping-modal": "ModalDamping",
     "initial-one": "InitialState", "initial-list": "InitialState",
+    "values-list": None, "values-range": "Range",
 }
 
 
@@ -477,6 +478,71 @@ class Sweep(Model):
         return self
 
 
+def _values_kind(value: Any) -> str | None:
+    if isinstance(value, list):
+        return "values-list"
+    if isinstance(value, (dict, Range)):
+        return "values-range"
+    return None
+
+
+StudyValues = Annotated[
+    Annotated[list[Number], Tag("values-list")] | Annotated[Range, Tag("values-range")],
+    Discriminator(
+        _values_kind,
+        custom_error_type="study_values",
+        custom_error_message="must be a list of numbers or a range {start: .., stop: .., "
+        "points: .., spacing: linear|log}",
+    ),
+]
+
+#: Most members a study may have (the product of the lengths of its value lists).
+MAX_STUDY_MEMBERS = 200
+_FIELD_PATH = r"^[A-Za-z_][A-Za-z0-9_]*(\.([A-Za-z_][A-Za-z0-9_]*|[0-9]+))*$"
+
+
+class Study(Model):
+    """Vary one or two scalar fields of the scenario; two fields vary over their grid."""
+
+    vary: dict[str, StudyValues]
+
+    @field_validator("vary")
+    @classmethod
+    def _fields(cls, value):
+        import re
+
+        if not 1 <= len(value) <= 2:
+            raise PydanticCustomError(
+                "study_fields", "must name one or two fields to vary; got {count}",
+                {"count": len(value)},
+            )
+        for path, values in value.items():
+            if not re.fullmatch(_FIELD_PATH, path) or path.split(".")[0] in ("study", "name"):
+                raise PydanticCustomError(
+                    "study_fields",
+                    "'{path}' is not a field path like system.damping_ratio or "
+                    "forcing.amplitude.0", {"path": path},
+                )
+            if isinstance(values, list) and not values:
+                raise _field_error(path, "must hold at least one value")
+        count = math.prod(len(v) if isinstance(v, list) else v.points for v in value.values())
+        if count > MAX_STUDY_MEMBERS:
+            raise PydanticCustomError(
+                "study_fields", "would have {count} members, more than {limit}; vary fewer values",
+                {"count": count, "limit": MAX_STUDY_MEMBERS},
+            )
+        return value
+
+    def grid(self) -> list[dict[str, float]]:
+        """Every member's values, the last field varying fastest."""
+        import itertools
+
+        axes = [(path, list(v) if isinstance(v, list) else v.grid().tolist())
+                for path, v in self.vary.items()]
+        return [dict(zip([p for p, _ in axes], combo))
+                for combo in itertools.product(*(values for _, values in axes))]
+
+
 #: Scenario names: letters, digits, '-' and '_', and single dots inside (``ratio-1.5``), so
 #: that a name is always one safe folder name: never ``..``, never a path.
 NAME_PATTERN = r"^[A-Za-z0-9_-]+(\.[A-Za-z0-9_-]+)*$"
@@ -492,6 +558,7 @@ class Scenario(Model):
     initial: InitialSpec = Field(default_factory=InitialState)
     simulation: Simulation | None = None
     sweep: Sweep | None = None
+    study: Study | None = None
     _source: str = PrivateAttr(default="<memory>")
     _document: dict = PrivateAttr(default_factory=dict)
 
@@ -624,6 +691,45 @@ class Scenario(Model):
             v0.append(_broadcast(s.velocity, n, base + ("velocity",), self.source))
         return np.array(x0), np.array(v0)
 
+    def study_members(self) -> list[tuple[dict[str, float], Scenario]]:
+        """``(values, scenario)`` for every member of ``study:`` (``[]`` without one).
+
+        Each member is this scenario's document without ``study:`` and with the varied
+        fields set, validated like a file of its own; a member that is not a valid scenario
+        is a :class:`ConfigError` at ``study -> vary -> <field>``.
+        """
+        if self.study is None:
+            return []
+        base = self.document
+        base.pop("study", None)
+        members, problems = [], []
+        for values in self.study.grid():
+            import copy
+
+            data = copy.deepcopy(base)
+            for path, value in values.items():
+                message = _set_path(data, path, value)
+                if message:
+                    problems.append(Problem(("study", "vary", path), message))
+            if problems:
+                break
+            try:
+                member = scenario_from_data(data, self.source, default_name=self.name)
+            except ConfigError as exc:
+                setting = ", ".join(f"{p} = {v:g}" for p, v in values.items())
+                for p in exc.problems:
+                    field = " -> ".join(str(x) for x in p.path)
+                    problems.append(Problem(
+                        ("study", "vary", next(iter(values))),
+                        f"with {setting}: [{field}] {p.message}" if field
+                        else f"with {setting}: {p.message}",
+                    ))
+                break
+            members.append((values, member))
+        if problems:
+            raise ConfigError(self.source, problems)
+        return members
+
     def check(self) -> None:
         """Run every cross-field check (sizes, physics) now; raise one ConfigError for all."""
         problems: list[Problem] = []
@@ -636,6 +742,8 @@ class Scenario(Model):
             checks.append(lambda: self.force_model(system))
         if self.sweep is not None:
             checks += [lambda: self.force_amplitude(system), lambda: self.sweep_grid(system)]
+        if self.study is not None:
+            checks.append(self.study_members)
         for build in checks:
             try:
                 build()
@@ -665,6 +773,30 @@ def _core(path: tuple, build, names: dict[str, str] | None = None):
             if message.startswith(core_name):
                 raise _FieldError(path + (field,), message[len(core_name):].strip()) from None
         raise _FieldError(path, message) from None
+
+
+def _set_path(data: dict, path: str, value: float) -> str | None:
+    """Set ``data[a][b]... = value`` for ``path = "a.b..."``; a message when it cannot be."""
+    parts = [int(p) if p.isdigit() else p for p in path.split(".")]
+    node = data
+    for depth, part in enumerate(parts):
+        last = depth == len(parts) - 1
+        where = ".".join(str(p) for p in parts[: depth + 1])
+        if isinstance(part, int):
+            if not isinstance(node, list) or not 0 <= part < len(node):
+                return f"{where}: there is no list entry {part} to vary"
+            if last:
+                node[part] = value
+            else:
+                node = node[part]
+        else:
+            if not isinstance(node, dict):
+                return f"{where}: the scenario has no mapping here to vary a key in"
+            if last:
+                node[part] = value
+            else:
+                node = node.setdefault(part, {})
+    return None
 
 
 def _broadcast(values: list[float], n: int, path: tuple, source: str) -> np.ndarray:

@@ -116,7 +116,8 @@ def simulation_summary(scenario: Scenario, ts: TimeSeries) -> dict:
         "initial_states": ts.n_initial,
         "max_error": ts.max_error,
         "max_error_per_initial_state": [0.0] * ts.n_initial if ts.integrator == "exact"
-        else abs(ts.error).max(axis=(1, 2)),
+        else [float(np.nanmax(e)) if np.any(np.isfinite(e)) else float("nan")
+              for e in np.abs(ts.error)],
         "evaluations": ts.evaluations,
         "warnings": list(ts.warnings),
     }
@@ -160,10 +161,12 @@ OWNED_KEYS = {
                    "initial_states", "max_error", "max_error_per_initial_state",
                    "evaluations", "warnings"),
     "sweep": ("sweep", "resonances", "antiresonances"),
+    "study": ("study",),
 }
 
 
-def summary(scenario: Scenario, modes, ts: TimeSeries | None = None, sw=None) -> dict:
+def summary(scenario: Scenario, modes, ts: TimeSeries | None = None, sw=None,
+            study=None) -> dict:
     """``summary.json``: header, modal results, then what each analysis given produced."""
     document = {**scenario_header(scenario), "n_dof": int(modes.natural_frequencies.size),
                 **modal_summary(modes)}
@@ -171,7 +174,94 @@ def summary(scenario: Scenario, modes, ts: TimeSeries | None = None, sw=None) ->
         document.update(simulation_summary(scenario, ts))
     if sw is not None:
         document.update(sweep_summary(sw))
+    if study is not None:
+        document.update(study_summary(scenario, study))
     return document
+
+
+# --------------------------------------------------------------------------- studies
+
+
+def study_member(member: Scenario):
+    """``(TimeSeries or None, FrequencySweep or None)`` of one study member."""
+    ts = simulate(member) if member.simulation is not None else None
+    sw = sweep(member) if member.sweep is not None else None
+    return ts, sw
+
+
+def run_study_members(scenario: Scenario) -> list[tuple[dict, TimeSeries | None, object]]:
+    """Every member's ``(values, ts, sw)``, computed here in turn (batch uses its pool)."""
+    return [(values, *study_member(member)) for values, member in scenario.study_members()]
+
+
+def _member_label(values: dict) -> str:
+    return ", ".join(f"{path.split('.')[-1]} = {value:g}" for path, value in values.items())
+
+
+def study_summary(scenario: Scenario, members) -> dict:
+    """The ``study`` key of ``summary.json``: each member's values and headline results."""
+    rows = []
+    for values, ts, sw in members:
+        row: dict = {"values": values}
+        if ts is not None:
+            row["max_error"] = ts.max_error
+            row["warnings"] = list(ts.warnings)
+        if sw is not None:
+            row["resonances"] = sweep_summary(sw)["resonances"]
+        rows.append(row)
+    return {"study": {"vary": list(scenario.study.vary), "members": rows}}
+
+
+def study_files(scenario: Scenario, members) -> dict[str, bytes]:
+    """The family figures and tidy CSVs of a parameter study.
+
+    ``study_sweep.csv``: ``<varied fields>,omega,ratio,amplitude_1..n,phase_1..n``, one row
+    per member and frequency; ``study_timeseries.csv``: ``<varied fields>,t,x1..xn,v1..vn,
+    initial``, one row per member, initial state and time.
+    """
+    from .output import plots
+
+    title = scenario.title or scenario.name
+    fields = list(scenario.study.vary)
+    varied = ", ".join(fields)
+    files: dict[str, bytes] = {}
+    sweeps = [(values, sw) for values, _, sw in members if sw is not None]
+    if sweeps:
+        n = sweeps[0][1].n_dof
+        dofs = range(1, n + 1)
+        header = [*fields, "omega", "ratio", *(f"amplitude_{j}" for j in dofs),
+                  *(f"phase_{j}" for j in dofs)]
+        columns = [np.concatenate([np.full(sw.omega.size, values[f]) for values, sw in sweeps])
+                   for f in fields]
+        for part in ("omega", "ratio"):
+            columns.append(np.concatenate([getattr(sw, part) for _, sw in sweeps]))
+        for part in ("amplitude", "phase"):
+            stacked = np.vstack([getattr(sw, part) for _, sw in sweeps])
+            columns += list(stacked.T)
+        files["study_sweep.csv"] = csv_bytes(header, columns)
+        labelled = [(_member_label(values), sw) for values, sw in sweeps]
+        files["study_amplitude.png"] = png(plots.amplitude_family_figure(labelled, title, varied))
+        files["study_phase.png"] = png(plots.phase_family_figure(labelled, title, varied))
+    series = [(values, ts) for values, ts, _ in members if ts is not None]
+    if series:
+        n = series[0][1].n_dof
+        header = [*fields, "t", *(f"x{j}" for j in range(1, n + 1)),
+                  *(f"v{j}" for j in range(1, n + 1)), "initial"]
+        columns: list = [[] for _ in header]
+        for values, ts in series:
+            m, k, _ = ts.x.shape
+            parts = [np.full(m * k, values[f]) for f in fields]
+            parts.append(np.tile(ts.t, m))
+            parts += [ts.x[:, :, j].ravel() for j in range(n)]
+            parts += [ts.v[:, :, j].ravel() for j in range(n)]
+            parts.append(np.repeat(np.arange(1, m + 1), k))
+            for column, part in zip(columns, parts):
+                column.append(part)
+        files["study_timeseries.csv"] = csv_bytes(header, [np.concatenate(c) for c in columns])
+        labelled = [(_member_label(values), ts) for values, ts in series]
+        files["study_displacement.png"] = png(
+            plots.displacement_family_figure(labelled, title, varied))
+    return files
 
 
 def modes_csv(modes) -> bytes:
@@ -200,12 +290,14 @@ def sweep_csv(sw) -> bytes:
 
 
 def modal_files(scenario: Scenario, modes) -> dict[str, bytes]:
-    """``modes.csv`` and ``mode_shapes.png``."""
+    """``modes.csv``, and ``mode_shapes.png`` when there is more than one DOF to draw."""
     from .output import plots
 
-    title = scenario.title or scenario.name
-    return {"modes.csv": modes_csv(modes),
-            "mode_shapes.png": png(plots.mode_shapes_figure(modes, title))}
+    files = {"modes.csv": modes_csv(modes)}
+    if modes.natural_frequencies.size > 1:
+        title = scenario.title or scenario.name
+        files["mode_shapes.png"] = png(plots.mode_shapes_figure(modes, title))
+    return files
 
 
 def simulation_files(scenario: Scenario, ts: TimeSeries) -> dict[str, bytes]:
@@ -255,11 +347,12 @@ def merge_summary(folder: Path, document: dict, owned: tuple[str, ...]) -> dict:
 
 
 def write_results(out: Path, scenario: Scenario, ts: TimeSeries | None = None, sw=None,
-                  extra: dict[str, bytes] | None = None) -> list[Path]:
+                  study=None) -> list[Path]:
     """Render every file of the analyses given and write them into ``out / name``.
 
-    Everything is rendered before the first file is written; each file is written
-    atomically, ``summary.json`` last.
+    ``study`` is the list of ``(values, ts, sw)`` of a parameter study's members. Everything
+    is rendered before the first file is written; each file is written atomically,
+    ``summary.json`` last.
     """
     modes = ts.modes if ts is not None else modal_analysis(scenario)
     files = modal_files(scenario, modes)
@@ -270,9 +363,11 @@ def write_results(out: Path, scenario: Scenario, ts: TimeSeries | None = None, s
     if sw is not None:
         files.update(sweep_files(scenario, sw, modes))
         owned += OWNED_KEYS["sweep"]
-    files.update(extra or {})
+    if study is not None:
+        files.update(study_files(scenario, study))
+        owned += OWNED_KEYS["study"]
     folder = ensure_folder(Path(out) / scenario.name)
-    document = merge_summary(folder, summary(scenario, modes, ts, sw), owned)
+    document = merge_summary(folder, summary(scenario, modes, ts, sw, study), owned)
     files["summary.json"] = json_bytes(document)
     return write_files(folder, files)
 
@@ -285,3 +380,20 @@ def run(scenario: Scenario, out: Path = DEFAULT_OUT, integrator: str | None = No
 def run_sweep(scenario: Scenario, out: Path = DEFAULT_OUT, points: int | None = None):
     """Sweep ``scenario`` and write its files into ``out / name``; return the paths."""
     return write_results(out, scenario, sw=sweep(scenario, points))
+
+
+def run_all(scenario: Scenario, out: Path = DEFAULT_OUT, study=None) -> tuple[list[Path], list]:
+    """Every analysis the scenario declares, in one go; ``(paths, warnings)``.
+
+    ``study`` may carry member results computed elsewhere (batch's process pool); by default
+    a declared study is computed here.
+    """
+    ts = simulate(scenario) if scenario.simulation is not None else None
+    sw = sweep(scenario) if scenario.sweep is not None else None
+    if scenario.study is not None and study is None:
+        study = run_study_members(scenario)
+    warnings = list(ts.warnings) if ts is not None else []
+    for values, member_ts, _ in study or []:
+        if member_ts is not None:
+            warnings += [f"study member {_member_label(values)}: {w}" for w in member_ts.warnings]
+    return write_results(out, scenario, ts=ts, sw=sw, study=study), warnings

@@ -39,7 +39,7 @@ def test_run_writes_every_file_and_says_where(tmp_path):
     assert result.exit_code == 0, result.output
     folder = tmp_path / "out" / "good"
     names = {"timeseries.csv", "summary.json", "displacement.png", "phase_portrait.png",
-             "energy.png", "modes.csv", "mode_shapes.png"}
+             "energy.png", "modes.csv"}
     assert {p.name for p in folder.iterdir()} == names
     for name in names:
         assert f"wrote {folder / name}" in result.output

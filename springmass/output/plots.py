@@ -29,11 +29,14 @@ if TYPE_CHECKING:
     from ..results import TimeSeries
 
 __all__ = [
+    "amplitude_family_figure",
     "amplitude_figure",
+    "displacement_family_figure",
     "displacement_figure",
     "dof_color",
     "energy_figure",
     "mode_shapes_figure",
+    "phase_family_figure",
     "phase_figure",
     "phase_response_figure",
     "save_figure",
@@ -70,6 +73,8 @@ ANTIRESONANCE = dict(marker="v", ms=11, mew=2.2)
 #: Colour of legend entries that stand for every colour of the figure.
 NEUTRAL = "0.35"
 SEPARATOR = "   |   "
+#: x label of every frequency sweep.
+RATIO_LABEL = r"frequency ratio $\omega\,/\,\omega_{ref}$ [-]"
 
 
 def dof_color(j: int) -> str:
@@ -144,10 +149,14 @@ def _style(ax, xlabel: str | None, ylabel: str) -> None:
     ax.set_axisbelow(True)
 
 
-def _legend(ax, handles: list) -> None:
-    """The figure's one legend, outside ``ax`` (the top-right panel) on its right."""
+def _legend(ax, handles: list, title: str | None = None) -> None:
+    """The figure's one legend, outside ``ax`` (the top-right panel) on its right, under an
+    optional bold ``title``."""
+    heading = {} if title is None else dict(
+        title=title, title_fontproperties=dict(size=LEGEND_SIZE, weight="bold"),
+        alignment="left")
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0,
-              fontsize=LEGEND_SIZE, framealpha=0.95)
+              fontsize=LEGEND_SIZE, framealpha=0.95, **heading)
 
 
 def _note(ax, text: str) -> None:
@@ -175,13 +184,22 @@ def _panels(fig: Figure, count: int, sharex: bool) -> tuple[list, list, object]:
 # --- time runs -----------------------------------------------------------------------------
 
 
+def _method_text(ts: TimeSeries) -> str:
+    """``rk4, step 0.05 s``: the method and the step of a run."""
+    name = "exact solution (matrix exponential)" if ts.integrator == "exact" else ts.integrator
+    return f"{name}, step {_g(ts.step)} s"
+
+
+def _error_text(error: float) -> str:
+    """The largest displacement error [m] against the exact solution."""
+    return f"max $|x - x_{{exact}}|$ = {error:.2e} m"
+
+
 def _run_subtitle(ts: TimeSeries, extra: tuple[str, ...] = ()) -> str:
     """Method, step, error against the exact solution, forcing and regime of a run."""
-    if ts.integrator == "exact":
-        parts = [f"exact solution (matrix exponential), step {_g(ts.step)} s"]
-    else:
-        parts = [f"{ts.integrator}, step {_g(ts.step)} s",
-                 f"max $|x - x_{{exact}}|$ = {ts.max_error:.2e} m"]
+    parts = [_method_text(ts)]
+    if ts.integrator != "exact":
+        parts.append(_error_text(ts.max_error))
     if ts.force is None:
         parts.append("free vibration")
     else:
@@ -408,17 +426,50 @@ def _sweep_axes(sweep, title: str, reference: float | None):
     reference = float(sweep.reference if reference is None else reference)
     ratio = np.asarray(sweep.ratio, dtype=float)
     subtitle = SEPARATOR.join([
-        f"reference $\\omega_{{ref}}$ = {_g(reference)} rad/s",
-        f"{ratio.size} frequencies, ratio {_g(ratio[0], 3)} to {_g(ratio[-1], 3)}",
+        _reference_text([reference]),
+        _grid_text([ratio.size], ratio[0], ratio[-1]),
         f"{_count(len(sweep.resonances), 'resonance')}, "
         f"{_count(len(sweep.antiresonances), 'antiresonance')}",
     ])
     fig = _new_figure(title, subtitle)
     ax = fig.add_subplot()
-    if ratio[0] > 0 and ratio[-1] / ratio[0] > 100:
-        ax.set_xscale("log")
-    ax.set_xlim(ratio[0], ratio[-1])
+    _ratio_axis(ax, [ratio])
     return fig, ax, reference, ratio
+
+
+def _one_reference(references) -> bool:
+    """Whether the references [rad/s] of several sweeps are one (to rounding)."""
+    return bool(np.isclose(np.min(references), np.max(references), rtol=1e-9, atol=0.0))
+
+
+def _reference_text(references) -> str:
+    """The reference frequency [rad/s] of the ratio, or the range of them when they differ."""
+    lo, hi = float(np.min(references)), float(np.max(references))
+    if _one_reference(references):
+        return f"reference $\\omega_{{ref}}$ = {_g(lo)} rad/s"
+    return (f"ratio to each member's own reference $\\omega_{{ref}}$ = {_g(lo)} to {_g(hi)} "
+            "rad/s")
+
+
+def _grid_text(sizes, lo: float, hi: float) -> str:
+    """``300 frequencies, ratio 0.01 to 3`` (``200 to 300 frequencies`` for several grids)."""
+    few, many = min(sizes), max(sizes)
+    count = f"{few}" if few == many else f"{few} to {many}"
+    return f"{count} frequencies, ratio {_g(lo, 3)} to {_g(hi, 3)}"
+
+
+def _ratio_axis(ax, grids) -> None:
+    """The ratio axis over every grid of ``grids`` (ratios, one grid per sweep).
+
+    Logarithmic when it spans more than 100x from a ratio > 0, unless every grid is evenly
+    spaced: equal steps (the classic amplification plot from ratio ~0) read best on a
+    linear axis.
+    """
+    lo, hi = min(g[0] for g in grids), max(g[-1] for g in grids)
+    even = all(np.ptp(np.diff(g)) <= 1e-6 * np.max(np.diff(g)) for g in grids if g.size > 2)
+    if lo > 0 and hi / lo > 100 and not even:
+        ax.set_xscale("log")
+    ax.set_xlim(lo, hi)
 
 
 def _dof_curve(ax, j: int, n: int, ratio: np.ndarray, values: np.ndarray):
@@ -452,10 +503,16 @@ def _natural_frequency_lines(ax, natural_frequencies, reference: float) -> list:
     return [Line2D([], [], label=r"natural frequencies $\omega_i\,/\,\omega_{ref}$", **style)]
 
 
+def _shown(amplitude: np.ndarray) -> np.ndarray:
+    """Where an amplitude can be drawn on a log axis: finite and positive (``inf`` at an
+    undamped resonance, 0 at a true zero are left out: gaps in the curve)."""
+    return np.isfinite(amplitude) & (amplitude > 0)
+
+
 def _amplitude_limits(amplitude: np.ndarray) -> tuple[float, float]:
     """Log-axis limits [m]: all finite positive amplitudes (within MAX_DECADES) and room
     for the labels."""
-    finite = amplitude[np.isfinite(amplitude) & (amplitude > 0)]
+    finite = amplitude[_shown(amplitude)]
     if finite.size == 0:
         return 1e-3, 1.0
     hi = float(finite.max())
@@ -516,18 +573,37 @@ def _placement(ax, x: float, pinned: int, above: bool) -> dict:
     return dict(xytext=(0, 14 if above else -14), ha=ha, va="bottom" if above else "top")
 
 
+def _mark_point(ax, point, lims, style: dict) -> tuple[tuple, object, int]:
+    """A marker of ``style`` at ``point``, a triangle instead where it is pinned to an edge;
+    returns its position as :func:`_position` does."""
+    xy, transform, pinned = _position(ax, point, lims)
+    if pinned:
+        style = {**style, "marker": "^" if pinned > 0 else "v"}
+    ax.plot(*xy, transform=transform, ls="none", clip_on=False, zorder=5, **style)
+    return xy, transform, pinned
+
+
+def _marker_entry(label: str, style: dict, mfc="0.7") -> Line2D:
+    """A legend entry for markers of ``style`` in every colour: drawn neutral."""
+    return Line2D([], [], ls="none", mec=NEUTRAL, mfc=mfc, label=label, **style)
+
+
+def _infinite_entry(resonances, style: dict) -> list:
+    """The legend entry of infinite peaks (on the top edge), if ``resonances`` have one."""
+    if all(np.isfinite(p.amplitude) for p in resonances):
+        return []
+    return [_marker_entry(r"$|X| = \infty$ (undamped): top edge", {**style, "marker": "^"})]
+
+
 def _mark_group(ax, group: list, lims, resonance: bool) -> None:
     """A marker per point of ``group`` and one label by its highest (resonances) or lowest
     (antiresonances) point."""
     anchors = []
     for p in group:
-        xy, transform, pinned = _position(ax, p, lims)
         color = dof_color(p.dof - 1)
         style = ({**RESONANCE, "mfc": color, "mec": _darker(color)} if resonance
                  else {**ANTIRESONANCE, "mfc": "white", "mec": color})
-        if pinned:
-            style["marker"] = "^" if pinned > 0 else "v"
-        ax.plot(*xy, transform=transform, ls="none", clip_on=False, zorder=5, **style)
+        xy, transform, pinned = _mark_point(ax, p, lims, style)
         height = pinned * np.inf if pinned else np.log10(p.amplitude)
         anchors.append((height, xy, transform, pinned))
     _, xy, transform, pinned = (max if resonance else min)(anchors, key=lambda a: a[0])
@@ -566,7 +642,7 @@ def amplitude_figure(sweep, title: str, natural_frequencies=None,
     lims = _amplitude_limits(amplitude)
     ax.set_yscale("log")
     ax.set_ylim(*lims)
-    shown = np.where(np.isfinite(amplitude) & (amplitude > 0), amplitude, np.nan)
+    shown = np.where(_shown(amplitude), amplitude, np.nan)
     n = shown.shape[1]
     handles = [_dof_curve(ax, j, n, ratio, shown[:, j]) for j in range(n)]
     handles += _natural_frequency_lines(ax, natural_frequencies, reference)
@@ -574,15 +650,10 @@ def amplitude_figure(sweep, title: str, natural_frequencies=None,
     for points, resonance in ((sweep.resonances, True), (sweep.antiresonances, False)):
         for group in _groups(points, width):
             _mark_group(ax, group, lims, resonance)
-    proxy = dict(ls="none", mec=NEUTRAL)
-    handles.append(Line2D([], [], mfc="0.7", label="resonance (ratio, |X|)",
-                          **{**RESONANCE, **proxy}))
-    handles.append(Line2D([], [], mfc="white", label="antiresonance (ratio)",
-                          **{**ANTIRESONANCE, **proxy}))
-    if any(not np.isfinite(p.amplitude) for p in sweep.resonances):
-        handles.append(Line2D([], [], mfc="0.7", label=r"$|X| = \infty$ (undamped): top edge",
-                              **{**RESONANCE, **proxy, "marker": "^"}))
-    _style(ax, r"frequency ratio $\omega\,/\,\omega_{ref}$ [-]", "amplitude |X| [m]")
+    handles.append(_marker_entry("resonance (ratio, |X|)", RESONANCE))
+    handles.append(_marker_entry("antiresonance (ratio)", ANTIRESONANCE, mfc="white"))
+    handles += _infinite_entry(sweep.resonances, RESONANCE)
+    _style(ax, RATIO_LABEL, "amplitude |X| [m]")
     _legend(ax, handles)
     return fig
 
@@ -591,6 +662,12 @@ def _break_jumps(ratio: np.ndarray, phase: np.ndarray) -> tuple[np.ndarray, np.n
     """``ratio`` and ``phase`` [deg] with ``nan`` inserted where the phase jumps > PHASE_JUMP."""
     jumps = np.flatnonzero(np.abs(np.diff(phase)) > PHASE_JUMP) + 1
     return np.insert(ratio, jumps, np.nan), np.insert(phase, jumps, np.nan)
+
+
+def _phase_axis(ax, step: int) -> None:
+    """Phase axis from -180 to 180 degrees (with a margin), a tick every ``step`` degrees."""
+    ax.set_ylim(-195.0, 195.0)
+    ax.set_yticks(np.arange(-180, 181, step))
 
 
 def phase_response_figure(sweep, title: str, natural_frequencies=None,
@@ -620,9 +697,8 @@ def phase_response_figure(sweep, title: str, natural_frequencies=None,
     n = phase.shape[1]
     handles = [_dof_curve(ax, j, n, *_break_jumps(ratio, phase[:, j])) for j in range(n)]
     handles += _natural_frequency_lines(ax, natural_frequencies, reference)
-    ax.set_ylim(-195.0, 195.0)
-    ax.set_yticks(np.arange(-180, 181, 90))
-    _style(ax, r"frequency ratio $\omega\,/\,\omega_{ref}$ [-]", r"phase $\varphi$ [deg]")
+    _phase_axis(ax, 90)
+    _style(ax, RATIO_LABEL, r"phase $\varphi$ [deg]")
     _note(ax, r"phase of the response $X_j$ relative to the force")
     _legend(ax, handles)
     return fig
@@ -702,3 +778,212 @@ def save_figure(fig: Figure, path) -> None:
     """
     fig.savefig(path, format="png", dpi=DPI, metadata={"Software": None},
                 pil_kwargs={"compress_level": PNG_COMPRESSION})
+
+
+# --- parameter studies (families) ----------------------------------------------------------
+
+#: Most DOF panels of a family figure: the first ones.
+MAX_FAMILY_PANELS = 4
+#: Line width [pt] of each member's curve.
+FAMILY_LW = 2.4
+#: Small markers of each member's resonance peaks, filled in the member's colour.
+FAMILY_PEAK = dict(marker="o", ms=7.5, mew=1.2)
+#: The line at ratio 1 (``omega = omega_ref``).
+UNIT_RATIO = dict(color="0.25", lw=1.4, ls="-.")
+#: A member's exact solution is drawn (dashed) only when its error is bigger than this
+#: fraction of its largest exact displacement: otherwise the curves coincide on the page.
+VISIBLE_ERROR = 0.005
+
+
+def _check_members(members, n_dof) -> int:
+    """The common number of DOF of the members (``n_dof(result)``); raises on a mismatch."""
+    if not members:
+        raise ValueError("`members` must hold at least one (label, result) pair")
+    counts = sorted({n_dof(result) for _, result in members})
+    if len(counts) > 1:
+        raise ValueError(f"every member must have the same number of DOF; got {counts}")
+    return counts[0]
+
+
+def _family_figure(members, title: str, parts: list[str], n: int, xlabel: str, ylabel, draw):
+    """One panel per DOF (the first :data:`MAX_FAMILY_PANELS` of ``n``), one colour per member.
+
+    ``draw(ax, j, colors)`` fills the panel of DOF ``j`` (0-based), member ``m`` in
+    ``colors[m]`` (ordered "viridis" shades: the family reads as a progression);
+    ``ylabel(j)`` names its y axis. ``parts`` make the subtitle. Returns the figure, its axes,
+    the legend's axes and one legend entry per member.
+    """
+    shown = min(n, MAX_FAMILY_PANELS)
+    if shown < n:
+        parts = [*parts, f"DOF 1 to {shown} of {n} shown"]
+    fig = _new_figure(title, SEPARATOR.join(parts))
+    axes, bottom, legend_ax = _panels(fig, shown, sharex=True)
+    colors = _sequence_colors(len(members))
+    for j, (ax, is_bottom) in enumerate(zip(axes, bottom)):
+        draw(ax, j, colors)
+        _style(ax, xlabel if is_bottom else None, ylabel(j))
+        if n > 1:
+            _note(ax, f"DOF {j + 1}")
+    entries = [Line2D([], [], color=c, lw=3.0, label=label)
+               for (label, _), c in zip(members, colors)]
+    return fig, axes, legend_ax, entries
+
+
+def _unit_ratio_line(ax) -> list:
+    """A line at ratio 1 (``omega = omega_ref``) when the axis shows it; its legend entry."""
+    lo, hi = ax.get_xlim()
+    if not lo < 1.0 < hi:
+        return []
+    ax.axvline(1.0, zorder=1, **UNIT_RATIO)
+    return [Line2D([], [], label=r"ratio 1: $\omega = \omega_{ref}$", **UNIT_RATIO)]
+
+
+def _sweep_family(members, title: str, varied: str, quantity: str, draw, extra=list) -> Figure:
+    """The frame of the amplitude and phase families: panels, ratio axis, ratio-1 line,
+    legend titled ``varied``. ``quantity`` is the y label with ``{}`` for the DOF's subscript;
+    ``extra()`` gives legend entries that depend on what ``draw`` drew."""
+    n = _check_members(members, lambda s: np.shape(s.amplitude)[1])
+    references = [float(s.reference) for _, s in members]
+    ratios = [np.asarray(s.ratio, dtype=float) for _, s in members]
+    lo, hi = min(r[0] for r in ratios), max(r[-1] for r in ratios)
+    parts = [_count(len(members), "member"), _reference_text(references),
+             _grid_text([r.size for r in ratios], lo, hi)]
+    xlabel = (RATIO_LABEL if _one_reference(references)
+              else RATIO_LABEL.replace(" [-]", ", to each member's own reference [-]"))
+    fig, axes, legend_ax, entries = _family_figure(
+        members, title, parts, n, xlabel,
+        lambda j: quantity.format("" if n == 1 else f"_{{{j + 1}}}"), draw)
+    for ax in axes:
+        _ratio_axis(ax, ratios)
+        guide = _unit_ratio_line(ax)  # the same entry for every panel
+    _legend(legend_ax, entries + guide + list(extra()), title=varied)
+    return fig
+
+
+def amplitude_family_figure(members, title: str, varied: str) -> Figure:
+    """Amplitude ``|X|`` [m] against the frequency ratio of every member of a parameter study.
+
+    The classic plot of dynamic amplification for several damping ratios, generalised: one
+    curve per member on a log axis, each member's resonance peaks marked.
+
+    Parameters
+    ----------
+    members : list of (str, FrequencySweep)
+        ``(label, sweep)`` in order, ``label`` already formatted (``"damping_ratio = 0.1"``);
+        every sweep has the same number of DOF. Each is drawn against its own ``ratio``
+        (the subtitle and the x label say so when the references differ).
+    title : str
+        Study title.
+    varied : str
+        The varied fields (``"system.damping_ratio"``): the legend's title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One panel per DOF (the first :data:`MAX_FAMILY_PANELS`); infinite amplitudes
+        (undamped, exactly at a resonance) leave gaps, their peaks are triangles on the top
+        edge.
+    """
+    def draw(ax, j, colors):
+        columns = [np.asarray(s.amplitude, dtype=float)[:, j] for _, s in members]
+        lims = _amplitude_limits(np.concatenate(columns))
+        ax.set_yscale("log")
+        ax.set_ylim(*lims)
+        for (_, s), column, color in zip(members, columns, colors):
+            ax.plot(s.ratio, np.where(_shown(column), column, np.nan), color=color,
+                    lw=FAMILY_LW, zorder=3)
+            for p in s.resonances:
+                if p.dof == j + 1:
+                    _mark_point(ax, p, lims, {**FAMILY_PEAK, "mfc": color, "mec": _darker(color)})
+
+    def extra():
+        peaks = [p for _, s in members for p in s.resonances]
+        if not peaks:
+            return []
+        return [_marker_entry("resonance peak", FAMILY_PEAK), *_infinite_entry(peaks, FAMILY_PEAK)]
+
+    return _sweep_family(members, title, varied, "amplitude $|X{}|$ [m]", draw, extra)
+
+
+def phase_family_figure(members, title: str, varied: str) -> Figure:
+    """Phase [deg] of the response against the frequency ratio of every member of a study.
+
+    Parameters
+    ----------
+    members : list of (str, FrequencySweep)
+        As for :func:`amplitude_family_figure`.
+    title : str
+        Study title.
+    varied : str
+        The varied fields: the legend's title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Jumps of more than :data:`PHASE_JUMP` degrees break the lines; the phase is left out
+        where the amplitude is infinite or zero (it is undefined there). A phase of exactly
+        180 degrees (a real, negative response: undamped above a resonance) is drawn at
+        -180, the lag of half a period that damped members approach.
+    """
+    def draw(ax, j, colors):
+        for (_, s), color in zip(members, colors):
+            amplitude = np.asarray(s.amplitude, dtype=float)[:, j]
+            phase = np.asarray(s.phase, dtype=float)[:, j]
+            phase = np.where(_shown(amplitude), np.where(phase == 180.0, -180.0, phase), np.nan)
+            ax.plot(*_break_jumps(np.asarray(s.ratio, dtype=float), phase), color=color,
+                    lw=FAMILY_LW)
+        _phase_axis(ax, 45)
+
+    return _sweep_family(members, title, varied, r"phase $\varphi{}$ [deg]", draw)
+
+
+def _visibly_wrong(ts: TimeSeries) -> bool:
+    """Whether the first initial state's numerical solution leaves the exact one on the page."""
+    error = float(np.max(np.abs(ts.error[0])))
+    return ts.integrator != "exact" and error > VISIBLE_ERROR * float(np.max(np.abs(ts.x_exact[0])))
+
+
+def displacement_family_figure(members, title: str, varied: str) -> Figure:
+    """Displacement against time of every member of a parameter study (first initial state).
+
+    Parameters
+    ----------
+    members : list of (str, TimeSeries)
+        ``(label, run)`` in order, ``label`` already formatted; every run has the same number
+        of DOF.
+    title : str
+        Study title; the subtitle gives the methods, steps and the largest ``max_error``.
+    varied : str
+        The varied fields: the legend's title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One panel per DOF (the first :data:`MAX_FAMILY_PANELS`); each member's numerical
+        solution is solid, its exact solution dashed on top only where the two differ by more
+        than :data:`VISIBLE_ERROR` of its amplitude.
+    """
+    n = _check_members(members, lambda ts: ts.n_dof)
+    runs = [ts for _, ts in members]
+    parts = [_count(len(members), "member"), "; ".join(dict.fromkeys(map(_method_text, runs)))]
+    if any(ts.integrator != "exact" for ts in runs):
+        parts.append(_error_text(max(ts.max_error for ts in runs)) + " (largest of the members)")
+    if any(ts.n_initial > 1 for ts in runs):
+        parts.append("first initial state of each member")
+    dashed = [_visibly_wrong(ts) for ts in runs]
+
+    def draw(ax, j, colors):
+        for ts, wrong, color in zip(runs, dashed, colors):
+            ax.plot(ts.t, ts.x[0, :, j], color=color, lw=FAMILY_LW, zorder=3)
+            if wrong:
+                ax.plot(ts.t, ts.x_exact[0, :, j], color=_darker(color), zorder=4, **EXACT)
+
+    fig, axes, legend_ax, entries = _family_figure(
+        members, title, parts, n, "time t [s]",
+        lambda j: f"displacement {'x' if n == 1 else f'$x_{{{j + 1}}}$'} [m]", draw)
+    axes[0].set_xlim(min(ts.t[0] for ts in runs), max(ts.t[-1] for ts in runs))
+    if any(dashed):
+        entries.append(Line2D([], [], color=NEUTRAL, label="exact (where visibly different)",
+                              **EXACT))
+    _legend(legend_ax, entries, title=varied)
+    return fig

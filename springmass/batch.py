@@ -1,0 +1,366 @@
+"""``springmass batch``: every scenario of a project, in parallel, reproducibly, and checked.
+
+Scenarios (and the members of parameter studies) run on one standard-library process pool.
+Every output is deterministic, so the same inputs give byte-identical files whatever the
+number of jobs; ``index.json`` lists each file with its sha256, and :func:`check` regenerates
+everything into a temporary folder and compares it with what is on disk, numbers within a
+stated tolerance (:data:`RTOL`, :data:`ATOL`), without changing anything there.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+import sys
+import tempfile
+from collections.abc import Callable
+from concurrent.futures import Future, ProcessPoolExecutor, as_completed
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from . import __version__
+from .errors import ConfigError, Problem
+from .output.files import atomic_write
+
+#: Two numbers match when ``|a - b| <= RTOL * max(|a|, |b|) + ATOL * S`` where ``S`` is the
+#: largest magnitude in that CSV column (1 for JSON values): a platform's last-bit
+#: differences pass, a changed result does not.
+RTOL = 1e-9
+ATOL = 1e-12
+#: PNGs match when their bytes do, or when no decoded channel value differs by more than
+#: :data:`PNG_TOLERANCE` (of 1) in more than :data:`PNG_PIXEL_SHARE` of the pixels.
+PNG_TOLERANCE = 2 / 255
+PNG_PIXEL_SHARE = 1e-3
+INDEX = "index.json"
+
+
+@dataclass
+class Outcome:
+    """What happened to one scenario."""
+
+    name: str
+    source: str
+    files: list[Path] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
+    error: str | None = None
+
+
+@dataclass
+class Report:
+    """The result of a batch: one outcome per scenario, in a stable order."""
+
+    out: Path
+    outcomes: list[Outcome]
+
+    @property
+    def failures(self) -> list[Outcome]:
+        return [o for o in self.outcomes if o.error is not None]
+
+
+def scenario_paths(paths: list[Path]) -> list[Path]:
+    """Files as given, folders as their ``*.yaml``/``*.yml`` files, in sorted order."""
+    found: list[Path] = []
+    problems = []
+    for path in paths:
+        if path.is_dir():
+            found += sorted(p for p in path.iterdir() if p.suffix in (".yaml", ".yml"))
+        elif path.exists():
+            found.append(path)
+        else:
+            problems.append(Problem((), "no such file or folder; check the path"))
+            raise ConfigError(str(path), problems)
+    if not found:
+        raise ConfigError(", ".join(map(str, paths)), [Problem((), "holds no .yaml scenario")])
+    return found
+
+
+# --------------------------------------------------------------------------- pool tasks
+# Module-level functions, so that the pool can pickle them; they never raise, so that an
+# exception type that does not pickle cannot take the batch down.
+
+
+def _member_task(member):
+    from .runner import study_member
+
+    try:
+        return study_member(member), None
+    except Exception as exc:  # reported per scenario, never lost
+        return None, _message(exc)
+
+
+def _scenario_task(scenario, out: str, study):
+    from .runner import run_all
+
+    try:
+        paths, warnings = run_all(scenario, Path(out), study=study)
+        return [str(p) for p in paths], warnings, None
+    except Exception as exc:  # reported per scenario, never lost
+        return [], [], _message(exc)
+
+
+def _message(exc: BaseException) -> str:
+    if isinstance(exc, ConfigError):
+        return "; ".join(p.format(exc.source) for p in exc.problems)
+    text = str(exc) or type(exc).__name__
+    from .errors import OutputError
+    from .integrators.adaptive import AdaptiveFailure
+    from .simulation import SimulationDiverged
+
+    if isinstance(exc, (SimulationDiverged, AdaptiveFailure, OutputError, ValueError)):
+        return text
+    return f"internal error ({type(exc).__name__}): {text}"
+
+
+class _InlinePool:
+    """The pool's interface, run in this process (``--jobs 1``: no fork, same results)."""
+
+    def submit(self, fn, *args) -> Future:
+        future: Future = Future()
+        future.set_result(fn(*args))
+        return future
+
+    def shutdown(self):
+        pass
+
+
+def _pool(jobs: int):
+    if jobs <= 1:
+        return _InlinePool()
+    import multiprocessing
+
+    # Imported before forking, so that no worker pays for them again.
+    import matplotlib.backends.backend_agg  # noqa: F401
+    import scipy.integrate  # noqa: F401
+
+    from . import frequency, runner  # noqa: F401
+    from .output import plots  # noqa: F401
+
+    methods = multiprocessing.get_all_start_methods()
+    context = multiprocessing.get_context("fork" if "fork" in methods else None)
+    return ProcessPoolExecutor(max_workers=jobs, mp_context=context)
+
+
+# --------------------------------------------------------------------------- the batch
+
+
+def run(paths: list[Path], out: Path, jobs: int | None = None,
+        progress: Callable[[Outcome, int, int], None] | None = None) -> Report:
+    """Run every analysis of every scenario under ``paths`` into ``out``; write ``index.json``.
+
+    A scenario that fails (bad file, diverging method, unwritable folder) is recorded in the
+    report and the others go on. ``progress(outcome, done, total)`` is called as each
+    scenario finishes.
+    """
+    from .config import load_scenario
+
+    jobs = jobs or os.cpu_count() or 1
+    files = scenario_paths(paths)
+    outcomes: dict[str, Outcome] = {}
+    scenarios = []
+    for path in files:
+        try:
+            scenario = load_scenario(path)
+        except ConfigError as exc:
+            outcomes[str(path)] = Outcome(path.stem, str(path), error=_message(exc))
+            continue
+        clash = next((s for s in scenarios if s.name == scenario.name), None)
+        if clash is not None:
+            outcomes[str(path)] = Outcome(scenario.name, str(path), error=(
+                f"{path}: [name] {scenario.name!r} is already the name of {clash.source}; "
+                "give one of them another `name:`"))
+            continue
+        scenarios.append(scenario)
+        outcomes[str(path)] = Outcome(scenario.name, str(path))
+    total = len(outcomes)
+    done = 0
+
+    def finished(outcome: Outcome):
+        nonlocal done
+        done += 1
+        if progress is not None:
+            progress(outcome, done, total)
+
+    for outcome in outcomes.values():
+        if outcome.error is not None:
+            finished(outcome)
+
+    pool = _pool(min(jobs, max(len(scenarios), 1)))
+    try:
+        # members first, then every scenario that needs nothing else, then the studies
+        members = {s.source: [(values, pool.submit(_member_task, member))
+                              for values, member in s.study_members()]
+                   for s in scenarios if s.study is not None}
+        pending = {pool.submit(_scenario_task, s, str(out), None): outcomes[s.source]
+                   for s in scenarios if s.study is None}
+        for scenario in (s for s in scenarios if s.study is not None):
+            outcome = outcomes[scenario.source]
+            study = []
+            for values, future in members[scenario.source]:
+                result, error = future.result()
+                if error is not None:
+                    outcome.error = f"study member {values}: {error}"
+                    finished(outcome)
+                    break
+                study.append((values, *result))
+            else:
+                pending[pool.submit(_scenario_task, scenario, str(out), study)] = outcome
+        for future in as_completed(pending):
+            outcome = pending[future]
+            written, warnings, error = future.result()
+            outcome.files = [Path(p) for p in written]
+            outcome.warnings = warnings
+            outcome.error = error
+            finished(outcome)
+    finally:
+        pool.shutdown()
+
+    report = Report(out, list(outcomes.values()))
+    if any(o.files for o in report.outcomes):
+        atomic_write(out / INDEX, index_bytes(report))
+    return report
+
+
+def index_bytes(report: Report) -> bytes:
+    """``index.json``: every scenario with its files (relative to the folder) and sha256."""
+    from .output.tables import json_bytes
+
+    entries = []
+    for outcome in sorted(report.outcomes, key=lambda o: o.name):
+        files = [{"path": p.relative_to(report.out).as_posix(), "sha256": _sha256(p)}
+                 for p in sorted(outcome.files)]
+        entries.append({"name": outcome.name, "source": outcome.source, "files": files,
+                        "error": outcome.error})
+    return json_bytes({"springmass_version": __version__, "scenarios": entries})
+
+
+def _sha256(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+# --------------------------------------------------------------------------- --check
+
+
+def check(paths: list[Path], out: Path, jobs: int | None = None,
+          progress=None) -> tuple[Report, list[str]]:
+    """Regenerate into a temporary folder and compare with ``out``; ``out`` is not touched.
+
+    Returns the regeneration's report and one line per difference: a file that differs
+    (with the first differing value), one missing from ``out``, or one in ``out``'s
+    ``index.json`` that the scenarios no longer produce.
+    """
+    with tempfile.TemporaryDirectory(prefix="springmass-check-") as tmp:
+        fresh = Path(tmp)
+        report = run(paths, fresh, jobs, progress)
+        differences = []
+        produced = set()
+        for outcome in report.outcomes:
+            for new in outcome.files:
+                relative = new.relative_to(fresh)
+                produced.add(relative.as_posix())
+                old = out / relative
+                if not old.exists():
+                    differences.append(f"{old}: missing (not generated yet?)")
+                    continue
+                why = compare_files(old, new)
+                if why:
+                    differences.append(f"{old}: {why}")
+        listed = _indexed_files(out)
+        for stale in sorted(listed - produced):
+            differences.append(f"{out / stale}: listed in {INDEX} but no longer produced")
+    return report, differences
+
+
+def _indexed_files(out: Path) -> set[str]:
+    try:
+        index = json.loads((out / INDEX).read_text(encoding="utf-8"))
+        return {f["path"] for s in index["scenarios"] for f in s["files"]}
+    except (OSError, ValueError, KeyError, TypeError):
+        return set()
+
+
+def compare_files(old: Path, new: Path) -> str | None:
+    """Why ``old`` and ``new`` differ beyond tolerance, or ``None`` when they match."""
+    a, b = old.read_bytes(), new.read_bytes()
+    if a == b:
+        return None
+    suffix = new.suffix
+    try:
+        if suffix == ".csv":
+            return _compare_csv(a.decode(), b.decode())
+        if suffix == ".json":
+            return _compare_json(json.loads(a), json.loads(b), "")
+        if suffix == ".png":
+            return _compare_png(old, new)
+    except (ValueError, UnicodeDecodeError) as exc:
+        return f"cannot be read for comparison ({exc})"
+    return "bytes differ"
+
+
+def _close(a: float, b: float, scale: float) -> bool:
+    if math.isnan(a) or math.isnan(b):
+        return math.isnan(a) and math.isnan(b)
+    if math.isinf(a) or math.isinf(b):
+        return a == b
+    return abs(a - b) <= RTOL * max(abs(a), abs(b)) + ATOL * scale
+
+
+def _compare_csv(a: str, b: str) -> str | None:
+    rows_a = [line.split(",") for line in a.splitlines()]
+    rows_b = [line.split(",") for line in b.splitlines()]
+    if rows_a[:1] != rows_b[:1]:
+        return f"header differs: {rows_a[0] if rows_a else []} vs {rows_b[0] if rows_b else []}"
+    if len(rows_a) != len(rows_b):
+        return f"{len(rows_a) - 1} rows vs {len(rows_b) - 1} regenerated"
+    header = rows_a[0]
+    values_a = [[float(v) for v in row] for row in rows_a[1:]]
+    values_b = [[float(v) for v in row] for row in rows_b[1:]]
+    for column, name in enumerate(header):
+        scale = max((abs(r[column]) for r in values_a if math.isfinite(r[column])), default=1.0)
+        for row, (ra, rb) in enumerate(zip(values_a, values_b), start=2):
+            if not _close(ra[column], rb[column], scale):
+                return f"line {row}, column {name}: {ra[column]!r} vs {rb[column]!r} regenerated"
+    return None
+
+
+def _compare_json(a, b, where: str) -> str | None:
+    if isinstance(a, dict) and isinstance(b, dict):
+        if a.keys() != b.keys():
+            return f"{where or 'top level'}: keys differ ({sorted(a.keys() ^ b.keys())})"
+        for key in a:
+            why = _compare_json(a[key], b[key], f"{where}.{key}" if where else key)
+            if why:
+                return why
+        return None
+    if isinstance(a, list) and isinstance(b, list):
+        if len(a) != len(b):
+            return f"{where}: {len(a)} entries vs {len(b)} regenerated"
+        for i, (x, y) in enumerate(zip(a, b)):
+            why = _compare_json(x, y, f"{where}[{i}]")
+            if why:
+                return why
+        return None
+    numbers = (int, float)
+    if (isinstance(a, numbers) and isinstance(b, numbers)
+            and not isinstance(a, bool) and not isinstance(b, bool)):
+        return None if _close(float(a), float(b), 1.0) else f"{where}: {a!r} vs {b!r} regenerated"
+    return None if a == b else f"{where}: {a!r} vs {b!r} regenerated"
+
+
+def _compare_png(old: Path, new: Path) -> str | None:
+    import numpy as np
+    from matplotlib.image import imread
+
+    a, b = imread(old), imread(new)
+    if a.shape != b.shape:
+        return f"image size {a.shape[1]}x{a.shape[0]} vs {b.shape[1]}x{b.shape[0]} regenerated"
+    off = np.any(np.abs(a.astype(float) - b.astype(float)) > PNG_TOLERANCE, axis=-1)
+    share = float(np.mean(off))
+    if share > PNG_PIXEL_SHARE:
+        return f"{share:.2%} of the pixels differ"
+    return None
+
+
+def is_terminal() -> bool:
+    return sys.stderr.isatty()

@@ -1,0 +1,184 @@
+"""springmass batch: parallel runs, failures that do not stop the rest, index, --check."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import shutil
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from springmass import batch
+from springmass.cli import app
+
+runner = CliRunner()
+
+QUICK = """\
+title: quick {name}
+system: {{mass: 1.0, damping: {c}, stiffness: 4.0}}
+forcing: {{amplitude: 1.0, frequency_ratio: 0.8}}
+simulation: {{duration: 4.0, step: 0.02, integrator: rk4}}
+"""
+SWEEP = """\
+system: {mass: [[2, 0], [0, 3]], stiffness: [[2, -1], [-1, 1]], damping: {modal: 0.05}}
+forcing: {amplitude: [1, 0]}
+sweep: {ratio: {start: 0.2, stop: 3.0, points: 60}}
+"""
+STUDY = """\
+system: {natural_frequency: 1.0}
+forcing: {amplitude: 1.0}
+sweep: {ratio: {start: 0.1, stop: 2.0, points: 50}}
+study: {vary: {system.damping_ratio: [0.1, 0.3]}}
+"""
+BROKEN = "system: {mass: -1, stiffness: 1}\nsimulation: {duration: 1, step: 0.1}\n"
+
+
+def make_project(folder: Path, names=("a", "b", "two", "family")) -> Path:
+    folder.mkdir(parents=True)
+    texts = {"a": QUICK.format(name="a", c=0.1), "b": QUICK.format(name="b", c=0.4),
+             "two": SWEEP, "family": STUDY}
+    for name in names:
+        (folder / f"{name}.yaml").write_text(texts[name])
+    return folder
+
+
+def invoke(*args):
+    return runner.invoke(app, [str(a) for a in args])
+
+
+def tree_hashes(folder: Path) -> dict[str, str]:
+    return {p.relative_to(folder).as_posix(): hashlib.sha256(p.read_bytes()).hexdigest()
+            for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+@pytest.fixture(scope="module")
+def built(tmp_path_factory):
+    """A four-scenario project (two runs, a sweep, a study) batched once with two jobs."""
+    root = tmp_path_factory.mktemp("batch")
+    project = make_project(root / "configs")
+    out = root / "out"
+    result = invoke("batch", project, "--out", out, "--jobs", "2")
+    assert result.exit_code == 0, result.output
+    return project, out, result.output
+
+
+def test_batch_runs_everything_and_indexes_it(built):
+    _, out, output = built
+    assert "[4/4]" in output  # plain progress lines when not on a terminal
+    index = json.loads((out / "index.json").read_text())
+    names = [s["name"] for s in index["scenarios"]]
+    assert names == ["a", "b", "family", "two"]
+    for scenario in index["scenarios"]:
+        for entry in scenario["files"]:
+            data = (out / entry["path"]).read_bytes()
+            assert hashlib.sha256(data).hexdigest() == entry["sha256"]
+    assert (out / "two" / "sweep.csv").exists() and (out / "a" / "timeseries.csv").exists()
+    assert (out / "family" / "study_amplitude.png").exists()
+    header = (out / "family" / "study_sweep.csv").read_text().splitlines()[0]
+    assert header.startswith("system.damping_ratio,omega,ratio,amplitude_1,phase_1")
+    summary = json.loads((out / "family" / "summary.json").read_text())
+    assert [m["values"] for m in summary["study"]["members"]] == [
+        {"system.damping_ratio": 0.1}, {"system.damping_ratio": 0.3}]
+
+
+def test_outputs_are_byte_identical_whatever_the_jobs(built, tmp_path):
+    project, out, _ = built
+    one = tmp_path / "one"
+    assert invoke("batch", project, "--out", one, "--jobs", "1").exit_code == 0
+    assert tree_hashes(one) == tree_hashes(out)
+
+
+def test_one_broken_scenario_does_not_stop_the_others(tmp_path):
+    project = make_project(tmp_path / "configs", names=("a", "two"))
+    (project / "broken.yaml").write_text(BROKEN)
+    out = tmp_path / "out"
+    result = invoke("batch", project, "--out", out, "--jobs", "2")
+    assert result.exit_code == 1
+    assert "1 of 3 scenarios failed" in result.output
+    assert "broken" in result.output and "[system -> mass] must be > 0" in result.output
+    for name in ("a", "two"):
+        assert (out / name / "summary.json").exists()
+    assert not (out / "broken").exists()
+    index = json.loads((out / "index.json").read_text())
+    assert [s["error"] is not None for s in index["scenarios"]] == [False, True, False]
+
+
+def test_check_passes_then_catches_a_changed_input(built, tmp_path):
+    project, built_out, _ = built
+    out = tmp_path / "out"
+    shutil.copytree(built_out, out)
+    result = invoke("batch", project, "--out", out, "--check")
+    assert result.exit_code == 0, result.output
+    assert "check: all" in result.output and "files match" in result.output
+
+    before = tree_hashes(out)
+    changed = tmp_path / "changed"
+    shutil.copytree(project, changed)
+    (changed / "b.yaml").write_text(QUICK.format(name="b", c=0.41))
+    result = invoke("batch", changed, "--out", out, "--check")
+    assert result.exit_code == 1
+    assert f"differs: {out / 'b' / 'timeseries.csv'}" in result.output
+    assert "summary.json" in result.output
+    assert tree_hashes(out) == before  # --check changes nothing
+
+
+def test_check_tolerates_last_bit_differences_only(tmp_path):
+    project = make_project(tmp_path / "configs", names=("a",))
+    out = tmp_path / "out"
+    assert invoke("batch", project, "--out", out).exit_code == 0
+    path = out / "a" / "timeseries.csv"
+    lines = path.read_text().splitlines()
+    cells = lines[5].split(",")
+    cells[1] = repr(float(cells[1]) * (1 + 4e-16))  # a platform's last-bit difference
+    lines[5] = ",".join(cells)
+    path.write_text("\n".join(lines) + "\n")
+    assert invoke("batch", project, "--out", out, "--check").exit_code == 0
+    cells[1] = repr(float(cells[1]) * (1 + 1e-6))  # a real change
+    lines[5] = ",".join(cells)
+    path.write_text("\n".join(lines) + "\n")
+    result = invoke("batch", project, "--out", out, "--check")
+    assert result.exit_code == 1 and "line 6, column x1" in result.output
+
+
+def test_check_reports_missing_and_stale_files(built, tmp_path):
+    project, built_out, _ = built
+    out = tmp_path / "out"
+    shutil.copytree(built_out, out)
+    (out / "a" / "energy.png").unlink()
+    smaller = tmp_path / "smaller"
+    shutil.copytree(project, smaller)
+    (smaller / "b.yaml").unlink()
+    result = invoke("batch", smaller, "--out", out, "--check")
+    assert result.exit_code == 1
+    assert "energy.png: missing" in result.output
+    assert "listed in index.json but no longer produced" in result.output
+
+
+def test_png_comparison_tolerates_tiny_pixel_noise(tmp_path):
+    import numpy as np
+    from matplotlib.image import imsave
+
+    image = np.random.default_rng(0).random((50, 80, 3))
+    imsave(tmp_path / "a.png", image)
+    noisy = image.copy()
+    noisy[0, 0] = 1 - noisy[0, 0]  # 1 pixel of 4000: 0.025%
+    imsave(tmp_path / "b.png", noisy)
+    assert batch.compare_files(tmp_path / "a.png", tmp_path / "b.png") is None
+    noisy[:10] = 0  # 20% of the pixels
+    imsave(tmp_path / "c.png", noisy)
+    assert "of the pixels differ" in batch.compare_files(tmp_path / "a.png", tmp_path / "c.png")
+
+
+def test_duplicate_names_fail_that_scenario(tmp_path):
+    project = make_project(tmp_path / "configs", names=("a",))
+    (project / "z.yaml").write_text("name: a\n" + QUICK.format(name="z", c=0.1))
+    result = invoke("batch", project, "--out", tmp_path / "out")
+    assert result.exit_code == 1
+    assert "'a' is already the name of" in result.output
+
+
+def test_missing_path_is_bad_input(tmp_path):
+    result = invoke("batch", tmp_path / "nowhere", "--out", tmp_path / "out")
+    assert result.exit_code == 2 and "no such file or folder" in result.output
