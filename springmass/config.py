@@ -396,8 +396,8 @@ def _integrator(value: Any) -> str:
         close = difflib.get_close_matches(value, INTEGRATORS, n=1)
         hint = f"did you mean {close[0]!r}? " if close else ""
         raise PydanticCustomError(
-            "integrator", "unknown integrator '{got}'; {hint}choose one of: {known}",
-            {"got": value, "hint": hint, "known": ", ".join(INTEGRATORS)},
+            "integrator", "unknown integrator {got}; {hint}choose one of: {known}",
+            {"got": repr(value), "hint": hint, "known": ", ".join(INTEGRATORS)},
         )
     return value
 
@@ -520,8 +520,8 @@ class Study(Model):
             if not re.fullmatch(_FIELD_PATH, path) or path.split(".")[0] in ("study", "name"):
                 raise PydanticCustomError(
                     "study_fields",
-                    "'{path}' is not a field path like system.damping_ratio or "
-                    "forcing.amplitude.0", {"path": path},
+                    "{path} is not a field path like system.damping_ratio or "
+                    "forcing.amplitude.0", {"path": repr(path)},
                 )
             if isinstance(values, list) and not values:
                 raise _field_error(path, "must hold at least one value")
@@ -583,8 +583,8 @@ class Scenario(Model):
             raise PydanticCustomError(
                 "name",
                 "must be letters, digits, '-', '_' and single inner dots only (it names the "
-                "output folder); got '{got}'",
-                {"got": value},
+                "output folder); got {got}",
+                {"got": repr(value)},
             )
         return value
 

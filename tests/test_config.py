@@ -170,3 +170,12 @@ def test_non_utf8_missing_and_directory(tmp_path):
         load_scenario(tmp_path / "missing.yaml")
     with pytest.raises(ConfigError, match="is not a file"):
         load_scenario(tmp_path)
+
+
+def test_user_text_is_echoed_escaped():
+    # regression: names and integrator names were echoed raw, so a control character from a
+    # double-quoted YAML escape reached the terminal
+    text = problems(name="a\x1b[2Jb", simulation={"duration": 1, "step": 0.1,
+                                                   "integrator": "rk\x074"})
+    assert "\x1b" not in text and "\x07" not in text
+    assert "'a\\x1b[2Jb'" in text and "'rk\\x074'" in text
