@@ -233,6 +233,49 @@ class _progress:
 
 
 @app.command()
+def compare(
+    config: Annotated[Path, typer.Argument(help="One scenario file.", show_default=False)],
+    integrators: Annotated[
+        Optional[str],  # noqa: UP045
+        typer.Option(help="Comma-separated integrators [default: euler, euler-cromer, rk4, "
+                          "verlet, newmark, rk45, dop853]."),
+    ] = None,
+    steps: Annotated[
+        Optional[str],  # noqa: UP045
+        typer.Option(help="Comma-separated fixed steps in s [default: the scenario's step "
+                          "x 8, 4, 2, 1, 1/2, 1/4]."),
+    ] = None,
+    out: Out = Path("outputs"),
+) -> None:
+    """Integrators against the exact solution: error, order, energy, work-precision.
+
+    Writes OUT/<name>/compare/: compare.csv, summary.json and five PNGs, and prints a
+    table. Wall times vary from run to run, so compare is not part of batch.
+    """
+
+    def action():
+        from .compare_runner import run_compare
+
+        names = [n.strip() for n in integrators.split(",") if n.strip()] if integrators else None
+        try:
+            values = [float(v) for v in steps.split(",")] if steps else None
+        except ValueError:
+            _fail(EXIT_BAD_INPUT, [f"--steps: {steps!r} must be comma-separated numbers in s"])
+        (scenario,) = load_all([config])
+        if scenario.simulation is None:
+            _fail(EXIT_BAD_INPUT, [f"{scenario.source}: compare needs a `simulation:` section"])
+        try:
+            paths, table = run_compare(scenario, out, names, values)
+        except ValueError as exc:
+            option = "--steps" if "steps" in str(exc) else "--integrators"
+            _fail(EXIT_BAD_INPUT, [f"{option}: {exc}"])
+        typer.echo(table, nl=False)
+        _report(paths)
+
+    guarded(action)
+
+
+@app.command()
 def validate(configs: Configs) -> None:
     """Check scenario files without running them."""
 

@@ -155,3 +155,30 @@ def test_python_dash_m_and_console_script_help():
                          text=True, check=True)
     for command in ("run", "validate", "integrators"):
         assert command in out.stdout
+
+
+def test_compare_command(tmp_path):
+    path = write(tmp_path, GOOD)
+    result = invoke("compare", path, "--integrators", "euler,rk4", "--steps", "0.04,0.02,0.01",
+                    "--out", tmp_path / "out")
+    assert result.exit_code == 0, result.output
+    assert "euler" in result.output and "rk4" in result.output
+    folder = tmp_path / "out" / "good" / "compare"
+    assert (folder / "compare.csv").read_text().startswith(
+        "method,step,rtol,max_error,wall_time_s,evaluations")
+    summary = json.loads((folder / "summary.json").read_text())
+    assert summary  # per-method results, checked in test_compare.py
+    assert not (tmp_path / "out" / "good" / "summary.json").exists()  # run's is not touched
+
+
+@pytest.mark.parametrize(("option", "value", "fragment"), [
+    ("--integrators", "euler,rk5", "unknown integrator 'rk5'"),
+    ("--integrators", "exact", "'exact' is the reference"),
+    ("--steps", "0.1,abc", "must be comma-separated numbers"),
+    ("--steps", "-0.1", "must be finite numbers > 0"),
+])
+def test_compare_bad_options(tmp_path, option, value, fragment):
+    result = invoke("compare", write(tmp_path, GOOD), option, value, "--out", tmp_path / "out")
+    assert result.exit_code == 2, result.output
+    assert fragment in result.output and "Traceback" not in result.output
+    assert not (tmp_path / "out").exists()

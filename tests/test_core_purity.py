@@ -7,7 +7,7 @@ import sys
 
 CORE = [
     "springmass.system", "springmass.modal", "springmass.integrators", "springmass.simulation",
-    "springmass.results", "springmass.frequency",
+    "springmass.results", "springmass.frequency", "springmass.comparison",
 ]
 EDGES = ["yaml", "pydantic", "matplotlib", "typer", "rich"]
 

@@ -1,0 +1,415 @@
+"""Integrators side by side: convergence order, work-precision and energy drift.
+
+For one system and its initial states, every chosen method runs against the exact solution
+(the matrix exponential):
+
+- fixed-step methods at a set of halving steps, giving the max error per step and the
+  order fitted to it (:func:`fit_order`);
+- adaptive methods at a set of relative tolerances (they have no step to halve), giving
+  points of the work-precision diagram only;
+- every method once more at the scenario's own step (and ``rtol``), whose trajectory feeds
+  the overlay, error-history and energy plots.
+
+Errors are ``max |x - x_exact|`` [m] over every output time, DOF and initial state, on the
+uniform grid ``t_k = k * step`` of :func:`springmass.simulation.output_grid` (adaptive
+methods are sampled on the scenario's grid).
+
+Wall time
+    Best (smallest) of ``repeats`` runs of the method's own engine, measured with
+    :func:`time.perf_counter` (fewer once the runs took :data:`TIMING_BUDGET` in all): the
+    one-step linear map and its doubling propagation for a fixed-step method (what
+    :func:`springmass.simulation.integrate` runs with ``engine="map"``),
+    ``scipy.integrate.solve_ivp`` for an adaptive one. The exact
+    reference, the error computation and result packaging are *not* timed. With the map
+    engine a fixed-step run costs about ``log2(N)`` matrix products whatever the method, so
+    the right-hand-side evaluations, not the wall time, show a method's textbook cost.
+    Times vary from run to run (sub-millisecond ones with machine load and BLAS threads;
+    the evaluation counts are exact); nothing here is meant to be byte-reproducible.
+
+Pure numerical core: numpy and scipy only; it never prints, exits or touches files.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .integrators import INTEGRATORS, get_method
+from .integrators.adaptive import AdaptiveFailure, integrate_adaptive
+from .integrators.fixed_step import augment, one_step_map, propagate
+from .results import TimeSeries
+from .simulation import (
+    DEFAULT_ATOL,
+    DEFAULT_RTOL,
+    MAX_POINTS,
+    SimulationDiverged,
+    integrate,
+    output_grid,
+)
+from .system import HarmonicForce, LinearSystem
+
+__all__ = [
+    "DEFAULT_INTEGRATORS", "DEFAULT_RTOLS", "DEFAULT_STEP_FACTORS", "ROUNDING_FLOOR",
+    "TIMING_BUDGET", "Comparison", "MethodResult", "OrderFit", "compare", "default_steps",
+    "error_history", "fit_order", "fitted_order", "relative_energy_error",
+]
+
+#: Methods compared when none are named.
+DEFAULT_INTEGRATORS = ("euler", "euler-cromer", "rk4", "verlet", "newmark", "rk45", "dop853")
+#: Fixed steps, as multiples of the scenario's step: 8x coarser to 4x finer, five halvings.
+#: Coarse enough that rk4 stays above rounding (about 2e-11 m at step / 4 on the paper's
+#: underdamped case), fine enough that Euler is in its asymptotic range.
+DEFAULT_STEP_FACTORS = (8.0, 4.0, 2.0, 1.0, 0.5, 0.25)
+#: Relative tolerances of the adaptive methods' sweep.
+DEFAULT_RTOLS = tuple(float(f"1e-{k}") for k in range(3, 11))
+#: Errors below ``ROUNDING_FLOOR * scale`` (``scale = max |x_exact|``) are rounding, not
+#: truncation: accumulated over 1e4 to 1e5 steps it is about 1e-13 to 3e-13 of the
+#: amplitude. Such points are left out of the order fit.
+ROUNDING_FLOOR = 1e-12
+#: Timed repeats stop once they took this long in all [s] (a long run is timed once).
+TIMING_BUDGET = 0.2
+
+
+@dataclass(frozen=True)
+class OrderFit:
+    """A least-squares line ``log(error) = log(constant) + order * log(step)``.
+
+    Attributes
+    ----------
+    order : float or None
+        The slope; ``None`` when fewer than two points are usable.
+    constant : float
+        ``error ~ constant * step**order`` [m / s**order] (``nan`` without a fit).
+    used : tuple of bool
+        Which points entered the fit: finite errors above the rounding floor and below the
+        solution's own size (an error as large as the motion is no asymptotic behaviour).
+    """
+
+    order: float | None
+    constant: float
+    used: tuple[bool, ...]
+
+
+def fit_order(steps, errors, scale: float = 1.0, floor: float = ROUNDING_FLOOR) -> OrderFit:
+    """Fit the convergence order: the log-log least-squares slope of error against step.
+
+    Parameters
+    ----------
+    steps, errors : array_like, shape (k,)
+        Step sizes [s] and max errors [m].
+    scale : float
+        Size of the solution [m], e.g. ``max |x_exact|``.
+    floor : float
+        Points with ``error < floor * scale`` are at the rounding floor and are left out, as
+        are non-finite errors and errors ``>= scale`` (no accuracy left: a diverging or
+        pre-asymptotic step).
+    """
+    h = np.asarray(steps, dtype=float)
+    e = np.asarray(errors, dtype=float)
+    if h.shape != e.shape or h.ndim != 1:
+        raise ValueError(f"`steps` and `errors` must be 1-D of one length; got {h.shape}, "
+                         f"{e.shape}")
+    with np.errstate(invalid="ignore"):
+        used = np.isfinite(e) & (e >= floor * scale) & (e < scale) & (e > 0) & (h > 0)
+    if np.unique(h[used]).size < 2:
+        return OrderFit(None, float("nan"), tuple(bool(u) for u in used))
+    slope, intercept = np.polyfit(np.log(h[used]), np.log(e[used]), 1)
+    return OrderFit(float(slope), float(np.exp(intercept)), tuple(bool(u) for u in used))
+
+
+def fitted_order(steps, errors, scale: float = 1.0) -> float | None:
+    """The order of :func:`fit_order` alone (``None`` when it cannot be fitted)."""
+    return fit_order(steps, errors, scale).order
+
+
+def error_history(ts: TimeSeries) -> np.ndarray:
+    """``max |x - x_exact|`` [m] over initial states and DOFs at each time, shape (k,)."""
+    return np.max(np.abs(ts.error), axis=(0, 2))
+
+
+def relative_energy_error(ts: TimeSeries) -> np.ndarray:
+    """``(E - E_exact) / max_t E_exact`` per initial state, shape (m, k) [-].
+
+    For undamped free vibration ``E_exact`` is the constant ``E0``, so this is the relative
+    energy drift ``(E - E0) / E0``; with damping or forcing the energy is compared with the
+    exact solution's at the same time, scaled by its largest value.
+    """
+    exact = ts.energy_exact
+    scale = np.max(np.abs(exact), axis=1, keepdims=True)
+    return (ts.energy - exact) / np.where(scale > 0, scale, 1.0)
+
+
+@dataclass(frozen=True, eq=False)
+class MethodResult:
+    """One method's runs.
+
+    Attributes
+    ----------
+    name : str
+        Registry name.
+    stepping : str
+        ``"fixed"`` or ``"adaptive"``.
+    expected_order : int or None
+        The registry's order (``None`` for ``lsoda``).
+    order_label : str
+        The order as the registry prints it (``"5(4)"``).
+    steps : ndarray, shape (k,)
+        Fixed steps [s], coarsest first; empty for an adaptive method.
+    rtols : ndarray, shape (k,)
+        Relative tolerances, loosest first; empty for a fixed-step method.
+    errors, times : ndarray, shape (k,)
+        Max error [m] and best wall time [s] per step (or tolerance); ``inf`` and ``nan``
+        where the run diverged.
+    evaluations : ndarray of int, shape (k,)
+        Right-hand-side evaluations per step (or tolerance), all initial states (-1: diverged).
+    fit : OrderFit or None
+        The convergence fit (fixed-step methods only).
+    run : TimeSeries
+        The run at the scenario's step (adaptive: at the scenario's ``rtol``).
+    run_time : float
+        Best wall time [s] of ``run``.
+    """
+
+    name: str
+    stepping: str
+    expected_order: int | None
+    order_label: str
+    steps: np.ndarray
+    rtols: np.ndarray
+    errors: np.ndarray
+    times: np.ndarray
+    evaluations: np.ndarray
+    fit: OrderFit | None
+    run: TimeSeries
+    run_time: float
+
+    @property
+    def fitted_order(self) -> float | None:
+        return None if self.fit is None else self.fit.order
+
+    @property
+    def settings(self) -> np.ndarray:
+        """``steps`` of a fixed-step method, ``rtols`` of an adaptive one."""
+        return self.steps if self.stepping == "fixed" else self.rtols
+
+
+@dataclass(frozen=True, eq=False)
+class Comparison:
+    """Every method's results for one system, duration and set of initial states.
+
+    Attributes
+    ----------
+    system, force, duration, step, rtol, atol
+        The problem and the scenario's own settings ([s]; tolerances [-] and [m]).
+    steps : ndarray
+        The fixed steps [s] run, coarsest first.
+    rtols : ndarray
+        The adaptive tolerances run, loosest first (``atol`` fixed).
+    repeats : int
+        Timed repeats per run (the best is kept).
+    scale : float
+        ``max |x_exact|`` [m] over the scenario's run: the size of the motion.
+    methods : tuple of MethodResult
+        In the order asked for.
+    warnings : tuple of str
+        Steps that do not divide the duration, runs that diverged.
+    """
+
+    system: LinearSystem
+    force: HarmonicForce | None
+    duration: float
+    step: float
+    rtol: float
+    atol: float
+    steps: np.ndarray
+    rtols: np.ndarray
+    repeats: int
+    scale: float
+    methods: tuple[MethodResult, ...]
+    warnings: tuple[str, ...] = field(default=())
+
+    def __getitem__(self, name: str) -> MethodResult:
+        for m in self.methods:
+            if m.name == name:
+                return m
+        raise KeyError(name)
+
+    @property
+    def undamped_free(self) -> bool:
+        """No damping and no force: the energy is a constant of the exact motion."""
+        return self.force is None and not np.any(self.system.C)
+
+
+def default_steps(step: float) -> np.ndarray:
+    """The fixed steps [s] of a comparison: ``step`` times :data:`DEFAULT_STEP_FACTORS`."""
+    return float(step) * np.asarray(DEFAULT_STEP_FACTORS)
+
+
+def _check_integrators(integrators) -> tuple[str, ...]:
+    names = tuple(dict.fromkeys(integrators))  # keep order, drop repeats
+    if not names:
+        raise ValueError("`integrators` must name at least one integrator")
+    for name in names:
+        get_method(name)  # ValueError naming it and listing the known ones
+        if name == "exact":
+            raise ValueError("`integrators`: 'exact' is the reference every method is compared "
+                             f"with; leave it out (choose from: "
+                             f"{', '.join(n for n in INTEGRATORS if n != 'exact')})")
+    return names
+
+
+def _check_steps(steps, duration: float) -> np.ndarray:
+    h = np.asarray(steps, dtype=float).ravel()
+    if h.size == 0 or not np.all(np.isfinite(h) & (h > 0)):
+        raise ValueError(f"`steps` (--steps) must be finite numbers > 0; got {h.tolist()}")
+    if np.any(h > duration * (1 + 1e-9)):
+        raise ValueError(f"`steps` (--steps) must not exceed the duration ({duration:g} s); "
+                         f"got {h.max():g} s")
+    finest = float(h.min())
+    if duration / finest > MAX_POINTS:
+        raise ValueError(
+            f"`steps` (--steps): the finest step {finest:g} s needs {duration / finest:.3g} "
+            f"steps over {duration:g} s, more than {MAX_POINTS:,}; pass coarser --steps "
+            f"(>= {duration / MAX_POINTS:.3g} s)"
+        )
+    return np.unique(h)[::-1]  # coarsest first, no repeats
+
+
+def _best_time(action, repeats: int) -> float:
+    """Best wall time [s] of up to ``repeats`` calls of ``action``.
+
+    Repeating stops once the calls so far took :data:`TIMING_BUDGET` in all: the noise
+    that repeating removes (caches, a busy core) is then small against the run itself.
+    """
+    best, spent = float("inf"), 0.0
+    for _ in range(repeats):
+        start = time.perf_counter()
+        action()
+        elapsed = time.perf_counter() - start
+        best, spent = min(best, elapsed), spent + elapsed
+        if spent > TIMING_BUDGET:
+            break
+    return best
+
+
+def _engine(name, system, force, x0, v0, duration, step, rtol, atol):
+    """The method's own work, as :func:`integrate` does it, without the exact reference."""
+    method = get_method(name)
+    t, _ = output_grid(duration, step)
+    y0 = np.concatenate((x0, v0), axis=1).T
+    if method.stepping == "adaptive":
+        return lambda: integrate_adaptive(method.scipy_name, system, force, y0, t, rtol, atol)
+    Y0 = augment(y0, force)
+    return lambda: propagate(one_step_map(method.step, system, force, step), Y0, t.size - 1)
+
+
+def compare(
+    system: LinearSystem,
+    force: HarmonicForce | None,
+    x0,
+    v0,
+    duration: float,
+    step: float,
+    integrators=DEFAULT_INTEGRATORS,
+    steps=None,
+    repeats: int = 3,
+    *,
+    rtols=DEFAULT_RTOLS,
+    rtol: float = DEFAULT_RTOL,
+    atol: float = DEFAULT_ATOL,
+) -> Comparison:
+    """Run every method of ``integrators`` against the exact solution.
+
+    Parameters
+    ----------
+    system, force, x0, v0, duration, step
+        As for :func:`springmass.simulation.integrate`; ``step`` [s] is the scenario's step.
+    integrators : sequence of str
+        Registry names (not ``"exact"``, the reference); default
+        :data:`DEFAULT_INTEGRATORS`.
+    steps : sequence of float, optional
+        Fixed steps [s] of the convergence study; default :func:`default_steps` of ``step``.
+    repeats : int
+        Timed runs per point; the best is kept (see the module docstring).
+    rtols : sequence of float
+        The adaptive methods' tolerance sweep (with ``atol`` fixed).
+    rtol, atol : float
+        The scenario's tolerances, for the adaptive methods' trajectory.
+
+    Raises
+    ------
+    ValueError
+        An unknown integrator (naming it and listing the known ones), ``exact``, steps that
+        are not positive, exceed ``duration`` or would need more than ``MAX_POINTS`` steps.
+    SimulationDiverged
+        When a fixed-step method overflows at the scenario's own step. A failure at another
+        step or tolerance (an overflow, an adaptive solver giving up) is recorded as an
+        infinite error and a warning instead; so is an adaptive failure at the scenario's
+        ``rtol``, whose trajectory is then kept up to where the solver stopped.
+    """
+    names = _check_integrators(integrators)
+    h = _check_steps(default_steps(step) if steps is None else steps, duration)
+    tolerances = np.unique(np.asarray(rtols, dtype=float))[::-1]
+    if tolerances.size == 0 or not np.all(np.isfinite(tolerances) & (tolerances > 0)):
+        raise ValueError(f"`rtols` must be finite numbers > 0; got {tolerances.tolist()}")
+    if int(repeats) < 1:
+        raise ValueError(f"`repeats` must be >= 1; got {repeats}")
+    repeats = int(repeats)
+    x0 = np.atleast_2d(np.asarray(x0, dtype=float))
+    v0 = np.atleast_2d(np.asarray(v0, dtype=float))
+    any_fixed = any(get_method(n).stepping == "fixed" for n in names)
+    grids = (*h, step) if any_fixed else (step,)
+    warnings = [w for w in (output_grid(duration, s)[1] for s in grids) if w]
+
+    def measure(name, s, tol):
+        ts = integrate(system, force, x0, v0, duration, s, name, rtol=tol, atol=atol)
+        seconds = _best_time(_engine(name, system, force, x0, v0, duration, s, tol, atol),
+                             repeats)
+        return ts, seconds
+
+    def failed(ts) -> bool:  # an adaptive solver that gave up leaves nan states behind
+        return not np.all(np.isfinite(ts.x))
+
+    results = []
+    scale = None
+    for name in names:
+        method = get_method(name)
+        fixed = method.stepping == "fixed"
+        run, run_time = measure(name, step, rtol)
+        if failed(run):
+            warnings += list(run.warnings)
+        if scale is None:
+            scale = float(np.max(np.abs(run.x_exact)))
+        settings = h if fixed else tolerances
+        errors, times, evaluations = [], [], []
+        for value in settings:
+            what = f"{name} at step {value:g} s" if fixed else f"{name} at rtol {value:g}"
+            same = (value == step) if fixed else (value == rtol)
+            try:
+                ts, seconds = (run, run_time) if same else measure(
+                    name, value if fixed else step, rtol if fixed else value)
+            except (SimulationDiverged, AdaptiveFailure) as exc:
+                ts, seconds = None, np.nan
+                warnings.append(f"{what}: {exc}")
+            if ts is None or failed(ts):
+                if ts is not None:
+                    warnings += [f"{what}: {w}" for w in ts.warnings]
+                errors.append(np.inf), times.append(np.nan), evaluations.append(-1)
+                continue
+            errors.append(ts.max_error), times.append(seconds), evaluations.append(
+                ts.evaluations)
+        errors = np.array(errors)
+        results.append(MethodResult(
+            name=name, stepping=method.stepping, expected_order=method.order,
+            order_label=method.order_label, steps=h if fixed else np.empty(0),
+            rtols=np.empty(0) if fixed else tolerances, errors=errors, times=np.array(times),
+            evaluations=np.array(evaluations, dtype=int),
+            fit=fit_order(h, errors, scale) if fixed else None, run=run, run_time=run_time,
+        ))
+    return Comparison(
+        system=system, force=force, duration=float(duration), step=float(step),
+        rtol=float(rtol), atol=float(atol), steps=h, rtols=tolerances, repeats=repeats,
+        scale=scale, methods=tuple(results), warnings=tuple(dict.fromkeys(warnings)),
+    )
