@@ -124,6 +124,18 @@ def _field_error(field: str, message: str) -> PydanticCustomError:
     return PydanticCustomError("field", "{message}", {"message": message, "field": field})
 
 
+def _tagged(kind, error: str, message: str, **members):
+    """A union whose member is chosen by ``kind(value) -> tag`` (pydantic's callable
+    discriminator), so that errors come from the one member meant, not from all of them.
+    ``members`` maps tags (with ``_`` for ``-``) to types; ``message`` is the error when
+    ``kind`` returns ``None``."""
+    union = typing.Union[  # noqa: UP007 - built from a runtime list of members
+        tuple(Annotated[t, Tag(tag.replace("_", "-"))] for tag, t in members.items())
+    ]
+    return Annotated[union, Discriminator(kind, custom_error_type=error,
+                                          custom_error_message=message)]
+
+
 class Model(BaseModel):
     """Base of every scenario model: unknown keys are errors, models are immutable."""
 
@@ -213,17 +225,11 @@ def _damping_kind(value: Any) -> str | None:
     return "damping-matrix"
 
 
-DampingSpec = Annotated[
-    Annotated[Matrix, Tag("damping-matrix")]
-    | Annotated[RayleighDamping, Tag("damping-rayleigh")]
-    | Annotated[ModalDamping, Tag("damping-modal")],
-    Discriminator(
-        _damping_kind,
-        custom_error_type="damping_form",
-        custom_error_message="must be a matrix, {rayleigh: {alpha: .., beta: ..}} or "
-        "{modal: ratio or [ratios]}",
-    ),
-]
+DampingSpec = _tagged(
+    _damping_kind, "damping_form",
+    "must be a matrix, {rayleigh: {alpha: .., beta: ..}} or {modal: ratio or [ratios]}",
+    damping_matrix=Matrix, damping_rayleigh=RayleighDamping, damping_modal=ModalDamping,
+)
 
 
 class MatrixSystem(Model):
@@ -308,17 +314,12 @@ def _system_kind(value: Any) -> str | None:
     return "system-one-dof"
 
 
-SystemSpec = Annotated[
-    Annotated[OneDofSystem, Tag("system-one-dof")]
-    | Annotated[MatrixSystem, Tag("system-matrices")]
-    | Annotated[ChainSystem, Tag("system-chain")],
-    Discriminator(
-        _system_kind,
-        custom_error_type="system_form",
-        custom_error_message="must be a mapping: mass/damping/stiffness, "
-        "natural_frequency/damping_ratio, matrices, or chain",
-    ),
-]
+SystemSpec = _tagged(
+    _system_kind, "system_form",
+    "must be a mapping: mass/damping/stiffness, natural_frequency/damping_ratio, matrices, "
+    "or chain",
+    system_one_dof=OneDofSystem, system_matrices=MatrixSystem, system_chain=ChainSystem,
+)
 #: Union members by the tag pydantic puts in an error's location.
 _TAGGED = {
     "system-one-dof": "OneDofSystem", "system-matrices": "MatrixSystem",
@@ -376,16 +377,11 @@ def _initial_kind(value: Any) -> str | None:
     return None
 
 
-InitialSpec = Annotated[
-    Annotated[InitialState, Tag("initial-one")]
-    | Annotated[list[InitialState], Tag("initial-list")],
-    Discriminator(
-        _initial_kind,
-        custom_error_type="initial_form",
-        custom_error_message="must be one state {displacement: .., velocity: ..} or a list of "
-        "such states",
-    ),
-]
+InitialSpec = _tagged(
+    _initial_kind, "initial_form",
+    "must be one state {displacement: .., velocity: ..} or a list of such states",
+    initial_one=InitialState, initial_list=list[InitialState],
+)
 
 
 def _integrator(value: Any) -> str:
@@ -486,15 +482,12 @@ def _values_kind(value: Any) -> str | None:
     return None
 
 
-StudyValues = Annotated[
-    Annotated[list[Number], Tag("values-list")] | Annotated[Range, Tag("values-range")],
-    Discriminator(
-        _values_kind,
-        custom_error_type="study_values",
-        custom_error_message="must be a list of numbers or a range {start: .., stop: .., "
-        "points: .., spacing: linear|log}",
-    ),
-]
+StudyValues = _tagged(
+    _values_kind, "study_values",
+    "must be a list of numbers or a range {start: .., stop: .., points: .., spacing: "
+    "linear|log}",
+    values_list=list[Number], values_range=Range,
+)
 
 #: Most members a study may have (the product of the lengths of its value lists).
 MAX_STUDY_MEMBERS = 200
