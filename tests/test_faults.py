@@ -189,3 +189,13 @@ def test_atomic_write_leaves_no_temporary_on_error(tmp_path, monkeypatch):
         output_files.atomic_write(target, b"new")
     assert target.read_text() == "old"
     assert [p.name for p in tmp_path.iterdir()] == ["x.csv"]
+
+
+def test_written_files_have_ordinary_permissions(tmp_path):
+    # regression: files kept mkstemp's owner-only mode 0600
+    mask = os.umask(0o022)
+    try:
+        path = output_files.atomic_write(tmp_path / "x.csv", b"data")
+    finally:
+        os.umask(mask)
+    assert path.stat().st_mode & 0o777 == 0o644

@@ -25,10 +25,21 @@ def ensure_folder(folder: Path) -> Path:
     return folder
 
 
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
 def _temporary(folder: Path, name: str, data: bytes) -> str:
-    """Write ``data`` to a new hidden temporary file in ``folder``, flushed to disk."""
+    """Write ``data`` to a new hidden temporary file in ``folder``, flushed to disk.
+
+    ``mkstemp`` creates the file readable by its owner only; it gets the permissions an
+    ordinary new file would have (``0o666`` less the umask), since it becomes the result.
+    """
     fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=folder)
     try:
+        os.chmod(tmp, 0o666 & ~_umask())
         with os.fdopen(fd, "wb") as handle:
             handle.write(data)
             handle.flush()
