@@ -29,9 +29,20 @@ class Problem:
     line: int | None = None
 
     def format(self, source: str) -> str:
+        """One line: ``FILE:LINE: [a -> b] message``, with anything unprintable escaped."""
         where = f"{source}:{self.line}" if self.line else source
         field = " -> ".join(str(p) for p in self.path)
-        return f"{where}: [{field}] {self.message}" if field else f"{where}: {self.message}"
+        text = f"{where}: [{field}] {self.message}" if field else f"{where}: {self.message}"
+        return printable(text)
+
+
+def printable(text: str) -> str:
+    """``text`` with every unprintable character (newline, CR, ESC, C1 controls, U+2028...)
+    written as its Python escape, so that one problem is always one line and a scenario can
+    never send control sequences to the terminal."""
+    if text.isprintable():
+        return text
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
 
 
 class ConfigError(ValueError):
