@@ -32,7 +32,7 @@ from pydantic_core import PydanticCustomError
 
 from .errors import ConfigError, Problem
 from .integrators import INTEGRATORS
-from .simulation import MAX_POINTS
+from .simulation import DEFAULT_MAX_EVALUATIONS, MAX_PHASE, MAX_POINTS
 from .system import HarmonicForce, LinearSystem, modal_damping, rayleigh_damping
 from .yaml_source import parse, read_text
 
@@ -53,15 +53,27 @@ def _describe(value: Any) -> str:
     return f"{value!r}"
 
 
+#: Numbers are refused beyond this magnitude (and, but for 0, below its inverse): products
+#: such as k/m, m w^2 or k x^2 of two or three in-range numbers must stay finite in double
+#: precision. Rescale units (mm, g, ms) for values outside.
+MAX_MAGNITUDE = 1e100
+
+
 def _number(value: Any) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         hint = " (write numbers without quotes)" if isinstance(value, str) else ""
         raise PydanticCustomError(
             "number", "must be a number, not {got}{hint}", {"got": _describe(value), "hint": hint}
         )
-    if not math.isfinite(value):
+    if isinstance(value, float) and not math.isfinite(value):
         raise PydanticCustomError("finite", "must be a finite number, not {got}",
                                   {"got": repr(value)})
+    if value != 0 and not 1 / MAX_MAGNITUDE <= abs(value) <= MAX_MAGNITUDE:
+        shown = f"{float(value):.3g}" if abs(value) < 1e308 else "a number beyond 1e308"
+        raise PydanticCustomError(
+            "magnitude", "must be 0 or of magnitude between 1e-100 and 1e100 (got {got}); "
+            "rescale the units", {"got": shown},
+        )
     return float(value)
 
 
@@ -265,6 +277,8 @@ class MatrixSystem(Model):
 
 
 _MATRIX_FIELDS = {"`M`": "mass", "`C`": "damping", "`K`": "stiffness"}
+_CHAIN_FIELDS = {"`M`": ("chain", "masses"), "`C`": ("chain", "dampers"),
+                 "`K`": ("chain", "springs")}
 
 
 class ChainSpec(Model):
@@ -298,7 +312,8 @@ class ChainSystem(Model):
                 ("chain", "dampers"),
                 f"needs as many entries as springs ({len(c.springs)}); got {len(c.dampers)}",
             )
-        return LinearSystem.chain(c.masses, c.springs, c.dampers)
+        return _core((), lambda: LinearSystem.chain(c.masses, c.springs, c.dampers),
+                     names=_CHAIN_FIELDS)
 
 
 def _system_kind(value: Any) -> str | None:
@@ -407,20 +422,25 @@ class Simulation(Model):
     integrator: IntegratorName = "rk4"
     rtol: Positive = 1e-9
     atol: Positive = 1e-12
+    max_evaluations: int = Field(default=DEFAULT_MAX_EVALUATIONS, gt=0)
 
     @model_validator(mode="after")
     def _grid(self):
         if self.step > self.duration * (1 + 1e-9):
             raise _field_error("step", f"({self.step:g} s) must not exceed duration "
                                        f"({self.duration:g} s)")
-        points = int(self.duration / self.step) + 1
+        points = self.duration / self.step + 1
         if points > MAX_POINTS + 1:
             raise _field_error(
                 "step",
-                f"gives {points} output times, over the limit of {MAX_POINTS}; use a step of "
-                f"at least {self.duration / MAX_POINTS:.3g} s or a shorter duration",
+                f"gives {points:.3g} output times, over the limit of {MAX_POINTS:,}; use a step "
+                f"of at least {self.duration / MAX_POINTS:.3g} s or a shorter duration",
             )
         return self
+
+
+#: Most frequencies (or study values) of one range.
+MAX_SWEEP_POINTS = 100_000
 
 
 class Range(Model):
@@ -440,6 +460,12 @@ class Range(Model):
         if value < 3:
             raise PydanticCustomError(
                 "points", "must be >= 3 so that peaks can be found (got {got})", {"got": value}
+            )
+        if value > MAX_SWEEP_POINTS:
+            raise PydanticCustomError(
+                "points", "must be at most {limit} (got {got}); peaks are refined on the exact "
+                "response, so a coarse grid loses none", {"limit": f"{MAX_SWEEP_POINTS:,}",
+                                                          "got": f"{value:.3g}"},
             )
         return value
 
@@ -723,6 +749,20 @@ class Scenario(Model):
             raise ConfigError(self.source, problems)
         return members
 
+    def _time_scales(self, system: LinearSystem) -> None:
+        """Refuse runs whose fastest rate times the duration no double can resolve."""
+        from .simulation import fastest_rate
+
+        rate = fastest_rate(system)
+        phase = rate * self.simulation.duration
+        if phase > MAX_PHASE:
+            raise ConfigError(self.source, [Problem(
+                ("simulation", "duration"),
+                f"covers {phase:.3g} rad of the system's fastest motion ({rate:.3g} rad/s), "
+                f"more than {MAX_PHASE:.0e}: no solution, exact or not, keeps any digit over "
+                "that; shorten the duration or check the units",
+            )])
+
     def check(self) -> None:
         """Run every cross-field check (sizes, physics) now; raise one ConfigError for all."""
         problems: list[Problem] = []
@@ -732,7 +772,7 @@ class Scenario(Model):
             raise ConfigError(self.source, exc.problems) from None
         checks = [lambda: self.initial_arrays(system)]
         if self.simulation is not None:
-            checks.append(lambda: self.force_model(system))
+            checks += [lambda: self.force_model(system), lambda: self._time_scales(system)]
         if self.sweep is not None:
             checks += [lambda: self.force_amplitude(system), lambda: self.sweep_grid(system)]
         if self.study is not None:
@@ -764,7 +804,8 @@ def _core(path: tuple, build, names: dict[str, str] | None = None):
         message = str(exc)
         for core_name, field in (names or {}).items():
             if message.startswith(core_name):
-                raise _FieldError(path + (field,), message[len(core_name):].strip()) from None
+                field = field if isinstance(field, tuple) else (field,)
+                raise _FieldError(path + field, message[len(core_name):].strip()) from None
         raise _FieldError(path, message) from None
 
 

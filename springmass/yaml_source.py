@@ -8,6 +8,7 @@ not silently overwritten.
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import yaml
@@ -45,11 +46,26 @@ def read_text(path: Path) -> str:
         ) from None
 
 
+class _Loader(yaml.SafeLoader):
+    """PyYAML's safe loader, with YAML 1.2's floats: ``1e-3`` and ``1.0e3`` are numbers.
+
+    PyYAML follows YAML 1.1, where an exponent needs a dot and a sign (``1.0e-3``), so that
+    ``step: 1e-3`` would silently be the text "1e-3".
+    """
+
+
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"),
+    list("-+0123456789."),
+)
+
+
 def parse(text: str, source: str) -> tuple[object, dict[tuple, int]]:
     """Parse one YAML document into plain data and a map from field path to 1-based line."""
     loader = None
     try:
-        loader = yaml.SafeLoader(text)  # its reader already refuses control characters
+        loader = _Loader(text)  # its reader already refuses control characters
         node = loader.get_single_node()
         if node is None:
             raise ConfigError(
