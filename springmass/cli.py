@@ -40,10 +40,15 @@ def _fail(code: int, lines: list[str]) -> None:
 
 def guarded(action: Callable[[], None]) -> None:
     """Run ``action``, turning every expected failure into a message and an exit code."""
+    import warnings
+
     from .errors import ConfigError, OutputError
     from .integrators.adaptive import AdaptiveFailure
     from .simulation import SimulationDiverged
 
+    # numpy's overflow/invalid RuntimeWarnings are not for users: every non-finite result is
+    # detected and reported in words (a divergence, an adaptive failure, an overflow)
+    warnings.filterwarnings("ignore", category=RuntimeWarning)
     try:
         action()
     except ConfigError as exc:

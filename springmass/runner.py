@@ -44,6 +44,7 @@ def simulate(scenario: Scenario, integrator: str | None = None) -> TimeSeries:
     return integrate(
         system, scenario.force_model(system), x0, v0, sim.duration, sim.step,
         integrator or sim.integrator, rtol=sim.rtol, atol=sim.atol,
+        max_evaluations=sim.max_evaluations,
     )
 
 

@@ -19,6 +19,18 @@ MIN_STEPS_PER_PERIOD = 20
 #: Defaults for the adaptive solvers.
 DEFAULT_RTOL = 1e-9
 DEFAULT_ATOL = 1e-12
+#: Right-hand-side evaluations an adaptive solver may spend per initial state: about 2 s of
+#: scipy's RK45 here, some 500 periods at rtol 1e-9. ``simulation.max_evaluations`` raises it.
+DEFAULT_MAX_EVALUATIONS = 300_000
+#: Largest ``(fastest rate) x duration`` [rad] a run may span: beyond it, ``omega t`` has
+#: no significant digit left in double precision.
+MAX_PHASE = 1e9
+
+
+def fastest_rate(system: LinearSystem) -> float:
+    """Largest ``|s|`` [1/s] over the eigenvalues of the state matrix (0 for a free mass)."""
+    A, _ = system.state_matrices()
+    return float(np.max(np.abs(np.linalg.eigvals(A)))) if A.size else 0.0
 
 
 class SimulationDiverged(ArithmeticError):
@@ -79,6 +91,7 @@ def integrate(
     rtol: float = DEFAULT_RTOL,
     atol: float = DEFAULT_ATOL,
     engine: str = "map",
+    max_evaluations: int = DEFAULT_MAX_EVALUATIONS,
 ) -> TimeSeries:
     """Simulate ``system`` from each initial state and compare with the exact solution.
 
@@ -95,6 +108,9 @@ def integrate(
         A key of :data:`springmass.integrators.INTEGRATORS`.
     rtol, atol : float
         Tolerances of the adaptive solvers (unused by fixed-step methods).
+    max_evaluations : int
+        Work limit of an adaptive solver per initial state; past it the solver stops as
+        if it had failed (a warning, ``nan`` after the time reached).
     engine : {"map", "loop"}
         Fixed-step methods only: ``"map"`` forms the method's one-step linear map and
         propagates it without a Python loop over steps; ``"loop"`` calls the step function
@@ -127,11 +143,13 @@ def integrate(
     Y0 = augment(y0, force)
 
     exact = exact_trajectory(system, force, Y0, step, n_steps)[: 2 * n]
+    _check_finite(exact, t, system)
     if method.stepping == "exact":
         y, evaluations = exact, 0
     elif method.stepping == "adaptive":
         y, evaluations, failures = integrate_adaptive(
-            method.scipy_name, system, force, y0, t, rtol, atol, label=integrator
+            method.scipy_name, system, force, y0, t, rtol, atol, label=integrator,
+            max_evaluations=max_evaluations,
         )
     else:
         y = None
@@ -154,13 +172,15 @@ def integrate(
     if method.stepping == "adaptive":
         warnings += failures
     omega_max = float(modes.natural_frequencies[-1])
-    if method.stepping == "fixed" and omega_max > 0:
+    if omega_max > 0:
         per_period = 2 * np.pi / (omega_max * step)
         if per_period < MIN_STEPS_PER_PERIOD:
+            what = ("for accurate results" if method.stepping == "fixed"
+                    else "for the output (CSV, plots) to resolve the motion")
             warnings.append(
                 f"step {step:g} s gives only {per_period:.1f} steps per period of the highest "
                 f"natural frequency ({omega_max:.4g} rad/s); use step <= "
-                f"{2 * np.pi / (omega_max * MIN_STEPS_PER_PERIOD):.3g} s for accurate results"
+                f"{2 * np.pi / (omega_max * MIN_STEPS_PER_PERIOD):.3g} s {what}"
             )
 
     def split(states):  # (2n, k, m) -> x, v of shape (m, k, n)
@@ -173,6 +193,22 @@ def integrate(
         t=t, x=x, v=v, x_exact=x_exact, v_exact=v_exact, evaluations=int(evaluations),
         warnings=tuple(warnings),
     )
+
+
+def _check_finite(exact: np.ndarray, t: np.ndarray, system: LinearSystem) -> None:
+    """The exact solution (and its energy) must be representable: else no result is."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        n = system.n_dof
+        x, v = exact[:n].transpose(2, 1, 0), exact[n:].transpose(2, 1, 0)
+        ok = np.isfinite(exact).all(axis=(0, 2)) & np.isfinite(system.energy(x, v)).all(axis=0)
+    if not ok.all():
+        first = int(np.argmin(ok))
+        raise SimulationDiverged(
+            "the exact solution overflows double precision",
+            float(t[max(first - 1, 0)]),
+            "the scenario's magnitudes (forces, stiffnesses, initial states) are out of range; "
+            "rescale the units",
+        )
 
 
 def spectral_radius(integrator: str, system: LinearSystem, step: float) -> float:

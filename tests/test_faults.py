@@ -199,3 +199,23 @@ def test_written_files_have_ordinary_permissions(tmp_path):
     finally:
         os.umask(mask)
     assert path.stat().st_mode & 0o777 == 0o644
+
+
+def test_adaptive_work_limit_stops_a_run_that_would_take_minutes(tmp_path):
+    # regression (fuzz): rk45 on a 1e4 rad/s oscillator over 10 s ran for minutes
+    config = tmp_path / "case.yaml"
+    config.write_text("system: {mass: 1, stiffness: 1.0e+8}\ninitial: {displacement: 1.0}\n"
+                      "simulation: {duration: 10.0, step: 0.01, integrator: rk45, "
+                      "max_evaluations: 20000}\n")
+    result = invoke("run", config, "--out", tmp_path / "out")
+    assert result.exit_code == 0, result.output
+    assert "rk45 stopped at t = " in result.output and "20,000 evaluations" in result.output
+
+
+def test_timescale_beyond_double_precision_is_refused(tmp_path):
+    config = tmp_path / "case.yaml"
+    config.write_text("system: {mass: 1.0e-20, stiffness: 1.0e+20}\n"
+                      "simulation: {duration: 1.0, step: 0.5}\n")
+    result = invoke("validate", config)
+    assert result.exit_code == 2
+    assert "[simulation -> duration] covers 1e+20 rad" in result.output
