@@ -1,0 +1,2 @@
+# expect: is empty; a scenario needs a `system:` section
+# nothing but comments

@@ -1,0 +1,3 @@
+# expect: [system -> stiffness] must be >= 0 (got -4.0)
+system: {mass: 1.0, stiffness: -4.0}
+simulation: {duration: 1.0, step: 0.01}

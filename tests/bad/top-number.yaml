@@ -1,0 +1,2 @@
+# expect: must be a mapping of sections (system:, simulation:, ...), not 42
+42

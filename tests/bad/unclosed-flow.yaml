@@ -1,0 +1,3 @@
+# expect: is not valid YAML (line 3, column 11)
+system: {mass: 1.0, stiffness: 4.0
+simulation: {duration: 1.0, step: 0.01}

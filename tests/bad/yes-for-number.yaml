@@ -1,0 +1,3 @@
+# expect: [simulation -> step] must be a number, not the boolean true
+system: {mass: 1.0, stiffness: 4.0}
+simulation: {duration: 1.0, step: yes}
