@@ -44,12 +44,18 @@ def _check_definite(name: str, a: np.ndarray, positive: bool) -> None:
             f"`{name}` must be symmetric; largest |a_ij - a_ji| is {asym:.3g} "
             f"(relative {asym / scale:.3g})"
         )
-    eigenvalues = np.linalg.eigvalsh(0.5 * (a + a.T))
+    sym = 0.5 * (a + a.T)
+    eigenvalues = np.linalg.eigvalsh(sym)
     lowest = float(eigenvalues[0])
-    if positive and lowest <= SYMMETRY_RTOL * scale:
-        raise ValueError(
-            f"`{name}` must be positive definite; its smallest eigenvalue is {lowest:.6g}"
-        )
+    if positive:
+        try:  # Cholesky decides definiteness without a tolerance relative to the largest
+            np.linalg.cholesky(sym)  # entry, so diag(1, 1e99) is accepted
+        except np.linalg.LinAlgError:
+            lowest = min(lowest, 0.0)
+        if lowest <= 0:
+            raise ValueError(
+                f"`{name}` must be positive definite; its smallest eigenvalue is {lowest:.6g}"
+            )
     if not positive and lowest < -SYMMETRY_RTOL * scale * a.shape[0]:
         raise ValueError(
             f"`{name}` must be positive semi-definite; its smallest eigenvalue is {lowest:.6g}"
