@@ -28,6 +28,7 @@ Pure core: numpy/scipy only, no I/O.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import operator
 from dataclasses import dataclass
@@ -58,6 +59,10 @@ SINGULAR_RTOL = 1e3 * np.finfo(float).eps
 #: Relative size below which a modal residue ``phi_j (phi^T F)`` counts as zero (the DOF does
 #: not take part in the mode), and below which ``C phi`` counts as zero (undamped mode).
 PARTICIPATION_RTOL = 1e-10
+#: A mode damped less than this is reported as a pole (``inf``): its peak ``~1/(2 zeta)`` and
+#: half-power width ``~zeta omega`` are beyond what double precision resolves near
+#: ``omega_n`` (the response is then capped by rounding, not by damping).
+UNRESOLVED_ZETA = 1e-11
 #: Natural frequencies closer than this (relative) are one repeated frequency.
 CLUSTER_RTOL = 1e-9
 #: Relative tolerance on the frequency at which the refinement of a peak or a notch stops;
@@ -823,18 +828,68 @@ def find_resonances(
     system = _check_system(system)
     F = _as_force(force, system.n_dof)
     w = _as_omega(omega, increasing=True)
-    engine = _DynamicStiffness(system, F)
-    if response is None:
-        response = engine.solve(w)
-    else:
+    ref = _as_reference(reference, _modes(system, F))
+    if response is not None:
         response = np.asarray(response, dtype=complex)
         if response.shape != (w.size, system.n_dof):
             raise ValueError(
                 f"`response` must have shape ({w.size}, {system.n_dof}); got {response.shape}"
             )
-    modes = _modes(system, F)
-    ref = _as_reference(reference, modes)
-    return _find_extrema(engine, w, response, modes, ref)
+    _, resonances, antiresonances = _dimensionless_sweep(system, F, w, ref, response)
+    return resonances, antiresonances
+
+
+def _scaled(response: np.ndarray, gain: float) -> np.ndarray:
+    """``response * gain`` part by part, so that ``inf + 0j`` stays ``inf + 0j``."""
+    out = np.empty_like(response)
+    out.real, out.imag = response.real * gain, response.imag * gain
+    return out
+
+
+def _dimensionless_sweep(system: LinearSystem, F: np.ndarray, w: np.ndarray, ref: float,
+                         response: np.ndarray | None = None):
+    """``(response, resonances, antiresonances)``, computed on the dimensionless system.
+
+    ``K/k0``, ``M/m0`` and ``C/sqrt(k0 m0)`` at ``omega/omega0`` under ``F/f0`` (``k0``,
+    ``m0``, ``f0`` the largest entries, ``omega0 = sqrt(k0/m0)``) has the response
+    ``X k0 / f0`` exactly; the peak search then never squares a number near the ends of the
+    double range (a heavy, soft, lightly damped system under a large load has
+    ``|X| ~ 1e200``, whose ``1/|X|^2`` underflows). Results come back in SI units.
+    """
+    k0 = float(np.max(np.abs(system.K))) or 1.0
+    m0 = float(np.max(np.abs(system.M)))
+    f0 = float(np.max(np.abs(F))) or 1.0
+    w0, gain = math.sqrt(k0 / m0), f0 / k0
+    unit = LinearSystem(system.M / m0, system.C / math.sqrt(k0 * m0), system.K / k0)
+    Fu = F / f0
+    engine = _DynamicStiffness(unit, Fu)
+    unit_response = engine.solve(w / w0) if response is None else _scaled(response, 1 / gain)
+    resonances, antiresonances = _find_extrema(engine, w / w0, unit_response,
+                                               _modes(unit, Fu), ref / w0)
+    natural = _modes(system, F).omega  # poles keep the system's own natural frequencies
+    modes = modal_analysis(system)
+
+    def in_si(r: Resonance) -> Resonance:
+        omega = r.omega * w0
+        if natural.size:
+            i = int(np.argmin(np.abs(modes.natural_frequencies - omega)))
+            zeta = modes.damping_ratios[i]
+            near = abs(omega - modes.natural_frequencies[i]) <= 1e-6 * omega
+            if near and zeta < UNRESOLVED_ZETA:  # no double can resolve this peak: a pole
+                r = dataclasses.replace(r, amplitude=math.inf, bandwidth=None, q=None)
+        if math.isinf(r.amplitude) and natural.size:
+            omega = float(natural[np.argmin(np.abs(natural - omega))])
+        bandwidth = None if r.bandwidth is None else r.bandwidth * w0
+        return dataclasses.replace(r, omega=omega, amplitude=r.amplitude * gain,
+                                   bandwidth=bandwidth,
+                                   q=None if bandwidth is None else omega / bandwidth)
+
+    resonances = tuple(in_si(r) for r in resonances)
+    antiresonances = tuple(dataclasses.replace(a, omega=a.omega * w0, amplitude=a.amplitude * gain)
+                           for a in antiresonances)
+    if response is None:
+        response = _scaled(unit_response, gain)
+    return response, resonances, antiresonances
 
 
 def _find_extrema(engine, omega, response, modes, ref):
@@ -959,11 +1014,8 @@ def sweep(system: LinearSystem, force, omega, reference: float | None = None) ->
     system = _check_system(system)
     F = _as_force(force, system.n_dof)
     w = _as_omega(omega, increasing=True)
-    modes = _modes(system, F)
-    ref = _as_reference(reference, modes)
-    engine = _DynamicStiffness(system, F)
-    response = engine.solve(w)
-    resonances, antiresonances = _find_extrema(engine, w, response, modes, ref)
+    ref = _as_reference(reference, _modes(system, F))
+    response, resonances, antiresonances = _dimensionless_sweep(system, F, w, ref)
     return FrequencySweep(
         omega=w,
         ratio=w / ref,

@@ -162,3 +162,33 @@ def test_modal_analysis_api():
     modes = springmass.modal_analysis(s)
     w2 = np.array([(8 - np.sqrt(40)) / 12, (8 + np.sqrt(40)) / 12])
     np.testing.assert_allclose(modes.natural_frequencies, np.sqrt(w2), rtol=1e-13)
+
+
+@pytest.mark.parametrize(("c", "expected"), [(2e-10, 5e9), (2e-14, np.inf)])
+def test_peaks_beyond_double_resolution_are_poles_not_capped_numbers(c, expected):
+    # regression: with zeta = 1e-14 the refined peak came out near 5e11 (capped by rounding
+    # of 1 - r^2), not the true 5e13; below UNRESOLVED_ZETA it is now reported as a pole
+    s = scenario_from_data({
+        "system": {"mass": 1.0, "stiffness": 1.0, "damping": c},
+        "forcing": {"amplitude": 1.0},
+        "sweep": {"ratio": {"start": 0.1, "stop": 3.0, "points": 50}},
+    })
+    (peak,) = springmass.sweep(s).resonances
+    np.testing.assert_allclose(peak.amplitude, expected, rtol=1e-9)
+
+
+def test_extreme_but_valid_magnitudes_sweep_cleanly():
+    # regression: a 1e100 kg mass on a 1e-100 N/m spring under 1e100 N divided by zero in
+    # the peak search (1/|X|^2 underflowed); the search now runs on the dimensionless system
+    s = scenario_from_data({
+        "system": {"mass": 1e100, "stiffness": 1e-100, "damping": 0.02},
+        "forcing": {"amplitude": 1e100},
+        "sweep": {"ratio": {"start": 0.1, "stop": 3.0, "points": 50}},
+    })
+    sw = springmass.sweep(s)
+    zeta = 0.02 / (2 * np.sqrt(1e100 * 1e-100))
+    (peak,) = sw.resonances
+    # |X|max = F / (k 2 zeta sqrt(1 - zeta^2)) with F/k = 1e200, at omega_n = 1e-100 rad/s
+    np.testing.assert_allclose(peak.amplitude, 1e200 / (2 * zeta * np.sqrt(1 - zeta**2)),
+                               rtol=1e-9)
+    np.testing.assert_allclose(peak.omega, 1e-100 * np.sqrt(1 - 2 * zeta**2), rtol=1e-6)
