@@ -313,18 +313,24 @@ def main() -> None:
 
     The problems springmass solves are small matrices: one BLAS thread is fastest, and
     numpy's and scipy's separate OpenBLAS pools otherwise contend for the cores (measured:
-    a 4x4 expm taking 8 ms instead of 10 us). A user's own setting wins. At exit, the heap
-    is frozen so the interpreter does not walk matplotlib's objects one last time.
+    a 4x4 expm taking 8 ms instead of 10 us). A user's own setting wins.
     """
-    import gc
     import os
 
     for variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ.setdefault(variable, "1")
+    code = 0
     try:
         app()
+    except SystemExit as exc:
+        code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
     except BrokenPipeError:  # `springmass integrators | head`
-        sys.stderr.close()
-        sys.exit(0)
-    finally:
-        gc.freeze()
+        code = 0
+    # Every file is written, flushed and renamed by now: skip the interpreter's teardown of
+    # numpy, scipy and matplotlib (~0.1-0.2 s), which has nothing left to save.
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except (BrokenPipeError, ValueError):
+        pass
+    os._exit(code)

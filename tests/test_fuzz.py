@@ -17,7 +17,7 @@ Each document goes through ``springmass validate`` and ``springmass run`` (and
 never raise, and never hang (each command runs under a wall-clock alarm).
 
 Speed. Rasterising the PNGs costs ~0.25 s each, so most examples replace
-``Figure.savefig`` by a stub (the figures are still built, so the plotting code still sees
+``plots.save_figure`` by a stub (the figures are still built, so the plotting code still sees
 every value); the strategy renders for real in a small share of examples. Valid documents
 whose run would be long (over ``MAX_RUN_POINTS`` output rows, or an adaptive solver over
 more than ``MAX_ADAPTIVE_RADIANS`` radians of the fastest motion, where scipy's explicit
@@ -45,7 +45,6 @@ from datetime import timedelta
 from pathlib import Path
 from unittest import mock
 
-import matplotlib.figure
 import pytest
 import yaml
 from hypothesis import HealthCheck, given, settings
@@ -55,6 +54,7 @@ from hypothesis.errors import InvalidArgument
 from typer.testing import CliRunner
 
 from springmass.cli import app
+from springmass.output import plots
 
 ROOT = Path(__file__).parent.parent
 CONFIGS = sorted((ROOT / "configs").glob("*.yaml"))
@@ -287,7 +287,8 @@ def time_limit(seconds: float):
         signal.signal(signal.SIGALRM, previous)
 
 
-def _stub_savefig(self, fname, *args, **kwargs):
+def _stub_savefig(fig, fname, *args, **kwargs):
+    """Stands in for ``plots.save_figure``: the figure was built, it is not rasterised."""
     data = b"\x89PNG\r\n\x1a\n(stub)"
     if hasattr(fname, "write"):
         fname.write(data)
@@ -383,7 +384,7 @@ def exercise(text: str, render: bool) -> None:
         path.write_text(text, encoding="utf-8")
         out = folder / "out"
         patch = (contextlib.nullcontext() if render
-                 else mock.patch.object(matplotlib.figure.Figure, "savefig", _stub_savefig))
+                 else mock.patch.object(plots, "save_figure", _stub_savefig))
         with patch:
             validate = invoke("validate", path)
             check_result(validate, "validate", text, path)
@@ -490,7 +491,7 @@ def end_cleanly(text: str, *commands: str, seconds: float = HANG_SECONDS):
             args = [command, str(path)] + (["--out", str(Path(tmp) / "out")]
                                            if command != "validate" else [])
             with time_limit(seconds), \
-                    mock.patch.object(matplotlib.figure.Figure, "savefig", _stub_savefig):
+                    mock.patch.object(plots, "save_figure", _stub_savefig):
                 result = runner.invoke(app, args, color=True)
             exc = result.exception
             if exc is not None and not isinstance(exc, SystemExit):

@@ -189,7 +189,7 @@ def test_one_panel_per_dof_in_its_colour(runs):
     fig = plots.displacement_figure(runs["2dof"], "t")
     assert len(fig.axes) == 2
     for j, ax in enumerate(fig.axes):
-        assert f"x_{{{j + 1}}}" in ax.get_ylabel() and "[m]" in ax.get_ylabel()
+        assert f"x{chr(0x2080 + j + 1)}" in ax.get_ylabel() and "[m]" in ax.get_ylabel()
         solid = curves(ax, runs["2dof"].t.size, "-")
         assert to_rgb(solid[0].get_color()) == to_rgb(plots.dof_color(j))
 
@@ -209,7 +209,7 @@ def test_several_initial_states_one_colour_each(runs):
     assert len(solid) == ts.n_initial
     assert len({to_rgb(line.get_color()) for line in solid}) == ts.n_initial
     texts = legend_texts(fig)
-    assert sum("$x_0$" in t for t in texts) == ts.n_initial
+    assert sum("x₀" in t for t in texts) == ts.n_initial
 
 
 def test_phase_portrait_marks_the_start(runs):

@@ -190,9 +190,14 @@ def _method_text(ts: TimeSeries) -> str:
     return f"{name}, step {_g(ts.step)} s"
 
 
+def _subscript(number: int) -> str:
+    """``12`` as ``₁₂``: Unicode subscripts, drawn as plain text (no mathtext parsing)."""
+    return str(number).translate(str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉"))
+
+
 def _error_text(error: float) -> str:
     """The largest displacement error [m] against the exact solution."""
-    return f"max $|x - x_{{exact}}|$ = {error:.2e} m"
+    return f"max |x − x_exact| = {error:.2e} m"
 
 
 def _run_subtitle(ts: TimeSeries, extra: tuple[str, ...] = ()) -> str:
@@ -204,11 +209,11 @@ def _run_subtitle(ts: TimeSeries, extra: tuple[str, ...] = ()) -> str:
         parts.append("free vibration")
     else:
         parts.append(f"forced: F = {_vector(ts.force.amplitude, 'N')} at "
-                     f"$\\omega$ = {_g(ts.force.omega)} rad/s")
+                     f"ω = {_g(ts.force.omega)} rad/s")
     regime = ts.modes.regime
     if ts.n_dof == 1 and ts.modes.natural_frequencies[0] > 0:
-        regime += (f" ($\\omega_n$ = {_g(ts.modes.natural_frequencies[0])} rad/s, "
-                   f"$\\zeta$ = {_g(ts.modes.damping_ratios[0], 3)})")
+        regime += (f" (ωₙ = {_g(ts.modes.natural_frequencies[0])} rad/s, "
+                   f"ζ = {_g(ts.modes.damping_ratios[0], 3)})")
     return SEPARATOR.join(parts + [regime] + list(extra))
 
 
@@ -242,7 +247,7 @@ def _time_legend(ax, ts: TimeSeries, states: np.ndarray, color, extra: tuple = (
     handles += list(extra)
     if ts.n_initial > 1:
         for i, c in zip(states, _sequence_colors(states.size)):
-            label = f"$x_0$ = {_vector(ts.x[i, 0], 'm')},  $v_0$ = {_vector(ts.v[i, 0], 'm/s')}"
+            label = f"x₀ = {_vector(ts.x[i, 0], 'm')},  v₀ = {_vector(ts.v[i, 0], 'm/s')}"
             handles.append(Line2D([], [], color=c, lw=3.0, label=label))
     _legend(ax, handles)
 
@@ -310,15 +315,14 @@ def displacement_figure(ts: TimeSeries, title: str) -> Figure:
             ax.plot(ts.t, -envelope, color=color, zorder=1, **DOTTED)
 
     def labels(j, bottom):
-        name = "x" if ts.n_dof == 1 else f"$x_{{{j + 1}}}$"
+        name = "x" if ts.n_dof == 1 else f"x{_subscript(j + 1)}"
         return ("time t [s]" if bottom else None), f"displacement {name} [m]"
 
     fig, axes, legend_ax, states, color = _dof_figure(ts, title, labels, draw, share_time=True)
     axes[0].set_xlim(ts.t[0], ts.t[-1])
     extra = ()
     if _envelope(ts, 0) is not None:
-        extra = (Line2D([], [], color=color, label=r"envelope $\pm A\,e^{-\zeta\omega_n t}$",
-                        **DOTTED),)
+        extra = (Line2D([], [], color=color, label="envelope ±A·exp(−ζωₙt)", **DOTTED),)
     _time_legend(legend_ax, ts, states, color, extra)
     return fig
 
@@ -345,13 +349,13 @@ def phase_figure(ts: TimeSeries, title: str) -> Figure:
         ax.plot(ts.x_exact[i, 0, j], ts.v_exact[i, 0, j], mfc=color, zorder=4, **start)
 
     def labels(j, bottom):
-        x, v = ("x", "v") if ts.n_dof == 1 else (f"$x_{{{j + 1}}}$", f"$v_{{{j + 1}}}$")
+        x, v = ("x", "v") if ts.n_dof == 1 else (f"x{_subscript(j + 1)}", f"v{_subscript(j + 1)}")
         return f"displacement {x} [m]", f"velocity {v} [m/s]"
 
     fig, axes, legend_ax, states, color = _dof_figure(ts, title, labels, draw, share_time=False)
     for ax in axes:
         ax.axvline(0.0, color="0.5", lw=0.8, zorder=1)
-    marker = Line2D([], [], mfc=color, label="start ($x_0$, $v_0$)", **start)
+    marker = Line2D([], [], mfc=color, label="start (x₀, v₀)", **start)
     _time_legend(legend_ax, ts, states, color, (marker,))
     return fig
 
@@ -388,7 +392,7 @@ def energy_figure(ts: TimeSeries, title: str) -> Figure:
     ax.set_ylim(0.0, 1.08 * top if top > 0 else 1.0)
     ax.ticklabel_format(axis="y", useOffset=False)
     _style(ax, None if numeric else "time t [s]", "mechanical energy E [J]")
-    _note(ax, r"$E = (v^T M v + x^T K x)\,/\,2$")
+    _note(ax, "E = (vᵀMv + xᵀKx) / 2")
     if numeric:
         _energy_error_panel(axes[1], ts.t, energy, exact, colors)
     _time_legend(ax, ts, states, colors[0] if ts.n_initial == 1 else NEUTRAL)
@@ -405,11 +409,10 @@ def _energy_error_panel(ax, t, energy: np.ndarray, exact: np.ndarray, colors: li
         relative = np.where(relative != 0, sign * relative, np.nan)
         ax.set_yscale("log")
         verb = "gains" if sign > 0 else "loses"
-        _note(ax, rf"$|E - E_{{exact}}|\,/\,\max E_{{exact}}$: the numerical solution {verb} "
-              "energy")
+        _note(ax, f"|E − E_exact| / max E_exact: the numerical solution {verb} energy")
         ylabel = "relative energy drift [-]"
     else:
-        _note(ax, r"$(E - E_{exact})\,/\,\max E_{exact}$")
+        _note(ax, "(E − E_exact) / max E_exact")
         ylabel = "relative energy error [-]"
         ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 4), useMathText=True)
         ax.axhline(0.0, color="0.5", lw=0.8, zorder=1)
@@ -773,11 +776,18 @@ def save_figure(fig: Figure, path) -> None:
 
     Notes
     -----
-    No "Software" or date metadata is written, so building and saving the same figure
-    twice gives identical bytes.
+    The figure is drawn once by Agg and its opaque RGB pixels are encoded by Pillow
+    (matplotlib's own image library) with no metadata at all: ``savefig`` would draw the
+    whole figure a second time and store RGBA, which is ~2x slower for the same picture.
+    Building and saving the same figure twice gives identical bytes.
     """
-    fig.savefig(path, format="png", dpi=DPI, metadata={"Software": None},
-                pil_kwargs={"compress_level": PNG_COMPRESSION})
+    from PIL import Image
+
+    canvas = fig.canvas if isinstance(fig.canvas, FigureCanvasAgg) else FigureCanvasAgg(fig)
+    canvas.draw()
+    size = canvas.get_width_height(physical=True)
+    image = Image.frombuffer("RGBA", size, canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
+    image.convert("RGB").save(path, format="PNG", compress_level=PNG_COMPRESSION)
 
 
 # --- parameter studies (families) ----------------------------------------------------------
