@@ -64,19 +64,19 @@ def breakdown() -> None:
 
     engines = (cumulative("runner.py", "simulate") + cumulative("runner.py", "sweep")
                + cumulative("runner.py", "study_member"))
-    png = cumulative("runner.py", "png")
     csv = cumulative("tables.py", "csv_bytes")
     writing = cumulative("files.py", "write_files")
     profiled = cumulative("runner.py", "run_all")
     figures = (sum(v[3] for (path, _, name), v in stats.items()
                    if path.endswith("plots.py") and name.endswith("_figure")
-                   and not name.startswith("_")))
+                   and not name.startswith("_") and name != "save_figure"))
+    png = cumulative("plots.py", "save_figure")
     print("\none process, --jobs 1, under cProfile (inflates Python-heavy parts ~1.5-2x):")
     print(f"  imports (numpy, scipy, matplotlib, pydantic) {imports:6.2f} s")
     print(f"  batch total                                  {total:6.2f} s")
     rows = [("engines (simulate, sweep, study members)", engines),
             ("CSV rendering", csv), ("figure building", figures),
-            ("PNG rendering (draw + encode)", png - figures), ("file writing", writing)]
+            ("PNG rendering (draw + encode)", png), ("file writing", writing)]
     for label, seconds in rows:
         print(f"  {label:44s} {seconds:6.2f} s  {100 * seconds / profiled:4.0f}%")
 
