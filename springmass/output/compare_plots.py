@@ -29,13 +29,13 @@ from .plots import (
     NUMERIC,
     SEPARATOR,
     _darker,
+    _forcing_and_regime,
     _g,
     _legend,
     _new_figure,
     _note,
     _panels,
     _style,
-    _vector,
 )
 
 __all__ = [
@@ -71,17 +71,7 @@ def _span(values, unit: str = "") -> str:
 def _subtitle(c: Comparison, topic: str) -> str:
     """``topic | forcing | regime | duration, initial states``."""
     run = c.methods[0].run
-    parts = [topic]
-    if c.force is None:
-        parts.append("free vibration")
-    else:
-        parts.append(f"forced: F = {_vector(c.force.amplitude, 'N')} at "
-                     f"$\\omega$ = {_g(c.force.omega)} rad/s")
-    regime = run.modes.regime
-    if run.n_dof == 1 and run.modes.natural_frequencies[0] > 0:
-        regime += (f" ($\\omega_n$ = {_g(run.modes.natural_frequencies[0])} rad/s, "
-                   f"$\\zeta$ = {_g(run.modes.damping_ratios[0], 3)})")
-    parts.append(regime)
+    parts = [topic, *_forcing_and_regime(run)]
     states = "" if run.n_initial == 1 else f", {run.n_initial} initial states"
     parts.append(f"{_g(float(run.t[-1]))} s{states}")
     return SEPARATOR.join(parts)

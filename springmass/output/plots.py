@@ -200,21 +200,26 @@ def _error_text(error: float) -> str:
     return f"max |x − x_exact| = {error:.2e} m"
 
 
+def _forcing_and_regime(ts: TimeSeries) -> list[str]:
+    """``["forced: F = .. at ω = ..", "underdamped (ωₙ = .., ζ = ..)"]`` of a run."""
+    if ts.force is None:
+        forcing = "free vibration"
+    else:
+        forcing = (f"forced: F = {_vector(ts.force.amplitude, 'N')} at "
+                   f"ω = {_g(ts.force.omega)} rad/s")
+    regime = ts.modes.regime
+    if ts.n_dof == 1 and ts.modes.natural_frequencies[0] > 0:
+        regime += (f" (ωₙ = {_g(ts.modes.natural_frequencies[0])} rad/s, "
+                   f"ζ = {_g(ts.modes.damping_ratios[0], 3)})")
+    return [forcing, regime]
+
+
 def _run_subtitle(ts: TimeSeries, extra: tuple[str, ...] = ()) -> str:
     """Method, step, error against the exact solution, forcing and regime of a run."""
     parts = [_method_text(ts)]
     if ts.integrator != "exact":
         parts.append(_error_text(ts.max_error))
-    if ts.force is None:
-        parts.append("free vibration")
-    else:
-        parts.append(f"forced: F = {_vector(ts.force.amplitude, 'N')} at "
-                     f"ω = {_g(ts.force.omega)} rad/s")
-    regime = ts.modes.regime
-    if ts.n_dof == 1 and ts.modes.natural_frequencies[0] > 0:
-        regime += (f" (ωₙ = {_g(ts.modes.natural_frequencies[0])} rad/s, "
-                   f"ζ = {_g(ts.modes.damping_ratios[0], 3)})")
-    return SEPARATOR.join(parts + [regime] + list(extra))
+    return SEPARATOR.join(parts + _forcing_and_regime(ts) + list(extra))
 
 
 def _time_layout(ts: TimeSeries) -> tuple[np.ndarray, np.ndarray, tuple[str, ...]]:
