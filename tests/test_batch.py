@@ -182,3 +182,12 @@ def test_duplicate_names_fail_that_scenario(tmp_path):
 def test_missing_path_is_bad_input(tmp_path):
     result = invoke("batch", tmp_path / "nowhere", "--out", tmp_path / "out")
     assert result.exit_code == 2 and "no such file or folder" in result.output
+
+
+def test_progress_bar_on_a_terminal(tmp_path, monkeypatch):
+    project = make_project(tmp_path / "configs", names=("a",))
+    monkeypatch.setattr(batch, "is_terminal", lambda: True)
+    result = invoke("batch", project, "--out", tmp_path / "out", "--jobs", "1")
+    assert result.exit_code == 0, result.output
+    assert "[1/1]" not in result.output  # the rich bar, not plain lines
+    assert (tmp_path / "out" / "a" / "summary.json").exists()
