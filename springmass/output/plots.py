@@ -419,7 +419,7 @@ def _energy_error_panel(ax, t, energy: np.ndarray, exact: np.ndarray, colors: li
     else:
         _note(ax, "(E − E_exact) / max E_exact")
         ylabel = "relative energy error [-]"
-        ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 4), useMathText=True)
+        ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 4), useMathText=False)
         ax.axhline(0.0, color="0.5", lw=0.8, zorder=1)
     for row, color in zip(relative, colors):
         ax.plot(t, row, color=color, lw=2.2)
