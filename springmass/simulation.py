@@ -188,6 +188,17 @@ def integrate(
 
     x, v = split(y)
     x_exact, v_exact = split(exact)
+    if method.stepping != "exact":
+        with np.errstate(invalid="ignore"):
+            error = float(np.nanmax(np.abs(x - x_exact), initial=0.0))
+        scale = float(np.max(np.abs(x_exact), initial=0.0))
+        if scale > 0 and error > scale:
+            hint = (stability_hint(integrator, system, step) if method.stepping == "fixed"
+                    else "tighten rtol/atol or use another method")
+            warnings.append(
+                f"{integrator}'s error ({error:.3g} m) exceeds the motion itself (largest "
+                f"|x_exact| {scale:.3g} m): the numerical result is meaningless; {hint}"
+            )
     return TimeSeries(
         system=system, force=force, modes=modes, integrator=integrator, step=float(step),
         t=t, x=x, v=v, x_exact=x_exact, v_exact=v_exact, evaluations=int(evaluations),

@@ -129,3 +129,14 @@ def test_one_step_map_of_free_system_is_polynomial_or_rational(name):
         R = np.eye(2) + hA + hA @ hA / 2 + hA @ hA @ hA / 6 + hA @ hA @ hA @ hA / 24
         np.testing.assert_allclose(T[:2, :2], R, rtol=0, atol=1e-15)
     np.testing.assert_allclose(T[2:, :2], 0.0)
+
+
+def test_a_result_worse_than_the_motion_is_flagged():
+    # forward Euler on an undamped oscillator grows without bound; it stays finite here,
+    # so nothing diverges: the warning is what keeps it from being a silent wrong answer
+    ts = integrate(UNDAMPED, None, [[1.0]], [[0.0]], 200.0, 0.1, "euler")
+    assert np.all(np.isfinite(ts.x))
+    (warning,) = [w for w in ts.warnings if "meaningless" in w]
+    assert "euler's error" in warning and "unstable at every step" in warning
+    ok = integrate(UNDAMPED, None, [[1.0]], [[0.0]], 200.0, 0.01, "rk4")
+    assert not [w for w in ok.warnings if "meaningless" in w]
