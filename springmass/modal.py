@@ -122,9 +122,7 @@ def modal_analysis(system: LinearSystem) -> ModalResult:
             roots[i] = (0.0, -c_ii[i])  # rigid-body mode: s = 0 and s = -c_ii
     else:
         A, _ = system.state_matrices()
-        roots, zeta, omega_d, damped = _state_space_modes(A, n)
-        order = np.argsort(np.abs(np.sqrt(np.abs(roots[:, 0] * roots[:, 1]))), kind="stable")
-        roots, zeta, damped = roots[order], zeta[order], damped[order]
+        roots, zeta, damped = _state_space_modes(A, n)
     omega_d = np.abs(roots[:, 0].imag)
     regimes = tuple(_classify(float(z), has_damping and bool(d)) for z, d in zip(zeta, damped))
     return ModalResult(
@@ -143,10 +141,18 @@ def _state_space_modes(A: np.ndarray, n: int):
 
     Complex eigenvalues pair with their conjugates; real eigenvalues (overdamped modes) are
     sorted and paired neighbour with neighbour, which is exact for one overdamped mode and a
-    documented heuristic for several.
+    documented heuristic for several. Modes come out ordered by ``omega_n = sqrt(s1 s2)``,
+    ascending, like the undamped modes they belong to.
+
+    Returns
+    -------
+    roots : ndarray, shape (n, 2), complex
+    zeta : ndarray, shape (n,)
+    damped : ndarray of bool, shape (n,)
     """
     s = np.linalg.eigvals(A)
-    tol = 1e-9 * max(float(np.max(np.abs(s))), 1.0)
+    # relative to the largest |s| only, so that the split does not depend on the units
+    tol = 1e-9 * float(np.max(np.abs(s)))
     complex_s = np.sort_complex(s[s.imag > tol])
     real_s = np.sort(s[np.abs(s.imag) <= tol].real)
     pairs = [(z, np.conj(z)) for z in complex_s]
@@ -158,4 +164,5 @@ def _state_space_modes(A: np.ndarray, n: int):
     with np.errstate(divide="ignore", invalid="ignore"):
         zeta = np.where(omega_n > 0, -total / (2 * np.where(omega_n > 0, omega_n, 1.0)), np.nan)
     damped = np.abs(total) > tol
-    return roots, zeta, np.abs(roots[:, 0].imag), damped
+    order = np.argsort(omega_n, kind="stable")
+    return roots[order], zeta[order], damped[order]

@@ -89,3 +89,15 @@ def test_tiny_stiffness_is_not_a_rigid_mode():
     big = modal_analysis(LinearSystem(1e6 * np.eye(2), np.zeros((2, 2)),
                                       [[2e-9, -1e-9], [-1e-9, 2e-9]]))
     assert np.all(big.natural_frequencies > 0)
+
+
+def test_non_proportional_ratios_do_not_depend_on_units(paper_two_dof):
+    # regression: complex and real eigenvalues were told apart with 1e-9 max(|s|, 1), so a
+    # slow system (|s| ~ 1e-20 1/s) had every eigenvalue "real" and wrong damping ratios
+    slow = LinearSystem(paper_two_dof.M, paper_two_dof.C * 1e-20, paper_two_dof.K * 1e-40)
+    reference = modal_analysis(paper_two_dof)
+    modes = modal_analysis(slow)
+    np.testing.assert_allclose(modes.damping_ratios, reference.damping_ratios, rtol=1e-8)
+    np.testing.assert_allclose(modes.damped_frequencies, reference.damped_frequencies * 1e-20,
+                               rtol=1e-8)
+    assert modes.regime == "underdamped"
