@@ -571,7 +571,7 @@ class _Modes:
     """Undamped natural frequencies grouped by multiplicity, with per-DOF participation."""
 
     omega: np.ndarray  # (g,) [rad/s], > 0, ascending
-    undamped: np.ndarray  # (g,) bool: C phi = 0, the dynamic stiffness is singular there
+    undamped: np.ndarray  # (g,) bool: C phi = 0 (singular there) or zeta < UNRESOLVED_ZETA
     zeta: np.ndarray  # (g,) modal damping ratio estimate phi^T C phi / (2 omega)
     participates: np.ndarray  # (g, n) bool: residue phi_j (phi^T F) non-zero
     lowest: float
@@ -599,9 +599,13 @@ def _modes(system: LinearSystem, force: np.ndarray) -> _Modes:
         shape_max = float(np.max(np.abs(shapes)))
         residue = shapes @ (shapes.T @ force)
         scale = shape_max**2 * float(np.sum(np.abs(force)))
+        zeta_g = float(np.max(modal_c[idx])) / (2.0 * w_g)
         omega.append(w_g)
-        undamped.append(np.max(np.abs(c_phi[:, idx])) <= PARTICIPATION_RTOL * c_norm * shape_max)
-        zeta.append(float(np.max(modal_c[idx])) / (2.0 * w_g))
+        undamped.append(
+            np.max(np.abs(c_phi[:, idx])) <= PARTICIPATION_RTOL * c_norm * shape_max
+            or zeta_g < UNRESOLVED_ZETA  # a peak no double resolves is a pole too
+        )
+        zeta.append(zeta_g)
         participates.append(np.abs(residue) > PARTICIPATION_RTOL * scale)
     return _Modes(
         omega=np.array(omega, dtype=float),
@@ -828,14 +832,15 @@ def find_resonances(
     system = _check_system(system)
     F = _as_force(force, system.n_dof)
     w = _as_omega(omega, increasing=True)
-    ref = _as_reference(reference, _modes(system, F))
+    modes = _modes(system, F)
+    ref = _as_reference(reference, modes)
     if response is not None:
         response = np.asarray(response, dtype=complex)
         if response.shape != (w.size, system.n_dof):
             raise ValueError(
                 f"`response` must have shape ({w.size}, {system.n_dof}); got {response.shape}"
             )
-    _, resonances, antiresonances = _dimensionless_sweep(system, F, w, ref, response)
+    _, resonances, antiresonances = _dimensionless_sweep(system, F, w, ref, modes, response)
     return resonances, antiresonances
 
 
@@ -847,14 +852,16 @@ def _scaled(response: np.ndarray, gain: float) -> np.ndarray:
 
 
 def _dimensionless_sweep(system: LinearSystem, F: np.ndarray, w: np.ndarray, ref: float,
-                         response: np.ndarray | None = None):
+                         modes: _Modes, response: np.ndarray | None = None):
     """``(response, resonances, antiresonances)``, computed on the dimensionless system.
 
     ``K/k0``, ``M/m0`` and ``C/sqrt(k0 m0)`` at ``omega/omega0`` under ``F/f0`` (``k0``,
     ``m0``, ``f0`` the largest entries, ``omega0 = sqrt(k0/m0)``) has the response
     ``X k0 / f0`` exactly; the peak search then never squares a number near the ends of the
     double range (a heavy, soft, lightly damped system under a large load has
-    ``|X| ~ 1e200``, whose ``1/|X|^2`` underflows). Results come back in SI units.
+    ``|X| ~ 1e200``, whose ``1/|X|^2`` underflows). ``modes`` are the system's own
+    (:func:`_modes`); scaling changes only their frequencies. Results come back in SI units,
+    poles at the system's own natural frequencies.
     """
     k0 = float(np.max(np.abs(system.K))) or 1.0
     m0 = float(np.max(np.abs(system.M)))
@@ -864,21 +871,14 @@ def _dimensionless_sweep(system: LinearSystem, F: np.ndarray, w: np.ndarray, ref
     Fu = F / f0
     engine = _DynamicStiffness(unit, Fu)
     unit_response = engine.solve(w / w0) if response is None else _scaled(response, 1 / gain)
-    resonances, antiresonances = _find_extrema(engine, w / w0, unit_response,
-                                               _modes(unit, Fu), ref / w0)
-    natural = _modes(system, F).omega  # poles keep the system's own natural frequencies
-    modes = modal_analysis(system)
+    unit_modes = dataclasses.replace(modes, omega=modes.omega / w0, lowest=modes.lowest / w0)
+    resonances, antiresonances = _find_extrema(engine, w / w0, unit_response, unit_modes,
+                                               ref / w0)
 
     def in_si(r: Resonance) -> Resonance:
         omega = r.omega * w0
-        if natural.size:
-            i = int(np.argmin(np.abs(modes.natural_frequencies - omega)))
-            zeta = modes.damping_ratios[i]
-            near = abs(omega - modes.natural_frequencies[i]) <= 1e-6 * omega
-            if near and zeta < UNRESOLVED_ZETA:  # no double can resolve this peak: a pole
-                r = dataclasses.replace(r, amplitude=math.inf, bandwidth=None, q=None)
-        if math.isinf(r.amplitude) and natural.size:
-            omega = float(natural[np.argmin(np.abs(natural - omega))])
+        if math.isinf(r.amplitude):  # a pole: exactly the system's natural frequency
+            omega = float(modes.omega[np.argmin(np.abs(modes.omega - omega))])
         bandwidth = None if r.bandwidth is None else r.bandwidth * w0
         return dataclasses.replace(r, omega=omega, amplitude=r.amplitude * gain,
                                    bandwidth=bandwidth,
@@ -1014,8 +1014,9 @@ def sweep(system: LinearSystem, force, omega, reference: float | None = None) ->
     system = _check_system(system)
     F = _as_force(force, system.n_dof)
     w = _as_omega(omega, increasing=True)
-    ref = _as_reference(reference, _modes(system, F))
-    response, resonances, antiresonances = _dimensionless_sweep(system, F, w, ref)
+    modes = _modes(system, F)
+    ref = _as_reference(reference, modes)
+    response, resonances, antiresonances = _dimensionless_sweep(system, F, w, ref, modes)
     return FrequencySweep(
         omega=w,
         ratio=w / ref,
