@@ -105,10 +105,9 @@ def _message(exc: BaseException) -> str:
         return "; ".join(p.format(exc.source) for p in exc.problems)
     text = str(exc) or type(exc).__name__
     from .errors import OutputError
-    from .integrators.adaptive import AdaptiveFailure
     from .simulation import SimulationDiverged
 
-    if isinstance(exc, (SimulationDiverged, AdaptiveFailure, OutputError, ValueError)):
+    if isinstance(exc, (SimulationDiverged, OutputError, ValueError)):
         return text
     return f"internal error ({type(exc).__name__}): {text}"
 

@@ -43,7 +43,6 @@ def guarded(action: Callable[[], None]) -> None:
     import warnings
 
     from .errors import ConfigError, OutputError
-    from .integrators.adaptive import AdaptiveFailure
     from .simulation import SimulationDiverged
 
     # numpy's overflow/invalid RuntimeWarnings are not for users: every non-finite result is
@@ -53,7 +52,7 @@ def guarded(action: Callable[[], None]) -> None:
         action()
     except ConfigError as exc:
         _fail(EXIT_BAD_INPUT, [p.format(exc.source) for p in exc.problems])
-    except (SimulationDiverged, AdaptiveFailure) as exc:
+    except SimulationDiverged as exc:
         _fail(EXIT_NUMERICAL, [str(exc)])
     except OutputError as exc:
         _fail(EXIT_NUMERICAL, [str(exc)])

@@ -38,7 +38,7 @@ from .comparison import (
 from .config import Scenario
 from .output.files import write_files
 from .output.tables import csv_bytes, json_bytes
-from .runner import DEFAULT_OUT, png, scenario_header
+from .runner import DEFAULT_OUT, png, scenario_header, simulation_inputs
 
 __all__ = [
     "COMPARE_FOLDER", "TIMING", "compare_files", "compare_scenario", "comparison_csv",
@@ -63,12 +63,9 @@ def compare_scenario(scenario: Scenario, integrators=None, steps=None,
         No ``simulation:`` section, an unknown integrator (named, with the known ones) or
         unusable steps (naming ``--steps``).
     """
+    system, force, x0, v0 = simulation_inputs(scenario)
     sim = scenario.simulation
-    if sim is None:
-        raise ValueError(f"{scenario.source}: has no `simulation:` section to compare")
-    system = scenario.system_model()
-    x0, v0 = scenario.initial_arrays(system)
-    return compare(system, scenario.force_model(system), x0, v0, sim.duration, sim.step,
+    return compare(system, force, x0, v0, sim.duration, sim.step,
                    DEFAULT_INTEGRATORS if integrators is None else integrators, steps,
                    repeats, rtol=sim.rtol, atol=sim.atol)
 

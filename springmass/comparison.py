@@ -37,8 +37,6 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .integrators import INTEGRATORS, get_method
-from .integrators.adaptive import AdaptiveFailure, integrate_adaptive
-from .integrators.fixed_step import augment, one_step_map, propagate
 from .results import TimeSeries
 from .simulation import (
     DEFAULT_ATOL,
@@ -46,6 +44,7 @@ from .simulation import (
     MAX_POINTS,
     SimulationDiverged,
     integrate,
+    method_states,
     output_grid,
 )
 from .system import HarmonicForce, LinearSystem
@@ -296,13 +295,9 @@ def _best_time(action, repeats: int) -> float:
 
 def _engine(name, system, force, x0, v0, duration, step, rtol, atol):
     """The method's own work, as :func:`integrate` does it, without the exact reference."""
-    method = get_method(name)
     t, _ = output_grid(duration, step)
     y0 = np.concatenate((x0, v0), axis=1).T
-    if method.stepping == "adaptive":
-        return lambda: integrate_adaptive(method.scipy_name, system, force, y0, t, rtol, atol)
-    Y0 = augment(y0, force)
-    return lambda: propagate(one_step_map(method.step, system, force, step), Y0, t.size - 1)
+    return lambda: method_states(name, system, force, y0, t, step, rtol, atol)
 
 
 def compare(
@@ -390,7 +385,7 @@ def compare(
             try:
                 ts, seconds = (run, run_time) if same else measure(
                     name, value if fixed else step, rtol if fixed else value)
-            except (SimulationDiverged, AdaptiveFailure) as exc:
+            except SimulationDiverged as exc:
                 ts, seconds = None, np.nan
                 warnings.append(f"{what}: {exc}")
             if ts is None or failed(ts):

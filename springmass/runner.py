@@ -33,19 +33,27 @@ def simulate(scenario: Scenario, integrator: str | None = None) -> TimeSeries:
     ------
     ValueError
         When the scenario has no ``simulation:`` section.
-    springmass.simulation.SimulationDiverged, springmass.integrators.adaptive.AdaptiveFailure
-        When the numerical method fails.
+    springmass.simulation.SimulationDiverged
+        When a fixed-step method overflows (an adaptive one that gives up is a warning).
     """
+    system, force, x0, v0 = simulation_inputs(scenario)
     sim = scenario.simulation
-    if sim is None:
+    return integrate(
+        system, force, x0, v0, sim.duration, sim.step, integrator or sim.integrator,
+        rtol=sim.rtol, atol=sim.atol, max_evaluations=sim.max_evaluations,
+    )
+
+
+def simulation_inputs(scenario: Scenario):
+    """``(system, force, x0, v0)`` of the scenario's ``simulation:`` for the core.
+
+    Raises ``ValueError`` when there is no ``simulation:`` section.
+    """
+    if scenario.simulation is None:
         raise ValueError(f"{scenario.source}: has no `simulation:` section to run")
     system = scenario.system_model()
     x0, v0 = scenario.initial_arrays(system)
-    return integrate(
-        system, scenario.force_model(system), x0, v0, sim.duration, sim.step,
-        integrator or sim.integrator, rtol=sim.rtol, atol=sim.atol,
-        max_evaluations=sim.max_evaluations,
-    )
+    return system, scenario.force_model(system), x0, v0
 
 
 def sweep(scenario: Scenario, points: int | None = None):

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from .integrators import get_method
-from .integrators.adaptive import AdaptiveFailure, integrate_adaptive
+from .integrators.adaptive import integrate_adaptive
 from .integrators.exact import exact_trajectory
 from .integrators.fixed_step import augment, integrate_loop, one_step_map, propagate
 from .modal import modal_analysis
@@ -145,32 +145,13 @@ def integrate(
     exact = exact_trajectory(system, force, Y0, step, n_steps)[: 2 * n]
     _check_finite(exact, t, system)
     if method.stepping == "exact":
-        y, evaluations = exact, 0
-    elif method.stepping == "adaptive":
-        y, evaluations, failures = integrate_adaptive(
-            method.scipy_name, system, force, y0, t, rtol, atol, label=integrator,
-            max_evaluations=max_evaluations,
-        )
+        y, evaluations, failures = exact, 0, []
     else:
-        y = None
-        if engine == "map":
-            T = one_step_map(method.step, system, force, step)
-            y = propagate(T, Y0, n_steps)[: 2 * n]
-            if not np.all(np.isfinite(y)):
-                y = None  # locate the first non-finite state exactly with the step loop
-        if y is None:
-            y, completed = integrate_loop(method.step, system, force, y0, step, n_steps)
-            if completed < n_steps:
-                raise SimulationDiverged(
-                    f"{integrator} diverged: the state overflowed",
-                    float(t[completed]),
-                    stability_hint(integrator, system, step),
-                )
-        evaluations = method.evaluations_per_step * n_steps * y0.shape[1]
+        y, evaluations, failures = method_states(
+            integrator, system, force, y0, t, step, rtol, atol, max_evaluations, engine)
 
     warnings = [grid_warning] if grid_warning else []
-    if method.stepping == "adaptive":
-        warnings += failures
+    warnings += failures
     omega_max = float(modes.natural_frequencies[-1])
     if omega_max > 0:
         per_period = 2 * np.pi / (omega_max * step)
@@ -204,6 +185,50 @@ def integrate(
         t=t, x=x, v=v, x_exact=x_exact, v_exact=v_exact, evaluations=int(evaluations),
         warnings=tuple(warnings),
     )
+
+
+def method_states(
+    integrator: str,
+    system: LinearSystem,
+    force: HarmonicForce | None,
+    y0: np.ndarray,
+    t: np.ndarray,
+    step: float,
+    rtol: float = DEFAULT_RTOL,
+    atol: float = DEFAULT_ATOL,
+    max_evaluations: int = DEFAULT_MAX_EVALUATIONS,
+    engine: str = "map",
+) -> tuple[np.ndarray, int, list[str]]:
+    """The method's own work of :func:`integrate`, without the exact reference.
+
+    Parameters are as for :func:`integrate`; ``y0`` has shape (2n, m) and ``t`` is the
+    output grid ``t_k = k * step`` of :func:`output_grid`. Returns the states, shape (2n, k, m), the
+    right-hand-side evaluations, and the adaptive solver's failure messages. This is what
+    ``springmass compare`` times.
+    """
+    method = get_method(integrator)
+    if method.stepping == "exact":
+        Y0 = augment(y0, force)
+        return exact_trajectory(system, force, Y0, step, t.size - 1)[: y0.shape[0]], 0, []
+    if method.stepping == "adaptive":
+        return integrate_adaptive(method.scipy_name, system, force, y0, t, rtol, atol,
+                                  label=integrator, max_evaluations=max_evaluations)
+    n_steps = t.size - 1
+    y = None
+    if engine == "map":
+        T = one_step_map(method.step, system, force, step)
+        y = propagate(T, augment(y0, force), n_steps)[: y0.shape[0]]
+        if not np.all(np.isfinite(y)):
+            y = None  # locate the first non-finite state exactly with the step loop
+    if y is None:
+        y, completed = integrate_loop(method.step, system, force, y0, step, n_steps)
+        if completed < n_steps:
+            raise SimulationDiverged(
+                f"{integrator} diverged: the state overflowed",
+                float(t[completed]),
+                stability_hint(integrator, system, step),
+            )
+    return y, method.evaluations_per_step * n_steps * y0.shape[1], []
 
 
 def _check_finite(exact: np.ndarray, t: np.ndarray, system: LinearSystem) -> None:
@@ -272,4 +297,4 @@ def stability_hint(integrator: str, system: LinearSystem, step: float) -> str:
     )
 
 
-__all__ = ["MAX_POINTS", "AdaptiveFailure", "SimulationDiverged", "integrate", "output_grid"]
+__all__ = ["MAX_POINTS", "SimulationDiverged", "integrate", "method_states", "output_grid"]

@@ -7,18 +7,6 @@ import numpy as np
 from ..system import HarmonicForce, LinearSystem
 
 
-class AdaptiveFailure(RuntimeError):
-    """``solve_ivp`` stopped before the end of the run.
-
-    Not raised by :func:`integrate_adaptive`, which returns what was solved; kept for callers
-    that must treat a partial run as an error.
-    """
-
-    def __init__(self, message: str, time_reached: float):
-        super().__init__(message)
-        self.time_reached = time_reached
-
-
 def integrate_adaptive(
     method: str,
     system: LinearSystem,
