@@ -580,6 +580,7 @@ class Scenario(Model):
     study: Study | None = None
     _source: str = PrivateAttr(default="<memory>")
     _document: dict = PrivateAttr(default_factory=dict)
+    _members: list | None = PrivateAttr(default=None)
 
     @property
     def source(self) -> str:
@@ -651,20 +652,22 @@ class Scenario(Model):
         f = self.forcing
         if f is None:
             return None
-        amplitude = _broadcast(f.amplitude, system.n_dof, ("forcing", "amplitude"), self.source)
         omega = f.frequency
         if omega is None:
-            from .modal import modal_analysis
+            omega = f.frequency_ratio * self._lowest_frequency(
+                system, ("forcing", "frequency_ratio"),
+                "needs a natural frequency, but this system has none (zero stiffness: a free "
+                "mass); give frequency in rad/s instead")
+        return HarmonicForce(self.force_amplitude(system), omega, math.radians(f.phase))
 
-            omega_n = modal_analysis(system).lowest_frequency
-            if omega_n <= 0:
-                raise ConfigError(self.source, [Problem(
-                    ("forcing", "frequency_ratio"),
-                    "needs a natural frequency, but this system has none (zero stiffness: a "
-                    "free mass); give frequency in rad/s instead",
-                )])
-            omega = f.frequency_ratio * omega_n
-        return HarmonicForce(amplitude, omega, math.radians(f.phase))
+    def _lowest_frequency(self, system: LinearSystem, path: tuple, message: str) -> float:
+        """The lowest non-zero natural frequency [rad/s]; a problem at ``path`` if none."""
+        from .modal import modal_analysis
+
+        omega_n = modal_analysis(system).lowest_frequency
+        if omega_n <= 0:
+            raise ConfigError(self.source, [Problem(path, message)])
+        return omega_n
 
     def force_amplitude(self, system: LinearSystem) -> np.ndarray:
         """The force vector [N], shape (n,), that a sweep applies at every frequency."""
@@ -683,15 +686,10 @@ class Scenario(Model):
             raise ConfigError(self.source, [Problem((), "has no `sweep:` section")])
         reference = sweep.reference
         if reference is None:
-            from .modal import modal_analysis
-
-            reference = modal_analysis(system).lowest_frequency
-            if reference <= 0:
-                raise ConfigError(self.source, [Problem(
-                    ("sweep", "reference"),
-                    "is required: the system has no natural frequency (a free mass) to take "
-                    "frequency ratios against; give reference in rad/s",
-                )])
+            reference = self._lowest_frequency(
+                system, ("sweep", "reference"),
+                "is required: the system has no natural frequency (a free mass) to take "
+                "frequency ratios against; give reference in rad/s")
         grid = sweep.ratio or sweep.frequency
         if points is not None:
             grid = grid.model_copy(update={"points": points})
@@ -715,10 +713,13 @@ class Scenario(Model):
 
         Each member is this scenario's document without ``study:`` and with the varied
         fields set, validated like a file of its own; a member that is not a valid scenario
-        is a :class:`ConfigError` at ``study -> vary -> <field>``.
+        is a :class:`ConfigError` at ``study -> vary -> <field>``. They are built once (by the
+        load-time check) and kept.
         """
         if self.study is None:
             return []
+        if self._members is not None:
+            return list(self._members)
         base = self.document
         base.pop("study", None)
         members, problems = [], []
@@ -747,7 +748,8 @@ class Scenario(Model):
             members.append((values, member))
         if problems:
             raise ConfigError(self.source, problems)
-        return members
+        self._members = members
+        return list(members)
 
     def _time_scales(self, system: LinearSystem) -> None:
         """Refuse runs whose fastest rate times the duration no double can resolve."""
