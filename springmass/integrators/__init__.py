@@ -76,6 +76,12 @@ def _fixed(name, order, kind, symplectic, step, evaluations, description):
                   evaluations)
 
 
+def _runge_kutta(name, tableau, description):
+    """An explicit Runge-Kutta entry: order and evaluations per step come from its tableau."""
+    return _fixed(name, tableau.order, "explicit", False, partial(rk_step, tableau),
+                  tableau.stages, description)
+
+
 def _adaptive(name, order, label, kind, scipy_name, description):
     return Method(name, order, label, kind, False, "adaptive", description, scipy_name=scipy_name)
 
@@ -83,14 +89,11 @@ def _adaptive(name, order, label, kind, scipy_name, description):
 INTEGRATORS: dict[str, Method] = {
     m.name: m
     for m in (
-        _fixed("euler", 1, "explicit", False, partial(rk_step, EULER), 1,
-               "forward Euler"),
+        _runge_kutta("euler", EULER, "forward Euler"),
         _fixed("euler-cromer", 1, "semi-implicit", True, euler_cromer_step, 1,
                "semi-implicit Euler: v first, then x with the new v"),
-        _fixed("rk2", 2, "explicit", False, partial(rk_step, MIDPOINT), 2,
-               "explicit midpoint Runge-Kutta"),
-        _fixed("rk4", 4, "explicit", False, partial(rk_step, RK4), 4,
-               "classical fourth-order Runge-Kutta"),
+        _runge_kutta("rk2", MIDPOINT, "explicit midpoint Runge-Kutta"),
+        _runge_kutta("rk4", RK4, "classical fourth-order Runge-Kutta"),
         _fixed("verlet", 2, "semi-implicit", True, verlet_step, 1,
                "velocity Verlet, damping force averaged over the step"),
         _fixed("newmark", 2, "implicit", False, newmark_step, 1,
