@@ -7,6 +7,7 @@ time [s], displacement [m], velocity [m/s], energy [J].
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -70,17 +71,21 @@ class TimeSeries:
         """Displacement error ``x - x_exact`` [m], shape (m, k, n)."""
         return self.x - self.x_exact
 
-    @property
+    @cached_property
     def max_error(self) -> float:
         """Largest absolute displacement error [m] over every time, DOF and initial state.
 
-        ``nan`` states (after an adaptive solver gave up, see :attr:`warnings`) are left out;
-        ``nan`` only when no state was solved at all.
+        Computed once per result. ``nan`` states (after an adaptive solver gave up, see
+        :attr:`warnings`) are left out; ``nan`` only when no state was solved at all.
         """
         if self.integrator == "exact":
             return 0.0
-        error = np.abs(self.error)
-        return float(np.nanmax(error)) if np.any(np.isfinite(error)) else float("nan")
+        error = self.error
+        np.abs(error, out=error)  # one temporary, not two: this runs on every result
+        largest = float(np.max(error))
+        if np.isnan(largest):  # some states unsolved (nan): the largest over the rest
+            largest = float(np.nanmax(error)) if np.any(np.isfinite(error)) else float("nan")
+        return largest
 
     @property
     def energy(self) -> np.ndarray:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from .integrators import get_method
@@ -169,22 +171,19 @@ def integrate(
 
     x, v = split(y)
     x_exact, v_exact = split(exact)
-    if method.stepping != "exact":
-        with np.errstate(invalid="ignore"):
-            error = float(np.nanmax(np.abs(x - x_exact), initial=0.0))
-        scale = float(np.max(np.abs(x_exact), initial=0.0))
-        if scale > 0 and error > scale:
-            hint = (stability_hint(integrator, system, step) if method.stepping == "fixed"
-                    else "tighten rtol/atol or use another method")
-            warnings.append(
-                f"{integrator}'s error ({error:.3g} m) exceeds the motion itself (largest "
-                f"|x_exact| {scale:.3g} m): the numerical result is meaningless; {hint}"
-            )
-    return TimeSeries(
+    ts = TimeSeries(
         system=system, force=force, modes=modes, integrator=integrator, step=float(step),
         t=t, x=x, v=v, x_exact=x_exact, v_exact=v_exact, evaluations=int(evaluations),
         warnings=tuple(warnings),
     )
+    scale = float(np.max(np.abs(exact[:n]), initial=0.0))
+    if scale > 0 and ts.max_error > scale:
+        hint = (stability_hint(integrator, system, step) if method.stepping == "fixed"
+                else "tighten rtol/atol or use another method")
+        ts = dataclasses.replace(ts, warnings=(*warnings, (
+            f"{integrator}'s error ({ts.max_error:.3g} m) exceeds the motion itself (largest "
+            f"|x_exact| {scale:.3g} m): the numerical result is meaningless; {hint}")))
+    return ts
 
 
 def method_states(
@@ -232,11 +231,21 @@ def method_states(
 
 
 def _check_finite(exact: np.ndarray, t: np.ndarray, system: LinearSystem) -> None:
-    """The exact solution (and its energy) must be representable: else no result is."""
+    """The exact solution (and its energy) must be representable: else no result is.
+
+    The energy is evaluated point by point only when a cheap bound,
+    ``n^2 (max|M| max|v|^2 + max|K| max|x|^2)``, cannot rule out its overflow.
+    """
+    n = system.n_dof
     with np.errstate(over="ignore", invalid="ignore"):
-        n = system.n_dof
-        x, v = exact[:n].transpose(2, 1, 0), exact[n:].transpose(2, 1, 0)
-        ok = np.isfinite(exact).all(axis=(0, 2)) & np.isfinite(system.energy(x, v)).all(axis=0)
+        ok = np.isfinite(exact).all(axis=(0, 2))
+        if ok.all():
+            x_max, v_max = float(np.max(np.abs(exact[:n]))), float(np.max(np.abs(exact[n:])))
+            bound = n * n * (np.max(np.abs(system.M)) * v_max**2
+                             + np.max(np.abs(system.K)) * x_max**2)
+            if not bound < 1e300:
+                x, v = exact[:n].transpose(2, 1, 0), exact[n:].transpose(2, 1, 0)
+                ok = np.isfinite(system.energy(x, v)).all(axis=0)
     if not ok.all():
         first = int(np.argmin(ok))
         raise SimulationDiverged(
