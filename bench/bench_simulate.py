@@ -193,8 +193,6 @@ PHASES_SCRIPT = textwrap.dedent(
     out, res = Path(sys.argv[2]), {}
     t = T(); import springmass.cli; res["import typer + springmass.cli"] = T() - t
     t = T(); import numpy; res["import numpy"] = T() - t
-    t = T(); import scipy.linalg; res["import scipy.linalg"] = T() - t
-    t = T(); import scipy.integrate; res["import scipy.integrate (adaptive only)"] = T() - t
     t = T(); import pydantic, yaml; res["import pydantic + yaml"] = T() - t
     t = T(); from springmass.config import load_scenario
     from springmass import runner; from springmass.output import tables
@@ -206,18 +204,21 @@ PHASES_SCRIPT = textwrap.dedent(
         res["plots_error"] = repr(exc)
     t = T(); scenario = load_scenario(sys.argv[1]); res["load scenario (YAML)"] = T() - t
     t = T(); ts = runner.simulate(scenario); res["engine (integrate)"] = T() - t
-    t = T(); csv = tables.timeseries_csv(ts); res["CSV render"] = T() - t
     t = T(); js = tables.json_bytes(runner.simulation_summary(scenario, ts))
     res["summary JSON"] = T() - t
-    files = {"timeseries.csv": csv, "summary.json": js}
-    if "plots_error" not in res:
-        try:
-            t = T(); files = runner.simulation_files(scenario, ts); whole = T() - t
-            res["plotting (3 PNG)"] = max(whole - res["CSV render"] - res["summary JSON"], 0)
-        except Exception as exc:
-            res["plots_error"] = repr(exc)
+    try:
+        from springmass.output.render import available_cpus, render_files
+        deferred = runner.simulation_files(scenario, ts)
+        jobs = available_cpus()
+        t = T(); files = render_files(deferred, jobs)
+        res[f"CSV + 3 PNG by render_files, jobs={jobs}"] = T() - t
+    except Exception as exc:
+        res["plots_error"] = repr(exc)
+        t = T(); files = {"timeseries.csv": tables.timeseries_csv(ts)}
+        res["CSV render"] = T() - t
+    files["summary.json"] = js
     t = T(); runner.write_files(out / scenario.name, files); res["writing files"] = T() - t
-    res["csv_bytes"] = len(csv)
+    res["csv_bytes"] = len(files["timeseries.csv"])
     print(json.dumps(res))
     """
 )
@@ -241,8 +242,6 @@ def run_phases(reps: int, env: dict[str, str] | None = None):
         if proc.returncode != 0:
             return None, "\n".join(proc.stderr.strip().splitlines()[-6:])
         res = json.loads(proc.stdout.strip().splitlines()[-1])
-        if "plotting (3 PNG)" in res:  # CSV and JSON were rendered twice: alone, then in
-            wall -= res["CSV render"] + res["summary JSON"]  # simulation_files
         res["process_wall"] = wall
         for key, value in res.items():
             best[key] = value if isinstance(value, str) else min(best.get(key, value), value)

@@ -12,7 +12,6 @@ from __future__ import annotations
 import hashlib
 import json
 import math
-import os
 import sys
 import tempfile
 from collections.abc import Callable
@@ -23,6 +22,7 @@ from pathlib import Path
 from . import __version__
 from .errors import ConfigError, Problem
 from .output.files import atomic_write
+from .output.render import available_cpus
 
 #: Two numbers match when ``|a - b| <= RTOL * max(|a|, |b|) + ATOL * S`` where ``S`` is the
 #: largest magnitude in that CSV column (1 for JSON values): a platform's last-bit
@@ -154,7 +154,7 @@ def run(paths: list[Path], out: Path, jobs: int | None = None,
     """
     from .config import load_scenario
 
-    jobs = jobs or os.cpu_count() or 1
+    jobs = jobs or available_cpus()
     files = scenario_paths(paths)
     outcomes: dict[str, Outcome] = {}
     scenarios = []

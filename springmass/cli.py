@@ -30,6 +30,16 @@ EXIT_BAD_INPUT = 2
 
 Configs = Annotated[list[Path], typer.Argument(help="Scenario files (.yaml).", show_default=False)]
 Out = Annotated[Path, typer.Option("--out", "-o", help="Output folder; results go to OUT/<name>/.")]
+Jobs = Annotated[
+    Optional[int],  # noqa: UP045
+    typer.Option("--jobs", "-j", min=1, help="Parallel processes [default: one per core]."),
+]
+
+
+def _jobs(jobs: int | None) -> int:
+    from .output.render import available_cpus
+
+    return jobs or available_cpus()
 
 
 def _fail(code: int, lines: list[str]) -> None:
@@ -93,6 +103,7 @@ def run(
     integrator: Annotated[
         Optional[str], typer.Option(help="Override the scenario's integrator.")  # noqa: UP045
     ] = None,
+    jobs: Jobs = None,
 ) -> None:
     """Simulate scenarios in time (CSV, JSON, PNG).
 
@@ -116,7 +127,7 @@ def run(
         for scenario in scenarios:
             ts = runner.simulate(scenario, integrator)
             _warn(scenario.name, ts.warnings)
-            _report(runner.write_results(out, scenario, ts=ts))
+            _report(runner.write_results(out, scenario, ts=ts, jobs=_jobs(jobs)))
 
     guarded(action)
 
@@ -129,6 +140,7 @@ def sweep(
         Optional[int],  # noqa: UP045
         typer.Option(min=3, help="Override the number of frequencies of each sweep."),
     ] = None,
+    jobs: Jobs = None,
 ) -> None:
     """Frequency sweep: steady-state amplitude and phase, resonances, anti-resonances.
 
@@ -145,7 +157,8 @@ def sweep(
         if missing:
             _fail(EXIT_BAD_INPUT, missing)
         for scenario in scenarios:
-            _report(runner.write_results(out, scenario, sw=runner.sweep(scenario, points)))
+            sw = runner.sweep(scenario, points)
+            _report(runner.write_results(out, scenario, sw=sw, jobs=_jobs(jobs)))
 
     guarded(action)
 
@@ -157,10 +170,7 @@ def batch(
         typer.Argument(help="Scenario files or folders [default: configs].", show_default=False),
     ] = None,
     out: Out = Path("outputs"),
-    jobs: Annotated[
-        Optional[int],  # noqa: UP045
-        typer.Option("--jobs", "-j", min=1, help="Parallel processes [default: one per core]."),
-    ] = None,
+    jobs: Jobs = None,
     check: Annotated[bool, typer.Option(
         "--check", help="Regenerate into a temporary folder and compare with OUT; change "
         "nothing.")] = False,
@@ -178,9 +188,9 @@ def batch(
         targets = paths or [Path("configs")]
         with _progress() as progress:
             if check:
-                report, differences = batch_module.check(targets, out, jobs, progress)
+                report, differences = batch_module.check(targets, out, _jobs(jobs), progress)
             else:
-                report, differences = batch_module.run(targets, out, jobs, progress), []
+                report, differences = batch_module.run(targets, out, _jobs(jobs), progress), []
         _batch_summary(report)
         if check:
             for line in differences:
@@ -250,6 +260,7 @@ def compare(
                           "x 8, 4, 2, 1, 1/2, 1/4]."),
     ] = None,
     out: Out = Path("outputs"),
+    jobs: Jobs = None,
 ) -> None:
     """Integrators against the exact solution: error, order, energy, work-precision.
 
@@ -269,7 +280,7 @@ def compare(
         if scenario.simulation is None:
             _fail(EXIT_BAD_INPUT, [f"{scenario.source}: compare needs a `simulation:` section"])
         try:
-            paths, table = run_compare(scenario, out, names, values)
+            paths, table = run_compare(scenario, out, names, values, jobs=_jobs(jobs))
         except ValueError as exc:
             option = "--steps" if "steps" in str(exc) else "--integrators"
             _fail(EXIT_BAD_INPUT, [f"{option}: {exc}"])

@@ -37,8 +37,9 @@ from .comparison import (
 )
 from .config import Scenario
 from .output.files import write_files
+from .output.render import png, render_files
 from .output.tables import csv_bytes, json_bytes
-from .runner import DEFAULT_OUT, png, scenario_header, simulation_inputs
+from .runner import DEFAULT_OUT, scenario_header, simulation_inputs
 
 __all__ = [
     "COMPARE_FOLDER", "TIMING", "compare_files", "compare_scenario", "comparison_csv",
@@ -172,11 +173,12 @@ def comparison_table(c: Comparison, name: str = "") -> str:
     return "\n".join(lines) + "\n"
 
 
-def compare_files(scenario: Scenario, integrators=None, steps=None,
-                  repeats: int = 3) -> tuple[dict[str, bytes], str]:
+def compare_files(scenario: Scenario, integrators=None, steps=None, repeats: int = 3,
+                  jobs: int = 1) -> tuple[dict[str, bytes], str]:
     """Compare, and render every file in memory: ``({name: bytes}, table)``.
 
-    Names are relative to ``OUT/<name>/compare/`` (:data:`COMPARE_FOLDER`).
+    Names are relative to ``OUT/<name>/compare/`` (:data:`COMPARE_FOLDER`); the figures are
+    drawn by ``jobs`` processes (:func:`springmass.output.render.render_files`).
     """
     from .output import compare_plots as plots
 
@@ -184,21 +186,21 @@ def compare_files(scenario: Scenario, integrators=None, steps=None,
     title = scenario.title or scenario.name
     files = {
         "compare.csv": comparison_csv(c),
-        "compare_trajectories.png": png(plots.trajectories_figure(c, title)),
-        "compare_error.png": png(plots.error_figure(c, title)),
-        "compare_convergence.png": png(plots.convergence_figure(c, title)),
-        "compare_energy.png": png(plots.energy_drift_figure(c, title)),
-        "compare_work_precision.png": png(plots.work_precision_figure(c, title)),
+        "compare_trajectories.png": png(plots.trajectories_figure, c, title),
+        "compare_error.png": png(plots.error_figure, c, title),
+        "compare_convergence.png": png(plots.convergence_figure, c, title),
+        "compare_energy.png": png(plots.energy_drift_figure, c, title),
+        "compare_work_precision.png": png(plots.work_precision_figure, c, title),
         "summary.json": json_bytes(comparison_summary(scenario, c)),
     }
-    return files, comparison_table(c, scenario.name)
+    return render_files(files, jobs), comparison_table(c, scenario.name)
 
 
 def run_compare(scenario: Scenario, out: Path = DEFAULT_OUT, integrators=None, steps=None,
-                repeats: int = 3) -> tuple[list[Path], str]:
+                repeats: int = 3, jobs: int = 1) -> tuple[list[Path], str]:
     """Compare and write the files into ``out / name / compare``: ``(paths, table)``.
 
     Everything is rendered before the first file is written; each file atomically.
     """
-    files, table = compare_files(scenario, integrators, steps, repeats)
+    files, table = compare_files(scenario, integrators, steps, repeats, jobs)
     return write_files(Path(out) / scenario.name / COMPARE_FOLDER, files), table

@@ -14,6 +14,7 @@ import numpy as np
 from . import __version__
 from .config import Scenario
 from .output.files import ensure_folder, write_files
+from .output.render import Deferred, png, render_files
 
 __all__ = [
     "modal_analysis", "run", "run_sweep", "simulate", "simulation_files", "sweep",
@@ -132,17 +133,6 @@ def simulation_summary(scenario: Scenario, ts: TimeSeries) -> dict:
     }
 
 
-def png(figure) -> bytes:
-    """A matplotlib figure as deterministic PNG bytes."""
-    import io
-
-    from .output.plots import save_figure
-
-    buffer = io.BytesIO()
-    save_figure(figure, buffer)
-    return buffer.getvalue()
-
-
 def sweep_summary(sw) -> dict:
     """The keys of ``summary.json`` that a frequency sweep owns."""
     return {
@@ -221,7 +211,7 @@ def study_summary(scenario: Scenario, members) -> dict:
     return {"study": {"vary": list(scenario.study.vary), "members": rows}}
 
 
-def study_files(scenario: Scenario, members) -> dict[str, bytes]:
+def study_files(scenario: Scenario, members) -> dict[str, bytes | Deferred]:
     """The family figures and tidy CSVs of a parameter study.
 
     ``study_sweep.csv``: ``<varied fields>,omega,ratio,amplitude_1..n,phase_1..n``, one row
@@ -249,8 +239,8 @@ def study_files(scenario: Scenario, members) -> dict[str, bytes]:
             columns += list(stacked.T)
         files["study_sweep.csv"] = csv_bytes(header, columns)
         labelled = [(_member_label(values), sw) for values, sw in sweeps]
-        files["study_amplitude.png"] = png(plots.amplitude_family_figure(labelled, title, varied))
-        files["study_phase.png"] = png(plots.phase_family_figure(labelled, title, varied))
+        files["study_amplitude.png"] = png(plots.amplitude_family_figure, labelled, title, varied)
+        files["study_phase.png"] = png(plots.phase_family_figure, labelled, title, varied)
     series = [(values, ts) for values, ts, _ in members if ts is not None]
     if series:
         n = series[0][1].n_dof
@@ -268,8 +258,8 @@ def study_files(scenario: Scenario, members) -> dict[str, bytes]:
                 column.append(part)
         files["study_timeseries.csv"] = csv_bytes(header, [np.concatenate(c) for c in columns])
         labelled = [(_member_label(values), ts) for values, ts in series]
-        files["study_displacement.png"] = png(
-            plots.displacement_family_figure(labelled, title, varied))
+        files["study_displacement.png"] = png(plots.displacement_family_figure, labelled, title,
+                                              varied)
     return files
 
 
@@ -298,40 +288,40 @@ def sweep_csv(sw) -> bytes:
     return csv_bytes(header, columns)
 
 
-def modal_files(scenario: Scenario, modes) -> dict[str, bytes]:
+def modal_files(scenario: Scenario, modes) -> dict[str, bytes | Deferred]:
     """``modes.csv``, and ``mode_shapes.png`` when there is more than one DOF to draw."""
     from .output import plots
 
     files = {"modes.csv": modes_csv(modes)}
     if modes.natural_frequencies.size > 1:
         title = scenario.title or scenario.name
-        files["mode_shapes.png"] = png(plots.mode_shapes_figure(modes, title))
+        files["mode_shapes.png"] = png(plots.mode_shapes_figure, modes, title)
     return files
 
 
-def simulation_files(scenario: Scenario, ts: TimeSeries) -> dict[str, bytes]:
-    """The files of ``springmass run`` but ``summary.json``, rendered in memory."""
+def simulation_files(scenario: Scenario, ts: TimeSeries) -> dict[str, bytes | Deferred]:
+    """The files of ``springmass run`` but ``summary.json`` (see :func:`render_files`)."""
     from .output import plots
 
     title = scenario.title or scenario.name
     return {
-        "timeseries.csv": timeseries_csv(ts),
-        "displacement.png": png(plots.displacement_figure(ts, title)),
-        "phase_portrait.png": png(plots.phase_figure(ts, title)),
-        "energy.png": png(plots.energy_figure(ts, title)),
+        "timeseries.csv": Deferred(timeseries_csv, (ts,)),
+        "displacement.png": png(plots.displacement_figure, ts, title),
+        "phase_portrait.png": png(plots.phase_figure, ts, title),
+        "energy.png": png(plots.energy_figure, ts, title),
     }
 
 
-def sweep_files(scenario: Scenario, sw, modes) -> dict[str, bytes]:
-    """The files of ``springmass sweep`` but ``summary.json``, rendered in memory."""
+def sweep_files(scenario: Scenario, sw, modes) -> dict[str, bytes | Deferred]:
+    """The files of ``springmass sweep`` but ``summary.json`` (see :func:`render_files`)."""
     from .output import plots
 
     title = scenario.title or scenario.name
     omega_n = modes.natural_frequencies
     return {
         "sweep.csv": sweep_csv(sw),
-        "sweep_amplitude.png": png(plots.amplitude_figure(sw, title, omega_n, sw.reference)),
-        "sweep_phase.png": png(plots.phase_response_figure(sw, title, omega_n, sw.reference)),
+        "sweep_amplitude.png": png(plots.amplitude_figure, sw, title, omega_n, sw.reference),
+        "sweep_phase.png": png(plots.phase_response_figure, sw, title, omega_n, sw.reference),
     }
 
 
@@ -356,12 +346,13 @@ def merge_summary(folder: Path, document: dict, owned: tuple[str, ...]) -> dict:
 
 
 def write_results(out: Path, scenario: Scenario, ts: TimeSeries | None = None, sw=None,
-                  study=None) -> list[Path]:
+                  study=None, jobs: int = 1) -> list[Path]:
     """Render every file of the analyses given and write them into ``out / name``.
 
     ``study`` is the list of ``(values, ts, sw)`` of a parameter study's members. Everything
-    is rendered before the first file is written; each file is written atomically,
-    ``summary.json`` last.
+    is rendered before the first file is written (figures and long tables shared between
+    ``jobs`` processes, see :func:`springmass.output.render.render_files`); each file is
+    written atomically, ``summary.json`` last.
     """
     modes = ts.modes if ts is not None else modal_analysis(scenario)
     files = modal_files(scenario, modes)
@@ -377,18 +368,21 @@ def write_results(out: Path, scenario: Scenario, ts: TimeSeries | None = None, s
         owned += OWNED_KEYS["study"]
     folder = ensure_folder(Path(out) / scenario.name)
     document = merge_summary(folder, summary(scenario, modes, ts, sw, study), owned)
+    files = render_files(files, jobs)
     files["summary.json"] = json_bytes(document)
     return write_files(folder, files)
 
 
-def run(scenario: Scenario, out: Path = DEFAULT_OUT, integrator: str | None = None):
+def run(scenario: Scenario, out: Path = DEFAULT_OUT, integrator: str | None = None,
+        jobs: int = 1):
     """Simulate ``scenario`` and write its files into ``out / name``; return the paths."""
-    return write_results(out, scenario, ts=simulate(scenario, integrator))
+    return write_results(out, scenario, ts=simulate(scenario, integrator), jobs=jobs)
 
 
-def run_sweep(scenario: Scenario, out: Path = DEFAULT_OUT, points: int | None = None):
+def run_sweep(scenario: Scenario, out: Path = DEFAULT_OUT, points: int | None = None,
+              jobs: int = 1):
     """Sweep ``scenario`` and write its files into ``out / name``; return the paths."""
-    return write_results(out, scenario, sw=sweep(scenario, points))
+    return write_results(out, scenario, sw=sweep(scenario, points), jobs=jobs)
 
 
 def run_all(scenario: Scenario, out: Path = DEFAULT_OUT, study=None) -> tuple[list[Path], list]:

@@ -51,6 +51,19 @@ def test_run_writes_every_file_and_says_where(tmp_path):
     assert header.startswith("t,x1,v1")
 
 
+@pytest.mark.parametrize("command", ["run", "sweep"])
+def test_jobs_change_the_speed_not_the_bytes(tmp_path, command):
+    """``--jobs 2`` draws in a forked child; every file is the same as with ``--jobs 1``."""
+    config = ROOT / "configs" / "two-dof.yaml"
+    for jobs in (1, 2):
+        result = invoke(command, config, "--out", tmp_path / str(jobs), "--jobs", jobs)
+        assert result.exit_code == 0, result.output
+    one, two = tmp_path / "1" / "two-dof", tmp_path / "2" / "two-dof"
+    names = sorted(p.name for p in one.iterdir())
+    assert names == sorted(p.name for p in two.iterdir()) and len(names) >= 5
+    assert all((one / n).read_bytes() == (two / n).read_bytes() for n in names)
+
+
 def test_run_integrator_override(tmp_path):
     result = invoke("run", write(tmp_path, GOOD), "--out", tmp_path, "--integrator", "exact")
     assert result.exit_code == 0, result.output
