@@ -9,7 +9,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg
 
 from .system import LinearSystem
 
@@ -82,6 +81,35 @@ def _pair_roots(omega_n: float, zeta: float) -> tuple[complex, complex]:
     return complex(-zeta * omega_n + disc), complex(-zeta * omega_n - disc)
 
 
+def undamped_modes(K: np.ndarray, M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Solve ``K phi = lambda M phi``: ``(lambda, Phi)``, ascending, ``Phi.T M Phi = I``.
+
+    Parameters
+    ----------
+    K : ndarray, shape (n, n)
+        Symmetric stiffness [N/m].
+    M : ndarray, shape (n, n)
+        Symmetric positive definite mass [kg].
+
+    Returns
+    -------
+    lam : ndarray, shape (n,)
+        ``omega_n^2`` [rad^2/s^2], ascending.
+    Phi : ndarray, shape (n, n)
+        Mass-normalised mode shapes as columns [kg^-1/2].
+
+    Notes
+    -----
+    The textbook reduction LAPACK's ``sygv`` also uses: with ``M = L L^T`` (Cholesky),
+    ``L^-1 K L^-T y = lambda y`` is an ordinary symmetric problem and ``Phi = L^-T y``.
+    Done with numpy so that the run path need not import scipy.linalg (~0.1 s).
+    """
+    L = np.linalg.cholesky(M)
+    S = np.linalg.solve(L, np.linalg.solve(L, K).T)
+    lam, y = np.linalg.eigh(0.5 * (S + S.T))
+    return lam, np.linalg.solve(L.T, y)
+
+
 def modal_analysis(system: LinearSystem) -> ModalResult:
     """Undamped modes and damped eigenvalues of ``system``.
 
@@ -92,7 +120,7 @@ def modal_analysis(system: LinearSystem) -> ModalResult:
     """
     M, C, K = system.M, system.C, system.K
     n = system.n_dof
-    lam, phi = scipy.linalg.eigh(K, M)
+    lam, phi = undamped_modes(K, M)
     # an eigenvalue is zero (a rigid-body mode) when it is rounding noise relative to the
     # largest one: a relative cutoff, so that the answer does not depend on the units
     cutoff = float(np.max(np.abs(lam))) * n * np.finfo(float).eps * 16

@@ -203,12 +203,12 @@ def modal_damping(M, K, ratios) -> np.ndarray:
     ``C = M Phi diag(2 zeta_i omega_i) Phi^T M`` with mass-normalised undamped modes
     ``Phi`` (lowest frequency first). ``ratios`` is one value for every mode or one per mode.
     """
-    import scipy.linalg
+    from .modal import undamped_modes
 
     M = _as_matrix("M", M)
     K = _as_matrix("K", K)
     _check_definite("M", M, positive=True)
-    lam, phi = scipy.linalg.eigh(K, M)
+    lam, phi = undamped_modes(K, M)
     omega = np.sqrt(np.clip(lam, 0.0, None))
     zeta = np.broadcast_to(np.asarray(ratios, dtype=float), omega.shape)
     MPhi = M @ phi

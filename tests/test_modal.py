@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from springmass.modal import modal_analysis
+from springmass.modal import modal_analysis, undamped_modes
 from springmass.system import LinearSystem
 
 
@@ -101,3 +101,28 @@ def test_non_proportional_ratios_do_not_depend_on_units(paper_two_dof):
     np.testing.assert_allclose(modes.damped_frequencies, reference.damped_frequencies * 1e-20,
                                rtol=1e-8)
     assert modes.regime == "underdamped"
+
+
+@pytest.mark.parametrize("n", [1, 2, 7, 40])
+def test_undamped_modes_solve_the_generalised_problem(n):
+    """``K Phi = M Phi diag(lambda)``, ``Phi^T M Phi = I``, and scipy's eigenvalues."""
+    import scipy.linalg
+
+    rng = np.random.default_rng(n)
+    X, Y = rng.standard_normal((2, n, n))
+    M, K = X @ X.T + n * np.eye(n), Y @ Y.T
+    lam, phi = undamped_modes(K, M)
+    assert np.all(np.diff(lam) >= 0)
+    scale = np.max(np.abs(K))
+    np.testing.assert_allclose(K @ phi, M @ phi * lam, rtol=0, atol=1e-12 * scale)
+    np.testing.assert_allclose(phi.T @ M @ phi, np.eye(n), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(lam, scipy.linalg.eigh(K, M, eigvals_only=True),
+                               rtol=1e-12, atol=1e-14 * scale)
+
+
+def test_undamped_modes_of_badly_scaled_masses():
+    """``M = diag(1e-30, 1, 1e30)``, ``K = M diag(4, 9, 16)``: omega_n = 2, 3, 4 rad/s exactly."""
+    M = np.diag([1e-30, 1.0, 1e30])
+    lam, phi = undamped_modes(M @ np.diag([4.0, 9.0, 16.0]), M)
+    np.testing.assert_allclose(lam, [4.0, 9.0, 16.0], rtol=1e-14)
+    np.testing.assert_allclose(np.abs(phi), np.diag([1e15, 1.0, 1e-15]), rtol=1e-14)

@@ -9,7 +9,6 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import numpy as np
-import scipy.linalg
 
 from ..system import LinearSystem
 
@@ -50,6 +49,8 @@ class LinearProblem:
 
     def solve_shifted(self, alpha: float, beta: float, rhs: np.ndarray) -> np.ndarray:
         """Solve ``(M + alpha C + beta K) u = rhs`` (the matrix factorised once per shift)."""
+        import scipy.linalg  # only implicit steps need it: a plain run does not import it
+
         key = (alpha, beta)
         if key not in self._factors:
             self._factors[key] = scipy.linalg.lu_factor(self.M + alpha * self.C + beta * self.K)
