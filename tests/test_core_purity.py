@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import subprocess
 import sys
+from pathlib import Path
+
+ROOT = Path(__file__).parent.parent
 
 CORE = [
     "springmass.system", "springmass.modal", "springmass.integrators", "springmass.simulation",
@@ -29,4 +32,19 @@ def test_cli_help_does_not_import_numpy():
         "if m in sys.modules))"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == ""
+
+
+def test_a_plain_run_does_not_import_scipy():
+    """scipy costs ~0.15 s to import, so a fixed-step or exact run (every reference included)
+    must not need it; adaptive methods, implicit steps and sweeps import it when they run."""
+    code = (
+        "import sys\nimport springmass\n"
+        "for method in ('rk4', 'exact', 'euler-cromer'):\n"
+        "    springmass.simulate(springmass.load_scenario('configs/beats.yaml'), method)\n"
+        "springmass.simulate(springmass.load_scenario('configs/two-dof.yaml'))\n"
+        "print(','.join(sorted(m for m in sys.modules if m.split('.')[0] == 'scipy')))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True, cwd=ROOT)
     assert out.stdout.strip() == ""

@@ -14,9 +14,9 @@ is the Jordan block formed by ``A`` and the forcing block sharing the eigenvalue
 from __future__ import annotations
 
 import numpy as np
-import scipy.linalg
 
 from ..system import HarmonicForce, LinearSystem
+from .expm import expm
 from .fixed_step import doubling_rounds, propagate
 
 
@@ -45,5 +45,5 @@ def exact_trajectory(
     """
     G = generator(system, force)
     scales = h * 2.0 ** np.arange(doubling_rounds(n_steps))
-    powers = scipy.linalg.expm(scales[:, None, None] * G)
+    powers = expm(scales[:, None, None] * G)
     return propagate(powers[0], Y0, n_steps, powers=powers)
