@@ -358,12 +358,19 @@ def main() -> int:
         row("springmass --help", fmt_time(helped.best), "<= 0.15 s", helped.best <= HELP_TARGET_S)
     with tempfile.TemporaryDirectory() as tmp:
         ran = time_cli([*command, "run", CONFIG, "--out", tmp], cli_reps)
+        serial = time_cli([*command, "run", CONFIG, "--out", tmp, "--jobs", "1"], cli_reps)
         top_imports, import_total, import_error = import_profile(tmp)
     if ran.error:
         failures.append((f"springmass run {CONFIG}", ran.error))
         row(f"springmass run {CONFIG}", "FAILED", "<= 1.0 s", False)
     else:
-        row(f"springmass run {CONFIG}", fmt_time(ran.best), "<= 1.0 s", ran.best <= RUN_TARGET_S)
+        row(f"springmass run {CONFIG}",
+            f"{fmt_time(ran.best)} (med {fmt_time(statistics.median(ran.times))})", "<= 1.0 s",
+            ran.best <= RUN_TARGET_S)
+    if not serial.error:
+        row(f"springmass run {CONFIG} --jobs 1 (info)",
+            f"{fmt_time(serial.best)} (med {fmt_time(statistics.median(serial.times))})",
+            "figures drawn in one process")
 
     # print the table
     load_after = os.getloadavg()
