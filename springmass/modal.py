@@ -16,6 +16,14 @@ from .system import LinearSystem
 CRITICAL_RTOL = 1e-12
 #: Relative tolerance on off-diagonal modal damping for damping to count as proportional.
 PROPORTIONAL_RTOL = 1e-9
+#: An undamped eigenvalue ``omega_n^2`` at most this fraction of the largest is zero: a
+#: rigid-body mode. The eigenvalue of an exactly rigid mode comes out below ``eps`` times
+#: the largest (measured on free-free chains and dense matrices of 2-1000 DOF), so 16 eps
+#: keeps a 20-fold margin while a soft mount 1e-12 as stiff as its links still counts.
+RIGID_RTOL = 16 * np.finfo(float).eps
+#: Eigenvalues below this fraction of the largest are recomputed from the inverse problem
+#: (see :func:`undamped_modes`).
+SOFT_RTOL = np.sqrt(np.finfo(float).eps)
 
 REGIMES = ("undamped", "underdamped", "critically damped", "overdamped")
 
@@ -102,12 +110,33 @@ def undamped_modes(K: np.ndarray, M: np.ndarray) -> tuple[np.ndarray, np.ndarray
     -----
     The textbook reduction LAPACK's ``sygv`` also uses: with ``M = L L^T`` (Cholesky),
     ``L^-1 K L^-T y = lambda y`` is an ordinary symmetric problem and ``Phi = L^-T y``.
-    Done with numpy so that the run path need not import scipy.linalg (~0.1 s).
+    Its eigenvalues carry an absolute error of about ``eps * lambda_max``, which wipes out a
+    soft mode of a stiff structure (a 1 N/m mount under 1e12 N/m links). Eigenvalues below
+    ``sqrt(eps) * lambda_max`` are therefore recomputed, when ``K`` is positive definite,
+    from the inverse problem ``M phi = mu K phi`` (``mu = 1 / lambda``), whose largest
+    ``mu`` it gives to full relative accuracy. Done with numpy so that the run path need
+    not import scipy.linalg (~0.1 s).
     """
     L = np.linalg.cholesky(M)
-    S = np.linalg.solve(L, np.linalg.solve(L, K).T)
-    lam, y = np.linalg.eigh(0.5 * (S + S.T))
-    return lam, np.linalg.solve(L.T, y)
+    lam, y = np.linalg.eigh(_congruence(L, K))
+    phi = np.linalg.solve(L.T, y)
+    soft = int(np.count_nonzero(lam < SOFT_RTOL * lam[-1]))
+    if soft and lam[-1] > 0:
+        try:
+            LK = np.linalg.cholesky(K)
+        except np.linalg.LinAlgError:  # K is singular: its near-zero modes stay as they are
+            return lam, phi
+        mu, z = np.linalg.eigh(_congruence(LK, M))
+        mu, z = mu[::-1][:soft], z[:, ::-1][:, :soft]  # largest mu = smallest lambda first
+        lam[:soft] = 1.0 / mu
+        phi[:, :soft] = np.linalg.solve(LK.T, z) / np.sqrt(mu)
+    return lam, phi
+
+
+def _congruence(L: np.ndarray, A: np.ndarray) -> np.ndarray:
+    """``L^-1 A L^-T``, symmetrised."""
+    S = np.linalg.solve(L, np.linalg.solve(L, A).T)
+    return 0.5 * (S + S.T)
 
 
 def modal_analysis(system: LinearSystem) -> ModalResult:
@@ -123,8 +152,7 @@ def modal_analysis(system: LinearSystem) -> ModalResult:
     lam, phi = undamped_modes(K, M)
     # an eigenvalue is zero (a rigid-body mode) when it is rounding noise relative to the
     # largest one: a relative cutoff, so that the answer does not depend on the units
-    cutoff = float(np.max(np.abs(lam))) * n * np.finfo(float).eps * 16
-    lam = np.where(np.abs(lam) <= cutoff, 0.0, lam)
+    lam = np.where(np.abs(lam) <= RIGID_RTOL * float(np.max(np.abs(lam))), 0.0, lam)
     omega = np.sqrt(np.clip(lam, 0.0, None))
     biggest = np.argmax(np.abs(phi), axis=0)
     phi = phi * np.sign(phi[biggest, np.arange(n)])

@@ -91,6 +91,38 @@ def test_tiny_stiffness_is_not_a_rigid_mode():
     assert np.all(big.natural_frequencies > 0)
 
 
+@pytest.mark.parametrize("n", [2, 10, 50])
+def test_soft_mount_under_stiff_links_keeps_its_fundamental(n):
+    """Regression: 1 kg masses on a 1 N/m mount, joined by 1e12 N/m links, move as one
+    n kg body, omega_1 = sqrt(1 / n) (1 - O(1e-12)). The reduction's absolute error
+    (eps * lambda_max, about 1e-3 here) made lambda_1 = 1/n rounding noise, reported as a
+    rigid-body mode with omega_1 = 0, and the lowest frequency became the first link mode."""
+    system = LinearSystem.chain(np.ones(n), np.r_[1.0, np.full(n - 1, 1e12)])
+    modes = modal_analysis(system)
+    np.testing.assert_allclose(modes.natural_frequencies[0], np.sqrt(1.0 / n), rtol=1e-10)
+    assert modes.lowest_frequency == modes.natural_frequencies[0]
+    phi = modes.mode_shapes
+    np.testing.assert_allclose(phi.T @ system.M @ phi, np.eye(n), atol=1e-12)
+    np.testing.assert_allclose(phi[:, 0], np.full(n, 1.0 / np.sqrt(n)), rtol=1e-9)
+    # the link modes are those of the free-free chain of links, the mount being negligible
+    free = modal_analysis(LinearSystem.chain(np.ones(n), np.r_[0.0, np.full(n - 1, 1e12)]))
+    assert free.natural_frequencies[0] == 0.0  # exactly rigid: still exactly zero
+    np.testing.assert_allclose(modes.natural_frequencies[1:], free.natural_frequencies[1:],
+                               rtol=1e-9)
+
+
+def test_soft_damped_mode_agrees_with_its_own_eigenvalues():
+    """Mount 1 N/m + 0.1 N s/m under a 1e12 N/m link: one 2 kg body, omega_n = sqrt(1/2),
+    zeta = 0.1 / (2 sqrt(2)); before the fix omega_n was 0 beside a damped eigenvalue."""
+    modes = modal_analysis(LinearSystem.chain([1.0, 1.0], [1.0, 1e12], [0.1, 0.0]))
+    np.testing.assert_allclose(modes.natural_frequencies[0], np.sqrt(0.5), rtol=1e-10)
+    # non-proportional: zeta comes from eigvals of a state matrix spanning 1e12, whose
+    # absolute error eps ||A|| is 1e-5 of Re(s) = -0.025 here
+    np.testing.assert_allclose(modes.damping_ratios[0], 0.1 / (2 * np.sqrt(2.0)), rtol=1e-4)
+    s = modes.eigenvalues[0]
+    np.testing.assert_allclose(abs(s[0]), modes.natural_frequencies[0], rtol=1e-4)
+
+
 def test_non_proportional_ratios_do_not_depend_on_units(paper_two_dof):
     # regression: complex and real eigenvalues were told apart with 1e-9 max(|s|, 1), so a
     # slow system (|s| ~ 1e-20 1/s) had every eigenvalue "real" and wrong damping ratios
