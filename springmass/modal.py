@@ -21,6 +21,9 @@ PROPORTIONAL_RTOL = 1e-9
 #: the largest (measured on free-free chains and dense matrices of 2-1000 DOF), so 16 eps
 #: keeps a 20-fold margin while a soft mount 1e-12 as stiff as its links still counts.
 RIGID_RTOL = 16 * np.finfo(float).eps
+#: Non-proportional damping: a mode counts as damped when ``|s1 + s2|`` exceeds this
+#: fraction of the largest ``|s|`` (64 times the rounding of the state-space eigenvalues).
+DAMPED_RTOL = 64 * np.finfo(float).eps
 #: Eigenvalues below this fraction of the largest are recomputed from the inverse problem
 #: (see :func:`undamped_modes`).
 SOFT_RTOL = np.sqrt(np.finfo(float).eps)
@@ -207,18 +210,23 @@ def _state_space_modes(A: np.ndarray, n: int):
     damped : ndarray of bool, shape (n,)
     """
     s = np.linalg.eigvals(A)
-    # relative to the largest |s| only, so that the split does not depend on the units
-    tol = 1e-9 * float(np.max(np.abs(s)))
-    complex_s = np.sort_complex(s[s.imag > tol])
-    real_s = np.sort(s[np.abs(s.imag) <= tol].real)
+    # LAPACK returns the eigenvalues of a real matrix as exactly real values and exact
+    # conjugate pairs, so the sign of the imaginary part splits them with no tolerance (a
+    # tolerance relative to the largest |s| once took a slow oscillating mode of a stiff
+    # system for two real roots). A split double root (critical damping) pairs either way.
+    complex_s = np.sort_complex(s[s.imag > 0])
+    real_s = np.sort(s[s.imag == 0].real)
     pairs = [(z, np.conj(z)) for z in complex_s]
     pairs += [(complex(real_s[i]), complex(real_s[i + 1])) for i in range(0, real_s.size - 1, 2)]
     roots = np.array(pairs[:n], dtype=complex).reshape(-1, 2)
     prod = (roots[:, 0] * roots[:, 1]).real
     total = (roots[:, 0] + roots[:, 1]).real
     omega_n = np.sqrt(np.clip(prod, 0.0, None))
+    # a mode is damped when s1 + s2 = -2 zeta omega_n stands out of the eigenvalues'
+    # absolute rounding error, about eps times the largest |s|
+    damped = np.abs(total) > DAMPED_RTOL * float(np.max(np.abs(s)))
     with np.errstate(divide="ignore", invalid="ignore"):
         zeta = np.where(omega_n > 0, -total / (2 * np.where(omega_n > 0, omega_n, 1.0)), np.nan)
-    damped = np.abs(total) > tol
+    zeta = np.where(damped | np.isnan(zeta), zeta, 0.0)
     order = np.argsort(omega_n, kind="stable")
     return roots[order], zeta[order], damped[order]

@@ -123,6 +123,27 @@ def test_soft_damped_mode_agrees_with_its_own_eigenvalues():
     np.testing.assert_allclose(abs(s[0]), modes.natural_frequencies[0], rtol=1e-4)
 
 
+def test_slow_mode_of_a_stiff_dashpot_oscillates():
+    """Regression: a 1e9 N s/m dashpot locks two 1 kg masses into one 2 kg body on 1 N/m,
+    which oscillates at sqrt(1/2) rad/s. Eigenvalues were told complex by |Im s| > 1e-9
+    max|s| (2 here), so that pair was taken for two real roots: zeta = -1, omega_d = 0."""
+    modes = modal_analysis(LinearSystem.chain([1.0, 1.0], [1.0, 1.0], [0.0, 1e9]))
+    slow = np.argmin(np.abs(modes.eigenvalues[:, 0]))
+    np.testing.assert_allclose(modes.damped_frequencies[slow], np.sqrt(0.5), rtol=1e-6)
+    assert modes.regimes[slow] == "undamped" and modes.damping_ratios[slow] == 0.0
+    assert np.all(modes.damping_ratios >= 0)
+
+
+def test_light_damping_of_a_slow_mode_is_not_rounded_away():
+    """Regression: zeta = 1e-4 at 1 rad/s beside a 1e6 rad/s mode was called "undamped"
+    because |s1 + s2| = 2e-4 fell below 1e-9 max|s| = 1e-3."""
+    c = 2e-4
+    modes = modal_analysis(LinearSystem(np.eye(2), [[c, -c], [-c, c]], np.diag([1.0, 1e12])))
+    assert not modes.proportional
+    np.testing.assert_allclose(modes.damping_ratios[0], 1e-4, rtol=1e-6)
+    assert modes.regimes == ("underdamped", "underdamped")
+
+
 def test_non_proportional_ratios_do_not_depend_on_units(paper_two_dof):
     # regression: complex and real eigenvalues were told apart with 1e-9 max(|s|, 1), so a
     # slow system (|s| ~ 1e-20 1/s) had every eigenvalue "real" and wrong damping ratios
