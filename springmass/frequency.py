@@ -50,12 +50,20 @@ __all__ = [
     "sweep",
 ]
 
-#: A frequency is treated as singular (response ``inf``) when
+#: A frequency is suspected singular when
 #: ``max|X| * (||K|| + omega^2 ||M|| + omega ||C||) * SINGULAR_RTOL > max|F|``, i.e. when the
 #: response amplifies the load by more than ``1 / SINGULAR_RTOL`` relative to the size of the
-#: terms of the dynamic stiffness: beyond that the solution carries no significant digit.
-#: The corresponding quality factor (~4.5e12) is far beyond any physical damping.
+#: terms of the dynamic stiffness, a normwise bound beyond which the solution may carry no
+#: significant digit. It is singular (response ``inf``) only if it is also at a pole (see
+#: :data:`POLE_RTOL`): the bound is far too pessimistic for a soft mount under stiff links,
+#: whose large responses the elimination computes to ~1e-11.
 SINGULAR_RTOL = 1e3 * np.finfo(float).eps
+#: ``A(omega) = K - omega^2 M + i omega C`` is singular only at ``omega = 0`` with a
+#: rigid-body mode and at the natural frequency of a mode with ``C phi = 0``
+#: (``x^H A x = 0`` needs ``x^H C x = 0``, ``C`` being positive semi-definite). A suspect
+#: frequency is at such a pole when within ``POLE_RTOL`` of it (relative; for ``omega = 0``,
+#: relative to the highest natural frequency).
+POLE_RTOL = 1e-6
 #: Relative size below which a modal residue ``phi_j (phi^T F)`` counts as zero (the DOF does
 #: not take part in the mode), and below which ``C phi`` counts as zero (undamped mode).
 PARTICIPATION_RTOL = 1e-10
@@ -386,7 +394,9 @@ class _DynamicStiffness:
     dense LU (``np.linalg.solve``).
     """
 
-    def __init__(self, system: LinearSystem, force: np.ndarray):
+    def __init__(self, system: LinearSystem, force: np.ndarray, modes: _Modes | None = None):
+        self.system = system
+        self._modes = modes  # computed on the first suspect frequency when not given
         self.M, self.C, self.K = system.M, system.C, system.K
         self.n = n = system.n_dof
         self.force = force = np.asarray(force, dtype=complex)
@@ -432,9 +442,25 @@ class _DynamicStiffness:
             norm_k, norm_m, norm_c = self.norms
             terms = norm_k + omega * omega * norm_m + omega * norm_c
             biggest = _row_max_abs(out)
-            singular = ~np.isfinite(biggest) | (biggest * terms * SINGULAR_RTOL > self.force_norm)
+            singular = ~np.isfinite(biggest)
+            suspect = ~singular & (biggest * terms * SINGULAR_RTOL > self.force_norm)
+        if suspect.any():
+            singular |= suspect & self._at_pole(omega)
         out[singular] = complex(np.inf, 0.0)
         return out
+
+    def _at_pole(self, omega: np.ndarray) -> np.ndarray:
+        """Whether each ``omega`` is within :data:`POLE_RTOL` of a pole of ``A(omega)^-1``."""
+        if self._modes is None:
+            self._modes = _modes(self.system, self.force)
+        modes = self._modes
+        poles = modes.omega[modes.undamped]
+        near = np.zeros(omega.shape, dtype=bool)
+        if modes.rigid:
+            near |= omega <= POLE_RTOL * modes.highest
+        for pole in poles:
+            near |= np.abs(omega - pole) <= POLE_RTOL * pole
+        return near
 
     def entries(self, omega: np.ndarray, dofs: np.ndarray) -> np.ndarray:
         """``X[dofs[p]]`` at ``omega[p]`` for each ``p``, shape (P,), complex."""
@@ -547,7 +573,7 @@ def frequency_response(system: LinearSystem, force, omega) -> np.ndarray:
     ndarray, shape (k, n), complex
         ``X`` [m], axis order ``[frequency, dof]``: ``x(t) = Re(X exp(i omega t))``. At a
         frequency where the dynamic stiffness is singular to working precision (see
-        :data:`SINGULAR_RTOL`) every entry is ``inf + 0j``.
+        :data:`SINGULAR_RTOL` and :data:`POLE_RTOL`) every entry is ``inf + 0j``.
 
     Notes
     -----
@@ -574,7 +600,9 @@ class _Modes:
     undamped: np.ndarray  # (g,) bool: C phi = 0 (singular there) or zeta < UNRESOLVED_ZETA
     zeta: np.ndarray  # (g,) modal damping ratio estimate phi^T C phi / (2 omega)
     participates: np.ndarray  # (g, n) bool: residue phi_j (phi^T F) non-zero
-    lowest: float
+    lowest: float  # lowest non-zero natural frequency [rad/s]
+    highest: float  # highest natural frequency [rad/s]
+    rigid: bool  # a rigid-body mode (omega_n = 0): A(0) = K is singular
 
 
 def _modes(system: LinearSystem, force: np.ndarray) -> _Modes:
@@ -613,6 +641,8 @@ def _modes(system: LinearSystem, force: np.ndarray) -> _Modes:
         zeta=np.array(zeta, dtype=float),
         participates=np.array(participates, dtype=bool).reshape(len(omega), system.n_dof),
         lowest=modal.lowest_frequency,
+        highest=float(w[-1]),
+        rigid=bool(w[0] == 0.0),
     )
 
 
@@ -869,9 +899,10 @@ def _dimensionless_sweep(system: LinearSystem, F: np.ndarray, w: np.ndarray, ref
     w0, gain = math.sqrt(k0 / m0), f0 / k0
     unit = LinearSystem(system.M / m0, system.C / math.sqrt(k0 * m0), system.K / k0)
     Fu = F / f0
-    engine = _DynamicStiffness(unit, Fu)
+    unit_modes = dataclasses.replace(modes, omega=modes.omega / w0, lowest=modes.lowest / w0,
+                                     highest=modes.highest / w0)
+    engine = _DynamicStiffness(unit, Fu, unit_modes)
     unit_response = engine.solve(w / w0) if response is None else _scaled(response, 1 / gain)
-    unit_modes = dataclasses.replace(modes, omega=modes.omega / w0, lowest=modes.lowest / w0)
     resonances, antiresonances = _find_extrema(engine, w / w0, unit_response, unit_modes,
                                                ref / w0)
 

@@ -423,3 +423,45 @@ def test_core_imports_only_numpy_and_scipy():
         elif isinstance(node, ast.ImportFrom) and node.level == 0:
             modules.add(node.module.split(".")[0])
     assert modules <= {"__future__", "dataclasses", "math", "operator", "numpy", "scipy"}
+
+
+def _soft_mount_response(w, k1, c1, k2, m1=1.0, m2=1.0):
+    """X2 of wall - k1, c1 - m1 - k2 - m2 under F2 = 1, by hand without cancellation:
+    X2 = (k1 + k2 - w^2 m1 + i w c1) / (k2 [(k1 - w^2 m1 + i w c1)(1 - w^2 m2 / k2) - w^2 m2])."""
+    a = k1 - w**2 * m1 + 1j * w * c1
+    return (a + k2) / (k2 * (a * (1.0 - w**2 * m2 / k2) - w**2 * m2))
+
+
+@pytest.mark.parametrize("n", [2, 3, 10])  # Cramer's rule, and tridiagonal elimination
+def test_soft_mount_under_stiff_links_is_finite_and_right(n):
+    """Regression: n 1 kg masses on a 1 N/m, 0.05 N s/m mount, joined by 1e12 N/m links:
+    the normwise singularity test (|X| ||A|| > |F| / (1e3 eps)) replaced every response
+    above ~1 m by inf, and the sweep reported a resonance at 0.849 rad/s instead of the
+    28 m peak at 0.707. The matrices carry the mount only to eps * 1e12 = 2e-4 (it is the
+    last digits of K[0, 0] = 1e12 + 1), and each link's elimination rounds at that level
+    again, hence a tolerance of n * 2e-3."""
+    system = LinearSystem.chain(np.ones(n), np.r_[1.0, np.full(n - 1, 1e12)],
+                                np.r_[0.05, np.zeros(n - 1)])
+    force = np.zeros(n)
+    force[-1] = 1.0
+    w = np.array([0.3, 0.5, 0.6, 0.7, 0.7071])
+    X = frequency_response(system, force, w)[:, -1]
+    rigid = 1.0 / (1.0 - n * w**2 + 0.05j * w)  # the links as rigid: one n kg body
+    if n == 2:
+        np.testing.assert_allclose(X, _soft_mount_response(w, 1.0, 0.05, 1e12), rtol=2e-3)
+    np.testing.assert_allclose(X, rigid, rtol=n * 2e-3)
+    peak_w = math.sqrt(1.0 / n - 0.05**2 / (2 * n**2))  # of |1 / (1 - n w^2 + 0.05 i w)|
+    sw = sweep(system, force, np.linspace(0.05, 1.5, 300) / math.sqrt(n / 2))
+    peaks = [r for r in sw.resonances if r.dof == n]
+    assert len(peaks) == 1
+    np.testing.assert_allclose(peaks[0].omega, peak_w, rtol=n * 2e-3)
+    np.testing.assert_allclose(peaks[0].amplitude, abs(1.0 / (1.0 - n * peak_w**2
+                                                           + 0.05j * peak_w)), rtol=n * 2e-3)
+
+
+def test_undamped_poles_stay_inf_with_stiff_links():
+    """The pole-confirmed test still makes an undamped natural frequency inf."""
+    system = LinearSystem.chain(np.ones(3), [1.0, 1e12, 1e12])
+    wn = modal_analysis(system).natural_frequencies
+    X = frequency_response(system, [0.0, 0.0, 1.0], wn)
+    assert np.all(np.isinf(X.real))
