@@ -267,11 +267,11 @@ def _check_steps(steps, duration: float) -> np.ndarray:
         raise ValueError(f"`steps` (--steps) must not exceed the duration ({duration:g} s); "
                          f"got {h.max():g} s")
     finest = float(h.min())
-    if duration / finest > MAX_POINTS:
+    if np.floor(duration / finest + 1e-9) + 1 > MAX_POINTS:  # output times, as output_grid
         raise ValueError(
-            f"`steps` (--steps): the finest step {finest:g} s needs {duration / finest:.3g} "
-            f"steps over {duration:g} s, more than {MAX_POINTS:,}; pass coarser --steps "
-            f"(>= {duration / MAX_POINTS:.3g} s)"
+            f"`steps` (--steps): the finest step {finest:g} s needs {duration / finest + 1:.3g} "
+            f"output times over {duration:g} s, more than {MAX_POINTS:,}; pass coarser --steps "
+            f"(> {duration / MAX_POINTS:.4g} s)"
         )
     return np.unique(h)[::-1]  # coarsest first, no repeats
 

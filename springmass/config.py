@@ -429,12 +429,12 @@ class Simulation(Model):
         if self.step > self.duration * (1 + 1e-9):
             raise _field_error("step", f"({self.step:g} s) must not exceed duration "
                                        f"({self.duration:g} s)")
-        points = self.duration / self.step + 1
-        if points > MAX_POINTS + 1:
+        points = math.floor(self.duration / self.step + 1e-9) + 1  # as output_grid counts
+        if points > MAX_POINTS:
             raise _field_error(
                 "step",
                 f"gives {points:.3g} output times, over the limit of {MAX_POINTS:,}; use a step "
-                f"of at least {self.duration / MAX_POINTS:.3g} s or a shorter duration",
+                f"larger than {self.duration / MAX_POINTS:.4g} s or a shorter duration",
             )
         return self
 

@@ -67,10 +67,10 @@ def output_grid(duration: float, step: float) -> tuple[np.ndarray, str | None]:
     n = int(np.floor(ratio + 1e-9))
     if n < 1:
         raise ValueError(f"`step` ({step:g} s) must not exceed `duration` ({duration:g} s)")
-    if n > MAX_POINTS:
+    if n + 1 > MAX_POINTS:
         raise ValueError(
             f"`step` gives {n + 1} output times, more than the limit of {MAX_POINTS}; "
-            f"use a step of at least {duration / MAX_POINTS:.3g} s or a shorter duration"
+            f"use a step larger than {duration / MAX_POINTS:.4g} s or a shorter duration"
         )
     t = np.arange(n + 1) * step
     warning = None
@@ -257,10 +257,37 @@ def _check_finite(exact: np.ndarray, t: np.ndarray, system: LinearSystem) -> Non
 
 
 def spectral_radius(integrator: str, system: LinearSystem, step: float) -> float:
-    """Spectral radius of the free one-step map of a fixed-step method (> 1: unstable)."""
+    """Spectral radius of the free one-step map of a fixed-step method (> 1: unstable).
+
+    An undamped rigid-body mode (``K phi = 0``, ``C phi = 0``) is a free drift
+    ``x = x0 + v0 t`` that every method reproduces exactly: a Jordan block at eigenvalue 1,
+    which ``eigvals`` returns as ``1 +/- sqrt(eps)``. Its invariant subspace
+    ``{(phi a, phi b)}`` is therefore split off, and the radius is that of the map on the
+    rest (the block ``Q_E^T T Q_E`` of the map in an orthonormal basis ``[Q_R, Q_E]``).
+    """
     T = one_step_map(get_method(integrator).step, system, None, step)
     n2 = 2 * system.n_dof
-    return float(np.max(np.abs(np.linalg.eigvals(T[:n2, :n2]))))
+    T = T[:n2, :n2]
+    drift = _drift_subspace(system)
+    if drift.shape[1]:
+        Q = np.linalg.qr(drift, mode="complete")[0]
+        rest = Q[:, drift.shape[1] :]
+        T = rest.T @ T @ rest
+    return float(np.max(np.abs(np.linalg.eigvals(T)), initial=0.0))
+
+
+def _drift_subspace(system: LinearSystem) -> np.ndarray:
+    """Basis (2n, 2r) of ``{(phi a, phi b)}`` over the undamped rigid-body modes ``phi``."""
+    modes = modal_analysis(LinearSystem(system.M, np.zeros_like(system.C), system.K))
+    rigid = modes.mode_shapes[:, modes.natural_frequencies == 0.0]
+    scale = float(np.max(np.abs(system.C)))
+    free = rigid[:, np.max(np.abs(system.C @ rigid), axis=0, initial=0.0)
+                 <= 1e-12 * scale * np.max(np.abs(rigid), axis=0, initial=0.0)]
+    n, r = free.shape
+    basis = np.zeros((2 * n, 2 * r))
+    basis[:n, :r] = free
+    basis[n:, r:] = free
+    return basis
 
 
 def largest_stable_step(integrator: str, system: LinearSystem, step: float) -> float | None:

@@ -179,3 +179,16 @@ def test_user_text_is_echoed_escaped():
                                                    "integrator": "rk\x074"})
     assert "\x1b" not in text and "\x07" not in text
     assert "'a\\x1b[2Jb'" in text and "'rk\\x074'" in text
+
+
+def test_output_times_limit_is_the_engines():
+    """The scenario check counts output times as the engine does: MAX_POINTS and no more."""
+    from springmass.simulation import MAX_POINTS
+
+    def data(duration):
+        return {"system": {"mass": 1.0, "stiffness": 1.0},
+                "simulation": {"duration": duration, "step": 1.0}}
+
+    scenario_from_data(data(MAX_POINTS - 1.0), "ok.yaml")
+    with pytest.raises(ConfigError, match="over the limit"):
+        scenario_from_data(data(float(MAX_POINTS)), "over.yaml")

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
@@ -140,3 +142,31 @@ def test_a_result_worse_than_the_motion_is_flagged():
     assert "euler's error" in warning and "unstable at every step" in warning
     ok = integrate(UNDAMPED, None, [[1.0]], [[0.0]], 200.0, 0.01, "rk4")
     assert not [w for w in ok.warnings if "meaningless" in w]
+
+
+@pytest.mark.parametrize(("method", "limit"), [("rk4", 2 * math.sqrt(2.0)), ("verlet", 2.0),
+                                               ("euler-cromer", 2.0)])
+def test_stable_step_of_a_free_free_chain_ignores_its_rigid_drift(method, limit):
+    """Regression: the rigid-body drift is a Jordan block at eigenvalue 1 of the one-step
+    map, returned by eigvals as 1 + O(sqrt(eps)), so every step looked unstable and the
+    bisection stopped where that noise crossed 1e-12: 0.854 s for RK4 on this chain, whose
+    limit is 2 sqrt(2) / omega_max = 1.633 s (omega_max = sqrt(3))."""
+    from springmass.simulation import largest_stable_step, spectral_radius
+
+    system = LinearSystem.chain([1.0, 1.0, 1.0], [0.0, 1.0, 1.0])  # free-free: one rigid mode
+    omega_max = math.sqrt(3.0)
+    assert spectral_radius(method, system, 1e-3 / omega_max) <= 1 + 1e-12
+    np.testing.assert_allclose(largest_stable_step(method, system, 5.0 / omega_max),
+                               limit / omega_max, rtol=1e-4)
+    bounded = integrate(system, None, [[1.0, 0.0, 0.0]], [[0.0, 0.0, 0.0]], 1e4,
+                        0.95 * limit / omega_max, method)
+    assert np.max(np.abs(bounded.x)) < 10.0
+
+
+def test_output_grid_holds_at_most_max_points_times():
+    """Regression: MAX_POINTS limited the steps, so a run could hold MAX_POINTS + 1 times."""
+    from springmass.simulation import MAX_POINTS, output_grid
+
+    assert output_grid(MAX_POINTS - 1.0, 1.0)[0].size == MAX_POINTS
+    with pytest.raises(ValueError, match=f"{MAX_POINTS + 1} output times"):
+        output_grid(float(MAX_POINTS), 1.0)
