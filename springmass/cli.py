@@ -68,6 +68,16 @@ def guarded(action: Callable[[], None]) -> None:
         _fail(EXIT_NUMERICAL, [str(exc)])
     except KeyboardInterrupt:
         _fail(130, ["interrupted; files already written are complete, none is partial"])
+    except typer.Exit:
+        raise
+    except Exception as exc:  # a bug in springmass: one line, unless asked for the traceback
+        import os
+
+        if os.environ.get("SPRINGMASS_TRACEBACK"):
+            raise
+        _fail(EXIT_NUMERICAL, [f"internal error ({type(exc).__name__}: {exc}); this is a bug, "
+                               "please report it with the scenario file (set "
+                               "SPRINGMASS_TRACEBACK=1 for the traceback)"])
 
 
 def load_all(paths: list[Path]):

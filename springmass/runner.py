@@ -366,10 +366,10 @@ def write_results(out: Path, scenario: Scenario, ts: TimeSeries | None = None, s
     if study is not None:
         files.update(study_files(scenario, study))
         owned += OWNED_KEYS["study"]
-    folder = ensure_folder(Path(out) / scenario.name)
-    document = merge_summary(folder, summary(scenario, modes, ts, sw, study), owned)
     files = render_files(files, jobs)
-    files["summary.json"] = json_bytes(document)
+    folder = ensure_folder(Path(out) / scenario.name)  # after rendering: a failure there
+    document = merge_summary(folder, summary(scenario, modes, ts, sw, study), owned)  # leaves
+    files["summary.json"] = json_bytes(document)  # no empty folder behind
     return write_files(folder, files)
 
 

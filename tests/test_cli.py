@@ -195,3 +195,20 @@ def test_compare_bad_options(tmp_path, option, value, fragment):
     assert result.exit_code == 2, result.output
     assert fragment in result.output and "Traceback" not in result.output
     assert not (tmp_path / "out").exists()
+
+
+def test_a_bug_in_figure_code_is_one_line_and_leaves_no_folder(tmp_path, monkeypatch):
+    """Regression: an exception in figure code reached the user as a traceback, after an
+    empty output folder had been created."""
+    from springmass.output import plots
+
+    def broken(ts, title):
+        raise ValueError("figure code broke")
+
+    monkeypatch.setattr(plots, "displacement_figure", broken)
+    for jobs in (1, 2):  # in this process, and in a forked child that is then redone here
+        result = invoke("run", write(tmp_path, GOOD), "--out", tmp_path / "out", "--jobs", jobs)
+        assert result.exit_code == 1
+        assert "internal error (ValueError: figure code broke)" in result.output
+        assert "Traceback" not in result.output
+        assert not (tmp_path / "out").exists()

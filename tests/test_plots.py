@@ -367,3 +367,30 @@ def test_plots_use_no_pyplot():
             "[[1.0]], [[0.0]], 1.0, 0.1, 'rk4'), 't'); "
             "assert 'matplotlib.pyplot' not in sys.modules")
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def _inside(fig, artist) -> bool:
+    box = artist.get_window_extent(fig.canvas.get_renderer())
+    return 0 <= box.x0 and box.x1 <= fig.bbox.width
+
+
+@pytest.mark.parametrize("build", [plots.displacement_figure, plots.phase_figure,
+                                   plots.energy_figure])
+def test_titles_are_literal_and_never_cut_off(runs, build):
+    """Regression: a ``$`` in the scenario title was parsed as mathtext (a traceback for an
+    unbalanced pair, garbled text for a balanced one), and a title or subtitle wider than
+    the figure was cut off on both sides."""
+    title = "Budget damper: from $10 to $20, and $\\frac{ too"
+    fig = build(runs["2dof"], title)
+    plots.save_figure(fig, io.BytesIO())  # renders without error
+    assert fig._suptitle.get_text() == title and _inside(fig, fig._suptitle)
+    long = " ".join(["a long title that explains everything the figure shows"] * 4)
+    fig = build(runs["2dof"], long)
+    plots.save_figure(fig, io.BytesIO())
+    assert fig._suptitle.get_text().replace("\n", " ") == long
+    assert fig._suptitle.get_text().count("\n") >= 2
+    texts = [fig._suptitle, *fig.texts]
+    assert all(_inside(fig, t) for t in texts)
+    top_of_axes = max(ax.get_position().y1 for ax in fig.axes) * fig.bbox.height
+    lowest_text = min(t.get_window_extent(fig.canvas.get_renderer()).y0 for t in texts)
+    assert top_of_axes < lowest_text  # the band grew: the panels start below the text

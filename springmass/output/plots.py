@@ -49,8 +49,9 @@ DPI = 100
 PNG_COMPRESSION = 1
 #: Font sizes [pt].
 TITLE_SIZE, SUBTITLE_SIZE, LABEL_SIZE, TICK_SIZE, LEGEND_SIZE, NOTE_SIZE = 20, 13, 15, 12, 12, 11
-#: Fraction of the figure height kept for the title and the subtitle.
-TITLE_BAND = 0.095
+#: Fraction of the figure height kept for a one-line title and a one-line subtitle, and
+#: added for each further line of either; the widest a line of them may be.
+TITLE_BAND, LINE_BAND, TEXT_WIDTH = 0.095, 0.03, 0.96
 #: Most DOF panels, initial states and modes in one figure; beyond that an even spread.
 MAX_PANELS, MAX_STATES, MAX_MODES = 6, 8, 6
 #: Most decades of amplitude shown below the highest finite amplitude of a sweep.
@@ -124,15 +125,42 @@ def _vector(values, unit: str) -> str:
 
 
 def _new_figure(title: str, subtitle: str) -> Figure:
-    """An empty figure on the Agg canvas with the title band filled in."""
+    """An empty figure on the Agg canvas with the title band filled in.
+
+    The title is the user's text, drawn literally (no mathtext: ``$`` is a dollar). A title
+    or subtitle wider than the figure is wrapped (the subtitle between its parts), and the
+    band grows by :data:`LINE_BAND` per extra line, so that nothing is ever cut off.
+    """
     fig = Figure(figsize=FIGSIZE, dpi=DPI, layout="constrained")
-    FigureCanvasAgg(fig)
-    fig.get_layout_engine().set(rect=(0.0, 0.0, 1.0, 1.0 - TITLE_BAND), h_pad=0.06, w_pad=0.08)
-    fig.suptitle(title, y=0.985, va="top", fontsize=TITLE_SIZE, fontweight="bold",
-                 in_layout=False)
-    fig.text(0.5, 0.985 - 0.5 * TITLE_BAND, subtitle, ha="center", va="top",
-             fontsize=SUBTITLE_SIZE, color="0.3")
+    renderer = FigureCanvasAgg(fig).get_renderer()
+    top = 0.985
+    head = fig.suptitle(title, y=top, va="top", fontsize=TITLE_SIZE, fontweight="bold",
+                        in_layout=False, parse_math=False)
+    title_lines = _fit(head, renderer, title.split(" "), " ")
+    below = top - 0.5 * TITLE_BAND - (title_lines - 1) * LINE_BAND
+    sub = fig.text(0.5, below, subtitle, ha="center", va="top", fontsize=SUBTITLE_SIZE,
+                   color="0.3")
+    sub_lines = _fit(sub, renderer, subtitle.split(SEPARATOR), SEPARATOR)
+    band = TITLE_BAND + (title_lines + sub_lines - 2) * LINE_BAND
+    fig.get_layout_engine().set(rect=(0.0, 0.0, 1.0, 1.0 - band), h_pad=0.06, w_pad=0.08)
     return fig
+
+
+def _fit(text, renderer, pieces: list[str], joiner: str) -> int:
+    """Wrap ``text`` (a matplotlib Text made of ``pieces`` joined by ``joiner``) greedily
+    into lines no wider than :data:`TEXT_WIDTH` of the figure; the number of lines."""
+    limit = TEXT_WIDTH * text.figure.bbox.width
+    if text.get_window_extent(renderer).width <= limit:
+        return 1
+    lines = [pieces[0]]
+    for piece in pieces[1:]:
+        text.set_text(lines[-1] + joiner + piece)
+        if text.get_window_extent(renderer).width <= limit:
+            lines[-1] += joiner + piece
+        else:
+            lines.append(piece.lstrip())
+    text.set_text("\n".join(line.rstrip() for line in lines))
+    return len(lines)
 
 
 def _style(ax, xlabel: str | None, ylabel: str) -> None:
