@@ -60,7 +60,10 @@ class Report:
 
 
 def scenario_paths(paths: list[Path]) -> list[Path]:
-    """Files as given, folders as their ``*.yaml``/``*.yml`` files, in sorted order."""
+    """Files as given, folders as their ``*.yaml``/``*.yml`` files, in sorted order; a file
+    reached twice (``configs`` and ``./configs``) counts once."""
+    from .config import unique_paths
+
     found: list[Path] = []
     problems = []
     for path in paths:
@@ -73,7 +76,7 @@ def scenario_paths(paths: list[Path]) -> list[Path]:
             raise ConfigError(str(path), problems)
     if not found:
         raise ConfigError(", ".join(map(str, paths)), [Problem((), "holds no .yaml scenario")])
-    return found
+    return unique_paths(found)
 
 
 # --------------------------------------------------------------------------- pool tasks
@@ -152,7 +155,7 @@ def run(paths: list[Path], out: Path, jobs: int | None = None,
     report and the others go on. ``progress(outcome, done, total)`` is called as each
     scenario finishes.
     """
-    from .config import load_scenario
+    from .config import load_scenario, name_clash
 
     jobs = jobs or available_cpus()
     files = scenario_paths(paths)
@@ -164,11 +167,9 @@ def run(paths: list[Path], out: Path, jobs: int | None = None,
         except ConfigError as exc:
             outcomes[str(path)] = Outcome(path.stem, str(path), error=_message(exc))
             continue
-        clash = next((s for s in scenarios if s.name == scenario.name), None)
+        clash = name_clash(scenario, scenarios)
         if clash is not None:
-            outcomes[str(path)] = Outcome(scenario.name, str(path), error=(
-                f"{path}: [name] {scenario.name!r} is already the name of {clash.source}; "
-                "give one of them another `name:`"))
+            outcomes[str(path)] = Outcome(scenario.name, str(path), error=clash)
             continue
         scenarios.append(scenario)
         outcomes[str(path)] = Outcome(scenario.name, str(path))

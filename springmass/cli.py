@@ -81,16 +81,26 @@ def guarded(action: Callable[[], None]) -> None:
 
 
 def load_all(paths: list[Path]):
-    """Load every scenario, collecting all problems of all files before failing."""
-    from .config import load_scenario
+    """Load every scenario, collecting all problems of all files before failing.
+
+    A file given twice is loaded once; two files of one ``name`` (one output folder) are
+    bad input, as in ``batch``.
+    """
+    from .config import load_scenario, name_clash, unique_paths
     from .errors import ConfigError
 
     scenarios, problems = [], []
-    for path in paths:
+    for path in unique_paths(paths):
         try:
-            scenarios.append(load_scenario(path))
+            scenario = load_scenario(path)
         except ConfigError as exc:
             problems.extend(p.format(exc.source) for p in exc.problems)
+            continue
+        clash = name_clash(scenario, scenarios)
+        if clash is None:
+            scenarios.append(scenario)
+        else:
+            problems.append(clash)
     if problems:
         _fail(EXIT_BAD_INPUT, problems)
     return scenarios

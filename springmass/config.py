@@ -952,3 +952,24 @@ def load_scenario(path: str | Path) -> Scenario:
 
 def _stem_name(path: Path) -> str:
     return path.stem
+
+
+def name_clash(scenario: Scenario, earlier) -> str | None:
+    """Why ``scenario`` cannot run beside ``earlier`` ones, or None: two scenarios of one
+    ``name`` would write into one output folder, the second silently replacing the first."""
+    clash = next((s for s in earlier if s.name == scenario.name), None)
+    if clash is None:
+        return None
+    return (f"{scenario.source}: [name] {scenario.name!r} is already the name of "
+            f"{clash.source}; give one of them another `name:`")
+
+
+def unique_paths(paths) -> list[Path]:
+    """``paths`` without repeats of one file (``a.yaml`` and ``./a.yaml``), first kept."""
+    seen, kept = set(), []
+    for path in map(Path, paths):
+        key = path.resolve()
+        if key not in seen:
+            seen.add(key)
+            kept.append(path)
+    return kept

@@ -179,6 +179,16 @@ def test_duplicate_names_fail_that_scenario(tmp_path):
     assert "'a' is already the name of" in result.output
 
 
+def test_a_folder_given_twice_runs_each_scenario_once(tmp_path):
+    """Regression: ``batch configs ./configs`` clashed every scenario with itself: FAILED
+    lines, a count past the total ("[2/1]"), and exit 0."""
+    project = make_project(tmp_path / "configs", names=("a",))
+    result = invoke("batch", project, project.parent / "." / "configs", "--out", tmp_path / "o",
+                    "--jobs", "1")
+    assert result.exit_code == 0, result.output
+    assert "FAILED" not in result.output and "[2/" not in result.output
+
+
 def test_missing_path_is_bad_input(tmp_path):
     result = invoke("batch", tmp_path / "nowhere", "--out", tmp_path / "out")
     assert result.exit_code == 2 and "no such file or folder" in result.output

@@ -212,3 +212,20 @@ def test_a_bug_in_figure_code_is_one_line_and_leaves_no_folder(tmp_path, monkeyp
         assert "internal error (ValueError: figure code broke)" in result.output
         assert "Traceback" not in result.output
         assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("command", ["run", "sweep", "validate"])
+def test_two_scenarios_of_one_name_are_bad_input(tmp_path, command):
+    """Regression: ``run a.yaml b.yaml`` with one ``name:`` wrote both into one folder, the
+    second silently replacing the first (batch refused the pair)."""
+    text = GOOD + "sweep: {ratio: {start: 0.5, stop: 2.0, points: 20}}\n"
+    a = write(tmp_path, text, "a.yaml")
+    b = write(tmp_path, text.replace("stiffness: 4.0", "stiffness: 9.0"), "b.yaml")
+    result = invoke(command, a, b, "--out", tmp_path / "out") if command != "validate" else \
+        invoke(command, a, b)
+    assert result.exit_code == 2
+    assert "'good' is already the name of" in result.output
+    assert not (tmp_path / "out").exists()
+    again = invoke(command, a, tmp_path / "." / "a.yaml", *(
+        ["--out", tmp_path / "out"] if command != "validate" else []))
+    assert again.exit_code == 0, again.output  # one file given twice is one scenario
