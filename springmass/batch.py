@@ -266,23 +266,38 @@ def check(paths: list[Path], out: Path, jobs: int | None = None,
                 why = compare_files(old, new)
                 if why:
                     differences.append(f"{old}: {why}")
-        listed = _indexed_files(out)
+        listed = _indexed_files(out, paths)
         for stale in sorted(listed - produced):
             differences.append(f"{out / stale}: listed in {INDEX} but no longer produced")
     return report, differences
 
 
-def _indexed_files(out: Path) -> set[str]:
+def _indexed_files(out: Path, paths: list[Path]) -> set[str]:
+    """The files ``index.json`` lists for the scenarios that ``paths`` cover: those whose
+    source is one of the files checked or lies in a folder checked, or no longer exists
+    (checking one scenario of a project says nothing about the others' files)."""
+    files = {p.resolve() for p in scenario_paths(paths)}
+    folders = {p.resolve() for p in paths if p.is_dir()}
     try:
         index = json.loads((out / INDEX).read_text(encoding="utf-8"))
-        return {f["path"] for s in index["scenarios"] for f in s["files"]}
+        listed = set()
+        for scenario in index["scenarios"]:
+            source = Path(scenario["source"])
+            if (not source.exists() or source.resolve() in files
+                    or source.resolve().parent in folders):
+                listed.update(f["path"] for f in scenario["files"])
+        return listed
     except (OSError, ValueError, KeyError, TypeError):
         return set()
 
 
 def compare_files(old: Path, new: Path) -> str | None:
     """Why ``old`` and ``new`` differ beyond tolerance, or ``None`` when they match."""
-    a, b = old.read_bytes(), new.read_bytes()
+    try:
+        a = old.read_bytes()
+    except OSError as exc:
+        return f"cannot be read ({exc.strerror or exc})"
+    b = new.read_bytes()
     if a == b:
         return None
     suffix = new.suffix
@@ -314,6 +329,9 @@ def _compare_csv(a: str, b: str) -> str | None:
     if len(rows_a) != len(rows_b):
         return f"{len(rows_a) - 1} rows vs {len(rows_b) - 1} regenerated"
     header = rows_a[0]
+    for row, fields in enumerate(rows_a[1:], start=2):
+        if len(fields) != len(header):
+            return f"line {row} has {len(fields)} fields, the header {len(header)}"
     values_a = [[float(v) for v in row] for row in rows_a[1:]]
     values_b = [[float(v) for v in row] for row in rows_b[1:]]
     for column, name in enumerate(header):

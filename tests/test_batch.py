@@ -142,18 +142,44 @@ def test_check_tolerates_last_bit_differences_only(tmp_path):
     assert result.exit_code == 1 and "line 6, column x1" in result.output
 
 
-def test_check_reports_missing_and_stale_files(built, tmp_path):
-    project, built_out, _ = built
+def test_check_reports_missing_and_stale_files(tmp_path):
+    project = make_project(tmp_path / "configs", names=("a", "b"))
     out = tmp_path / "out"
-    shutil.copytree(built_out, out)
+    assert invoke("batch", project, "--out", out).exit_code == 0
     (out / "a" / "energy.png").unlink()
-    smaller = tmp_path / "smaller"
-    shutil.copytree(project, smaller)
-    (smaller / "b.yaml").unlink()
-    result = invoke("batch", smaller, "--out", out, "--check")
+    (project / "b.yaml").unlink()  # b's results are now stale
+    result = invoke("batch", project, "--out", out, "--check")
     assert result.exit_code == 1
     assert "energy.png: missing" in result.output
-    assert "listed in index.json but no longer produced" in result.output
+    assert f"{out / 'b' / 'summary.json'}: listed in index.json but no longer produced" in \
+        result.output
+
+
+def test_check_of_one_scenario_says_nothing_of_the_others(tmp_path):
+    """Regression: checking one file of a project reported every other scenario's files as
+    'listed in index.json but no longer produced'."""
+    project = make_project(tmp_path / "configs", names=("a", "b"))
+    out = tmp_path / "out"
+    assert invoke("batch", project, "--out", out).exit_code == 0
+    result = invoke("batch", project / "a.yaml", "--out", out, "--check")
+    assert result.exit_code == 0, result.output
+
+
+def test_check_reports_a_damaged_csv_and_an_unreadable_file(tmp_path):
+    """Regression: a row with a missing field, or a folder where a file was, was a traceback."""
+    project = make_project(tmp_path / "configs", names=("a",))
+    out = tmp_path / "out"
+    assert invoke("batch", project, "--out", out).exit_code == 0
+    path = out / "a" / "timeseries.csv"
+    lines = path.read_text().splitlines()
+    lines[2] = lines[2].rsplit(",", 1)[0]
+    path.write_text("\n".join(lines) + "\n")
+    (out / "a" / "energy.png").unlink()
+    (out / "a" / "energy.png").mkdir()
+    result = invoke("batch", project, "--out", out, "--check")
+    assert result.exit_code == 1 and "Traceback" not in result.output
+    assert f"differs: {path}: line 3 has 7 fields, the header 8" in result.output
+    assert "energy.png: cannot be read" in result.output
 
 
 def test_png_comparison_tolerates_tiny_pixel_noise(tmp_path):
