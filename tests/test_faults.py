@@ -159,14 +159,16 @@ def test_divergence_keeps_previous_outputs(done):
 def test_adaptive_failure_is_a_warning_with_nan_after(tmp_path, monkeypatch):
     import scipy.integrate
 
-    real = scipy.integrate.solve_ivp
+    class GivesUpHalfWay(scipy.integrate.RK45):
+        """RK45 failing as scipy's solvers do when the step underflows, half-way."""
 
-    def gives_up_half_way(fun, span, y0, t_eval, **kw):
-        sol = real(fun, span, y0, t_eval=t_eval[: t_eval.size // 2], **kw)
-        sol.status, sol.message = -1, "Required step size is less than spacing between numbers."
-        return sol
+        def step(self):
+            if self.t > 0.5 * self.t_bound:
+                self.status = "failed"
+                return "Required step size is less than spacing between numbers."
+            return super().step()
 
-    monkeypatch.setattr(scipy.integrate, "solve_ivp", gives_up_half_way)
+    monkeypatch.setattr(scipy.integrate, "RK45", GivesUpHalfWay)
     config = tmp_path / "case.yaml"
     config.write_text(GOOD.replace("integrator: rk4", "integrator: rk45"))
     result = invoke("run", config, "--out", tmp_path / "out")
@@ -209,7 +211,33 @@ def test_adaptive_work_limit_stops_a_run_that_would_take_minutes(tmp_path):
                       "max_evaluations: 20000}\n")
     result = invoke("run", config, "--out", tmp_path / "out")
     assert result.exit_code == 0, result.output
-    assert "rk45 stopped at t = " in result.output and "20,000 evaluations" in result.output
+    assert "rk45 stopped at t = " in result.output
+    assert "(simulation.max_evaluations = 20,000)" in result.output
+
+
+def test_a_stopped_adaptive_run_keeps_the_values_it_reached(tmp_path):
+    """Regression: the work limit was an exception out of solve_ivp, so every value of the
+    run was nan, t = 0 included (the README promises nan only after the time reached), and
+    the legend called the initial states 'x0 = nan m'."""
+    import csv
+    import math
+
+    config = tmp_path / "case.yaml"
+    config.write_text("system: {mass: 1, stiffness: 1, damping: 0.1}\n"
+                      "initial: [{displacement: 1}, {velocity: 1}]\n"
+                      "simulation: {duration: 100, step: 0.01, integrator: rk45, "
+                      "max_evaluations: 500}\n")
+    result = invoke("run", config, "--out", tmp_path / "out")
+    assert result.exit_code == 0, result.output
+    assert "its values after that time are nan" in result.output
+    with open(tmp_path / "out" / "case" / "timeseries.csv") as f:
+        rows = [r for r in csv.DictReader(f) if r["initial"] == "1"]
+    x = [float(r["x1"]) for r in rows]
+    assert x[0] == 1.0 and math.isnan(x[-1])
+    reached = sum(1 for v in x if not math.isnan(v))
+    assert reached > 100 and all(math.isnan(v) for v in x[reached:])
+    exact = [float(r["x1_exact"]) for r in rows[:reached]]
+    assert max(abs(a - b) for a, b in zip(x, exact)) < 1e-3  # rk45 at its default rtol
 
 
 def test_timescale_beyond_double_precision_is_refused(tmp_path):

@@ -54,7 +54,7 @@ class Method:
     evaluations_per_step : int
         Force (right-hand-side) evaluations per fixed step, for work-precision comparisons.
     scipy_name : str or None
-        The ``solve_ivp`` method of an adaptive entry.
+        scipy.integrate's solver class of an adaptive entry (also its ``solve_ivp`` name).
     description : str
         One line for the table.
     """

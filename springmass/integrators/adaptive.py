@@ -22,22 +22,27 @@ def integrate_adaptive(
 
     Returns the states, shape (2n, k, m), the number of right-hand-side evaluations, and one
     message per initial state whose solver gave up: its states after the last time reached
-    are ``nan`` (never extrapolated, never silently dropped). The implicit methods are given
-    the exact Jacobian ``A``, so no evaluations are spent on finite differences. ``label``
-    names the method in those messages (default: scipy's name). A solver that has spent
-    ``max_evaluations`` evaluations on one initial state is stopped the same way.
-    """
-    from scipy.integrate import solve_ivp  # imported here: it costs ~0.1 s at start-up
+    are ``nan`` (never extrapolated, never silently dropped), those before are kept. The
+    implicit methods are given the exact Jacobian ``A``, so no evaluations are spent on
+    finite differences. ``label`` names the method in those messages (default: scipy's
+    name). A solver that has spent ``max_evaluations`` evaluations on one initial state is
+    stopped the same way, at the end of its current step.
 
+    Notes
+    -----
+    This is ``solve_ivp``'s own loop over the steps of scipy's public ``OdeSolver`` class
+    (``scipy.integrate.RK45`` ...), with each step's dense output evaluated at the output
+    times it covers, so the numbers are ``solve_ivp``'s; stepping it here is what lets a
+    stopped or failed solver keep the values it reached.
+    """
+    import scipy.integrate  # imported here: it costs ~0.1 s at start-up
+
+    solver_class = getattr(scipy.integrate, method)
     A, B = system.state_matrices()
     Bf = np.zeros(A.shape[0]) if force is None else B @ force.amplitude
     w, phase = (0.0, 0.0) if force is None else (force.omega, force.phase)
-    count = [0]
 
     def fun(s, y):
-        count[0] += 1
-        if count[0] > max_evaluations:
-            raise _OverBudget(s)
         return A @ y + Bf * np.cos(w * s + phase)
 
     options = {"jac": lambda s, y: A} if method in ("Radau", "BDF", "LSODA") else {}
@@ -47,33 +52,38 @@ def integrate_adaptive(
     name = label or method
     for i in range(y0.shape[1]):
         which = f" from initial state {i + 1}" if y0.shape[1] > 1 else ""
-        count[0] = 0
-        try:
-            sol = solve_ivp(fun, (t[0], t[-1]), y0[:, i], method=method, t_eval=t, rtol=rtol,
-                            atol=atol, **options)
-        except _OverBudget as stop:
-            evaluations += max_evaluations
-            failures.append(
-                f"{name} stopped{which} at t = {stop.time:g} s after {max_evaluations:,} "
-                "evaluations (simulation.max_evaluations); no values of this run are kept "
-                "(nan). For a long or stiff run use exact, a fixed-step method such as rk4, "
-                "radau, or a higher max_evaluations"
-            )
+        solver = solver_class(fun, t[0], y0[:, i], t[-1], rtol=rtol, atol=atol, **options)
+        out[:, 0, i] = y0[:, i]
+        done = 1  # output times filled
+        message = None
+        while solver.status == "running":
+            message = solver.step()
+            if solver.status == "failed":
+                break
+            reached = int(np.searchsorted(t, solver.t, side="right"))
+            if solver.status == "finished":
+                reached = t.size
+            if reached > done:
+                out[:, done:reached, i] = solver.dense_output()(t[done:reached])
+                done = reached
+            if solver.nfev > max_evaluations and solver.status == "running":
+                message = "over budget"
+                break
+        evaluations += solver.nfev
+        if done == t.size:
             continue
-        evaluations += sol.nfev
-        solved = sol.y.shape[1]
-        out[:, :solved, i] = sol.y
-        if sol.status != 0 or solved != t.size:
-            reached = float(sol.t[-1]) if sol.t.size else float(t[0])
+        time = float(t[done - 1])
+        if message == "over budget":
             failures.append(
-                f"{name} failed{which} at t = {reached:g} s ({sol.message}); its values "
-                "after that time are nan. Try looser rtol/atol, another adaptive method, or "
-                "a fixed-step method such as rk4"
+                f"{name} stopped{which} at t = {time:g} s after {solver.nfev:,} evaluations "
+                f"(simulation.max_evaluations = {max_evaluations:,}); its values after that "
+                "time are nan. For a long or stiff run use exact, a fixed-step method such "
+                "as rk4, radau, or a higher max_evaluations"
+            )
+        else:
+            failures.append(
+                f"{name} failed{which} at t = {time:g} s ({message}); its values after that "
+                "time are nan. Try looser rtol/atol, another adaptive method, or a "
+                "fixed-step method such as rk4"
             )
     return out, evaluations, failures
-
-
-class _OverBudget(Exception):
-    def __init__(self, time: float):
-        super().__init__(time)
-        self.time = float(time)

@@ -280,7 +280,8 @@ def _time_legend(ax, ts: TimeSeries, states: np.ndarray, color, extra: tuple = (
     handles += list(extra)
     if ts.n_initial > 1:
         for i, c in zip(states, _sequence_colors(states.size)):
-            label = f"x₀ = {_vector(ts.x[i, 0], 'm')},  v₀ = {_vector(ts.v[i, 0], 'm/s')}"
+            x0, v0 = ts.x_exact[i, 0], ts.v_exact[i, 0]  # the initial state, never nan
+            label = f"x₀ = {_vector(x0, 'm')},  v₀ = {_vector(v0, 'm/s')}"
             handles.append(Line2D([], [], color=c, lw=3.0, label=label))
     _legend(ax, handles)
 
