@@ -111,6 +111,13 @@ def _report(paths) -> None:
         typer.echo(f"wrote {path}")
 
 
+def _note_studies(scenarios) -> None:
+    for scenario in scenarios:
+        if scenario.study is not None:
+            typer.echo(f"note: {scenario.name}: its `study:` runs under `springmass batch`; "
+                       "this command writes the base scenario only", err=True)
+
+
 def _warn(scenario_name: str, warnings) -> None:
     for warning in warnings:
         typer.echo(f"warning: {scenario_name}: {warning}", err=True)
@@ -144,6 +151,7 @@ def run(
                    "`springmass sweep`" for s in scenarios if s.simulation is None]
         if missing:
             _fail(EXIT_BAD_INPUT, missing)
+        _note_studies(scenarios)
         for scenario in scenarios:
             ts = runner.simulate(scenario, integrator)
             _warn(scenario.name, ts.warnings)
@@ -170,12 +178,17 @@ def sweep(
 
     def action():
         from . import runner
+        from .config import MAX_SWEEP_POINTS
 
+        if points is not None and points > MAX_SWEEP_POINTS:
+            _fail(EXIT_BAD_INPUT, [f"--points: {points:,} is over the limit of "
+                                   f"{MAX_SWEEP_POINTS:,} frequencies"])
         scenarios = load_all(configs)
         missing = [f"{s.source}: has no `sweep:` section; add one, or use `springmass run`"
                    for s in scenarios if s.sweep is None]
         if missing:
             _fail(EXIT_BAD_INPUT, missing)
+        _note_studies(scenarios)
         for scenario in scenarios:
             sw = runner.sweep(scenario, points)
             _report(runner.write_results(out, scenario, sw=sw, jobs=_jobs(jobs)))

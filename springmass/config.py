@@ -433,7 +433,7 @@ class Simulation(Model):
         if points > MAX_POINTS:
             raise _field_error(
                 "step",
-                f"gives {points:.3g} output times, over the limit of {MAX_POINTS:,}; use a step "
+                f"gives {points:,} output times, over the limit of {MAX_POINTS:,}; use a step "
                 f"larger than {self.duration / MAX_POINTS:.4g} s or a shorter duration",
             )
         return self
@@ -868,6 +868,11 @@ def _keys_at(loc: tuple) -> list[str]:
     return sorted({name for model in models for name in model.model_fields})
 
 
+#: pydantic's bound errors: the comparison they failed and the ``ctx`` key of the bound.
+_BOUNDS = {"greater_than": (">", "gt"), "greater_than_equal": (">=", "ge"),
+           "less_than": ("<", "lt"), "less_than_equal": ("<=", "le")}
+
+
 def _problem(error: dict, lines: dict[tuple, int]) -> Problem:
     path = tuple(p for p in error["loc"] if p not in _TAGGED)
     kind = error["type"]
@@ -889,6 +894,15 @@ def _problem(error: dict, lines: dict[tuple, int]) -> Problem:
         message = f"must be a list, not {_describe(error.get('input'))}"
     elif kind == "string_type":
         message = f"must be text, not {_describe(error.get('input'))}"
+    elif kind in ("int_type", "int_from_float", "int_parsing"):
+        value = error.get("input")
+        hint = (f" (write {int(value)})" if isinstance(value, float) and value.is_integer()
+                else "")
+        message = f"must be a whole number, not {_describe(value)}{hint}"
+    elif kind in _BOUNDS:
+        symbol, key = _BOUNDS[kind]
+        bound = (error.get("ctx") or {}).get(key)
+        message = f"must be {symbol} {bound}, not {_describe(error.get('input'))}"
     elif kind == "literal_error":
         expected = error.get("ctx", {}).get("expected", "")
         message = f"must be one of {expected}, not {_describe(error.get('input'))}"

@@ -229,3 +229,18 @@ def test_two_scenarios_of_one_name_are_bad_input(tmp_path, command):
     again = invoke(command, a, tmp_path / "." / "a.yaml", *(
         ["--out", tmp_path / "out"] if command != "validate" else []))
     assert again.exit_code == 0, again.output  # one file given twice is one scenario
+
+
+def test_sweep_points_option_has_the_files_limit(tmp_path):
+    """Regression: --points skipped the 100,000-frequency limit a file is held to."""
+    result = invoke("sweep", ROOT / "configs" / "two-dof.yaml", "--out", tmp_path,
+                    "--points", 1_000_000)
+    assert result.exit_code == 2
+    assert "--points: 1,000,000 is over the limit of 100,000" in result.output
+    assert not any(tmp_path.iterdir())
+
+
+def test_a_study_outside_batch_says_so(tmp_path):
+    result = invoke("sweep", ROOT / "configs" / "amplification-family.yaml", "--out", tmp_path)
+    assert result.exit_code == 0
+    assert "its `study:` runs under `springmass batch`" in result.output
