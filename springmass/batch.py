@@ -127,6 +127,17 @@ class _InlinePool:
         pass
 
 
+def _stop_workers(pool) -> None:
+    """Terminate a process pool's workers (a SIGTERM sent to this process reaches only it;
+    left alone, they would finish their tasks and then wait forever for more)."""
+    processes = getattr(pool, "_processes", None) or {}  # ProcessPoolExecutor's {pid: process}
+    for process in list(processes.values()):
+        try:
+            process.terminate()
+        except (OSError, AttributeError):
+            pass
+
+
 def _pool(jobs: int):
     if jobs <= 1:
         return _InlinePool()
@@ -213,6 +224,9 @@ def run(paths: list[Path], out: Path, jobs: int | None = None,
             outcome.warnings = warnings
             outcome.error = error
             finished(outcome)
+    except BaseException:  # Ctrl-C, SIGTERM: stop the workers now, not after their tasks
+        _stop_workers(pool)
+        raise
     finally:
         pool.shutdown()
 

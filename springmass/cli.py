@@ -3,8 +3,8 @@ error boundary.
 
 Exit codes: 0 success; 1 a numerical failure (a diverging method, a failing solver) or an
 output that cannot be written; 2 bad input (a scenario file, an option), with one line per
-problem and no traceback. Heavy modules are imported inside the commands so that
-``springmass --help`` stays fast.
+problem and no traceback; 130 interrupted (Ctrl-C); 143 terminated (SIGTERM). Heavy
+modules are imported inside the commands so that ``springmass --help`` stays fast.
 """
 
 from __future__ import annotations
@@ -27,6 +27,18 @@ app = typer.Typer(
 
 EXIT_NUMERICAL = 1
 EXIT_BAD_INPUT = 2
+EXIT_INTERRUPTED = 130  # 128 + SIGINT
+EXIT_TERMINATED = 143  # 128 + SIGTERM
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, raised where the process is so that it unwinds as from a Ctrl-C: partial
+    temporaries removed, pool workers stopped, a one-line message (``kill``, ``docker stop``
+    and supervisors send it to the main process only)."""
+
+
+def _terminate(signum, frame):
+    raise Terminated()
 
 Configs = Annotated[list[Path], typer.Argument(help="Scenario files (.yaml).", show_default=False)]
 Out = Annotated[Path, typer.Option("--out", "-o", help="Output folder; results go to OUT/<name>/.")]
@@ -66,8 +78,10 @@ def guarded(action: Callable[[], None]) -> None:
         _fail(EXIT_NUMERICAL, [str(exc)])
     except OutputError as exc:
         _fail(EXIT_NUMERICAL, [str(exc)])
-    except KeyboardInterrupt:
-        _fail(130, ["interrupted; files already written are complete, none is partial"])
+    except KeyboardInterrupt as exc:
+        what = "terminated" if isinstance(exc, Terminated) else "interrupted"
+        _fail(EXIT_TERMINATED if isinstance(exc, Terminated) else EXIT_INTERRUPTED,
+              [f"{what}; files already written are complete, none is partial"])
     except typer.Exit:
         raise
     except Exception as exc:  # a bug in springmass: one line, unless asked for the traceback
@@ -359,9 +373,11 @@ def main() -> None:
     a 4x4 expm taking 8 ms instead of 10 us). A user's own setting wins.
     """
     import os
+    import signal
 
     for variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ.setdefault(variable, "1")
+    signal.signal(signal.SIGTERM, _terminate)
     code = 0
     try:
         app()

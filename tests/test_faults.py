@@ -247,3 +247,65 @@ def test_timescale_beyond_double_precision_is_refused(tmp_path):
     result = invoke("validate", config)
     assert result.exit_code == 2
     assert "[simulation -> duration] covers 1e+20 rad" in result.output
+
+
+@pytest.mark.skipif(os.name != "posix", reason="SIGTERM and process ids are POSIX")
+def test_sigterm_stops_batch_and_its_workers(tmp_path):
+    """Regression: SIGTERM (kill, docker stop) to ``batch`` killed only the main process;
+    its pool workers lived on, holding stdout open, so a caller reading it hung forever."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    root = Path(__file__).parent.parent
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "springmass", "batch", str(root / "configs"), "--out",
+         str(tmp_path / "out"), "--jobs", "2"],
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=tmp_path)
+    first = proc.stdout.readline()  # a scenario has finished: the pool is at work
+    assert first.startswith("[1/"), first
+    time.sleep(0.5)
+    proc.send_signal(signal.SIGTERM)
+    try:
+        rest, _ = proc.communicate(timeout=30)  # EOF: no worker holds the pipe any more
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        pytest.fail("batch did not exit after SIGTERM")
+    assert proc.returncode == 143
+    assert "error: terminated; files already written are complete" in rest
+    assert not list((tmp_path / "out").rglob("*.tmp"))
+
+
+def test_temporaries_of_a_killed_process_are_removed_by_the_next_write(tmp_path):
+    """Regression: a process killed outright left ``.<name>.<random>.tmp`` for ever."""
+    import subprocess
+    import sys
+
+    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
+                          capture_output=True, text=True, check=True)
+    pid = int(dead.stdout)
+    stale = tmp_path / f".x.csv.{pid}.abcd1234.tmp"
+    stale.write_bytes(b"half")
+    alive = tmp_path / ".x.csv.1.efgh5678.tmp"  # pid 1 runs: another writer's, kept
+    alive.write_bytes(b"busy")
+    other = tmp_path / f".y.csv.{pid}.ijkl9012.tmp"  # not a file being written: kept
+    other.write_bytes(b"other")
+    output_files.write_files(tmp_path, {"x.csv": b"data"})
+    assert not stale.exists() and alive.exists() and other.exists()
+    assert (tmp_path / "x.csv").read_bytes() == b"data"
+
+
+def test_interrupt_right_after_a_temporary_is_made_leaves_none(tmp_path, monkeypatch):
+    """The window between mkstemp and recording the temporary: an interrupt there used to
+    leave it behind."""
+    real = output_files._temporary
+
+    def made_then_interrupted(folder, name, data):
+        real(folder, name, data)
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(output_files, "_temporary", made_then_interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        output_files.write_files(tmp_path, {"x.csv": b"data"})
+    assert list(tmp_path.iterdir()) == []

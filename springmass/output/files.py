@@ -1,8 +1,9 @@
 """Writing result files so that no reader ever sees a partial one.
 
 Every file is written to a temporary file in its destination folder, flushed to disk and
-renamed over the old file (``os.replace`` is atomic on POSIX and Windows). A crash, a
-Ctrl-C or a full disk during a run leaves the previous file whole and no stray temporary.
+renamed over the old file (``os.replace`` is atomic on POSIX and Windows). A Ctrl-C, a
+SIGTERM or a full disk during a run leaves the previous file whole and no stray temporary;
+a process killed outright may leave one, which the next write of that file removes.
 """
 
 from __future__ import annotations
@@ -31,13 +32,19 @@ def _umask() -> int:
     return mask
 
 
+def _prefix(name: str, pid: int) -> str:
+    """Temporaries of ``name`` made by process ``pid``: ``.<name>.<pid>.<random>.tmp``."""
+    return f".{name}.{pid}."
+
+
 def _temporary(folder: Path, name: str, data: bytes) -> str:
     """Write ``data`` to a new hidden temporary file in ``folder``, flushed to disk.
 
     ``mkstemp`` creates the file readable by its owner only; it gets the permissions an
     ordinary new file would have (``0o666`` less the umask), since it becomes the result.
+    The name carries this process's id (see :func:`_sweep`).
     """
-    fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=folder)
+    fd, tmp = tempfile.mkstemp(prefix=_prefix(name, os.getpid()), suffix=".tmp", dir=folder)
     try:
         os.chmod(tmp, 0o666 & ~_umask())
         with os.fdopen(fd, "wb") as handle:
@@ -58,6 +65,43 @@ def _discard(paths) -> None:
             pass
 
 
+def _sweep(folder: Path, names, mine: bool) -> None:
+    """Remove temporaries of ``names`` left in ``folder``: this process's own (``mine``:
+    an interruption between creating one and recording it), or else those of processes
+    that no longer exist (killed outright, ``kill -9`` or a power cut). Another running
+    process's temporaries are never touched. POSIX only (process ids are checked with
+    ``kill(pid, 0)``)."""
+    if os.name != "posix":
+        return
+    wanted = set(names)
+    try:
+        entries = list(os.scandir(folder))
+    except OSError:
+        return
+    for entry in entries:
+        parts = entry.name.split(".")  # "", name..., pid, random, "tmp"
+        if len(parts) < 5 or parts[0] or parts[-1] != "tmp" or not parts[-3].isdigit():
+            continue
+        name, pid = ".".join(parts[1:-3]), int(parts[-3])
+        if name not in wanted:
+            continue
+        if mine != (pid == os.getpid()):
+            continue
+        if not mine and _alive(pid):
+            continue
+        _discard([entry.path])
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:  # PermissionError: it exists, as another user's
+        return True
+    return True
+
+
 def write_files(folder: Path, files: dict[str, bytes]) -> list[Path]:
     """Write each ``name -> bytes`` into ``folder``; return the paths in order.
 
@@ -68,6 +112,7 @@ def write_files(folder: Path, files: dict[str, bytes]) -> list[Path]:
     metadata operations that cannot run out of space.
     """
     folder = ensure_folder(folder)
+    _sweep(folder, files, mine=False)
     staged: list[tuple[str, Path]] = []
     try:
         for name, data in files.items():
@@ -77,6 +122,7 @@ def write_files(folder: Path, files: dict[str, bytes]) -> list[Path]:
             staged[i] = ("", path)
     except BaseException as exc:
         _discard(tmp for tmp, _ in staged if tmp)
+        _sweep(folder, files, mine=True)
         if isinstance(exc, OSError):
             raise OutputError(f"cannot write {folder}: {exc.strerror or exc}") from None
         raise
