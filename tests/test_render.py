@@ -12,7 +12,23 @@ import pytest
 from springmass.output.render import Deferred, available_cpus, png, render_files
 
 PARENT = os.getpid()
-forks = pytest.mark.skipif(not hasattr(os, "fork"), reason="needs os.fork")
+
+
+@pytest.fixture
+def single_threaded():
+    """render_files forks only when no other thread runs; a thread another test left
+    finishing (rich's progress refresh, a daemon) is given a moment to end."""
+    for thread in threading.enumerate():
+        if thread is not threading.main_thread():
+            thread.join(timeout=2.0)
+    if threading.active_count() > 1:
+        pytest.skip("another thread is still running")
+
+
+def forks(test):
+    """Marks a test that needs render_files to fork."""
+    test = pytest.mark.usefixtures("single_threaded")(test)
+    return pytest.mark.skipif(not hasattr(os, "fork"), reason="needs os.fork")(test)
 
 
 def _pid(tag: str) -> bytes:
