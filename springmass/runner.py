@@ -338,11 +338,39 @@ def merge_summary(folder: Path, document: dict, owned: tuple[str, ...]) -> dict:
     try:
         old = json.loads(path.read_text(encoding="utf-8"))
     except (OSError, ValueError):
-        return document
-    if not isinstance(old, dict) or old.get("scenario_sha256") != document["scenario_sha256"]:
-        return document
-    others = [k for keys in OWNED_KEYS.values() for k in keys if k not in owned]
-    return {**document, **{k: old[k] for k in others if k in old and k not in document}}
+        old = None
+    if isinstance(old, dict) and old.get("scenario_sha256") == document["scenario_sha256"]:
+        others = [k for keys in OWNED_KEYS.values() for k in keys if k not in owned]
+        document = {**document, **{k: old[k] for k in others if k in old and k not in document}}
+    # one key order whichever command ran last, so that the bytes depend on the results only
+    analysis_keys = [k for keys in OWNED_KEYS.values() for k in keys]
+    head = {k: v for k, v in document.items() if k not in analysis_keys}
+    return {**head, **{k: document[k] for k in analysis_keys if k in document}}
+
+
+#: Every file an analysis may write into ``OUT/<name>/`` (``modes`` always runs).
+ANALYSIS_FILES = {
+    "modes": ("modes.csv", "mode_shapes.png"),
+    "simulation": ("timeseries.csv", "displacement.png", "phase_portrait.png", "energy.png"),
+    "sweep": ("sweep.csv", "sweep_amplitude.png", "sweep_phase.png"),
+    "study": ("study_sweep.csv", "study_amplitude.png", "study_phase.png",
+              "study_timeseries.csv", "study_displacement.png"),
+}
+
+
+def stale_files(folder: Path, ran: set[str], written, document: dict) -> list[Path]:
+    """Files in ``folder`` that an earlier version of the scenario wrote and that no longer
+    belong to it: of an analysis run now (``ran``) but not ``written`` now (a 2-DOF
+    scenario edited down to 1 DOF has no ``mode_shapes.png``), or of an analysis that the
+    final ``summary.json`` (``document``) no longer carries (another command's, dropped
+    because the scenario changed, see :func:`merge_summary`). Only the names in
+    :data:`ANALYSIS_FILES` are ever considered: no other file is touched.
+    """
+    described = {a for a, keys in OWNED_KEYS.items() if any(k in document for k in keys)}
+    keep = {Path(p).name for p in written}
+    keep |= {name for a in described - ran for name in ANALYSIS_FILES[a]}
+    return [folder / name for names in ANALYSIS_FILES.values() for name in names
+            if name not in keep and (folder / name).exists()]
 
 
 def write_results(out: Path, scenario: Scenario, ts: TimeSeries | None = None, sw=None,
@@ -356,21 +384,22 @@ def write_results(out: Path, scenario: Scenario, ts: TimeSeries | None = None, s
     """
     modes = ts.modes if ts is not None else modal_analysis(scenario)
     files = modal_files(scenario, modes)
-    owned: tuple[str, ...] = ()
-    if ts is not None:
-        files.update(simulation_files(scenario, ts))
-        owned += OWNED_KEYS["simulation"]
-    if sw is not None:
-        files.update(sweep_files(scenario, sw, modes))
-        owned += OWNED_KEYS["sweep"]
-    if study is not None:
-        files.update(study_files(scenario, study))
-        owned += OWNED_KEYS["study"]
+    ran = {"modes"}
+    for analysis, result, make in (("simulation", ts, lambda: simulation_files(scenario, ts)),
+                                   ("sweep", sw, lambda: sweep_files(scenario, sw, modes)),
+                                   ("study", study, lambda: study_files(scenario, study))):
+        if result is not None:
+            files.update(make())
+            ran.add(analysis)
+    owned = tuple(k for a in ran - {"modes"} for k in OWNED_KEYS[a])
     files = render_files(files, jobs)
     folder = ensure_folder(Path(out) / scenario.name)  # after rendering: a failure there
     document = merge_summary(folder, summary(scenario, modes, ts, sw, study), owned)  # leaves
     files["summary.json"] = json_bytes(document)  # no empty folder behind
-    return write_files(folder, files)
+    written = write_files(folder, files)
+    for path in stale_files(folder, ran, written, document):  # only once the new are in
+        path.unlink(missing_ok=True)
+    return written
 
 
 def run(scenario: Scenario, out: Path = DEFAULT_OUT, integrator: str | None = None,

@@ -45,3 +45,13 @@ def test_shipped_scenario_writes_its_files(report, path):
 def test_shipped_runs_carry_no_warnings(report):
     # the shipped scenarios are examples to copy: none should need a warning
     assert {o.name: o.warnings for o in report.outcomes if o.warnings} == {}
+
+
+def test_every_file_written_is_one_stale_removal_knows(report):
+    """runner.ANALYSIS_FILES lists what may be removed as stale: every file an analysis
+    writes must be in it, or an edited scenario would leave that file behind."""
+    from springmass.runner import ANALYSIS_FILES
+
+    known = {name for names in ANALYSIS_FILES.values() for name in names} | {"summary.json"}
+    written = {p.name for o in report.outcomes for p in o.files}
+    assert written <= known, written - known

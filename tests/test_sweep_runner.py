@@ -118,6 +118,54 @@ def test_run_and_sweep_share_one_summary(tmp_path):
     assert "resonances" not in summary and "max_error" in summary
 
 
+def _files(folder):
+    return {p.name: p.read_bytes() for p in sorted(folder.iterdir())}
+
+
+def test_files_of_an_earlier_version_of_a_scenario_are_removed(tmp_path):
+    """Regression: after a 2-DOF scenario with a run and a sweep was edited down to a 1-DOF
+    run, its old sweep.csv, sweep PNGs and mode_shapes.png stayed beside the new results,
+    unmarked. Files springmass never writes are left alone."""
+    import yaml
+
+    data = {**copy.deepcopy(TWO_DOF), "name": "plant",
+            "simulation": {"duration": 10.0, "step": 0.05}}
+    path = tmp_path / "plant.yaml"
+    path.write_text(yaml.safe_dump(data))
+    out = tmp_path / "out"
+    for command in ("run", "sweep"):
+        assert runner.invoke(app, [command, str(path), "--out", str(out)]).exit_code == 0
+    folder = out / "plant"
+    (folder / "notes.txt").write_text("mine")
+    both = set(_files(folder))
+    assert {"sweep.csv", "mode_shapes.png", "timeseries.csv", "notes.txt"} <= both
+    assert runner.invoke(app, ["run", str(path), "--out", str(out)]).exit_code == 0
+    assert set(_files(folder)) == both  # same scenario: the sweep's files are its own
+    path.write_text(yaml.safe_dump({"name": "plant", "system": {"mass": 1, "stiffness": 4},
+                                    "initial": {"displacement": 1},
+                                    "simulation": {"duration": 5.0, "step": 0.05}}))
+    assert runner.invoke(app, ["run", str(path), "--out", str(out)]).exit_code == 0
+    assert set(_files(folder)) == {"modes.csv", "timeseries.csv", "displacement.png",
+                                   "phase_portrait.png", "energy.png", "summary.json",
+                                   "notes.txt"}
+
+
+def test_summary_bytes_do_not_depend_on_the_order_of_commands(tmp_path):
+    """Regression: run then sweep, and sweep then run, gave summaries with the same content
+    in a different key order."""
+    import yaml
+
+    data = {**copy.deepcopy(TWO_DOF), "name": "both",
+            "simulation": {"duration": 10.0, "step": 0.05}}
+    path = tmp_path / "both.yaml"
+    path.write_text(yaml.safe_dump(data))
+    for first, second, out in (("run", "sweep", "a"), ("sweep", "run", "b")):
+        for command in (first, second):
+            result = runner.invoke(app, [command, str(path), "--out", str(tmp_path / out)])
+            assert result.exit_code == 0
+    assert _files(tmp_path / "a" / "both") == _files(tmp_path / "b" / "both")
+
+
 def test_undamped_sweep_reports_infinite_peaks(tmp_path):
     import yaml
 
