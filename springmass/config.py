@@ -958,10 +958,18 @@ def load_scenario(path: str | Path) -> Scenario:
         With one :class:`~springmass.errors.Problem` per thing wrong, each naming the file,
         the line where known, the field path and the fix.
     """
+    import re
+
     path = Path(path)
     source = str(path)
     data, lines = parse(read_text(path), source)
-    return scenario_from_data(data, source, lines, default_name=_stem_name(path))
+    stem = _stem_name(path)
+    if isinstance(data, dict) and "name" not in data and not re.fullmatch(NAME_PATTERN, stem):
+        raise ConfigError(source, [Problem((), (
+            f"the file name {stem!r} cannot be the scenario's name, which names its output "
+            "folder (letters, digits, '-', '_' and single inner dots only); add a `name:` "
+            "or rename the file"))])
+    return scenario_from_data(data, source, lines, default_name=stem)
 
 
 def _stem_name(path: Path) -> str:

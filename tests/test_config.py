@@ -35,6 +35,22 @@ def test_shipped_configs_load(path):
     assert scenario.title
 
 
+@pytest.mark.parametrize("stem", ["my scenario", "x.", "r\u00e9sum\u00e9"])
+def test_a_file_name_that_cannot_be_a_name_says_so(tmp_path, stem):
+    """Regression: the error blamed a ``name:`` key (at line 1) that the file does not have."""
+    path = tmp_path / f"{stem}.yaml"
+    path.write_text("system: {mass: 1, stiffness: 4}\nsimulation: {duration: 1, step: 0.1}\n")
+    with pytest.raises(ConfigError) as info:
+        load_scenario(path)
+    (problem,) = info.value.problems
+    assert problem.path == () and problem.line is None
+    assert f"the file name {stem!r} cannot be the scenario's name" in problem.message
+    assert "add a `name:` or rename the file" in problem.message
+    named = tmp_path / f"{stem}-named.yaml"
+    named.write_text("name: fine\n" + path.read_text())
+    assert load_scenario(named).name == "fine"
+
+
 def test_name_defaults_to_file_stem(tmp_path):
     path = tmp_path / "my-case.yaml"
     path.write_text("system: {mass: 1, stiffness: 4}\nsimulation: {duration: 1, step: 0.1}\n")
