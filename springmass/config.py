@@ -33,7 +33,13 @@ from pydantic_core import PydanticCustomError
 from .errors import ConfigError, Problem
 from .integrators import INTEGRATORS
 from .simulation import DEFAULT_MAX_EVALUATIONS, MAX_PHASE, MAX_POINTS
-from .system import HarmonicForce, LinearSystem, modal_damping, rayleigh_damping
+from .system import (
+    HarmonicForce,
+    LinearSystem,
+    matrix_problems,
+    modal_damping,
+    rayleigh_damping,
+)
 from .yaml_source import parse, read_text
 
 # --------------------------------------------------------------------------- value types
@@ -190,6 +196,9 @@ class OneDofSystem(Model):
                 raise PydanticCustomError("system_form", "needs mass (kg) beside stiffness")
         return self
 
+    def dof_count(self) -> int:
+        return 1
+
     def build(self) -> LinearSystem:
         m = 1.0 if self.mass is None else self.mass
         if self.natural_frequency is not None:
@@ -251,28 +260,33 @@ class MatrixSystem(Model):
     stiffness: Matrix
     damping: DampingSpec | None = None
 
+    def dof_count(self) -> int:
+        return len(self.mass)
+
     def build(self) -> LinearSystem:
+        """The system; a :class:`_FieldError` with every problem of the matrices at once."""
         n = len(self.mass)
+        errors = []
         for name, a in (("stiffness", self.stiffness), ("damping", self.damping)):
             if isinstance(a, list) and len(a) != n:
-                raise _FieldError(
-                    (name,), f"must be {n}x{n} like mass; got {len(a)}x{len(a)}"
-                )
-        M, K = np.array(self.mass), np.array(self.stiffness)
+                errors.append(((name,), f"must be {n}x{n} like mass; got {len(a)}x{len(a)}"))
+        if errors:  # the matrices cannot even be compared
+            raise _FieldError(items=errors)
         damping = self.damping
-        if damping is None:
-            C = np.zeros_like(M)
-        elif isinstance(damping, RayleighDamping):
+        M, K = np.array(self.mass), np.array(self.stiffness)
+        given = np.array(damping) if isinstance(damping, list) else np.zeros_like(M)
+        errors = _matrix_errors(M, given, K, _MATRIX_FIELDS)
+        if isinstance(damping, ModalDamping) and len(damping.modal) not in (1, n):
+            errors.append((("damping", "modal"), f"must be one ratio or {n} (one per mode); "
+                                                  f"got {len(damping.modal)}"))
+        if errors:
+            raise _FieldError(items=errors)
+        if isinstance(damping, RayleighDamping):
             C = rayleigh_damping(M, K, damping.rayleigh.alpha, damping.rayleigh.beta)
         elif isinstance(damping, ModalDamping):
-            if len(damping.modal) not in (1, n):
-                raise _FieldError(
-                    ("damping", "modal"), f"must be one ratio or {n} (one per mode); "
-                    f"got {len(damping.modal)}"
-                )
-            C = _core(("mass",), lambda: modal_damping(M, K, damping.modal))
+            C = _core(("damping", "modal"), lambda: modal_damping(M, K, damping.modal))
         else:
-            C = np.array(damping)
+            C = given
         return _core((), lambda: LinearSystem(M, C, K), names=_MATRIX_FIELDS)
 
 
@@ -292,26 +306,29 @@ class ChainSystem(Model):
 
     chain: ChainSpec
 
+    def dof_count(self) -> int:
+        return len(self.chain.masses)
+
     def build(self) -> LinearSystem:
+        """The system; a :class:`_FieldError` with every problem of the chain at once."""
         c = self.chain
+        errors = []
         for name, values in (("masses", c.masses), ("springs", c.springs),
                              ("dampers", c.dampers or [])):
             if any(v < 0 for v in values):
-                raise _FieldError(("chain", name), "must all be >= 0")
+                errors.append((("chain", name), "must all be >= 0"))
         if any(v == 0 for v in c.masses):
-            raise _FieldError(("chain", "masses"), "must all be > 0")
+            errors.append((("chain", "masses"), "must all be > 0"))
         n = len(c.masses)
         if len(c.springs) not in (n, n + 1):
-            raise _FieldError(
-                ("chain", "springs"),
-                f"needs {n} entries (left wall only) or {n + 1} (walls at both ends) for "
-                f"{n} masses; got {len(c.springs)}",
-            )
+            errors.append((("chain", "springs"),
+                           f"needs {n} entries (left wall only) or {n + 1} (walls at both "
+                           f"ends) for {n} masses; got {len(c.springs)}"))
         if c.dampers is not None and len(c.dampers) != len(c.springs):
-            raise _FieldError(
-                ("chain", "dampers"),
-                f"needs as many entries as springs ({len(c.springs)}); got {len(c.dampers)}",
-            )
+            errors.append((("chain", "dampers"), f"needs as many entries as springs "
+                                                  f"({len(c.springs)}); got {len(c.dampers)}"))
+        if errors:
+            raise _FieldError(items=errors)
         return _core((), lambda: LinearSystem.chain(c.masses, c.springs, c.dampers),
                      names=_CHAIN_FIELDS)
 
@@ -644,7 +661,7 @@ class Scenario(Model):
             return self.system.build()
         except _FieldError as exc:
             raise ConfigError(
-                self.source, [Problem(("system",) + exc.path, exc.message)]
+                self.source, [Problem(("system",) + path, message) for path, message in exc.items]
             ) from None
 
     def force_model(self, system: LinearSystem) -> HarmonicForce | None:
@@ -699,13 +716,20 @@ class Scenario(Model):
 
     def initial_arrays(self, system: LinearSystem) -> tuple[np.ndarray, np.ndarray]:
         """Initial displacements and velocities, each of shape (m, n)."""
-        n = system.n_dof
-        states = self.initial_states
-        x0, v0 = [], []
-        for i, s in enumerate(states):
+        return self._initial_arrays(system.n_dof)
+
+    def _initial_arrays(self, n: int) -> tuple[np.ndarray, np.ndarray]:
+        x0, v0, problems = [], [], []
+        for i, s in enumerate(self.initial_states):
             base = ("initial", i) if isinstance(self.initial, list) else ("initial",)
-            x0.append(_broadcast(s.displacement, n, base + ("displacement",), self.source))
-            v0.append(_broadcast(s.velocity, n, base + ("velocity",), self.source))
+            for values, key, into in ((s.displacement, "displacement", x0),
+                                      (s.velocity, "velocity", v0)):
+                try:
+                    into.append(_broadcast(values, n, base + (key,), self.source))
+                except ConfigError as exc:
+                    problems.extend(exc.problems)
+        if problems:
+            raise ConfigError(self.source, problems)
         return np.array(x0), np.array(v0)
 
     def study_members(self) -> list[tuple[dict[str, float], Scenario]]:
@@ -740,7 +764,7 @@ class Scenario(Model):
                 for p in exc.problems:
                     field = " -> ".join(str(x) for x in p.path)
                     problems.append(Problem(
-                        ("study", "vary", next(iter(values))),
+                        ("study", "vary", _varied_field(values, p.path)),
                         f"with {setting}: [{field}] {p.message}" if field
                         else f"with {setting}: {p.message}",
                     ))
@@ -770,8 +794,19 @@ class Scenario(Model):
         problems: list[Problem] = []
         try:
             system = self.system_model()
-        except ConfigError as exc:
-            raise ConfigError(self.source, exc.problems) from None
+        except ConfigError as exc:  # the sizes can still be checked, against the spec's n
+            n = self.system.dof_count()
+            checks = [lambda: self._initial_arrays(n)]
+            if self.forcing is not None:
+                checks.append(lambda: _broadcast(self.forcing.amplitude, n,
+                                                 ("forcing", "amplitude"), self.source))
+            problems = list(exc.problems)
+            for build in checks:
+                try:
+                    build()
+                except ConfigError as more:
+                    problems.extend(more.problems)
+            raise ConfigError(self.source, problems) from None
         checks = [lambda: self.initial_arrays(system)]
         if self.simulation is not None:
             checks += [lambda: self.force_model(system), lambda: self._time_scales(system)]
@@ -789,26 +824,46 @@ class Scenario(Model):
 
 
 class _FieldError(ValueError):
-    def __init__(self, path: tuple, message: str):
-        super().__init__(message)
-        self.path, self.message = path, message
+    """Problems of a ``system:`` spec: ``items`` is a list of ``(path, message)``."""
+
+    def __init__(self, path: tuple = (), message: str = "", items=None):
+        self.items = list(items) if items is not None else [(path, message)]
+        super().__init__("; ".join(m for _, m in self.items))
+
+
+def _located(path: tuple, message: str, names: dict | None) -> tuple[tuple, str]:
+    """``(path, message)`` of a core message: ``names`` maps the core's parameter names
+    (the message's first word, e.g. ``"`M`"``) to scenario keys, so that
+    ``"`K` must be symmetric"`` lands on ``stiffness``."""
+    for core_name, field in (names or {}).items():
+        if message.startswith(core_name):
+            field = field if isinstance(field, tuple) else (field,)
+            return path + field, message[len(core_name):].strip()
+    return path, message
 
 
 def _core(path: tuple, build, names: dict[str, str] | None = None):
-    """Call into the core; turn its ``ValueError`` into a field error at ``path``.
-
-    ``names`` maps the core's parameter names (the message's first word, e.g. ``"`M`"``)
-    to scenario keys, so that ``"`K` must be symmetric"`` lands on ``stiffness``.
-    """
+    """Call into the core; turn its ``ValueError`` into a field error at ``path``."""
     try:
         return build()
     except ValueError as exc:
-        message = str(exc)
-        for core_name, field in (names or {}).items():
-            if message.startswith(core_name):
-                field = field if isinstance(field, tuple) else (field,)
-                raise _FieldError(path + field, message[len(core_name):].strip()) from None
-        raise _FieldError(path, message) from None
+        raise _FieldError(*_located(path, str(exc), names)) from None
+
+
+def _matrix_errors(M, C, K, names: dict) -> list[tuple[tuple, str]]:
+    """Every rule the matrices break (:func:`springmass.system.matrix_problems`), located."""
+    return [_located((), message, names) for message in matrix_problems(M, C, K)]
+
+
+def _varied_field(values: dict, path: tuple) -> str:
+    """The varied field (``"system.mass"``) that a member's problem at ``path`` lies under,
+    else the first one."""
+    at = [str(x) for x in path]
+    for field in values:
+        parts = field.split(".")
+        if at[: len(parts)] == parts:
+            return field
+    return next(iter(values))
 
 
 def _set_path(data: dict, path: str, value: float) -> str | None:

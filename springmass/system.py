@@ -62,6 +62,32 @@ def _check_definite(name: str, a: np.ndarray, positive: bool) -> None:
         )
 
 
+def matrix_problems(M, C, K) -> list[str]:
+    """Every rule that ``M``, ``C`` and ``K`` break, one message each, each beginning with
+    the matrix's name (``"`K` must be symmetric; ..."``); empty when they make a system.
+
+    ``M`` must be symmetric positive definite, ``C`` and ``K`` symmetric positive
+    semi-definite, all square, finite and of one size.
+    """
+    problems, matrices = [], {}
+    for name, a in (("M", M), ("C", C), ("K", K)):
+        try:
+            matrices[name] = _as_matrix(name, a)
+        except ValueError as exc:
+            problems.append(str(exc))
+    shapes = {a.shape for a in matrices.values()}
+    if len(shapes) > 1:
+        got = ", ".join(f"{matrices[k].shape}" for k in matrices)
+        return [*problems, f"`M`, `C` and `K` must have the same size; got {got}"]
+    for name, positive in (("M", True), ("C", False), ("K", False)):
+        if name in matrices:
+            try:
+                _check_definite(name, matrices[name], positive=positive)
+            except ValueError as exc:
+                problems.append(str(exc))
+    return problems
+
+
 @dataclass(frozen=True, eq=False)
 class LinearSystem:
     """A linear, time-invariant mechanical system ``M x'' + C x' + K x = f(t)``.
@@ -86,16 +112,10 @@ class LinearSystem:
     K: np.ndarray
 
     def __post_init__(self):
-        M = _as_matrix("M", self.M)
-        C = _as_matrix("C", self.C)
-        K = _as_matrix("K", self.K)
-        if not (M.shape == C.shape == K.shape):
-            raise ValueError(
-                f"`M`, `C` and `K` must have the same size; got {M.shape}, {C.shape}, {K.shape}"
-            )
-        _check_definite("M", M, positive=True)
-        _check_definite("C", C, positive=False)
-        _check_definite("K", K, positive=False)
+        problems = matrix_problems(self.M, self.C, self.K)
+        if problems:
+            raise ValueError("; ".join(problems))
+        M, C, K = (np.asarray(a, dtype=float) for a in (self.M, self.C, self.K))
         for name, a in (("M", M), ("C", C), ("K", K)):
             a = 0.5 * (a + a.T)
             a.setflags(write=False)

@@ -208,3 +208,34 @@ def test_output_times_limit_is_the_engines():
     scenario_from_data(data(MAX_POINTS - 1.0), "ok.yaml")
     with pytest.raises(ConfigError, match="over the limit"):
         scenario_from_data(data(float(MAX_POINTS)), "over.yaml")
+
+
+def test_every_problem_of_a_system_and_its_sizes_at_once(tmp_path):
+    """Regression: five problems took four rounds of validate: the first problem of the
+    system (and then of its matrices) stopped every other check."""
+    path = tmp_path / "phys.yaml"
+    path.write_text("system:\n  mass: [[1, 0], [0, -1]]\n  stiffness: [[2, -1], [-1.5, 1]]\n"
+                    "  damping: {modal: [0.1, 0.2, 0.3]}\n"
+                    "forcing: {amplitude: [1, 2, 3], frequency_ratio: 1}\n"
+                    "initial: {displacement: [1]}\nsimulation: {duration: 10, step: 0.1}\n")
+    with pytest.raises(ConfigError) as info:
+        load_scenario(path)
+    found = {(p.path, p.message.split(";")[0]) for p in info.value.problems}
+    assert found == {
+        (("system", "mass"), "must be positive definite"),
+        (("system", "stiffness"), "must be symmetric"),
+        (("system", "damping", "modal"), "must be one ratio or 2 (one per mode)"),
+        (("initial", "displacement"), "must have 2 entries, one per degree of freedom"),
+        (("forcing", "amplitude"), "must have 2 entries, one per degree of freedom"),
+    }
+
+
+def test_a_study_problem_is_filed_under_the_field_at_fault():
+    data = {"system": {"mass": 1, "stiffness": 1}, "forcing": {"amplitude": 1, "frequency": 0.5},
+            "simulation": {"duration": 10, "step": 0.1},
+            "study": {"vary": {"simulation.step": [0.1, 0.2], "system.mass": [1, -2]}}}
+    with pytest.raises(ConfigError) as info:
+        scenario_from_data(data, "study.yaml")
+    (problem,) = info.value.problems
+    assert problem.path == ("study", "vary", "system.mass")
+    assert "[system -> mass]" in problem.message
