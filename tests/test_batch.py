@@ -48,6 +48,14 @@ def invoke(*args):
     return runner.invoke(app, [str(a) for a in args])
 
 
+def batched(tmp_path: Path, names) -> tuple[Path, Path]:
+    """A project of ``names`` under ``tmp_path / "configs"``, batched into ``tmp_path / "out"``."""
+    project = make_project(tmp_path / "configs", names=names)
+    out = tmp_path / "out"
+    assert invoke("batch", project, "--out", out).exit_code == 0
+    return project, out
+
+
 def tree_hashes(folder: Path) -> dict[str, str]:
     return {p.relative_to(folder).as_posix(): hashlib.sha256(p.read_bytes()).hexdigest()
             for p in sorted(folder.rglob("*")) if p.is_file()}
@@ -125,9 +133,7 @@ def test_check_passes_then_catches_a_changed_input(built, tmp_path):
 
 
 def test_check_tolerates_last_bit_differences_only(tmp_path):
-    project = make_project(tmp_path / "configs", names=("a",))
-    out = tmp_path / "out"
-    assert invoke("batch", project, "--out", out).exit_code == 0
+    project, out = batched(tmp_path, ("a",))
     path = out / "a" / "timeseries.csv"
     lines = path.read_text().splitlines()
     cells = lines[5].split(",")
@@ -143,9 +149,7 @@ def test_check_tolerates_last_bit_differences_only(tmp_path):
 
 
 def test_check_reports_missing_and_stale_files(tmp_path):
-    project = make_project(tmp_path / "configs", names=("a", "b"))
-    out = tmp_path / "out"
-    assert invoke("batch", project, "--out", out).exit_code == 0
+    project, out = batched(tmp_path, ("a", "b"))
     (out / "a" / "energy.png").unlink()
     (project / "b.yaml").unlink()  # b's results are now stale
     result = invoke("batch", project, "--out", out, "--check")
@@ -158,18 +162,14 @@ def test_check_reports_missing_and_stale_files(tmp_path):
 def test_check_of_one_scenario_says_nothing_of_the_others(tmp_path):
     """Regression: checking one file of a project reported every other scenario's files as
     'listed in index.json but no longer produced'."""
-    project = make_project(tmp_path / "configs", names=("a", "b"))
-    out = tmp_path / "out"
-    assert invoke("batch", project, "--out", out).exit_code == 0
+    project, out = batched(tmp_path, ("a", "b"))
     result = invoke("batch", project / "a.yaml", "--out", out, "--check")
     assert result.exit_code == 0, result.output
 
 
 def test_check_reports_a_damaged_csv_and_an_unreadable_file(tmp_path):
     """Regression: a row with a missing field, or a folder where a file was, was a traceback."""
-    project = make_project(tmp_path / "configs", names=("a",))
-    out = tmp_path / "out"
-    assert invoke("batch", project, "--out", out).exit_code == 0
+    project, out = batched(tmp_path, ("a",))
     path = out / "a" / "timeseries.csv"
     lines = path.read_text().splitlines()
     lines[2] = lines[2].rsplit(",", 1)[0]
