@@ -147,20 +147,30 @@ def _new_figure(title: str, subtitle: str) -> Figure:
 
 
 def _fit(text, renderer, pieces: list[str], joiner: str) -> int:
-    """Wrap ``text`` (a matplotlib Text made of ``pieces`` joined by ``joiner``) greedily
-    into lines no wider than :data:`TEXT_WIDTH` of the figure; the number of lines."""
+    """Wrap ``text`` (a matplotlib Text made of ``pieces`` joined by ``joiner``) into lines
+    no wider than :data:`TEXT_WIDTH` of the figure; the number of lines.
+
+    Lines are filled greedily to a length in characters estimated from the measured width
+    (one text layout each time; a proportional font makes the estimate a little off, so
+    it is narrowed until the wrapped text fits).
+    """
     limit = TEXT_WIDTH * text.figure.bbox.width
-    if text.get_window_extent(renderer).width <= limit:
+    whole = text.get_text()
+    width = text.get_window_extent(renderer).width
+    if width <= limit:
         return 1
-    lines = [pieces[0]]
-    for piece in pieces[1:]:
-        text.set_text(lines[-1] + joiner + piece)
-        if text.get_window_extent(renderer).width <= limit:
-            lines[-1] += joiner + piece
-        else:
-            lines.append(piece.lstrip())
-    text.set_text("\n".join(line.rstrip() for line in lines))
-    return len(lines)
+    chars = max(1, int(len(whole) * limit / width))
+    while True:
+        lines = [pieces[0]]
+        for piece in pieces[1:]:
+            if len(lines[-1]) + len(joiner) + len(piece) <= chars:
+                lines[-1] += joiner + piece
+            else:
+                lines.append(piece.strip())
+        text.set_text("\n".join(line.rstrip() for line in lines))
+        if chars <= 1 or text.get_window_extent(renderer).width <= limit:
+            return len(lines)
+        chars = int(chars * 0.9)
 
 
 def _style(ax, xlabel: str | None, ylabel: str) -> None:
