@@ -267,7 +267,7 @@ def test_amplitude_figure_axes_and_dof_colours(sweeps):
     inside = (w / sweep.reference)[(w / sweep.reference) <= sweep.ratio[-1]]
     np.testing.assert_allclose(verticals, inside, rtol=1e-12)
     labels = [t.get_text() for t in ax.texts]
-    assert any("|X_{1}|" in t and "m" in t for t in labels)  # resonance label with amplitude
+    assert any("|X₁| = " in t and " m" in t for t in labels)  # resonance label, amplitude
     assert {"resonance (ratio, |X|)", "antiresonance (ratio)"} <= set(legend_texts(fig))
 
 
@@ -279,7 +279,7 @@ def test_infinite_amplitudes_do_not_break_the_plot(sweeps, name):
     (ax,) = fig.axes
     lo, hi = ax.get_ylim()
     assert np.isfinite(lo) and np.isfinite(hi) and 0 < lo < hi
-    assert any("infty" in t.get_text() for t in ax.texts)
+    assert any("= ∞" in t.get_text() for t in ax.texts)
     plots.save_figure(fig, io.BytesIO())  # renders without error
     plots.save_figure(plots.phase_response_figure(sweep, name, w, sweep.reference),
                       io.BytesIO())
@@ -312,8 +312,8 @@ def test_mode_shapes_figure():
     check_common(fig, "modes")
     texts = legend_texts(fig)
     assert len(texts) == 2
-    assert texts[0].startswith("mode 1: $\\omega$ = 0.3737 rad/s")
-    assert "zeta" in texts[0]
+    assert texts[0].startswith("mode 1: ω = 0.3737 rad/s")
+    assert "ζ = " in texts[0]
     for i, ax in enumerate(fig.axes):
         (shape,) = [line for line in ax.get_lines() if line.get_marker() == "o"]
         np.testing.assert_allclose(shape.get_ydata(), modes.mode_shapes[:, i], rtol=1e-12)

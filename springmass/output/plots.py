@@ -544,7 +544,7 @@ def _natural_frequency_lines(ax, natural_frequencies, reference: float) -> list:
     for _, r in inside:
         ax.axvline(r, zorder=1, **style)
     top = ax.secondary_xaxis("top")
-    names = [f"$\\omega_{{{i + 1}}}$" for i, _ in inside] if len(inside) <= 12 else None
+    names = [f"ω{_subscript(i + 1)}" for i, _ in inside] if len(inside) <= 12 else None
     top.set_xticks([r for _, r in inside], labels=names or [""] * len(inside))
     top.tick_params(labelsize=TICK_SIZE + 3, length=6, color="0.35")
     return [Line2D([], [], label=r"natural frequencies $\omega_i\,/\,\omega_{ref}$", **style)]
@@ -581,15 +581,16 @@ def _groups(points, width: float) -> list[list]:
 
 
 def _amplitude_text(amplitude: float) -> str:
-    return "$\\infty$" if not np.isfinite(amplitude) else f"{amplitude:.3g} m"
+    return "∞" if not np.isfinite(amplitude) else f"{amplitude:.3g} m"
 
 
 def _group_label(group: list, amplitudes: bool) -> str:
-    """``ratio r`` and, with ``amplitudes``, one ``|X_j| = ...`` line per DOF of ``group``."""
+    """``ratio r`` and, with ``amplitudes``, one ``|X_j| = ...`` line per DOF of ``group``
+    (Unicode subscripts, no mathtext: a chain can carry a hundred such labels)."""
     ratios = sorted({f"{p.ratio:.3g}" for p in group}, key=float)
     lines = [f"ratio {', '.join(ratios)}"]
     if amplitudes:
-        lines += [f"$|X_{{{p.dof}}}|$ = {_amplitude_text(p.amplitude)}"
+        lines += [f"|X{_subscript(p.dof)}| = {_amplitude_text(p.amplitude)}"
                   + (f" at {p.ratio:.3g}" if len(ratios) > 1 else "") for p in group]
     return "\n".join(lines)
 
@@ -758,9 +759,9 @@ def _mode_label(modes: ModalResult, i: int) -> str:
     omega = float(modes.natural_frequencies[i])
     zeta = float(modes.damping_ratios[i])
     if omega == 0:
-        return f"mode {i + 1}: rigid body ($\\omega$ = 0)"
-    text = f"mode {i + 1}: $\\omega$ = {_g(omega)} rad/s"
-    return text + (f", $\\zeta$ = {_g(zeta, 3)}" if np.isfinite(zeta) else "")
+        return f"mode {i + 1}: rigid body (ω = 0)"
+    text = f"mode {i + 1}: ω = {_g(omega)} rad/s"
+    return text + (f", ζ = {_g(zeta, 3)}" if np.isfinite(zeta) else "")
 
 
 def mode_shapes_figure(modes: ModalResult, title: str) -> Figure:
