@@ -394,3 +394,27 @@ def test_titles_are_literal_and_never_cut_off(runs, build):
     top_of_axes = max(ax.get_position().y1 for ax in fig.axes) * fig.bbox.height
     lowest_text = min(t.get_window_extent(fig.canvas.get_renderer()).y0 for t in texts)
     assert top_of_axes < lowest_text  # the band grew: the panels start below the text
+
+
+def test_a_dense_sweep_keeps_its_labels_few_short_and_apart():
+    """Regression: chain-10's sweep (100 peaks, 90 notches) grouped 40 |X_j| lines into one
+    label, and constrained layout shrank the axes to a sliver to make room for them."""
+    from springmass.frequency import ratio_grid, sweep
+
+    system = LinearSystem.chain(np.ones(10), np.full(11, 100.0), np.full(11, 0.05))
+    force = np.zeros(10)
+    force[0] = 1.0
+    w1 = modal_analysis(system).natural_frequencies[0]
+    sw = sweep(system, force, ratio_grid(0.1, 8.0, 3000, "log") * w1)
+    fig = plots.amplitude_figure(sw, "chain", modal_analysis(system).natural_frequencies, w1)
+    plots.save_figure(fig, io.BytesIO())
+    ax = fig.axes[0]
+    labels = [t for t in ax.texts if t.get_text().startswith("ratio")]
+    assert 0 < len(labels) <= 2 * plots.MAX_LABELLED_GROUPS
+    assert all(t.get_text().count("\n") <= plots.MAX_LABEL_LINES + 1 for t in labels)
+    for kind in ("|X", None):  # peak labels, then notch labels: apart from each other
+        xs = sorted(plots._x_fraction(ax, t.xy[0]) for t in labels
+                    if ("|X" in t.get_text()) == (kind is not None))
+        assert np.all(np.diff(xs) >= plots.LABEL_SPACING - 1e-9)
+    assert "summary.json lists every one" in ax.get_title(loc="left")
+    assert ax.get_position().width > 0.6  # the axes keep most of the figure

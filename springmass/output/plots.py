@@ -56,6 +56,11 @@ TITLE_BAND, LINE_BAND, TEXT_WIDTH = 0.095, 0.03, 0.96
 MAX_PANELS, MAX_STATES, MAX_MODES = 6, 8, 6
 #: Most decades of amplitude shown below the highest finite amplitude of a sweep.
 MAX_DECADES = 9.0
+#: Sweep labels: at most this many groups of peaks (and of notches) get one, with at most
+#: this many ``|X_j|`` lines and this many ratios listed (beyond: a range, ``+ k more``).
+MAX_LABELLED_GROUPS, MAX_LABEL_LINES, MAX_LABEL_RATIOS = 8, 3, 3
+#: Least distance between two labels of one kind, as a fraction of the axes width.
+LABEL_SPACING = 0.1
 #: A phase jump bigger than this [deg] between neighbouring frequencies breaks the line.
 PHASE_JUMP = 120.0
 
@@ -585,13 +590,20 @@ def _amplitude_text(amplitude: float) -> str:
 
 
 def _group_label(group: list, amplitudes: bool) -> str:
-    """``ratio r`` and, with ``amplitudes``, one ``|X_j| = ...`` line per DOF of ``group``
-    (Unicode subscripts, no mathtext: a chain can carry a hundred such labels)."""
+    """``ratio r`` and, with ``amplitudes``, ``|X_j| = ...`` lines for the highest points of
+    ``group`` (at most :data:`MAX_LABEL_LINES`, then ``+ k more``), in Unicode (no
+    mathtext: a chain can carry a hundred such labels)."""
     ratios = sorted({f"{p.ratio:.3g}" for p in group}, key=float)
-    lines = [f"ratio {', '.join(ratios)}"]
+    head = (f"ratio {', '.join(ratios)}" if len(ratios) <= MAX_LABEL_RATIOS
+            else f"ratio {ratios[0]} to {ratios[-1]}")
+    lines = [head]
     if amplitudes:
+        ranked = sorted(group, key=lambda p: -p.amplitude)
+        shown = ranked[:MAX_LABEL_LINES]
         lines += [f"|X{_subscript(p.dof)}| = {_amplitude_text(p.amplitude)}"
-                  + (f" at {p.ratio:.3g}" if len(ratios) > 1 else "") for p in group]
+                  + (f" at {p.ratio:.3g}" if len(ratios) > 1 else "") for p in shown]
+        if len(ranked) > len(shown):
+            lines.append(f"+ {len(ranked) - len(shown)} more")
     return "\n".join(lines)
 
 
@@ -612,7 +624,7 @@ def _position(ax, point, lims) -> tuple[tuple, object, int]:
 def _placement(ax, x: float, pinned: int, above: bool) -> dict:
     """Offset and alignment of a label at ratio ``x``: above or below its marker, or beside
     it when the marker is pinned to an edge; kept inside the axes near the left and right."""
-    x_frac = ax.transLimits.transform((x, ax.get_ylim()[0]))[0]
+    x_frac = _x_fraction(ax, x)
     if pinned:
         ha = "right" if x_frac > 0.7 else "left"
         return dict(xytext=(-14 if ha == "right" else 14, -4 * pinned), ha=ha,
@@ -643,9 +655,32 @@ def _infinite_entry(resonances, style: dict) -> list:
     return [_marker_entry(r"$|X| = \infty$ (undamped): top edge", {**style, "marker": "^"})]
 
 
-def _mark_group(ax, group: list, lims, resonance: bool) -> None:
-    """A marker per point of ``group`` and one label by its highest (resonances) or lowest
-    (antiresonances) point."""
+def _x_fraction(ax, x: float) -> float:
+    """Where data ``x`` lies across the axes, 0 (left) to 1 (right), on any x scale."""
+    return float((ax.transScale + ax.transLimits).transform((x, 1.0))[0])
+
+
+def _labelled(ax, groups: list, resonance: bool) -> set[int]:
+    """``id`` of the groups that get a label: the highest peaks (deepest notches) first,
+    each at least :data:`LABEL_SPACING` of the axes width from those already taken, at
+    most :data:`MAX_LABELLED_GROUPS`, so that labels never pile up on a dense sweep."""
+    ranked = sorted(groups, key=lambda g: (-max(p.amplitude for p in g) if resonance
+                                            else min(p.amplitude for p in g)))
+    taken: list[float] = []
+    chosen = set()
+    for group in ranked:
+        best = (max if resonance else min)(group, key=lambda p: p.amplitude)
+        x = _x_fraction(ax, best.ratio)
+        if len(chosen) < MAX_LABELLED_GROUPS and all(abs(x - t) >= LABEL_SPACING
+                                                     for t in taken):
+            taken.append(x)
+            chosen.add(id(group))
+    return chosen
+
+
+def _mark_group(ax, group: list, lims, resonance: bool, label: bool = True) -> None:
+    """A marker per point of ``group`` and, with ``label``, one label by its highest
+    (resonances) or lowest (antiresonances) point."""
     anchors = []
     for p in group:
         color = dof_color(p.dof - 1)
@@ -654,6 +689,8 @@ def _mark_group(ax, group: list, lims, resonance: bool) -> None:
         xy, transform, pinned = _mark_point(ax, p, lims, style)
         height = pinned * np.inf if pinned else np.log10(p.amplitude)
         anchors.append((height, xy, transform, pinned))
+    if not label:
+        return
     _, xy, transform, pinned = (max if resonance else min)(anchors, key=lambda a: a[0])
     color = _darker(dof_color(group[0].dof - 1)) if len(group) == 1 else "0.15"
     ax.annotate(_group_label(group, amplitudes=resonance), xy, xycoords=transform,
@@ -695,9 +732,18 @@ def amplitude_figure(sweep, title: str, natural_frequencies=None,
     handles = [_dof_curve(ax, j, n, ratio, shown[:, j]) for j in range(n)]
     handles += _natural_frequency_lines(ax, natural_frequencies, reference)
     width = 0.05 * (ratio[-1] - ratio[0])
+    omitted = []
     for points, resonance in ((sweep.resonances, True), (sweep.antiresonances, False)):
-        for group in _groups(points, width):
-            _mark_group(ax, group, lims, resonance)
+        groups = _groups(points, width)
+        labelled = _labelled(ax, groups, resonance)
+        for group in groups:
+            _mark_group(ax, group, lims, resonance, label=id(group) in labelled)
+        if len(labelled) < len(groups):
+            what = "peak" if resonance else "notch"
+            omitted.append(f"{len(labelled)} of {len(groups)} {what} groups "
+                           f"(the {'highest' if resonance else 'deepest'} that fit)")
+    if omitted:
+        _note(ax, f"labels on {' and '.join(omitted)}; summary.json lists every one")
     handles.append(_marker_entry("resonance (ratio, |X|)", RESONANCE))
     handles.append(_marker_entry("antiresonance (ratio)", ANTIRESONANCE, mfc="white"))
     handles += _infinite_entry(sweep.resonances, RESONANCE)
