@@ -64,6 +64,9 @@ SINGULAR_RTOL = 1e3 * np.finfo(float).eps
 #: frequency is at such a pole when within ``POLE_RTOL`` of it (relative; for ``omega = 0``,
 #: relative to the highest natural frequency).
 POLE_RTOL = 1e-6
+#: A suspect finite peak within this relative distance of an undamped pole is rounding
+#: noise beside the pole, not a resonance (see :func:`_find_extrema`).
+ROUNDING_ZONE = 1e-2
 #: Relative size below which a modal residue ``phi_j (phi^T F)`` counts as zero (the DOF does
 #: not take part in the mode), and below which ``C phi`` counts as zero (undamped mode).
 PARTICIPATION_RTOL = 1e-10
@@ -439,17 +442,23 @@ class _DynamicStiffness:
             for start in range(0, k, chunk):
                 sl = slice(start, start + chunk)
                 out[sl] = self._solve(omega[sl])
-            norm_k, norm_m, norm_c = self.norms
-            terms = norm_k + omega * omega * norm_m + omega * norm_c
             biggest = _row_max_abs(out)
             singular = ~np.isfinite(biggest)
-            suspect = ~singular & (biggest * terms * SINGULAR_RTOL > self.force_norm)
+            suspect = ~singular & self.suspect(omega, biggest)
         if suspect.any():
             singular |= suspect & self._at_pole(omega)
         out[singular] = complex(np.inf, 0.0)
         return out
 
-    def _at_pole(self, omega: np.ndarray) -> np.ndarray:
+    def suspect(self, omega: np.ndarray, amplitude: np.ndarray) -> np.ndarray:
+        """Whether a response of size ``amplitude`` [m] at ``omega`` passes the normwise
+        bound of :data:`SINGULAR_RTOL` (it may then carry no significant digit)."""
+        norm_k, norm_m, norm_c = self.norms
+        terms = norm_k + omega * omega * norm_m + omega * norm_c
+        with np.errstate(all="ignore"):
+            return amplitude * terms * SINGULAR_RTOL > self.force_norm
+
+    def _at_pole(self, omega: np.ndarray, rtol: float = POLE_RTOL) -> np.ndarray:
         """Whether each ``omega`` is within :data:`POLE_RTOL` of a pole of ``A(omega)^-1``."""
         if self._modes is None:
             self._modes = _modes(self.system, self.force)
@@ -457,9 +466,9 @@ class _DynamicStiffness:
         poles = modes.omega[modes.undamped]
         near = np.zeros(omega.shape, dtype=bool)
         if modes.rigid:
-            near |= omega <= POLE_RTOL * modes.highest
+            near |= omega <= rtol * modes.highest
         for pole in poles:
-            near |= np.abs(omega - pole) <= POLE_RTOL * pole
+            near |= np.abs(omega - pole) <= rtol * pole
         return near
 
     def entries(self, omega: np.ndarray, dofs: np.ndarray) -> np.ndarray:
@@ -985,6 +994,14 @@ def _find_extrema(engine, omega, response, modes, ref):
                 notches.append((j, w_p))
             else:  # the dip crosses zero twice
                 zeros.extend([(j, float(m_lo[p]), w_p), (j, w_p, float(m_hi[p]))])
+    # A finite maximum beside an undamped pole, where the response is rounding (suspect)
+    # rather than the pole's 1 / (omega_p^2 - omega^2) rising to it, is noise: the stiff
+    # links of a soft mount put such noise 1e-4 from the pole.
+    if peaks and modes.undamped.any():
+        where = np.array([w_p for _, w_p, _ in peaks])
+        size = np.array([f_p for _, _, f_p in peaks])
+        noise = engine.suspect(where, size) & engine._at_pole(where, ROUNDING_ZONE)
+        peaks = [peak for peak, drop in zip(peaks, noise) if not drop]
     for p, (j, w_p, f_p) in enumerate(peaks):
         g, a, seg = samples[j]
         for side in (-1, 1):

@@ -465,3 +465,17 @@ def test_undamped_poles_stay_inf_with_stiff_links():
     wn = modal_analysis(system).natural_frequencies
     X = frequency_response(system, [0.0, 0.0, 1.0], wn)
     assert np.all(np.isinf(X.real))
+
+
+def test_no_finite_peak_is_reported_in_the_rounding_beside_a_pole():
+    """Regression: undamped, with a 1 N/m mount under 1e12 N/m links, responses within
+    ~1e-4 of the soft pole are rounding; the sweep reported a finite 'resonance' (1287 m)
+    3e-5 rad/s below the pole, where the driving-point response only rises to it."""
+    n = 10
+    system = LinearSystem.chain(np.ones(n), np.r_[1.0, np.full(n - 1, 1e12)])
+    force = np.zeros(n)
+    force[-1] = 1.0
+    sw = sweep(system, force, np.linspace(0.05, 1.0, 200))
+    peaks = [r for r in sw.resonances if r.dof == n]
+    assert len(peaks) == 1 and math.isinf(peaks[0].amplitude)
+    np.testing.assert_allclose(peaks[0].omega, math.sqrt(1.0 / n), rtol=1e-10)
