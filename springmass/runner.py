@@ -307,8 +307,10 @@ def simulation_files(scenario: Scenario, ts: TimeSeries) -> dict[str, bytes | De
     return {
         "timeseries.csv": Deferred(timeseries_csv, (ts,)),
         "displacement.png": png(plots.displacement_figure, ts, title),
-        "phase_portrait.png": png(plots.phase_figure, ts, title),
+        # energy before phase: render_files deals round-robin, so this process takes the
+        # CSV and the heavier two-panel figure, a child the two one-panel ones (balanced)
         "energy.png": png(plots.energy_figure, ts, title),
+        "phase_portrait.png": png(plots.phase_figure, ts, title),
     }
 
 
