@@ -37,7 +37,7 @@ import numpy as np
 import scipy.linalg
 from scipy.linalg import lapack
 
-from .modal import modal_analysis
+from .modal import damping_free, modes_without_damping
 from .system import HarmonicForce, LinearSystem
 
 __all__ = [
@@ -68,7 +68,7 @@ POLE_RTOL = 1e-6
 #: noise beside the pole, not a resonance (see :func:`_find_extrema`).
 ROUNDING_ZONE = 1e-2
 #: Relative size below which a modal residue ``phi_j (phi^T F)`` counts as zero (the DOF does
-#: not take part in the mode), and below which ``C phi`` counts as zero (undamped mode).
+#: not take part in the mode); whether ``C phi`` is zero is :func:`springmass.modal.damping_free`.
 PARTICIPATION_RTOL = 1e-10
 #: A mode damped less than this is reported as a pole (``inf``): its peak ``~1/(2 zeta)`` and
 #: half-power width ``~zeta omega`` are beyond what double precision resolves near
@@ -617,9 +617,8 @@ class _Modes:
 def _modes(system: LinearSystem, force: np.ndarray) -> _Modes:
     # The undamped modes do not depend on C; analysing the undamped copy keeps to the
     # symmetric eigenproblem (no 2n x 2n state-space eigenvalues for non-proportional C).
-    modal = modal_analysis(LinearSystem(system.M, np.zeros_like(system.C), system.K))
+    modal = modes_without_damping(system)
     w, phi = modal.natural_frequencies, modal.mode_shapes
-    c_norm = float(np.max(np.abs(system.C)))
     c_phi = system.C @ phi
     modal_c = np.einsum("ij,ij->j", phi, c_phi)  # phi_i^T C phi_i = 2 zeta_i omega_i
     groups, start = [], 0
@@ -638,10 +637,8 @@ def _modes(system: LinearSystem, force: np.ndarray) -> _Modes:
         scale = shape_max**2 * float(np.sum(np.abs(force)))
         zeta_g = float(np.max(modal_c[idx])) / (2.0 * w_g)
         omega.append(w_g)
-        undamped.append(
-            np.max(np.abs(c_phi[:, idx])) <= PARTICIPATION_RTOL * c_norm * shape_max
-            or zeta_g < UNRESOLVED_ZETA  # a peak no double resolves is a pole too
-        )
+        undamped.append(  # a peak no double resolves is a pole too
+            damping_free(system.C, shapes) or zeta_g < UNRESOLVED_ZETA)
         zeta.append(zeta_g)
         participates.append(np.abs(residue) > PARTICIPATION_RTOL * scale)
     return _Modes(

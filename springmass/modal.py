@@ -21,6 +21,9 @@ PROPORTIONAL_RTOL = 1e-9
 #: the largest (measured on free-free chains and dense matrices of 2-1000 DOF), so 16 eps
 #: keeps a 20-fold margin while a soft mount 1e-12 as stiff as its links still counts.
 RIGID_RTOL = 16 * np.finfo(float).eps
+#: A mode shape is untouched by the damping when ``max|C phi|`` is at most this fraction of
+#: ``max|C| max|phi|`` (see :func:`damping_free`).
+DAMPING_FREE_RTOL = 1e-10
 #: Non-proportional damping: a mode counts as damped when ``|s1 + s2|`` exceeds this
 #: fraction of the largest ``|s|`` (64 times the rounding of the state-space eigenvalues).
 DAMPED_RTOL = 64 * np.finfo(float).eps
@@ -140,6 +143,20 @@ def _congruence(L: np.ndarray, A: np.ndarray) -> np.ndarray:
     """``L^-1 A L^-T``, symmetrised."""
     S = np.linalg.solve(L, np.linalg.solve(L, A).T)
     return 0.5 * (S + S.T)
+
+
+def modes_without_damping(system: LinearSystem) -> ModalResult:
+    """The undamped modes of ``system`` (its ``M`` and ``K``; ``C`` set aside): the
+    symmetric problem only, never the ``2n x 2n`` state-space eigenvalues."""
+    return modal_analysis(LinearSystem(system.M, np.zeros_like(system.C), system.K))
+
+
+def damping_free(C: np.ndarray, shapes: np.ndarray) -> bool:
+    """Whether the damping leaves the mode shapes ``shapes`` (n, g) alone: ``C phi = 0`` to
+    :data:`DAMPING_FREE_RTOL` of ``max|C| max|phi|``. Such a mode is undamped whatever
+    ``C`` is: a pole of the frequency response, or a free drift when rigid."""
+    scale = float(np.max(np.abs(C))) * float(np.max(np.abs(shapes), initial=0.0))
+    return bool(np.max(np.abs(C @ shapes), initial=0.0) <= DAMPING_FREE_RTOL * scale)
 
 
 def modal_analysis(system: LinearSystem) -> ModalResult:

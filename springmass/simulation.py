@@ -10,7 +10,7 @@ from .integrators import get_method
 from .integrators.adaptive import integrate_adaptive
 from .integrators.exact import exact_trajectory
 from .integrators.fixed_step import augment, integrate_loop, one_step_map, propagate
-from .modal import modal_analysis
+from .modal import damping_free, modal_analysis, modes_without_damping
 from .results import TimeSeries
 from .system import HarmonicForce, LinearSystem
 
@@ -256,19 +256,21 @@ def _check_finite(exact: np.ndarray, t: np.ndarray, system: LinearSystem) -> Non
         )
 
 
-def spectral_radius(integrator: str, system: LinearSystem, step: float) -> float:
+def spectral_radius(integrator: str, system: LinearSystem, step: float,
+                    drift: np.ndarray | None = None) -> float:
     """Spectral radius of the free one-step map of a fixed-step method (> 1: unstable).
 
     An undamped rigid-body mode (``K phi = 0``, ``C phi = 0``) is a free drift
     ``x = x0 + v0 t`` that every method reproduces exactly: a Jordan block at eigenvalue 1,
     which ``eigvals`` returns as ``1 +/- sqrt(eps)``. Its invariant subspace
-    ``{(phi a, phi b)}`` is therefore split off, and the radius is that of the map on the
-    rest (the block ``Q_E^T T Q_E`` of the map in an orthonormal basis ``[Q_R, Q_E]``).
+    ``{(phi a, phi b)}`` (``drift``, from :func:`drift_subspace` unless given) is therefore
+    split off, and the radius is that of the map on the rest (the block ``Q_E^T T Q_E`` of
+    the map in an orthonormal basis ``[Q_R, Q_E]``).
     """
     T = one_step_map(get_method(integrator).step, system, None, step)
     n2 = 2 * system.n_dof
     T = T[:n2, :n2]
-    drift = _drift_subspace(system)
+    drift = drift_subspace(system) if drift is None else drift
     if drift.shape[1]:
         Q = np.linalg.qr(drift, mode="complete")[0]
         rest = Q[:, drift.shape[1] :]
@@ -276,13 +278,11 @@ def spectral_radius(integrator: str, system: LinearSystem, step: float) -> float
     return float(np.max(np.abs(np.linalg.eigvals(T)), initial=0.0))
 
 
-def _drift_subspace(system: LinearSystem) -> np.ndarray:
+def drift_subspace(system: LinearSystem) -> np.ndarray:
     """Basis (2n, 2r) of ``{(phi a, phi b)}`` over the undamped rigid-body modes ``phi``."""
-    modes = modal_analysis(LinearSystem(system.M, np.zeros_like(system.C), system.K))
+    modes = modes_without_damping(system)
     rigid = modes.mode_shapes[:, modes.natural_frequencies == 0.0]
-    scale = float(np.max(np.abs(system.C)))
-    free = rigid[:, np.max(np.abs(system.C @ rigid), axis=0, initial=0.0)
-                 <= 1e-12 * scale * np.max(np.abs(rigid), axis=0, initial=0.0)]
+    free = rigid[:, [damping_free(system.C, rigid[:, [i]]) for i in range(rigid.shape[1])]]
     n, r = free.shape
     basis = np.zeros((2 * n, 2 * r))
     basis[:n, :r] = free
@@ -300,17 +300,22 @@ def largest_stable_step(integrator: str, system: LinearSystem, step: float) -> f
     """
     tol = 1e-12
     omega_max = max(float(modal_analysis(system).natural_frequencies[-1]), 1e-300)
-    if spectral_radius(integrator, system, step) <= 1 + tol:
+    drift = drift_subspace(system)  # once: the bisection evaluates ~30 radii
+
+    def radius(h: float) -> float:
+        return spectral_radius(integrator, system, h, drift)
+
+    if radius(step) <= 1 + tol:
         return step
     lo = step
-    while spectral_radius(integrator, system, lo) > 1 + tol:
+    while radius(lo) > 1 + tol:
         lo /= 2
         if lo * omega_max < 1e-3:
             return None  # "stable" only at steps far too small to be of use
     hi = 2 * lo
     for _ in range(60):
         mid = 0.5 * (lo + hi)
-        if spectral_radius(integrator, system, mid) > 1 + tol:
+        if radius(mid) > 1 + tol:
             hi = mid
         else:
             lo = mid
