@@ -790,30 +790,29 @@ class Scenario(Model):
             )])
 
     def check(self) -> None:
-        """Run every cross-field check (sizes, physics) now; raise one ConfigError for all."""
+        """Run every cross-field check (sizes, physics) now; raise one ConfigError for all.
+
+        When the system itself is wrong, the initial states and the force are still checked
+        against the number of DOF its spec gives, so that one round reports everything.
+        """
         problems: list[Problem] = []
         try:
             system = self.system_model()
-        except ConfigError as exc:  # the sizes can still be checked, against the spec's n
-            n = self.system.dof_count()
+        except ConfigError as exc:
+            problems, n = list(exc.problems), self.system.dof_count()
             checks = [lambda: self._initial_arrays(n)]
             if self.forcing is not None:
                 checks.append(lambda: _broadcast(self.forcing.amplitude, n,
                                                  ("forcing", "amplitude"), self.source))
-            problems = list(exc.problems)
-            for build in checks:
-                try:
-                    build()
-                except ConfigError as more:
-                    problems.extend(more.problems)
-            raise ConfigError(self.source, problems) from None
-        checks = [lambda: self.initial_arrays(system)]
-        if self.simulation is not None:
-            checks += [lambda: self.force_model(system), lambda: self._time_scales(system)]
-        if self.sweep is not None:
-            checks += [lambda: self.force_amplitude(system), lambda: self.sweep_grid(system)]
-        if self.study is not None:
-            checks.append(self.study_members)
+        else:
+            checks = [lambda: self.initial_arrays(system)]
+            if self.simulation is not None:
+                checks += [lambda: self.force_model(system), lambda: self._time_scales(system)]
+            if self.sweep is not None:
+                checks += [lambda: self.force_amplitude(system),
+                           lambda: self.sweep_grid(system)]
+            if self.study is not None:
+                checks.append(self.study_members)
         for build in checks:
             try:
                 build()

@@ -387,12 +387,15 @@ def write_results(out: Path, scenario: Scenario, ts: TimeSeries | None = None, s
     modes = ts.modes if ts is not None else modal_analysis(scenario)
     files = modal_files(scenario, modes)
     ran = {"modes"}
-    for analysis, result, make in (("simulation", ts, lambda: simulation_files(scenario, ts)),
-                                   ("sweep", sw, lambda: sweep_files(scenario, sw, modes)),
-                                   ("study", study, lambda: study_files(scenario, study))):
-        if result is not None:
-            files.update(make())
-            ran.add(analysis)
+    if ts is not None:
+        files.update(simulation_files(scenario, ts))
+        ran.add("simulation")
+    if sw is not None:
+        files.update(sweep_files(scenario, sw, modes))
+        ran.add("sweep")
+    if study is not None:
+        files.update(study_files(scenario, study))
+        ran.add("study")
     owned = tuple(k for a in ran - {"modes"} for k in OWNED_KEYS[a])
     files = render_files(files, jobs)
     folder = ensure_folder(Path(out) / scenario.name)  # after rendering: a failure there
