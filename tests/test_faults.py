@@ -41,10 +41,17 @@ def done(tmp_path):
     return config, tmp_path / "out" / "case"
 
 
-def test_full_disk_mid_write_keeps_every_old_file(done, monkeypatch):
+@pytest.fixture
+def edited(done):
+    """``done``, then its scenario edited: ``(config, folder, hashes before the rerun)``."""
     config, folder = done
     before = hashes(folder)
     config.write_text(GOOD.replace("damping: 0.1", "damping: 0.2"))
+    return config, folder, before
+
+
+def test_full_disk_mid_write_keeps_every_old_file(edited, monkeypatch):
+    config, folder, before = edited
     real_fdopen = os.fdopen
     opened = []
 
@@ -74,10 +81,8 @@ def test_full_disk_mid_write_keeps_every_old_file(done, monkeypatch):
     assert hashes(folder) == before  # every old file whole, no temporary left behind
 
 
-def test_crash_during_renames_leaves_only_whole_files(done, monkeypatch):
-    config, folder = done
-    before = hashes(folder)
-    config.write_text(GOOD.replace("damping: 0.1", "damping: 0.2"))
+def test_crash_during_renames_leaves_only_whole_files(edited, monkeypatch):
+    config, folder, before = edited
     real_replace = os.replace
     calls = []
 
