@@ -344,6 +344,19 @@ def expected_files(result, out: Path) -> set[str]:
     return {p.name for p in written}
 
 
+def _command(command: str, skipped: str, cost, path: Path, out: Path, text: str):
+    """Run ``command`` on ``path`` unless ``cost`` says it would take too long; the names of
+    the files it wrote when it succeeded, else ``None``."""
+    reason = cost(path)
+    if reason:
+        event(f"{skipped}: {reason}")
+        return None
+    result = invoke(command, path, "--out", out)
+    check_result(result, command, text, path)
+    event(f"{command} exit {result.exit_code}")
+    return expected_files(result, out) if result.exit_code == 0 else None
+
+
 def run_cost(path: Path) -> str | None:
     """Why a valid scenario is too long to run in the fuzz test, or None."""
     from springmass.config import load_scenario
@@ -400,34 +413,20 @@ def exercise(text: str, render: bool) -> None:
                 return
             doc = yaml.safe_load(text)
             if "simulation" in doc:
-                reason = run_cost(path)
-                if reason:
-                    event(f"not run: {reason}")
-                else:
-                    result = invoke("run", path, "--out", out)
-                    check_result(result, "run", text, path)
-                    event(f"run exit {result.exit_code}")
-                    if result.exit_code == 0:
-                        names = expected_files(result, out)
-                        assert {"timeseries.csv", "summary.json"} <= names, names
-                        pngs = [n for n in names if n.endswith(".png")]
-                        assert len(pngs) >= 3, names
-                        folder_out = next(out.iterdir())
-                        json.loads((folder_out / "summary.json").read_text())
-                        if render:
-                            for name in pngs:
-                                assert (folder_out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+                names = _command("run", "not run", run_cost, path, out, text)
+                if names is not None:
+                    assert {"timeseries.csv", "summary.json"} <= names, names
+                    pngs = [n for n in names if n.endswith(".png")]
+                    assert len(pngs) >= 3, names
+                    folder_out = next(out.iterdir())
+                    json.loads((folder_out / "summary.json").read_text())
+                    if render:
+                        for name in pngs:
+                            assert (folder_out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
             if "sweep" in doc:
-                reason = sweep_cost(path)
-                if reason:
-                    event(f"not swept: {reason}")
-                else:
-                    result = invoke("sweep", path, "--out", out)
-                    check_result(result, "sweep", text, path)
-                    event(f"sweep exit {result.exit_code}")
-                    if result.exit_code == 0:
-                        names = expected_files(result, out)
-                        assert "summary.json" in names, names
+                names = _command("sweep", "not swept", sweep_cost, path, out, text)
+                if names is not None:
+                    assert "summary.json" in names, names
 
 
 # ---------------------------------------------------------------- the fuzz test
