@@ -37,6 +37,7 @@ from .comparison import (
 )
 from .config import Scenario
 from .output.files import write_files
+from .output.paths import result_folder
 from .output.render import png, render_files
 from .output.tables import csv_bytes, json_bytes
 from .runner import DEFAULT_OUT, scenario_header, simulation_inputs
@@ -202,5 +203,6 @@ def run_compare(scenario: Scenario, out: Path = DEFAULT_OUT, integrators=None, s
 
     Everything is rendered before the first file is written; each file atomically.
     """
+    result_folder(Path(out), scenario.name, COMPARE_FOLDER, create=False)  # before computing
     files, table = compare_files(scenario, integrators, steps, repeats, jobs)
-    return write_files(Path(out) / scenario.name / COMPARE_FOLDER, files), table
+    return write_files(result_folder(Path(out), scenario.name, COMPARE_FOLDER), files), table

@@ -32,6 +32,7 @@ from pydantic_core import PydanticCustomError
 
 from .errors import ConfigError, Problem
 from .integrators import INTEGRATORS
+from .output.paths import NAME_PATTERN, RESERVED_NAMES
 from .simulation import DEFAULT_MAX_EVALUATIONS, MAX_PHASE, MAX_POINTS
 from .system import (
     HarmonicForce,
@@ -579,9 +580,6 @@ class Study(Model):
                 for combo in itertools.product(*(values for _, values in axes))]
 
 
-#: Scenario names: letters, digits, '-' and '_', and single dots inside (``ratio-1.5``), so
-#: that a name is always one safe folder name: never ``..``, never a path.
-NAME_PATTERN = r"^[A-Za-z0-9_-]+(\.[A-Za-z0-9_-]+)*$"
 
 
 class Scenario(Model):
@@ -616,6 +614,10 @@ class Scenario(Model):
     def _name(cls, value):
         import re
 
+        if value in RESERVED_NAMES:
+            raise PydanticCustomError(
+                "name", "{got} is a file springmass writes at the top of the output folder; "
+                "choose another name", {"got": repr(value)})
         if not re.fullmatch(NAME_PATTERN, value or ""):
             raise PydanticCustomError(
                 "name",

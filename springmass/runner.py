@@ -7,13 +7,15 @@ of that scenario untouched.
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import numpy as np
 
 from . import __version__
 from .config import Scenario
-from .output.files import ensure_folder, write_files
+from .output.files import write_files
+from .output.paths import result_folder
 from .output.render import Deferred, png, render_files
 
 __all__ = [
@@ -338,6 +340,8 @@ def merge_summary(folder: Path, document: dict, owned: tuple[str, ...]) -> dict:
 
     path = folder / "summary.json"
     try:
+        if path.is_symlink():  # not ours: never read or write through a link
+            raise OSError
         old = json.loads(path.read_text(encoding="utf-8"))
     except (OSError, ValueError):
         old = None
@@ -372,7 +376,7 @@ def stale_files(folder: Path, ran: set[str], written, document: dict) -> list[Pa
     keep = {Path(p).name for p in written}
     keep |= {name for a in described - ran for name in ANALYSIS_FILES[a]}
     return [folder / name for names in ANALYSIS_FILES.values() for name in names
-            if name not in keep and (folder / name).exists()]
+            if name not in keep and os.path.lexists(folder / name)]
 
 
 def write_results(out: Path, scenario: Scenario, ts: TimeSeries | None = None, sw=None,
@@ -398,7 +402,7 @@ def write_results(out: Path, scenario: Scenario, ts: TimeSeries | None = None, s
         ran.add("study")
     owned = tuple(k for a in ran - {"modes"} for k in OWNED_KEYS[a])
     files = render_files(files, jobs)
-    folder = ensure_folder(Path(out) / scenario.name)  # after rendering: a failure there
+    folder = result_folder(Path(out), scenario.name)  # after rendering: a failure there
     document = merge_summary(folder, summary(scenario, modes, ts, sw, study), owned)  # leaves
     files["summary.json"] = json_bytes(document)  # no empty folder behind
     written = write_files(folder, files)

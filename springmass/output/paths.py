@@ -1,0 +1,90 @@
+"""Where result files go: ``OUT/<name>/`` and folders below it, never anywhere else.
+
+The scenario file contract already limits a name to one safe path component; this module
+checks it again for whatever object reaches the writers (``model_copy`` skips validation),
+and refuses any folder under ``OUT`` that is a symbolic link, so that neither a write nor the
+stale-file cleanup can ever reach a folder of somebody else's.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+from pathlib import Path
+
+from ..errors import OutputError
+
+#: Scenario names: letters, digits, '-' and '_', and single dots inside (``ratio-1.5``), so
+#: that a name is always one safe folder name: never ``..``, never a path.
+NAME_PATTERN = r"^[A-Za-z0-9_-]+(\.[A-Za-z0-9_-]+)*$"
+
+#: Names springmass itself writes at the top of ``OUT``; no scenario may take one.
+RESERVED_NAMES = frozenset({"index.json"})
+
+
+def is_safe_name(name: object) -> bool:
+    """Whether ``name`` can name a scenario's output folder (see :data:`NAME_PATTERN`)."""
+    return (isinstance(name, str) and re.fullmatch(NAME_PATTERN, name) is not None
+            and name not in RESERVED_NAMES)
+
+
+def result_folder(out: Path, name: str, *below: str, create: bool = True) -> Path:
+    """Create (if need be) and return ``out / name / *below``.
+
+    ``out`` itself is the user's choice and may be a link; every folder below it must be a
+    real folder that springmass made. :class:`OutputError` when ``name`` is not one safe
+    path component, when a folder on the way is a symbolic link or not a folder, or when
+    it cannot be created or written. ``create=False`` checks all of that without creating
+    anything (the nearest existing folder must be writable), so that a command can refuse
+    before it computes rather than after.
+    """
+    if not is_safe_name(name):
+        raise OutputError(f"scenario name {name!r} cannot name an output folder: it must be "
+                          "letters, digits, '-', '_' and single inner dots, and not "
+                          + ", ".join(sorted(RESERVED_NAMES)))
+    out = Path(out)
+    if not create:
+        return _checked(out, (name, *below))
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise OutputError(f"cannot create output folder {out}: {exc.strerror or exc}") from None
+    folder = out
+    for part in (name, *below):
+        folder = folder / part
+        _refuse_link(folder)
+        try:
+            folder.mkdir(exist_ok=True)
+        except FileExistsError:
+            raise OutputError(f"{folder} exists and is not a folder; move it away or choose "
+                              "another --out") from None
+        except OSError as exc:
+            raise OutputError(f"cannot create output folder {folder}: "
+                              f"{exc.strerror or exc}") from None
+        _refuse_link(folder)  # made by someone else between the check and mkdir
+    if not os.access(folder, os.W_OK | os.X_OK):
+        raise OutputError(f"output folder {folder} is not writable; choose another with --out")
+    return folder
+
+
+def _checked(out: Path, parts: tuple[str, ...]) -> Path:
+    folder, existing = out, None
+    for part in ("", *parts):
+        folder = folder / part if part else folder
+        if part:
+            _refuse_link(folder)
+        if folder.exists():
+            if not folder.is_dir():
+                raise OutputError(f"{folder} exists and is not a folder; move it away or "
+                                  "choose another --out")
+            existing = folder
+    nearest = existing or next((p for p in out.absolute().parents if p.is_dir()), Path("/"))
+    if not os.access(nearest, os.W_OK | os.X_OK):
+        raise OutputError(f"cannot write into {nearest}; choose another folder with --out")
+    return folder
+
+
+def _refuse_link(folder: Path) -> None:
+    if folder.is_symlink():
+        raise OutputError(f"{folder} is a symbolic link; springmass writes only into folders "
+                          "of its own under --out: remove the link or choose another --out")

@@ -1,0 +1,127 @@
+"""Result folders: never through a link under OUT, never outside OUT."""
+
+from __future__ import annotations
+
+import pytest
+from typer.testing import CliRunner
+
+from springmass.cli import app
+from springmass.compare_runner import run_compare
+from springmass.config import ConfigError, scenario_from_data
+from springmass.errors import OutputError
+from springmass.output.paths import result_folder
+from springmass.runner import run
+
+SCENARIO = {
+    "system": {"mass": 1.0, "stiffness": 1.0, "damping": 0.1},
+    "simulation": {"duration": 1.0, "step": 0.1},
+}
+
+
+def victim(tmp_path):
+    """Somebody else's folder, holding files with the names springmass writes."""
+    other = tmp_path / "theirs"
+    other.mkdir()
+    for name in ("sweep.csv", "mode_shapes.png", "study_timeseries.csv", "summary.json"):
+        (other / name).write_text("precious")
+    return other
+
+
+def untouched(other) -> bool:
+    return sorted(p.name for p in other.iterdir()) == sorted(
+        ["sweep.csv", "mode_shapes.png", "study_timeseries.csv", "summary.json"]
+    ) and all(p.read_text() == "precious" for p in other.iterdir())
+
+
+def test_run_refuses_a_scenario_folder_that_is_a_link(tmp_path):
+    other = victim(tmp_path)
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "case").symlink_to(other, target_is_directory=True)
+    scenario = scenario_from_data(SCENARIO, default_name="case")
+    with pytest.raises(OutputError, match=r"case is a symbolic link"):
+        run(scenario, out)
+    assert untouched(other)
+
+
+def test_cli_names_the_link_in_one_line_and_exits_1(tmp_path):
+    other = victim(tmp_path)
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "case").symlink_to(other, target_is_directory=True)
+    path = tmp_path / "case.yaml"
+    path.write_text("system: {mass: 1, stiffness: 1}\nsimulation: {duration: 1, step: 0.1}\n")
+    result = CliRunner().invoke(app, ["run", str(path), "--out", str(out)])
+    assert result.exit_code == 1
+    assert "symbolic link" in result.output and str(out / "case") in result.output
+    assert "Traceback" not in result.output
+    assert untouched(other)
+
+
+def test_compare_refuses_a_compare_folder_that_is_a_link(tmp_path):
+    other = victim(tmp_path)
+    out = tmp_path / "out"
+    (out / "case").mkdir(parents=True)
+    (out / "case" / "compare").symlink_to(other, target_is_directory=True)
+    scenario = scenario_from_data(SCENARIO, default_name="case")
+    with pytest.raises(OutputError, match=r"compare is a symbolic link"):
+        run_compare(scenario, out, integrators=["euler"], steps=[0.1], repeats=1)
+    assert untouched(other)
+
+
+def test_a_name_that_skipped_validation_cannot_leave_out(tmp_path):
+    scenario = scenario_from_data(SCENARIO, default_name="case")
+    sneaky = scenario.model_copy(update={"name": "../../escaped"})
+    out = tmp_path / "a" / "b" / "out"
+    with pytest.raises(OutputError, match="cannot name an output folder"):
+        run(sneaky, out)
+    assert not (tmp_path / "a" / "escaped").exists()
+    assert not (tmp_path / "escaped").exists()
+
+
+@pytest.mark.parametrize("name", ["..", ".", "", "a/b", "/abs", "index.json", None, 3])
+def test_result_folder_takes_one_safe_component_only(tmp_path, name):
+    with pytest.raises(OutputError):
+        result_folder(tmp_path, name)
+
+
+def test_a_file_where_the_folder_belongs_is_a_clean_error(tmp_path):
+    (tmp_path / "case").write_text("mine")
+    with pytest.raises(OutputError, match="not a folder"):
+        result_folder(tmp_path, "case")
+    assert (tmp_path / "case").read_text() == "mine"
+
+
+def test_index_json_is_no_scenario_name():
+    with pytest.raises(ConfigError, match=r"index\.json"):
+        scenario_from_data({**SCENARIO, "name": "index.json"})
+
+
+def test_cleanup_removes_a_stale_link_but_not_its_target(tmp_path):
+    out = tmp_path / "out"
+    target = tmp_path / "precious.csv"
+    target.write_text("precious")
+    (out / "case").mkdir(parents=True)
+    (out / "case" / "sweep.csv").symlink_to(target)
+    summary = {"scenario_sha256": "x", "sweep": {}}  # a sweep once ran here
+    (out / "case" / "summary.json").write_text(__import__("json").dumps(summary))
+    run(scenario_from_data(SCENARIO, default_name="case"), out)
+    assert target.read_text() == "precious"
+
+
+def test_compare_refuses_an_unwritable_out_before_computing(tmp_path, monkeypatch):
+    import springmass.compare_runner as compare_runner
+    import springmass.output.paths as paths
+
+    out = tmp_path / "out"
+    out.mkdir()
+    monkeypatch.setattr(paths.os, "access", lambda path, mode: False)  # root writes anywhere
+    monkeypatch.setattr(compare_runner, "compare_files", lambda *a, **k: pytest.fail("ran"))
+    with pytest.raises(OutputError, match="cannot write"):
+        run_compare(scenario_from_data(SCENARIO, default_name="case"), out)
+
+
+def test_result_folder_check_creates_nothing(tmp_path):
+    folder = result_folder(tmp_path / "out", "case", "compare", create=False)
+    assert folder == tmp_path / "out" / "case" / "compare"
+    assert not (tmp_path / "out").exists()
