@@ -59,24 +59,39 @@ def breakdown() -> None:
     stats = pstats.Stats(profile).stats
 
     def cumulative(module: str, function: str) -> float:
-        return sum(v[3] for (path, _, name), v in stats.items()
-                   if path.endswith(module) and name == function)
+        return sum(
+            v[3]
+            for (path, _, name), v in stats.items()
+            if path.endswith(module) and name == function
+        )
 
-    engines = (cumulative("runner.py", "simulate") + cumulative("runner.py", "sweep")
-               + cumulative("runner.py", "study_member"))
+    engines = (
+        cumulative("runner.py", "simulate")
+        + cumulative("runner.py", "sweep")
+        + cumulative("runner.py", "study_member")
+    )
     csv = cumulative("tables.py", "csv_bytes")
     writing = cumulative("files.py", "write_files")
     profiled = cumulative("runner.py", "run_all")
-    figures = (sum(v[3] for (path, _, name), v in stats.items()
-                   if path.endswith("plots.py") and name.endswith("_figure")
-                   and not name.startswith("_") and name != "save_figure"))
+    figures = sum(
+        v[3]
+        for (path, _, name), v in stats.items()
+        if path.endswith("plots.py")
+        and name.endswith("_figure")
+        and not name.startswith("_")
+        and name != "save_figure"
+    )
     png = cumulative("plots.py", "save_figure")
     print("\none process, --jobs 1, under cProfile (inflates Python-heavy parts ~1.5-2x):")
     print(f"  imports (numpy, scipy, matplotlib, pydantic) {imports:6.2f} s")
     print(f"  batch total                                  {total:6.2f} s")
-    rows = [("engines (simulate, sweep, study members)", engines),
-            ("CSV rendering", csv), ("figure building", figures),
-            ("PNG rendering (draw + encode)", png), ("file writing", writing)]
+    rows = [
+        ("engines (simulate, sweep, study members)", engines),
+        ("CSV rendering", csv),
+        ("figure building", figures),
+        ("PNG rendering (draw + encode)", png),
+        ("file writing", writing),
+    ]
     for label, seconds in rows:
         print(f"  {label:44s} {seconds:6.2f} s  {100 * seconds / profiled:4.0f}%")
 
@@ -87,8 +102,10 @@ def main() -> None:
     args = parser.parse_args()
     print(f"machine: {os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f}")
     times = wall(args.jobs)
-    print(f"springmass batch configs (jobs {args.jobs or 'default'}): best {min(times):.2f} s, "
-          f"runs {', '.join(f'{t:.2f}' for t in times)} s   target <= 10 s")
+    print(
+        f"springmass batch configs (jobs {args.jobs or 'default'}): best {min(times):.2f} s, "
+        f"runs {', '.join(f'{t:.2f}' for t in times)} s   target <= 10 s"
+    )
     breakdown()
 
 

@@ -236,7 +236,10 @@ def run_phases(reps: int, env: dict[str, str] | None = None):
             t0 = time.perf_counter()
             proc = subprocess.run(
                 [sys.executable, "-c", PHASES_SCRIPT, CONFIG, tmp],
-                cwd=ROOT, capture_output=True, text=True, env=env,
+                cwd=ROOT,
+                capture_output=True,
+                text=True,
+                env=env,
             )
             wall = time.perf_counter() - t0
         if proc.returncode != 0:
@@ -256,7 +259,7 @@ def import_profile(out: str) -> tuple[list[tuple[str, float]], float, str | None
     for line in proc.stderr.splitlines():
         if not line.startswith("import time:") or "cumulative" in line:
             continue
-        _, cumulative, name = line[len("import time:"):].split("|", 2)
+        _, cumulative, name = line[len("import time:") :].split("|", 2)
         if name[1:2] != " ":  # no indentation: imported at top level
             top.append((name.strip(), int(cumulative) * 1e-6))
     top.sort(key=lambda item: -item[1])
@@ -292,17 +295,22 @@ def main() -> int:
     t_txt = measure(rk4_textbook, reps=min(reps, 10), rounds=1, budget=3.0)
     x_dop, x_txt = dop853(grid), rk4_textbook()
     section("baselines (same run)")
-    row("scipy DOP853 rtol 1e-9, t_eval 20,001", fmt_timing(t_dop),
-        f"err vs closed form {np.max(np.abs(x_dop - x_closed)):.2g}")
-    row("textbook numpy RK4 loop, 20,000 steps", fmt_timing(t_txt),
-        f"err vs closed form {np.max(np.abs(x_txt - x_closed)):.2g}")
+    row(
+        "scipy DOP853 rtol 1e-9, t_eval 20,001",
+        fmt_timing(t_dop),
+        f"err vs closed form {np.max(np.abs(x_dop - x_closed)):.2g}",
+    )
+    row(
+        "textbook numpy RK4 loop, 20,000 steps",
+        fmt_timing(t_txt),
+        f"err vs closed form {np.max(np.abs(x_txt - x_closed)):.2g}",
+    )
 
     # 2. engine
     system = LinearSystem.single(MASS, DAMPING, STIFFNESS)
 
     def engine(name, kind="map"):
-        return lambda: integrate(system, None, [[1.0]], [[0.0]], DURATION, STEP, name,
-                                 engine=kind)
+        return lambda: integrate(system, None, [[1.0]], [[0.0]], DURATION, STEP, name, engine=kind)
 
     section("engine: integrate(), 1 DOF, 20,001 points")
     engine_times = {}
@@ -321,8 +329,11 @@ def main() -> int:
             row(f"{name} (info)", measured, versus)
     t_loop = measure(engine("rk4", "loop"), reps=min(reps, 5), rounds=1, budget=3.0)
     ts_loop = engine("rk4", "loop")()
-    row("rk4 engine='loop' (info)", fmt_timing(t_loop) + f", err {ts_loop.max_error:.2g}",
-        f"textbook loop x{t_txt.best / t_loop.best:.2f}")
+    row(
+        "rk4 engine='loop' (info)",
+        fmt_timing(t_loop) + f", err {ts_loop.max_error:.2g}",
+        f"textbook loop x{t_txt.best / t_loop.best:.2f}",
+    )
 
     # 3. accuracy
     ts_rk4, ts_exact = engine("rk4")(), engine("exact")()
@@ -333,13 +344,24 @@ def main() -> int:
     exact_err = np.max(np.abs(ts_exact.x[0, :, 0] - x_closed)) / np.max(np.abs(x_closed))
     loop_agreement = np.max(np.abs(ts_loop.x[0, :, 0] - x_txt)) / scale
     section("accuracy")
-    row("rk4 springmass vs textbook, rel", f"{agreement:.2g}", "<= 1e-12",
-        agreement <= RK4_AGREEMENT_TARGET)
-    row("rk4 engine='loop' vs textbook, rel", f"{loop_agreement:.2g}", "<= 1e-12",
-        loop_agreement <= RK4_AGREEMENT_TARGET)
-    row("rk4 max_error vs exact [m]", f"{ts_rk4.max_error:.4g}",
+    row(
+        "rk4 springmass vs textbook, rel",
+        f"{agreement:.2g}",
+        "<= 1e-12",
+        agreement <= RK4_AGREEMENT_TARGET,
+    )
+    row(
+        "rk4 engine='loop' vs textbook, rel",
+        f"{loop_agreement:.2g}",
+        "<= 1e-12",
+        loop_agreement <= RK4_AGREEMENT_TARGET,
+    )
+    row(
+        "rk4 max_error vs exact [m]",
+        f"{ts_rk4.max_error:.4g}",
         f"textbook vs closed form {textbook_err:.4g}",
-        abs(ts_rk4.max_error - textbook_err) <= 1e-12)
+        abs(ts_rk4.max_error - textbook_err) <= 1e-12,
+    )
     row("exact vs closed form, rel", f"{exact_err:.2g}", "<= 1e-12", exact_err <= EXACT_TARGET)
 
     # 4. CLI
@@ -364,29 +386,38 @@ def main() -> int:
         failures.append((f"springmass run {CONFIG}", ran.error))
         row(f"springmass run {CONFIG}", "FAILED", "<= 1.0 s", False)
     else:
-        row(f"springmass run {CONFIG}",
-            f"{fmt_time(ran.best)} (med {fmt_time(statistics.median(ran.times))})", "<= 1.0 s",
-            ran.best <= RUN_TARGET_S)
+        row(
+            f"springmass run {CONFIG}",
+            f"{fmt_time(ran.best)} (med {fmt_time(statistics.median(ran.times))})",
+            "<= 1.0 s",
+            ran.best <= RUN_TARGET_S,
+        )
     if not serial.error:
-        row(f"springmass run {CONFIG} --jobs 1 (info)",
+        row(
+            f"springmass run {CONFIG} --jobs 1 (info)",
             f"{fmt_time(serial.best)} (med {fmt_time(statistics.median(serial.times))})",
-            "figures drawn in one process")
+            "figures drawn in one process",
+        )
 
     # print the table
     load_after = os.getloadavg()
     widths = [max(len(r[i]) for r in rows) for i in range(4)]
     header = ("figure", "measured", "target / baseline", "ok?")
     widths = [max(w, len(h)) for w, h in zip(widths, header)]
-    print(f"springmass bench_simulate ({'quick' if quick else 'full'}), "
-          f"{os.cpu_count()} CPUs, python {sys.version.split()[0]}, numpy {np.__version__}")
+    print(
+        f"springmass bench_simulate ({'quick' if quick else 'full'}), "
+        f"{os.cpu_count()} CPUs, python {sys.version.split()[0]}, numpy {np.__version__}"
+    )
     print("  ".join(h.ljust(w) for h, w in zip(header, widths)))
     print("  ".join("-" * w for w in widths))
     for r in rows:
         print("  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip())
-    print(f"\nload average (1 min) {load_before[0]:.2f} before, {load_after[0]:.2f} after; "
-          f"engine: best of {reps} calls x {rounds} rounds (med = median of all calls); "
-          "'+-' = spread of the round minima\n(noise), 'pf' = minor page faults per call "
-          "(each costs ~1 us here: big arrays that malloc hands back as fresh pages).")
+    print(
+        f"\nload average (1 min) {load_before[0]:.2f} before, {load_after[0]:.2f} after; "
+        f"engine: best of {reps} calls x {rounds} rounds (med = median of all calls); "
+        "'+-' = spread of the round minima\n(noise), 'pf' = minor page faults per call "
+        "(each costs ~1 us here: big arrays that malloc hands back as fresh pages)."
+    )
 
     for what, error in failures:
         print(f"\n{what} FAILED ({error.splitlines()[0]}):")
@@ -405,20 +436,29 @@ def main() -> int:
         phases["interpreter start + exit"] = max(wall - total, 0.0)
         for key, value in phases.items():
             print(f"  {key:40s} {fmt_time(value):>9s}  {100 * value / wall:3.0f}%")
-        print(f"  {'process wall':40s} {fmt_time(wall):>9s}   "
-              f"(CSV {csv_size / 1e6:.1f} MB; CLI end to end {fmt_time(ran.best or 0)})")
+        print(
+            f"  {'process wall':40s} {fmt_time(wall):>9s}   "
+            f"(CSV {csv_size / 1e6:.1f} MB; CLI end to end {fmt_time(ran.best or 0)})"
+        )
         single, _ = run_phases(1 if quick else 2, {"OPENBLAS_NUM_THREADS": "1"})
         if single:
             engine_1t, engine_nt = single["engine (integrate)"], phases["engine (integrate)"]
-            note = ("engine slowed by OpenBLAS threads this run: numpy's and scipy's pools "
-                    "contend for the 2 cores" if engine_nt > 5 * engine_1t
-                    else "no OpenBLAS-thread slowdown this run")
-            print(f"  with OPENBLAS_NUM_THREADS=1: engine {fmt_time(engine_1t)}, process wall "
-                  f"{fmt_time(single['process_wall'])} ({note})")
+            note = (
+                "engine slowed by OpenBLAS threads this run: numpy's and scipy's pools "
+                "contend for the 2 cores"
+                if engine_nt > 5 * engine_1t
+                else "no OpenBLAS-thread slowdown this run"
+            )
+            print(
+                f"  with OPENBLAS_NUM_THREADS=1: engine {fmt_time(engine_1t)}, process wall "
+                f"{fmt_time(single['process_wall'])} ({note})"
+            )
         if plots_error:
             print(f"  plotting not measured: {plots_error}")
-    print(f"  top-level imports by cumulative time (-X importtime, total {fmt_time(import_total)}"
-          f"{'; run ' + import_error if import_error else ''}):")
+    print(
+        f"  top-level imports by cumulative time (-X importtime, total {fmt_time(import_total)}"
+        f"{'; run ' + import_error if import_error else ''}):"
+    )
     print("    " + ", ".join(f"{n} {fmt_time(s)}" for n, s in top_imports[:8]))
     print(f"\nbench took {time.perf_counter() - t_start:.1f} s")
     return 0

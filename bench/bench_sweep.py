@@ -110,14 +110,18 @@ def line(label: str, seconds: float, extra: str = "") -> None:
     print(f"  {label:<52s} {seconds * 1e3:10.2f} ms  {extra}")
 
 
-def time_engine(engine, system, force, omega, repeats: int, target: float,
-                first: str = "", then: str = "") -> float:
+def time_engine(
+    engine, system, force, omega, repeats: int, target: float, first: str = "", then: str = ""
+) -> float:
     """Print the engine's time against ``target`` [s] and the public function's beside it;
     return the engine's. ``first``/``then`` prefix the two lines."""
     t_engine = best_of(lambda: engine.solve(omega), repeats)
     t_public = best_of(lambda: frequency_response(system, force, omega), repeats)
-    line(f"{first}springmass engine (_DynamicStiffness.solve)", t_engine,
-         f"target {target * 1e3:.0f} ms: {status(t_engine <= target)}")
+    line(
+        f"{first}springmass engine (_DynamicStiffness.solve)",
+        t_engine,
+        f"target {target * 1e3:.0f} ms: {status(t_engine <= target)}",
+    )
     line(f"{then}springmass frequency_response (with validation)", t_public)
     return t_engine
 
@@ -130,8 +134,7 @@ def two_dof(repeats: int) -> None:
     omega = np.linspace(1e-3, 2.5, 100_000)
     engine = _DynamicStiffness(system, force.astype(complex))
     print(f"\n(a-c) paper 2-DOF system, {omega.size:,} frequencies (path: {engine.kind})")
-    t_engine = time_engine(engine, system, force, omega, repeats, TWO_DOF_TARGET_S,
-                           "(a) ", "    ")
+    t_engine = time_engine(engine, system, force, omega, repeats, TWO_DOF_TARGET_S, "(a) ", "    ")
     t_loop, reference = once(lambda: dense_loop(system, force, omega))
     line("(b) numpy loop of np.linalg.solve", t_loop, f"x{t_loop / t_engine:.0f} slower")
     ours = frequency_response(system, force, omega)

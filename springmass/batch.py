@@ -158,8 +158,12 @@ def _pool(jobs: int):
 # --------------------------------------------------------------------------- the batch
 
 
-def run(paths: list[Path], out: Path, jobs: int | None = None,
-        progress: Callable[[Outcome, int, int], None] | None = None) -> Report:
+def run(
+    paths: list[Path],
+    out: Path,
+    jobs: int | None = None,
+    progress: Callable[[Outcome, int, int], None] | None = None,
+) -> Report:
     """Run every analysis of every scenario under ``paths`` into ``out``; write ``index.json``.
 
     A scenario that fails (bad file, diverging method, unwritable folder) is recorded in the
@@ -200,11 +204,18 @@ def run(paths: list[Path], out: Path, jobs: int | None = None,
     pool = _pool(min(jobs, max(len(scenarios), 1)))
     try:
         # members first, then every scenario that needs nothing else, then the studies
-        members = {s.source: [(values, pool.submit(_member_task, member))
-                              for values, member in s.study_members()]
-                   for s in scenarios if s.study is not None}
-        pending = {pool.submit(_scenario_task, s, str(out), None): outcomes[s.source]
-                   for s in scenarios if s.study is None}
+        members = {
+            s.source: [
+                (values, pool.submit(_member_task, member)) for values, member in s.study_members()
+            ]
+            for s in scenarios
+            if s.study is not None
+        }
+        pending = {
+            pool.submit(_scenario_task, s, str(out), None): outcomes[s.source]
+            for s in scenarios
+            if s.study is None
+        }
         for scenario in (s for s in scenarios if s.study is not None):
             outcome = outcomes[scenario.source]
             study = []
@@ -242,10 +253,13 @@ def index_bytes(report: Report) -> bytes:
 
     entries = []
     for outcome in sorted(report.outcomes, key=lambda o: o.name):
-        files = [{"path": p.relative_to(report.out).as_posix(), "sha256": _sha256(p)}
-                 for p in sorted(outcome.files)]
-        entries.append({"name": outcome.name, "source": outcome.source, "files": files,
-                        "error": outcome.error})
+        files = [
+            {"path": p.relative_to(report.out).as_posix(), "sha256": _sha256(p)}
+            for p in sorted(outcome.files)
+        ]
+        entries.append(
+            {"name": outcome.name, "source": outcome.source, "files": files, "error": outcome.error}
+        )
     return json_bytes({"springmass_version": __version__, "scenarios": entries})
 
 
@@ -256,8 +270,9 @@ def _sha256(path: Path) -> str:
 # --------------------------------------------------------------------------- --check
 
 
-def check(paths: list[Path], out: Path, jobs: int | None = None,
-          progress=None) -> tuple[Report, list[str]]:
+def check(
+    paths: list[Path], out: Path, jobs: int | None = None, progress=None
+) -> tuple[Report, list[str]]:
     """Regenerate into a temporary folder and compare with ``out``; ``out`` is not touched.
 
     Returns the regeneration's report and one line per difference: a file that differs
@@ -297,8 +312,11 @@ def _indexed_files(out: Path, paths: list[Path]) -> set[str]:
         listed = set()
         for scenario in index["scenarios"]:
             source = Path(scenario["source"])
-            if (not source.exists() or source.resolve() in files
-                    or source.resolve().parent in folders):
+            if (
+                not source.exists()
+                or source.resolve() in files
+                or source.resolve().parent in folders
+            ):
                 listed.update(f["path"] for f in scenario["files"])
         return listed
     except (OSError, ValueError, KeyError, TypeError):
@@ -374,8 +392,12 @@ def _compare_json(a, b, where: str) -> str | None:
                 return why
         return None
     numbers = (int, float)
-    if (isinstance(a, numbers) and isinstance(b, numbers)
-            and not isinstance(a, bool) and not isinstance(b, bool)):
+    if (
+        isinstance(a, numbers)
+        and isinstance(b, numbers)
+        and not isinstance(a, bool)
+        and not isinstance(b, bool)
+    ):
         return None if _close(float(a), float(b), 1.0) else f"{where}: {a!r} vs {b!r} regenerated"
     return None if a == b else f"{where}: {a!r} vs {b!r} regenerated"
 

@@ -40,6 +40,7 @@ class Terminated(KeyboardInterrupt):
 def _terminate(signum, frame):
     raise Terminated()
 
+
 Configs = Annotated[list[Path], typer.Argument(help="Scenario files (.yaml).", show_default=False)]
 Out = Annotated[Path, typer.Option("--out", "-o", help="Output folder; results go to OUT/<name>/.")]
 Jobs = Annotated[
@@ -80,8 +81,10 @@ def guarded(action: Callable[[], None]) -> None:
         _fail(EXIT_NUMERICAL, [str(exc)])
     except KeyboardInterrupt as exc:
         what = "terminated" if isinstance(exc, Terminated) else "interrupted"
-        _fail(EXIT_TERMINATED if isinstance(exc, Terminated) else EXIT_INTERRUPTED,
-              [f"{what}; files already written are complete, none is partial"])
+        _fail(
+            EXIT_TERMINATED if isinstance(exc, Terminated) else EXIT_INTERRUPTED,
+            [f"{what}; files already written are complete, none is partial"],
+        )
     except typer.Exit:
         raise
     except Exception as exc:  # a bug in springmass: one line, unless asked for the traceback
@@ -89,9 +92,14 @@ def guarded(action: Callable[[], None]) -> None:
 
         if os.environ.get("SPRINGMASS_TRACEBACK"):
             raise
-        _fail(EXIT_NUMERICAL, [f"internal error ({type(exc).__name__}: {exc}); this is a bug, "
-                               "please report it with the scenario file (set "
-                               "SPRINGMASS_TRACEBACK=1 for the traceback)"])
+        _fail(
+            EXIT_NUMERICAL,
+            [
+                f"internal error ({type(exc).__name__}: {exc}); this is a bug, "
+                "please report it with the scenario file (set "
+                "SPRINGMASS_TRACEBACK=1 for the traceback)"
+            ],
+        )
 
 
 def load_all(paths: list[Path]):
@@ -128,8 +136,11 @@ def _report(paths) -> None:
 def _note_studies(scenarios) -> None:
     for scenario in scenarios:
         if scenario.study is not None:
-            typer.echo(f"note: {scenario.name}: its `study:` runs under `springmass batch`; "
-                       "this command writes the base scenario only", err=True)
+            typer.echo(
+                f"note: {scenario.name}: its `study:` runs under `springmass batch`; "
+                "this command writes the base scenario only",
+                err=True,
+            )
 
 
 def _warn(scenario_name: str, warnings) -> None:
@@ -158,11 +169,19 @@ def run(
         from .integrators import INTEGRATORS
 
         if integrator is not None and integrator not in INTEGRATORS:
-            _fail(EXIT_BAD_INPUT, [f"--integrator: unknown integrator {integrator!r}; choose "
-                                   f"one of: {', '.join(INTEGRATORS)}"])
+            _fail(
+                EXIT_BAD_INPUT,
+                [
+                    f"--integrator: unknown integrator {integrator!r}; choose "
+                    f"one of: {', '.join(INTEGRATORS)}"
+                ],
+            )
         scenarios = load_all(configs)
-        missing = [f"{s.source}: has no `simulation:` section; add one, or use "
-                   "`springmass sweep`" for s in scenarios if s.simulation is None]
+        missing = [
+            f"{s.source}: has no `simulation:` section; add one, or use `springmass sweep`"
+            for s in scenarios
+            if s.simulation is None
+        ]
         if missing:
             _fail(EXIT_BAD_INPUT, missing)
         _note_studies(scenarios)
@@ -195,11 +214,16 @@ def sweep(
         from .config import MAX_SWEEP_POINTS
 
         if points is not None and points > MAX_SWEEP_POINTS:
-            _fail(EXIT_BAD_INPUT, [f"--points: {points:,} is over the limit of "
-                                   f"{MAX_SWEEP_POINTS:,} frequencies"])
+            _fail(
+                EXIT_BAD_INPUT,
+                [f"--points: {points:,} is over the limit of {MAX_SWEEP_POINTS:,} frequencies"],
+            )
         scenarios = load_all(configs)
-        missing = [f"{s.source}: has no `sweep:` section; add one, or use `springmass run`"
-                   for s in scenarios if s.sweep is None]
+        missing = [
+            f"{s.source}: has no `sweep:` section; add one, or use `springmass run`"
+            for s in scenarios
+            if s.sweep is None
+        ]
         if missing:
             _fail(EXIT_BAD_INPUT, missing)
         _note_studies(scenarios)
@@ -218,9 +242,13 @@ def batch(
     ] = None,
     out: Out = Path("outputs"),
     jobs: Jobs = None,
-    check: Annotated[bool, typer.Option(
-        "--check", help="Regenerate into a temporary folder and compare with OUT; change "
-        "nothing.")] = False,
+    check: Annotated[
+        bool,
+        typer.Option(
+            "--check",
+            help="Regenerate into a temporary folder and compare with OUT; change nothing.",
+        ),
+    ] = False,
 ) -> None:
     """Run every analysis of every scenario, in parallel; write OUT/index.json.
 
@@ -257,8 +285,9 @@ def _batch_summary(report) -> None:
             typer.echo(f"warning: {outcome.name}: {warning}", err=True)
     if report.failures:
         width = max(len(o.name) for o in report.failures)
-        typer.echo(f"\n{len(report.failures)} of {len(report.outcomes)} scenarios failed:",
-                   err=True)
+        typer.echo(
+            f"\n{len(report.failures)} of {len(report.outcomes)} scenarios failed:", err=True
+        )
         typer.echo(f"  {'scenario'.ljust(width)}  message", err=True)
         for outcome in report.failures:
             typer.echo(f"  {outcome.name.ljust(width)}  {outcome.error}", err=True)
@@ -282,8 +311,9 @@ class _progress:
     def __call__(self, outcome, done: int, total: int) -> None:
         status = "FAILED" if outcome.error else f"{len(outcome.files)} files"
         if self.bar is not None:
-            self.bar.update(self.task, completed=done, total=total,
-                            description=f"{outcome.name}: {status}")
+            self.bar.update(
+                self.task, completed=done, total=total, description=f"{outcome.name}: {status}"
+            )
         else:
             typer.echo(f"[{done}/{total}] {outcome.name}: {status}")
 
@@ -298,13 +328,17 @@ def compare(
     config: Annotated[Path, typer.Argument(help="One scenario file.", show_default=False)],
     integrators: Annotated[
         Optional[str],  # noqa: UP045
-        typer.Option(help="Comma-separated integrators [default: euler, euler-cromer, rk4, "
-                          "verlet, newmark, rk45, dop853]."),
+        typer.Option(
+            help="Comma-separated integrators [default: euler, euler-cromer, rk4, "
+            "verlet, newmark, rk45, dop853]."
+        ),
     ] = None,
     steps: Annotated[
         Optional[str],  # noqa: UP045
-        typer.Option(help="Comma-separated fixed steps in s [default: the scenario's step "
-                          "x 8, 4, 2, 1, 1/2, 1/4]."),
+        typer.Option(
+            help="Comma-separated fixed steps in s [default: the scenario's step "
+            "x 8, 4, 2, 1, 1/2, 1/4]."
+        ),
     ] = None,
     out: Out = Path("outputs"),
     jobs: Jobs = None,
@@ -355,9 +389,14 @@ def integrators() -> None:
 
     rows = [("name", "order", "kind", "symplectic", "stepping", "description")]
     rows += [
-        (m.name, m.order_label, m.kind,
-         "--" if m.stepping == "exact" else ("yes" if m.symplectic else "no"), m.stepping,
-         m.description)
+        (
+            m.name,
+            m.order_label,
+            m.kind,
+            "--" if m.stepping == "exact" else ("yes" if m.symplectic else "no"),
+            m.stepping,
+            m.description,
+        )
         for m in INTEGRATORS.values()
     ]
     widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]) - 1)]

@@ -43,20 +43,29 @@ from .output.tables import csv_bytes, json_bytes
 from .runner import DEFAULT_OUT, scenario_header, simulation_inputs
 
 __all__ = [
-    "COMPARE_FOLDER", "TIMING", "compare_files", "compare_scenario", "comparison_csv",
-    "comparison_summary", "comparison_table", "run_compare",
+    "COMPARE_FOLDER",
+    "TIMING",
+    "compare_files",
+    "compare_scenario",
+    "comparison_csv",
+    "comparison_summary",
+    "comparison_table",
+    "run_compare",
 ]
 
 #: Sub-folder of ``OUT/<name>/`` that ``compare`` writes into.
 COMPARE_FOLDER = "compare"
 #: How wall times are measured, as ``summary.json`` and the table say it.
-TIMING = ("best of {repeats} runs (fewer once they took {budget:g} s) of the method alone "
-          "(fixed step: one-step map and propagation; adaptive: solve_ivp); the exact "
-          "reference is not timed")
+TIMING = (
+    "best of {repeats} runs (fewer once they took {budget:g} s) of the method alone "
+    "(fixed step: one-step map and propagation; adaptive: solve_ivp); the exact "
+    "reference is not timed"
+)
 
 
-def compare_scenario(scenario: Scenario, integrators=None, steps=None,
-                     repeats: int = 3) -> Comparison:
+def compare_scenario(
+    scenario: Scenario, integrators=None, steps=None, repeats: int = 3
+) -> Comparison:
     """:func:`~springmass.comparison.compare` on the scenario's system, states and settings.
 
     Raises
@@ -67,9 +76,19 @@ def compare_scenario(scenario: Scenario, integrators=None, steps=None,
     """
     system, force, x0, v0 = simulation_inputs(scenario)
     sim = scenario.simulation
-    return compare(system, force, x0, v0, sim.duration, sim.step,
-                   DEFAULT_INTEGRATORS if integrators is None else integrators, steps,
-                   repeats, rtol=sim.rtol, atol=sim.atol)
+    return compare(
+        system,
+        force,
+        x0,
+        v0,
+        sim.duration,
+        sim.step,
+        DEFAULT_INTEGRATORS if integrators is None else integrators,
+        steps,
+        repeats,
+        rtol=sim.rtol,
+        atol=sim.atol,
+    )
 
 
 def _rows(c: Comparison):
@@ -77,9 +96,14 @@ def _rows(c: Comparison):
         fixed = m.stepping == "fixed"
         for i, value in enumerate(m.settings):
             evaluations = int(m.evaluations[i])
-            yield (m.name, float(value) if fixed else np.nan, np.nan if fixed else float(value),
-                   float(m.errors[i]), float(m.times[i]),
-                   evaluations if evaluations >= 0 else np.nan)
+            yield (
+                m.name,
+                float(value) if fixed else np.nan,
+                np.nan if fixed else float(value),
+                float(m.errors[i]),
+                float(m.times[i]),
+                evaluations if evaluations >= 0 else np.nan,
+            )
 
 
 def comparison_csv(c: Comparison) -> bytes:
@@ -138,19 +162,37 @@ def comparison_summary(scenario: Scenario, c: Comparison) -> dict:
 
 def comparison_table(c: Comparison, name: str = "") -> str:
     """The terminal table: one line per method, at the scenario's step (or ``rtol``)."""
-    header = ("method", "stepping", "order", "fitted", "max error [m]", "energy err",
-              "time [ms]", "evaluations")
+    header = (
+        "method",
+        "stepping",
+        "order",
+        "fitted",
+        "max error [m]",
+        "energy err",
+        "time [ms]",
+        "evaluations",
+    )
     rows = []
     for m in c.methods:
         fitted = "--" if m.fitted_order is None else f"{m.fitted_order:.2f}"
-        rows.append((m.name, m.stepping, m.order_label, fitted, f"{m.run.max_error:.3e}",
-                     f"{_max_energy_error(m):.2e}", f"{1e3 * m.run_time:.3f}",
-                     str(m.run.evaluations)))
+        rows.append(
+            (
+                m.name,
+                m.stepping,
+                m.order_label,
+                fitted,
+                f"{m.run.max_error:.3e}",
+                f"{_max_energy_error(m):.2e}",
+                f"{1e3 * m.run_time:.3f}",
+                str(m.run.evaluations),
+            )
+        )
     widths = [max(len(r[j]) for r in (header, *rows)) for j in range(len(header))]
 
     def line(cells):
-        return "  ".join(c.ljust(w) if j < 2 else c.rjust(w)
-                         for j, (c, w) in enumerate(zip(cells, widths))).rstrip()
+        return "  ".join(
+            c.ljust(w) if j < 2 else c.rjust(w) for j, (c, w) in enumerate(zip(cells, widths))
+        ).rstrip()
 
     states = c.methods[0].run.n_initial
     energy = "(E - E0)/E0" if c.undamped_free else "(E - E_exact)/max E_exact"
@@ -167,15 +209,19 @@ def comparison_table(c: Comparison, name: str = "") -> str:
         "",
         f"max error: max |x - x_exact| at the scenario's step; energy err: max |{energy}|",
         "fitted: log-log slope of max error against step over the convergence steps",
-        *textwrap.wrap(f"time: {TIMING.format(repeats=c.repeats, budget=TIMING_BUDGET)}",
-                       width=100, subsequent_indent="      "),
+        *textwrap.wrap(
+            f"time: {TIMING.format(repeats=c.repeats, budget=TIMING_BUDGET)}",
+            width=100,
+            subsequent_indent="      ",
+        ),
         *(f"warning: {w}" for w in c.warnings),
     ]
     return "\n".join(lines) + "\n"
 
 
-def compare_files(scenario: Scenario, integrators=None, steps=None, repeats: int = 3,
-                  jobs: int = 1) -> tuple[dict[str, bytes], str]:
+def compare_files(
+    scenario: Scenario, integrators=None, steps=None, repeats: int = 3, jobs: int = 1
+) -> tuple[dict[str, bytes], str]:
     """Compare, and render every file in memory: ``({name: bytes}, table)``.
 
     Names are relative to ``OUT/<name>/compare/`` (:data:`COMPARE_FOLDER`); the figures are
@@ -197,8 +243,14 @@ def compare_files(scenario: Scenario, integrators=None, steps=None, repeats: int
     return render_files(files, jobs), comparison_table(c, scenario.name)
 
 
-def run_compare(scenario: Scenario, out: Path = DEFAULT_OUT, integrators=None, steps=None,
-                repeats: int = 3, jobs: int = 1) -> tuple[list[Path], str]:
+def run_compare(
+    scenario: Scenario,
+    out: Path = DEFAULT_OUT,
+    integrators=None,
+    steps=None,
+    repeats: int = 3,
+    jobs: int = 1,
+) -> tuple[list[Path], str]:
     """Compare and write the files into ``out / name / compare``: ``(paths, table)``.
 
     Everything is rendered before the first file is written; each file atomically.

@@ -50,9 +50,20 @@ from .simulation import (
 from .system import HarmonicForce, LinearSystem
 
 __all__ = [
-    "DEFAULT_INTEGRATORS", "DEFAULT_RTOLS", "DEFAULT_STEP_FACTORS", "ROUNDING_FLOOR",
-    "TIMING_BUDGET", "Comparison", "MethodResult", "OrderFit", "compare", "default_steps",
-    "error_history", "fit_order", "fitted_order", "relative_energy_error",
+    "DEFAULT_INTEGRATORS",
+    "DEFAULT_RTOLS",
+    "DEFAULT_STEP_FACTORS",
+    "ROUNDING_FLOOR",
+    "TIMING_BUDGET",
+    "Comparison",
+    "MethodResult",
+    "OrderFit",
+    "compare",
+    "default_steps",
+    "error_history",
+    "fit_order",
+    "fitted_order",
+    "relative_energy_error",
 ]
 
 #: Methods compared when none are named.
@@ -108,8 +119,9 @@ def fit_order(steps, errors, scale: float = 1.0, floor: float = ROUNDING_FLOOR) 
     h = np.asarray(steps, dtype=float)
     e = np.asarray(errors, dtype=float)
     if h.shape != e.shape or h.ndim != 1:
-        raise ValueError(f"`steps` and `errors` must be 1-D of one length; got {h.shape}, "
-                         f"{e.shape}")
+        raise ValueError(
+            f"`steps` and `errors` must be 1-D of one length; got {h.shape}, {e.shape}"
+        )
     with np.errstate(invalid="ignore"):
         used = np.isfinite(e) & (e >= floor * scale) & (e < scale) & (e > 0) & (h > 0)
     if np.unique(h[used]).size < 2:
@@ -253,9 +265,11 @@ def _check_integrators(integrators) -> tuple[str, ...]:
     for name in names:
         get_method(name)  # ValueError naming it and listing the known ones
         if name == "exact":
-            raise ValueError("`integrators`: 'exact' is the reference every method is compared "
-                             f"with; leave it out (choose from: "
-                             f"{', '.join(n for n in INTEGRATORS if n != 'exact')})")
+            raise ValueError(
+                "`integrators`: 'exact' is the reference every method is compared "
+                f"with; leave it out (choose from: "
+                f"{', '.join(n for n in INTEGRATORS if n != 'exact')})"
+            )
     return names
 
 
@@ -264,8 +278,9 @@ def _check_steps(steps, duration: float) -> np.ndarray:
     if h.size == 0 or not np.all(np.isfinite(h) & (h > 0)):
         raise ValueError(f"`steps` (--steps) must be finite numbers > 0; got {h.tolist()}")
     if np.any(h > duration * (1 + 1e-9)):
-        raise ValueError(f"`steps` (--steps) must not exceed the duration ({duration:g} s); "
-                         f"got {h.max():g} s")
+        raise ValueError(
+            f"`steps` (--steps) must not exceed the duration ({duration:g} s); got {h.max():g} s"
+        )
     finest = float(h.min())
     if np.floor(duration / finest + 1e-9) + 1 > MAX_POINTS:  # output times, as output_grid
         raise ValueError(
@@ -360,8 +375,7 @@ def compare(
 
     def measure(name, s, tol):
         ts = integrate(system, force, x0, v0, duration, s, name, rtol=tol, atol=atol)
-        seconds = _best_time(_engine(name, system, force, x0, v0, duration, s, tol, atol),
-                             repeats)
+        seconds = _best_time(_engine(name, system, force, x0, v0, duration, s, tol, atol), repeats)
         return ts, seconds
 
     def failed(ts) -> bool:  # an adaptive solver that gave up leaves nan states behind
@@ -383,8 +397,11 @@ def compare(
             what = f"{name} at step {value:g} s" if fixed else f"{name} at rtol {value:g}"
             same = (value == step) if fixed else (value == rtol)
             try:
-                ts, seconds = (run, run_time) if same else measure(
-                    name, value if fixed else step, rtol if fixed else value)
+                ts, seconds = (
+                    (run, run_time)
+                    if same
+                    else measure(name, value if fixed else step, rtol if fixed else value)
+                )
             except SimulationDiverged as exc:
                 ts, seconds = None, np.nan
                 warnings.append(f"{what}: {exc}")
@@ -393,18 +410,35 @@ def compare(
                     warnings += [f"{what}: {w}" for w in ts.warnings]
                 errors.append(np.inf), times.append(np.nan), evaluations.append(-1)
                 continue
-            errors.append(ts.max_error), times.append(seconds), evaluations.append(
-                ts.evaluations)
+            errors.append(ts.max_error), times.append(seconds), evaluations.append(ts.evaluations)
         errors = np.array(errors)
-        results.append(MethodResult(
-            name=name, stepping=method.stepping, expected_order=method.order,
-            order_label=method.order_label, steps=h if fixed else np.empty(0),
-            rtols=np.empty(0) if fixed else tolerances, errors=errors, times=np.array(times),
-            evaluations=np.array(evaluations, dtype=int),
-            fit=fit_order(h, errors, scale) if fixed else None, run=run, run_time=run_time,
-        ))
+        results.append(
+            MethodResult(
+                name=name,
+                stepping=method.stepping,
+                expected_order=method.order,
+                order_label=method.order_label,
+                steps=h if fixed else np.empty(0),
+                rtols=np.empty(0) if fixed else tolerances,
+                errors=errors,
+                times=np.array(times),
+                evaluations=np.array(evaluations, dtype=int),
+                fit=fit_order(h, errors, scale) if fixed else None,
+                run=run,
+                run_time=run_time,
+            )
+        )
     return Comparison(
-        system=system, force=force, duration=float(duration), step=float(step),
-        rtol=float(rtol), atol=float(atol), steps=h, rtols=tolerances, repeats=repeats,
-        scale=scale, methods=tuple(results), warnings=tuple(dict.fromkeys(warnings)),
+        system=system,
+        force=force,
+        duration=float(duration),
+        step=float(step),
+        rtol=float(rtol),
+        atol=float(atol),
+        steps=h,
+        rtols=tolerances,
+        repeats=repeats,
+        scale=scale,
+        methods=tuple(results),
+        warnings=tuple(dict.fromkeys(warnings)),
     )

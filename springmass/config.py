@@ -73,13 +73,15 @@ def _number(value: Any) -> float:
             "number", "must be a number, not {got}{hint}", {"got": _describe(value), "hint": hint}
         )
     if isinstance(value, float) and not math.isfinite(value):
-        raise PydanticCustomError("finite", "must be a finite number, not {got}",
-                                  {"got": repr(value)})
+        raise PydanticCustomError(
+            "finite", "must be a finite number, not {got}", {"got": repr(value)}
+        )
     if value != 0 and not 1 / MAX_MAGNITUDE <= abs(value) <= MAX_MAGNITUDE:
         shown = f"{float(value):.3g}" if abs(value) < 1e308 else "a number beyond 1e308"
         raise PydanticCustomError(
-            "magnitude", "must be 0 or of magnitude between 1e-100 and 1e100 (got {got}); "
-            "rescale the units", {"got": shown},
+            "magnitude",
+            "must be 0 or of magnitude between 1e-100 and 1e100 (got {got}); rescale the units",
+            {"got": shown},
         )
     return float(value)
 
@@ -109,7 +111,8 @@ def _element(value: Any, what: str) -> float:
         return _number(value)
     except PydanticCustomError:
         raise PydanticCustomError(
-            "vector", "must be a number or {what}; found {got} in it",
+            "vector",
+            "must be a number or {what}; found {got} in it",
             {"what": what, "got": _describe(value)},
         ) from None
 
@@ -151,8 +154,9 @@ def _tagged(kind, error: str, message: str, **members):
     union = typing.Union[  # noqa: UP007 - built from a runtime list of members
         tuple(Annotated[t, Tag(tag.replace("_", "-"))] for tag, t in members.items())
     ]
-    return Annotated[union, Discriminator(kind, custom_error_type=error,
-                                          custom_error_message=message)]
+    return Annotated[
+        union, Discriminator(kind, custom_error_type=error, custom_error_message=message)
+    ]
 
 
 class Model(BaseModel):
@@ -248,9 +252,12 @@ def _damping_kind(value: Any) -> str | None:
 
 
 DampingSpec = _tagged(
-    _damping_kind, "damping_form",
+    _damping_kind,
+    "damping_form",
     "must be a matrix, {rayleigh: {alpha: .., beta: ..}} or {modal: ratio or [ratios]}",
-    damping_matrix=Matrix, damping_rayleigh=RayleighDamping, damping_modal=ModalDamping,
+    damping_matrix=Matrix,
+    damping_rayleigh=RayleighDamping,
+    damping_modal=ModalDamping,
 )
 
 
@@ -278,8 +285,12 @@ class MatrixSystem(Model):
         given = np.array(damping) if isinstance(damping, list) else np.zeros_like(M)
         errors = _matrix_errors(M, given, K, _MATRIX_FIELDS)
         if isinstance(damping, ModalDamping) and len(damping.modal) not in (1, n):
-            errors.append((("damping", "modal"), f"must be one ratio or {n} (one per mode); "
-                                                  f"got {len(damping.modal)}"))
+            errors.append(
+                (
+                    ("damping", "modal"),
+                    f"must be one ratio or {n} (one per mode); got {len(damping.modal)}",
+                )
+            )
         if errors:
             raise _FieldError(items=errors)
         if isinstance(damping, RayleighDamping):
@@ -292,8 +303,11 @@ class MatrixSystem(Model):
 
 
 _MATRIX_FIELDS = {"`M`": "mass", "`C`": "damping", "`K`": "stiffness"}
-_CHAIN_FIELDS = {"`M`": ("chain", "masses"), "`C`": ("chain", "dampers"),
-                 "`K`": ("chain", "springs")}
+_CHAIN_FIELDS = {
+    "`M`": ("chain", "masses"),
+    "`C`": ("chain", "dampers"),
+    "`K`": ("chain", "springs"),
+}
 
 
 class ChainSpec(Model):
@@ -314,30 +328,45 @@ class ChainSystem(Model):
         """The system; a :class:`_FieldError` with every problem of the chain at once."""
         c = self.chain
         errors = []
-        for name, values in (("masses", c.masses), ("springs", c.springs),
-                             ("dampers", c.dampers or [])):
+        for name, values in (
+            ("masses", c.masses),
+            ("springs", c.springs),
+            ("dampers", c.dampers or []),
+        ):
             if any(v < 0 for v in values):
                 errors.append((("chain", name), "must all be >= 0"))
         if any(v == 0 for v in c.masses):
             errors.append((("chain", "masses"), "must all be > 0"))
         n = len(c.masses)
         if len(c.springs) not in (n, n + 1):
-            errors.append((("chain", "springs"),
-                           f"needs {n} entries (left wall only) or {n + 1} (walls at both "
-                           f"ends) for {n} masses; got {len(c.springs)}"))
+            errors.append(
+                (
+                    ("chain", "springs"),
+                    f"needs {n} entries (left wall only) or {n + 1} (walls at both "
+                    f"ends) for {n} masses; got {len(c.springs)}",
+                )
+            )
         if c.dampers is not None and len(c.dampers) != len(c.springs):
-            errors.append((("chain", "dampers"), f"needs as many entries as springs "
-                                                  f"({len(c.springs)}); got {len(c.dampers)}"))
+            errors.append(
+                (
+                    ("chain", "dampers"),
+                    f"needs as many entries as springs ({len(c.springs)}); got {len(c.dampers)}",
+                )
+            )
         if errors:
             raise _FieldError(items=errors)
-        return _core((), lambda: LinearSystem.chain(c.masses, c.springs, c.dampers),
-                     names=_CHAIN_FIELDS)
+        return _core(
+            (), lambda: LinearSystem.chain(c.masses, c.springs, c.dampers), names=_CHAIN_FIELDS
+        )
 
 
 def _system_kind(value: Any) -> str | None:
     if isinstance(value, BaseModel):
-        return {OneDofSystem: "system-one-dof", MatrixSystem: "system-matrices",
-                ChainSystem: "system-chain"}.get(type(value))
+        return {
+            OneDofSystem: "system-one-dof",
+            MatrixSystem: "system-matrices",
+            ChainSystem: "system-chain",
+        }.get(type(value))
     if not isinstance(value, dict):
         return None
     if "chain" in value:
@@ -348,18 +377,26 @@ def _system_kind(value: Any) -> str | None:
 
 
 SystemSpec = _tagged(
-    _system_kind, "system_form",
+    _system_kind,
+    "system_form",
     "must be a mapping: mass/damping/stiffness, natural_frequency/damping_ratio, matrices, "
     "or chain",
-    system_one_dof=OneDofSystem, system_matrices=MatrixSystem, system_chain=ChainSystem,
+    system_one_dof=OneDofSystem,
+    system_matrices=MatrixSystem,
+    system_chain=ChainSystem,
 )
 #: Union members by the tag pydantic puts in an error's location.
 _TAGGED = {
-    "system-one-dof": "OneDofSystem", "system-matrices": "MatrixSystem",
-    "system-chain": "ChainSystem", "damping-matrix": None,
-    "damping-rayleigh": "RayleighDamping", "damping-modal": "ModalDamping",
-    "initial-one": "InitialState", "initial-list": "InitialState",
-    "values-list": None, "values-range": "Range",
+    "system-one-dof": "OneDofSystem",
+    "system-matrices": "MatrixSystem",
+    "system-chain": "ChainSystem",
+    "damping-matrix": None,
+    "damping-rayleigh": "RayleighDamping",
+    "damping-modal": "ModalDamping",
+    "initial-one": "InitialState",
+    "initial-list": "InitialState",
+    "values-list": None,
+    "values-range": "Range",
 }
 
 
@@ -411,21 +448,25 @@ def _initial_kind(value: Any) -> str | None:
 
 
 InitialSpec = _tagged(
-    _initial_kind, "initial_form",
+    _initial_kind,
+    "initial_form",
     "must be one state {displacement: .., velocity: ..} or a list of such states",
-    initial_one=InitialState, initial_list=list[InitialState],
+    initial_one=InitialState,
+    initial_list=list[InitialState],
 )
 
 
 def _integrator(value: Any) -> str:
     if not isinstance(value, str):
-        raise PydanticCustomError("integrator", "must be an integrator name, not {got}",
-                                  {"got": _describe(value)})
+        raise PydanticCustomError(
+            "integrator", "must be an integrator name, not {got}", {"got": _describe(value)}
+        )
     if value not in INTEGRATORS:
         close = difflib.get_close_matches(value, INTEGRATORS, n=1)
         hint = f"did you mean {close[0]!r}? " if close else ""
         raise PydanticCustomError(
-            "integrator", "unknown integrator {got}; {hint}choose one of: {known}",
+            "integrator",
+            "unknown integrator {got}; {hint}choose one of: {known}",
             {"got": repr(value), "hint": hint, "known": ", ".join(INTEGRATORS)},
         )
     return value
@@ -445,8 +486,9 @@ class Simulation(Model):
     @model_validator(mode="after")
     def _grid(self):
         if self.step > self.duration * (1 + 1e-9):
-            raise _field_error("step", f"({self.step:g} s) must not exceed duration "
-                                       f"({self.duration:g} s)")
+            raise _field_error(
+                "step", f"({self.step:g} s) must not exceed duration ({self.duration:g} s)"
+            )
         points = math.floor(self.duration / self.step + 1e-9) + 1  # as output_grid counts
         if points > MAX_POINTS:
             raise _field_error(
@@ -473,25 +515,28 @@ class Range(Model):
     @classmethod
     def _points(cls, value):
         if isinstance(value, bool) or not isinstance(value, int):
-            raise PydanticCustomError("points", "must be a whole number, not {got}",
-                                      {"got": _describe(value)})
+            raise PydanticCustomError(
+                "points", "must be a whole number, not {got}", {"got": _describe(value)}
+            )
         if value < 3:
             raise PydanticCustomError(
                 "points", "must be >= 3 so that peaks can be found (got {got})", {"got": value}
             )
         if value > MAX_SWEEP_POINTS:
             raise PydanticCustomError(
-                "points", "must be at most {limit} (got {got}); peaks are refined on the exact "
-                "response, so a coarse grid loses none", {"limit": f"{MAX_SWEEP_POINTS:,}",
-                                                          "got": f"{value:.3g}"},
+                "points",
+                "must be at most {limit} (got {got}); peaks are refined on the exact "
+                "response, so a coarse grid loses none",
+                {"limit": f"{MAX_SWEEP_POINTS:,}", "got": f"{value:.3g}"},
             )
         return value
 
     @model_validator(mode="after")
     def _ordered(self):
         if self.start >= self.stop:
-            raise _field_error("stop", f"({self.stop:g}) must be greater than start "
-                                       f"({self.start:g})")
+            raise _field_error(
+                "stop", f"({self.stop:g}) must be greater than start ({self.start:g})"
+            )
         if self.spacing == "log" and self.start <= 0:
             raise _field_error("start", "must be > 0 for log spacing")
         return self
@@ -527,10 +572,11 @@ def _values_kind(value: Any) -> str | None:
 
 
 StudyValues = _tagged(
-    _values_kind, "study_values",
-    "must be a list of numbers or a range {start: .., stop: .., points: .., spacing: "
-    "linear|log}",
-    values_list=list[Number], values_range=Range,
+    _values_kind,
+    "study_values",
+    "must be a list of numbers or a range {start: .., stop: .., points: .., spacing: linear|log}",
+    values_list=list[Number],
+    values_range=Range,
 )
 
 #: Most members a study may have (the product of the lengths of its value lists).
@@ -550,22 +596,24 @@ class Study(Model):
 
         if not 1 <= len(value) <= 2:
             raise PydanticCustomError(
-                "study_fields", "must name one or two fields to vary; got {count}",
+                "study_fields",
+                "must name one or two fields to vary; got {count}",
                 {"count": len(value)},
             )
         for path, values in value.items():
             if not re.fullmatch(_FIELD_PATH, path) or path.split(".")[0] in ("study", "name"):
                 raise PydanticCustomError(
                     "study_fields",
-                    "{path} is not a field path like system.damping_ratio or "
-                    "forcing.amplitude.0", {"path": repr(path)},
+                    "{path} is not a field path like system.damping_ratio or forcing.amplitude.0",
+                    {"path": repr(path)},
                 )
             if isinstance(values, list) and not values:
                 raise _field_error(path, "must hold at least one value")
         count = math.prod(len(v) if isinstance(v, list) else v.points for v in value.values())
         if count > MAX_STUDY_MEMBERS:
             raise PydanticCustomError(
-                "study_fields", "would have {count} members, more than {limit}; vary fewer values",
+                "study_fields",
+                "would have {count} members, more than {limit}; vary fewer values",
                 {"count": count, "limit": MAX_STUDY_MEMBERS},
             )
         return value
@@ -574,12 +622,14 @@ class Study(Model):
         """Every member's values, the last field varying fastest."""
         import itertools
 
-        axes = [(path, list(v) if isinstance(v, list) else v.grid().tolist())
-                for path, v in self.vary.items()]
-        return [dict(zip([p for p, _ in axes], combo))
-                for combo in itertools.product(*(values for _, values in axes))]
-
-
+        axes = [
+            (path, list(v) if isinstance(v, list) else v.grid().tolist())
+            for path, v in self.vary.items()
+        ]
+        return [
+            dict(zip([p for p, _ in axes], combo))
+            for combo in itertools.product(*(values for _, values in axes))
+        ]
 
 
 class Scenario(Model):
@@ -616,8 +666,11 @@ class Scenario(Model):
 
         if value in RESERVED_NAMES:
             raise PydanticCustomError(
-                "name", "{got} is a file springmass writes at the top of the output folder; "
-                "choose another name", {"got": repr(value)})
+                "name",
+                "{got} is a file springmass writes at the top of the output folder; "
+                "choose another name",
+                {"got": repr(value)},
+            )
         if not re.fullmatch(NAME_PATTERN, value or ""):
             raise PydanticCustomError(
                 "name",
@@ -674,9 +727,11 @@ class Scenario(Model):
         omega = f.frequency
         if omega is None:
             omega = f.frequency_ratio * self._lowest_frequency(
-                system, ("forcing", "frequency_ratio"),
+                system,
+                ("forcing", "frequency_ratio"),
                 "needs a natural frequency, but this system has none (zero stiffness: a free "
-                "mass); give frequency in rad/s instead")
+                "mass); give frequency in rad/s instead",
+            )
         return HarmonicForce(self.force_amplitude(system), omega, math.radians(f.phase))
 
     def _lowest_frequency(self, system: LinearSystem, path: tuple, message: str) -> float:
@@ -692,8 +747,9 @@ class Scenario(Model):
         """The force vector [N], shape (n,), that a sweep applies at every frequency."""
         if self.forcing is None:
             raise ConfigError(self.source, [Problem(("forcing",), "is required by `sweep:`")])
-        return _broadcast(self.forcing.amplitude, system.n_dof, ("forcing", "amplitude"),
-                          self.source)
+        return _broadcast(
+            self.forcing.amplitude, system.n_dof, ("forcing", "amplitude"), self.source
+        )
 
     def sweep_grid(self, system: LinearSystem, points: int | None = None):
         """``(omega, reference)``: the sweep's angular frequencies [rad/s] and reference.
@@ -706,9 +762,11 @@ class Scenario(Model):
         reference = sweep.reference
         if reference is None:
             reference = self._lowest_frequency(
-                system, ("sweep", "reference"),
+                system,
+                ("sweep", "reference"),
                 "is required: the system has no natural frequency (a free mass) to take "
-                "frequency ratios against; give reference in rad/s")
+                "frequency ratios against; give reference in rad/s",
+            )
         grid = sweep.ratio or sweep.frequency
         if points is not None:
             grid = grid.model_copy(update={"points": points})
@@ -724,8 +782,10 @@ class Scenario(Model):
         x0, v0, problems = [], [], []
         for i, s in enumerate(self.initial_states):
             base = ("initial", i) if isinstance(self.initial, list) else ("initial",)
-            for values, key, into in ((s.displacement, "displacement", x0),
-                                      (s.velocity, "velocity", v0)):
+            for values, key, into in (
+                (s.displacement, "displacement", x0),
+                (s.velocity, "velocity", v0),
+            ):
                 try:
                     into.append(_broadcast(values, n, base + (key,), self.source))
                 except ConfigError as exc:
@@ -765,11 +825,14 @@ class Scenario(Model):
                 setting = ", ".join(f"{p} = {v:g}" for p, v in values.items())
                 for p in exc.problems:
                     field = " -> ".join(str(x) for x in p.path)
-                    problems.append(Problem(
-                        ("study", "vary", _varied_field(values, p.path)),
-                        f"with {setting}: [{field}] {p.message}" if field
-                        else f"with {setting}: {p.message}",
-                    ))
+                    problems.append(
+                        Problem(
+                            ("study", "vary", _varied_field(values, p.path)),
+                            f"with {setting}: [{field}] {p.message}"
+                            if field
+                            else f"with {setting}: {p.message}",
+                        )
+                    )
                 break
             members.append((values, member))
         if problems:
@@ -784,12 +847,17 @@ class Scenario(Model):
         rate = fastest_rate(system)
         phase = rate * self.simulation.duration
         if phase > MAX_PHASE:
-            raise ConfigError(self.source, [Problem(
-                ("simulation", "duration"),
-                f"covers {phase:.3g} rad of the system's fastest motion ({rate:.3g} rad/s), "
-                f"more than {MAX_PHASE:.0e}: no solution, exact or not, keeps any digit over "
-                "that; shorten the duration or check the units",
-            )])
+            raise ConfigError(
+                self.source,
+                [
+                    Problem(
+                        ("simulation", "duration"),
+                        f"covers {phase:.3g} rad of the system's fastest motion "
+                        f"({rate:.3g} rad/s), more than {MAX_PHASE:.0e}: no solution, exact or "
+                        "not, keeps any digit over that; shorten the duration or check the units",
+                    )
+                ],
+            )
 
     def check(self) -> None:
         """Run every cross-field check (sizes, physics) now; raise one ConfigError for all.
@@ -804,15 +872,17 @@ class Scenario(Model):
             problems, n = list(exc.problems), self.system.dof_count()
             checks = [lambda: self._initial_arrays(n)]
             if self.forcing is not None:
-                checks.append(lambda: _broadcast(self.forcing.amplitude, n,
-                                                 ("forcing", "amplitude"), self.source))
+                checks.append(
+                    lambda: _broadcast(
+                        self.forcing.amplitude, n, ("forcing", "amplitude"), self.source
+                    )
+                )
         else:
             checks = [lambda: self.initial_arrays(system)]
             if self.simulation is not None:
                 checks += [lambda: self.force_model(system), lambda: self._time_scales(system)]
             if self.sweep is not None:
-                checks += [lambda: self.force_amplitude(system),
-                           lambda: self.sweep_grid(system)]
+                checks += [lambda: self.force_amplitude(system), lambda: self.sweep_grid(system)]
             if self.study is not None:
                 checks.append(self.study_members)
         for build in checks:
@@ -839,7 +909,7 @@ def _located(path: tuple, message: str, names: dict | None) -> tuple[tuple, str]
     for core_name, field in (names or {}).items():
         if message.startswith(core_name):
             field = field if isinstance(field, tuple) else (field,)
-            return path + field, message[len(core_name):].strip()
+            return path + field, message[len(core_name) :].strip()
     return path, message
 
 
@@ -896,12 +966,14 @@ def _broadcast(values: list[float], n: int, path: tuple, source: str) -> np.ndar
         return np.array(values)
     if len(values) == 1 and n > 1 and values[0] == 0:
         return np.zeros(n)
-    raise ConfigError(source, [Problem(
-        path, f"must have {n} entries, one per degree of freedom; got {len(values)}"
-    )])
+    raise ConfigError(
+        source,
+        [Problem(path, f"must have {n} entries, one per degree of freedom; got {len(values)}")],
+    )
 
 
 # --------------------------------------------------------------------------- loading
+
 
 def _models_in(annotation) -> list[type[BaseModel]]:
     """Every model class an annotation can hold (through Optional, unions, lists)."""
@@ -919,14 +991,22 @@ def _keys_at(loc: tuple) -> list[str]:
         if part in _TAGGED:
             models = [m for m in models if m.__name__ == _TAGGED[part]]
             continue
-        models = [m for model in models if part in model.model_fields
-                  for m in _models_in(model.model_fields[part].annotation)]
+        models = [
+            m
+            for model in models
+            if part in model.model_fields
+            for m in _models_in(model.model_fields[part].annotation)
+        ]
     return sorted({name for model in models for name in model.model_fields})
 
 
 #: pydantic's bound errors: the comparison they failed and the ``ctx`` key of the bound.
-_BOUNDS = {"greater_than": (">", "gt"), "greater_than_equal": (">=", "ge"),
-           "less_than": ("<", "lt"), "less_than_equal": ("<=", "le")}
+_BOUNDS = {
+    "greater_than": (">", "gt"),
+    "greater_than_equal": (">=", "ge"),
+    "less_than": ("<", "lt"),
+    "less_than_equal": ("<=", "le"),
+}
 
 
 def _problem(error: dict, lines: dict[tuple, int]) -> Problem:
@@ -939,8 +1019,11 @@ def _problem(error: dict, lines: dict[tuple, int]) -> Problem:
         key = str(path[-1]) if path else ""
         allowed = _keys_at(tuple(error["loc"][:-1]))
         close = difflib.get_close_matches(key, allowed, n=1)
-        hint = (f"; did you mean {close[0]!r}?" if close
-                else f"; remove it (allowed here: {', '.join(allowed)})")
+        hint = (
+            f"; did you mean {close[0]!r}?"
+            if close
+            else f"; remove it (allowed here: {', '.join(allowed)})"
+        )
         message = f"unknown key {key!r}{hint}"
     elif kind == "missing":
         message = "is required"
@@ -952,8 +1035,7 @@ def _problem(error: dict, lines: dict[tuple, int]) -> Problem:
         message = f"must be text, not {_describe(error.get('input'))}"
     elif kind in ("int_type", "int_from_float", "int_parsing"):
         value = error.get("input")
-        hint = (f" (write {int(value)})" if isinstance(value, float) and value.is_integer()
-                else "")
+        hint = f" (write {int(value)})" if isinstance(value, float) and value.is_integer() else ""
         message = f"must be a whole number, not {_describe(value)}{hint}"
     elif kind in _BOUNDS:
         symbol, key = _BOUNDS[kind]
@@ -965,7 +1047,7 @@ def _problem(error: dict, lines: dict[tuple, int]) -> Problem:
     else:
         message = error["msg"]
         if message.startswith("Value error, "):
-            message = message[len("Value error, "):]
+            message = message[len("Value error, ") :]
     line = None
     for cut in range(len(path), -1, -1):
         if path[:cut] in lines:
@@ -974,14 +1056,23 @@ def _problem(error: dict, lines: dict[tuple, int]) -> Problem:
     return Problem(path, message, line)
 
 
-def scenario_from_data(data: Any, source: str = "<memory>", lines=None,
-                       default_name: str = "scenario") -> Scenario:
+def scenario_from_data(
+    data: Any, source: str = "<memory>", lines=None, default_name: str = "scenario"
+) -> Scenario:
     """Validate already-parsed data (a dict) into a checked :class:`Scenario`."""
     lines = lines or {}
     if not isinstance(data, dict):
-        raise ConfigError(source, [Problem(
-            (), f"must be a mapping of sections (system:, simulation:, ...), not "
-                f"{_describe(data)}", 1)])
+        raise ConfigError(
+            source,
+            [
+                Problem(
+                    (),
+                    f"must be a mapping of sections (system:, simulation:, ...), not "
+                    f"{_describe(data)}",
+                    1,
+                )
+            ],
+        )
     try:
         scenario = Scenario.model_validate({"name": default_name, **data})
     except ValidationError as exc:
@@ -992,8 +1083,9 @@ def scenario_from_data(data: Any, source: str = "<memory>", lines=None,
     try:
         scenario.check()
     except ConfigError as exc:
-        problems = [Problem(p.path, p.message, p.line or _line_of(p.path, lines))
-                    for p in exc.problems]
+        problems = [
+            Problem(p.path, p.message, p.line or _line_of(p.path, lines)) for p in exc.problems
+        ]
         raise ConfigError(source, problems) from None
     return scenario
 
@@ -1021,10 +1113,19 @@ def load_scenario(path: str | Path) -> Scenario:
     data, lines = parse(read_text(path), source)
     stem = _stem_name(path)
     if isinstance(data, dict) and "name" not in data and not re.fullmatch(NAME_PATTERN, stem):
-        raise ConfigError(source, [Problem((), (
-            f"the file name {stem!r} cannot be the scenario's name, which names its output "
-            "folder (letters, digits, '-', '_' and single inner dots only); add a `name:` "
-            "or rename the file"))])
+        raise ConfigError(
+            source,
+            [
+                Problem(
+                    (),
+                    (
+                        f"the file name {stem!r} cannot be the scenario's name, which names its "
+                        "output folder (letters, digits, '-', '_' and single inner dots only); "
+                        "add a `name:` or rename the file"
+                    ),
+                )
+            ],
+        )
     return scenario_from_data(data, source, lines, default_name=stem)
 
 
@@ -1038,8 +1139,10 @@ def name_clash(scenario: Scenario, earlier) -> str | None:
     clash = next((s for s in earlier if s.name == scenario.name), None)
     if clash is None:
         return None
-    return (f"{scenario.source}: [name] {scenario.name!r} is already the name of "
-            f"{clash.source}; give one of them another `name:`")
+    return (
+        f"{scenario.source}: [name] {scenario.name!r} is already the name of "
+        f"{clash.source}; give one of them another `name:`"
+    )
 
 
 def unique_paths(paths) -> list[Path]:

@@ -638,7 +638,8 @@ def _modes(system: LinearSystem, force: np.ndarray) -> _Modes:
         zeta_g = float(np.max(modal_c[idx])) / (2.0 * w_g)
         omega.append(w_g)
         undamped.append(  # a peak no double resolves is a pole too
-            damping_free(system.C, shapes) or zeta_g < UNRESOLVED_ZETA)
+            damping_free(system.C, shapes) or zeta_g < UNRESOLVED_ZETA
+        )
         zeta.append(zeta_g)
         participates.append(np.abs(residue) > PARTICIPATION_RTOL * scale)
     return _Modes(
@@ -887,8 +888,14 @@ def _scaled(response: np.ndarray, gain: float) -> np.ndarray:
     return out
 
 
-def _dimensionless_sweep(system: LinearSystem, F: np.ndarray, w: np.ndarray, ref: float,
-                         modes: _Modes, response: np.ndarray | None = None):
+def _dimensionless_sweep(
+    system: LinearSystem,
+    F: np.ndarray,
+    w: np.ndarray,
+    ref: float,
+    modes: _Modes,
+    response: np.ndarray | None = None,
+):
     """``(response, resonances, antiresonances)``, computed on the dimensionless system.
 
     ``K/k0``, ``M/m0`` and ``C/sqrt(k0 m0)`` at ``omega/omega0`` under ``F/f0`` (``k0``,
@@ -905,25 +912,31 @@ def _dimensionless_sweep(system: LinearSystem, F: np.ndarray, w: np.ndarray, ref
     w0, gain = math.sqrt(k0 / m0), f0 / k0
     unit = LinearSystem(system.M / m0, system.C / math.sqrt(k0 * m0), system.K / k0)
     Fu = F / f0
-    unit_modes = dataclasses.replace(modes, omega=modes.omega / w0, lowest=modes.lowest / w0,
-                                     highest=modes.highest / w0)
+    unit_modes = dataclasses.replace(
+        modes, omega=modes.omega / w0, lowest=modes.lowest / w0, highest=modes.highest / w0
+    )
     engine = _DynamicStiffness(unit, Fu, unit_modes)
     unit_response = engine.solve(w / w0) if response is None else _scaled(response, 1 / gain)
-    resonances, antiresonances = _find_extrema(engine, w / w0, unit_response, unit_modes,
-                                               ref / w0)
+    resonances, antiresonances = _find_extrema(engine, w / w0, unit_response, unit_modes, ref / w0)
 
     def in_si(r: Resonance) -> Resonance:
         omega = r.omega * w0
         if math.isinf(r.amplitude):  # a pole: exactly the system's natural frequency
             omega = float(modes.omega[np.argmin(np.abs(modes.omega - omega))])
         bandwidth = None if r.bandwidth is None else r.bandwidth * w0
-        return dataclasses.replace(r, omega=omega, amplitude=r.amplitude * gain,
-                                   bandwidth=bandwidth,
-                                   q=None if bandwidth is None else omega / bandwidth)
+        return dataclasses.replace(
+            r,
+            omega=omega,
+            amplitude=r.amplitude * gain,
+            bandwidth=bandwidth,
+            q=None if bandwidth is None else omega / bandwidth,
+        )
 
     resonances = tuple(in_si(r) for r in resonances)
-    antiresonances = tuple(dataclasses.replace(a, omega=a.omega * w0, amplitude=a.amplitude * gain)
-                           for a in antiresonances)
+    antiresonances = tuple(
+        dataclasses.replace(a, omega=a.omega * w0, amplitude=a.amplitude * gain)
+        for a in antiresonances
+    )
     if response is None:
         response = _scaled(unit_response, gain)
     return response, resonances, antiresonances

@@ -19,8 +19,15 @@ from .output.paths import result_folder
 from .output.render import Deferred, png, render_files
 
 __all__ = [
-    "modal_analysis", "run", "run_sweep", "simulate", "simulation_files", "sweep",
-    "sweep_files", "write_files", "write_results",
+    "modal_analysis",
+    "run",
+    "run_sweep",
+    "simulate",
+    "simulation_files",
+    "sweep",
+    "sweep_files",
+    "write_files",
+    "write_results",
 ]
 from .output.tables import csv_bytes, json_bytes, timeseries_csv
 from .results import TimeSeries
@@ -42,8 +49,16 @@ def simulate(scenario: Scenario, integrator: str | None = None) -> TimeSeries:
     system, force, x0, v0 = simulation_inputs(scenario)
     sim = scenario.simulation
     return integrate(
-        system, force, x0, v0, sim.duration, sim.step, integrator or sim.integrator,
-        rtol=sim.rtol, atol=sim.atol, max_evaluations=sim.max_evaluations,
+        system,
+        force,
+        x0,
+        v0,
+        sim.duration,
+        sim.step,
+        integrator or sim.integrator,
+        rtol=sim.rtol,
+        atol=sim.atol,
+        max_evaluations=sim.max_evaluations,
     )
 
 
@@ -117,8 +132,12 @@ def simulation_summary(scenario: Scenario, ts: TimeSeries) -> dict:
     sim = scenario.simulation
     force = ts.force
     return {
-        "forcing": None if force is None else {
-            "amplitude": force.amplitude, "omega": force.omega, "phase_rad": force.phase,
+        "forcing": None
+        if force is None
+        else {
+            "amplitude": force.amplitude,
+            "omega": force.omega,
+            "phase_rad": force.phase,
         },
         "integrator": ts.integrator,
         "step": ts.step,
@@ -127,9 +146,12 @@ def simulation_summary(scenario: Scenario, ts: TimeSeries) -> dict:
         "end_time": float(ts.t[-1]),
         "initial_states": ts.n_initial,
         "max_error": ts.max_error,
-        "max_error_per_initial_state": [0.0] * ts.n_initial if ts.integrator == "exact"
-        else [float(np.nanmax(e)) if np.any(np.isfinite(e)) else float("nan")
-              for e in np.abs(ts.error)],
+        "max_error_per_initial_state": [0.0] * ts.n_initial
+        if ts.integrator == "exact"
+        else [
+            float(np.nanmax(e)) if np.any(np.isfinite(e)) else float("nan")
+            for e in np.abs(ts.error)
+        ],
         "evaluations": ts.evaluations,
         "warnings": list(ts.warnings),
     }
@@ -145,8 +167,14 @@ def sweep_summary(sw) -> dict:
             "reference": sw.reference,
         },
         "resonances": [
-            {"dof": r.dof, "omega": r.omega, "ratio": r.ratio, "amplitude": r.amplitude,
-             "bandwidth": r.bandwidth, "q": r.q}
+            {
+                "dof": r.dof,
+                "omega": r.omega,
+                "ratio": r.ratio,
+                "amplitude": r.amplitude,
+                "bandwidth": r.bandwidth,
+                "q": r.q,
+            }
             for r in sw.resonances
         ],
         "antiresonances": [
@@ -158,19 +186,31 @@ def sweep_summary(sw) -> dict:
 
 #: The ``summary.json`` keys each analysis owns; the rest (header, modes) are shared.
 OWNED_KEYS = {
-    "simulation": ("forcing", "integrator", "step", "steps", "duration", "end_time",
-                   "initial_states", "max_error", "max_error_per_initial_state",
-                   "evaluations", "warnings"),
+    "simulation": (
+        "forcing",
+        "integrator",
+        "step",
+        "steps",
+        "duration",
+        "end_time",
+        "initial_states",
+        "max_error",
+        "max_error_per_initial_state",
+        "evaluations",
+        "warnings",
+    ),
     "sweep": ("sweep", "resonances", "antiresonances"),
     "study": ("study",),
 }
 
 
-def summary(scenario: Scenario, modes, ts: TimeSeries | None = None, sw=None,
-            study=None) -> dict:
+def summary(scenario: Scenario, modes, ts: TimeSeries | None = None, sw=None, study=None) -> dict:
     """``summary.json``: header, modal results, then what each analysis given produced."""
-    document = {**scenario_header(scenario), "n_dof": int(modes.natural_frequencies.size),
-                **modal_summary(modes)}
+    document = {
+        **scenario_header(scenario),
+        "n_dof": int(modes.natural_frequencies.size),
+        **modal_summary(modes),
+    }
     if ts is not None:
         document.update(simulation_summary(scenario, ts))
     if sw is not None:
@@ -230,10 +270,17 @@ def study_files(scenario: Scenario, members) -> dict[str, bytes | Deferred]:
     if sweeps:
         n = sweeps[0][1].n_dof
         dofs = range(1, n + 1)
-        header = [*fields, "omega", "ratio", *(f"amplitude_{j}" for j in dofs),
-                  *(f"phase_{j}" for j in dofs)]
-        columns = [np.concatenate([np.full(sw.omega.size, values[f]) for values, sw in sweeps])
-                   for f in fields]
+        header = [
+            *fields,
+            "omega",
+            "ratio",
+            *(f"amplitude_{j}" for j in dofs),
+            *(f"phase_{j}" for j in dofs),
+        ]
+        columns = [
+            np.concatenate([np.full(sw.omega.size, values[f]) for values, sw in sweeps])
+            for f in fields
+        ]
         for part in ("omega", "ratio"):
             columns.append(np.concatenate([getattr(sw, part) for _, sw in sweeps]))
         for part in ("amplitude", "phase"):
@@ -246,8 +293,13 @@ def study_files(scenario: Scenario, members) -> dict[str, bytes | Deferred]:
     series = [(values, ts) for values, ts, _ in members if ts is not None]
     if series:
         n = series[0][1].n_dof
-        header = [*fields, "t", *(f"x{j}" for j in range(1, n + 1)),
-                  *(f"v{j}" for j in range(1, n + 1)), "initial"]
+        header = [
+            *fields,
+            "t",
+            *(f"x{j}" for j in range(1, n + 1)),
+            *(f"v{j}" for j in range(1, n + 1)),
+            "initial",
+        ]
         columns: list = [[] for _ in header]
         for values, ts in series:
             m, k, _ = ts.x.shape
@@ -260,18 +312,29 @@ def study_files(scenario: Scenario, members) -> dict[str, bytes | Deferred]:
                 column.append(part)
         files["study_timeseries.csv"] = csv_bytes(header, [np.concatenate(c) for c in columns])
         labelled = [(_member_label(values), ts) for values, ts in series]
-        files["study_displacement.png"] = png(plots.displacement_family_figure, labelled, title,
-                                              varied)
+        files["study_displacement.png"] = png(
+            plots.displacement_family_figure, labelled, title, varied
+        )
     return files
 
 
 def modes_csv(modes) -> bytes:
     """``modes.csv``: one row per mode, lowest first, with its mass-normalised shape."""
     n = modes.natural_frequencies.size
-    header = ["mode", "natural_frequency", "damping_ratio", "damped_frequency",
-              *(f"phi_{j}" for j in range(1, n + 1))]
-    columns = [np.arange(1, n + 1), modes.natural_frequencies, modes.damping_ratios,
-               modes.damped_frequencies, *modes.mode_shapes]
+    header = [
+        "mode",
+        "natural_frequency",
+        "damping_ratio",
+        "damped_frequency",
+        *(f"phi_{j}" for j in range(1, n + 1)),
+    ]
+    columns = [
+        np.arange(1, n + 1),
+        modes.natural_frequencies,
+        modes.damping_ratios,
+        modes.damped_frequencies,
+        *modes.mode_shapes,
+    ]
     return csv_bytes(header, columns)
 
 
@@ -283,8 +346,14 @@ def sweep_csv(sw) -> bytes:
     """
     n = sw.n_dof
     dofs = range(1, n + 1)
-    header = ["omega", "ratio", *(f"amplitude_{j}" for j in dofs), *(f"phase_{j}" for j in dofs),
-              *(f"real_{j}" for j in dofs), *(f"imag_{j}" for j in dofs)]
+    header = [
+        "omega",
+        "ratio",
+        *(f"amplitude_{j}" for j in dofs),
+        *(f"phase_{j}" for j in dofs),
+        *(f"real_{j}" for j in dofs),
+        *(f"imag_{j}" for j in dofs),
+    ]
     X = sw.response
     columns = [sw.omega, sw.ratio, *sw.amplitude.T, *sw.phase.T, *X.real.T, *X.imag.T]
     return csv_bytes(header, columns)
@@ -359,8 +428,13 @@ ANALYSIS_FILES = {
     "modes": ("modes.csv", "mode_shapes.png"),
     "simulation": ("timeseries.csv", "displacement.png", "phase_portrait.png", "energy.png"),
     "sweep": ("sweep.csv", "sweep_amplitude.png", "sweep_phase.png"),
-    "study": ("study_sweep.csv", "study_amplitude.png", "study_phase.png",
-              "study_timeseries.csv", "study_displacement.png"),
+    "study": (
+        "study_sweep.csv",
+        "study_amplitude.png",
+        "study_phase.png",
+        "study_timeseries.csv",
+        "study_displacement.png",
+    ),
 }
 
 
@@ -375,12 +449,17 @@ def stale_files(folder: Path, ran: set[str], written, document: dict) -> list[Pa
     described = {a for a, keys in OWNED_KEYS.items() if any(k in document for k in keys)}
     keep = {Path(p).name for p in written}
     keep |= {name for a in described - ran for name in ANALYSIS_FILES[a]}
-    return [folder / name for names in ANALYSIS_FILES.values() for name in names
-            if name not in keep and os.path.lexists(folder / name)]
+    return [
+        folder / name
+        for names in ANALYSIS_FILES.values()
+        for name in names
+        if name not in keep and os.path.lexists(folder / name)
+    ]
 
 
-def write_results(out: Path, scenario: Scenario, ts: TimeSeries | None = None, sw=None,
-                  study=None, jobs: int = 1) -> list[Path]:
+def write_results(
+    out: Path, scenario: Scenario, ts: TimeSeries | None = None, sw=None, study=None, jobs: int = 1
+) -> list[Path]:
     """Render every file of the analyses given and write them into ``out / name``.
 
     ``study`` is the list of ``(values, ts, sw)`` of a parameter study's members. Everything
@@ -411,14 +490,14 @@ def write_results(out: Path, scenario: Scenario, ts: TimeSeries | None = None, s
     return written
 
 
-def run(scenario: Scenario, out: Path = DEFAULT_OUT, integrator: str | None = None,
-        jobs: int = 1):
+def run(scenario: Scenario, out: Path = DEFAULT_OUT, integrator: str | None = None, jobs: int = 1):
     """Simulate ``scenario`` and write its files into ``out / name``; return the paths."""
     return write_results(out, scenario, ts=simulate(scenario, integrator), jobs=jobs)
 
 
-def run_sweep(scenario: Scenario, out: Path = DEFAULT_OUT, points: int | None = None,
-              jobs: int = 1):
+def run_sweep(
+    scenario: Scenario, out: Path = DEFAULT_OUT, points: int | None = None, jobs: int = 1
+):
     """Sweep ``scenario`` and write its files into ``out / name``; return the paths."""
     return write_results(out, scenario, sw=sweep(scenario, points), jobs=jobs)
 

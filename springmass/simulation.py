@@ -150,7 +150,8 @@ def integrate(
         y, evaluations, failures = exact, 0, []
     else:
         y, evaluations, failures = method_states(
-            integrator, system, force, y0, t, step, rtol, atol, max_evaluations, engine)
+            integrator, system, force, y0, t, step, rtol, atol, max_evaluations, engine
+        )
 
     warnings = [grid_warning] if grid_warning else []
     warnings += failures
@@ -158,8 +159,11 @@ def integrate(
     if omega_max > 0:
         per_period = 2 * np.pi / (omega_max * step)
         if per_period < MIN_STEPS_PER_PERIOD:
-            what = ("for accurate results" if method.stepping == "fixed"
-                    else "for the output (CSV, plots) to resolve the motion")
+            what = (
+                "for accurate results"
+                if method.stepping == "fixed"
+                else "for the output (CSV, plots) to resolve the motion"
+            )
             warnings.append(
                 f"step {step:g} s gives only {per_period:.1f} steps per period of the highest "
                 f"natural frequency ({omega_max:.4g} rad/s); use step <= "
@@ -172,17 +176,37 @@ def integrate(
     x, v = split(y)
     x_exact, v_exact = split(exact)
     ts = TimeSeries(
-        system=system, force=force, modes=modes, integrator=integrator, step=float(step),
-        t=t, x=x, v=v, x_exact=x_exact, v_exact=v_exact, evaluations=int(evaluations),
+        system=system,
+        force=force,
+        modes=modes,
+        integrator=integrator,
+        step=float(step),
+        t=t,
+        x=x,
+        v=v,
+        x_exact=x_exact,
+        v_exact=v_exact,
+        evaluations=int(evaluations),
         warnings=tuple(warnings),
     )
     scale = float(np.max(np.abs(exact[:n]), initial=0.0))
     if scale > 0 and ts.max_error > scale:
-        hint = (stability_hint(integrator, system, step) if method.stepping == "fixed"
-                else "tighten rtol/atol or use another method")
-        ts = dataclasses.replace(ts, warnings=(*warnings, (
-            f"{integrator}'s error ({ts.max_error:.3g} m) exceeds the motion itself (largest "
-            f"|x_exact| {scale:.3g} m): the numerical result is meaningless; {hint}")))
+        hint = (
+            stability_hint(integrator, system, step)
+            if method.stepping == "fixed"
+            else "tighten rtol/atol or use another method"
+        )
+        ts = dataclasses.replace(
+            ts,
+            warnings=(
+                *warnings,
+                (
+                    f"{integrator}'s error ({ts.max_error:.3g} m) exceeds the motion itself "
+                    f"(largest |x_exact| {scale:.3g} m): the numerical result is meaningless; "
+                    f"{hint}"
+                ),
+            ),
+        )
     return ts
 
 
@@ -210,8 +234,17 @@ def method_states(
         Y0 = augment(y0, force)
         return exact_trajectory(system, force, Y0, step, t.size - 1)[: y0.shape[0]], 0, []
     if method.stepping == "adaptive":
-        return integrate_adaptive(method.scipy_name, system, force, y0, t, rtol, atol,
-                                  label=integrator, max_evaluations=max_evaluations)
+        return integrate_adaptive(
+            method.scipy_name,
+            system,
+            force,
+            y0,
+            t,
+            rtol,
+            atol,
+            label=integrator,
+            max_evaluations=max_evaluations,
+        )
     n_steps = t.size - 1
     y = None
     if engine == "map":
@@ -241,8 +274,9 @@ def _check_finite(exact: np.ndarray, t: np.ndarray, system: LinearSystem) -> Non
         ok = np.isfinite(exact).all(axis=(0, 2))
         if ok.all():
             x_max, v_max = float(np.max(np.abs(exact[:n]))), float(np.max(np.abs(exact[n:])))
-            bound = n * n * (np.max(np.abs(system.M)) * v_max**2
-                             + np.max(np.abs(system.K)) * x_max**2)
+            bound = (
+                n * n * (np.max(np.abs(system.M)) * v_max**2 + np.max(np.abs(system.K)) * x_max**2)
+            )
             if not bound < 1e300:
                 x, v = exact[:n].transpose(2, 1, 0), exact[n:].transpose(2, 1, 0)
                 ok = np.isfinite(system.energy(x, v)).all(axis=0)
@@ -256,8 +290,9 @@ def _check_finite(exact: np.ndarray, t: np.ndarray, system: LinearSystem) -> Non
         )
 
 
-def spectral_radius(integrator: str, system: LinearSystem, step: float,
-                    drift: np.ndarray | None = None) -> float:
+def spectral_radius(
+    integrator: str, system: LinearSystem, step: float, drift: np.ndarray | None = None
+) -> float:
     """Spectral radius of the free one-step map of a fixed-step method (> 1: unstable).
 
     An undamped rigid-body mode (``K phi = 0``, ``C phi = 0``) is a free drift

@@ -41,8 +41,14 @@ def read_text(path: Path) -> str:
         line = data[: exc.start].count(b"\n") + 1
         raise ConfigError(
             source,
-            [Problem((), f"is not UTF-8 text (byte 0x{data[exc.start]:02x} at offset "
-                         f"{exc.start}); save the file as UTF-8", line)],
+            [
+                Problem(
+                    (),
+                    f"is not UTF-8 text (byte 0x{data[exc.start]:02x} at offset "
+                    f"{exc.start}); save the file as UTF-8",
+                    line,
+                )
+            ],
         ) from None
 
 
@@ -85,8 +91,11 @@ def parse(text: str, source: str) -> tuple[object, dict[tuple, int]]:
     except yaml.reader.ReaderError as exc:
         line = text[: exc.position].count("\n") + 1
         code = exc.character if isinstance(exc.character, int) else ord(exc.character)
-        problem = Problem((), f"is not valid YAML: {exc.reason} (character U+{code:04X} at "
-                              f"line {line}); remove it", line)
+        problem = Problem(
+            (),
+            f"is not valid YAML: {exc.reason} (character U+{code:04X} at line {line}); remove it",
+            line,
+        )
         raise ConfigError(source, [problem]) from None
     except yaml.YAMLError as exc:
         raise ConfigError(source, [Problem((), f"is not valid YAML: {exc}")]) from None
@@ -110,8 +119,13 @@ def _check_size(root: yaml.Node, source: str) -> None:
             if key in open_nodes:
                 raise ConfigError(
                     source,
-                    [Problem((), "contains a YAML alias that refers to itself; remove it",
-                             node.start_mark.line + 1)],
+                    [
+                        Problem(
+                            (),
+                            "contains a YAML alias that refers to itself; remove it",
+                            node.start_mark.line + 1,
+                        )
+                    ],
                 )
             open_nodes.add(key)
             stack.append((node, True))
@@ -122,9 +136,14 @@ def _check_size(root: yaml.Node, source: str) -> None:
         if sizes[key] > MAX_EXPANDED_NODES:
             raise ConfigError(
                 source,
-                [Problem((), f"expands to more than {MAX_EXPANDED_NODES} values through YAML "
-                             "aliases; write the values out or remove the anchors",
-                         node.start_mark.line + 1)],
+                [
+                    Problem(
+                        (),
+                        f"expands to more than {MAX_EXPANDED_NODES} values through YAML "
+                        "aliases; write the values out or remove the anchors",
+                        node.start_mark.line + 1,
+                    )
+                ],
             )
 
 
@@ -145,8 +164,11 @@ def _index(node: yaml.Node, path: tuple, lines: dict, source: str) -> None:
             if key in seen:
                 raise ConfigError(
                     source,
-                    [Problem(path + (key,), "appears twice; keep one",
-                             key_node.start_mark.line + 1)],
+                    [
+                        Problem(
+                            path + (key,), "appears twice; keep one", key_node.start_mark.line + 1
+                        )
+                    ],
                 )
             seen.add(key)
             lines[path + (key,)] = key_node.start_mark.line + 1

@@ -37,10 +37,10 @@ PAYLOAD_FILES = ("pwned-apply.txt", "pwned-mkdir", "pwned-new")
 def _header(path: Path) -> tuple[str, str | None]:
     lines = path.read_text(encoding="utf-8").splitlines()
     assert lines and lines[0].startswith("# expect: "), f"{path.name}: no '# expect:' line"
-    expect = lines[0][len("# expect: "):]
+    expect = lines[0][len("# expect: ") :]
     xfail = None
     if len(lines) > 1 and lines[1].startswith("# xfail: "):
-        xfail = lines[1][len("# xfail: "):]
+        xfail = lines[1][len("# xfail: ") :]
     return expect, xfail
 
 
@@ -54,6 +54,7 @@ def _corpus_params():
 
 
 # ---------------------------------------------------------------- generated cases
+
 
 def _write(data: bytes) -> Callable[[Path], Path]:
     def make(folder: Path) -> Path:
@@ -85,34 +86,54 @@ def _oversize(folder: Path) -> Path:
 #: (how to make the file in a folder, expected fragment), by name
 GENERATED = [
     pytest.param(_write(b""), "is empty; a scenario needs a `system:` section", id="zero-bytes"),
-    pytest.param(_write(b"  \n\n   \n"), "is empty; a scenario needs a `system:` section",
-                 id="whitespace-only"),
-    pytest.param(_write(b"system: {mass: 1.0\xff, stiffness: 4.0}\n"),
-                 "is not UTF-8 text (byte 0xff at offset 18)", id="non-utf8-byte"),
-    pytest.param(_write(b"title: caf\xe9\n" + VALID.encode()),
-                 "is not UTF-8 text (byte 0xe9 at offset 10)", id="latin-1-title"),
-    pytest.param(_write(VALID.encode("utf-16")), "is not UTF-8 text (byte 0xff at offset 0)",
-                 id="utf-16"),
-    pytest.param(_write(bytes(range(256)) * 4), "is not UTF-8 text (byte 0x80 at offset 128)",
-                 id="binary-garbage"),
-    pytest.param(_write(b"system: {mass: 1.0,\x00 stiffness: 4.0}\n"),
-                 "is not valid YAML: special characters are not allowed (character U+0000 at "
-                 "line 1)", id="nul-byte"),
-    pytest.param(_write(b"title: bell\x07\n" + VALID.encode()),
-                 "is not valid YAML: special characters are not allowed (character U+0007 at "
-                 "line 1)", id="bel-byte"),
-    pytest.param(_write(b"system: {mass: 1.0}\nsimulation: {duration: 1.0, step: 0.01}\n"
-                        b"title: \x1b[2J\n"),
-                 "is not valid YAML: special characters are not allowed (character U+001B at "
-                 "line 3)", id="escape-byte"),
-    pytest.param(_oversize, f"bytes, over the limit of {MAX_FILE_BYTES} for a scenario",
-                 id="over-size"),
+    pytest.param(
+        _write(b"  \n\n   \n"),
+        "is empty; a scenario needs a `system:` section",
+        id="whitespace-only",
+    ),
+    pytest.param(
+        _write(b"system: {mass: 1.0\xff, stiffness: 4.0}\n"),
+        "is not UTF-8 text (byte 0xff at offset 18)",
+        id="non-utf8-byte",
+    ),
+    pytest.param(
+        _write(b"title: caf\xe9\n" + VALID.encode()),
+        "is not UTF-8 text (byte 0xe9 at offset 10)",
+        id="latin-1-title",
+    ),
+    pytest.param(
+        _write(VALID.encode("utf-16")), "is not UTF-8 text (byte 0xff at offset 0)", id="utf-16"
+    ),
+    pytest.param(
+        _write(bytes(range(256)) * 4),
+        "is not UTF-8 text (byte 0x80 at offset 128)",
+        id="binary-garbage",
+    ),
+    pytest.param(
+        _write(b"system: {mass: 1.0,\x00 stiffness: 4.0}\n"),
+        "is not valid YAML: special characters are not allowed (character U+0000 at line 1)",
+        id="nul-byte",
+    ),
+    pytest.param(
+        _write(b"title: bell\x07\n" + VALID.encode()),
+        "is not valid YAML: special characters are not allowed (character U+0007 at line 1)",
+        id="bel-byte",
+    ),
+    pytest.param(
+        _write(b"system: {mass: 1.0}\nsimulation: {duration: 1.0, step: 0.01}\ntitle: \x1b[2J\n"),
+        "is not valid YAML: special characters are not allowed (character U+001B at line 3)",
+        id="escape-byte",
+    ),
+    pytest.param(
+        _oversize, f"bytes, over the limit of {MAX_FILE_BYTES} for a scenario", id="over-size"
+    ),
     pytest.param(_directory, "is not a file; give a scenario .yaml file", id="directory"),
     pytest.param(_missing, "no such file; check the path", id="missing-file"),
 ]
 
 
 # ---------------------------------------------------------------- the check
+
 
 def _snapshot(folder: Path) -> set[str]:
     return {str(p.relative_to(folder)) for p in folder.rglob("*")}
@@ -143,8 +164,9 @@ def assert_refused(path: Path, fragment: str, work: Path) -> None:
         assert shape, context
         if fragment.startswith("["):
             assert shape.group(1), f"no line number: {context}"
-            assert shape.group(2) and re.fullmatch(r"\[[\w. ]+( -> [\w. ]+)*\] ",
-                                                   shape.group(2)), context
+            assert shape.group(2) and re.fullmatch(r"\[[\w. ]+( -> [\w. ]+)*\] ", shape.group(2)), (
+                context
+            )
         else:
             assert not shape.group(2), context
         assert not out.exists() or not any(out.iterdir()), f"wrote under --out: {context}"
@@ -163,6 +185,7 @@ def work(tmp_path, monkeypatch) -> Path:
 
 
 # ---------------------------------------------------------------- tests
+
 
 def test_corpus_is_complete():
     files = sorted(BAD.glob("*"))
@@ -189,8 +212,9 @@ def test_not_yaml_gives_line_and_column(work, tmp_path):
     path = tmp_path / "not-yaml.yaml"
     path.write_bytes((BAD / "not-yaml.yaml").read_bytes())
     result = invoke("validate", path)
-    assert re.search(rf"error: {re.escape(str(path))}:4: is not valid YAML \(line 4, column 2\)",
-                     result.output), result.output
+    assert re.search(
+        rf"error: {re.escape(str(path))}:4: is not valid YAML \(line 4, column 2\)", result.output
+    ), result.output
 
 
 @pytest.mark.parametrize("name", ["billion-laughs.yaml", "alias-bomb-mapping.yaml"])
@@ -207,10 +231,13 @@ def test_alias_bomb_is_refused_quickly(name, work, tmp_path):
     assert not (work / "out").exists()
 
 
-@pytest.mark.parametrize(("name", "created"), [
-    ("python-object-apply.yaml", "pwned-apply.txt"),
-    ("python-object-apply-mkdir.yaml", "pwned-mkdir"),
-])
+@pytest.mark.parametrize(
+    ("name", "created"),
+    [
+        ("python-object-apply.yaml", "pwned-apply.txt"),
+        ("python-object-apply-mkdir.yaml", "pwned-mkdir"),
+    ],
+)
 def test_python_tag_payloads_are_live(name, created, work):
     """Control: with PyYAML's unsafe loader these payloads do create a file, so the corpus
     test's "nothing was created" is a real check, not a vacuous one."""

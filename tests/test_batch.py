@@ -37,8 +37,12 @@ BROKEN = "system: {mass: -1, stiffness: 1}\nsimulation: {duration: 1, step: 0.1}
 
 def make_project(folder: Path, names=("a", "b", "two", "family")) -> Path:
     folder.mkdir(parents=True)
-    texts = {"a": QUICK.format(name="a", c=0.1), "b": QUICK.format(name="b", c=0.4),
-             "two": SWEEP, "family": STUDY}
+    texts = {
+        "a": QUICK.format(name="a", c=0.1),
+        "b": QUICK.format(name="b", c=0.4),
+        "two": SWEEP,
+        "family": STUDY,
+    }
     for name in names:
         (folder / f"{name}.yaml").write_text(texts[name])
     return folder
@@ -57,8 +61,11 @@ def batched(tmp_path: Path, names) -> tuple[Path, Path]:
 
 
 def tree_hashes(folder: Path) -> dict[str, str]:
-    return {p.relative_to(folder).as_posix(): hashlib.sha256(p.read_bytes()).hexdigest()
-            for p in sorted(folder.rglob("*")) if p.is_file()}
+    return {
+        p.relative_to(folder).as_posix(): hashlib.sha256(p.read_bytes()).hexdigest()
+        for p in sorted(folder.rglob("*"))
+        if p.is_file()
+    }
 
 
 @pytest.fixture(scope="module")
@@ -88,7 +95,9 @@ def test_batch_runs_everything_and_indexes_it(built):
     assert header.startswith("system.damping_ratio,omega,ratio,amplitude_1,phase_1")
     summary = json.loads((out / "family" / "summary.json").read_text())
     assert [m["values"] for m in summary["study"]["members"]] == [
-        {"system.damping_ratio": 0.1}, {"system.damping_ratio": 0.3}]
+        {"system.damping_ratio": 0.1},
+        {"system.damping_ratio": 0.3},
+    ]
 
 
 def test_outputs_are_byte_identical_whatever_the_jobs(built, tmp_path):
@@ -155,8 +164,10 @@ def test_check_reports_missing_and_stale_files(tmp_path):
     result = invoke("batch", project, "--out", out, "--check")
     assert result.exit_code == 1
     assert "energy.png: missing" in result.output
-    assert f"{out / 'b' / 'summary.json'}: listed in index.json but no longer produced" in \
-        result.output
+    assert (
+        f"{out / 'b' / 'summary.json'}: listed in index.json but no longer produced"
+        in result.output
+    )
 
 
 def test_check_of_one_scenario_says_nothing_of_the_others(tmp_path):
@@ -209,8 +220,9 @@ def test_a_folder_given_twice_runs_each_scenario_once(tmp_path):
     """Regression: ``batch configs ./configs`` clashed every scenario with itself: FAILED
     lines, a count past the total ("[2/1]"), and exit 0."""
     project = make_project(tmp_path / "configs", names=("a",))
-    result = invoke("batch", project, project.parent / "." / "configs", "--out", tmp_path / "o",
-                    "--jobs", "1")
+    result = invoke(
+        "batch", project, project.parent / "." / "configs", "--out", tmp_path / "o", "--jobs", "1"
+    )
     assert result.exit_code == 0, result.output
     assert "FAILED" not in result.output and "[2/" not in result.output
 

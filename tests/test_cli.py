@@ -38,8 +38,14 @@ def test_run_writes_every_file_and_says_where(tmp_path):
     result = invoke("run", write(tmp_path, GOOD), "--out", tmp_path / "out")
     assert result.exit_code == 0, result.output
     folder = tmp_path / "out" / "good"
-    names = {"timeseries.csv", "summary.json", "displacement.png", "phase_portrait.png",
-             "energy.png", "modes.csv"}
+    names = {
+        "timeseries.csv",
+        "summary.json",
+        "displacement.png",
+        "phase_portrait.png",
+        "energy.png",
+        "modes.csv",
+    }
     assert {p.name for p in folder.iterdir()} == names
     for name in names:
         assert f"wrote {folder / name}" in result.output
@@ -92,34 +98,60 @@ def test_integrators_table():
     assert rows["rk4"][1:5] == ["4", "explicit", "no", "fixed"]
     assert rows["verlet"][3] == "yes"
     assert rows["rk45"][4] == "adaptive"
-    assert set(rows) >= {"euler", "euler-cromer", "rk2", "newmark", "dop853", "radau", "lsoda",
-                         "exact"}
+    assert set(rows) >= {
+        "euler",
+        "euler-cromer",
+        "rk2",
+        "newmark",
+        "dop853",
+        "radau",
+        "lsoda",
+        "exact",
+    }
 
 
 BAD = {
     "malformed YAML": ("system: [1, 2\n", "is not valid YAML"),
-    "wrong type": ("system: {mass: one, stiffness: 1}\nsimulation: {duration: 1, step: 0.1}\n",
-                   "[system -> mass] must be a number"),
-    "missing key": ("system: {mass: 1, stiffness: 1}\nsimulation: {step: 0.1}\n",
-                    "[simulation -> duration] is required"),
-    "unknown key": ("system: {mass: 1, stiffness: 1}\nsimulation: {duration: 1, stpe: 0.1}\n",
-                    "did you mean 'step'?"),
-    "negative mass": ("system: {mass: -1, stiffness: 1}\nsimulation: {duration: 1, step: 0.1}\n",
-                      "[system -> mass] must be > 0"),
+    "wrong type": (
+        "system: {mass: one, stiffness: 1}\nsimulation: {duration: 1, step: 0.1}\n",
+        "[system -> mass] must be a number",
+    ),
+    "missing key": (
+        "system: {mass: 1, stiffness: 1}\nsimulation: {step: 0.1}\n",
+        "[simulation -> duration] is required",
+    ),
+    "unknown key": (
+        "system: {mass: 1, stiffness: 1}\nsimulation: {duration: 1, stpe: 0.1}\n",
+        "did you mean 'step'?",
+    ),
+    "negative mass": (
+        "system: {mass: -1, stiffness: 1}\nsimulation: {duration: 1, step: 0.1}\n",
+        "[system -> mass] must be > 0",
+    ),
     "both frequency forms": (
         "system: {mass: 1, stiffness: 1}\nforcing: {amplitude: 1, frequency: 1, "
-        "frequency_ratio: 1}\nsimulation: {duration: 1, step: 0.1}\n", "both given"),
+        "frequency_ratio: 1}\nsimulation: {duration: 1, step: 0.1}\n",
+        "both given",
+    ),
     "unknown integrator": (
         "system: {mass: 1, stiffness: 1}\nsimulation: {duration: 1, step: 0.1, "
-        "integrator: runge}\n", "unknown integrator 'runge'"),
+        "integrator: runge}\n",
+        "unknown integrator 'runge'",
+    ),
     "no simulation": ("system: {mass: 1, stiffness: 1}\n", "needs a `simulation:` section"),
-    "NaN": ("system: {mass: 1, stiffness: .nan}\nsimulation: {duration: 1, step: 0.1}\n",
-            "must be a finite number"),
+    "NaN": (
+        "system: {mass: 1, stiffness: .nan}\nsimulation: {duration: 1, step: 0.1}\n",
+        "must be a finite number",
+    ),
     "python tag": ("system: !!python/object/apply:os.system ['true']\n", "is not valid YAML"),
-    "escaping name": ("name: ../../x\nsystem: {mass: 1, stiffness: 1}\n"
-                      "simulation: {duration: 1, step: 0.1}\n", "[name] must be letters"),
-    "step > duration": ("system: {mass: 1, stiffness: 1}\nsimulation: {duration: 1, step: 3}\n",
-                        "must not exceed duration"),
+    "escaping name": (
+        "name: ../../x\nsystem: {mass: 1, stiffness: 1}\nsimulation: {duration: 1, step: 0.1}\n",
+        "[name] must be letters",
+    ),
+    "step > duration": (
+        "system: {mass: 1, stiffness: 1}\nsimulation: {duration: 1, step: 3}\n",
+        "must not exceed duration",
+    ),
 }
 
 
@@ -164,32 +196,47 @@ def test_coarse_step_warns(tmp_path):
 
 
 def test_python_dash_m_and_console_script_help():
-    out = subprocess.run([sys.executable, "-m", "springmass", "--help"], capture_output=True,
-                         text=True, check=True)
+    out = subprocess.run(
+        [sys.executable, "-m", "springmass", "--help"], capture_output=True, text=True, check=True
+    )
     for command in ("run", "validate", "integrators"):
         assert command in out.stdout
 
 
 def test_compare_command(tmp_path):
     path = write(tmp_path, GOOD)
-    result = invoke("compare", path, "--integrators", "euler,rk4", "--steps", "0.04,0.02,0.01",
-                    "--out", tmp_path / "out")
+    result = invoke(
+        "compare",
+        path,
+        "--integrators",
+        "euler,rk4",
+        "--steps",
+        "0.04,0.02,0.01",
+        "--out",
+        tmp_path / "out",
+    )
     assert result.exit_code == 0, result.output
     assert "euler" in result.output and "rk4" in result.output
     folder = tmp_path / "out" / "good" / "compare"
-    assert (folder / "compare.csv").read_text().startswith(
-        "method,step,rtol,max_error,wall_time_s,evaluations")
+    assert (
+        (folder / "compare.csv")
+        .read_text()
+        .startswith("method,step,rtol,max_error,wall_time_s,evaluations")
+    )
     summary = json.loads((folder / "summary.json").read_text())
     assert summary  # per-method results, checked in test_compare.py
     assert not (tmp_path / "out" / "good" / "summary.json").exists()  # run's is not touched
 
 
-@pytest.mark.parametrize(("option", "value", "fragment"), [
-    ("--integrators", "euler,rk5", "unknown integrator 'rk5'"),
-    ("--integrators", "exact", "'exact' is the reference"),
-    ("--steps", "0.1,abc", "must be comma-separated numbers"),
-    ("--steps", "-0.1", "must be finite numbers > 0"),
-])
+@pytest.mark.parametrize(
+    ("option", "value", "fragment"),
+    [
+        ("--integrators", "euler,rk5", "unknown integrator 'rk5'"),
+        ("--integrators", "exact", "'exact' is the reference"),
+        ("--steps", "0.1,abc", "must be comma-separated numbers"),
+        ("--steps", "-0.1", "must be finite numbers > 0"),
+    ],
+)
 def test_compare_bad_options(tmp_path, option, value, fragment):
     result = invoke("compare", write(tmp_path, GOOD), option, value, "--out", tmp_path / "out")
     assert result.exit_code == 2, result.output
@@ -221,20 +268,28 @@ def test_two_scenarios_of_one_name_are_bad_input(tmp_path, command):
     text = GOOD + "sweep: {ratio: {start: 0.5, stop: 2.0, points: 20}}\n"
     a = write(tmp_path, text, "a.yaml")
     b = write(tmp_path, text.replace("stiffness: 4.0", "stiffness: 9.0"), "b.yaml")
-    result = invoke(command, a, b, "--out", tmp_path / "out") if command != "validate" else \
-        invoke(command, a, b)
+    result = (
+        invoke(command, a, b, "--out", tmp_path / "out")
+        if command != "validate"
+        else invoke(command, a, b)
+    )
     assert result.exit_code == 2
     assert "'good' is already the name of" in result.output
     assert not (tmp_path / "out").exists()
-    again = invoke(command, a, tmp_path / "." / "a.yaml", *(
-        ["--out", tmp_path / "out"] if command != "validate" else []))
+    again = invoke(
+        command,
+        a,
+        tmp_path / "." / "a.yaml",
+        *(["--out", tmp_path / "out"] if command != "validate" else []),
+    )
     assert again.exit_code == 0, again.output  # one file given twice is one scenario
 
 
 def test_sweep_points_option_has_the_files_limit(tmp_path):
     """Regression: --points skipped the 100,000-frequency limit a file is held to."""
-    result = invoke("sweep", ROOT / "configs" / "two-dof.yaml", "--out", tmp_path,
-                    "--points", 1_000_000)
+    result = invoke(
+        "sweep", ROOT / "configs" / "two-dof.yaml", "--out", tmp_path, "--points", 1_000_000
+    )
     assert result.exit_code == 2
     assert "--points: 1,000,000 is over the limit of 100,000" in result.output
     assert not any(tmp_path.iterdir())

@@ -52,16 +52,32 @@ def paper_comparison():
     system = scenario.system_model()
     x0, v0 = scenario.initial_arrays(system)
     sim = scenario.simulation
-    return compare(system, scenario.force_model(system), x0, v0, sim.duration, sim.step,
-                   list(PAPER_ORDERS), repeats=1)
+    return compare(
+        system,
+        scenario.force_model(system),
+        x0,
+        v0,
+        sim.duration,
+        sim.step,
+        list(PAPER_ORDERS),
+        repeats=1,
+    )
 
 
 @pytest.fixture(scope="module")
 def undamped_comparison():
     """Undamped free x'' + x = 0 from x0 = 1: 20 s at 0.02 s."""
-    return compare(UNDAMPED, None, [[1.0]], [[0.0]], 20.0, 0.02,
-                   ["euler", "euler-cromer", "verlet", "newmark", "rk45"], repeats=1,
-                   rtols=[1e-4, 1e-6])
+    return compare(
+        UNDAMPED,
+        None,
+        [[1.0]],
+        [[0.0]],
+        20.0,
+        0.02,
+        ["euler", "euler-cromer", "verlet", "newmark", "rk45"],
+        repeats=1,
+        rtols=[1e-4, 1e-6],
+    )
 
 
 # --- convergence ---------------------------------------------------------------------------
@@ -109,8 +125,7 @@ def test_errors_and_evaluations_match_integrate(paper_comparison):
     rk4 = paper_comparison["rk4"]
     n_steps = np.round(50.0 / rk4.steps).astype(int)
     np.testing.assert_array_equal(rk4.evaluations, 4 * n_steps)
-    assert rk4.run.max_error == pytest.approx(rk4.errors[list(rk4.steps).index(0.01)],
-                                              rel=0, abs=0)
+    assert rk4.run.max_error == pytest.approx(rk4.errors[list(rk4.steps).index(0.01)], rel=0, abs=0)
     assert np.all(rk4.times > 0)
     assert error_history(rk4.run).max() == rk4.run.max_error
 
@@ -133,8 +148,7 @@ def test_energy_drift_bounded_for_symplectic_methods_growing_for_euler(undamped_
 def test_relative_energy_error_is_against_e0_when_undamped_free(undamped_comparison):
     ts = undamped_comparison["euler"].run
     e0 = ts.energy[:, :1]
-    np.testing.assert_allclose(relative_energy_error(ts), (ts.energy - e0) / e0,
-                               rtol=0, atol=1e-12)
+    np.testing.assert_allclose(relative_energy_error(ts), (ts.energy - e0) / e0, rtol=0, atol=1e-12)
 
 
 # --- adaptive, divergence, validation -------------------------------------------------------
@@ -151,8 +165,9 @@ def test_adaptive_methods_sweep_tolerances_not_steps(undamped_comparison):
 
 def test_a_diverging_step_is_recorded_not_raised():
     stiff = LinearSystem.single(1.0, 0.0, 1e4)  # omega 100 rad/s: rk4 unstable above 0.028 s
-    c = compare(stiff, None, [[1.0]], [[0.0]], 20.0, 0.01, ["rk4"], steps=[0.2, 0.01, 0.005],
-                repeats=1)
+    c = compare(
+        stiff, None, [[1.0]], [[0.0]], 20.0, 0.01, ["rk4"], steps=[0.2, 0.01, 0.005], repeats=1
+    )
     rk4 = c["rk4"]
     assert rk4.errors[0] == np.inf and np.isnan(rk4.times[0]) and rk4.evaluations[0] == -1
     assert rk4.fit.used[0] is False
@@ -169,29 +184,40 @@ def test_exact_is_the_reference_not_a_contender():
         compare(UNDAMPED, None, [[1.0]], [[0.0]], 1.0, 0.1, ["exact"])
 
 
-@pytest.mark.parametrize(("steps", "match"), [
-    ([1e-7], r"--steps.*more than 1,000,000"),
-    ([0.1, -0.01], r"`steps` \(--steps\) must be finite numbers > 0"),
-    ([2.0], r"must not exceed the duration"),
-])
+@pytest.mark.parametrize(
+    ("steps", "match"),
+    [
+        ([1e-7], r"--steps.*more than 1,000,000"),
+        ([0.1, -0.01], r"`steps` \(--steps\) must be finite numbers > 0"),
+        ([2.0], r"must not exceed the duration"),
+    ],
+)
 def test_bad_steps_name_the_option(steps, match):
     with pytest.raises(ValueError, match=match):
         compare(UNDAMPED, None, [[1.0]], [[0.0]], 1.0, 0.1, ["rk4"], steps=steps)
 
 
 def test_core_imports_no_edge_library():
-    code = ("import sys\nimport springmass.comparison\n"
-            "print(','.join(m for m in ('yaml', 'pydantic', 'matplotlib', 'typer') "
-            "if m in sys.modules))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         check=True)
+    code = (
+        "import sys\nimport springmass.comparison\n"
+        "print(','.join(m for m in ('yaml', 'pydantic', 'matplotlib', 'typer') "
+        "if m in sys.modules))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == ""
 
 
 # --- files ---------------------------------------------------------------------------------
 
-FILES = {"compare.csv", "summary.json", "compare_trajectories.png", "compare_error.png",
-         "compare_convergence.png", "compare_energy.png", "compare_work_precision.png"}
+FILES = {
+    "compare.csv",
+    "summary.json",
+    "compare_trajectories.png",
+    "compare_error.png",
+    "compare_convergence.png",
+    "compare_energy.png",
+    "compare_work_precision.png",
+}
 
 
 @pytest.fixture(scope="module")
@@ -220,14 +246,28 @@ def test_compare_csv_is_tidy(rendered):
 
 def test_summary_has_orders_errors_times_per_method(rendered):
     summary = json.loads(rendered[0]["summary.json"])
-    assert {"name", "scenario_sha256", "duration", "step", "steps", "rtols", "timing",
-            "methods", "warnings"} <= set(summary)
+    assert {
+        "name",
+        "scenario_sha256",
+        "duration",
+        "step",
+        "steps",
+        "rtols",
+        "timing",
+        "methods",
+        "warnings",
+    } <= set(summary)
     methods = summary["methods"]
     assert list(methods) == ["euler", "rk4", "rk45"]
     for name, entry in methods.items():
         assert entry["expected_order"] == INTEGRATORS[name].order
-        assert {"fitted_order", "max_errors", "wall_times_s", "evaluations",
-                "at_scenario_step"} <= set(entry)
+        assert {
+            "fitted_order",
+            "max_errors",
+            "wall_times_s",
+            "evaluations",
+            "at_scenario_step",
+        } <= set(entry)
     assert methods["rk4"]["fitted_order"] == pytest.approx(4, abs=0.3)
     assert methods["rk45"]["fitted_order"] is None
     assert len(methods["rk45"]["rtols"]) == len(methods["rk45"]["max_errors"]) == 8
@@ -242,8 +282,7 @@ def test_table_lists_every_method(rendered):
 
 def test_run_compare_writes_into_the_compare_folder(tmp_path):
     scenario = load_scenario(scenario_file(tmp_path, duration=2.0, step=0.1))
-    paths, table = run_compare(scenario, tmp_path / "out", ["verlet"], steps=[0.2, 0.1],
-                               repeats=1)
+    paths, table = run_compare(scenario, tmp_path / "out", ["verlet"], steps=[0.2, 0.1], repeats=1)
     folder = tmp_path / "out" / "short" / COMPARE_FOLDER
     assert {p.name for p in paths} == FILES
     assert all(p.parent == folder and p.stat().st_size > 0 for p in paths)
@@ -251,9 +290,13 @@ def test_run_compare_writes_into_the_compare_folder(tmp_path):
 
 
 def test_figures_label_every_axis_with_units(paper_comparison):
-    for draw in (compare_plots.trajectories_figure, compare_plots.error_figure,
-                 compare_plots.convergence_figure, compare_plots.energy_drift_figure,
-                 compare_plots.work_precision_figure):
+    for draw in (
+        compare_plots.trajectories_figure,
+        compare_plots.error_figure,
+        compare_plots.convergence_figure,
+        compare_plots.energy_drift_figure,
+        compare_plots.work_precision_figure,
+    ):
         fig = draw(paper_comparison, "t")
         labelled = [ax for ax in fig.axes if ax.get_xlabel()]
         assert labelled, draw.__name__
@@ -261,7 +304,8 @@ def test_figures_label_every_axis_with_units(paper_comparison):
             assert "[" in ax.get_xlabel(), (draw.__name__, ax.get_xlabel())
         assert any("[" in ax.get_ylabel() for ax in fig.axes), draw.__name__
         assert fig.axes[0].get_legend() is not None or any(
-            ax.get_legend() is not None for ax in fig.axes), draw.__name__
+            ax.get_legend() is not None for ax in fig.axes
+        ), draw.__name__
 
 
 @pytest.mark.parametrize(("integrators", "steps"), [(["rk45"], None), (["rk4", "dop853"], [0.1])])

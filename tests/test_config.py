@@ -65,8 +65,10 @@ def test_natural_frequency_form():
 
 
 def test_frequency_ratio_uses_natural_frequency():
-    s = build(system={"mass": 4.0, "stiffness": 16.0},
-              forcing={"amplitude": 1.0, "frequency_ratio": 0.9, "phase": 90})
+    s = build(
+        system={"mass": 4.0, "stiffness": 16.0},
+        forcing={"amplitude": 1.0, "frequency_ratio": 0.9, "phase": 90},
+    )
     force = s.force_model(s.system_model())
     assert force.omega == pytest.approx(0.9 * 2.0, rel=1e-15)
     assert force.phase == pytest.approx(math.pi / 2, rel=1e-15)
@@ -80,10 +82,16 @@ def test_several_initial_states():
 
 
 def test_matrix_and_chain_forms_agree():
-    chain = build(system={"chain": {"masses": [2, 3], "springs": [1, 1],
-                                     "dampers": [0.002, 0.001]}})
-    matrices = build(system={"mass": [[2, 0], [0, 3]], "stiffness": [[2, -1], [-1, 1]],
-                             "damping": [[0.003, -0.001], [-0.001, 0.001]]})
+    chain = build(
+        system={"chain": {"masses": [2, 3], "springs": [1, 1], "dampers": [0.002, 0.001]}}
+    )
+    matrices = build(
+        system={
+            "mass": [[2, 0], [0, 3]],
+            "stiffness": [[2, -1], [-1, 1]],
+            "damping": [[0.003, -0.001], [-0.001, 0.001]],
+        }
+    )
     a, b = chain.system_model(), matrices.system_model()
     np.testing.assert_allclose(a.K, b.K)
     np.testing.assert_allclose(a.C, b.C, atol=1e-18)
@@ -92,13 +100,15 @@ def test_matrix_and_chain_forms_agree():
 def test_rayleigh_and_modal_damping():
     base = {"mass": [[2, 0], [0, 3]], "stiffness": [[2, -1], [-1, 1]]}
     s = build(system={**base, "damping": {"rayleigh": {"alpha": 0.1, "beta": 0.01}}})
-    np.testing.assert_allclose(s.system_model().C, 0.1 * np.diag([2, 3]) + 0.01 * np.array(
-        [[2, -1], [-1, 1]]), rtol=1e-15)
+    np.testing.assert_allclose(
+        s.system_model().C, 0.1 * np.diag([2, 3]) + 0.01 * np.array([[2, -1], [-1, 1]]), rtol=1e-15
+    )
     s = build(system={**base, "damping": {"modal": 0.02}})
     from springmass.modal import modal_analysis
 
-    np.testing.assert_allclose(modal_analysis(s.system_model()).damping_ratios, [0.02, 0.02],
-                               rtol=1e-12)
+    np.testing.assert_allclose(
+        modal_analysis(s.system_model()).damping_ratios, [0.02, 0.02], rtol=1e-12
+    )
 
 
 @pytest.mark.parametrize(
@@ -120,14 +130,25 @@ def test_rayleigh_and_modal_damping():
         ({"name": "../escape"}, "[name] must be letters"),
         ({"name": "a/b"}, "[name] must be letters"),
         ({"system": [1, 2]}, "[system] must be a mapping"),
-        ({"system": {"mass": [[1, 0], [0, 1]], "stiffness": [[1, 2], [0, 1]]}},
-         "[system -> stiffness] must be symmetric"),
-        ({"system": {"mass": [[1, 0], [0, 1]], "stiffness": [[1, 0], [0, 1, 2]]}},
-         "[system -> stiffness] must be square"),
-        ({"system": {"chain": {"masses": [1, 1], "springs": [1]}}},
-         "[system -> chain -> springs] needs 2 entries"),
-        ({"system": {"mass": 1, "stiffness": 0}, "forcing": {"amplitude": 1, "frequency_ratio": 1}},
-         "a free mass"),
+        (
+            {"system": {"mass": [[1, 0], [0, 1]], "stiffness": [[1, 2], [0, 1]]}},
+            "[system -> stiffness] must be symmetric",
+        ),
+        (
+            {"system": {"mass": [[1, 0], [0, 1]], "stiffness": [[1, 0], [0, 1, 2]]}},
+            "[system -> stiffness] must be square",
+        ),
+        (
+            {"system": {"chain": {"masses": [1, 1], "springs": [1]}}},
+            "[system -> chain -> springs] needs 2 entries",
+        ),
+        (
+            {
+                "system": {"mass": 1, "stiffness": 0},
+                "forcing": {"amplitude": 1, "frequency_ratio": 1},
+            },
+            "a free mass",
+        ),
         ({"initial": {"displacement": [1, 2]}}, "[initial -> displacement] must have 1 entries"),
         ({"initial": []}, "[initial] must hold at least one state"),
         ({"simulation": None}, "needs a `simulation:` section, a `sweep:` section, or both"),
@@ -161,12 +182,19 @@ def test_error_names_file_and_line(tmp_path):
         ("system: !!python/object/apply:os.system ['echo hacked']\n", "is not valid YAML"),
         ("system: {mass: 1, mass: 2}\n", "[system -> mass] appears twice"),
         # regression: the reader's error escaped parse() as a traceback
-        ("title: \"a\x07b\"\nsystem: {mass: 1}\n", "special characters are not allowed "
-         "(character U+0007 at line 1)"),
-        ("a: &a [1, 2]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
-         "c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b]\nd: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c]\n"
-         "e: &e [*d, *d, *d, *d, *d, *d, *d, *d, *d]\nf: &f [*e, *e, *e, *e, *e, *e, *e, *e, *e]\n"
-         "g: [*f, *f, *f, *f, *f, *f, *f, *f, *f]\n", "expands to more than"),
+        (
+            'title: "a\x07b"\nsystem: {mass: 1}\n',
+            "special characters are not allowed (character U+0007 at line 1)",
+        ),
+        (
+            "a: &a [1, 2]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
+            "c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b]\n"
+            "d: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c]\n"
+            "e: &e [*d, *d, *d, *d, *d, *d, *d, *d, *d]\n"
+            "f: &f [*e, *e, *e, *e, *e, *e, *e, *e, *e]\n"
+            "g: [*f, *f, *f, *f, *f, *f, *f, *f, *f]\n",
+            "expands to more than",
+        ),
     ],
 )
 def test_bad_files(tmp_path, text, fragment):
@@ -191,8 +219,9 @@ def test_non_utf8_missing_and_directory(tmp_path):
 def test_user_text_is_echoed_escaped():
     # regression: names and integrator names were echoed raw, so a control character from a
     # double-quoted YAML escape reached the terminal
-    text = problems(name="a\x1b[2Jb", simulation={"duration": 1, "step": 0.1,
-                                                   "integrator": "rk\x074"})
+    text = problems(
+        name="a\x1b[2Jb", simulation={"duration": 1, "step": 0.1, "integrator": "rk\x074"}
+    )
     assert "\x1b" not in text and "\x07" not in text
     assert "'a\\x1b[2Jb'" in text and "'rk\\x074'" in text
 
@@ -202,8 +231,10 @@ def test_output_times_limit_is_the_engines():
     from springmass.simulation import MAX_POINTS
 
     def data(duration):
-        return {"system": {"mass": 1.0, "stiffness": 1.0},
-                "simulation": {"duration": duration, "step": 1.0}}
+        return {
+            "system": {"mass": 1.0, "stiffness": 1.0},
+            "simulation": {"duration": duration, "step": 1.0},
+        }
 
     scenario_from_data(data(MAX_POINTS - 1.0), "ok.yaml")
     with pytest.raises(ConfigError, match="over the limit"):
@@ -214,10 +245,12 @@ def test_every_problem_of_a_system_and_its_sizes_at_once(tmp_path):
     """Regression: five problems took four rounds of validate: the first problem of the
     system (and then of its matrices) stopped every other check."""
     path = tmp_path / "phys.yaml"
-    path.write_text("system:\n  mass: [[1, 0], [0, -1]]\n  stiffness: [[2, -1], [-1.5, 1]]\n"
-                    "  damping: {modal: [0.1, 0.2, 0.3]}\n"
-                    "forcing: {amplitude: [1, 2, 3], frequency_ratio: 1}\n"
-                    "initial: {displacement: [1]}\nsimulation: {duration: 10, step: 0.1}\n")
+    path.write_text(
+        "system:\n  mass: [[1, 0], [0, -1]]\n  stiffness: [[2, -1], [-1.5, 1]]\n"
+        "  damping: {modal: [0.1, 0.2, 0.3]}\n"
+        "forcing: {amplitude: [1, 2, 3], frequency_ratio: 1}\n"
+        "initial: {displacement: [1]}\nsimulation: {duration: 10, step: 0.1}\n"
+    )
     with pytest.raises(ConfigError) as info:
         load_scenario(path)
     found = {(p.path, p.message.split(";")[0]) for p in info.value.problems}
@@ -231,9 +264,12 @@ def test_every_problem_of_a_system_and_its_sizes_at_once(tmp_path):
 
 
 def test_a_study_problem_is_filed_under_the_field_at_fault():
-    data = {"system": {"mass": 1, "stiffness": 1}, "forcing": {"amplitude": 1, "frequency": 0.5},
-            "simulation": {"duration": 10, "step": 0.1},
-            "study": {"vary": {"simulation.step": [0.1, 0.2], "system.mass": [1, -2]}}}
+    data = {
+        "system": {"mass": 1, "stiffness": 1},
+        "forcing": {"amplitude": 1, "frequency": 0.5},
+        "simulation": {"duration": 10, "step": 0.1},
+        "study": {"vary": {"simulation.step": [0.1, 0.2], "system.mass": [1, -2]}},
+    }
     with pytest.raises(ConfigError) as info:
         scenario_from_data(data, "study.yaml")
     (problem,) = info.value.problems

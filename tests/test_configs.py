@@ -26,8 +26,7 @@ def test_shipped_scenario_writes_its_files(report, path):
     names = {p.name for p in outcome.files}
     assert {"summary.json", "modes.csv"} <= names
     if scenario.simulation is not None:
-        assert {"timeseries.csv", "displacement.png", "phase_portrait.png",
-                "energy.png"} <= names
+        assert {"timeseries.csv", "displacement.png", "phase_portrait.png", "energy.png"} <= names
     if scenario.sweep is not None:
         assert {"sweep.csv", "sweep_amplitude.png", "sweep_phase.png"} <= names
     if scenario.study is not None:

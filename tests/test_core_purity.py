@@ -9,8 +9,13 @@ from pathlib import Path
 ROOT = Path(__file__).parent.parent
 
 CORE = [
-    "springmass.system", "springmass.modal", "springmass.integrators", "springmass.simulation",
-    "springmass.results", "springmass.frequency", "springmass.comparison",
+    "springmass.system",
+    "springmass.modal",
+    "springmass.integrators",
+    "springmass.simulation",
+    "springmass.results",
+    "springmass.frequency",
+    "springmass.comparison",
 ]
 EDGES = ["yaml", "pydantic", "matplotlib", "typer", "rich"]
 
@@ -45,6 +50,7 @@ def test_a_plain_run_does_not_import_scipy():
         "springmass.simulate(springmass.load_scenario('configs/two-dof.yaml'))\n"
         "print(','.join(sorted(m for m in sys.modules if m.split('.')[0] == 'scipy')))"
     )
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         check=True, cwd=ROOT)
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT
+    )
     assert out.stdout.strip() == ""

@@ -26,11 +26,19 @@ def _undamped_from_rest(w):
 
 CASES = {
     # name: (m, c, k, force amplitude, omega, x0, v0, duration, closed form)
-    "underdamped": (1, 0.2, 1.01, None, None, 1.0, 0.0, 50.0,
-                    lambda t: np.exp(-0.1 * t) * (np.cos(t) + 0.1 * np.sin(t))),
+    "underdamped": (
+        1,
+        0.2,
+        1.01,
+        None,
+        None,
+        1.0,
+        0.0,
+        50.0,
+        lambda t: np.exp(-0.1 * t) * (np.cos(t) + 0.1 * np.sin(t)),
+    ),
     "critically-damped": (1, 2, 1, None, None, 1.0, 0.0, 12.0, lambda t: (1 + t) * np.exp(-t)),
-    "overdamped": (1, 3, 2, None, None, 1.0, 0.0, 12.0,
-                   lambda t: 2 * np.exp(-t) - np.exp(-2 * t)),
+    "overdamped": (1, 3, 2, None, None, 1.0, 0.0, 12.0, lambda t: 2 * np.exp(-t) - np.exp(-2 * t)),
     "forced-damped x0=1": (1, 3, 2, 1.0, 1.0, 1.0, 0.0, 20.0, _forced_damped(1.0)),
     "forced-damped x0=-2": (1, 3, 2, 1.0, 1.0, -2.0, 0.0, 20.0, _forced_damped(-2.0)),
     "forced-damped x0=-5": (1, 3, 2, 1.0, 1.0, -5.0, 0.0, 20.0, _forced_damped(-5.0)),
@@ -40,8 +48,17 @@ CASES = {
     "beats": (1, 0, 1, 1.0, 0.9, 0.0, 0.0, 150.0, _undamped_from_rest(0.9)),
     "resonance": (1, 0, 1, 1.0, 1.0, 0.0, 0.0, 150.0, lambda t: t * np.sin(t) / 2),
     "free mass": (2, 0, 0, None, None, 1.0, 0.5, 10.0, lambda t: 1.0 + 0.5 * t),
-    "free mass, damped": (2, 1, 0, None, None, 0.0, 1.0, 10.0,
-                          lambda t: 2.0 * (1 - np.exp(-0.5 * t))),
+    "free mass, damped": (
+        2,
+        1,
+        0,
+        None,
+        None,
+        0.0,
+        1.0,
+        10.0,
+        lambda t: 2.0 * (1 - np.exp(-0.5 * t)),
+    ),
 }
 
 
@@ -70,11 +87,21 @@ def test_exact_with_phase_and_mass():
     m, k, F, w, p = 2.0, 8.0, 3.0, 1.0, 0.7
     wn = 2.0
     a = F / (k - m * w * w)
-    ts = integrate(LinearSystem.single(m, 0, k), HarmonicForce([F], w, p), [[0.0]], [[0.0]],
-                   30.0, 0.01, "exact")
+    ts = integrate(
+        LinearSystem.single(m, 0, k),
+        HarmonicForce([F], w, p),
+        [[0.0]],
+        [[0.0]],
+        30.0,
+        0.01,
+        "exact",
+    )
     t = ts.t
-    expected = (a * np.cos(w * t + p) - a * np.cos(p) * np.cos(wn * t)
-                + a * w * np.sin(p) / wn * np.sin(wn * t))
+    expected = (
+        a * np.cos(w * t + p)
+        - a * np.cos(p) * np.cos(wn * t)
+        + a * w * np.sin(p) / wn * np.sin(wn * t)
+    )
     scale = np.max(np.abs(expected))
     np.testing.assert_allclose(ts.x[0, :, 0], expected, rtol=0, atol=1e-10 * scale)
 

@@ -15,9 +15,22 @@ def _relative(a, b) -> float:
 
 def test_pade_coefficients_are_higham_2005s():
     # the b_j of Higham (2005) and of MATLAB's expm, divided by b_0: the same ratios
-    b = [64764752532480000, 32382376266240000, 7771770303897600, 1187353796428800,
-         129060195264000, 10559470521600, 670442572800, 33522128640, 1323241920,
-         40840800, 960960, 16380, 182, 1]
+    b = [
+        64764752532480000,
+        32382376266240000,
+        7771770303897600,
+        1187353796428800,
+        129060195264000,
+        10559470521600,
+        670442572800,
+        33522128640,
+        1323241920,
+        40840800,
+        960960,
+        16380,
+        182,
+        1,
+    ]
     np.testing.assert_allclose(PADE_13 * b[0], b, rtol=1e-15)
 
 
@@ -49,10 +62,11 @@ def test_stiff_undamped_oscillator_to_rounding_of_its_phase(omega_n, h):
     ``(x, v / w)`` the error stays at the rounding of the phase ``w h``, which is what
     balancing buys (without it, 1e-4 at w = 1e5, h = 0.01).
     """
-    A = h * np.array([[0.0, 1.0], [-omega_n**2, 0.0]])
+    A = h * np.array([[0.0, 1.0], [-(omega_n**2), 0.0]])
     theta = omega_n * h
-    exact = np.array([[np.cos(theta), np.sin(theta) / omega_n],
-                      [-omega_n * np.sin(theta), np.cos(theta)]])
+    exact = np.array(
+        [[np.cos(theta), np.sin(theta) / omega_n], [-omega_n * np.sin(theta), np.cos(theta)]]
+    )
     scale = np.diag([1.0, omega_n])
     error = np.abs(np.linalg.solve(scale, expm(A) - exact) @ scale).max()
     assert error <= 50 * np.finfo(float).eps * max(theta, 1.0)
@@ -70,13 +84,21 @@ def test_matches_scipy_on_random_matrices():
 
 def test_matches_scipy_on_augmented_generators():
     """``[[A, B F], [0, W]]`` of damped and undamped, forced systems, as the exact engine builds."""
-    for omega_n, zeta, ratio in [(1.0, 0.1, 0.9), (1.0, 0.0, 1.0), (30.0, 1.0, 2.0),
-                                 (1.0, 1.5, 0.3)]:
+    for omega_n, zeta, ratio in [
+        (1.0, 0.1, 0.9),
+        (1.0, 0.0, 1.0),
+        (30.0, 1.0, 2.0),
+        (1.0, 1.5, 0.3),
+    ]:
         w = ratio * omega_n
-        G = np.array([[0.0, 1.0, 0.0, 0.0],
-                      [-omega_n**2, -2 * zeta * omega_n, 1.0, 0.0],
-                      [0.0, 0.0, 0.0, -w],
-                      [0.0, 0.0, w, 0.0]])
+        G = np.array(
+            [
+                [0.0, 1.0, 0.0, 0.0],
+                [-(omega_n**2), -2 * zeta * omega_n, 1.0, 0.0],
+                [0.0, 0.0, 0.0, -w],
+                [0.0, 0.0, w, 0.0],
+            ]
+        )
         for t in (0.01, 1.0, 30.0):
             assert _relative(expm(t * G), scipy.linalg.expm(t * G)) <= 1e-11
 
@@ -107,8 +129,10 @@ def test_balancing_equalises_an_oscillator_in_powers_of_two():
     np.testing.assert_array_equal(np.abs(B[0]), [[0.0, 2.0**10], [2.0**10, 0.0]])
 
 
-@pytest.mark.parametrize("bad,match", [(np.ones(3), "square"), (np.ones((2, 3)), "square"),
-                                       (np.array([[np.nan]]), "finite")])
+@pytest.mark.parametrize(
+    "bad,match",
+    [(np.ones(3), "square"), (np.ones((2, 3)), "square"), (np.array([[np.nan]]), "finite")],
+)
 def test_bad_input_names_the_argument(bad, match):
     with pytest.raises(ValueError, match=match):
         expm(bad)

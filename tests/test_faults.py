@@ -151,9 +151,11 @@ def test_unwritable_output_folder_is_a_clear_error(tmp_path):
 def test_divergence_keeps_previous_outputs(done):
     config, folder = done
     before = hashes(folder)
-    config.write_text(GOOD.replace("integrator: rk4", "integrator: euler")
-                      .replace("step: 0.01", "step: 0.9").replace("duration: 5.0",
-                                                                  "duration: 9000.0"))
+    config.write_text(
+        GOOD.replace("integrator: rk4", "integrator: euler")
+        .replace("step: 0.01", "step: 0.9")
+        .replace("duration: 5.0", "duration: 9000.0")
+    )
     result = invoke("run", config, "--out", folder.parent)
     assert result.exit_code == 1
     assert "euler diverged: the state overflowed at t = " in result.output
@@ -182,16 +184,18 @@ def test_adaptive_failure_is_a_warning_with_nan_after(tmp_path, monkeypatch):
     summary = json.loads((tmp_path / "out" / "case" / "summary.json").read_text())
     assert any("rk45 failed" in w for w in summary["warnings"])
     assert np.isfinite(summary["max_error"])
-    table = np.genfromtxt(tmp_path / "out" / "case" / "timeseries.csv", delimiter=",",
-                          names=True)
+    table = np.genfromtxt(tmp_path / "out" / "case" / "timeseries.csv", delimiter=",", names=True)
     assert np.isnan(table["x1"][-1]) and np.isfinite(table["x1_exact"][-1])
 
 
 def test_atomic_write_leaves_no_temporary_on_error(tmp_path, monkeypatch):
     target = tmp_path / "x.csv"
     target.write_text("old")
-    monkeypatch.setattr(output_files.os, "replace", lambda a, b: (_ for _ in ()).throw(
-        OSError(13, "Permission denied")))
+    monkeypatch.setattr(
+        output_files.os,
+        "replace",
+        lambda a, b: (_ for _ in ()).throw(OSError(13, "Permission denied")),
+    )
     with pytest.raises(output_files.OutputError, match=r"cannot write .*: Permission denied"):
         output_files.atomic_write(target, b"new")
     assert target.read_text() == "old"
@@ -211,9 +215,11 @@ def test_written_files_have_ordinary_permissions(tmp_path):
 def test_adaptive_work_limit_stops_a_run_that_would_take_minutes(tmp_path):
     # regression (fuzz): rk45 on a 1e4 rad/s oscillator over 10 s ran for minutes
     config = tmp_path / "case.yaml"
-    config.write_text("system: {mass: 1, stiffness: 1.0e+8}\ninitial: {displacement: 1.0}\n"
-                      "simulation: {duration: 10.0, step: 0.01, integrator: rk45, "
-                      "max_evaluations: 20000}\n")
+    config.write_text(
+        "system: {mass: 1, stiffness: 1.0e+8}\ninitial: {displacement: 1.0}\n"
+        "simulation: {duration: 10.0, step: 0.01, integrator: rk45, "
+        "max_evaluations: 20000}\n"
+    )
     result = invoke("run", config, "--out", tmp_path / "out")
     assert result.exit_code == 0, result.output
     assert "rk45 stopped at t = " in result.output
@@ -228,10 +234,12 @@ def test_a_stopped_adaptive_run_keeps_the_values_it_reached(tmp_path):
     import math
 
     config = tmp_path / "case.yaml"
-    config.write_text("system: {mass: 1, stiffness: 1, damping: 0.1}\n"
-                      "initial: [{displacement: 1}, {velocity: 1}]\n"
-                      "simulation: {duration: 100, step: 0.01, integrator: rk45, "
-                      "max_evaluations: 500}\n")
+    config.write_text(
+        "system: {mass: 1, stiffness: 1, damping: 0.1}\n"
+        "initial: [{displacement: 1}, {velocity: 1}]\n"
+        "simulation: {duration: 100, step: 0.01, integrator: rk45, "
+        "max_evaluations: 500}\n"
+    )
     result = invoke("run", config, "--out", tmp_path / "out")
     assert result.exit_code == 0, result.output
     assert "its values after that time are nan" in result.output
@@ -247,8 +255,9 @@ def test_a_stopped_adaptive_run_keeps_the_values_it_reached(tmp_path):
 
 def test_timescale_beyond_double_precision_is_refused(tmp_path):
     config = tmp_path / "case.yaml"
-    config.write_text("system: {mass: 1.0e-20, stiffness: 1.0e+20}\n"
-                      "simulation: {duration: 1.0, step: 0.5}\n")
+    config.write_text(
+        "system: {mass: 1.0e-20, stiffness: 1.0e+20}\nsimulation: {duration: 1.0, step: 0.5}\n"
+    )
     result = invoke("validate", config)
     assert result.exit_code == 2
     assert "[simulation -> duration] covers 1e+20 rad" in result.output
@@ -265,9 +274,22 @@ def test_sigterm_stops_batch_and_its_workers(tmp_path):
 
     root = Path(__file__).parent.parent
     proc = subprocess.Popen(
-        [sys.executable, "-m", "springmass", "batch", str(root / "configs"), "--out",
-         str(tmp_path / "out"), "--jobs", "2"],
-        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=tmp_path)
+        [
+            sys.executable,
+            "-m",
+            "springmass",
+            "batch",
+            str(root / "configs"),
+            "--out",
+            str(tmp_path / "out"),
+            "--jobs",
+            "2",
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        cwd=tmp_path,
+    )
     first = proc.stdout.readline()  # a scenario has finished: the pool is at work
     assert first.startswith("[1/"), first
     time.sleep(0.5)
@@ -287,8 +309,12 @@ def test_temporaries_of_a_killed_process_are_removed_by_the_next_write(tmp_path)
     import subprocess
     import sys
 
-    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
-                          capture_output=True, text=True, check=True)
+    dead = subprocess.run(
+        [sys.executable, "-c", "import os; print(os.getpid())"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     pid = int(dead.stdout)
     stale = tmp_path / f".x.csv.{pid}.abcd1234.tmp"
     stale.write_bytes(b"half")

@@ -440,8 +440,9 @@ def test_soft_mount_under_stiff_links_is_finite_and_right(n):
     28 m peak at 0.707. The matrices carry the mount only to eps * 1e12 = 2e-4 (it is the
     last digits of K[0, 0] = 1e12 + 1), and each link's elimination rounds at that level
     again, hence a tolerance of n * 2e-3."""
-    system = LinearSystem.chain(np.ones(n), np.r_[1.0, np.full(n - 1, 1e12)],
-                                np.r_[0.05, np.zeros(n - 1)])
+    system = LinearSystem.chain(
+        np.ones(n), np.r_[1.0, np.full(n - 1, 1e12)], np.r_[0.05, np.zeros(n - 1)]
+    )
     force = np.zeros(n)
     force[-1] = 1.0
     w = np.array([0.3, 0.5, 0.6, 0.7, 0.7071])
@@ -455,8 +456,9 @@ def test_soft_mount_under_stiff_links_is_finite_and_right(n):
     peaks = [r for r in sw.resonances if r.dof == n]
     assert len(peaks) == 1
     np.testing.assert_allclose(peaks[0].omega, peak_w, rtol=n * 2e-3)
-    np.testing.assert_allclose(peaks[0].amplitude, abs(1.0 / (1.0 - n * peak_w**2
-                                                           + 0.05j * peak_w)), rtol=n * 2e-3)
+    np.testing.assert_allclose(
+        peaks[0].amplitude, abs(1.0 / (1.0 - n * peak_w**2 + 0.05j * peak_w)), rtol=n * 2e-3
+    )
 
 
 def test_undamped_poles_stay_inf_with_stiff_links():

@@ -77,23 +77,42 @@ ADAPTIVE = {"rk45", "dop853", "radau", "lsoda"}
 # ---------------------------------------------------------------- seeds
 
 EXTRA_SEEDS = [
-    {"name": "chain",
-     "system": {"chain": {"masses": [1.0, 2.0, 1.0], "springs": [1.0, 2.0, 2.0, 1.0],
-                          "dampers": [0.01, 0.0, 0.0, 0.01]}},
-     "forcing": {"amplitude": [1.0, 0.0, 0.0], "frequency": 0.8},
-     "initial": {"displacement": [0.1, 0.0, -0.1]},
-     "simulation": {"duration": 20.0, "step": 0.02, "integrator": "newmark"}},
-    {"system": {"mass": [[2.0, 0.0], [0.0, 1.0]], "stiffness": [[3.0, -1.0], [-1.0, 1.0]],
-                "damping": {"rayleigh": {"alpha": 0.01, "beta": 0.02}}},
-     "forcing": {"amplitude": [1.0, 0.5], "frequency_ratio": 1.2, "phase": 30.0},
-     "simulation": {"duration": 10.0, "step": 0.01, "integrator": "rk45", "rtol": 1e-6}},
-    {"system": {"mass": [[1.0, 0.0], [0.0, 1.0]], "stiffness": [[2.0, -1.0], [-1.0, 2.0]],
-                "damping": {"modal": [0.02, 0.05]}},
-     "initial": [{"displacement": [1.0, 0.0]}, {"velocity": [0.0, 1.0]}],
-     "simulation": {"duration": 10.0, "step": 0.05, "integrator": "verlet"}},
-    {"system": {"natural_frequency": 2.0, "damping_ratio": 0.05},
-     "forcing": {"amplitude": 1.0},
-     "sweep": {"ratio": {"start": 0.1, "stop": 3.0, "points": 200, "spacing": "log"}}},
+    {
+        "name": "chain",
+        "system": {
+            "chain": {
+                "masses": [1.0, 2.0, 1.0],
+                "springs": [1.0, 2.0, 2.0, 1.0],
+                "dampers": [0.01, 0.0, 0.0, 0.01],
+            }
+        },
+        "forcing": {"amplitude": [1.0, 0.0, 0.0], "frequency": 0.8},
+        "initial": {"displacement": [0.1, 0.0, -0.1]},
+        "simulation": {"duration": 20.0, "step": 0.02, "integrator": "newmark"},
+    },
+    {
+        "system": {
+            "mass": [[2.0, 0.0], [0.0, 1.0]],
+            "stiffness": [[3.0, -1.0], [-1.0, 1.0]],
+            "damping": {"rayleigh": {"alpha": 0.01, "beta": 0.02}},
+        },
+        "forcing": {"amplitude": [1.0, 0.5], "frequency_ratio": 1.2, "phase": 30.0},
+        "simulation": {"duration": 10.0, "step": 0.01, "integrator": "rk45", "rtol": 1e-6},
+    },
+    {
+        "system": {
+            "mass": [[1.0, 0.0], [0.0, 1.0]],
+            "stiffness": [[2.0, -1.0], [-1.0, 2.0]],
+            "damping": {"modal": [0.02, 0.05]},
+        },
+        "initial": [{"displacement": [1.0, 0.0]}, {"velocity": [0.0, 1.0]}],
+        "simulation": {"duration": 10.0, "step": 0.05, "integrator": "verlet"},
+    },
+    {
+        "system": {"natural_frequency": 2.0, "damping_ratio": 0.05},
+        "forcing": {"amplitude": 1.0},
+        "sweep": {"ratio": {"start": 0.1, "stop": 3.0, "points": 200, "spacing": "log"}},
+    },
 ]
 #: Seeds run at most this many steps: the shipped 1,000-15,000-step runs cost ~0.3 s each in
 #: CSV formatting alone, and a mutation can still lengthen a run (up to ``MAX_RUN_POINTS``).
@@ -112,27 +131,105 @@ SEEDS = [_shortened(yaml.safe_load(p.read_text())) for p in CONFIGS] + EXTRA_SEE
 # ---------------------------------------------------------------- strategies
 
 KEYS = [
-    "name", "title", "system", "mass", "damping", "stiffness", "natural_frequency",
-    "damping_ratio", "chain", "masses", "springs", "dampers", "rayleigh", "alpha", "beta",
-    "modal", "forcing", "amplitude", "frequency", "frequency_ratio", "phase", "initial",
-    "displacement", "velocity", "simulation", "duration", "step", "integrator", "rtol", "atol",
-    "sweep", "ratio", "start", "stop", "points", "spacing", "reference", "study", "vary",
+    "name",
+    "title",
+    "system",
+    "mass",
+    "damping",
+    "stiffness",
+    "natural_frequency",
+    "damping_ratio",
+    "chain",
+    "masses",
+    "springs",
+    "dampers",
+    "rayleigh",
+    "alpha",
+    "beta",
+    "modal",
+    "forcing",
+    "amplitude",
+    "frequency",
+    "frequency_ratio",
+    "phase",
+    "initial",
+    "displacement",
+    "velocity",
+    "simulation",
+    "duration",
+    "step",
+    "integrator",
+    "rtol",
+    "atol",
+    "sweep",
+    "ratio",
+    "start",
+    "stop",
+    "points",
+    "spacing",
+    "reference",
+    "study",
+    "vary",
 ]
 WORDS = [
-    "euler", "euler-cromer", "rk2", "rk4", "verlet", "newmark", "rk45", "dop853", "radau",
-    "lsoda", "exact", "linear", "log", "..", "../../x", "/abs", "a/b", "a\\b", "", "1.0",
-    "nan", "1e3", "yes", "null", "~", "Ω",
+    "euler",
+    "euler-cromer",
+    "rk2",
+    "rk4",
+    "verlet",
+    "newmark",
+    "rk45",
+    "dop853",
+    "radau",
+    "lsoda",
+    "exact",
+    "linear",
+    "log",
+    "..",
+    "../../x",
+    "/abs",
+    "a/b",
+    "a\\b",
+    "",
+    "1.0",
+    "nan",
+    "1e3",
+    "yes",
+    "null",
+    "~",
+    "Ω",
 ]
 EXTREME_NUMBERS = [
-    0, 0.0, -0.0, 1, -1, 2, 0.5, 1e300, -1e300, 1e-300, -1e-300, 1e308, 5e-324, 1e6, 1e-6,
-    1e-9, 1e12, 10**12, 2**63, 10**30, math.nan, math.inf, -math.inf,
+    0,
+    0.0,
+    -0.0,
+    1,
+    -1,
+    2,
+    0.5,
+    1e300,
+    -1e300,
+    1e-300,
+    -1e-300,
+    1e308,
+    5e-324,
+    1e6,
+    1e-6,
+    1e-9,
+    1e12,
+    10**12,
+    2**63,
+    10**30,
+    math.nan,
+    math.inf,
+    -math.inf,
 ]
 FACTORS = [1e300, 1e-300, 1e12, 1e-12, 1e3, 1e-3, 10.0, 0.1, -1.0, 0.0, -0.0, math.sqrt(2)]
 
 scalars = st.one_of(
     st.sampled_from(EXTREME_NUMBERS),
     st.floats(allow_nan=True, allow_infinity=True),
-    st.integers(-10**6, 10**6),
+    st.integers(-(10**6), 10**6),
     st.booleans(),
     st.none(),
     st.sampled_from(WORDS),
@@ -140,8 +237,10 @@ scalars = st.one_of(
 )
 values = st.recursive(
     scalars,
-    lambda inner: st.lists(inner, max_size=3)
-    | st.dictionaries(st.sampled_from(KEYS) | st.text(max_size=5), inner, max_size=3),
+    lambda inner: (
+        st.lists(inner, max_size=3)
+        | st.dictionaries(st.sampled_from(KEYS) | st.text(max_size=5), inner, max_size=3)
+    ),
     max_leaves=6,
 )
 
@@ -176,9 +275,21 @@ def _set(doc, path, value):
 def mutated(draw, doc):
     """``doc`` after one mutation."""
     nodes = list(_nodes(doc))
-    kind = draw(st.sampled_from(
-        ["delete", "replace", "scale", "wrap", "unwrap", "duplicate", "extra", "rename",
-         "resize"]))
+    kind = draw(
+        st.sampled_from(
+            [
+                "delete",
+                "replace",
+                "scale",
+                "wrap",
+                "unwrap",
+                "duplicate",
+                "extra",
+                "rename",
+                "resize",
+            ]
+        )
+    )
     if not nodes or not isinstance(doc, dict):
         kind = "extra" if isinstance(doc, dict) else "replace"
     if kind == "extra":
@@ -192,8 +303,9 @@ def mutated(draw, doc):
         top = list(doc)
         if top:
             source = draw(st.sampled_from(top))
-            target = draw(st.sampled_from(KEYS[:1] + ["system", "forcing", "initial",
-                                                      "simulation", "sweep"]))
+            target = draw(
+                st.sampled_from(KEYS[:1] + ["system", "forcing", "initial", "simulation", "sweep"])
+            )
             where = draw(st.sampled_from([()] + [p for p, v in nodes if isinstance(v, dict)]))
             holder = _parent(doc, where + ("",)) if where else doc
             holder[target] = copy.deepcopy(doc[source])
@@ -205,8 +317,9 @@ def mutated(draw, doc):
     elif kind == "replace":
         _set(doc, path, draw(values))
     elif kind == "scale":
-        numeric = [(p, v) for p, v in nodes
-                   if isinstance(v, (int, float)) and not isinstance(v, bool)]
+        numeric = [
+            (p, v) for p, v in nodes if isinstance(v, (int, float)) and not isinstance(v, bool)
+        ]
         if numeric:
             path, value = draw(st.sampled_from(numeric))
             factor = draw(st.sampled_from(FACTORS))
@@ -215,8 +328,15 @@ def mutated(draw, doc):
             except OverflowError:
                 _set(doc, path, math.inf)
     elif kind == "wrap":
-        _set(doc, path, draw(st.sampled_from([
-            [value], [[value]], {"value": value}, {draw(st.sampled_from(KEYS)): value}])))
+        _set(
+            doc,
+            path,
+            draw(
+                st.sampled_from(
+                    [[value], [[value]], {"value": value}, {draw(st.sampled_from(KEYS)): value}]
+                )
+            ),
+        )
     elif kind == "unwrap":
         if isinstance(value, list) and value:
             _set(doc, path, value[0])
@@ -226,9 +346,11 @@ def mutated(draw, doc):
         parent = _parent(doc, path)
         if isinstance(parent, dict):
             key = path[-1]
-            new = draw(st.sampled_from(
-                [key[:-1], key + "s", key.upper(), key.replace("_", "-"), " " + key]
-                + KEYS))
+            new = draw(
+                st.sampled_from(
+                    [key[:-1], key + "s", key.upper(), key.replace("_", "-"), " " + key] + KEYS
+                )
+            )
             parent[new] = parent.pop(key)
     elif kind == "resize":
         if isinstance(value, list):
@@ -248,10 +370,15 @@ def scenario_texts(draw):
     doc = copy.deepcopy(draw(st.sampled_from(SEEDS)))
     for _ in range(draw(st.integers(1, 5))):
         doc = draw(mutated(doc))
-    text = yaml.safe_dump(doc, sort_keys=draw(st.booleans()), allow_unicode=True,
-                          default_flow_style=draw(st.sampled_from([None, False, True])))
-    corruption = draw(st.sampled_from(["none"] * 6 + ["truncate", "insert", "dup-line",
-                                                       "drop-line"]))
+    text = yaml.safe_dump(
+        doc,
+        sort_keys=draw(st.booleans()),
+        allow_unicode=True,
+        default_flow_style=draw(st.sampled_from([None, False, True])),
+    )
+    corruption = draw(
+        st.sampled_from(["none"] * 6 + ["truncate", "insert", "dup-line", "drop-line"])
+    )
     if corruption == "truncate":
         text = text[: draw(st.integers(0, len(text)))]
     elif corruption == "insert":
@@ -261,13 +388,14 @@ def scenario_texts(draw):
         lines = text.splitlines(keepends=True)
         if lines:
             i = draw(st.integers(0, len(lines) - 1))
-            lines[i:i + 1] = [lines[i]] * 2 if corruption == "dup-line" else []
+            lines[i : i + 1] = [lines[i]] * 2 if corruption == "dup-line" else []
             text = "".join(lines)
     render = draw(st.sampled_from([False] * (RENDER_ONE_IN - 1) + [True]))
     return text, render
 
 
 # ---------------------------------------------------------------- running
+
 
 class Hang(BaseException):
     """A command ran past :data:`HANG_SECONDS` (BaseException: nothing in the CLI eats it)."""
@@ -327,16 +455,20 @@ def check_result(result, command: str, text: str, path: Path) -> None:
         prefix = f"error: {path}" if result.exit_code == 2 else "error: "
         stderr = [line for line in result.stderr.split("\n") if line.strip()]
         assert stderr and stderr[0].startswith(prefix), context
-        clean = (not CONTROL.search(result.output)
-                 and all(line.startswith((prefix, "warning: ")) for line in stderr))
+        clean = not CONTROL.search(result.output) and all(
+            line.startswith((prefix, "warning: ")) for line in stderr
+        )
         assert clean, context
     if result.exit_code == 1:
         assert "at t =" in result.output, context
 
 
 def expected_files(result, out: Path) -> set[str]:
-    written = [Path(line[len("wrote "):]) for line in result.stdout.split("\n")
-               if line.startswith("wrote ")]
+    written = [
+        Path(line[len("wrote ") :])
+        for line in result.stdout.split("\n")
+        if line.startswith("wrote ")
+    ]
     assert written, result.output
     for path in written:
         assert path.is_file() and path.stat().st_size > 0, path
@@ -396,8 +528,11 @@ def exercise(text: str, render: bool) -> None:
         path = folder / "fuzz.yaml"
         path.write_text(text, encoding="utf-8")
         out = folder / "out"
-        patch = (contextlib.nullcontext() if render
-                 else mock.patch.object(plots, "save_figure", _stub_savefig))
+        patch = (
+            contextlib.nullcontext()
+            if render
+            else mock.patch.object(plots, "save_figure", _stub_savefig)
+        )
         with patch:
             validate = invoke("validate", path)
             check_result(validate, "validate", text, path)
@@ -431,6 +566,7 @@ def exercise(text: str, render: bool) -> None:
 
 # ---------------------------------------------------------------- the fuzz test
 
+
 @pytest.fixture(scope="module", autouse=True)
 def _warm_up():
     """Import and initialise matplotlib, scipy and the fonts once, outside any deadline."""
@@ -442,9 +578,17 @@ def _warm_up():
 EXAMPLES = int(os.environ.get("SPRINGMASS_FUZZ_EXAMPLES", "2000"))
 
 
-@settings(max_examples=EXAMPLES, deadline=timedelta(seconds=5), derandomize=True, database=None,
-          suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large,
-                                 HealthCheck.filter_too_much])
+@settings(
+    max_examples=EXAMPLES,
+    deadline=timedelta(seconds=5),
+    derandomize=True,
+    database=None,
+    suppress_health_check=[
+        HealthCheck.too_slow,
+        HealthCheck.data_too_large,
+        HealthCheck.filter_too_much,
+    ],
+)
 @given(case=scenario_texts())
 def test_fuzzed_scenarios_end_cleanly(case):
     text, render = case
@@ -471,10 +615,10 @@ def test_time_limit_catches_a_hang():
     assert time.perf_counter() - start < 2
 
 
-
 # ---------------------------------------------------------------- regressions: known bugs
 # Minimal reproducers of what the fuzz test found. Each must end cleanly (exit 0, or 1/2 with
 # an `error:` message) once fixed; until then xfail(strict=True), so a fix is noticed.
+
 
 def end_cleanly(text: str, *commands: str, seconds: float = HANG_SECONDS):
     """Run ``springmass COMMAND file`` for each command; return the last result.
@@ -487,10 +631,10 @@ def end_cleanly(text: str, *commands: str, seconds: float = HANG_SECONDS):
         path.write_text(text, encoding="utf-8")
         result = None
         for command in commands:
-            args = [command, str(path)] + (["--out", str(Path(tmp) / "out")]
-                                           if command != "validate" else [])
-            with time_limit(seconds), \
-                    mock.patch.object(plots, "save_figure", _stub_savefig):
+            args = [command, str(path)] + (
+                ["--out", str(Path(tmp) / "out")] if command != "validate" else []
+            )
+            with time_limit(seconds), mock.patch.object(plots, "save_figure", _stub_savefig):
                 result = runner.invoke(app, args, color=True)
             exc = result.exception
             if exc is not None and not isinstance(exc, SystemExit):
@@ -506,42 +650,70 @@ ONE_DOF = "system: {mass: 1, stiffness: 1}\n"
 
 #: (bug id, commands, minimal document, the traceback's last line today)
 REGRESSIONS = [
-    ("natural-frequency-overflow", ("validate",),
-     "system: {natural_frequency: 1.0e+200}\n" + SIM,
-     "OverflowError: (34, 'Numerical result out of range')"),
-    ("chain-core-error-uncaught", ("validate",),
-     "system: {chain: {masses: [1.0, 1.0], springs: [1.0e+308, 1.0e+308]}}\n" + SIM,
-     "ValueError: `K` must contain only finite numbers"),
-    ("chain-core-error-uncaught", ("validate",),
-     "system: {chain: {masses: [1.0, 1.0e+300], springs: [1.0, 1.0]}}\n" + SIM,
-     "ValueError: `M` must be positive definite; its smallest eigenvalue is 1"),
-    ("non-finite-after-validation", ("validate", "run"),
-     "system: {mass: [[1, 0], [0, 1]], stiffness: [[1.0e+308, 0], [0, 1]]}\n" + SIM,
-     "ValueError: array must not contain infs or NaNs"),
-    ("non-finite-after-validation", ("validate", "run"),
-     "system: {mass: 1.0e-300, stiffness: 1.0e+300}\n" + SIM,
-     "numpy.linalg.LinAlgError: Array must not contain infs or NaNs"),
-    ("non-finite-after-validation", ("validate", "run"),
-     "system: {mass: 1, stiffness: 1, damping: 1.0e+300}\ninitial: {displacement: 1}\n"
-     "simulation: {duration: 1.0, step: 0.1, integrator: radau}\n",
-     "ValueError: array must not contain infs or NaNs"),
-    ("plot-non-finite-limits", ("validate", "run"),
-     ONE_DOF + "initial: {displacement: 1.0e+200}\n" + SIM,
-     "ValueError: Axis limits cannot be NaN or Inf"),
-    ("sweep-extrema-zero-division", ("validate", "sweep"),
-     "system: {mass: 1, stiffness: 1, damping: 0.1}\nforcing: {amplitude: 1.0e+300}\n"
-     "sweep: {ratio: {start: 0.1, stop: 3.0}}\n",
-     "ZeroDivisionError: 0.0 cannot be raised to a negative power"),
-    ("sweep-points-unbounded", ("validate",),
-     ONE_DOF + "forcing: {amplitude: 1}\n"
-     "sweep: {ratio: {start: 0.1, stop: 2.0, points: 1000000000000}}\n",
-     "numpy._core._exceptions._ArrayMemoryError: Unable to allocate 7.28 TiB for an array"),
+    (
+        "natural-frequency-overflow",
+        ("validate",),
+        "system: {natural_frequency: 1.0e+200}\n" + SIM,
+        "OverflowError: (34, 'Numerical result out of range')",
+    ),
+    (
+        "chain-core-error-uncaught",
+        ("validate",),
+        "system: {chain: {masses: [1.0, 1.0], springs: [1.0e+308, 1.0e+308]}}\n" + SIM,
+        "ValueError: `K` must contain only finite numbers",
+    ),
+    (
+        "chain-core-error-uncaught",
+        ("validate",),
+        "system: {chain: {masses: [1.0, 1.0e+300], springs: [1.0, 1.0]}}\n" + SIM,
+        "ValueError: `M` must be positive definite; its smallest eigenvalue is 1",
+    ),
+    (
+        "non-finite-after-validation",
+        ("validate", "run"),
+        "system: {mass: [[1, 0], [0, 1]], stiffness: [[1.0e+308, 0], [0, 1]]}\n" + SIM,
+        "ValueError: array must not contain infs or NaNs",
+    ),
+    (
+        "non-finite-after-validation",
+        ("validate", "run"),
+        "system: {mass: 1.0e-300, stiffness: 1.0e+300}\n" + SIM,
+        "numpy.linalg.LinAlgError: Array must not contain infs or NaNs",
+    ),
+    (
+        "non-finite-after-validation",
+        ("validate", "run"),
+        "system: {mass: 1, stiffness: 1, damping: 1.0e+300}\ninitial: {displacement: 1}\n"
+        "simulation: {duration: 1.0, step: 0.1, integrator: radau}\n",
+        "ValueError: array must not contain infs or NaNs",
+    ),
+    (
+        "plot-non-finite-limits",
+        ("validate", "run"),
+        ONE_DOF + "initial: {displacement: 1.0e+200}\n" + SIM,
+        "ValueError: Axis limits cannot be NaN or Inf",
+    ),
+    (
+        "sweep-extrema-zero-division",
+        ("validate", "sweep"),
+        "system: {mass: 1, stiffness: 1, damping: 0.1}\nforcing: {amplitude: 1.0e+300}\n"
+        "sweep: {ratio: {start: 0.1, stop: 3.0}}\n",
+        "ZeroDivisionError: 0.0 cannot be raised to a negative power",
+    ),
+    (
+        "sweep-points-unbounded",
+        ("validate",),
+        ONE_DOF + "forcing: {amplitude: 1}\n"
+        "sweep: {ratio: {start: 0.1, stop: 2.0, points: 1000000000000}}\n",
+        "numpy._core._exceptions._ArrayMemoryError: Unable to allocate 7.28 TiB for an array",
+    ),
 ]
 
 
-@pytest.mark.parametrize(("bug", "commands", "text", "last_line"), [
-    pytest.param(*case, id=f"{case[0]}-{i}") for i, case in enumerate(REGRESSIONS)
-])
+@pytest.mark.parametrize(
+    ("bug", "commands", "text", "last_line"),
+    [pytest.param(*case, id=f"{case[0]}-{i}") for i, case in enumerate(REGRESSIONS)],
+)
 def test_fixed_bug_regression(bug, commands, text, last_line):
     """Each crashed with ``last_line`` before its fix; now it ends cleanly."""
     result = end_cleanly(text, *commands)
@@ -556,17 +728,22 @@ def test_control_character_in_text_is_bad_input():
 
 # was: the `[field -> path]` of an unknown key was printed raw, so a key holding a newline
 # forged an `error:` line, and CR, C1 controls, U+2028 or ESC sequences reached the terminal
-@pytest.mark.parametrize("text", [
-    pytest.param(ONE_DOF + SIM + '"x\\nerror: forged": 1\n', id="newline-in-key"),
-    pytest.param(ONE_DOF + SIM + '"x\\rline": 1\n', id="cr-in-key"),
-    pytest.param(ONE_DOF + SIM + '"x\\e[2J": 1\n', id="escape-in-key"),
-    pytest.param(ONE_DOF + SIM + '"x\\x85y": 1\n', id="c1-in-key"),
-    pytest.param(ONE_DOF + SIM + '"x\\u2028y": 1\n', id="separator-in-key"),
-    pytest.param('name: "a\\e[31mred"\n' + ONE_DOF + SIM, id="escape-in-name"),
-    pytest.param(ONE_DOF + 'simulation: {duration: 1.0, step: 0.1, integrator: "x\\ny"}\n',
-                 id="newline-in-integrator"),
-    pytest.param(ONE_DOF + SIM + 'title: "\\e[2J"\nextra: 1\n', id="escape-in-title"),
-])
+@pytest.mark.parametrize(
+    "text",
+    [
+        pytest.param(ONE_DOF + SIM + '"x\\nerror: forged": 1\n', id="newline-in-key"),
+        pytest.param(ONE_DOF + SIM + '"x\\rline": 1\n', id="cr-in-key"),
+        pytest.param(ONE_DOF + SIM + '"x\\e[2J": 1\n', id="escape-in-key"),
+        pytest.param(ONE_DOF + SIM + '"x\\x85y": 1\n', id="c1-in-key"),
+        pytest.param(ONE_DOF + SIM + '"x\\u2028y": 1\n', id="separator-in-key"),
+        pytest.param('name: "a\\e[31mred"\n' + ONE_DOF + SIM, id="escape-in-name"),
+        pytest.param(
+            ONE_DOF + 'simulation: {duration: 1.0, step: 0.1, integrator: "x\\ny"}\n',
+            id="newline-in-integrator",
+        ),
+        pytest.param(ONE_DOF + SIM + 'title: "\\e[2J"\nextra: 1\n', id="escape-in-title"),
+    ],
+)
 def test_raw_text_is_escaped_in_messages(text):
     """Keys and names are shown escaped: no forged `error:` line, no terminal escapes."""
     with tempfile.TemporaryDirectory() as tmp:
@@ -584,9 +761,12 @@ def test_adaptive_solver_is_bounded():
     # was: rk45/lsoda (and radau at rtol 1e-9) took minutes on a stiff run, with no work
     # limit or hint; now simulation.max_evaluations stops it with a warning
     # Hang: a 1 rad/ms oscillator over 10 s with rk45 does not finish within the limit
-    end_cleanly("system: {mass: 1, stiffness: 1.0e+8}\ninitial: {displacement: 1.0}\n"
-                "simulation: {duration: 10.0, step: 0.01, integrator: rk45}\n", "run",
-                seconds=5.0)
+    end_cleanly(
+        "system: {mass: 1, stiffness: 1.0e+8}\ninitial: {displacement: 1.0}\n"
+        "simulation: {duration: 10.0, step: 0.01, integrator: rk45}\n",
+        "run",
+        seconds=5.0,
+    )
 
 
 @pytest.mark.parametrize("number", ["1e-3", "1.0e3", "1E-3", "-2.5e+2"])

@@ -91,8 +91,9 @@ def textbook_rk4(m, c, k, F, w, x0, v0, h, n):
 def test_rk4_fast_path_is_the_textbook_method():
     ts = integrate(DAMPED, HarmonicForce([0.7], 1.3), [[1.0]], [[0.0]], 200.0, 0.01, "rk4")
     reference = textbook_rk4(1.0, 0.2, 1.01, 0.7, 1.3, 1.0, 0.0, 0.01, 20000)
-    np.testing.assert_allclose(ts.x[0, :, 0], reference, rtol=0,
-                               atol=1e-12 * np.max(np.abs(reference)))
+    np.testing.assert_allclose(
+        ts.x[0, :, 0], reference, rtol=0, atol=1e-12 * np.max(np.abs(reference))
+    )
 
 
 @pytest.mark.parametrize("name", ADAPTIVE)
@@ -144,8 +145,9 @@ def test_a_result_worse_than_the_motion_is_flagged():
     assert not [w for w in ok.warnings if "meaningless" in w]
 
 
-@pytest.mark.parametrize(("method", "limit"), [("rk4", 2 * math.sqrt(2.0)), ("verlet", 2.0),
-                                               ("euler-cromer", 2.0)])
+@pytest.mark.parametrize(
+    ("method", "limit"), [("rk4", 2 * math.sqrt(2.0)), ("verlet", 2.0), ("euler-cromer", 2.0)]
+)
 def test_stable_step_of_a_free_free_chain_ignores_its_rigid_drift(method, limit):
     """Regression: the rigid-body drift is a Jordan block at eigenvalue 1 of the one-step
     map, returned by eigvals as 1 + O(sqrt(eps)), so every step looked unstable and the
@@ -156,10 +158,12 @@ def test_stable_step_of_a_free_free_chain_ignores_its_rigid_drift(method, limit)
     system = LinearSystem.chain([1.0, 1.0, 1.0], [0.0, 1.0, 1.0])  # free-free: one rigid mode
     omega_max = math.sqrt(3.0)
     assert spectral_radius(method, system, 1e-3 / omega_max) <= 1 + 1e-12
-    np.testing.assert_allclose(largest_stable_step(method, system, 5.0 / omega_max),
-                               limit / omega_max, rtol=1e-4)
-    bounded = integrate(system, None, [[1.0, 0.0, 0.0]], [[0.0, 0.0, 0.0]], 1e4,
-                        0.95 * limit / omega_max, method)
+    np.testing.assert_allclose(
+        largest_stable_step(method, system, 5.0 / omega_max), limit / omega_max, rtol=1e-4
+    )
+    bounded = integrate(
+        system, None, [[1.0, 0.0, 0.0]], [[0.0, 0.0, 0.0]], 1e4, 0.95 * limit / omega_max, method
+    )
     assert np.max(np.abs(bounded.x)) < 10.0
 
 

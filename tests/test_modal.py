@@ -70,8 +70,9 @@ def test_proportional_damping_detected(paper_two_dof):
     modes = modal_analysis(s)
     assert modes.proportional
     # Rayleigh beta K: zeta_i = beta omega_i / 2
-    np.testing.assert_allclose(modes.damping_ratios, 0.01 * modes.natural_frequencies / 2,
-                               rtol=1e-12)
+    np.testing.assert_allclose(
+        modes.damping_ratios, 0.01 * modes.natural_frequencies / 2, rtol=1e-12
+    )
 
 
 def test_free_mass_mode():
@@ -86,8 +87,9 @@ def test_tiny_stiffness_is_not_a_rigid_mode():
     # reported k/m = 1e-16 s^-2 as a rigid-body mode
     modes = modal_analysis(LinearSystem.single(1.0, 0.0, 1e-16))
     np.testing.assert_allclose(modes.natural_frequencies, [1e-8], rtol=1e-12)
-    big = modal_analysis(LinearSystem(1e6 * np.eye(2), np.zeros((2, 2)),
-                                      [[2e-9, -1e-9], [-1e-9, 2e-9]]))
+    big = modal_analysis(
+        LinearSystem(1e6 * np.eye(2), np.zeros((2, 2)), [[2e-9, -1e-9], [-1e-9, 2e-9]])
+    )
     assert np.all(big.natural_frequencies > 0)
 
 
@@ -107,8 +109,9 @@ def test_soft_mount_under_stiff_links_keeps_its_fundamental(n):
     # the link modes are those of the free-free chain of links, the mount being negligible
     free = modal_analysis(LinearSystem.chain(np.ones(n), np.r_[0.0, np.full(n - 1, 1e12)]))
     assert free.natural_frequencies[0] == 0.0  # exactly rigid: still exactly zero
-    np.testing.assert_allclose(modes.natural_frequencies[1:], free.natural_frequencies[1:],
-                               rtol=1e-9)
+    np.testing.assert_allclose(
+        modes.natural_frequencies[1:], free.natural_frequencies[1:], rtol=1e-9
+    )
 
 
 def test_soft_damped_mode_agrees_with_its_own_eigenvalues():
@@ -151,8 +154,9 @@ def test_non_proportional_ratios_do_not_depend_on_units(paper_two_dof):
     reference = modal_analysis(paper_two_dof)
     modes = modal_analysis(slow)
     np.testing.assert_allclose(modes.damping_ratios, reference.damping_ratios, rtol=1e-8)
-    np.testing.assert_allclose(modes.damped_frequencies, reference.damped_frequencies * 1e-20,
-                               rtol=1e-8)
+    np.testing.assert_allclose(
+        modes.damped_frequencies, reference.damped_frequencies * 1e-20, rtol=1e-8
+    )
     assert modes.regime == "underdamped"
 
 
@@ -169,8 +173,9 @@ def test_undamped_modes_solve_the_generalised_problem(n):
     scale = np.max(np.abs(K))
     np.testing.assert_allclose(K @ phi, M @ phi * lam, rtol=0, atol=1e-12 * scale)
     np.testing.assert_allclose(phi.T @ M @ phi, np.eye(n), rtol=0, atol=1e-12)
-    np.testing.assert_allclose(lam, scipy.linalg.eigh(K, M, eigvals_only=True),
-                               rtol=1e-12, atol=1e-14 * scale)
+    np.testing.assert_allclose(
+        lam, scipy.linalg.eigh(K, M, eigvals_only=True), rtol=1e-12, atol=1e-14 * scale
+    )
 
 
 def test_undamped_modes_of_badly_scaled_masses():

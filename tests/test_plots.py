@@ -28,13 +28,34 @@ def runs():
     sdof = LinearSystem.single(1, 0.2, 1.01)
     return {
         "sdof": integrate(sdof, None, [[1.0]], [[0.0]], 20.0, 0.05, "rk4"),
-        "2dof": integrate(LinearSystem(**PAPER_2DOF), HarmonicForce([2.0, 1.0], 0.5),
-                          [[0.0, 0.0]], [[0.0, 0.0]], 40.0, 0.05, "rk4"),
-        "states": integrate(sdof, None, [[1.0], [0.5], [-0.5], [0.0]],
-                            [[0.0], [1.0], [0.0], [-1.0]], 20.0, 0.05, "rk4"),
+        "2dof": integrate(
+            LinearSystem(**PAPER_2DOF),
+            HarmonicForce([2.0, 1.0], 0.5),
+            [[0.0, 0.0]],
+            [[0.0, 0.0]],
+            40.0,
+            0.05,
+            "rk4",
+        ),
+        "states": integrate(
+            sdof,
+            None,
+            [[1.0], [0.5], [-0.5], [0.0]],
+            [[0.0], [1.0], [0.0], [-1.0]],
+            20.0,
+            0.05,
+            "rk4",
+        ),
         "exact": integrate(sdof, None, [[1.0]], [[0.0]], 20.0, 0.05, "exact"),
-        "chain": integrate(LinearSystem.chain(np.ones(8), np.ones(9)), None,
-                           [np.linspace(1.0, 0.0, 8)], [np.zeros(8)], 10.0, 0.05, "rk4"),
+        "chain": integrate(
+            LinearSystem.chain(np.ones(8), np.ones(9)),
+            None,
+            [np.linspace(1.0, 0.0, 8)],
+            [np.zeros(8)],
+            10.0,
+            0.05,
+            "rk4",
+        ),
     }
 
 
@@ -67,9 +88,16 @@ def analytic_sweep(system: LinearSystem, F, ratio: np.ndarray, reference: float)
                 resonances.append(_point(bandwidth=None, q=None, **common))
             elif a[k - 1] > a[k] < a[k + 1]:
                 antiresonances.append(_point(**common))
-    return SimpleNamespace(omega=omega, ratio=ratio, reference=reference, response=response,
-                           amplitude=amplitude, phase=phase, resonances=resonances,
-                           antiresonances=antiresonances)
+    return SimpleNamespace(
+        omega=omega,
+        ratio=ratio,
+        reference=reference,
+        response=response,
+        amplitude=amplitude,
+        phase=phase,
+        resonances=resonances,
+        antiresonances=antiresonances,
+    )
 
 
 @pytest.fixture(scope="module")
@@ -78,16 +106,18 @@ def sweeps():
     undamped = LinearSystem(PAPER_2DOF["M"], np.zeros((2, 2)), PAPER_2DOF["K"])
     w_damped = modal_analysis(damped).natural_frequencies
     w_undamped = modal_analysis(undamped).natural_frequencies
-    on_natural = np.sort(np.concatenate([np.linspace(0.02, 3.0, 150),
-                                         w_undamped / w_undamped[0]]))
+    on_natural = np.sort(np.concatenate([np.linspace(0.02, 3.0, 150), w_undamped / w_undamped[0]]))
     sdof = LinearSystem.single(1.0, 0.0, 1.0)
     return {
-        "damped": (analytic_sweep(damped, [2.0, 1.0], np.linspace(0.05, 2.5, 300),
-                                  w_damped[0]), w_damped),
-        "undamped": (analytic_sweep(undamped, [2.0, 1.0], on_natural, w_undamped[0]),
-                     w_undamped),
-        "sdof-undamped": (analytic_sweep(sdof, [1.0], np.linspace(0.0, 2.0, 201), 1.0),
-                          np.array([1.0])),
+        "damped": (
+            analytic_sweep(damped, [2.0, 1.0], np.linspace(0.05, 2.5, 300), w_damped[0]),
+            w_damped,
+        ),
+        "undamped": (analytic_sweep(undamped, [2.0, 1.0], on_natural, w_undamped[0]), w_undamped),
+        "sdof-undamped": (
+            analytic_sweep(sdof, [1.0], np.linspace(0.0, 2.0, 201), 1.0),
+            np.array([1.0]),
+        ),
     }
 
 
@@ -124,8 +154,11 @@ def check_common(fig: Figure, title: str) -> None:
 
 def curves(ax, size: int, linestyle: str | None = None) -> list:
     """The lines of ``ax`` with ``size`` points (the data, not axhline/axvline guides)."""
-    return [line for line in ax.get_lines() if np.size(line.get_xdata()) == size
-            and linestyle in (None, line.get_linestyle())]
+    return [
+        line
+        for line in ax.get_lines()
+        if np.size(line.get_xdata()) == size and linestyle in (None, line.get_linestyle())
+    ]
 
 
 def dashed_lines(fig: Figure) -> list:
@@ -181,8 +214,9 @@ def test_displacement_envelope_of_free_underdamped_motion(runs):
 def test_no_envelope_for_forced_or_multi_dof_runs(runs):
     for name in ("2dof", "chain"):
         fig = plots.displacement_figure(runs[name], "t")
-        assert not [line for ax in fig.axes for line in ax.get_lines()
-                    if line.get_linestyle() == ":"]
+        assert not [
+            line for ax in fig.axes for line in ax.get_lines() if line.get_linestyle() == ":"
+        ]
 
 
 def test_one_panel_per_dof_in_its_colour(runs):
@@ -260,8 +294,9 @@ def test_amplitude_figure_axes_and_dof_colours(sweeps):
     assert ax.get_ylabel() == "amplitude |X| [m]"
     assert "frequency ratio" in ax.get_xlabel() and "omega_{ref}" in ax.get_xlabel()
     dof_lines = curves(ax, sweep.ratio.size)
-    assert [to_rgb(c.get_color()) for c in dof_lines] == [to_rgb(plots.dof_color(j))
-                                                          for j in range(2)]
+    assert [to_rgb(c.get_color()) for c in dof_lines] == [
+        to_rgb(plots.dof_color(j)) for j in range(2)
+    ]
     # natural frequencies inside the sweep are dotted vertical lines at omega_i / reference
     verticals = [line.get_xdata()[0] for line in ax.get_lines() if line.get_linestyle() == ":"]
     inside = (w / sweep.reference)[(w / sweep.reference) <= sweep.ratio[-1]]
@@ -281,15 +316,20 @@ def test_infinite_amplitudes_do_not_break_the_plot(sweeps, name):
     assert np.isfinite(lo) and np.isfinite(hi) and 0 < lo < hi
     assert any("= ∞" in t.get_text() for t in ax.texts)
     plots.save_figure(fig, io.BytesIO())  # renders without error
-    plots.save_figure(plots.phase_response_figure(sweep, name, w, sweep.reference),
-                      io.BytesIO())
+    plots.save_figure(plots.phase_response_figure(sweep, name, w, sweep.reference), io.BytesIO())
 
 
 def test_amplitude_figure_without_natural_frequencies_or_extrema():
     ratio = np.linspace(0.1, 0.5, 20)
     amplitude = 1.0 / np.abs(1.0 - ratio**2)[:, None]
-    sweep = SimpleNamespace(ratio=ratio, reference=1.0, amplitude=amplitude,
-                            phase=np.zeros_like(amplitude), resonances=[], antiresonances=[])
+    sweep = SimpleNamespace(
+        ratio=ratio,
+        reference=1.0,
+        amplitude=amplitude,
+        phase=np.zeros_like(amplitude),
+        resonances=[],
+        antiresonances=[],
+    )
     for fig in (plots.amplitude_figure(sweep, "t"), plots.phase_response_figure(sweep, "t")):
         check_common(fig, "t")
 
@@ -321,8 +361,7 @@ def test_mode_shapes_figure():
 
 
 def test_mode_shapes_of_one_dof():
-    check_common(plots.mode_shapes_figure(modal_analysis(LinearSystem.single(1, 0, 4)), "m"),
-                 "m")
+    check_common(plots.mode_shapes_figure(modal_analysis(LinearSystem.single(1, 0, 4)), "m"), "m")
 
 
 # --- files ---------------------------------------------------------------------------------
@@ -361,11 +400,13 @@ def test_dof_colors_are_distinct_and_stable():
 
 
 def test_plots_use_no_pyplot():
-    code = ("import sys; import springmass.output.plots as p; "
-            "from springmass.system import LinearSystem; from springmass.simulation import "
-            "integrate; p.displacement_figure(integrate(LinearSystem.single(1, 0.2, 1), None, "
-            "[[1.0]], [[0.0]], 1.0, 0.1, 'rk4'), 't'); "
-            "assert 'matplotlib.pyplot' not in sys.modules")
+    code = (
+        "import sys; import springmass.output.plots as p; "
+        "from springmass.system import LinearSystem; from springmass.simulation import "
+        "integrate; p.displacement_figure(integrate(LinearSystem.single(1, 0.2, 1), None, "
+        "[[1.0]], [[0.0]], 1.0, 0.1, 'rk4'), 't'); "
+        "assert 'matplotlib.pyplot' not in sys.modules"
+    )
     subprocess.run([sys.executable, "-c", code], check=True)
 
 
@@ -374,8 +415,9 @@ def _inside(fig, artist) -> bool:
     return 0 <= box.x0 and box.x1 <= fig.bbox.width
 
 
-@pytest.mark.parametrize("build", [plots.displacement_figure, plots.phase_figure,
-                                   plots.energy_figure])
+@pytest.mark.parametrize(
+    "build", [plots.displacement_figure, plots.phase_figure, plots.energy_figure]
+)
 def test_titles_are_literal_and_never_cut_off(runs, build):
     """Regression: a ``$`` in the scenario title was parsed as mathtext (a traceback for an
     unbalanced pair, garbled text for a balanced one), and a title or subtitle wider than
@@ -413,8 +455,11 @@ def test_a_dense_sweep_keeps_its_labels_few_short_and_apart():
     assert 0 < len(labels) <= 2 * plots.MAX_LABELLED_GROUPS
     assert all(t.get_text().count("\n") <= plots.MAX_LABEL_LINES + 1 for t in labels)
     for kind in ("|X", None):  # peak labels, then notch labels: apart from each other
-        xs = sorted(plots._x_fraction(ax, t.xy[0]) for t in labels
-                    if ("|X" in t.get_text()) == (kind is not None))
+        xs = sorted(
+            plots._x_fraction(ax, t.xy[0])
+            for t in labels
+            if ("|X" in t.get_text()) == (kind is not None)
+        )
         assert np.all(np.diff(xs) >= plots.LABEL_SPACING - 1e-9)
     assert "summary.json lists every one" in ax.get_title(loc="left")
     assert ax.get_position().width > 0.6  # the axes keep most of the figure

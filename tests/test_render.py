@@ -78,7 +78,8 @@ def test_jobs_share_the_work_and_keep_the_order():
     pids = _computed_by(result)
     assert PARENT in pids and len(pids) == 3  # round-robin: this process and two children
     assert [v.split(b":")[0] for k, v in result.items() if k.startswith("f")] == [
-        f"f{i}".encode() for i in range(5)]
+        f"f{i}".encode() for i in range(5)
+    ]
 
 
 @forks
@@ -86,7 +87,8 @@ def test_jobs_share_the_work_and_keep_the_order():
 def test_a_failing_child_is_redone_here(make):
     result = render_files(_files(make), jobs=3)
     assert {k: v for k, v in result.items() if k.startswith("f")} == {
-        f"f{i}": f"f{i}".encode() for i in range(5)}
+        f"f{i}": f"f{i}".encode() for i in range(5)
+    }
 
 
 @forks

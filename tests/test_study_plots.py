@@ -41,22 +41,26 @@ def omega() -> np.ndarray:
 
 @pytest.fixture(scope="module")
 def damping_sweeps(omega):
-    return [(f"damping_ratio = {z}", sweep(sdof(z), [1.0], omega, reference=1.0))
-            for z in ZETAS]
+    return [(f"damping_ratio = {z}", sweep(sdof(z), [1.0], omega, reference=1.0)) for z in ZETAS]
 
 
 @pytest.fixture(scope="module")
 def two_dof_sweeps():
     omega = np.linspace(0.05, 2.0, 300)
-    return [(f"damping_scale = {c}", sweep(two_dof(c), [2.0, 1.0], omega))
-            for c in (0.0, 0.05, 0.3)]
+    return [
+        (f"damping_scale = {c}", sweep(two_dof(c), [2.0, 1.0], omega)) for c in (0.0, 0.05, 0.3)
+    ]
 
 
 @pytest.fixture(scope="module")
 def damping_runs():
-    return [(f"damping_ratio = {z}", integrate(sdof(z), HarmonicForce([1.0], 0.9), [[0.0]],
-                                               [[0.0]], 30.0, 0.05, "rk4"))
-            for z in ZETAS]
+    return [
+        (
+            f"damping_ratio = {z}",
+            integrate(sdof(z), HarmonicForce([1.0], 0.9), [[0.0]], [[0.0]], 30.0, 0.05, "rk4"),
+        )
+        for z in ZETAS
+    ]
 
 
 def render(fig: Figure) -> bytes:
@@ -85,8 +89,11 @@ def legend(fig: Figure):
 
 def member_curves(ax) -> list:
     """The solid data lines of ``ax`` (not markers, not the ratio-1 guide): one per member."""
-    return [line for line in ax.get_lines() if np.size(line.get_xdata()) > 2
-            and line.get_linestyle() == "-"]
+    return [
+        line
+        for line in ax.get_lines()
+        if np.size(line.get_xdata()) > 2 and line.get_linestyle() == "-"
+    ]
 
 
 def check_frame(fig: Figure, members, xlabel_unit: str, ylabel_unit: str) -> None:
@@ -149,8 +156,11 @@ def test_resonance_peaks_are_marked(damping_sweeps):
     assert len(dots) == sum(len(s.resonances) for _, s in damping_sweeps[1:])
     for zeta in (0.1, 0.3):
         ratio, amplitude = np.sqrt(1 - 2 * zeta**2), 1 / (2 * zeta * np.sqrt(1 - zeta**2))
-        assert any(abs(d.get_xdata()[0] - ratio) < 1e-6 and
-                   abs(d.get_ydata()[0] - amplitude) < 1e-6 * amplitude for d in dots)
+        assert any(
+            abs(d.get_xdata()[0] - ratio) < 1e-6
+            and abs(d.get_ydata()[0] - amplitude) < 1e-6 * amplitude
+            for d in dots
+        )
 
 
 def test_ratio_one_is_marked(damping_sweeps):
@@ -161,8 +171,9 @@ def test_ratio_one_is_marked(damping_sweeps):
 
 
 def test_different_references_are_said(omega):
-    members = [(f"stiffness = {k}", sweep(sdof(0.1, k), [1.0], omega * np.sqrt(k)))
-               for k in (0.5, 2.0)]
+    members = [
+        (f"stiffness = {k}", sweep(sdof(0.1, k), [1.0], omega * np.sqrt(k))) for k in (0.5, 2.0)
+    ]
     fig = build(plots.amplitude_family_figure, members)
     assert "each member's own reference" in fig.axes[0].get_xlabel()
     assert "[-]" in fig.axes[0].get_xlabel()
@@ -173,14 +184,21 @@ def test_different_references_are_said(omega):
 
 
 def test_log_spaced_grid_gives_a_log_ratio_axis():
-    members = [(f"damping_ratio = {z}", sweep(sdof(z), [1.0], np.geomspace(0.01, 10.0, 200),
-                                              reference=1.0)) for z in (0.1, 0.5)]
+    members = [
+        (
+            f"damping_ratio = {z}",
+            sweep(sdof(z), [1.0], np.geomspace(0.01, 10.0, 200), reference=1.0),
+        )
+        for z in (0.1, 0.5)
+    ]
     assert build(plots.amplitude_family_figure, members).axes[0].get_xscale() == "log"
 
 
 def test_two_dof_members_give_two_panels(two_dof_sweeps):
-    for function, unit in ((plots.amplitude_family_figure, "[m]"),
-                           (plots.phase_family_figure, "[deg]")):
+    for function, unit in (
+        (plots.amplitude_family_figure, "[m]"),
+        (plots.phase_family_figure, "[deg]"),
+    ):
         fig = build(function, two_dof_sweeps)
         assert len(fig.axes) == 2
         check_frame(fig, two_dof_sweeps, "[-]", unit)
@@ -250,8 +268,10 @@ def test_displacement_family_frame_and_subtitle(damping_runs):
 
 def test_exact_dashed_only_where_visibly_different():
     system = sdof(0.1)
-    members = [(f"step = {h}", integrate(system, None, [[1.0]], [[0.0]], 20.0, h, method))
-               for h, method in ((0.05, "rk4"), (0.2, "euler"))]
+    members = [
+        (f"step = {h}", integrate(system, None, [[1.0]], [[0.0]], 20.0, h, method))
+        for h, method in ((0.05, "rk4"), (0.2, "euler"))
+    ]
     fig = build(plots.displacement_family_figure, members)
     (ax,) = fig.axes
     dashed = [line for line in ax.get_lines() if line.get_linestyle() == "--"]
@@ -262,9 +282,21 @@ def test_exact_dashed_only_where_visibly_different():
 
 
 def test_displacement_family_of_two_dof_and_several_initial_states():
-    members = [(f"damping_scale = {c}",
-                integrate(two_dof(c), HarmonicForce([2.0, 1.0], 0.5), [[0.0, 0.0], [1.0, 0.0]],
-                          [[0.0, 0.0], [0.0, 0.0]], 20.0, 0.05, "rk4")) for c in (0.02, 0.3)]
+    members = [
+        (
+            f"damping_scale = {c}",
+            integrate(
+                two_dof(c),
+                HarmonicForce([2.0, 1.0], 0.5),
+                [[0.0, 0.0], [1.0, 0.0]],
+                [[0.0, 0.0], [0.0, 0.0]],
+                20.0,
+                0.05,
+                "rk4",
+            ),
+        )
+        for c in (0.02, 0.3)
+    ]
     fig = build(plots.displacement_family_figure, members)
     assert len(fig.axes) == 2
     for j, ax in enumerate(fig.axes):

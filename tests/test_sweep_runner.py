@@ -18,8 +18,11 @@ from springmass.system import HarmonicForce
 runner = CliRunner()
 
 TWO_DOF = {
-    "system": {"mass": [[2, 0], [0, 3]], "stiffness": [[2, -1], [-1, 1]],
-               "damping": [[0.3, -0.1], [-0.1, 0.1]]},
+    "system": {
+        "mass": [[2, 0], [0, 3]],
+        "stiffness": [[2, -1], [-1, 1]],
+        "damping": [[0.3, -0.1], [-0.1, 0.1]],
+    },
     "forcing": {"amplitude": [2, 1], "frequency": 0.6},
     "sweep": {"ratio": {"start": 0.1, "stop": 4.0, "points": 400}},
 }
@@ -27,11 +30,13 @@ TWO_DOF = {
 
 def test_one_dof_sweep_is_the_textbook_amplification():
     zeta, k, m, F = 0.05, 4.0, 1.0, 3.0
-    s = scenario_from_data({
-        "system": {"natural_frequency": 2.0, "damping_ratio": zeta, "mass": m},
-        "forcing": {"amplitude": F},
-        "sweep": {"ratio": {"start": 0.01, "stop": 5.0, "points": 501, "spacing": "log"}},
-    })
+    s = scenario_from_data(
+        {
+            "system": {"natural_frequency": 2.0, "damping_ratio": zeta, "mass": m},
+            "forcing": {"amplitude": F},
+            "sweep": {"ratio": {"start": 0.01, "stop": 5.0, "points": 501, "spacing": "log"}},
+        }
+    )
     sw = springmass.sweep(s)
     r = sw.ratio
     amplification = 1 / np.sqrt((1 - r**2) ** 2 + (2 * zeta * r) ** 2)
@@ -41,8 +46,9 @@ def test_one_dof_sweep_is_the_textbook_amplification():
     # a single peak at r = sqrt(1 - 2 zeta^2) with |X| = F/k / (2 zeta sqrt(1 - zeta^2))
     (peak,) = sw.resonances
     np.testing.assert_allclose(peak.ratio, np.sqrt(1 - 2 * zeta**2), rtol=1e-7)
-    np.testing.assert_allclose(peak.amplitude, F / k / (2 * zeta * np.sqrt(1 - zeta**2)),
-                               rtol=1e-12)
+    np.testing.assert_allclose(
+        peak.amplitude, F / k / (2 * zeta * np.sqrt(1 - zeta**2)), rtol=1e-12
+    )
 
 
 def test_time_and_frequency_agree_at_steady_state():
@@ -54,8 +60,9 @@ def test_time_and_frequency_agree_at_steady_state():
 
     X = frequency_response(system, np.array([2.0, 1.0]), np.array([omega]))[0]
     # simulate long enough for the transient (slowest decay rate ~ zeta w ~ 0.01/s) to die
-    ts = integrate(system, HarmonicForce([2.0, 1.0], omega), [[0.0, 0.0]], [[0.0, 0.0]],
-                   1500.0, 0.02, "rk4")
+    ts = integrate(
+        system, HarmonicForce([2.0, 1.0], omega), [[0.0, 0.0]], [[0.0, 0.0]], 1500.0, 0.02, "rk4"
+    )
     period = 2 * np.pi / omega
     last = ts.t >= ts.t[-1] - 3 * period
     t, x = ts.t[last], ts.x[0][last]
@@ -78,14 +85,25 @@ def test_sweep_command_files_and_summary(tmp_path):
     assert result.exit_code == 0, result.output
     folder = tmp_path / "two"
     assert {p.name for p in folder.iterdir()} == {
-        "sweep.csv", "summary.json", "sweep_amplitude.png", "sweep_phase.png", "modes.csv",
-        "mode_shapes.png"}
+        "sweep.csv",
+        "summary.json",
+        "sweep_amplitude.png",
+        "sweep_phase.png",
+        "modes.csv",
+        "mode_shapes.png",
+    }
     header = (folder / "sweep.csv").read_text().splitlines()[0].split(",")
     assert header[:6] == ["omega", "ratio", "amplitude_1", "amplitude_2", "phase_1", "phase_2"]
     assert len((folder / "sweep.csv").read_text().splitlines()) == 301
     summary = json.loads((folder / "summary.json").read_text())
-    for key in ("natural_frequencies", "damping_ratios", "damped_frequencies", "mode_shapes",
-                "resonances", "antiresonances"):
+    for key in (
+        "natural_frequencies",
+        "damping_ratios",
+        "damped_frequencies",
+        "mode_shapes",
+        "resonances",
+        "antiresonances",
+    ):
         assert key in summary
     dofs = sorted({r["dof"] for r in summary["resonances"]})
     assert dofs == [1, 2] and len(summary["resonances"]) == 4
@@ -102,8 +120,11 @@ def test_sweep_command_files_and_summary(tmp_path):
 def test_run_and_sweep_share_one_summary(tmp_path):
     import yaml
 
-    data = {**copy.deepcopy(TWO_DOF), "name": "both",
-            "simulation": {"duration": 10.0, "step": 0.05}}
+    data = {
+        **copy.deepcopy(TWO_DOF),
+        "name": "both",
+        "simulation": {"duration": 10.0, "step": 0.05},
+    }
     path = tmp_path / "both.yaml"
     path.write_text(yaml.safe_dump(data))
     assert runner.invoke(app, ["sweep", str(path), "--out", str(tmp_path)]).exit_code == 0
@@ -128,8 +149,11 @@ def test_files_of_an_earlier_version_of_a_scenario_are_removed(tmp_path):
     unmarked. Files springmass never writes are left alone."""
     import yaml
 
-    data = {**copy.deepcopy(TWO_DOF), "name": "plant",
-            "simulation": {"duration": 10.0, "step": 0.05}}
+    data = {
+        **copy.deepcopy(TWO_DOF),
+        "name": "plant",
+        "simulation": {"duration": 10.0, "step": 0.05},
+    }
     path = tmp_path / "plant.yaml"
     path.write_text(yaml.safe_dump(data))
     out = tmp_path / "out"
@@ -141,13 +165,26 @@ def test_files_of_an_earlier_version_of_a_scenario_are_removed(tmp_path):
     assert {"sweep.csv", "mode_shapes.png", "timeseries.csv", "notes.txt"} <= both
     assert runner.invoke(app, ["run", str(path), "--out", str(out)]).exit_code == 0
     assert set(_files(folder)) == both  # same scenario: the sweep's files are its own
-    path.write_text(yaml.safe_dump({"name": "plant", "system": {"mass": 1, "stiffness": 4},
-                                    "initial": {"displacement": 1},
-                                    "simulation": {"duration": 5.0, "step": 0.05}}))
+    path.write_text(
+        yaml.safe_dump(
+            {
+                "name": "plant",
+                "system": {"mass": 1, "stiffness": 4},
+                "initial": {"displacement": 1},
+                "simulation": {"duration": 5.0, "step": 0.05},
+            }
+        )
+    )
     assert runner.invoke(app, ["run", str(path), "--out", str(out)]).exit_code == 0
-    assert set(_files(folder)) == {"modes.csv", "timeseries.csv", "displacement.png",
-                                   "phase_portrait.png", "energy.png", "summary.json",
-                                   "notes.txt"}
+    assert set(_files(folder)) == {
+        "modes.csv",
+        "timeseries.csv",
+        "displacement.png",
+        "phase_portrait.png",
+        "energy.png",
+        "summary.json",
+        "notes.txt",
+    }
 
 
 def test_summary_bytes_do_not_depend_on_the_order_of_commands(tmp_path):
@@ -155,8 +192,11 @@ def test_summary_bytes_do_not_depend_on_the_order_of_commands(tmp_path):
     in a different key order."""
     import yaml
 
-    data = {**copy.deepcopy(TWO_DOF), "name": "both",
-            "simulation": {"duration": 10.0, "step": 0.05}}
+    data = {
+        **copy.deepcopy(TWO_DOF),
+        "name": "both",
+        "simulation": {"duration": 10.0, "step": 0.05},
+    }
     path = tmp_path / "both.yaml"
     path.write_text(yaml.safe_dump(data))
     for first, second, out in (("run", "sweep", "a"), ("sweep", "run", "b")):
@@ -183,14 +223,31 @@ def test_undamped_sweep_reports_infinite_peaks(tmp_path):
     assert "inf" in rows[6]  # ratio 1.0 is the 6th grid point
 
 
-@pytest.mark.parametrize("name", ["euler", "euler-cromer", "rk2", "rk4", "verlet", "newmark",
-                                  "rk45", "dop853", "radau", "lsoda", "exact"])
+@pytest.mark.parametrize(
+    "name",
+    [
+        "euler",
+        "euler-cromer",
+        "rk2",
+        "rk4",
+        "verlet",
+        "newmark",
+        "rk45",
+        "dop853",
+        "radau",
+        "lsoda",
+        "exact",
+    ],
+)
 def test_n_dof_run_with_every_integrator(tmp_path, name):
     import yaml
 
-    data = {**TWO_DOF, "name": "n", "simulation": {"duration": 5.0, "step": 0.01,
-                                                    "integrator": name},
-            "initial": {"displacement": [0.1, 0.0], "velocity": [0.0, 0.2]}}
+    data = {
+        **TWO_DOF,
+        "name": "n",
+        "simulation": {"duration": 5.0, "step": 0.01, "integrator": name},
+        "initial": {"displacement": [0.1, 0.0], "velocity": [0.0, 0.2]},
+    }
     path = tmp_path / "n.yaml"
     path.write_text(yaml.safe_dump(data))
     result = runner.invoke(app, ["run", str(path), "--out", str(tmp_path)])
@@ -216,11 +273,13 @@ def test_modal_analysis_api():
 def test_peaks_beyond_double_resolution_are_poles_not_capped_numbers(c, expected):
     # regression: with zeta = 1e-14 the refined peak came out near 5e11 (capped by rounding
     # of 1 - r^2), not the true 5e13; below UNRESOLVED_ZETA it is now reported as a pole
-    s = scenario_from_data({
-        "system": {"mass": 1.0, "stiffness": 1.0, "damping": c},
-        "forcing": {"amplitude": 1.0},
-        "sweep": {"ratio": {"start": 0.1, "stop": 3.0, "points": 50}},
-    })
+    s = scenario_from_data(
+        {
+            "system": {"mass": 1.0, "stiffness": 1.0, "damping": c},
+            "forcing": {"amplitude": 1.0},
+            "sweep": {"ratio": {"start": 0.1, "stop": 3.0, "points": 50}},
+        }
+    )
     (peak,) = springmass.sweep(s).resonances
     np.testing.assert_allclose(peak.amplitude, expected, rtol=1e-9)
 
@@ -228,15 +287,16 @@ def test_peaks_beyond_double_resolution_are_poles_not_capped_numbers(c, expected
 def test_extreme_but_valid_magnitudes_sweep_cleanly():
     # regression: a 1e100 kg mass on a 1e-100 N/m spring under 1e100 N divided by zero in
     # the peak search (1/|X|^2 underflowed); the search now runs on the dimensionless system
-    s = scenario_from_data({
-        "system": {"mass": 1e100, "stiffness": 1e-100, "damping": 0.02},
-        "forcing": {"amplitude": 1e100},
-        "sweep": {"ratio": {"start": 0.1, "stop": 3.0, "points": 50}},
-    })
+    s = scenario_from_data(
+        {
+            "system": {"mass": 1e100, "stiffness": 1e-100, "damping": 0.02},
+            "forcing": {"amplitude": 1e100},
+            "sweep": {"ratio": {"start": 0.1, "stop": 3.0, "points": 50}},
+        }
+    )
     sw = springmass.sweep(s)
     zeta = 0.02 / (2 * np.sqrt(1e100 * 1e-100))
     (peak,) = sw.resonances
     # |X|max = F / (k 2 zeta sqrt(1 - zeta^2)) with F/k = 1e200, at omega_n = 1e-100 rad/s
-    np.testing.assert_allclose(peak.amplitude, 1e200 / (2 * zeta * np.sqrt(1 - zeta**2)),
-                               rtol=1e-9)
+    np.testing.assert_allclose(peak.amplitude, 1e200 / (2 * zeta * np.sqrt(1 - zeta**2)), rtol=1e-9)
     np.testing.assert_allclose(peak.omega, 1e-100 * np.sqrt(1 - 2 * zeta**2), rtol=1e-6)

@@ -77,6 +77,7 @@ def test_modal_damping_gives_the_ratios(paper_two_dof):
     C = modal_damping(M, K, [0.02, 0.05])
     lam, phi = scipy.linalg.eigh(K, M)
     modal_c = phi.T @ C @ phi
-    np.testing.assert_allclose(np.diag(modal_c), 2 * np.array([0.02, 0.05]) * np.sqrt(lam),
-                               rtol=1e-12)
+    np.testing.assert_allclose(
+        np.diag(modal_c), 2 * np.array([0.02, 0.05]) * np.sqrt(lam), rtol=1e-12
+    )
     np.testing.assert_allclose(modal_c - np.diag(np.diag(modal_c)), 0, atol=1e-15)

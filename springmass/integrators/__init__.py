@@ -72,14 +72,22 @@ class Method:
 
 
 def _fixed(name, order, kind, symplectic, step, evaluations, description):
-    return Method(name, order, str(order), kind, symplectic, "fixed", description, step,
-                  evaluations)
+    return Method(
+        name, order, str(order), kind, symplectic, "fixed", description, step, evaluations
+    )
 
 
 def _runge_kutta(name, tableau, description):
     """An explicit Runge-Kutta entry: order and evaluations per step come from its tableau."""
-    return _fixed(name, tableau.order, "explicit", False, partial(rk_step, tableau),
-                  tableau.stages, description)
+    return _fixed(
+        name,
+        tableau.order,
+        "explicit",
+        False,
+        partial(rk_step, tableau),
+        tableau.stages,
+        description,
+    )
 
 
 def _adaptive(name, order, label, kind, scipy_name, description):
@@ -90,21 +98,48 @@ INTEGRATORS: dict[str, Method] = {
     m.name: m
     for m in (
         _runge_kutta("euler", EULER, "forward Euler"),
-        _fixed("euler-cromer", 1, "semi-implicit", True, euler_cromer_step, 1,
-               "semi-implicit Euler: v first, then x with the new v"),
+        _fixed(
+            "euler-cromer",
+            1,
+            "semi-implicit",
+            True,
+            euler_cromer_step,
+            1,
+            "semi-implicit Euler: v first, then x with the new v",
+        ),
         _runge_kutta("rk2", MIDPOINT, "explicit midpoint Runge-Kutta"),
         _runge_kutta("rk4", RK4, "classical fourth-order Runge-Kutta"),
-        _fixed("verlet", 2, "semi-implicit", True, verlet_step, 1,
-               "velocity Verlet, damping force averaged over the step"),
-        _fixed("newmark", 2, "implicit", False, newmark_step, 1,
-               "Newmark average acceleration (beta 1/4, gamma 1/2)"),
+        _fixed(
+            "verlet",
+            2,
+            "semi-implicit",
+            True,
+            verlet_step,
+            1,
+            "velocity Verlet, damping force averaged over the step",
+        ),
+        _fixed(
+            "newmark",
+            2,
+            "implicit",
+            False,
+            newmark_step,
+            1,
+            "Newmark average acceleration (beta 1/4, gamma 1/2)",
+        ),
         _adaptive("rk45", 5, "5(4)", "explicit", "RK45", "scipy Dormand-Prince 5(4)"),
         _adaptive("dop853", 8, "8(5,3)", "explicit", "DOP853", "scipy Dormand-Prince 8(5,3)"),
         _adaptive("radau", 5, "5", "implicit", "Radau", "scipy Radau IIA, exact Jacobian"),
-        _adaptive("lsoda", None, "1-12", "switching", "LSODA",
-                  "scipy LSODA, Adams/BDF switching"),
-        Method("exact", None, "exact", "closed form", False, "exact",
-               "matrix exponential of the linear system: the reference"),
+        _adaptive("lsoda", None, "1-12", "switching", "LSODA", "scipy LSODA, Adams/BDF switching"),
+        Method(
+            "exact",
+            None,
+            "exact",
+            "closed form",
+            False,
+            "exact",
+            "matrix exponential of the linear system: the reference",
+        ),
     )
 }
 

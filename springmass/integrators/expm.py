@@ -34,11 +34,14 @@ MAX_BALANCING_SWEEPS = 32
 CHUNK_ELEMENTS = 2**22
 #: Numerator coefficients ``c_j = (2m - j)! m! / ((2m)! j! (m - j)!)`` of the approximant
 #: ``r(A) = q(-A)^-1 q(A)``, ``q(A) = sum_j c_j A^j``, ``m = 13``.
-PADE_13 = np.array([
-    factorial(2 * PADE_DEGREE - j) * factorial(PADE_DEGREE)
-    / (factorial(2 * PADE_DEGREE) * factorial(j) * factorial(PADE_DEGREE - j))
-    for j in range(PADE_DEGREE + 1)
-])
+PADE_13 = np.array(
+    [
+        factorial(2 * PADE_DEGREE - j)
+        * factorial(PADE_DEGREE)
+        / (factorial(2 * PADE_DEGREE) * factorial(j) * factorial(PADE_DEGREE - j))
+        for j in range(PADE_DEGREE + 1)
+    ]
+)
 
 
 def expm(A: np.ndarray) -> np.ndarray:
@@ -91,8 +94,9 @@ def _expm_stack(A: np.ndarray) -> np.ndarray:
     X2 = X @ X
     X4 = X2 @ X2
     X6 = X4 @ X2
-    U = X @ (X6 @ (c[13] * X6 + c[11] * X4 + c[9] * X2)
-             + c[7] * X6 + c[5] * X4 + c[3] * X2 + c[1] * eye)
+    U = X @ (
+        X6 @ (c[13] * X6 + c[11] * X4 + c[9] * X2) + c[7] * X6 + c[5] * X4 + c[3] * X2 + c[1] * eye
+    )
     V = X6 @ (c[12] * X6 + c[10] * X4 + c[8] * X2) + c[6] * X6 + c[4] * X4 + c[2] * X2 + eye
     R = np.linalg.solve(V - U, V + U)
     for k in range(int(s.max(initial=0))):

@@ -24,8 +24,11 @@ RESERVED_NAMES = frozenset({"index.json"})
 
 def is_safe_name(name: object) -> bool:
     """Whether ``name`` can name a scenario's output folder (see :data:`NAME_PATTERN`)."""
-    return (isinstance(name, str) and re.fullmatch(NAME_PATTERN, name) is not None
-            and name not in RESERVED_NAMES)
+    return (
+        isinstance(name, str)
+        and re.fullmatch(NAME_PATTERN, name) is not None
+        and name not in RESERVED_NAMES
+    )
 
 
 def result_folder(out: Path, name: str, *below: str, create: bool = True) -> Path:
@@ -39,9 +42,11 @@ def result_folder(out: Path, name: str, *below: str, create: bool = True) -> Pat
     before it computes rather than after.
     """
     if not is_safe_name(name):
-        raise OutputError(f"scenario name {name!r} cannot name an output folder: it must be "
-                          "letters, digits, '-', '_' and single inner dots, and not "
-                          + ", ".join(sorted(RESERVED_NAMES)))
+        raise OutputError(
+            f"scenario name {name!r} cannot name an output folder: it must be "
+            "letters, digits, '-', '_' and single inner dots, and not "
+            + ", ".join(sorted(RESERVED_NAMES))
+        )
     out = Path(out)
     if not create:
         return _checked(out, (name, *below))
@@ -56,11 +61,13 @@ def result_folder(out: Path, name: str, *below: str, create: bool = True) -> Pat
         try:
             folder.mkdir(exist_ok=True)
         except FileExistsError:
-            raise OutputError(f"{folder} exists and is not a folder; move it away or choose "
-                              "another --out") from None
+            raise OutputError(
+                f"{folder} exists and is not a folder; move it away or choose another --out"
+            ) from None
         except OSError as exc:
-            raise OutputError(f"cannot create output folder {folder}: "
-                              f"{exc.strerror or exc}") from None
+            raise OutputError(
+                f"cannot create output folder {folder}: {exc.strerror or exc}"
+            ) from None
         _refuse_link(folder)  # made by someone else between the check and mkdir
     if not os.access(folder, os.W_OK | os.X_OK):
         raise OutputError(f"output folder {folder} is not writable; choose another with --out")
@@ -75,8 +82,9 @@ def _checked(out: Path, parts: tuple[str, ...]) -> Path:
             _refuse_link(folder)
         if folder.exists():
             if not folder.is_dir():
-                raise OutputError(f"{folder} exists and is not a folder; move it away or "
-                                  "choose another --out")
+                raise OutputError(
+                    f"{folder} exists and is not a folder; move it away or choose another --out"
+                )
             existing = folder
     nearest = existing or next((p for p in out.absolute().parents if p.is_dir()), Path("/"))
     if not os.access(nearest, os.W_OK | os.X_OK):
@@ -86,5 +94,7 @@ def _checked(out: Path, parts: tuple[str, ...]) -> Path:
 
 def _refuse_link(folder: Path) -> None:
     if folder.is_symlink():
-        raise OutputError(f"{folder} is a symbolic link; springmass writes only into folders "
-                          "of its own under --out: remove the link or choose another --out")
+        raise OutputError(
+            f"{folder} is a symbolic link; springmass writes only into folders "
+            "of its own under --out: remove the link or choose another --out"
+        )

@@ -66,8 +66,16 @@ PHASE_JUMP = 120.0
 
 #: One colour per DOF (matplotlib's "tab10"), repeated after ten DOF.
 DOF_PALETTE = (
-    "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
-    "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf",
+    "#1f77b4",
+    "#ff7f0e",
+    "#2ca02c",
+    "#d62728",
+    "#9467bd",
+    "#8c564b",
+    "#e377c2",
+    "#7f7f7f",
+    "#bcbd22",
+    "#17becf",
 )
 #: Numerical curves: wide and pale; exact curves: thin, dashed, darker, drawn on top.
 NUMERIC = dict(lw=5.0, alpha=0.4, solid_capstyle="butt")
@@ -90,9 +98,11 @@ def dof_color(j: int) -> str:
 
 def _sequence_colors(count: int) -> list:
     """``count`` ordered colours (initial states, modes) from the "viridis" map."""
-    return [colormaps["viridis"](f) for f in np.linspace(0.0, 0.8, count)] if count > 1 else [
-        colormaps["viridis"](0.0)
-    ]
+    return (
+        [colormaps["viridis"](f) for f in np.linspace(0.0, 0.8, count)]
+        if count > 1
+        else [colormaps["viridis"](0.0)]
+    )
 
 
 def _darker(color, share: float = 0.45) -> tuple:
@@ -139,12 +149,18 @@ def _new_figure(title: str, subtitle: str) -> Figure:
     fig = Figure(figsize=FIGSIZE, dpi=DPI, layout="constrained")
     renderer = FigureCanvasAgg(fig).get_renderer()
     top = 0.985
-    head = fig.suptitle(title, y=top, va="top", fontsize=TITLE_SIZE, fontweight="bold",
-                        in_layout=False, parse_math=False)
+    head = fig.suptitle(
+        title,
+        y=top,
+        va="top",
+        fontsize=TITLE_SIZE,
+        fontweight="bold",
+        in_layout=False,
+        parse_math=False,
+    )
     title_lines = _fit(head, renderer, title.split(" "), " ")
     below = top - 0.5 * TITLE_BAND - (title_lines - 1) * LINE_BAND
-    sub = fig.text(0.5, below, subtitle, ha="center", va="top", fontsize=SUBTITLE_SIZE,
-                   color="0.3")
+    sub = fig.text(0.5, below, subtitle, ha="center", va="top", fontsize=SUBTITLE_SIZE, color="0.3")
     sub_lines = _fit(sub, renderer, subtitle.split(SEPARATOR), SEPARATOR)
     band = TITLE_BAND + (title_lines + sub_lines - 2) * LINE_BAND
     fig.get_layout_engine().set(rect=(0.0, 0.0, 1.0, 1.0 - band), h_pad=0.06, w_pad=0.08)
@@ -195,11 +211,24 @@ def _style(ax, xlabel: str | None, ylabel: str) -> None:
 def _legend(ax, handles: list, title: str | None = None) -> None:
     """The figure's one legend, outside ``ax`` (the top-right panel) on its right, under an
     optional bold ``title``."""
-    heading = {} if title is None else dict(
-        title=title, title_fontproperties=dict(size=LEGEND_SIZE, weight="bold"),
-        alignment="left")
-    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0,
-              fontsize=LEGEND_SIZE, framealpha=0.95, **heading)
+    heading = (
+        {}
+        if title is None
+        else dict(
+            title=title,
+            title_fontproperties=dict(size=LEGEND_SIZE, weight="bold"),
+            alignment="left",
+        )
+    )
+    ax.legend(
+        handles=handles,
+        loc="upper left",
+        bbox_to_anchor=(1.01, 1.0),
+        borderaxespad=0.0,
+        fontsize=LEGEND_SIZE,
+        framealpha=0.95,
+        **heading,
+    )
 
 
 def _note(ax, text: str) -> None:
@@ -248,12 +277,15 @@ def _forcing_and_regime(ts: TimeSeries) -> list[str]:
     if ts.force is None:
         forcing = "free vibration"
     else:
-        forcing = (f"forced: F = {_vector(ts.force.amplitude, 'N')} at "
-                   f"ω = {_g(ts.force.omega)} rad/s")
+        forcing = (
+            f"forced: F = {_vector(ts.force.amplitude, 'N')} at ω = {_g(ts.force.omega)} rad/s"
+        )
     regime = ts.modes.regime
     if ts.n_dof == 1 and ts.modes.natural_frequencies[0] > 0:
-        regime += (f" (ωₙ = {_g(ts.modes.natural_frequencies[0])} rad/s, "
-                   f"ζ = {_g(ts.modes.damping_ratios[0], 3)})")
+        regime += (
+            f" (ωₙ = {_g(ts.modes.natural_frequencies[0])} rad/s, "
+            f"ζ = {_g(ts.modes.damping_ratios[0], 3)})"
+        )
     return [forcing, regime]
 
 
@@ -356,6 +388,7 @@ def displacement_figure(ts: TimeSeries, title: str) -> Figure:
     matplotlib.figure.Figure
         Free underdamped 1-DOF motion also shows ``+/- A exp(-zeta omega_n t)``, dotted.
     """
+
     def draw(ax, i, j, color):
         _numeric_and_exact(ax, ts, ts.t, ts.x[i, :, j], ts.t, ts.x_exact[i, :, j], color)
         envelope = _envelope(ts, i)
@@ -393,8 +426,9 @@ def phase_figure(ts: TimeSeries, title: str) -> Figure:
     start = dict(ls="none", marker="o", ms=11, mec="k", mew=1.5)
 
     def draw(ax, i, j, color):
-        _numeric_and_exact(ax, ts, ts.x[i, :, j], ts.v[i, :, j],
-                           ts.x_exact[i, :, j], ts.v_exact[i, :, j], color)
+        _numeric_and_exact(
+            ax, ts, ts.x[i, :, j], ts.v[i, :, j], ts.x_exact[i, :, j], ts.v_exact[i, :, j], color
+        )
         ax.plot(ts.x_exact[i, 0, j], ts.v_exact[i, 0, j], mfc=color, zorder=4, **start)
 
     def labels(j, bottom):
@@ -429,8 +463,9 @@ def energy_figure(ts: TimeSeries, title: str) -> Figure:
     states, _, notes = _time_layout(ts)
     fig = _new_figure(title, _run_subtitle(ts, notes))
     numeric = ts.integrator != "exact"
-    axes = np.atleast_1d(fig.subplots(2 if numeric else 1, 1, sharex=True,
-                                      height_ratios=[3, 2] if numeric else None))
+    axes = np.atleast_1d(
+        fig.subplots(2 if numeric else 1, 1, sharex=True, height_ratios=[3, 2] if numeric else None)
+    )
     colors = _sequence_colors(states.size)
     energy, exact = ts.energy[states], ts.energy_exact[states]
     ax = axes[0]
@@ -477,12 +512,14 @@ def _sweep_axes(sweep, title: str, reference: float | None):
     """Figure, axes, reference [rad/s] and ratio grid shared by the two sweep figures."""
     reference = float(sweep.reference if reference is None else reference)
     ratio = np.asarray(sweep.ratio, dtype=float)
-    subtitle = SEPARATOR.join([
-        _reference_text([reference]),
-        _grid_text([ratio.size], ratio[0], ratio[-1]),
-        f"{_count(len(sweep.resonances), 'resonance')}, "
-        f"{_count(len(sweep.antiresonances), 'antiresonance')}",
-    ])
+    subtitle = SEPARATOR.join(
+        [
+            _reference_text([reference]),
+            _grid_text([ratio.size], ratio[0], ratio[-1]),
+            f"{_count(len(sweep.resonances), 'resonance')}, "
+            f"{_count(len(sweep.antiresonances), 'antiresonance')}",
+        ]
+    )
     fig = _new_figure(title, subtitle)
     ax = fig.add_subplot()
     _ratio_axis(ax, [ratio])
@@ -499,8 +536,7 @@ def _reference_text(references) -> str:
     lo, hi = float(np.min(references)), float(np.max(references))
     if _one_reference(references):
         return f"reference $\\omega_{{ref}}$ = {_g(lo)} rad/s"
-    return (f"ratio to each member's own reference $\\omega_{{ref}}$ = {_g(lo)} to {_g(hi)} "
-            "rad/s")
+    return f"ratio to each member's own reference $\\omega_{{ref}}$ = {_g(lo)} to {_g(hi)} rad/s"
 
 
 def _grid_text(sizes, lo: float, hi: float) -> str:
@@ -568,7 +604,7 @@ def _amplitude_limits(amplitude: np.ndarray) -> tuple[float, float]:
     if finite.size == 0:
         return 1e-3, 1.0
     hi = float(finite.max())
-    lo = max(float(finite.min()), hi * 10.0 ** -MAX_DECADES)
+    lo = max(float(finite.min()), hi * 10.0**-MAX_DECADES)
     span = max(np.log10(hi / lo), 1.0)
     return lo * 10.0 ** (-0.12 * span), hi * 10.0 ** (0.2 * span)
 
@@ -594,14 +630,20 @@ def _group_label(group: list, amplitudes: bool) -> str:
     ``group`` (at most :data:`MAX_LABEL_LINES`, then ``+ k more``), in Unicode (no
     mathtext: a chain can carry a hundred such labels)."""
     ratios = sorted({f"{p.ratio:.3g}" for p in group}, key=float)
-    head = (f"ratio {', '.join(ratios)}" if len(ratios) <= MAX_LABEL_RATIOS
-            else f"ratio {ratios[0]} to {ratios[-1]}")
+    head = (
+        f"ratio {', '.join(ratios)}"
+        if len(ratios) <= MAX_LABEL_RATIOS
+        else f"ratio {ratios[0]} to {ratios[-1]}"
+    )
     lines = [head]
     if amplitudes:
         ranked = sorted(group, key=lambda p: -p.amplitude)
         shown = ranked[:MAX_LABEL_LINES]
-        lines += [f"|X{_subscript(p.dof)}| = {_amplitude_text(p.amplitude)}"
-                  + (f" at {p.ratio:.3g}" if len(ratios) > 1 else "") for p in shown]
+        lines += [
+            f"|X{_subscript(p.dof)}| = {_amplitude_text(p.amplitude)}"
+            + (f" at {p.ratio:.3g}" if len(ratios) > 1 else "")
+            for p in shown
+        ]
         if len(ranked) > len(shown):
             lines.append(f"+ {len(ranked) - len(shown)} more")
     return "\n".join(lines)
@@ -627,8 +669,11 @@ def _placement(ax, x: float, pinned: int, above: bool) -> dict:
     x_frac = _x_fraction(ax, x)
     if pinned:
         ha = "right" if x_frac > 0.7 else "left"
-        return dict(xytext=(-14 if ha == "right" else 14, -4 * pinned), ha=ha,
-                    va="top" if pinned > 0 else "bottom")
+        return dict(
+            xytext=(-14 if ha == "right" else 14, -4 * pinned),
+            ha=ha,
+            va="top" if pinned > 0 else "bottom",
+        )
     ha = "left" if x_frac < 0.08 else ("right" if x_frac > 0.92 else "center")
     return dict(xytext=(0, 14 if above else -14), ha=ha, va="bottom" if above else "top")
 
@@ -664,15 +709,16 @@ def _labelled(ax, groups: list, resonance: bool) -> set[int]:
     """``id`` of the groups that get a label: the highest peaks (deepest notches) first,
     each at least :data:`LABEL_SPACING` of the axes width from those already taken, at
     most :data:`MAX_LABELLED_GROUPS`, so that labels never pile up on a dense sweep."""
-    ranked = sorted(groups, key=lambda g: (-max(p.amplitude for p in g) if resonance
-                                            else min(p.amplitude for p in g)))
+    ranked = sorted(
+        groups,
+        key=lambda g: -max(p.amplitude for p in g) if resonance else min(p.amplitude for p in g),
+    )
     taken: list[float] = []
     chosen = set()
     for group in ranked:
         best = (max if resonance else min)(group, key=lambda p: p.amplitude)
         x = _x_fraction(ax, best.ratio)
-        if len(chosen) < MAX_LABELLED_GROUPS and all(abs(x - t) >= LABEL_SPACING
-                                                     for t in taken):
+        if len(chosen) < MAX_LABELLED_GROUPS and all(abs(x - t) >= LABEL_SPACING for t in taken):
             taken.append(x)
             chosen.add(id(group))
     return chosen
@@ -684,8 +730,11 @@ def _mark_group(ax, group: list, lims, resonance: bool, label: bool = True) -> N
     anchors = []
     for p in group:
         color = dof_color(p.dof - 1)
-        style = ({**RESONANCE, "mfc": color, "mec": _darker(color)} if resonance
-                 else {**ANTIRESONANCE, "mfc": "white", "mec": color})
+        style = (
+            {**RESONANCE, "mfc": color, "mec": _darker(color)}
+            if resonance
+            else {**ANTIRESONANCE, "mfc": "white", "mec": color}
+        )
         xy, transform, pinned = _mark_point(ax, p, lims, style)
         height = pinned * np.inf if pinned else np.log10(p.amplitude)
         anchors.append((height, xy, transform, pinned))
@@ -693,14 +742,23 @@ def _mark_group(ax, group: list, lims, resonance: bool, label: bool = True) -> N
         return
     _, xy, transform, pinned = (max if resonance else min)(anchors, key=lambda a: a[0])
     color = _darker(dof_color(group[0].dof - 1)) if len(group) == 1 else "0.15"
-    ax.annotate(_group_label(group, amplitudes=resonance), xy, xycoords=transform,
-                textcoords="offset points", fontsize=NOTE_SIZE, color=color, zorder=6,
-                bbox=dict(boxstyle="round,pad=0.25", fc="white", ec="0.8", alpha=0.9),
-                annotation_clip=False, **_placement(ax, xy[0], pinned, above=resonance))
+    ax.annotate(
+        _group_label(group, amplitudes=resonance),
+        xy,
+        xycoords=transform,
+        textcoords="offset points",
+        fontsize=NOTE_SIZE,
+        color=color,
+        zorder=6,
+        bbox=dict(boxstyle="round,pad=0.25", fc="white", ec="0.8", alpha=0.9),
+        annotation_clip=False,
+        **_placement(ax, xy[0], pinned, above=resonance),
+    )
 
 
-def amplitude_figure(sweep, title: str, natural_frequencies=None,
-                     reference: float | None = None) -> Figure:
+def amplitude_figure(
+    sweep, title: str, natural_frequencies=None, reference: float | None = None
+) -> Figure:
     """Amplitude ``|X|`` [m] of each DOF against the frequency ratio, on a log axis.
 
     Parameters
@@ -740,8 +798,10 @@ def amplitude_figure(sweep, title: str, natural_frequencies=None,
             _mark_group(ax, group, lims, resonance, label=id(group) in labelled)
         if len(labelled) < len(groups):
             what = "peak" if resonance else "notch"
-            omitted.append(f"{len(labelled)} of {len(groups)} {what} groups "
-                           f"(the {'highest' if resonance else 'deepest'} that fit)")
+            omitted.append(
+                f"{len(labelled)} of {len(groups)} {what} groups "
+                f"(the {'highest' if resonance else 'deepest'} that fit)"
+            )
     if omitted:
         _note(ax, f"labels on {' and '.join(omitted)}; summary.json lists every one")
     handles.append(_marker_entry("resonance (ratio, |X|)", RESONANCE))
@@ -764,8 +824,9 @@ def _phase_axis(ax, step: int) -> None:
     ax.set_yticks(np.arange(-180, 181, step))
 
 
-def phase_response_figure(sweep, title: str, natural_frequencies=None,
-                          reference: float | None = None) -> Figure:
+def phase_response_figure(
+    sweep, title: str, natural_frequencies=None, reference: float | None = None
+) -> Figure:
     """Phase [deg] of each DOF's response against the frequency ratio.
 
     Parameters
@@ -827,8 +888,11 @@ def mode_shapes_figure(modes: ModalResult, title: str) -> Figure:
     phi = np.asarray(modes.mode_shapes, dtype=float)
     n = phi.shape[0]
     shown = np.arange(min(n, MAX_MODES))
-    damping = ("proportional damping: the modes diagonalise C" if modes.proportional else
-               r"non-proportional damping: $\zeta$ from the state-space eigenvalues")
+    damping = (
+        "proportional damping: the modes diagonalise C"
+        if modes.proportional
+        else r"non-proportional damping: $\zeta$ from the state-space eigenvalues"
+    )
     parts = [f"{n} DOF, mass-normalised ($\\Phi^T M \\Phi = I$)", damping, modes.regime]
     if shown.size < n:
         parts.append(f"lowest {shown.size} of {n} modes")
@@ -840,11 +904,24 @@ def mode_shapes_figure(modes: ModalResult, title: str) -> Figure:
     for ax, is_bottom, i, color in zip(axes, bottom, shown, _sequence_colors(shown.size)):
         ax.axhline(0.0, color="0.4", lw=1.0, zorder=1)
         ax.vlines(dof, 0.0, phi[:, i], color=color, lw=3.0, alpha=0.45, zorder=2)
-        handles += ax.plot(dof, phi[:, i], color=color, lw=2.4, marker="o", ms=10, mec="k",
-                           mew=1.0, zorder=3, label=_mode_label(modes, i))
+        handles += ax.plot(
+            dof,
+            phi[:, i],
+            color=color,
+            lw=2.4,
+            marker="o",
+            ms=10,
+            mec="k",
+            mew=1.0,
+            zorder=3,
+            label=_mode_label(modes, i),
+        )
         ax.set_ylim(-limit, limit)
-        _style(ax, "degree of freedom j (mass index) [-]" if is_bottom else None,
-               r"mode shape $\varphi_j$ [kg$^{-1/2}$]")
+        _style(
+            ax,
+            "degree of freedom j (mass index) [-]" if is_bottom else None,
+            r"mode shape $\varphi_j$ [kg$^{-1/2}$]",
+        )
         _note(ax, f"mode {i + 1}")
     axes[0].set_xlim(0.6, n + 0.4)
     axes[0].set_xticks(dof if n <= 20 else np.unique(np.linspace(1, n, 11).round()))
@@ -925,8 +1002,9 @@ def _family_figure(members, title: str, parts: list[str], n: int, xlabel: str, y
         _style(ax, xlabel if is_bottom else None, ylabel(j))
         if n > 1:
             _note(ax, f"DOF {j + 1}")
-    entries = [Line2D([], [], color=c, lw=3.0, label=label)
-               for (label, _), c in zip(members, colors)]
+    entries = [
+        Line2D([], [], color=c, lw=3.0, label=label) for (label, _), c in zip(members, colors)
+    ]
     return fig, axes, legend_ax, entries
 
 
@@ -947,13 +1025,25 @@ def _sweep_family(members, title: str, varied: str, quantity: str, draw, extra=l
     references = [float(s.reference) for _, s in members]
     ratios = [np.asarray(s.ratio, dtype=float) for _, s in members]
     lo, hi = min(r[0] for r in ratios), max(r[-1] for r in ratios)
-    parts = [_count(len(members), "member"), _reference_text(references),
-             _grid_text([r.size for r in ratios], lo, hi)]
-    xlabel = (RATIO_LABEL if _one_reference(references)
-              else RATIO_LABEL.replace(" [-]", ", to each member's own reference [-]"))
+    parts = [
+        _count(len(members), "member"),
+        _reference_text(references),
+        _grid_text([r.size for r in ratios], lo, hi),
+    ]
+    xlabel = (
+        RATIO_LABEL
+        if _one_reference(references)
+        else RATIO_LABEL.replace(" [-]", ", to each member's own reference [-]")
+    )
     fig, axes, legend_ax, entries = _family_figure(
-        members, title, parts, n, xlabel,
-        lambda j: quantity.format("" if n == 1 else f"_{{{j + 1}}}"), draw)
+        members,
+        title,
+        parts,
+        n,
+        xlabel,
+        lambda j: quantity.format("" if n == 1 else f"_{{{j + 1}}}"),
+        draw,
+    )
     for ax in axes:
         _ratio_axis(ax, ratios)
         guide = _unit_ratio_line(ax)  # the same entry for every panel
@@ -985,14 +1075,20 @@ def amplitude_family_figure(members, title: str, varied: str) -> Figure:
         (undamped, exactly at a resonance) leave gaps, their peaks are triangles on the top
         edge.
     """
+
     def draw(ax, j, colors):
         columns = [np.asarray(s.amplitude, dtype=float)[:, j] for _, s in members]
         lims = _amplitude_limits(np.concatenate(columns))
         ax.set_yscale("log")
         ax.set_ylim(*lims)
         for (_, s), column, color in zip(members, columns, colors):
-            ax.plot(s.ratio, np.where(_shown(column), column, np.nan), color=color,
-                    lw=FAMILY_LW, zorder=3)
+            ax.plot(
+                s.ratio,
+                np.where(_shown(column), column, np.nan),
+                color=color,
+                lw=FAMILY_LW,
+                zorder=3,
+            )
             for p in s.resonances:
                 if p.dof == j + 1:
                     _mark_point(ax, p, lims, {**FAMILY_PEAK, "mfc": color, "mec": _darker(color)})
@@ -1026,13 +1122,15 @@ def phase_family_figure(members, title: str, varied: str) -> Figure:
         180 degrees (a real, negative response: undamped above a resonance) is drawn at
         -180, the lag of half a period that damped members approach.
     """
+
     def draw(ax, j, colors):
         for (_, s), color in zip(members, colors):
             amplitude = np.asarray(s.amplitude, dtype=float)[:, j]
             phase = np.asarray(s.phase, dtype=float)[:, j]
             phase = np.where(_shown(amplitude), np.where(phase == 180.0, -180.0, phase), np.nan)
-            ax.plot(*_break_jumps(np.asarray(s.ratio, dtype=float), phase), color=color,
-                    lw=FAMILY_LW)
+            ax.plot(
+                *_break_jumps(np.asarray(s.ratio, dtype=float), phase), color=color, lw=FAMILY_LW
+            )
         _phase_axis(ax, 45)
 
     return _sweep_family(members, title, varied, r"phase $\varphi{}$ [deg]", draw)
@@ -1080,11 +1178,18 @@ def displacement_family_figure(members, title: str, varied: str) -> Figure:
                 ax.plot(ts.t, ts.x_exact[0, :, j], color=_darker(color), zorder=4, **EXACT)
 
     fig, axes, legend_ax, entries = _family_figure(
-        members, title, parts, n, "time t [s]",
-        lambda j: f"displacement {'x' if n == 1 else f'$x_{{{j + 1}}}$'} [m]", draw)
+        members,
+        title,
+        parts,
+        n,
+        "time t [s]",
+        lambda j: f"displacement {'x' if n == 1 else f'$x_{{{j + 1}}}$'} [m]",
+        draw,
+    )
     axes[0].set_xlim(min(ts.t[0] for ts in runs), max(ts.t[-1] for ts in runs))
     if any(dashed):
-        entries.append(Line2D([], [], color=NEUTRAL, label="exact (where visibly different)",
-                              **EXACT))
+        entries.append(
+            Line2D([], [], color=NEUTRAL, label="exact (where visibly different)", **EXACT)
+        )
     _legend(legend_ax, entries, title=varied)
     return fig
