@@ -304,29 +304,6 @@ def test_sigterm_stops_batch_and_its_workers(tmp_path):
     assert not list((tmp_path / "out").rglob("*.tmp"))
 
 
-def test_temporaries_of_a_killed_process_are_removed_by_the_next_write(tmp_path):
-    """Regression: a process killed outright left ``.<name>.<random>.tmp`` for ever."""
-    import subprocess
-    import sys
-
-    dead = subprocess.run(
-        [sys.executable, "-c", "import os; print(os.getpid())"],
-        capture_output=True,
-        text=True,
-        check=True,
-    )
-    pid = int(dead.stdout)
-    stale = tmp_path / f".x.csv.{pid}.abcd1234.tmp"
-    stale.write_bytes(b"half")
-    alive = tmp_path / ".x.csv.1.efgh5678.tmp"  # pid 1 runs: another writer's, kept
-    alive.write_bytes(b"busy")
-    other = tmp_path / f".y.csv.{pid}.ijkl9012.tmp"  # not a file being written: kept
-    other.write_bytes(b"other")
-    output_files.write_files(tmp_path, {"x.csv": b"data"})
-    assert not stale.exists() and alive.exists() and other.exists()
-    assert (tmp_path / "x.csv").read_bytes() == b"data"
-
-
 def test_interrupt_right_after_a_temporary_is_made_leaves_none(tmp_path, monkeypatch):
     """The window between mkstemp and recording the temporary: an interrupt there used to
     leave it behind."""

@@ -1,0 +1,119 @@
+"""Atomic result files: temporaries, their owners, and what a failed write leaves behind."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from springmass.output import files as output_files
+
+posix_proc = pytest.mark.skipif(
+    not Path("/proc/self/ns/pid").exists(), reason="owners are judged from Linux's /proc"
+)
+
+
+def me():
+    return output_files._me(os.getpid())
+
+
+def dead_pid() -> int:
+    """The pid of a process that has exited (and been reaped)."""
+    done = subprocess.run(
+        [sys.executable, "-c", "import os; print(os.getpid())"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    return int(done.stdout)
+
+
+def temporary(folder: Path, name: str, token: str, age: float = 0.0) -> Path:
+    """A leftover temporary of ``name`` as made by the owner ``token`` (``pid-start-ns-boot``)."""
+    path = folder / f".{name}.{token}.r{len(list(folder.iterdir()))}.tmp"
+    path.write_bytes(b"half")
+    if age:
+        stamp = time.time() - age
+        os.utime(path, (stamp, stamp))
+    return path
+
+
+def token(pid: int, start: int | None = None, namespace: int | None = None, boot=None) -> str:
+    mine = me()
+    return (
+        f"{pid}-{mine.start if start is None else start}-"
+        f"{mine.namespace if namespace is None else namespace}-{boot or mine.boot}"
+    )
+
+
+@posix_proc
+def test_a_temporary_of_another_pid_namespace_is_kept_until_a_day_old(tmp_path):
+    """Regression: two batches on one --out in different PID namespaces (containers) deleted
+    each other's live temporaries, judging them by a PID that means nothing here."""
+    pid = dead_pid()  # dead here, maybe alive over there
+    other_ns = temporary(tmp_path, "x.csv", token(pid, namespace=me().namespace + 1))
+    other_host = temporary(tmp_path, "x.csv", token(pid, boot="0123456789abcdef"))
+    pid_only = temporary(tmp_path, "x.csv", str(pid))  # an older springmass's name: pid alone
+    output_files.write_files(tmp_path, {"x.csv": b"data"})
+    assert other_ns.exists() and other_host.exists() and pid_only.exists()
+
+    day = output_files.FOREIGN_AGE
+    for path in (other_ns, other_host, pid_only):
+        stamp = time.time() - day - 60
+        os.utime(path, (stamp, stamp))
+    fresh = temporary(tmp_path, "x.csv", token(pid, namespace=me().namespace + 1), age=day - 60)
+    output_files.write_files(tmp_path, {"x.csv": b"data"})
+    assert not other_ns.exists() and not other_host.exists() and not pid_only.exists()
+    assert fresh.exists()
+
+
+@posix_proc
+def test_a_temporary_of_a_dead_process_of_our_namespace_is_removed(tmp_path):
+    stale = temporary(tmp_path, "x.csv", token(dead_pid(), start=12345))
+    other = temporary(tmp_path, "y.csv", token(dead_pid()))  # not a file being written: kept
+    output_files.write_files(tmp_path, {"x.csv": b"data"})
+    assert not stale.exists() and other.exists()
+    assert (tmp_path / "x.csv").read_bytes() == b"data"
+
+
+@posix_proc
+def test_a_reused_pid_is_no_owner_but_the_live_writer_is(tmp_path):
+    """A live process of our namespace owns a temporary only if it started when the
+    temporary's owner did: otherwise its PID was reused after the writer died."""
+    writer = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
+    try:
+        start = output_files._start_time(writer.pid)
+        assert start is not None and start > 0
+        live = temporary(tmp_path, "x.csv", token(writer.pid, start=start))
+        reused = temporary(tmp_path, "x.csv", token(writer.pid, start=start - 1))
+        output_files.write_files(tmp_path, {"x.csv": b"data"})
+        assert live.exists() and not reused.exists()
+    finally:
+        writer.kill()
+        writer.wait()
+
+
+@posix_proc
+def test_temporaries_are_named_by_their_full_owner(tmp_path, monkeypatch):
+    """The name written is the one judged: pid, start time, PID namespace and boot id."""
+    seen = []
+    real = output_files._temporary
+
+    def spy(folder, name, data):
+        tmp = real(folder, name, data)
+        seen.append(Path(tmp).name)
+        return tmp
+
+    monkeypatch.setattr(output_files, "_temporary", spy)
+    output_files.write_files(tmp_path, {"x.csv": b"data"})
+    (name,) = seen
+    owner = output_files._Owner.parse(name.split(".")[-3])
+    boot = Path("/proc/sys/kernel/random/boot_id").read_text().strip().replace("-", "")
+    namespace = os.stat("/proc/self/ns/pid").st_ino
+    start = output_files._start_time(os.getpid())
+    assert owner == output_files._Owner(os.getpid(), start, namespace, boot)
+    assert owner.start > 0 and owner.namespace > 0
