@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import errno
 import os
 import subprocess
 import sys
@@ -10,7 +11,11 @@ from pathlib import Path
 
 import pytest
 
+from springmass.compare_runner import run_compare
+from springmass.config import scenario_from_data
+from springmass.errors import OutputError
 from springmass.output import files as output_files
+from springmass.runner import run
 
 posix_proc = pytest.mark.skipif(
     not Path("/proc/self/ns/pid").exists(), reason="owners are judged from Linux's /proc"
@@ -117,3 +122,50 @@ def test_temporaries_are_named_by_their_full_owner(tmp_path, monkeypatch):
     start = output_files._start_time(os.getpid())
     assert owner == output_files._Owner(os.getpid(), start, namespace, boot)
     assert owner.start > 0 and owner.namespace > 0
+
+
+SCENARIO = {
+    "system": {"mass": 1.0, "stiffness": 1.0, "damping": 0.1},
+    "initial": {"displacement": 0.1},
+    "simulation": {"duration": 1.0, "step": 0.1},
+}
+
+
+def full_disk(monkeypatch):
+    def fsync(fd):
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+
+    monkeypatch.setattr(output_files.os, "fsync", fsync)
+
+
+def test_a_full_disk_leaves_no_empty_scenario_folder(tmp_path, monkeypatch):
+    """Regression: a write that failed (no space left) left OUT/<name>/ behind, empty."""
+    full_disk(monkeypatch)
+    out = tmp_path / "out"
+    with pytest.raises(OutputError, match="No space left on device"):
+        run(scenario_from_data(SCENARIO, default_name="case"), out)
+    assert list(out.iterdir()) == []  # OUT is the user's choice: kept
+
+
+def test_a_full_disk_leaves_no_empty_compare_folder(tmp_path, monkeypatch):
+    full_disk(monkeypatch)
+    out = tmp_path / "out"
+    scenario = scenario_from_data(SCENARIO, default_name="case")
+    with pytest.raises(OutputError, match="No space left on device"):
+        run_compare(scenario, out, integrators=["euler"], steps=[0.1, 0.05], repeats=1)
+    assert list(out.iterdir()) == []
+
+
+def test_a_failed_write_keeps_folders_springmass_did_not_just_make(tmp_path, monkeypatch):
+    out = tmp_path / "out"
+    (out / "case").mkdir(parents=True)  # the user's (or an earlier run's), empty
+    scenario = scenario_from_data(SCENARIO, default_name="case")
+    run_compare(scenario, out, integrators=["euler"], steps=[0.1, 0.05], repeats=1)
+    (out / "case" / "empty-but-mine").mkdir()
+    full_disk(monkeypatch)
+    with pytest.raises(OutputError, match="No space left on device"):
+        run(scenario, out)  # OUT/case holds compare/: not empty, kept whole
+    assert sorted(p.name for p in (out / "case").iterdir()) == ["compare", "empty-but-mine"]
+    with pytest.raises(OutputError, match="No space left on device"):
+        run_compare(scenario, out, integrators=["euler"], steps=[0.1, 0.05], repeats=1)
+    assert len(list((out / "case" / "compare").iterdir())) > 1  # the earlier results

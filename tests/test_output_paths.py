@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import errno
+import os
+from pathlib import Path
+
 import pytest
 from typer.testing import CliRunner
 
@@ -125,3 +129,25 @@ def test_result_folder_check_creates_nothing(tmp_path):
     folder = result_folder(tmp_path / "out", "case", "compare", create=False)
     assert folder == tmp_path / "out" / "case" / "compare"
     assert not (tmp_path / "out").exists()
+
+
+def test_a_folder_that_cannot_be_made_leaves_none_of_the_new_ones(tmp_path, monkeypatch):
+    """A full disk at ``mkdir OUT/case/compare`` used to leave ``OUT/case`` behind, empty."""
+    real = Path.mkdir
+
+    def mkdir(self, *args, **kwargs):
+        if self.name == "compare":
+            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+        return real(self, *args, **kwargs)
+
+    monkeypatch.setattr(Path, "mkdir", mkdir)
+    with pytest.raises(OutputError, match=r"compare \(No space left on device\); choose another"):
+        result_folder(tmp_path / "out", "case", "compare")
+    assert list((tmp_path / "out").iterdir()) == []
+
+
+def test_an_out_below_a_file_names_the_file(tmp_path):
+    (tmp_path / "notes").write_text("mine")
+    with pytest.raises(OutputError, match=r"notes is a file, not a folder\); choose another"):
+        result_folder(tmp_path / "notes" / "out", "case")
+    assert (tmp_path / "notes").read_text() == "mine"

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import OutputError
+from .paths import creation_error, discard_if_empty, keep
 
 
 def ensure_folder(folder: Path) -> Path:
@@ -25,7 +26,7 @@ def ensure_folder(folder: Path) -> Path:
     try:
         folder.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
-        raise OutputError(f"cannot create output folder {folder}: {exc.strerror or exc}") from None
+        raise creation_error(folder, exc) from None
     if not os.access(folder, os.W_OK | os.X_OK):
         raise OutputError(f"output folder {folder} is not writable; choose another with --out")
     return folder
@@ -204,9 +205,11 @@ def write_files(folder: Path, files: dict[str, bytes]) -> list[Path]:
         for i, (tmp, path) in enumerate(staged):
             os.replace(tmp, path)
             staged[i] = ("", path)
+        keep(folder)
     except BaseException as exc:
         _discard(tmp for tmp, _ in staged if tmp)
         _sweep(folder, files, mine=True)
+        discard_if_empty(folder)
         if isinstance(exc, OSError):
             raise OutputError(f"cannot write {folder}: {exc.strerror or exc}") from None
         raise

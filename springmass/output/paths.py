@@ -8,6 +8,7 @@ stale-file cleanup can ever reach a folder of somebody else's.
 
 from __future__ import annotations
 
+import errno
 import os
 import re
 from pathlib import Path
@@ -20,6 +21,10 @@ NAME_PATTERN = r"^[A-Za-z0-9_-]+(\.[A-Za-z0-9_-]+)*$"
 
 #: Names springmass itself writes at the top of ``OUT``; no scenario may take one.
 RESERVED_NAMES = frozenset({"index.json"})
+
+#: Folders below ``OUT`` that this process created and has not yet written a file into. A
+#: write that fails there (a full disk) removes them again: :func:`discard_if_empty`.
+_made: set[Path] = set()
 
 
 def is_safe_name(name: object) -> bool:
@@ -53,25 +58,67 @@ def result_folder(out: Path, name: str, *below: str, create: bool = True) -> Pat
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
-        raise OutputError(f"cannot create output folder {out}: {exc.strerror or exc}") from None
+        raise creation_error(out, exc) from None
     folder = out
-    for part in (name, *below):
-        folder = folder / part
-        _refuse_link(folder)
-        try:
-            folder.mkdir(exist_ok=True)
-        except FileExistsError:
-            raise OutputError(
-                f"{folder} exists and is not a folder; move it away or choose another --out"
-            ) from None
-        except OSError as exc:
-            raise OutputError(
-                f"cannot create output folder {folder}: {exc.strerror or exc}"
-            ) from None
-        _refuse_link(folder)  # made by someone else between the check and mkdir
-    if not os.access(folder, os.W_OK | os.X_OK):
-        raise OutputError(f"output folder {folder} is not writable; choose another with --out")
+    try:
+        for part in (name, *below):
+            folder = folder / part
+            _refuse_link(folder)
+            try:
+                folder.mkdir()
+            except FileExistsError as exc:
+                if not folder.is_dir():
+                    raise creation_error(folder, exc) from None
+            except OSError as exc:
+                raise creation_error(folder, exc) from None
+            else:
+                _made.add(folder)
+            _refuse_link(folder)  # made by someone else between the check and mkdir
+        if not os.access(folder, os.W_OK | os.X_OK):
+            raise OutputError(f"output folder {folder} is not writable; choose another with --out")
+    except OutputError:
+        discard_if_empty(folder if folder in _made else folder.parent)
+        raise
     return folder
+
+
+def discard_if_empty(folder: Path) -> None:
+    """Remove ``folder`` and the folders above it that this process made (with
+    :func:`result_folder`) and left empty, nearest first: after a failed write, no empty
+    scenario or compare folder stays behind. Any other folder is left alone."""
+    folder = Path(folder)
+    while folder in _made:
+        _made.discard(folder)
+        try:
+            folder.rmdir()  # only ever succeeds on an empty folder
+        except OSError:
+            return
+        folder = folder.parent
+
+
+def keep(folder: Path) -> None:
+    """``folder`` now holds results: it and the folders above it are no longer removed."""
+    folder = Path(folder)
+    for path in (folder, *folder.parents):
+        _made.discard(path)
+
+
+def creation_error(folder: Path, exc: OSError) -> OutputError:
+    """:class:`OutputError` for an output folder that ``mkdir`` refused with ``exc``, saying
+    what stands in the way where the reason alone does not (``/proc/x``, ``file/x``)."""
+    if isinstance(exc, FileExistsError):
+        return OutputError(
+            f"{folder} exists and is not a folder; move it away or choose another --out"
+        )
+    reason = exc.strerror or str(exc)
+    nearest = next((p for p in Path(folder).absolute().parents if p.exists()), None)
+    if nearest is not None and not nearest.is_dir():
+        reason += f": {nearest} is a file, not a folder"
+    elif nearest is not None and exc.errno in (errno.ENOENT, errno.EPERM, errno.EROFS):
+        reason += f": {nearest} does not take new folders"
+    return OutputError(
+        f"cannot create output folder {folder} ({reason}); choose another folder with --out"
+    )
 
 
 def _checked(out: Path, parts: tuple[str, ...]) -> Path:
