@@ -106,13 +106,23 @@ def load_all(paths: list[Path]):
     """Load every scenario, collecting all problems of all files before failing.
 
     A file given twice is loaded once; two files of one ``name`` (one output folder) are
-    bad input, as in ``batch``.
+    bad input, as in ``batch``. A folder is bad input that points to ``batch``, which takes
+    folders.
     """
+    import os
+    import shlex
+
     from .config import load_scenario, name_clash, unique_paths
     from .errors import ConfigError
 
     scenarios, problems = [], []
     for path in unique_paths(paths):
+        if os.path.isdir(path):
+            problems.append(
+                f"{path}: is a folder; give its scenario files ({path / '*.yaml'}), "
+                f"or run them all with `springmass batch {shlex.quote(str(path))}`"
+            )
+            continue
         try:
             scenario = load_scenario(path)
         except ConfigError as exc:

@@ -299,3 +299,30 @@ def test_a_study_outside_batch_says_so(tmp_path):
     result = invoke("sweep", ROOT / "configs" / "amplification-family.yaml", "--out", tmp_path)
     assert result.exit_code == 0
     assert "its `study:` runs under `springmass batch`" in result.output
+
+
+@pytest.mark.parametrize("command", ["run", "sweep", "validate", "compare"])
+def test_a_folder_of_scenarios_points_to_batch(tmp_path, command):
+    """Regression: ``run configs/`` said only "is not a file"; folders are batch's input."""
+    folder = tmp_path / "configs"
+    folder.mkdir()
+    write(folder, GOOD)
+    out = ["--out", tmp_path / "out"] if command != "validate" else []
+    result = invoke(command, folder, *out)
+    assert result.exit_code == 2
+    assert result.output == (
+        f"error: {folder}: is a folder; give its scenario files ({folder}/*.yaml), "
+        f"or run them all with `springmass batch {folder}`\n"
+    )
+    assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.skipif(not Path("/proc/self").is_dir(), reason="needs Linux's /proc")
+def test_an_out_that_cannot_be_created_says_why(tmp_path):
+    """Regression: ``-o /proc/x`` said "No such file or directory" of a folder to be made."""
+    result = invoke("run", write(tmp_path, GOOD), "-o", "/proc/x")
+    assert result.exit_code == 1
+    assert result.output == (
+        "error: cannot create output folder /proc/x (No such file or directory: /proc does "
+        "not take new folders); choose another folder with --out\n"
+    )
