@@ -424,8 +424,11 @@ def main() -> None:
     import os
     import signal
 
+    from .output.environment import prepare_matplotlib
+
     for variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ.setdefault(variable, "1")
+    prepare_matplotlib()  # before matplotlib is imported: Agg, a cache folder, its log
     signal.signal(signal.SIGTERM, _terminate)
     code = 0
     try:
