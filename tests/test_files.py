@@ -124,6 +124,34 @@ def test_temporaries_are_named_by_their_full_owner(tmp_path, monkeypatch):
     assert owner.start > 0 and owner.namespace > 0
 
 
+@posix_proc
+def test_a_live_writer_in_another_pid_namespace_keeps_its_temporary(tmp_path):
+    """The real thing: a writer in a new PID namespace (``unshare``, root only) is pid 1
+    there; its temporary names that namespace and survives our writes of the same file."""
+    code = (
+        "import os, sys; from pathlib import Path; from springmass.output import files; "
+        "print(Path(files._temporary(Path(sys.argv[1]), 'x.csv', b'half')).name, flush=True); "
+        "sys.stdin.read()"
+    )
+    command = ["unshare", "--pid", "--fork", "--mount-proc", sys.executable, "-c", code]
+    try:
+        writer = subprocess.Popen(
+            [*command, str(tmp_path)], stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True
+        )
+    except OSError:
+        pytest.skip("no unshare")
+    try:
+        name = writer.stdout.readline().strip()
+        if not name:
+            pytest.skip("unshare --pid needs privileges")
+        owner = output_files._Owner.parse(name.split(".")[-3])
+        assert owner.pid == 1 and owner.namespace != me().namespace and owner.boot == me().boot
+        output_files.write_files(tmp_path, {"x.csv": b"data"})
+        assert (tmp_path / name).read_bytes() == b"half"
+    finally:
+        writer.communicate("", timeout=30)
+
+
 SCENARIO = {
     "system": {"mass": 1.0, "stiffness": 1.0, "damping": 0.1},
     "initial": {"displacement": 0.1},

@@ -93,14 +93,19 @@ def _start_time(pid: int) -> int | None:
 
 @functools.lru_cache(maxsize=4)
 def _me(pid: int) -> _Owner:
-    """This process as an :class:`_Owner` (keyed by ``pid``: a forked child is another)."""
+    """This process as an :class:`_Owner` (keyed by ``pid``: a forked child is another).
+
+    Start times are read only from a ``/proc`` of our own PID namespace (where
+    ``/proc/self`` is our pid): one mounted from another namespace numbers other processes.
+    """
     boot = _read("/proc/sys/kernel/random/boot_id") or b""
     boot = re.sub(rb"[^0-9a-f]", b"", boot.lower()).decode() or "0"
     try:
         namespace = os.stat("/proc/self/ns/pid").st_ino
+        ours = os.readlink("/proc/self") == str(pid)
     except OSError:
-        namespace = 0
-    return _Owner(pid, _start_time(pid) or 0, namespace, boot)
+        namespace, ours = 0, False
+    return _Owner(pid, (_start_time(pid) or 0) if ours else 0, namespace, boot)
 
 
 def _prefix(name: str, owner: _Owner) -> str:
@@ -173,8 +178,10 @@ def _abandoned(owner: _Owner | None, me: _Owner, entry: os.DirEntry) -> bool:
             return False
     if not _alive(owner.pid):
         return True
+    if not (owner.start and me.start):  # a start time not known: the live pid is the owner
+        return False
     start = _start_time(owner.pid)
-    return start is not None and owner.start != 0 and start != owner.start
+    return start is not None and start != owner.start
 
 
 def _alive(pid: int) -> bool:
