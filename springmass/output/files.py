@@ -200,8 +200,9 @@ def write_files(folder: Path, files: dict[str, bytes]) -> list[Path]:
     Two phases: every file is first written in full to a temporary file beside its
     destination; only when all of them are on disk are they renamed into place, one
     ``os.replace`` each. A failure while writing (a full disk, Ctrl-C) therefore leaves every
-    previous file as it was and removes the temporaries; the renames that follow are
-    metadata operations that cannot run out of space.
+    previous file as it was and removes the temporaries (and the result folders this
+    process just made for them, left empty); the renames that follow are metadata
+    operations that cannot run out of space.
     """
     folder = ensure_folder(folder)
     _sweep(folder, files, mine=False)
