@@ -127,7 +127,7 @@ GENERATED = [
     pytest.param(
         _oversize, f"bytes, over the limit of {MAX_FILE_BYTES} for a scenario", id="over-size"
     ),
-    pytest.param(_directory, "is not a file; give a scenario .yaml file", id="directory"),
+    pytest.param(_directory, "is a folder; give its scenario files", id="directory"),
     pytest.param(_missing, "no such file; check the path", id="missing-file"),
 ]
 
