@@ -1147,9 +1147,14 @@ def name_clash(scenario: Scenario, earlier) -> str | None:
 
 def unique_paths(paths) -> list[Path]:
     """``paths`` without repeats of one file (``a.yaml`` and ``./a.yaml``), first kept."""
+    import os
+
     seen, kept = set(), []
     for path in map(Path, paths):
-        key = path.resolve()
+        try:
+            key = path.resolve()
+        except (OSError, RuntimeError):  # a symbolic link loop: loading will say so
+            key = Path(os.path.abspath(path))
         if key not in seen:
             seen.add(key)
             kept.append(path)

@@ -45,6 +45,21 @@ def printable(text: str) -> str:
     return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
 
 
+#: Longest piece of a user's value echoed in a message [characters].
+MAX_SHOWN = 60
+
+
+def shown(text: str, quote: bool = True) -> str:
+    """``text`` for a message: quoted as ``repr`` does (unless ``quote`` is false), and cut to
+    :data:`MAX_SHOWN` characters with its length when longer, so that a 1 MB value is not
+    echoed whole."""
+    if len(text) <= MAX_SHOWN:
+        return repr(text) if quote else text
+    head = text[: MAX_SHOWN - 3]
+    head = repr(head)[:-1] + "...'" if quote else head + "..."
+    return f"{head} ({len(text):,} characters)"
+
+
 class ConfigError(ValueError):
     """A scenario that cannot be used; one :class:`Problem` per thing wrong with it."""
 

@@ -2,39 +2,65 @@
 
 Only plain data is built (PyYAML's ``SafeLoader``: no ``!!python/...`` tags). Before anything
 is constructed the node graph is measured, so an alias bomb ("billion laughs") is refused in
-time and memory proportional to the file, not to its expansion. Duplicate keys are errors,
-not silently overwritten.
+time and memory proportional to the file, not to its expansion, and so is a document nested
+deeper than :data:`MAX_DEPTH`. Duplicate keys are errors, not silently overwritten. Every
+failure, the file system's included, is a :class:`~springmass.errors.ConfigError`.
 """
 
 from __future__ import annotations
 
+import errno
 import re
+import stat
 from pathlib import Path
 
 import yaml
 
-from .errors import ConfigError, Problem
+from .errors import ConfigError, Problem, shown
 
 #: Largest scenario file read [bytes].
 MAX_FILE_BYTES = 1_000_000
 #: Largest number of values a document may expand to once aliases are followed.
 MAX_EXPANDED_NODES = 100_000
+#: Deepest nesting of lists and mappings in a document (a scenario needs five or six).
+MAX_DEPTH = 50
 
 
 def read_text(path: Path) -> str:
-    """The file's text, refusing directories, missing files, huge files and non-UTF-8 bytes."""
+    """The file's text, refusing what is not a readable regular file, huge files and bytes
+    that are not UTF-8."""
     source = str(path)
-    if not path.exists():
-        raise ConfigError(source, [Problem((), "no such file; check the path")])
-    if not path.is_file():
-        raise ConfigError(source, [Problem((), "is not a file; give a scenario .yaml file")])
-    size = path.stat().st_size
-    if size > MAX_FILE_BYTES:
-        raise ConfigError(
-            source,
-            [Problem((), f"is {size} bytes, over the limit of {MAX_FILE_BYTES} for a scenario")],
-        )
-    data = path.read_bytes()
+
+    def refuse(message: str):
+        raise ConfigError(source, [Problem((), message)])
+
+    try:
+        info = path.stat()
+    except FileNotFoundError:
+        if path.is_symlink():
+            refuse("is a symbolic link to a file that does not exist; check the link")
+        refuse("no such file; check the path")
+    except OSError as exc:
+        if exc.errno == errno.ELOOP:
+            refuse("is a symbolic link that leads back to itself (a loop); check the link")
+        refuse(f"cannot be read ({exc.strerror or exc}); check the path")
+    except ValueError:  # a NUL character in the path
+        refuse("is not a valid path; check the file name")
+    if stat.S_ISDIR(info.st_mode):
+        refuse("is a folder, not a file; give a scenario .yaml file (a folder goes to `batch`)")
+    if not stat.S_ISREG(info.st_mode):
+        refuse("is not a file (a pipe, socket or device); give a scenario .yaml file")
+    if info.st_size > MAX_FILE_BYTES:
+        refuse(f"is {info.st_size} bytes, over the limit of {MAX_FILE_BYTES} for a scenario")
+    try:
+        with path.open("rb") as file:
+            data = file.read(MAX_FILE_BYTES + 1)
+    except PermissionError:
+        refuse("cannot be read (permission denied); check the file's permissions")
+    except OSError as exc:
+        refuse(f"cannot be read ({exc.strerror or exc}); check the file")
+    if len(data) > MAX_FILE_BYTES:  # grew since, or a file whose size is not known up front
+        refuse(f"is over {MAX_FILE_BYTES} bytes, the limit for a scenario")
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as exc:
@@ -52,14 +78,58 @@ def read_text(path: Path) -> str:
         ) from None
 
 
+class _Refused(yaml.MarkedYAMLError):
+    """A document the loader refuses; ``problem`` is the whole message, in house style."""
+
+
 class _Loader(yaml.SafeLoader):
     """PyYAML's safe loader, with YAML 1.2's floats: ``1e-3`` and ``1.0e3`` are numbers.
 
     PyYAML follows YAML 1.1, where an exponent needs a dot and a sign (``1.0e-3``), so that
     ``step: 1e-3`` would silently be the text "1e-3".
+
+    Composing counts the nesting, so that a document nested too deep is refused before
+    PyYAML's recursive composer exhausts the stack.
     """
 
+    _depth = 0
 
+    def compose_sequence_node(self, anchor):
+        return self._nested(super().compose_sequence_node, anchor)
+
+    def compose_mapping_node(self, anchor):
+        return self._nested(super().compose_mapping_node, anchor)
+
+    def _nested(self, compose, anchor):
+        self._depth += 1
+        try:
+            if self._depth > MAX_DEPTH:
+                raise _Refused(problem=_too_deep(), problem_mark=self.peek_event().start_mark)
+            return compose(anchor)
+        finally:
+            self._depth -= 1
+
+    def construct_yaml_int(self, node):
+        _check_literal(node)
+        return super().construct_yaml_int(node)
+
+
+def _check_literal(node: yaml.ScalarNode) -> None:
+    """Refuse a literal that cannot be read (keys included: values are checked sooner,
+    with their field path)."""
+    message = _literal_problem(node)
+    if message:
+        raise _Refused(problem=message, problem_mark=node.start_mark)
+
+
+def _too_deep() -> str:
+    return (
+        f"is nested more than {MAX_DEPTH} levels deep (lists and mappings inside one "
+        "another); a scenario needs a handful: check the brackets and the indentation"
+    )
+
+
+_Loader.add_constructor("tag:yaml.org,2002:int", _Loader.construct_yaml_int)
 _Loader.add_implicit_resolver(
     "tag:yaml.org,2002:float",
     re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"),
@@ -81,6 +151,8 @@ def parse(text: str, source: str) -> tuple[object, dict[tuple, int]]:
         lines: dict[tuple, int] = {}
         _index(node, (), lines, source)
         data = loader.construct_document(node)
+    except _Refused as exc:
+        raise ConfigError(source, [Problem((), exc.problem, exc.problem_mark.line + 1)]) from None
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line = mark.line + 1 if mark else None
@@ -108,6 +180,7 @@ def parse(text: str, source: str) -> tuple[object, dict[tuple, int]]:
 def _check_size(root: yaml.Node, source: str) -> None:
     """Refuse documents whose alias-expanded size exceeds the limit, or that refer to themselves."""
     sizes: dict[int, int] = {}
+    depths: dict[int, int] = {}
     open_nodes: set[int] = set()
     stack = [(root, False)]
     while stack:
@@ -132,7 +205,15 @@ def _check_size(root: yaml.Node, source: str) -> None:
             stack.extend((c, False) for c in _children(node) if id(c) not in sizes)
             continue
         open_nodes.discard(key)
-        sizes[key] = 1 + sum(sizes[id(c)] for c in _children(node))
+        children = _children(node)
+        sizes[key] = 1 + sum(sizes[id(c)] for c in children)
+        depths[key] = (
+            0
+            if isinstance(node, yaml.ScalarNode)
+            else 1 + max((depths[id(c)] for c in children), default=0)
+        )
+        if depths[key] > MAX_DEPTH:  # nested through aliases: the text is checked sooner
+            raise ConfigError(source, [Problem((), _too_deep(), node.start_mark.line + 1)])
         if sizes[key] > MAX_EXPANDED_NODES:
             raise ConfigError(
                 source,
@@ -176,3 +257,27 @@ def _index(node: yaml.Node, path: tuple, lines: dict, source: str) -> None:
     elif isinstance(node, yaml.SequenceNode):
         for i, child in enumerate(node.value):
             _index(child, path + (i,), lines, source)
+    else:
+        message = _literal_problem(node)
+        if message:
+            raise ConfigError(source, [Problem(path, message, node.start_mark.line + 1)])
+
+
+_INT_TAG = "tag:yaml.org,2002:int"
+_FLOAT_TAG = "tag:yaml.org,2002:float"
+_DECIMAL = re.compile(r"[-+]?[0-9]+")
+
+
+def _literal_problem(node: yaml.ScalarNode) -> str | None:
+    """Why a number literal cannot be read faithfully as a double, or None.
+
+    Checked on the text, before Python converts it: an integer of thousands of digits would
+    otherwise hit Python's limit on integer conversion (a ``ValueError``).
+    """
+    if node.tag == _INT_TAG and _DECIMAL.fullmatch(node.value):
+        if float(node.value) == float("inf") or float(node.value) == -float("inf"):
+            return (
+                f"{shown(node.value, quote=False)} is beyond the range of double precision "
+                "(about 1.8e308); rescale the units"
+            )
+    return None

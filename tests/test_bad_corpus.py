@@ -13,6 +13,7 @@ working directory untouched (no ``!!python/...`` payload may run).
 
 from __future__ import annotations
 
+import os
 import re
 import time
 from collections.abc import Callable
@@ -23,7 +24,7 @@ import yaml
 from typer.testing import CliRunner
 
 from springmass.cli import app
-from springmass.yaml_source import MAX_EXPANDED_NODES, MAX_FILE_BYTES
+from springmass.yaml_source import MAX_DEPTH, MAX_EXPANDED_NODES, MAX_FILE_BYTES
 
 BAD = Path(__file__).parent / "bad"
 runner = CliRunner()
@@ -68,6 +69,19 @@ def _write(data: bytes) -> Callable[[Path], Path]:
 def _directory(folder: Path) -> Path:
     path = folder / "a-folder.yaml"
     path.mkdir()
+    return path
+
+
+def _link_loop(folder: Path) -> Path:
+    path, other = folder / "loop.yaml", folder / "other.yaml"
+    path.symlink_to(other)
+    other.symlink_to(path)
+    return path
+
+
+def _fifo(folder: Path) -> Path:
+    path = folder / "pipe.yaml"
+    os.mkfifo(path)
     return path
 
 
@@ -128,6 +142,18 @@ GENERATED = [
         _oversize, f"bytes, over the limit of {MAX_FILE_BYTES} for a scenario", id="over-size"
     ),
     pytest.param(_directory, "is a folder; give its scenario files", id="directory"),
+    pytest.param(_link_loop, "is a symbolic link that leads back to itself", id="link-loop"),
+    pytest.param(_fifo, "is not a file (a pipe, socket or device)", id="fifo"),
+    pytest.param(
+        _write(b"system: " + b"[" * 500 + b"]" * 500 + b"\n"),
+        f"is nested more than {MAX_DEPTH} levels deep",
+        id="nested-500-deep",
+    ),
+    pytest.param(
+        _write(b"system: {mass: 1.0, stiffness: " + b"1" * 5000 + b"}\n"),
+        "[system -> stiffness] " + "1" * 57 + "... (5,000 characters) is beyond the range",
+        id="integer-of-5000-digits",
+    ),
     pytest.param(_missing, "no such file; check the path", id="missing-file"),
 ]
 
@@ -272,3 +298,21 @@ def test_one_bad_file_among_good_ones_stops_everything(work, tmp_path):
         assert "[simulation -> step] must be > 0" in result.output
         assert "Traceback" not in result.output
     assert not out.exists()
+
+
+def test_unreadable_file_is_refused(work, tmp_path, monkeypatch):
+    """Regression: a PermissionError escaped as an internal error (exit 1). The tests run as
+    root, whom chmod 000 does not stop, so open() is made to fail as it would for a user."""
+    import pathlib
+
+    path = tmp_path / "locked.yaml"
+    path.write_text(VALID)
+    real_open = pathlib.Path.open
+
+    def denied(self, *args, **kwargs):
+        if self == path:
+            raise PermissionError(13, "Permission denied", str(self))
+        return real_open(self, *args, **kwargs)
+
+    monkeypatch.setattr(pathlib.Path, "open", denied)
+    assert_refused(path, "cannot be read (permission denied)", work)

@@ -212,7 +212,7 @@ def test_non_utf8_missing_and_directory(tmp_path):
         load_scenario(bad)
     with pytest.raises(ConfigError, match="no such file"):
         load_scenario(tmp_path / "missing.yaml")
-    with pytest.raises(ConfigError, match="is not a file"):
+    with pytest.raises(ConfigError, match="is a folder, not a file"):
         load_scenario(tmp_path)
 
 
