@@ -10,8 +10,10 @@ failure, the file system's included, is a :class:`~springmass.errors.ConfigError
 from __future__ import annotations
 
 import errno
+import math
 import re
 import stat
+import sys
 from pathlib import Path
 
 import yaml
@@ -82,11 +84,43 @@ class _Refused(yaml.MarkedYAMLError):
     """A document the loader refuses; ``problem`` is the whole message, in house style."""
 
 
-class _Loader(yaml.SafeLoader):
-    """PyYAML's safe loader, with YAML 1.2's floats: ``1e-3`` and ``1.0e3`` are numbers.
+#: Tags of YAML 1.2's core schema and the plain scalars each resolves (the whole text must
+#: match). Decimal only: ``0x10`` and ``0o17`` stay text, and a number field says to write
+#: 16 or 15 (a scenario's numbers are physical quantities; hexadecimal and octal are never
+#: meant, and YAML 1.1 readers take ``0o17`` as text and ``010`` as 8).
+_NULL = "tag:yaml.org,2002:null"
+_BOOL = "tag:yaml.org,2002:bool"
+_INT = "tag:yaml.org,2002:int"
+_FLOAT = "tag:yaml.org,2002:float"
+_MERGE = "tag:yaml.org,2002:merge"
+_DECIMAL_INT = re.compile(r"[-+]?[0-9]+")
+_DECIMAL_FLOAT = re.compile(r"[-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?")
+_INF_NAN = {
+    **{
+        f"{sign}.{word}": sign_value * math.inf
+        for sign, sign_value in (("", 1), ("+", 1), ("-", -1))
+        for word in ("inf", "Inf", "INF")
+    },
+    **{f".{word}": math.nan for word in ("nan", "NaN", "NAN")},
+}
+_TRUE, _FALSE = ("true", "True", "TRUE"), ("false", "False", "FALSE")
+_CORE_SCHEMA = [
+    (_NULL, r"~|null|Null|NULL|", ["~", "n", "N", ""]),
+    (_BOOL, "|".join(_TRUE + _FALSE), list("tTfF")),
+    (_INT, _DECIMAL_INT.pattern, list("-+0123456789")),
+    (_FLOAT, _DECIMAL_FLOAT.pattern, list("-+0123456789.")),
+    (_FLOAT, "|".join(re.escape(text) for text in _INF_NAN), list("-+.")),
+]
 
-    PyYAML follows YAML 1.1, where an exponent needs a dot and a sign (``1.0e-3``), so that
-    ``step: 1e-3`` would silently be the text "1e-3".
+
+class _Loader(yaml.SafeLoader):
+    """PyYAML's safe loader, reading plain scalars by YAML 1.2's core schema (decimal).
+
+    PyYAML follows YAML 1.1, where ``010`` is 8, ``1:30`` is 90, ``1_000`` is 1000, ``0b101``
+    is 5, ``yes``/``on``/``no``/``off`` are booleans, ``2001-01-02`` is a date and
+    ``1e-3`` is text (an exponent needed a dot). Here ``010`` is 10, only
+    ``true``/``false`` are booleans, and the rest are text, which a number field refuses
+    with a hint. Merge keys (``<<``) are kept.
 
     Composing counts the nesting, so that a document nested too deep is refused before
     PyYAML's recursive composer exhausts the stack.
@@ -109,9 +143,47 @@ class _Loader(yaml.SafeLoader):
         finally:
             self._depth -= 1
 
+    # Explicitly tagged scalars (``!!int 0x10``) reach these without the resolver's checks.
+
     def construct_yaml_int(self, node):
         _check_literal(node)
-        return super().construct_yaml_int(node)
+        return int(node.value)
+
+    def construct_yaml_float(self, node):
+        _check_literal(node)
+        return _INF_NAN[node.value] if node.value in _INF_NAN else float(node.value)
+
+    def construct_yaml_bool(self, node):
+        if node.value not in _TRUE + _FALSE:
+            raise _Refused(
+                problem=f"!!bool {shown(node.value)} is not true or false; write true or false",
+                problem_mark=node.start_mark,
+            )
+        return node.value in _TRUE
+
+    def construct_yaml_timestamp(self, node):
+        if not self.timestamp_regexp.match(node.value):
+            raise _Refused(
+                problem=f"!!timestamp {shown(node.value)} is not a date; remove the tag",
+                problem_mark=node.start_mark,
+            )
+        return super().construct_yaml_timestamp(node)
+
+
+# A copy, so that PyYAML's own loaders keep their resolvers: merge keys only, then the core's.
+_Loader.yaml_implicit_resolvers = {
+    first: [(tag, regexp) for tag, regexp in resolvers if tag == _MERGE]
+    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
+}
+for _tag, _pattern, _first in _CORE_SCHEMA:
+    _Loader.add_implicit_resolver(_tag, re.compile(rf"^(?:{_pattern})$"), _first)
+for _tag, _construct in (
+    (_INT, _Loader.construct_yaml_int),
+    (_FLOAT, _Loader.construct_yaml_float),
+    (_BOOL, _Loader.construct_yaml_bool),
+    ("tag:yaml.org,2002:timestamp", _Loader.construct_yaml_timestamp),
+):
+    _Loader.add_constructor(_tag, _construct)
 
 
 def _check_literal(node: yaml.ScalarNode) -> None:
@@ -127,14 +199,6 @@ def _too_deep() -> str:
         f"is nested more than {MAX_DEPTH} levels deep (lists and mappings inside one "
         "another); a scenario needs a handful: check the brackets and the indentation"
     )
-
-
-_Loader.add_constructor("tag:yaml.org,2002:int", _Loader.construct_yaml_int)
-_Loader.add_implicit_resolver(
-    "tag:yaml.org,2002:float",
-    re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"),
-    list("-+0123456789."),
-)
 
 
 def parse(text: str, source: str) -> tuple[object, dict[tuple, int]]:
@@ -263,21 +327,30 @@ def _index(node: yaml.Node, path: tuple, lines: dict, source: str) -> None:
             raise ConfigError(source, [Problem(path, message, node.start_mark.line + 1)])
 
 
-_INT_TAG = "tag:yaml.org,2002:int"
-_FLOAT_TAG = "tag:yaml.org,2002:float"
-_DECIMAL = re.compile(r"[-+]?[0-9]+")
-
-
 def _literal_problem(node: yaml.ScalarNode) -> str | None:
     """Why a number literal cannot be read faithfully as a double, or None.
 
     Checked on the text, before Python converts it: an integer of thousands of digits would
-    otherwise hit Python's limit on integer conversion (a ``ValueError``).
+    otherwise hit Python's limit on integer conversion (a ``ValueError``), ``1e400`` would be
+    infinite and ``1e-400`` silently 0.
     """
-    if node.tag == _INT_TAG and _DECIMAL.fullmatch(node.value):
-        if float(node.value) == float("inf") or float(node.value) == -float("inf"):
-            return (
-                f"{shown(node.value, quote=False)} is beyond the range of double precision "
-                "(about 1.8e308); rescale the units"
-            )
+    text = node.value
+    if node.tag == _INT and not _DECIMAL_INT.fullmatch(text):
+        return f"!!int {shown(text)} is not a decimal integer; write it in digits 0-9"
+    if node.tag == _FLOAT and text not in _INF_NAN and not _DECIMAL_FLOAT.fullmatch(text):
+        return f"!!float {shown(text)} is not a decimal number; write it like 1.5 or 2e-3"
+    if node.tag not in (_INT, _FLOAT) or text in _INF_NAN:
+        return None
+    value = abs(float(text))  # no digit limit, unlike int()
+    if value == math.inf:
+        return (
+            f"{shown(text, quote=False)} is beyond the range of double precision "
+            "(about 1.8e308); rescale the units"
+        )
+    if value < sys.float_info.min and re.search(r"[1-9]", re.split("[eE]", text)[0]):
+        read = "as 0" if value == 0 else f"with lost digits, as {value:.3g}"
+        return (
+            f"{shown(text, quote=False)} is below the range of double precision (about "
+            f"2.2e-308: it would be read {read}); write 0 or rescale the units"
+        )
     return None

@@ -275,3 +275,30 @@ def test_a_study_problem_is_filed_under_the_field_at_fault():
     (problem,) = info.value.problems
     assert problem.path == ("study", "vary", "system.mass")
     assert "[system -> mass]" in problem.message
+
+
+def load_text(tmp_path, text: str):
+    path = tmp_path / "case.yaml"
+    path.write_text(text)
+    return load_scenario(path)
+
+
+def test_leading_zero_is_decimal(tmp_path):
+    # was: YAML 1.1 octal, stiffness 8 N/m
+    scenario = load_text(
+        tmp_path, "system: {mass: 1, stiffness: 010}\nsimulation: {duration: 1, step: 0.1}\n"
+    )
+    assert scenario.system_model().K[0, 0] == 10.0
+
+
+@pytest.mark.parametrize("literal", ["1:30", "1_000", "0x10", "0o17", "0b101", "yes", "on"])
+def test_yaml_1_1_numbers_and_booleans_are_not_numbers(tmp_path, literal):
+    # was: 90, 1000, 16, (0o17 was text), 5, true, true
+    with pytest.raises(ConfigError) as info:
+        load_text(
+            tmp_path,
+            f"system:\n  mass: 1\n  stiffness: {literal}\nsimulation: {{duration: 1, step: 0.1}}\n",
+        )
+    (problem,) = info.value.problems
+    assert (problem.path, problem.line) == (("system", "stiffness"), 3)
+    assert problem.message.startswith(f"must be a number, not the string {literal!r}")

@@ -137,3 +137,116 @@ def test_huge_integer_key_is_refused():
 def test_integer_in_range_of_a_double_is_read():
     data, _ = parse("x: " + "9" * 300 + "\n", "case.yaml")
     assert data["x"] == int("9" * 300)
+
+
+# ---------------------------------------------------------------- YAML 1.2 core schema
+
+
+@pytest.mark.parametrize(
+    ("literal", "value"),
+    [
+        # was (YAML 1.1): 8, 90, 1000, 16, 15, 5 and True for yes/no/on/off, a date
+        ("010", 10),
+        ("-007", -7),
+        ("+5", 5),
+        ("1:30", "1:30"),
+        ("1_000", "1_000"),
+        ("0x10", "0x10"),
+        ("0o17", "0o17"),
+        ("0b101", "0b101"),
+        ("yes", "yes"),
+        ("no", "no"),
+        ("on", "on"),
+        ("off", "off"),
+        ("y", "y"),
+        ("2001-01-02", "2001-01-02"),
+        ("=", "="),
+        # the same in both
+        ("true", True),
+        ("True", True),
+        ("FALSE", False),
+        ("tRue", "tRue"),
+        ("null", None),
+        ("~", None),
+        ("", None),
+        ("1e-3", 1e-3),
+        ("1.", 1.0),
+        (".5", 0.5),
+        ("-2.5E+2", -250.0),
+        ("0.0e-999", 0.0),
+        ("1e-300", 1e-300),
+        ("1.7976931348623157e308", 1.7976931348623157e308),
+        (".inf", float("inf")),
+        ("-.Inf", float("-inf")),
+    ],
+)
+def test_plain_scalars_follow_the_yaml_1_2_core_schema(literal, value):
+    data, _ = parse(f"x: {literal}\n", "case.yaml")
+    assert data["x"] == value and type(data["x"]) is type(value)
+
+
+def test_nan_is_read():
+    data, _ = parse("x: .NaN\n", "case.yaml")
+    assert data["x"] != data["x"]
+
+
+def test_pyyaml_keeps_its_own_resolvers():
+    """The loader's schema is its own copy: PyYAML's SafeLoader still reads YAML 1.1."""
+    import yaml
+
+    parse("x: 010\n", "case.yaml")
+    assert yaml.safe_load("x: 010\ny: yes\n") == {"x": 8, "y": True}
+
+
+def test_merge_keys_still_merge():
+    data, _ = parse("a: &a {mass: 1}\nb: {<<: *a, stiffness: 4}\n", "case.yaml")
+    assert data["b"] == {"mass": 1, "stiffness": 4}
+
+
+@pytest.mark.parametrize(
+    ("literal", "message"),
+    [
+        # was: 1e-400 silently 0, although magnitudes below 1e-100 are refused
+        (
+            "1e-400",
+            "1e-400 is below the range of double precision (about 2.2e-308: it would be read "
+            "as 0); write 0 or rescale the units",
+        ),
+        (
+            "-4.9e-324",
+            "-4.9e-324 is below the range of double precision (about 2.2e-308: it would be "
+            "read with lost digits, as 4.94e-324); write 0 or rescale the units",
+        ),
+        (
+            "1e400",
+            "1e400 is beyond the range of double precision (about 1.8e308); rescale the units",
+        ),
+        (
+            "-1.8e308",
+            "-1.8e308 is beyond the range of double precision (about 1.8e308); rescale the units",
+        ),
+    ],
+)
+def test_literals_a_double_cannot_hold_are_refused(literal, message):
+    problem = refusal(f"system:\n  stiffness: {literal}\n")
+    assert (problem.path, problem.line, problem.message) == (("system", "stiffness"), 2, message)
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        # were: ValueError, KeyError and AttributeError from PyYAML's constructors
+        ("x: !!int 0x10\n", "!!int '0x10' is not a decimal integer; write it in digits 0-9"),
+        ("x: !!float abc\n", "!!float 'abc' is not a decimal number; write it like 1.5 or 2e-3"),
+        ("x: !!bool yes\n", "!!bool 'yes' is not true or false; write true or false"),
+        ("x: !!timestamp soon\n", "!!timestamp 'soon' is not a date; remove the tag"),
+    ],
+)
+def test_explicit_tags_on_bad_text_are_refused(text, message):
+    problem = refusal(text)
+    assert (problem.line, problem.message) == (1, message)
+
+
+def test_explicit_int_tag_on_digits_is_read():
+    data, _ = parse('x: !!int "012"\n', "case.yaml")
+    assert data["x"] == 12
