@@ -66,11 +66,20 @@ def _describe(value: Any) -> str:
 MAX_MAGNITUDE = 1e100
 
 
+#: Messages for a value that is not a number, by error type; ``_problem`` refines ``{hint}``
+#: with the unit of the field.
+_NOT_NUMBER = {
+    "number": "must be a number, not {got}{hint}",
+    "vector": "must be a number or {what}; found {got} in it{hint}",
+}
+
+
 def _number(value: Any) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        hint = " (write numbers without quotes)" if isinstance(value, str) else ""
         raise PydanticCustomError(
-            "number", "must be a number, not {got}{hint}", {"got": _describe(value), "hint": hint}
+            "number",
+            _NOT_NUMBER["number"],
+            {"got": _describe(value), "hint": _number_hint(value), "text": value},
         )
     if isinstance(value, float) and not math.isfinite(value):
         raise PydanticCustomError(
@@ -112,9 +121,96 @@ def _element(value: Any, what: str) -> float:
     except PydanticCustomError:
         raise PydanticCustomError(
             "vector",
-            "must be a number or {what}; found {got} in it",
-            {"what": what, "got": _describe(value)},
+            _NOT_NUMBER["vector"],
+            {"what": what, "got": _describe(value), "hint": _number_hint(value), "text": value},
         ) from None
+
+
+#: The unit of a number field, by its key: (symbols a user may write for it, its name).
+_UNITS = {
+    **dict.fromkeys(("duration", "step"), (("s", "sec", "secs", "second", "seconds"), "seconds")),
+    **dict.fromkeys(("mass", "masses"), (("kg",), "kg")),
+    **dict.fromkeys(("stiffness", "springs"), (("n/m",), "N/m")),
+    **dict.fromkeys(("damping", "dampers"), (("ns/m", "n*s/m", "n.s/m", "kg/s"), "N s/m")),
+    **dict.fromkeys(("natural_frequency", "frequency", "reference"), (("rad/s",), "rad/s")),
+    "amplitude": (("n",), "N"),
+    "phase": (("deg", "degree", "degrees", "\u00b0"), "degrees"),
+    "displacement": (("m",), "m"),
+    "velocity": (("m/s",), "m/s"),
+}
+_NUMBER_WORDS = dict(
+    zip(
+        "zero one two three four five six seven eight nine ten eleven twelve".split(),
+        map(str, range(13)),
+    ),
+    half="0.5",
+)
+_PLAIN = r"[-+]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)"
+
+
+def _unit_of(path: tuple) -> tuple[tuple[str, ...], str] | None:
+    keys = [p for p in path if isinstance(p, str)]
+    if not keys:
+        return None
+    if keys[-1] in ("start", "stop"):  # of a sweep's frequency range, else a ratio
+        return _UNITS["frequency"] if "frequency" in keys else None
+    return _UNITS.get(keys[-1])
+
+
+def _number_hint(value: Any, unit: tuple[tuple[str, ...], str] | None = None) -> str:
+    """What to write instead of the text ``value`` in a number field (``unit`` that of the
+    field, where known), as `` (...)``; ``""`` when nothing fits."""
+    import re
+    from decimal import Decimal
+
+    from .yaml_source import reads_as_number
+
+    if not isinstance(value, str):
+        return ""
+    text = value.strip()
+
+    def match(pattern):
+        return re.fullmatch(pattern, text)
+
+    if reads_as_number(text):
+        return " (write numbers without quotes)"
+    if found := match(rf"({_PLAIN})\s*%"):
+        return f" (write {format((Decimal(found[1]) / 100).normalize(), 'f')})"
+    if found := match(r"([-+]?[0-9]+),([0-9]+)"):
+        if len(found[2]) == 3:
+            return (
+                f" (no separators in numbers: write {found[1]}{found[2]}, or {found[1]}.{found[2]})"
+            )
+        return f" (decimal point, not comma: {found[1]}.{found[2]})"
+    if match(r"[-+]?[0-9]+([_ '][0-9]{3})+(\.[0-9]*)?"):
+        digits = re.sub("[_ ']", "", text)
+        return f" (no separators in numbers: write {digits})"
+    if match(r"[-+]?[0-9]+(:[0-5]?[0-9])+(\.[0-9]*)?"):
+        sign, parts = (-1 if text[0] == "-" else 1), text.lstrip("+-").split(":")
+        total = 0.0
+        for part in parts:
+            total = total * 60 + float(part)
+        return f" (write one number: {sign * total:g} for {text} as minutes:seconds)"
+    if found := match(r"([-+]?)0([xXoObB])([0-9a-fA-F]+)"):
+        base = {"x": 16, "o": 8, "b": 2}[found[2].lower()]
+        try:
+            decimal = int(found[1] + found[3], base)
+        except ValueError:
+            return ""
+        return f" (write numbers in decimal: {decimal})"
+    if found := match(rf"({_PLAIN}(?:[eE][-+]?[0-9]+)?)\s*([^\W\d_].*|\u00b0|\u00b5.*)"):
+        number, written = found[1], found[2].replace(" ", "").lower()
+        if unit is None:
+            return f" (units are not written: write {number})"
+        symbols, name = unit
+        if written in symbols:
+            return f" (units are not written: write {number}, in {name})"
+        return f" (units are not written: write the number alone, in {name})"
+    if text.lower() in _NUMBER_WORDS:
+        return f" (write it in digits: {_NUMBER_WORDS[text.lower()]})"
+    if re.search(r"[0-9.)]\s*[-+*/^]\s*[0-9.(]|\b(pi|sqrt|exp|sin|cos|log)\b", text):
+        return " (expressions are not evaluated: write the value)"
+    return ""
 
 
 def _matrix(value: Any) -> list[list[float]]:
@@ -1009,16 +1105,46 @@ _BOUNDS = {
 }
 
 
+#: Keys written under other names: the textbook's symbols and other programs' names.
+_SYNONYMS = {
+    "zeta": ("damping_ratio",),
+    "xi": ("damping_ratio",),
+    "k": ("stiffness", "springs"),
+    "m": ("mass", "masses"),
+    "c": ("damping", "dampers"),
+    "wn": ("natural_frequency",),
+    "omega_n": ("natural_frequency",),
+    "omegan": ("natural_frequency",),
+    "omega": ("frequency", "natural_frequency"),
+    "w": ("frequency",),
+    "dt": ("step",),
+    "h": ("step",),
+    "t_end": ("duration",),
+    "tend": ("duration",),
+    "x0": ("displacement",),
+    "v0": ("velocity",),
+    "f0": ("amplitude",),
+    "force": ("amplitude", "forcing"),
+    "method": ("integrator",),
+    "solver": ("integrator",),
+}
+
+
 def _problem(error: dict, lines: dict[tuple, int]) -> Problem:
     path = tuple(p for p in error["loc"] if p not in _TAGGED)
     kind = error["type"]
     field = (error.get("ctx") or {}).get("field")
     if field:
         path += (field,)
-    if kind == "extra_forbidden":
+    ctx = error.get("ctx") or {}
+    if kind in ("number", "vector") and isinstance(ctx.get("text"), str):
+        hint = _number_hint(ctx["text"], _unit_of(path))
+        message = _NOT_NUMBER[kind].format(**{**ctx, "hint": hint})
+    elif kind == "extra_forbidden":
         key = str(path[-1]) if path else ""
         allowed = _keys_at(tuple(error["loc"][:-1]))
-        close = difflib.get_close_matches(key, allowed, n=1)
+        synonyms = [k for k in _SYNONYMS.get(key.lower(), ()) if k in allowed]
+        close = synonyms[:1] or difflib.get_close_matches(key, allowed, n=1)
         hint = (
             f"; did you mean {close[0]!r}?"
             if close

@@ -186,6 +186,11 @@ for _tag, _construct in (
     _Loader.add_constructor(_tag, _construct)
 
 
+def reads_as_number(text: str) -> bool:
+    """Whether ``text``, written as a plain (unquoted) scalar, is read as a number."""
+    return bool(_DECIMAL_FLOAT.fullmatch(text)) or text in _INF_NAN
+
+
 def _check_literal(node: yaml.ScalarNode) -> None:
     """Refuse a literal that cannot be read (keys included: values are checked sooner,
     with their field path)."""

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -302,3 +303,111 @@ def test_yaml_1_1_numbers_and_booleans_are_not_numbers(tmp_path, literal):
     (problem,) = info.value.problems
     assert (problem.path, problem.line) == (("system", "stiffness"), 3)
     assert problem.message.startswith(f"must be a number, not the string {literal!r}")
+
+
+@pytest.mark.parametrize(
+    ("section", "literal", "hint"),
+    [
+        # was: "(write numbers without quotes)" for every one of these
+        (
+            "simulation: {duration: %s, step: 0.01}",
+            "150 s",
+            "units are not written: write 150, in seconds",
+        ),
+        (
+            "simulation: {duration: %s, step: 0.01}",
+            "150s",
+            "units are not written: write 150, in seconds",
+        ),
+        (
+            "simulation: {duration: %s, step: 0.01}",
+            "150 ms",
+            "units are not written: write the number alone, in seconds",
+        ),
+        ("system: {mass: 1, stiffness: %s}", "4 N/m", "units are not written: write 4, in N/m"),
+        ("system: {mass: %s, stiffness: 4}", "2 kg", "units are not written: write 2, in kg"),
+        (
+            "system: {natural_frequency: %s}",
+            "10 Hz",
+            "units are not written: write the number alone, in rad/s",
+        ),
+        ("system: {natural_frequency: 1, damping_ratio: %s}", "5%", "write 0.05"),
+        ("system: {natural_frequency: 1, damping_ratio: %s}", "12.5 %", "write 0.125"),
+        ("system: {mass: 1, stiffness: %s}", '"1,5"', "decimal point, not comma: 1.5"),
+        (
+            "system: {mass: 1, stiffness: %s}",
+            '"1,000"',
+            "no separators in numbers: write 1000, or 1.000",
+        ),
+        ("system: {mass: 1, stiffness: %s}", "1_000", "no separators in numbers: write 1000"),
+        ("system: {mass: 1, stiffness: %s}", "one", "write it in digits: 1"),
+        ("system: {mass: 1, stiffness: %s}", '"150"', "write numbers without quotes"),
+        ("system: {mass: 1, stiffness: %s}", "'2.5e3'", "write numbers without quotes"),
+        (
+            "simulation: {duration: %s, step: 0.01}",
+            "1:30",
+            "write one number: 90 for 1:30 as minutes:seconds",
+        ),
+        ("system: {mass: 1, stiffness: %s}", "0x10", "write numbers in decimal: 16"),
+        ("system: {mass: 1, stiffness: %s}", "0o17", "write numbers in decimal: 15"),
+        ("system: {mass: 1, stiffness: %s}", "0b101", "write numbers in decimal: 5"),
+        (
+            "system: {mass: 1, stiffness: %s}",
+            "2*2",
+            "expressions are not evaluated: write the value",
+        ),
+        (
+            "forcing: {amplitude: [%s], frequency: 1}",
+            "3 N",
+            "units are not written: write 3, in N",
+        ),
+    ],
+)
+def test_a_number_written_as_text_gets_the_hint_that_fits(tmp_path, section, literal, hint):
+    sections = {
+        "system": "system: {mass: 1, stiffness: 4}",
+        "simulation": "simulation: {duration: 1, step: 0.01}",
+        "forcing": "forcing: {amplitude: 1, frequency: 1}",
+    }
+    sections[section.split(":")[0]] = section % literal
+    with pytest.raises(ConfigError) as info:
+        load_text(tmp_path, "\n".join(sections.values()) + "\n")
+    (problem,) = info.value.problems
+    assert problem.message.endswith(f" ({hint})"), problem.message
+    assert problem.line == 1 + [literal in line for line in sections.values()].index(True)
+
+
+@pytest.mark.parametrize("literal", ["abc", "yes", "1.2.3"])
+def test_text_that_is_no_number_gets_no_hint(tmp_path, literal):
+    with pytest.raises(
+        ConfigError,
+        match=rf"case\.yaml:1: \[system -> stiffness\] must be a number, not the string "
+        rf"'{re.escape(literal)}'$",
+    ):
+        load_text(
+            tmp_path,
+            f"system: {{mass: 1, stiffness: {literal}}}\nsimulation: {{duration: 1, step: 0.1}}\n",
+        )
+
+
+@pytest.mark.parametrize(
+    ("section", "key", "meant"),
+    [
+        # was: "remove it (allowed here: ...)": difflib finds nothing close to a symbol
+        ({"system": {"natural_frequency": 1.0, "zeta": 0.1}}, "zeta", "damping_ratio"),
+        ({"system": {"mass": 1.0, "k": 4.0}}, "k", "stiffness"),
+        ({"system": {"m": 1.0, "stiffness": 4.0}}, "m", "mass"),
+        ({"system": {"mass": 1.0, "stiffness": 4.0, "c": 0.1}}, "c", "damping"),
+        ({"system": {"wn": 2.0}}, "wn", "natural_frequency"),
+        ({"system": {"omega_n": 2.0}}, "omega_n", "natural_frequency"),
+        ({"system": {"chain": {"masses": [1], "springs": [1], "c": [0.1]}}}, "c", "dampers"),
+        ({"forcing": {"amplitude": 1.0, "omega": 2.0}}, "omega", "frequency"),
+        ({"simulation": {"duration": 1.0, "step": 0.1, "method": "rk4"}}, "method", "integrator"),
+    ],
+)
+def test_common_synonyms_get_a_did_you_mean(section, key, meant):
+    data = {"system": {"mass": 1.0, "stiffness": 4.0}, "simulation": dict(SIM), **section}
+    with pytest.raises(ConfigError) as info:
+        scenario_from_data(data, "test.yaml")
+    messages = {p.path[-1]: p.message for p in info.value.problems}
+    assert messages[key] == f"unknown key {key!r}; did you mean {meant!r}?"
