@@ -387,6 +387,7 @@ def validate(configs: Configs) -> None:
 
     def action():
         for scenario in load_all(configs):
+            _warn(scenario.name, scenario.run_warnings())  # as `run` warns
             typer.echo(f"ok {scenario.source} ({scenario.name})")
 
     guarded(action)

@@ -936,6 +936,19 @@ class Scenario(Model):
         self._members = members
         return list(members)
 
+    def run_warnings(self) -> list[str]:
+        """The warnings ``run`` gives before simulating (``validate`` prints them too): a
+        duration that is not a whole number of steps, a step too coarse for the system."""
+        from .modal import modal_analysis
+        from .simulation import coarse_step_warning, output_grid
+
+        sim = self.simulation
+        if sim is None:
+            return []
+        _, grid = output_grid(sim.duration, sim.step)
+        omega_max = float(modal_analysis(self.system_model()).natural_frequencies[-1])
+        return [w for w in (grid, coarse_step_warning(omega_max, sim.step, sim.integrator)) if w]
+
     def _time_scales(self, system: LinearSystem) -> None:
         """Refuse runs whose fastest rate times the duration no double can resolve."""
         from .simulation import fastest_rate

@@ -82,6 +82,26 @@ def output_grid(duration: float, step: float) -> tuple[np.ndarray, str | None]:
     return t, warning
 
 
+def coarse_step_warning(omega_max: float, step: float, integrator: str) -> str | None:
+    """The warning of a ``step`` [s] too coarse for the highest natural frequency
+    ``omega_max`` [rad/s] (fewer than :data:`MIN_STEPS_PER_PERIOD` per period), or None."""
+    if omega_max <= 0:
+        return None
+    per_period = 2 * np.pi / (omega_max * step)
+    if per_period >= MIN_STEPS_PER_PERIOD:
+        return None
+    what = (
+        "for accurate results"
+        if get_method(integrator).stepping == "fixed"
+        else "for the output (CSV, plots) to resolve the motion"
+    )
+    return (
+        f"step {step:g} s gives only {per_period:.1f} steps per period of the highest "
+        f"natural frequency ({omega_max:.4g} rad/s); use step <= "
+        f"{2 * np.pi / (omega_max * MIN_STEPS_PER_PERIOD):.3g} s {what}"
+    )
+
+
 def integrate(
     system: LinearSystem,
     force: HarmonicForce | None,
@@ -155,20 +175,9 @@ def integrate(
 
     warnings = [grid_warning] if grid_warning else []
     warnings += failures
-    omega_max = float(modes.natural_frequencies[-1])
-    if omega_max > 0:
-        per_period = 2 * np.pi / (omega_max * step)
-        if per_period < MIN_STEPS_PER_PERIOD:
-            what = (
-                "for accurate results"
-                if method.stepping == "fixed"
-                else "for the output (CSV, plots) to resolve the motion"
-            )
-            warnings.append(
-                f"step {step:g} s gives only {per_period:.1f} steps per period of the highest "
-                f"natural frequency ({omega_max:.4g} rad/s); use step <= "
-                f"{2 * np.pi / (omega_max * MIN_STEPS_PER_PERIOD):.3g} s {what}"
-            )
+    coarse = coarse_step_warning(float(modes.natural_frequencies[-1]), step, integrator)
+    if coarse:
+        warnings.append(coarse)
 
     def split(states):  # (2n, k, m) -> x, v of shape (m, k, n)
         return states[:n].transpose(2, 1, 0), states[n:].transpose(2, 1, 0)

@@ -326,3 +326,37 @@ def test_an_out_that_cannot_be_created_says_why(tmp_path):
         "error: cannot create output folder /proc/x (No such file or directory: /proc does "
         "not take new folders); choose another folder with --out\n"
     )
+
+
+@pytest.mark.parametrize("integrator", ["rk4", "rk45"])
+def test_validate_warns_as_run_does(tmp_path, integrator):
+    """Regression: a coarse step (and a duration of no whole number of steps) was a warning
+    of `run` only; `validate` said "ok" and nothing more."""
+    path = write(
+        tmp_path,
+        "system: {mass: 1.0, stiffness: 4.0}\n"
+        f"simulation: {{duration: 1.05, step: 0.5, integrator: {integrator}}}\n",
+    )
+
+    def warnings(result):
+        return [line for line in result.output.splitlines() if line.startswith("warning: ")]
+
+    checked = invoke("validate", path)
+    ran = invoke("run", path, "--out", tmp_path / "out")
+    assert checked.exit_code == 0 and ran.exit_code == 0, checked.output + ran.output
+    # omega_n = 2 rad/s: 2 pi / (2 * 0.5) = 6.3 steps per period; step <= 2 pi / 40 = 0.157 s
+    assert (
+        warnings(checked)
+        == warnings(ran)[:2]
+        == [
+            "warning: case: duration 1.05 s is not a whole number of steps of 0.5 s: the run ends "
+            "at t = 1 s",
+            "warning: case: step 0.5 s gives only 6.3 steps per period of the highest natural "
+            "frequency (2 rad/s); use step <= 0.157 s "
+            + (
+                "for accurate results"
+                if integrator == "rk4"
+                else "for the output (CSV, plots) to resolve the motion"
+            ),
+        ]
+    )
