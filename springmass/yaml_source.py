@@ -223,12 +223,8 @@ def parse(text: str, source: str) -> tuple[object, dict[tuple, int]]:
     except _Refused as exc:
         raise ConfigError(source, [Problem((), exc.problem, exc.problem_mark.line + 1)]) from None
     except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        line = mark.line + 1 if mark else None
-        where = f" (line {mark.line + 1}, column {mark.column + 1})" if mark else ""
-        what = exc.problem or exc.context or "invalid YAML"
-        problem = Problem((), f"is not valid YAML{where}: {what}", line)
-        raise ConfigError(source, [problem]) from None
+        line, message = _syntax_error(exc, text.splitlines())
+        raise ConfigError(source, [Problem((), f"is not valid YAML: {message}", line)]) from None
     except yaml.reader.ReaderError as exc:
         line = text[: exc.position].count("\n") + 1
         code = exc.character if isinstance(exc.character, int) else ord(exc.character)
@@ -244,6 +240,142 @@ def parse(text: str, source: str) -> tuple[object, dict[tuple, int]]:
         if loader is not None:
             loader.dispose()
     return data, lines
+
+
+def _syntax_error(exc: yaml.MarkedYAMLError, lines: list[str]) -> tuple[int | None, str]:
+    """``(line, message)`` of PyYAML's error: where the mistake is (not where PyYAML gave up,
+    often the line after) and what to fix, in words."""
+    problem, context = exc.problem or "", exc.context or ""
+    at, opened = exc.problem_mark, exc.context_mark
+    if at is None:
+        return None, problem or context or "unreadable"
+    row, column = at.line, at.column + 1
+
+    def text(i: int) -> str:
+        return lines[i] if 0 <= i < len(lines) else ""
+
+    def quoted(i: int) -> str:
+        return f"`{shown(text(i).strip(), quote=False)}`"
+
+    def above(i: int) -> int:
+        """The line of content above line ``i`` (-1 if none): no blank or comment line."""
+        i -= 1
+        while i >= 0 and (not text(i).strip() or text(i).lstrip().startswith("#")):
+            i -= 1
+        return i
+
+    def indent(i: int) -> int:
+        return len(text(i)) - len(text(i).lstrip(" "))
+
+    def has_colon(i: int) -> bool:
+        return bool(re.search(r":(\s|$)", text(i)))
+
+    def is_key(i: int) -> bool:
+        """Whether line ``i`` looks like a key whose colon is missing."""
+        return not has_colon(i) and not text(i).lstrip().startswith(("-", "[", "{", "'", '"'))
+
+    def no_colon(i: int) -> tuple[int, str]:
+        key, _, rest = text(i).strip().partition(" ")
+        if ":" in key and not rest:  # `mass:1.0`
+            name, _, value = key.partition(":")
+            return i + 1, f"{quoted(i)} needs a space after the `:`; write `{name}: {value}`"
+        fix = f"{key}: {rest.strip()}" if rest else f"{key}:"
+        return i + 1, f"{quoted(i)} has no `:` after its key; write `{shown(fix, quote=False)}`"
+
+    def first_without_colon(i: int) -> int:
+        """The first of the lines without a colon that end at line ``i``, at its indent."""
+        while above(i) >= 0 and indent(above(i)) == indent(i) and is_key(above(i)):
+            i = above(i)
+        return i
+
+    found = re.search(r"but (?:found|got) '(.*)'$", problem)
+    token = found[1] if found else ""
+    if problem.startswith("found character '\\t'"):
+        return row + 1, f"a tab at column {column}; YAML indents with spaces only: use spaces"
+    if problem == "could not find expected ':'" and opened is not None:
+        return no_colon(opened.line)
+    if problem == "mapping values are not allowed here":
+        if has_colon(row) and text(row).index(":") < at.column:
+            return row + 1, (
+                f"a second `:` at column {column}, inside a value; put the value in quotes, "
+                'e.g. title: "a: b"'
+            )
+        prev = above(row)
+        if prev >= 0 and is_key(prev):
+            return no_colon(first_without_colon(prev))
+        if prev >= 0 and indent(row) > indent(prev):
+            return row + 1, (
+                f"{quoted(row)} is indented more than {quoted(prev)} above it, which already "
+                "has a value; indent the keys of one mapping alike"
+            )
+    if problem.startswith("expected <block end>"):
+        if token in ("}", "]"):
+            return row + 1, f"a `{token}` at column {column} closes no bracket; remove it"
+        prev = above(row)
+        if prev >= 0 and text(prev).lstrip().startswith("- ") and indent(prev) == indent(row):
+            return row + 1, (
+                f"{quoted(row)} is indented like the `-` above it; indent it 2 more spaces to "
+                "continue that list entry, or start it with `- ` for a new one"
+            )
+        if prev >= 0 and is_key(prev):
+            return no_colon(first_without_colon(prev))
+        levels = sorted({indent(i) for i in range(row) if text(i).strip()} - {indent(row)})
+        spaces = "space" if indent(row) == 1 else "spaces"
+        what = (
+            "entries of one list" if text(row).lstrip().startswith("-") else "keys of one mapping"
+        )
+        return row + 1, (
+            f"{quoted(row)} is indented by {indent(row)} {spaces}, unlike the lines above it "
+            f"({' or '.join(map(str, levels))}); indent the {what} alike"
+        )
+    if context == "while parsing a flow node" and token == ",":
+        return row + 1, f"an empty entry (two commas) at column {column}; remove one `,`"
+    if context in ("while parsing a flow mapping", "while parsing a flow sequence") and opened:
+        bracket = "{" if "mapping" in context else "["
+        close = "}" if bracket == "{" else "]"
+        where = f"line {row + 1}, column {column}" if row != opened.line else f"column {column}"
+        what = "the end of the file" if token == "<stream end>" else f"`{token}`"
+        if token.startswith("<") and token != "<stream end>":
+            what = "the next key or value"
+        return opened.line + 1, (
+            f"the `{bracket}` at column {opened.column + 1} is not closed (found {what} at "
+            f"{where}); add the `{close}`, or a `,` between two entries"
+        )
+    if context.startswith("while scanning a") and "quoted scalar" in context and opened:
+        if problem.startswith("found unknown escape character"):
+            return row + 1, (
+                f"an unknown escape at column {column} in a double-quoted text; write \\\\ "
+                "for a backslash, or use single quotes"
+            )
+        return opened.line + 1, (
+            f"the quote at column {opened.column + 1} is never closed; add the closing quote"
+        )
+    if problem.startswith("found undefined alias"):
+        name = problem.split("'")[1] if "'" in problem else "?"
+        return row + 1, (
+            f"the alias `*{name}` at column {column} refers to no anchor `&{name}` above "
+            "it; define the anchor first or remove the alias"
+        )
+    if context.startswith("found duplicate anchor") and opened is not None:
+        return row + 1, (
+            f"an anchor defined twice (first at line {opened.line + 1}); rename one of them"
+        )
+    if context == "expected a single document in the stream":
+        return row + 1, "a second document begins here; keep one scenario per file"
+    if problem.startswith("could not determine a constructor for the tag"):
+        tag = problem.split("'")[1] if "'" in problem else "?"
+        tag = tag.replace("tag:yaml.org,2002:", "!!")
+        return row + 1, (
+            f"the tag `{shown(tag, quote=False)}` at column {column} is not allowed: a "
+            "scenario is plain data; remove the tag"
+        )
+    if problem.startswith("found unhashable key"):
+        return row + 1, f"a list or mapping used as a key at column {column}; keys are names"
+    detail = f" ({context})" if context else ""
+    return row + 1, (
+        f"{problem or context} at column {column}{detail}; check the indentation, colons and "
+        "brackets here and on the line above"
+    )
 
 
 def _check_size(root: yaml.Node, source: str) -> None:

@@ -234,12 +234,13 @@ def test_generated_bad_input_is_refused(make, fragment, work, tmp_path):
     assert_refused(make(tmp_path), fragment, work)
 
 
-def test_not_yaml_gives_line_and_column(work, tmp_path):
+def test_not_yaml_gives_the_line_of_the_mistake(work, tmp_path):
     path = tmp_path / "not-yaml.yaml"
     path.write_bytes((BAD / "not-yaml.yaml").read_bytes())
     result = invoke("validate", path)
     assert re.search(
-        rf"error: {re.escape(str(path))}:4: is not valid YAML \(line 4, column 2\)", result.output
+        rf"error: {re.escape(str(path))}:4: is not valid YAML: `stiffness: 4.0` is indented",
+        result.output,
     ), result.output
 
 

@@ -176,7 +176,7 @@ def test_error_names_file_and_line(tmp_path):
 @pytest.mark.parametrize(
     ("text", "fragment"),
     [
-        ("system: [1, 2\n", "is not valid YAML (line 2, column 1)"),
+        ("system: [1, 2\n", "case.yaml:1: is not valid YAML: the `[` at column 9 is not closed"),
         ("", "is empty"),
         ("- 1\n- 2\n", "must be a mapping of sections"),
         ("42\n", "must be a mapping of sections"),

@@ -250,3 +250,105 @@ def test_explicit_tags_on_bad_text_are_refused(text, message):
 def test_explicit_int_tag_on_digits_is_read():
     data, _ = parse('x: !!int "012"\n', "case.yaml")
     assert data["x"] == 12
+
+
+# ---------------------------------------------------------------- YAML syntax, in words
+
+
+@pytest.mark.parametrize(
+    ("text", "line", "message"),
+    [
+        # was: PyYAML's own text, e.g. "expected <block end>, but found '<block mapping start>'",
+        # and for a missing colon the line after the mistake
+        (
+            "system:\n  mass 1.0\n  stiffness: 4.0\n",
+            2,  # PyYAML: line 3, "mapping values are not allowed here"
+            "`mass 1.0` has no `:` after its key; write `mass: 1.0`",
+        ),
+        (
+            "system:\n  mass 1.0\n  damping 0.1\n\n  # comment\n  stiffness: 4.0\n",
+            2,
+            "`mass 1.0` has no `:` after its key; write `mass: 1.0`",
+        ),
+        (
+            "system:\n  mass: 1.0\n  stiffness 4.0\nsimulation: {duration: 1}\n",
+            3,  # PyYAML: line 4, "could not find expected ':'"
+            "`stiffness 4.0` has no `:` after its key; write `stiffness: 4.0`",
+        ),
+        ("system\n  mass: 1.0\n", 1, "`system` has no `:` after its key; write `system:`"),
+        (
+            "system:\n  mass:1.0\n  stiffness: 4.0\n",
+            2,
+            "`mass:1.0` needs a space after the `:`; write `mass: 1.0`",
+        ),
+        (
+            "system:\n  mass: 1.0\n stiffness: 4.0\n",
+            3,
+            "`stiffness: 4.0` is indented by 1 space, unlike the lines above it (0 or 2); "
+            "indent the keys of one mapping alike",
+        ),
+        (
+            "system:\n  mass: 1.0\n    stiffness: 4.0\n",
+            3,
+            "`stiffness: 4.0` is indented more than `mass: 1.0` above it, which already has a "
+            "value; indent the keys of one mapping alike",
+        ),
+        (
+            "a:\n  - 1\n - 2\n",
+            3,
+            "`- 2` is indented by 1 space, unlike the lines above it (0 or 2); indent the "
+            "entries of one list alike",
+        ),
+        (
+            "initial:\n  - displacement: 1\n  velocity: 2\n",
+            3,
+            "`velocity: 2` is indented like the `-` above it; indent it 2 more spaces to "
+            "continue that list entry, or start it with `- ` for a new one",
+        ),
+        (
+            "system:\n\tmass: 1.0\n",
+            2,
+            "a tab at column 1; YAML indents with spaces only: use spaces",
+        ),
+        (
+            "system: {mass: 1.0, stiffness: 4.0\nsimulation: {duration: 1.0}\n",
+            1,  # PyYAML: line 2
+            "the `{` at column 9 is not closed (found `:` at line 2, column 11); add the `}`, "
+            "or a `,` between two entries",
+        ),
+        (
+            "system: [1, 2\n",
+            1,
+            "the `[` at column 9 is not closed (found the end of the file at line 2, column 1); "
+            "add the `]`, or a `,` between two entries",
+        ),
+        ("system: {mass: 1.0}}\n", 1, "a `}` at column 20 closes no bracket; remove it"),
+        ("a: [1,,2]\n", 1, "an empty entry (two commas) at column 7; remove one `,`"),
+        (
+            'title: "abc\nsystem: {mass: 1}\n',
+            1,
+            "the quote at column 8 is never closed; add the closing quote",
+        ),
+        (
+            "title: a: b\n",
+            1,
+            'a second `:` at column 9, inside a value; put the value in quotes, e.g. title: "a: b"',
+        ),
+        (
+            "system: *x\n",
+            1,
+            "the alias `*x` at column 9 refers to no anchor `&x` above it; define the anchor "
+            "first or remove the alias",
+        ),
+        ("a: 1\n---\nb: 2\n", 2, "a second document begins here; keep one scenario per file"),
+        (
+            "system: !!python/object/apply:os.system ['true']\n",
+            1,
+            "the tag `!!python/object/apply:os.system` at column 9 is not allowed: a scenario "
+            "is plain data; remove the tag",
+        ),
+    ],
+)
+def test_syntax_errors_say_where_and_what_to_fix(text, line, message):
+    problem = refusal(text)
+    assert (problem.line, problem.message) == (line, f"is not valid YAML: {message}")

@@ -1,4 +1,4 @@
-# expect: is not valid YAML (line 4, column 2)
+# expect: is not valid YAML: `stiffness: 4.0` is indented by 1 space, unlike the lines above it (0 or 2)
 system:
   mass: 1.0
  stiffness: 4.0

@@ -1,3 +1,3 @@
-# expect: could not determine a constructor for the tag 'tag:yaml.org,2002:python/module:os'
+# expect: is not valid YAML: the tag `!!python/module:os` at column
 system: !!python/module:os ""
 simulation: {duration: 1.0, step: 0.01}

@@ -1,4 +1,4 @@
-# expect: could not determine a constructor for the tag 'tag:yaml.org,2002:python/name:os.system'
+# expect: is not valid YAML: the tag `!!python/name:os.system` at column
 system: {mass: 1.0, stiffness: 4.0}
 simulation: {duration: 1.0, step: 0.01}
 title: !!python/name:os.system

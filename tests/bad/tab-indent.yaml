@@ -1,3 +1,3 @@
-# expect: is not valid YAML (line 3, column 1)
+# expect: is not valid YAML: a tab at column 1; YAML indents with spaces only
 system:
 	mass: 1.0
