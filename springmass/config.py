@@ -30,7 +30,7 @@ from pydantic import (
 )
 from pydantic_core import PydanticCustomError
 
-from .errors import ConfigError, Problem
+from .errors import ConfigError, Problem, shown
 from .integrators import INTEGRATORS
 from .output.paths import NAME_PATTERN, RESERVED_NAMES
 from .simulation import DEFAULT_MAX_EVALUATIONS, MAX_PHASE, MAX_POINTS
@@ -50,14 +50,14 @@ def _describe(value: Any) -> str:
     if isinstance(value, bool):
         return f"the boolean {str(value).lower()}"
     if isinstance(value, str):
-        return f"the string {value!r}"
+        return f"the string {shown(value)}"
     if value is None:
         return "nothing (null)"
     if isinstance(value, dict):
         return "a mapping"
     if isinstance(value, list):
         return "a list"
-    return f"{value!r}"
+    return shown(value)
 
 
 #: Numbers are refused beyond this magnitude (and, but for 0, below its inverse): products
@@ -165,7 +165,7 @@ def _number_hint(value: Any, unit: tuple[tuple[str, ...], str] | None = None) ->
 
     from .yaml_source import reads_as_number
 
-    if not isinstance(value, str):
+    if not isinstance(value, str) or len(value) > 40:  # no number is that long
         return ""
     text = value.strip()
 
@@ -563,7 +563,7 @@ def _integrator(value: Any) -> str:
         raise PydanticCustomError(
             "integrator",
             "unknown integrator {got}; {hint}choose one of: {known}",
-            {"got": repr(value), "hint": hint, "known": ", ".join(INTEGRATORS)},
+            {"got": shown(value), "hint": hint, "known": ", ".join(INTEGRATORS)},
         )
     return value
 
@@ -701,7 +701,7 @@ class Study(Model):
                 raise PydanticCustomError(
                     "study_fields",
                     "{path} is not a field path like system.damping_ratio or forcing.amplitude.0",
-                    {"path": repr(path)},
+                    {"path": shown(path)},
                 )
             if isinstance(values, list) and not values:
                 raise _field_error(path, "must hold at least one value")
@@ -765,14 +765,14 @@ class Scenario(Model):
                 "name",
                 "{got} is a file springmass writes at the top of the output folder; "
                 "choose another name",
-                {"got": repr(value)},
+                {"got": shown(value)},
             )
         if not re.fullmatch(NAME_PATTERN, value or ""):
             raise PydanticCustomError(
                 "name",
                 "must be letters, digits, '-', '_' and single inner dots only (it names the "
                 "output folder); got {got}",
-                {"got": repr(value)},
+                {"got": shown(value)},
             )
         return value
 
@@ -1052,7 +1052,7 @@ def _set_path(data: dict, path: str, value: float) -> str | None:
     node = data
     for depth, part in enumerate(parts):
         last = depth == len(parts) - 1
-        where = ".".join(str(p) for p in parts[: depth + 1])
+        where = shown(".".join(str(p) for p in parts[: depth + 1]), quote=False)
         if isinstance(part, int):
             if not isinstance(node, list) or not 0 <= part < len(node):
                 return f"{where}: there is no list entry {part} to vary"
@@ -1163,7 +1163,7 @@ def _problem(error: dict, lines: dict[tuple, int]) -> Problem:
             if close
             else f"; remove it (allowed here: {', '.join(allowed)})"
         )
-        message = f"unknown key {key!r}{hint}"
+        message = f"unknown key {shown(key)}{hint}"
     elif kind == "missing":
         message = "is required"
     elif kind in ("model_type", "model_attributes_type", "dict_type"):
@@ -1258,8 +1258,8 @@ def load_scenario(path: str | Path) -> Scenario:
                 Problem(
                     (),
                     (
-                        f"the file name {stem!r} cannot be the scenario's name, which names its "
-                        "output folder (letters, digits, '-', '_' and single inner dots only); "
+                        f"the file name {shown(stem)} cannot be the scenario's name, which names "
+                        "its output folder (letters, digits, '-', '_' and single inner dots only); "
                         "add a `name:` or rename the file"
                     ),
                 )
@@ -1279,7 +1279,7 @@ def name_clash(scenario: Scenario, earlier) -> str | None:
     if clash is None:
         return None
     return (
-        f"{scenario.source}: [name] {scenario.name!r} is already the name of "
+        f"{scenario.source}: [name] {shown(scenario.name)} is already the name of "
         f"{clash.source}; give one of them another `name:`"
     )
 

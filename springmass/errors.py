@@ -31,7 +31,9 @@ class Problem:
     def format(self, source: str) -> str:
         """One line: ``FILE:LINE: [a -> b] message``, with anything unprintable escaped."""
         where = f"{source}:{self.line}" if self.line else source
-        field = " -> ".join(str(p) for p in self.path)
+        field = " -> ".join(
+            str(p) if isinstance(p, int) else shown(str(p), quote=False) for p in self.path
+        )
         text = f"{where}: [{field}] {self.message}" if field else f"{where}: {self.message}"
         return printable(text)
 
@@ -49,15 +51,17 @@ def printable(text: str) -> str:
 MAX_SHOWN = 60
 
 
-def shown(text: str, quote: bool = True) -> str:
-    """``text`` for a message: quoted as ``repr`` does (unless ``quote`` is false), and cut to
-    :data:`MAX_SHOWN` characters with its length when longer, so that a 1 MB value is not
-    echoed whole."""
-    if len(text) <= MAX_SHOWN:
-        return repr(text) if quote else text
-    head = text[: MAX_SHOWN - 3]
+def shown(value: object, quote: bool = True) -> str:
+    """``value`` for a message: a text quoted as ``repr`` does (unless ``quote`` is false),
+    anything else as its ``repr``; cut to :data:`MAX_SHOWN` characters, with the length,
+    when longer, so that a 1 MB value is not echoed whole."""
+    if not isinstance(value, str):
+        value, quote = repr(value), False
+    if len(value) <= MAX_SHOWN:
+        return repr(value) if quote else value
+    head = value[: MAX_SHOWN - 3]
     head = repr(head)[:-1] + "...'" if quote else head + "..."
-    return f"{head} ({len(text):,} characters)"
+    return f"{head} ({len(value):,} characters)"
 
 
 class ConfigError(ValueError):

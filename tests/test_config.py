@@ -411,3 +411,47 @@ def test_common_synonyms_get_a_did_you_mean(section, key, meant):
         scenario_from_data(data, "test.yaml")
     messages = {p.path[-1]: p.message for p in info.value.problems}
     assert messages[key] == f"unknown key {key!r}; did you mean {meant!r}?"
+
+
+LONG = 100_000  # characters of one value
+
+
+@pytest.mark.parametrize(
+    ("text", "echo"),
+    [
+        # was: the whole value in the message (a 1 MB file gave a 1 MB line)
+        ("x" * LONG + "\n", "not the string '" + "x" * 57 + f"...' ({LONG:,} characters)"),
+        (
+            'system: {mass: 1, stiffness: "' + "9" * LONG + '"}\n',
+            "not the string '" + "9" * 57 + f"...' ({LONG:,} characters)",
+        ),
+        (
+            "system: {mass: 1, stiffness: 1}\n? " + "k" * LONG + "\n: 1\n",
+            "[" + "k" * 57 + f"... ({LONG:,} characters)] unknown key '" + "k" * 57 + "...'",
+        ),
+        (
+            "system: {mass: 1, stiffness: 1}\nsimulation: {duration: 1, step: 0.1, integrator: "
+            + "r" * LONG
+            + "}\n",
+            "unknown integrator '" + "r" * 57 + f"...' ({LONG:,} characters); choose one of",
+        ),
+        (
+            'name: "' + "a/" * (LONG // 2) + '"\nsystem: {mass: 1, stiffness: 1}\n',
+            "got '" + "a/" * 28 + f"a...' ({LONG:,} characters)",
+        ),
+    ],
+)
+def test_a_long_value_is_echoed_cut_to_60_characters(tmp_path, text, echo):
+    if "simulation" not in text and text.startswith(("system", "name")):
+        text += "simulation: {duration: 1, step: 0.1}\n"
+    with pytest.raises(ConfigError) as info:
+        load_text(tmp_path, text)
+    lines = str(info.value).splitlines()
+    assert any(echo in line for line in lines), lines
+    assert max(map(len, lines)) < 400
+
+
+def test_a_short_value_is_echoed_whole():
+    assert "must be a number, not the string '" + "x" * 60 + "'" in problems(
+        system={"mass": "x" * 60, "stiffness": 1}
+    )
