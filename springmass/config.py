@@ -612,7 +612,9 @@ class Range(Model):
     def _points(cls, value):
         if isinstance(value, bool) or not isinstance(value, int):
             raise PydanticCustomError(
-                "points", "must be a whole number, not {got}", {"got": _describe(value)}
+                "points",
+                "must be a whole number, not {got}{hint}",
+                {"got": _describe(value), "hint": _number_hint(value)},
             )
         if value < 3:
             raise PydanticCustomError(
@@ -1174,7 +1176,11 @@ def _problem(error: dict, lines: dict[tuple, int]) -> Problem:
         message = f"must be text, not {_describe(error.get('input'))}"
     elif kind in ("int_type", "int_from_float", "int_parsing"):
         value = error.get("input")
-        hint = f" (write {int(value)})" if isinstance(value, float) and value.is_integer() else ""
+        hint = (
+            f" (write {int(value)})"
+            if isinstance(value, float) and value.is_integer()
+            else _number_hint(value)
+        )
         message = f"must be a whole number, not {_describe(value)}{hint}"
     elif kind in _BOUNDS:
         symbol, key = _BOUNDS[kind]

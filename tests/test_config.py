@@ -455,3 +455,26 @@ def test_a_short_value_is_echoed_whole():
     assert "must be a number, not the string '" + "x" * 60 + "'" in problems(
         system={"mass": "x" * 60, "stiffness": 1}
     )
+
+
+@pytest.mark.parametrize(
+    ("section", "message"),
+    [
+        # was: no hint for a whole number written as text
+        (
+            {"simulation": {**SIM, "max_evaluations": "1_000_000"}},
+            "[simulation -> max_evaluations] must be a whole number, not the string '1_000_000' "
+            "(no separators in numbers: write 1000000)",
+        ),
+        (
+            {
+                "forcing": {"amplitude": 1},
+                "sweep": {"ratio": {"start": 0, "stop": 2, "points": "50"}},
+            },
+            "[sweep -> ratio -> points] must be a whole number, not the string '50' "
+            "(write numbers without quotes)",
+        ),
+    ],
+)
+def test_a_whole_number_written_as_text_gets_a_hint(section, message):
+    assert message in problems(**section)
