@@ -297,8 +297,8 @@ def _syntax_error(exc: yaml.MarkedYAMLError, lines: list[str]) -> tuple[int | No
     if problem == "mapping values are not allowed here":
         if has_colon(row) and text(row).index(":") < at.column:
             return row + 1, (
-                f"a second `:` at column {column}, inside a value; put the value in quotes, "
-                'e.g. title: "a: b"'
+                f"a second `:` at column {column}, inside a value; put each key on a line of "
+                'its own, or the value in quotes (title: "a: b")'
             )
         prev = above(row)
         if prev >= 0 and is_key(prev):
@@ -321,6 +321,8 @@ def _syntax_error(exc: yaml.MarkedYAMLError, lines: list[str]) -> tuple[int | No
             return no_colon(first_without_colon(prev))
         levels = sorted({indent(i) for i in range(row) if text(i).strip()} - {indent(row)})
         spaces = "space" if indent(row) == 1 else "spaces"
+        if not levels:
+            return row + 1, f"{quoted(row)} at column {column} cannot continue what is above it"
         what = (
             "entries of one list" if text(row).lstrip().startswith("-") else "keys of one mapping"
         )
@@ -329,7 +331,10 @@ def _syntax_error(exc: yaml.MarkedYAMLError, lines: list[str]) -> tuple[int | No
             f"({' or '.join(map(str, levels))}); indent the {what} alike"
         )
     if context == "while parsing a flow node" and token == ",":
-        return row + 1, f"an empty entry (two commas) at column {column}; remove one `,`"
+        return (
+            row + 1,
+            f"an empty entry at column {column} (a `,` with no value before it); remove the `,`",
+        )
     if context in ("while parsing a flow mapping", "while parsing a flow sequence") and opened:
         bracket = "{" if "mapping" in context else "["
         close = "}" if bracket == "{" else "]"
@@ -368,6 +373,24 @@ def _syntax_error(exc: yaml.MarkedYAMLError, lines: list[str]) -> tuple[int | No
         return row + 1, (
             f"the tag `{shown(tag, quote=False)}` at column {column} is not allowed: a "
             "scenario is plain data; remove the tag"
+        )
+    if problem.startswith("found character") and "cannot start any token" in problem:
+        char = problem.split("'")[1] if "'" in problem else "?"
+        return row + 1, (
+            f"a value cannot start with `{char}` (column {column}); put the value in quotes"
+        )
+    if problem.startswith("expected alphabetic or numeric character") and opened is not None:
+        sign = text(opened.line)[opened.column : opened.column + 1] or "&"
+        return row + 1, (
+            f"`{sign}` at column {opened.column + 1} must be followed by an anchor's name; "
+            f"put the value in quotes if `{sign}` is meant as text"
+        )
+    if problem.startswith("expected the node content") and token in (",", "]", "}"):
+        return row + 1, f"a value is missing before the `{token}` at column {column}"
+    if problem == "sequence entries are not allowed here":
+        return row + 1, (
+            f"a `-` list entry at column {column} cannot follow a key on its line; start the "
+            "list on the next line, indented, or put the value in quotes"
         )
     if problem.startswith("found unhashable key"):
         return row + 1, f"a list or mapping used as a key at column {column}; keys are names"

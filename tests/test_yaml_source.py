@@ -323,7 +323,24 @@ def test_explicit_int_tag_on_digits_is_read():
             "add the `]`, or a `,` between two entries",
         ),
         ("system: {mass: 1.0}}\n", 1, "a `}` at column 20 closes no bracket; remove it"),
-        ("a: [1,,2]\n", 1, "an empty entry (two commas) at column 7; remove one `,`"),
+        (
+            "a: [1,,2]\n",
+            1,
+            "an empty entry at column 7 (a `,` with no value before it); remove the `,`",
+        ),
+        ("a: @x\n", 1, "a value cannot start with `@` (column 4); put the value in quotes"),
+        (
+            "a: & b\n",
+            1,
+            "`&` at column 4 must be followed by an anchor's name; put the value in quotes if "
+            "`&` is meant as text",
+        ),
+        (
+            "a: - 1\n",
+            1,
+            "a `-` list entry at column 4 cannot follow a key on its line; start the list on "
+            "the next line, indented, or put the value in quotes",
+        ),
         (
             'title: "abc\nsystem: {mass: 1}\n',
             1,
@@ -332,7 +349,8 @@ def test_explicit_int_tag_on_digits_is_read():
         (
             "title: a: b\n",
             1,
-            'a second `:` at column 9, inside a value; put the value in quotes, e.g. title: "a: b"',
+            "a second `:` at column 9, inside a value; put each key on a line of its own, or the "
+            'value in quotes (title: "a: b")',
         ),
         (
             "system: *x\n",
