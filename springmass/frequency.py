@@ -389,8 +389,8 @@ def _batched_thomas_is_cheaper(n: int, k: int) -> bool:
 class _DynamicStiffness:
     """``A(omega) = K - omega^2 M + i omega C`` of one system, and ``A(omega)^-1 F``.
 
-    The structure is detected once: 1 DOF and 2 DOF are solved in closed form (Cramer's rule,
-    vectorised over frequency); diagonal and tridiagonal systems by division and by
+    The structure is detected once: 1 DOF is solved in closed form (vectorised over
+    frequency); diagonal and tridiagonal systems (2 DOF among them) by division and by
     tridiagonal elimination with partial pivoting (vectorised over frequency, or one LAPACK
     ``zgtsv`` per frequency, whichever the cost model favours); other banded systems with
     ``n >= 64`` by ``scipy.linalg.solve_banded`` per frequency; everything else by batched
@@ -409,11 +409,11 @@ class _DynamicStiffness:
             float(np.max(np.sum(np.abs(a), axis=1))) for a in (self.K, self.M, self.C)
         )
         p = _bandwidth(self.M, self.C, self.K)
-        if n <= 2:
-            self.kind = ("scalar", "2x2")[n - 1]
+        if n == 1:
+            self.kind = "scalar"
         elif p == 0:
             self.kind = "diagonal"
-        elif p == 1:
+        elif p == 1 or n == 2:  # 2 x 2 too: Cramer's a d - b^2 cancels (1e24 - 1e24 + 1e12)
             self.kind = "tridiagonal"
         elif n >= 64 and p <= n // 8:
             self.kind = "banded"
@@ -488,15 +488,6 @@ class _DynamicStiffness:
         if self.kind == "scalar":
             a = _complex(K[0, 0] - w2 * M[0, 0], omega * C[0, 0])
             return (F[0] / a)[:, None]
-        if self.kind == "2x2":
-            a = _complex(K[0, 0] - w2 * M[0, 0], omega * C[0, 0])
-            b = _complex(K[0, 1] - w2 * M[0, 1], omega * C[0, 1])  # A is symmetric
-            d = _complex(K[1, 1] - w2 * M[1, 1], omega * C[1, 1])
-            inv_det = 1.0 / (a * d - b * b)
-            out = np.empty((omega.size, 2), dtype=complex)
-            out[:, 0] = (d * F[0] - b * F[1]) * inv_det
-            out[:, 1] = (a * F[1] - b * F[0]) * inv_det
-            return out
         if self.kind == "diagonal":
             kd, md, cd = self.diagonals[1]
             return F / _complex(kd - w2[:, None] * md, omega[:, None] * cd)
@@ -587,8 +578,9 @@ def frequency_response(system: LinearSystem, force, omega) -> np.ndarray:
     Notes
     -----
     No modal superposition is used (it loses small entries to cancellation): every frequency
-    is a direct solve. 1- and 2-DOF systems use closed forms vectorised over frequency;
-    tridiagonal systems (chains) tridiagonal elimination with partial pivoting; see
+    is a direct solve. 1-DOF systems use a closed form vectorised over frequency;
+    tridiagonal systems (chains, every 2-DOF system) tridiagonal elimination with partial
+    pivoting (never Cramer's rule, whose determinant cancels); see
     :class:`_DynamicStiffness` for the full dispatch.
     """
     system = _check_system(system)
@@ -881,6 +873,11 @@ def find_resonances(
     return resonances, antiresonances
 
 
+def _exponent(a: np.ndarray) -> int:
+    """``e`` with ``2^(e - 1) <= max|a| < 2^e`` (0 for an all-zero ``a``)."""
+    return math.frexp(float(np.max(np.abs(a))))[1]
+
+
 def _scaled(response: np.ndarray, gain: float) -> np.ndarray:
     """``response * gain`` part by part, so that ``inf + 0j`` stays ``inf + 0j``."""
     out = np.empty_like(response)
@@ -899,18 +896,25 @@ def _dimensionless_sweep(
     """``(response, resonances, antiresonances)``, computed on the dimensionless system.
 
     ``K/k0``, ``M/m0`` and ``C/sqrt(k0 m0)`` at ``omega/omega0`` under ``F/f0`` (``k0``,
-    ``m0``, ``f0`` the largest entries, ``omega0 = sqrt(k0/m0)``) has the response
+    ``m0``, ``f0`` powers of two near the largest entries, so that scaling is exact,
+    ``omega0 = sqrt(k0/m0)`` also one) has the response
     ``X k0 / f0`` exactly; the peak search then never squares a number near the ends of the
     double range (a heavy, soft, lightly damped system under a large load has
     ``|X| ~ 1e200``, whose ``1/|X|^2`` underflows). ``modes`` are the system's own
     (:func:`_modes`); scaling changes only their frequencies. Results come back in SI units,
     poles at the system's own natural frequencies.
     """
-    k0 = float(np.max(np.abs(system.K))) or 1.0
-    m0 = float(np.max(np.abs(system.M)))
-    f0 = float(np.max(np.abs(F))) or 1.0
-    w0, gain = math.sqrt(k0 / m0), f0 / k0
-    unit = LinearSystem(system.M / m0, system.C / math.sqrt(k0 * m0), system.K / k0)
+    # Powers of two only: the scaled numbers are the system's own digits (dividing by
+    # max|K| = 1e12 + 1 rounds a 1 N/m mount under 1e12 N/m links to ~1e-4).
+    e_k = _exponent(system.K)
+    e_m = _exponent(system.M)
+    e_k += (e_k - e_m) % 2  # even e_k - e_m (and e_k + e_m): omega0 and sqrt(k0 m0) exact
+    e_f = _exponent(F)
+    f0 = math.ldexp(1.0, e_f)
+    w0, gain = math.ldexp(1.0, (e_k - e_m) // 2), math.ldexp(1.0, e_f - e_k)
+    unit = LinearSystem(
+        np.ldexp(system.M, -e_m), np.ldexp(system.C, -((e_k + e_m) // 2)), np.ldexp(system.K, -e_k)
+    )
     Fu = F / f0
     unit_modes = dataclasses.replace(
         modes, omega=modes.omega / w0, lowest=modes.lowest / w0, highest=modes.highest / w0

@@ -6,6 +6,7 @@ import ast
 import dataclasses
 import math
 import warnings
+from fractions import Fraction
 from pathlib import Path
 
 import numpy as np
@@ -432,7 +433,7 @@ def _soft_mount_response(w, k1, c1, k2, m1=1.0, m2=1.0):
     return (a + k2) / (k2 * (a * (1.0 - w**2 * m2 / k2) - w**2 * m2))
 
 
-@pytest.mark.parametrize("n", [2, 3, 10])  # Cramer's rule, and tridiagonal elimination
+@pytest.mark.parametrize("n", [2, 3, 10])
 def test_soft_mount_under_stiff_links_is_finite_and_right(n):
     """Regression: n 1 kg masses on a 1 N/m, 0.05 N s/m mount, joined by 1e12 N/m links:
     the normwise singularity test (|X| ||A|| > |F| / (1e3 eps)) replaced every response
@@ -481,3 +482,95 @@ def test_no_finite_peak_is_reported_in_the_rounding_beside_a_pole():
     peaks = [r for r in sw.resonances if r.dof == n]
     assert len(peaks) == 1 and math.isinf(peaks[0].amplitude)
     np.testing.assert_allclose(peaks[0].omega, math.sqrt(1.0 / n), rtol=1e-10)
+
+
+# --------------------------------------------------------------------------------------------
+# digits: an exact rational solve as the reference (Issue 9, item 10)
+
+
+def exact_response(system: LinearSystem, force, omega: float) -> np.ndarray:
+    """``(K - omega^2 M + i omega C)^-1 F`` in exact rational arithmetic on the system's own
+    floats (Gaussian elimination over Q(i) with ``fractions.Fraction``), rounded at the end."""
+    n = system.n_dof
+    w = Fraction(omega)
+
+    def entry(i, j):
+        return (
+            Fraction(system.K[i, j]) - w * w * Fraction(system.M[i, j]),
+            w * Fraction(system.C[i, j]),
+        )
+
+    def mul(x, y):
+        return x[0] * y[0] - x[1] * y[1], x[0] * y[1] + x[1] * y[0]
+
+    def div(x, y):
+        norm = y[0] * y[0] + y[1] * y[1]
+        return (x[0] * y[0] + x[1] * y[1]) / norm, (x[1] * y[0] - x[0] * y[1]) / norm
+
+    f = np.asarray(force, dtype=complex)
+    rows = [
+        [entry(i, j) for j in range(n)] + [(Fraction(f[i].real), Fraction(f[i].imag))]
+        for i in range(n)
+    ]
+    for c in range(n):
+        p = next(r for r in range(c, n) if rows[r][c] != (0, 0))
+        rows[c], rows[p] = rows[p], rows[c]
+        for r in range(c + 1, n):
+            factor = div(rows[r][c], rows[c][c])
+            rows[r] = [
+                (a[0] - b[0], a[1] - b[1])
+                for a, b in zip(rows[r], (mul(factor, x) for x in rows[c]))
+            ]
+    x = [None] * n
+    for i in range(n - 1, -1, -1):
+        s = rows[i][n]
+        for j in range(i + 1, n):
+            t = mul(rows[i][j], x[j])
+            s = (s[0] - t[0], s[1] - t[1])
+        x[i] = div(s, rows[i][i])
+    return np.array([complex(float(re), float(im)) for re, im in x])
+
+
+def dyadic(value: float, bits: int = 6) -> float:
+    """``value`` rounded to a multiple of ``2^-bits``: then ``omega^2`` has at most ``2 bits``
+    binary places and ``K - omega^2 M`` of the chains below is exact in floating point."""
+    return math.ldexp(round(math.ldexp(value, bits)), -bits)
+
+
+@pytest.mark.parametrize("n", [2, 3, 4])
+@pytest.mark.parametrize(("mount", "link"), [(1.0, 1e12), (1e12, 1.0), (0.7, 3.3e11)])
+@pytest.mark.parametrize("loaded", [0, -1])
+def test_stiff_soft_chains_match_an_exact_rational_solve(n, mount, link, loaded):
+    """Regression: 1 kg masses on a 1 N/m mount with 1e12 N/m links under 1 N deflect
+    exactly 1 m at omega = 0; the sweep gave 1.0000221 (2 masses) and 0.9999111 (3): it
+    divided the system by max|K| = 1e12 + 1, not a power of two, and solved 2 DOF by
+    Cramer's rule (a d - b^2 cancels terms of 1e24). At omega = 0 and near half the first
+    natural frequency (on a dyadic omega, where ``K - omega^2 M`` holds exactly the
+    system's digits: the problem is well conditioned) both the sweep and
+    ``frequency_response`` agree with the exact solve to 1e-9."""
+    system = LinearSystem.chain(np.ones(n), np.r_[mount, np.full(n - 1, link)])
+    force = np.zeros(n)
+    force[loaded] = 1.0
+    half = dyadic(0.5 * modal_analysis(system).natural_frequencies[0])
+    for omega, grid in ((0.0, [0.0, 1.0, 2.0]), (half, [0.0, half, 2.0 * half])):
+        expected = exact_response(system, force, omega)
+        i = grid.index(omega)
+        np.testing.assert_allclose(sweep(system, force, grid).response[i], expected, rtol=1e-9)
+        np.testing.assert_allclose(frequency_response(system, force, omega)[0], expected, rtol=1e-9)
+    if (mount, link, loaded) == (1.0, 1e12, 0):
+        np.testing.assert_allclose(
+            sweep(system, force, [0.0, 1.0, 2.0]).response[0], 1.0, rtol=1e-9
+        )
+
+
+@pytest.mark.parametrize("n", [2, 3, 5, 8])
+def test_random_well_conditioned_systems_match_an_exact_rational_solve(n):
+    """Damped, dense, complex load, arbitrary frequencies: within 1e-9 of the exact solve."""
+    rng = np.random.default_rng(n)
+    a, b, c = (rng.normal(size=(n, n)) for _ in range(3))
+    system = LinearSystem(b @ b.T / n + np.eye(n), 0.1 * c @ c.T, a @ a.T + n * np.eye(n))
+    force = rng.normal(size=n) + 1j * rng.normal(size=n)
+    omega = np.sort(rng.uniform(0.1, 3.0, size=6))
+    response = sweep(system, force, omega).response
+    for w, x in zip(omega, response):
+        np.testing.assert_allclose(x, exact_response(system, force, w), rtol=1e-9)
