@@ -125,19 +125,19 @@ class Resonance:
 
 @dataclass(frozen=True)
 class Antiresonance:
-    """A local minimum (notch) of the amplitude ``|X_j(omega)|`` of one DOF.
+    """A notch of ``|X_j(omega)|``: a zero of the undamped response, on the damped curve.
 
     Attributes
     ----------
     dof : int
         DOF number, from 1.
     omega : float
-        Frequency of the minimum [rad/s]; for an undamped system with a load of uniform phase,
-        a zero of the (real) response.
+        Frequency [rad/s]: the zero itself for an undamped system with a load of uniform
+        phase, else the local minimum of the damped ``|X_j|`` beside that zero.
     ratio : float
         ``omega / reference`` [-].
     amplitude : float
-        ``|X_j|`` at the minimum [m] (rounding-level for a true zero).
+        ``|X_j|`` there [m]; exactly 0 for a zero of an undamped response.
     """
 
     dof: int
@@ -163,7 +163,8 @@ class FrequencySweep:
     resonances : tuple of Resonance
         Every local maximum of every DOF, sorted by DOF then frequency.
     antiresonances : tuple of Antiresonance
-        Every local minimum of every DOF, sorted by DOF then frequency.
+        Every notch (zero of the undamped response) of every DOF, sorted by DOF then
+        frequency.
     """
 
     omega: np.ndarray
@@ -673,15 +674,15 @@ def _seed_frequencies(omega: np.ndarray, modes: _Modes) -> np.ndarray:
     return seeds[(seeds > lo) & (seeds < hi) & ~np.isin(seeds, omega)]
 
 
-_PEAK, _NOTCH, _DIP, _LEVEL, _ZERO = range(5)
+_PEAK, _NOTCH, _LEVEL, _ZERO = range(4)
 
 
 class _Objective:
     """Batched real functions of ``X_j(omega)``, one per task, by task code.
 
     ``_PEAK``: ``1 / |X_j|^2`` (minimised at a peak; exactly quadratic in ``omega^2`` for one
-    DOF, so parabolic steps converge at once); ``_NOTCH``: ``|X_j|^2``; ``_DIP``:
-    ``s Re(X_j rot)``; ``_LEVEL``: ``|X_j|^2 - level^2``; ``_ZERO``: ``Re(X_j rot)``, where
+    DOF, so parabolic steps converge at once); ``_NOTCH``: ``|X_j|^2``;
+    ``_LEVEL``: ``|X_j|^2 - level^2``; ``_ZERO``: ``Re(X_j rot)``, where
     ``rot`` turns the load's phase to 0 (the response is then real for ``C = 0``).
     """
 
@@ -701,8 +702,8 @@ class _Objective:
             a2 = x.real**2 + x.imag**2
             re = (x * self.rot).real
             value = np.select(
-                [codes == _PEAK, codes == _NOTCH, codes == _DIP, codes == _LEVEL],
-                [1.0 / a2, a2, scale * re, a2 - scale**2],
+                [codes == _PEAK, codes == _NOTCH, codes == _LEVEL],
+                [1.0 / a2, a2, a2 - scale**2],
                 default=re,
             )
         return np.where(np.isfinite(x), value, np.inf)  # a singular point is never a best
@@ -818,7 +819,7 @@ def _half_power_bracket(g, a, seg, omega_p, amp_p, side):
 def find_resonances(
     system: LinearSystem, force, omega, response=None, reference: float | None = None
 ) -> tuple[tuple[Resonance, ...], tuple[Antiresonance, ...]]:
-    """Every resonance (local maximum) and anti-resonance (local minimum) of every DOF.
+    """Every resonance (local maximum) and anti-resonance (notch at a zero) of every DOF.
 
     Parameters
     ----------
@@ -851,12 +852,16 @@ def find_resonances(
     roots of ``|X_j|^2 - peak^2 / 2`` (Illinois method). Natural frequencies of undamped modes
     are poles: they are reported with ``amplitude = inf`` for each DOF whose residue
     ``phi_j (phi^T F)`` is non-zero, and they split the curve into segments searched
-    separately. For an undamped system (``C = 0``) under a load of uniform phase the response
-    is real, and its notches are its zeros, found between sign changes. Every local extremum
-    counts, including broad ones not tied to a mode (e.g. a maximum of ``|X_j|`` between an
-    anti-resonance and the end of the sweep). Features narrower than the augmented grid
-    spacing that leave no trace on its samples can be missed. The cost grows as
-    ``n * n_extrema``: fine for tens of DOF, slow for hundreds.
+    separately; a pole at an end of the sweep counts. Every local maximum is a resonance,
+    including broad ones not tied to a mode (e.g. between an anti-resonance and the end of
+    the sweep). Anti-resonances are not valleys but zeros: the real roots of the numerator
+    ``e_j^T adj(K - omega^2 M) F`` of the undamped ``X_j`` (:func:`_numerator_zeros`) in
+    ``[omega[0], omega[-1]]``, each refined on the real response between sign changes
+    (``C = 0``, load of uniform phase: amplitude exactly 0) or to the damped notch beside it
+    (none when damping has filled it); a zero on a pole the DOF misses cancels. Peaks
+    narrower than the augmented grid spacing that leave no trace on its samples can be
+    missed. The cost grows as ``n^4 + n * n_extrema``: fine for tens of DOF, slow for
+    hundreds.
     """
     system = _check_system(system)
     F = _as_force(force, system.n_dof)
@@ -961,7 +966,12 @@ def _find_extrema(engine, omega, response, modes, ref):
     rot = np.conj(F[iref]) / abs(F[iref])
     real = not engine.damped and bool(np.all(np.abs((F * rot).imag) <= 16 * _EPS * abs(F[iref])))
     lo, hi = omega[0], omega[-1]
-    inside = (modes.omega > lo) & (modes.omega < hi) & modes.undamped
+    # closed: a sweep that ends on an undamped natural frequency ends on its pole (inf)
+    inside = (
+        (modes.omega >= lo * (1.0 - POLE_RTOL))
+        & (modes.omega <= hi * (1.0 + POLE_RTOL))
+        & modes.undamped
+    )
     with np.errstate(invalid="ignore"):
         amplitude = np.abs(values)
     finite_max = float(np.max(amplitude, where=np.isfinite(amplitude), initial=0.0))
@@ -969,33 +979,27 @@ def _find_extrema(engine, omega, response, modes, ref):
     samples = {}
     minimise = []  # (dof, lo, hi, x0, code, scale)
     zeros = []  # (dof, lo, hi)
+    candidates = []  # (dof, omega): the real zeros of the undamped response
     for j in range(n):
         poles = modes.omega[inside & modes.participates[:, j]]
         resonances.extend(Resonance(j + 1, float(p), float(p / ref), math.inf) for p in poles)
         ok = np.isfinite(values[:, j])
-        g, x, a = grid[ok], values[ok, j], amplitude[ok, j]
-        if g.size < 3 or a.max() <= NOISE_RTOL * finite_max:
+        g, a = grid[ok], amplitude[ok, j]
+        if a.size == 0 or a.max() <= NOISE_RTOL * finite_max:
             continue
-        seg = np.searchsorted(poles, g)
-        samples[j] = (g, a, seg)
+        samples[j] = (g, a, np.searchsorted(poles, g))
+        candidates.extend((j, w_z) for w_z in _numerator_zeros(engine, j, rot, lo, hi))
+        if g.size < 3:
+            continue
+        seg = samples[j][2]
         inner = (seg[1:-1] == seg[:-2]) & (seg[1:-1] == seg[2:])
         left, mid, right = a[:-2], a[1:-1], a[2:]
         for i in np.flatnonzero(inner & (mid > left) & (mid >= right)) + 1:
             minimise.append((j, g[i - 1], g[i + 1], g[i], _PEAK, 0.0))
-        minima = np.flatnonzero(inner & (mid < left) & (mid <= right)) + 1
-        if not real:
-            minimise.extend((j, g[i - 1], g[i + 1], g[i], _NOTCH, 0.0) for i in minima)
-            continue
-        xr = (x * rot).real
-        s = np.sign(xr)
-        for i in np.flatnonzero((seg[:-1] == seg[1:]) & (s[:-1] * s[1:] < 0)):
-            zeros.append((j, g[i], g[i + 1]))
-        for i in minima:
-            if s[i] == 0:
-                antiresonances.append(Antiresonance(j + 1, float(g[i]), float(g[i] / ref), 0.0))
-            elif s[i - 1] == s[i] == s[i + 1]:  # a dip that may or may not cross zero
-                minimise.append((j, g[i - 1], g[i + 1], g[i], _DIP, s[i]))
-
+    if real:
+        zeros = _zero_brackets(engine, rot, candidates, modes.omega)
+    else:
+        minimise += _notch_brackets(engine, candidates, samples, modes.omega)
     peaks, notches, half_power = [], [], []
     if minimise:
         dof, m_lo, m_hi, x0, code, scale = (np.array(c) for c in zip(*minimise))
@@ -1004,10 +1008,8 @@ def _find_extrema(engine, omega, response, modes, ref):
             j, w_p, f_p = int(dof[p]), float(best_x[p]), float(best_f[p])
             if code[p] == _PEAK:
                 peaks.append((j, w_p, f_p**-0.5))
-            elif code[p] == _NOTCH or f_p >= 0:  # notch, or a dip that stays on one side
+            else:
                 notches.append((j, w_p))
-            else:  # the dip crosses zero twice
-                zeros.extend([(j, float(m_lo[p]), w_p), (j, w_p, float(m_hi[p]))])
     # A finite maximum beside an undamped pole, where the response is rounding (suspect)
     # rather than the pole's 1 / (omega_p^2 - omega^2) rising to it, is noise: the stiff
     # links of a soft mount put such noise 1e-4 from the pole.
@@ -1026,10 +1028,13 @@ def _find_extrema(engine, omega, response, modes, ref):
     roots = [(j, z_lo, z_hi, _ZERO, 0.0) for j, z_lo, z_hi in zeros]
     roots += [(j, h_lo, h_hi, _LEVEL, level) for _, _, j, h_lo, h_hi, level in half_power]
     edges = {}
+    exact = set()  # the zeros of an undamped response: |X_j| = 0 there, not rounding
     if roots:
         dof, r_lo, r_hi, code, scale = (np.array(c) for c in zip(*roots))
         found = _illinois(_Objective(engine, rot, dof, code, scale), r_lo, r_hi)
-        notches.extend((j, float(w_z)) for (j, _, _), w_z in zip(zeros, found[: len(zeros)]))
+        for (j, _, _), w_z in zip(zeros, found[: len(zeros)]):
+            notches.append((j, float(w_z)))
+            exact.add((j, float(w_z)))
         for (p, side, *_), w_h in zip(half_power, found[len(zeros) :]):
             edges[p, side] = float(w_h)
 
@@ -1039,17 +1044,107 @@ def _find_extrema(engine, omega, response, modes, ref):
             bandwidth = edges[p, 1] - edges[p, -1]
             q = w_p / bandwidth if bandwidth > 0 else None
         resonances.append(Resonance(j + 1, w_p, w_p / ref, f_p, bandwidth, q))
+    notches = sorted(set(notches))  # two zeros that damping merges into one notch: one
     if notches:
         dof = np.array([j for j, _ in notches])
         where = np.array([w_n for _, w_n in notches])
         depth = np.abs(engine.entries(where, dof))
         for j, w_n, amp in zip(dof, where, depth):
-            antiresonances.append(
-                Antiresonance(int(j) + 1, float(w_n), float(w_n / ref), float(amp))
-            )
+            amp = 0.0 if (int(j), float(w_n)) in exact else float(amp)
+            antiresonances.append(Antiresonance(int(j) + 1, float(w_n), float(w_n / ref), amp))
     resonances.sort(key=lambda r: (r.dof, r.omega))
     antiresonances.sort(key=lambda r: (r.dof, r.omega))
     return tuple(resonances), tuple(antiresonances)
+
+
+def _numerator_zeros(engine, j: int, rot: complex, lo: float, hi: float) -> list[float]:
+    """Frequencies in ``[lo, hi]`` where the undamped response ``X_j`` has a zero.
+
+    ``X_j = e_j^T adj(K - lam M) F / det(K - lam M)``, and by the Schur complement
+    ``det [[K - lam M, F], [e_j^T, 0]] = -e_j^T adj(K - lam M) F``: the zeros are the finite
+    real ``lam = omega^2 >= 0`` of the bordered pencil ``([[K, F], [e_j^T, 0]],
+    [[M, 0], [0, 0]])`` (QZ). Roots that are natural frequencies (a mode the DOF or the load
+    misses: the pole cancels) are left to the callers, which check every root on the curve.
+    """
+    n = engine.n
+    f = engine.force * rot
+    a = np.zeros((n + 1, n + 1), dtype=float if np.all(f.imag == 0) else complex)
+    b = np.zeros((n + 1, n + 1))
+    a[:n, :n], a[:n, n], a[n, j] = engine.K, f if a.dtype == complex else f.real, 1.0
+    b[:n, :n] = engine.M
+    alpha, beta = scipy.linalg.eig(a, b, right=False, homogeneous_eigvals=True)
+    scale = max(float(np.max(np.abs(a))), float(np.max(np.abs(b))))
+    finite = np.abs(beta) > 1e3 * _EPS * scale  # the singular B gives two infinite ones
+    lam = alpha[finite] / beta[finite]
+    real = np.abs(lam.imag) <= 1e-6 * np.abs(lam) + 1e3 * _EPS * scale
+    lam = lam.real[real & (lam.real >= -1e3 * _EPS * scale)]
+    omega = np.sqrt(np.maximum(lam, 0.0))
+    keep = (omega >= lo * (1.0 - 1e-9)) & (omega <= hi * (1.0 + 1e-9))
+    return sorted(float(w) for w in omega[keep])
+
+
+def _room(omega: float, others: np.ndarray) -> float:
+    """Half the relative distance from ``omega`` to the nearest of ``others``, at most 1e-3."""
+    others = others[others != omega]
+    if others.size == 0 or omega == 0.0:
+        return 1e-3
+    return min(1e-3, 0.5 * float(np.min(np.abs(others - omega))) / omega)
+
+
+def _zero_brackets(engine, rot, candidates, natural) -> list[tuple]:
+    """``(dof, lo, hi)`` brackets of a sign change of the real undamped ``X_j`` around each
+    candidate zero, no wider than half the way to a natural frequency or another zero; a
+    candidate without a sign change (a cancelled pole, rounding) is dropped."""
+    brackets = []
+    for j, w_z in candidates:
+        others = np.array([w for d, w in candidates if d == j] + list(natural))
+        delta = _room(w_z, others)
+        if delta < 1e-12:
+            continue  # a zero on a pole: the pole cancels, the DOF misses that mode
+        brackets.append((j, w_z * (1.0 - delta), w_z * (1.0 + delta)))
+    if not brackets:
+        return []
+    dof = np.array([j for j, _, _ in brackets])
+    ends = np.array([[b_lo, b_hi] for _, b_lo, b_hi in brackets])
+    with np.errstate(all="ignore"):
+        x_lo = (engine.entries(ends[:, 0], dof) * rot).real
+        x_hi = (engine.entries(ends[:, 1], dof) * rot).real
+    change = np.isfinite(x_lo) & np.isfinite(x_hi) & (np.sign(x_lo) * np.sign(x_hi) < 0)
+    return [b for b, c in zip(brackets, change) if c]
+
+
+def _notch_brackets(engine, candidates, samples, natural) -> list[tuple]:
+    """Brent tasks ``(dof, lo, hi, x0, _NOTCH, 0)`` of the damped notch beside each zero of
+    the undamped response: downhill from the zero on the samples of ``|X_j|`` (the zero
+    itself among them), without passing a natural frequency, to a local minimum. A zero
+    whose notch damping has filled (the walk reaches a natural frequency or the end of the
+    sweep) gives none: no valley without a zero, no zero without a valley."""
+    if not candidates:
+        return []
+    dof = np.array([j for j, _ in candidates])
+    where = np.array([w for _, w in candidates])
+    with np.errstate(all="ignore"):
+        at_zero = np.abs(engine.entries(where, dof))
+    tasks = []
+    for j, w_z, a_z in zip(dof, where, at_zero):
+        if int(j) not in samples or not np.isfinite(a_z):
+            continue
+        g, a, _ = samples[int(j)]
+        i = int(np.searchsorted(g, w_z))
+        g, a = np.insert(g, i, w_z), np.insert(a, i, a_z)
+        below, above = natural[natural < w_z], natural[natural > w_z]
+        lo = below[-1] if below.size else -np.inf
+        hi = above[0] if above.size else np.inf
+        while True:
+            if i > 0 and a[i - 1] < a[i]:
+                i -= 1
+            elif i + 1 < g.size and a[i + 1] < a[i]:
+                i += 1
+            else:
+                break
+        if 0 < i < g.size - 1 and lo < g[i - 1] and g[i + 1] < hi:
+            tasks.append((int(j), g[i - 1], g[i + 1], g[i], _NOTCH, 0.0))
+    return tasks
 
 
 def sweep(system: LinearSystem, force, omega, reference: float | None = None) -> FrequencySweep:

@@ -574,3 +574,64 @@ def test_random_well_conditioned_systems_match_an_exact_rational_solve(n):
     response = sweep(system, force, omega).response
     for w, x in zip(omega, response):
         np.testing.assert_allclose(x, exact_response(system, force, w), rtol=1e-9)
+
+
+# --------------------------------------------------------------------------------------------
+# antiresonances are the zeros of the undamped response (Issue 9, item 12)
+
+
+@pytest.mark.parametrize("damped", [True, False])
+def test_two_dof_antiresonances_are_the_two_zeros_and_nothing_else(damped):
+    """Regression: every local minimum was an antiresonance; the paper's damped system had a
+    third one, DOF 2 at ratio 2.36 (1.53 m), a valley with no zero, and its undamped twin a
+    dip that does not cross zero. By hand (see the undamped test above) X_1 ~ 3 - 6 w^2 and
+    X_2 ~ 4 - 2 w^2: exactly two zeros, w = sqrt(1/2) (DOF 1) and sqrt(2) (DOF 2)."""
+    system = LinearSystem(M2, C2 if damped else np.zeros((2, 2)), K2)
+    reference = modal_analysis(system).natural_frequencies[0]
+    sw = sweep(system, F2, reference * np.linspace(0.05, 4.0, 2000))
+    assert [a.dof for a in sw.antiresonances] == [1, 2]
+    zeros = np.array([math.sqrt(0.5), math.sqrt(2.0)])
+    found = np.array([a.omega for a in sw.antiresonances])
+    np.testing.assert_allclose(found, zeros, rtol=2e-3 if damped else 1e-14)
+    for a in sw.antiresonances:
+        if not damped:
+            assert a.amplitude == 0.0  # a true zero
+            continue
+        fine = np.linspace(a.omega * (1 - 1e-3), a.omega * (1 + 1e-3), 20_001)
+        brute = np.min(np.abs(frequency_response(system, F2, fine)[:, a.dof - 1]))
+        np.testing.assert_allclose(a.amplitude, brute, rtol=1e-6)
+
+
+def test_absorber_has_one_antiresonance_at_its_tuning():
+    """The undamped absorber (0.1 kg on 0.1 N/m) under the main mass (1 kg on 1 N/m): X_1 ~
+    0.1 - 0.1 w^2, one zero at w = 1; X_2 ~ 0.1, none."""
+    system = LinearSystem.chain([1.0, 0.1], [1.0, 0.1])
+    sw = sweep(system, [1.0, 0.0], np.linspace(0.5, 1.5, 1000), reference=1.0)
+    assert [(a.dof, a.amplitude) for a in sw.antiresonances] == [(1, 0.0)]
+    np.testing.assert_allclose(sw.antiresonances[0].omega, 1.0, rtol=1e-14)
+
+
+def test_a_sweep_ending_on_a_natural_frequency_keeps_its_zero_and_its_pole():
+    """Regression: K = [[2, -1], [-1, 2]], M = I, 3 points ending on omega_2 = sqrt(3): the
+    antiresonance at sqrt(2) (X_1 ~ 2 - w^2, F = e_1) was lost, and the infinite end point
+    was no resonance. Poles at 1 and sqrt(3) for both DOFs; X_2 ~ 1 has no zero."""
+    system = LinearSystem(np.eye(2), np.zeros((2, 2)), np.array([[2.0, -1.0], [-1.0, 2.0]]))
+    sw = sweep(system, [1.0, 0.0], np.linspace(0.0, 1.7320508075688772, 3))
+    assert [(a.dof, a.amplitude) for a in sw.antiresonances] == [(1, 0.0)]
+    np.testing.assert_allclose(sw.antiresonances[0].omega, math.sqrt(2.0), rtol=1e-14)
+    poles = [(r.dof, r.omega) for r in sw.resonances if math.isinf(r.amplitude)]
+    assert [d for d, _ in poles] == [1, 1, 2, 2]
+    np.testing.assert_allclose([w for _, w in poles], [1.0, math.sqrt(3.0)] * 2, rtol=1e-14)
+
+
+def test_a_zero_on_a_pole_cancels():
+    """3 equal masses between walls, F = e_1: X_2 ~ (2 - w^2) vanishes at omega_2 = sqrt(2),
+    where mode 2 = [1, 0, -1] misses mass 2: the zero cancels the pole, neither is reported;
+    X_3 ~ 1 has no zero; X_1 has the zeros 1 and sqrt(3) of the clamped sub-chain."""
+    system = LinearSystem.chain([1.0, 1.0, 1.0], [1.0, 1.0, 1.0, 1.0])
+    for C in (np.zeros((3, 3)), 1e-3 * system.K):
+        sw = sweep(LinearSystem(system.M, C, system.K), [1.0, 0.0, 0.0], np.linspace(0.1, 2.5, 300))
+        assert [a.dof for a in sw.antiresonances] == [1, 1]
+        np.testing.assert_allclose(
+            [a.omega for a in sw.antiresonances], [1.0, math.sqrt(3.0)], rtol=1e-3
+        )
