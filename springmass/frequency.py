@@ -14,9 +14,12 @@ Conventions used in this module
 * ``response`` is the complex amplitude ``X`` [m] of the steady state
   ``x(t) = Re(X exp(i omega t))``, solution of ``(K - omega^2 M + i omega C) X = F``; arrays of
   responses have shape ``(k, n)``, axis order ``[frequency, dof]``.
-* Amplitude ``|X|`` is in metres (not dB); phase ``angle(X)`` is in degrees in ``(-180, 180]``,
+* Amplitude ``|X|`` is in metres (not dB); phase ``angle(X)`` is in degrees in ``[-180, 180)``,
   measured against ``cos(omega t)`` (so against the force itself when ``F`` is real and
-  positive): ``0`` below a resonance, ``-90`` at it, towards ``-180`` above it.
+  positive): ``0`` below a resonance, ``-90`` at it, towards ``-180`` above it. A real
+  negative response (undamped above a resonance) is ``-180``, the limit of damping
+  ``C -> 0+``, never ``+180``; ``phase_unwrapped`` is the same phase made continuous over
+  frequency (``np.unwrap``, period 360).
 * DOFs in :class:`Resonance` / :class:`Antiresonance` are numbered from 1; array columns from 0.
 * Where the dynamic stiffness ``K - omega^2 M + i omega C`` is singular to working precision
   (an undamped system exactly at a natural frequency, or ``omega = 0`` with a rigid-body mode)
@@ -206,13 +209,31 @@ class FrequencySweep:
 
     @property
     def phase(self) -> np.ndarray:
-        """Phase of ``X`` against ``cos(omega t)``, shape (k, n) [deg], in ``(-180, 180]``."""
+        """Phase of ``X`` against ``cos(omega t)``, shape (k, n) [deg], in ``[-180, 180)``."""
         return _phase_degrees(self.response)
+
+    @property
+    def phase_unwrapped(self) -> np.ndarray:
+        """:attr:`phase` without its jumps of 360 degrees, shape (k, n) [deg].
+
+        ``np.unwrap`` (period 360) over the frequencies of each DOF where ``X`` is finite,
+        from the first one's phase; ``nan`` where ``X`` is infinite (a pole: undefined). The
+        flips of exactly 180 degrees of an undamped response at its poles and zeros stay.
+        """
+        phase = self.phase
+        out = np.full(phase.shape, np.nan)
+        finite = np.isfinite(self.response)
+        for j in range(phase.shape[1]):
+            keep = finite[:, j]
+            if keep.any():
+                out[keep, j] = np.unwrap(phase[keep, j], period=360.0)
+        return out
 
 
 def _phase_degrees(x: np.ndarray) -> np.ndarray:
+    """``angle(x)`` [deg] in ``[-180, 180)``: a negative real ``x`` is -180 (damping -> 0+)."""
     deg = np.degrees(np.angle(x))
-    return np.where(deg <= -180.0, deg + 360.0, deg)
+    return np.where(deg >= 180.0, deg - 360.0, deg)
 
 
 # --------------------------------------------------------------------------------------------

@@ -256,9 +256,10 @@ def study_summary(scenario: Scenario, members) -> dict:
 def study_files(scenario: Scenario, members) -> dict[str, bytes | Deferred]:
     """The family figures and tidy CSVs of a parameter study.
 
-    ``study_sweep.csv``: ``<varied fields>,omega,ratio,amplitude_1..n,phase_1..n``, one row
-    per member and frequency; ``study_timeseries.csv``: ``<varied fields>,t,x1..xn,v1..vn,
-    initial``, one row per member, initial state and time.
+    ``study_sweep.csv``: ``<varied fields>,omega,ratio,amplitude_1..n,phase_1..n,
+    phase_unwrapped_1..n`` (as in ``sweep.csv``), one row per member and frequency;
+    ``study_timeseries.csv``: ``<varied fields>,t,x1..xn,v1..vn,initial``, one row per
+    member, initial state and time.
     """
     from .output import plots
 
@@ -276,6 +277,7 @@ def study_files(scenario: Scenario, members) -> dict[str, bytes | Deferred]:
             "ratio",
             *(f"amplitude_{j}" for j in dofs),
             *(f"phase_{j}" for j in dofs),
+            *(f"phase_unwrapped_{j}" for j in dofs),
         ]
         columns = [
             np.concatenate([np.full(sw.omega.size, values[f]) for values, sw in sweeps])
@@ -283,7 +285,7 @@ def study_files(scenario: Scenario, members) -> dict[str, bytes | Deferred]:
         ]
         for part in ("omega", "ratio"):
             columns.append(np.concatenate([getattr(sw, part) for _, sw in sweeps]))
-        for part in ("amplitude", "phase"):
+        for part in ("amplitude", "phase", "phase_unwrapped"):
             stacked = np.vstack([getattr(sw, part) for _, sw in sweeps])
             columns += list(stacked.T)
         files["study_sweep.csv"] = csv_bytes(header, columns)
@@ -339,10 +341,13 @@ def modes_csv(modes) -> bytes:
 
 
 def sweep_csv(sw) -> bytes:
-    """``sweep.csv``: ``omega,ratio,amplitude_1..n,phase_1..n,real_1..n,imag_1..n``.
+    """``sweep.csv``: ``omega,ratio,amplitude_1..n,phase_1..n,phase_unwrapped_1..n,real_1..n,
+    imag_1..n``.
 
-    omega [rad/s], ratio [-], amplitude [m], phase [deg] in (-180, 180] relative to the
-    force's cosine, and the complex response's real and imaginary parts [m].
+    omega [rad/s], ratio [-], amplitude [m], phase [deg] in [-180, 180) relative to the
+    force's cosine (-180 for a negative real response), the same phase continuous over
+    frequency [deg] (``nan`` at a pole), and the complex response's real and imaginary
+    parts [m].
     """
     n = sw.n_dof
     dofs = range(1, n + 1)
@@ -351,11 +356,13 @@ def sweep_csv(sw) -> bytes:
         "ratio",
         *(f"amplitude_{j}" for j in dofs),
         *(f"phase_{j}" for j in dofs),
+        *(f"phase_unwrapped_{j}" for j in dofs),
         *(f"real_{j}" for j in dofs),
         *(f"imag_{j}" for j in dofs),
     ]
     X = sw.response
-    columns = [sw.omega, sw.ratio, *sw.amplitude.T, *sw.phase.T, *X.real.T, *X.imag.T]
+    columns = [sw.omega, sw.ratio, *sw.amplitude.T, *sw.phase.T, *sw.phase_unwrapped.T]
+    columns += [*X.real.T, *X.imag.T]
     return csv_bytes(header, columns)
 
 

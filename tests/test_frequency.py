@@ -50,7 +50,7 @@ def single(zeta: float, m: float = 2.0, k: float = 50.0) -> LinearSystem:
 
 def wrap_degrees(deg):
     deg = np.asarray(deg, dtype=float)
-    return np.where(deg <= -180.0, deg + 360.0, deg)
+    return np.where(deg >= 180.0, deg - 360.0, deg)  # [-180, 180): -180 is damping -> 0+
 
 
 # --------------------------------------------------------------------------------------------
@@ -78,9 +78,9 @@ def test_phase_range_and_quadrants():
     np.testing.assert_allclose(damped.phase[1, 0], -90.0, rtol=1e-12)  # at omega_n
     assert -180.0 < damped.phase[2, 0] < -90.0 < damped.phase[0, 0] < 0.0
     undamped = sweep(single(0.0, m, k), [1.0], omega)  # exactly out of phase above omega_n
-    np.testing.assert_array_equal(undamped.phase[[0, 2], 0], [0.0, 180.0])
+    np.testing.assert_array_equal(undamped.phase[[0, 2], 0], [0.0, -180.0])  # zeta -> 0+
     x = np.array([[-1.0 - 0.0j, -1.0 + 0.0j, 1j, -1j]])
-    np.testing.assert_array_equal(frequency._phase_degrees(x), [[180.0, 180.0, 90.0, -90.0]])
+    np.testing.assert_array_equal(frequency._phase_degrees(x), [[-180.0, -180.0, 90.0, -90.0]])
 
 
 def test_complex_phasor_and_harmonic_force_convention():

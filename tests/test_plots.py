@@ -12,7 +12,9 @@ import numpy as np
 import pytest
 from matplotlib.colors import to_rgb
 from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
 
+from springmass import frequency
 from springmass.modal import modal_analysis
 from springmass.output import plots
 from springmass.simulation import integrate
@@ -78,7 +80,11 @@ def analytic_sweep(system: LinearSystem, F, ratio: np.ndarray, reference: float)
     amplitude = np.abs(response)
     with np.errstate(invalid="ignore"):
         phase = np.where(np.isfinite(amplitude), np.degrees(np.angle(response)), 0.0)
-    phase = np.where(phase <= -180.0, phase + 360.0, phase)
+    phase = np.where(phase >= 180.0, phase - 360.0, phase)  # -180: the limit of damping -> 0+
+    unwrapped = np.full(phase.shape, np.nan)
+    for j in range(system.n_dof):
+        finite = np.isfinite(amplitude[:, j])
+        unwrapped[finite, j] = np.unwrap(phase[finite, j], period=360.0)
     resonances, antiresonances = [], []
     for j in range(system.n_dof):
         a = amplitude[:, j]
@@ -95,6 +101,7 @@ def analytic_sweep(system: LinearSystem, F, ratio: np.ndarray, reference: float)
         response=response,
         amplitude=amplitude,
         phase=phase,
+        phase_unwrapped=unwrapped,
         resonances=resonances,
         antiresonances=antiresonances,
     )
@@ -327,6 +334,7 @@ def test_amplitude_figure_without_natural_frequencies_or_extrema():
         reference=1.0,
         amplitude=amplitude,
         phase=np.zeros_like(amplitude),
+        phase_unwrapped=np.zeros_like(amplitude),
         resonances=[],
         antiresonances=[],
     )
@@ -337,13 +345,51 @@ def test_amplitude_figure_without_natural_frequencies_or_extrema():
 def test_phase_response_ticks_and_wraps(sweeps):
     sweep, w = sweeps["damped"]
     (ax,) = plots.phase_response_figure(sweep, "t", w, sweep.reference).axes
-    np.testing.assert_array_equal(ax.get_yticks(), [-180, -90, 0, 90, 180])
+    lowest = np.nanmin(sweep.phase_unwrapped)
+    assert lowest < -180  # the phase of two modes runs on past -180
+    ticks = ax.get_yticks()
+    np.testing.assert_array_equal(np.diff(ticks), 90.0)
+    assert ticks[0] <= lowest and ticks[-1] >= 180
     assert ax.get_ylabel() == r"phase $\varphi$ [deg]"
     for line in ax.get_lines():
         y = np.asarray(line.get_ydata(), dtype=float)
         if y.size > 2:  # no stroke across a wrap from -180 to 180
             finite = np.abs(np.diff(y))
             assert np.all(finite[np.isfinite(finite)] <= plots.PHASE_JUMP)
+
+
+def dof_lines(ax) -> dict[str, Line2D]:
+    """The drawn curve of each DOF, by its label."""
+    return {line.get_label(): line for line in ax.get_lines() if line.get_label().startswith("DOF")}
+
+
+def test_phase_is_drawn_continuous_through_minus_180():
+    """Regression: the wrapped phase was drawn, broken where it jumps from -180 to +180
+    (the paper's DOF 2 at ratio 1.89). The line drawn is now the unwrapped phase: it
+    passes -180 without a gap and no neighbours differ by more than 180 degrees."""
+    system = LinearSystem(**PAPER_2DOF)
+    sw = frequency.sweep(system, [2.0, 1.0], np.linspace(0.05, 2.0, 400))
+    assert np.any(np.abs(np.diff(sw.phase[:, 1])) > 300)  # the wrapped phase does jump
+    (ax,) = plots.phase_response_figure(sw, "t").axes
+    y = np.asarray(dof_lines(ax)["DOF 2"].get_ydata(), dtype=float)
+    assert not np.isnan(y).any() and y.min() < -200
+    assert np.all(np.abs(np.diff(y)) <= 180.0)
+    np.testing.assert_allclose(np.mod(y - sw.phase[:, 1] + 180.0, 360.0) - 180.0, 0.0, atol=1e-9)
+
+
+def test_undamped_phase_above_resonance_is_drawn_at_minus_180():
+    """Regression: an undamped 1-DOF above resonance (X real, negative) was drawn at +180;
+    the limit of damping -> 0+ is -180, the lag that every damped curve approaches."""
+    system = LinearSystem.single(1.0, 0.0, 1.0)
+    sw = frequency.sweep(system, [1.0], np.linspace(0.1, 3.0, 300), reference=1.0)
+    above = sw.ratio > 1.0
+    np.testing.assert_array_equal(sw.phase[above, 0], -180.0)
+    np.testing.assert_array_equal(sw.phase[~above, 0], 0.0)
+    (ax,) = plots.phase_response_figure(sw, "t").axes
+    line = dof_lines(ax)["DOF 1"]
+    x, y = (np.asarray(d, dtype=float) for d in line.get_data())
+    np.testing.assert_array_equal(y[x > 1.0], -180.0)
+    np.testing.assert_array_equal(y[x < 1.0], 0.0)
 
 
 def test_mode_shapes_figure():

@@ -300,3 +300,60 @@ def test_extreme_but_valid_magnitudes_sweep_cleanly():
     # |X|max = F / (k 2 zeta sqrt(1 - zeta^2)) with F/k = 1e200, at omega_n = 1e-100 rad/s
     np.testing.assert_allclose(peak.amplitude, 1e200 / (2 * zeta * np.sqrt(1 - zeta**2)), rtol=1e-9)
     np.testing.assert_allclose(peak.omega, 1e-100 * np.sqrt(1 - 2 * zeta**2), rtol=1e-6)
+
+
+def _csv(data: bytes) -> dict[str, np.ndarray]:
+    lines = data.decode().splitlines()
+    header = lines[0].split(",")
+    values = np.array([[float(v) for v in line.split(",")] for line in lines[1:]])
+    return {name: values[:, i] for i, name in enumerate(header)}
+
+
+AMPLIFICATION = {
+    "system": {"natural_frequency": 1.0, "damping_ratio": 0.0},
+    "forcing": {"amplitude": 1.0},
+    "sweep": {"ratio": {"start": 0.0, "stop": 3.0, "points": 61}},
+}
+
+
+def test_undamped_phase_above_resonance_is_minus_180_in_csv_and_figures():
+    """Regression (Issue 9, item 13): an undamped 1-DOF above resonance (X real, negative)
+    had phase +180 in the CSVs while the study figure drew -180. The limit of damping
+    -> 0+ is -180: in sweep.csv, in study_sweep.csv (wrapped and unwrapped) and drawn."""
+    from springmass.output import plots
+    from springmass.runner import run_study_members, study_files, sweep_csv
+
+    scenario = scenario_from_data({**AMPLIFICATION, "name": "u"})
+    table = _csv(sweep_csv(springmass.sweep(scenario)))
+    above, below = table["ratio"] > 1.0, table["ratio"] < 1.0
+    for column in ("phase_1", "phase_unwrapped_1"):
+        np.testing.assert_array_equal(table[column][above], -180.0)
+        np.testing.assert_array_equal(table[column][below], 0.0)
+    study = scenario_from_data(
+        {**AMPLIFICATION, "name": "s", "study": {"vary": {"system.damping_ratio": [0.0, 0.1]}}}
+    )
+    members = run_study_members(study)
+    files = study_files(study, members)
+    rows = _csv(files["study_sweep.csv"])
+    undamped = rows["system.damping_ratio"] == 0.0
+    for column in ("phase_1", "phase_unwrapped_1"):
+        np.testing.assert_array_equal(rows[column][undamped & (rows["ratio"] > 1.0)], -180.0)
+    labelled = [("zeta = 0", members[0][2]), ("zeta = 0.1", members[1][2])]
+    (ax,) = plots.phase_family_figure(labelled, "t", "zeta").axes
+    x, y = (np.asarray(d, dtype=float) for d in ax.get_lines()[0].get_data())
+    np.testing.assert_array_equal(y[x > 1.0], -180.0)
+
+
+def test_sweep_csv_unwrapped_phase_is_continuous():
+    """The paper's 2-DOF: DOF 2's wrapped phase jumps from -180 to +180 near ratio 1.89;
+    phase_unwrapped_2 is the same angle (mod 360) with no jump over 180 between rows."""
+    from springmass.runner import sweep_csv
+
+    data = copy.deepcopy(TWO_DOF)
+    data["system"]["damping"] = [[0.003, -0.001], [-0.001, 0.001]]
+    table = _csv(sweep_csv(springmass.sweep(scenario_from_data({**data, "name": "p"}))))
+    assert np.max(np.abs(np.diff(table["phase_2"]))) > 300
+    unwrapped = table["phase_unwrapped_2"]
+    assert np.max(np.abs(np.diff(unwrapped))) <= 180.0 and unwrapped.min() < -180.0
+    turns = (unwrapped - table["phase_2"]) / 360.0
+    np.testing.assert_allclose(turns, np.round(turns), atol=1e-12)

@@ -62,7 +62,12 @@ MAX_LABELLED_GROUPS, MAX_LABEL_LINES, MAX_LABEL_RATIOS = 8, 3, 3
 #: Least distance between two labels of one kind, as a fraction of the axes width.
 LABEL_SPACING = 0.1
 #: A phase jump bigger than this [deg] between neighbouring frequencies breaks the line.
-PHASE_JUMP = 120.0
+#: The phase drawn is unwrapped (neighbours differ by at most 180): only the sign flips of
+#: an undamped response at its poles and zeros (exactly 180) reach it; a damped curve,
+#: however steep on a coarse grid, is continuous and drawn whole.
+PHASE_JUMP = 175.0
+#: Most ticks on a phase axis.
+MAX_PHASE_TICKS = 13
 
 #: One colour per DOF (matplotlib's "tab10"), repeated after ten DOF.
 DOF_PALETTE = (
@@ -818,10 +823,19 @@ def _break_jumps(ratio: np.ndarray, phase: np.ndarray) -> tuple[np.ndarray, np.n
     return np.insert(ratio, jumps, np.nan), np.insert(phase, jumps, np.nan)
 
 
-def _phase_axis(ax, step: int) -> None:
-    """Phase axis from -180 to 180 degrees (with a margin), a tick every ``step`` degrees."""
-    ax.set_ylim(-195.0, 195.0)
-    ax.set_yticks(np.arange(-180, 181, step))
+def _phase_axis(ax, step: int, phases) -> None:
+    """Phase axis over -180 to 180 degrees and every finite value of ``phases`` (unwrapped:
+    it may run on below -180), with a margin; a tick every ``step`` degrees, or every
+    multiple of it that keeps the ticks to :data:`MAX_PHASE_TICKS`."""
+    values = np.concatenate([np.ravel(p) for p in phases] + [np.array([-180.0, 180.0])])
+    values = values[np.isfinite(values)]
+    lo = step * np.floor(values.min() / step)
+    hi = step * np.ceil(values.max() / step)
+    step *= max(1, int(np.ceil((hi - lo) / step / (MAX_PHASE_TICKS - 1))))
+    lo, hi = step * np.floor(lo / step), step * np.ceil(hi / step)
+    margin = (hi - lo) / 24.0
+    ax.set_ylim(lo - margin, hi + margin)
+    ax.set_yticks(np.arange(lo, hi + 0.5 * step, step))
 
 
 def phase_response_figure(
@@ -832,8 +846,9 @@ def phase_response_figure(
     Parameters
     ----------
     sweep : FrequencySweep
-        Anything with ``ratio`` (k,), ``phase`` (k, n) [deg] in (-180, 180], ``reference``
-        [rad/s], ``resonances`` and ``antiresonances``.
+        Anything with ``ratio`` (k,), ``phase_unwrapped`` (k, n) [deg] (continuous over
+        frequency, ``nan`` where undefined), ``reference`` [rad/s], ``resonances`` and
+        ``antiresonances``.
     title : str
         Scenario title.
     natural_frequencies : array_like, optional
@@ -844,15 +859,16 @@ def phase_response_figure(
     Returns
     -------
     matplotlib.figure.Figure
-        Jumps of more than :data:`PHASE_JUMP` degrees (wrapping at +/-180 degrees, or the
-        sudden flip of an undamped system) break the line rather than draw a vertical stroke.
+        The unwrapped phase, so that a damped curve passing -180 degrees goes on below it
+        without a jump; the sudden 180-degree flips of an undamped system (jumps of more
+        than :data:`PHASE_JUMP`) break the line rather than draw a vertical stroke.
     """
     fig, ax, reference, ratio = _sweep_axes(sweep, title, reference)
-    phase = np.asarray(sweep.phase, dtype=float)
+    phase = np.asarray(sweep.phase_unwrapped, dtype=float)
     n = phase.shape[1]
     handles = [_dof_curve(ax, j, n, *_break_jumps(ratio, phase[:, j])) for j in range(n)]
     handles += _natural_frequency_lines(ax, natural_frequencies, reference)
-    _phase_axis(ax, 90)
+    _phase_axis(ax, 90, [phase])
     _style(ax, RATIO_LABEL, r"phase $\varphi$ [deg]")
     _note(ax, r"phase of the response $X_j$ relative to the force")
     _legend(ax, handles)
@@ -1117,21 +1133,22 @@ def phase_family_figure(members, title: str, varied: str) -> Figure:
     Returns
     -------
     matplotlib.figure.Figure
-        Jumps of more than :data:`PHASE_JUMP` degrees break the lines; the phase is left out
-        where the amplitude is infinite or zero (it is undefined there). A phase of exactly
-        180 degrees (a real, negative response: undamped above a resonance) is drawn at
-        -180, the lag of half a period that damped members approach.
+        Each member's unwrapped phase (``phase_unwrapped``); jumps of more than
+        :data:`PHASE_JUMP` degrees (an undamped flip) break the lines; the phase is left
+        out where the amplitude is infinite or zero (it is undefined there).
     """
 
     def draw(ax, j, colors):
+        drawn = []
         for (_, s), color in zip(members, colors):
             amplitude = np.asarray(s.amplitude, dtype=float)[:, j]
-            phase = np.asarray(s.phase, dtype=float)[:, j]
-            phase = np.where(_shown(amplitude), np.where(phase == 180.0, -180.0, phase), np.nan)
+            phase = np.asarray(s.phase_unwrapped, dtype=float)[:, j]
+            phase = np.where(_shown(amplitude), phase, np.nan)
             ax.plot(
                 *_break_jumps(np.asarray(s.ratio, dtype=float), phase), color=color, lw=FAMILY_LW
             )
-        _phase_axis(ax, 45)
+            drawn.append(phase)
+        _phase_axis(ax, 45, drawn)
 
     return _sweep_family(members, title, varied, r"phase $\varphi{}$ [deg]", draw)
 
