@@ -4,6 +4,7 @@ consistent DOF colours, robustness to infinite amplitudes and byte-identical PNG
 from __future__ import annotations
 
 import io
+import math
 import subprocess
 import sys
 from types import SimpleNamespace
@@ -300,10 +301,8 @@ def test_amplitude_figure_axes_and_dof_colours(sweeps):
     assert ax.get_yscale() == "log"
     assert ax.get_ylabel() == "amplitude |X| [m]"
     assert "frequency ratio" in ax.get_xlabel() and "omega_{ref}" in ax.get_xlabel()
-    dof_lines = curves(ax, sweep.ratio.size)
-    assert [to_rgb(c.get_color()) for c in dof_lines] == [
-        to_rgb(plots.dof_color(j)) for j in range(2)
-    ]
+    drawn = list(dof_lines(ax).values())  # grid points and refined extrema
+    assert [to_rgb(c.get_color()) for c in drawn] == [to_rgb(plots.dof_color(j)) for j in range(2)]
     # natural frequencies inside the sweep are dotted vertical lines at omega_i / reference
     verticals = [line.get_xdata()[0] for line in ax.get_lines() if line.get_linestyle() == ":"]
     inside = (w / sweep.reference)[(w / sweep.reference) <= sweep.ratio[-1]]
@@ -509,3 +508,58 @@ def test_a_dense_sweep_keeps_its_labels_few_short_and_apart():
         assert np.all(np.diff(xs) >= plots.LABEL_SPACING - 1e-9)
     assert "summary.json lists every one" in ax.get_title(loc="left")
     assert ax.get_position().width > 0.6  # the axes keep most of the figure
+
+
+def markers(ax) -> list[Line2D]:
+    """The peak and notch markers: lines of one point, no line style."""
+    return [
+        line
+        for line in ax.get_lines()
+        if line.get_linestyle() == "None" and len(line.get_xdata()) == 1
+    ]
+
+
+@pytest.mark.parametrize("points", [50, 2000])
+def test_the_amplitude_curve_passes_through_every_marker(points):
+    """Regression (Issue 9, item 14): with 2,000 points the paper's first-mode marker sat at
+    6.8e3 m over a curve peaking near 3.9e3 m; with 50 points the damped peak was drawn as
+    the 'infinite (undamped)' triangle on the top edge and the finite notches (1.4e-3 m) on
+    the bottom edge like exact zeros. Each refined peak and notch is now a point of its
+    DOF's line, inside the axes, drawn where it is (data coordinates, not an edge)."""
+    system = LinearSystem(**PAPER_2DOF)
+    reference = modal_analysis(system).natural_frequencies[0]
+    sw = frequency.sweep(system, [2.0, 1.0], reference * np.linspace(0.05, 4.0, points))
+    (ax,) = plots.amplitude_figure(sw, "t").axes
+    lines = dof_lines(ax)
+    lo, hi = ax.get_ylim()
+    extrema = [*sw.resonances, *sw.antiresonances]
+    assert len(sw.antiresonances) == 2 and all(np.isfinite(p.amplitude) for p in extrema)
+    for p in extrema:
+        x, y = (np.asarray(d, dtype=float) for d in lines[f"DOF {p.dof}"].get_data())
+        assert np.any((x == p.ratio) & (y == p.amplitude)), p
+        assert lo < p.amplitude < hi
+    for p in sw.resonances:  # the curve's highest point near a peak is the peak
+        x, y = (np.asarray(d, dtype=float) for d in lines[f"DOF {p.dof}"].get_data())
+        near = np.abs(x - p.ratio) < 0.02
+        assert np.nanmax(y[near]) == p.amplitude
+    drawn = markers(ax)
+    assert len(drawn) == len(extrema)
+    for line in drawn:
+        assert line.get_transform() == ax.transData  # not pinned to an edge
+        x, y = line.get_xdata()[0], line.get_ydata()[0]
+        assert any(p.ratio == x and p.amplitude == y for p in extrema)
+
+
+def test_only_true_poles_and_zeros_are_drawn_on_an_edge():
+    """Undamped: the poles (inf) are triangles on the top edge and the zeros (amplitude 0)
+    on the bottom edge; nothing else is."""
+    system = LinearSystem(PAPER_2DOF["M"], np.zeros((2, 2)), PAPER_2DOF["K"])
+    reference = modal_analysis(system).natural_frequencies[0]
+    sw = frequency.sweep(system, [2.0, 1.0], reference * np.linspace(0.05, 4.0, 50))
+    (ax,) = plots.amplitude_figure(sw, "t").axes
+    pinned = [line for line in markers(ax) if line.get_transform() != ax.transData]
+    edges = sorted(line.get_ydata()[0] for line in pinned)
+    poles = [p for p in sw.resonances if math.isinf(p.amplitude)]
+    zeros = [p for p in sw.antiresonances if p.amplitude == 0.0]
+    assert len(poles) == 4 and len(zeros) == 2
+    assert edges == [0.015] * len(zeros) + [0.985] * len(poles)

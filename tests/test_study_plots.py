@@ -163,6 +163,28 @@ def test_resonance_peaks_are_marked(damping_sweeps):
         )
 
 
+def test_each_members_curve_passes_through_its_peak_marker():
+    """Regression (Issue 9, item 14): on a coarse grid a member's refined peak (1/(2 zeta
+    sqrt(1 - zeta^2)), far above every grid sample for zeta = 0.02) floated above its
+    curve, pinned to the top edge as if infinite. The peak is now a point of the member's
+    line, inside the axes."""
+    omega = np.linspace(0.05, 3.0, 31)
+    zetas = (0.02, 0.1)
+    members = [(f"zeta = {z}", sweep(sdof(z), [1.0], omega, reference=1.0)) for z in zetas]
+    (ax,) = build(plots.amplitude_family_figure, members).axes
+    lo, hi = ax.get_ylim()
+    assert not [line for line in ax.get_lines() if line.get_marker() == "^"]
+    dots = {(d.get_xdata()[0], d.get_ydata()[0]) for d in ax.get_lines() if d.get_marker() == "o"}
+    for line, (_, s), zeta in zip(member_curves(ax), members, zetas):
+        (peak,) = s.resonances
+        exact = 1 / (2 * zeta * np.sqrt(1 - zeta**2))
+        np.testing.assert_allclose(peak.amplitude, exact, rtol=1e-9)
+        assert (peak.ratio, peak.amplitude) in dots
+        x, y = (np.asarray(d, dtype=float) for d in line.get_data())
+        assert np.any((x == peak.ratio) & (y == peak.amplitude))
+        assert np.nanmax(y) == peak.amplitude and lo < peak.amplitude < hi
+
+
 def test_ratio_one_is_marked(damping_sweeps):
     fig = build(plots.amplitude_family_figure, damping_sweeps)
     (ax,) = fig.axes

@@ -602,6 +602,24 @@ def _shown(amplitude: np.ndarray) -> np.ndarray:
     return np.isfinite(amplitude) & (amplitude > 0)
 
 
+def _through_extrema(ratio: np.ndarray, amplitude: np.ndarray, points, dof: int):
+    """The curve ``(ratio, amplitude)`` of DOF ``dof`` (1-based) with every finite refined
+    peak and notch of ``points`` (objects with ``dof``, ``ratio``, ``amplitude``) inserted in
+    order of ratio, so that the line drawn passes through each marker: a grid steps over
+    the top of a sharp peak and the bottom of a notch. Values that cannot be drawn on a log
+    axis (``inf``, 0) become ``nan``: gaps."""
+    extra = [
+        (float(p.ratio), float(p.amplitude))
+        for p in points
+        if p.dof == dof and np.isfinite(p.amplitude) and p.amplitude > 0
+    ]
+    x = np.concatenate([np.asarray(ratio, dtype=float), [r for r, _ in extra]])
+    y = np.concatenate([np.asarray(amplitude, dtype=float), [a for _, a in extra]])
+    order = np.argsort(x, kind="stable")
+    x, y = x[order], y[order]
+    return x, np.where(_shown(y), y, np.nan)
+
+
 def _amplitude_limits(amplitude: np.ndarray) -> tuple[float, float]:
     """Log-axis limits [m]: all finite positive amplitudes (within MAX_DECADES) and room
     for the labels."""
@@ -787,12 +805,13 @@ def amplitude_figure(
     """
     fig, ax, reference, ratio = _sweep_axes(sweep, title, reference)
     amplitude = np.asarray(sweep.amplitude, dtype=float)
-    lims = _amplitude_limits(amplitude)
+    n = amplitude.shape[1]
+    points = [*sweep.resonances, *sweep.antiresonances]
+    curves = [_through_extrema(ratio, amplitude[:, j], points, j + 1) for j in range(n)]
+    lims = _amplitude_limits(np.concatenate([y for _, y in curves]))
     ax.set_yscale("log")
     ax.set_ylim(*lims)
-    shown = np.where(_shown(amplitude), amplitude, np.nan)
-    n = shown.shape[1]
-    handles = [_dof_curve(ax, j, n, ratio, shown[:, j]) for j in range(n)]
+    handles = [_dof_curve(ax, j, n, x, y) for j, (x, y) in enumerate(curves)]
     handles += _natural_frequency_lines(ax, natural_frequencies, reference)
     width = 0.05 * (ratio[-1] - ratio[0])
     omitted = []
@@ -1093,18 +1112,15 @@ def amplitude_family_figure(members, title: str, varied: str) -> Figure:
     """
 
     def draw(ax, j, colors):
-        columns = [np.asarray(s.amplitude, dtype=float)[:, j] for _, s in members]
-        lims = _amplitude_limits(np.concatenate(columns))
+        curves = [
+            _through_extrema(s.ratio, np.asarray(s.amplitude)[:, j], s.resonances, j + 1)
+            for _, s in members
+        ]
+        lims = _amplitude_limits(np.concatenate([y for _, y in curves]))
         ax.set_yscale("log")
         ax.set_ylim(*lims)
-        for (_, s), column, color in zip(members, columns, colors):
-            ax.plot(
-                s.ratio,
-                np.where(_shown(column), column, np.nan),
-                color=color,
-                lw=FAMILY_LW,
-                zorder=3,
-            )
+        for (_, s), (x, y), color in zip(members, curves, colors):
+            ax.plot(x, y, color=color, lw=FAMILY_LW, zorder=3)
             for p in s.resonances:
                 if p.dof == j + 1:
                     _mark_point(ax, p, lims, {**FAMILY_PEAK, "mfc": color, "mec": _darker(color)})
