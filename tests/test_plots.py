@@ -552,7 +552,7 @@ def test_the_amplitude_curve_passes_through_every_marker(points):
 
 def test_only_true_poles_and_zeros_are_drawn_on_an_edge():
     """Undamped: the poles (inf) are triangles on the top edge and the zeros (amplitude 0)
-    on the bottom edge; nothing else is."""
+    on the bottom edge, nothing else is, and the curves run off the edges through them."""
     system = LinearSystem(PAPER_2DOF["M"], np.zeros((2, 2)), PAPER_2DOF["K"])
     reference = modal_analysis(system).natural_frequencies[0]
     sw = frequency.sweep(system, [2.0, 1.0], reference * np.linspace(0.05, 4.0, 50))
@@ -563,3 +563,10 @@ def test_only_true_poles_and_zeros_are_drawn_on_an_edge():
     zeros = [p for p in sw.antiresonances if p.amplitude == 0.0]
     assert len(poles) == 4 and len(zeros) == 2
     assert edges == [0.015] * len(zeros) + [0.985] * len(poles)
+    lo, hi = ax.get_ylim()
+    lines = dof_lines(ax)
+    for p in poles + zeros:  # the line runs off the edge there, through the marker
+        x, y = (np.asarray(d, dtype=float) for d in lines[f"DOF {p.dof}"].get_data())
+        assert np.all(y[x == p.ratio] > hi) if p in poles else np.all(y[x == p.ratio] < lo)
+    for line in lines.values():
+        assert not np.isnan(np.asarray(line.get_ydata(), dtype=float)).any()

@@ -131,14 +131,16 @@ def test_amplitude_family_colours_are_an_ordered_sequence(damping_sweeps):
     assert colors == [tuple(c) for c in plots._sequence_colors(len(damping_sweeps))]
 
 
-def test_infinite_amplitude_is_masked_and_pinned_to_the_top(damping_sweeps):
+def test_infinite_amplitude_runs_off_the_top_edge_to_its_marker(damping_sweeps):
     undamped = damping_sweeps[0][1]
     assert np.isinf(undamped.amplitude).sum() == 1  # omega = 1 exactly is on the grid
     fig = build(plots.amplitude_family_figure, damping_sweeps)
     (ax,) = fig.axes
-    y = np.asarray(member_curves(ax)[0].get_ydata(), dtype=float)
-    assert np.isnan(y).sum() == 1 and not np.isinf(y).any()
+    x, y = (np.asarray(d, dtype=float) for d in member_curves(ax)[0].get_data())
     lo, hi = ax.get_ylim()
+    # the line runs off the top edge at the pole (through its triangle), finite elsewhere
+    assert not np.isnan(y).any() and not np.isinf(y).any()
+    assert np.all(y[x == 1.0] > hi) and np.all(y[x != 1.0] < hi)
     finite = undamped.amplitude[np.isfinite(undamped.amplitude)]
     assert lo < finite.min() and finite.max() < hi  # the limits come from finite values only
     pinned = [line for line in ax.get_lines() if line.get_marker() == "^"]

@@ -602,21 +602,26 @@ def _shown(amplitude: np.ndarray) -> np.ndarray:
     return np.isfinite(amplitude) & (amplitude > 0)
 
 
-def _through_extrema(ratio: np.ndarray, amplitude: np.ndarray, points, dof: int):
-    """The curve ``(ratio, amplitude)`` of DOF ``dof`` (1-based) with every finite refined
-    peak and notch of ``points`` (objects with ``dof``, ``ratio``, ``amplitude``) inserted in
-    order of ratio, so that the line drawn passes through each marker: a grid steps over
-    the top of a sharp peak and the bottom of a notch. Values that cannot be drawn on a log
-    axis (``inf``, 0) become ``nan``: gaps."""
-    extra = [
-        (float(p.ratio), float(p.amplitude))
-        for p in points
-        if p.dof == dof and np.isfinite(p.amplitude) and p.amplitude > 0
-    ]
+def _through_extrema(ratio, amplitude, points, dof: int, lims=None):
+    """The curve ``(ratio, amplitude)`` of DOF ``dof`` (1-based) with every refined peak and
+    notch of ``points`` (objects with ``dof``, ``ratio``, ``amplitude``) inserted in order of
+    ratio, so that the line drawn passes through each marker: a grid steps over the top of
+    a sharp peak and the bottom of a notch.
+
+    Without ``lims`` the values that a log axis cannot show (``inf`` at a pole, 0 at a true
+    zero) are ``nan``, for :func:`_amplitude_limits`; with the axis limits ``lims`` they lie
+    beyond the top or the bottom edge, so that the line runs off the axes there, through
+    the pole's or the zero's marker on the edge.
+    """
+    extra = [(float(p.ratio), float(p.amplitude)) for p in points if p.dof == dof]
     x = np.concatenate([np.asarray(ratio, dtype=float), [r for r, _ in extra]])
     y = np.concatenate([np.asarray(amplitude, dtype=float), [a for _, a in extra]])
     order = np.argsort(x, kind="stable")
     x, y = x[order], y[order]
+    if lims is None:
+        return x, np.where(_shown(y), y, np.nan)
+    lo, hi = lims
+    y = np.where(np.isposinf(y), hi * 1e3, np.where(y == 0.0, lo * 1e-3, y))
     return x, np.where(_shown(y), y, np.nan)
 
 
@@ -809,6 +814,7 @@ def amplitude_figure(
     points = [*sweep.resonances, *sweep.antiresonances]
     curves = [_through_extrema(ratio, amplitude[:, j], points, j + 1) for j in range(n)]
     lims = _amplitude_limits(np.concatenate([y for _, y in curves]))
+    curves = [_through_extrema(ratio, amplitude[:, j], points, j + 1, lims) for j in range(n)]
     ax.set_yscale("log")
     ax.set_ylim(*lims)
     handles = [_dof_curve(ax, j, n, x, y) for j, (x, y) in enumerate(curves)]
@@ -1112,11 +1118,10 @@ def amplitude_family_figure(members, title: str, varied: str) -> Figure:
     """
 
     def draw(ax, j, colors):
-        curves = [
-            _through_extrema(s.ratio, np.asarray(s.amplitude)[:, j], s.resonances, j + 1)
-            for _, s in members
-        ]
+        columns = [(s.ratio, np.asarray(s.amplitude)[:, j], s.resonances) for _, s in members]
+        curves = [_through_extrema(*c, j + 1) for c in columns]
         lims = _amplitude_limits(np.concatenate([y for _, y in curves]))
+        curves = [_through_extrema(*c, j + 1, lims) for c in columns]
         ax.set_yscale("log")
         ax.set_ylim(*lims)
         for (_, s), (x, y), color in zip(members, curves, colors):
