@@ -77,6 +77,13 @@ PARTICIPATION_RTOL = 1e-10
 #: half-power width ``~zeta omega`` are beyond what double precision resolves near
 #: ``omega_n`` (the response is then capped by rounding, not by damping).
 UNRESOLVED_ZETA = 1e-11
+#: Iterative refinement (with residuals in twice the precision) is used when the highest
+#: natural frequency exceeds this many times the lowest: ``K - omega^2 M`` is then formed
+#: with an error up to ``eps (omega_max / omega_min)^2`` relative to the solution (a 1 N/m
+#: mount under 1e12 N/m links loses 1e-4), and each step gains that factor.
+REFINE_SPREAD = 1e3
+#: Most refinement steps per frequency.
+REFINE_STEPS = 4
 #: Natural frequencies closer than this (relative) are one repeated frequency.
 CLUSTER_RTOL = 1e-9
 #: Relative tolerance on the frequency at which the refinement of a peak or a notch stops;
@@ -402,6 +409,28 @@ def _gtsv_batched(dl: np.ndarray, d: np.ndarray, du: np.ndarray, b: np.ndarray) 
     return b
 
 
+def _two_sum(a, b):
+    """``(s, e)`` with ``s = fl(a + b)`` and ``a + b = s + e`` exactly (Knuth)."""
+    s = a + b
+    t = s - a
+    return s, (a - (s - t)) + (b - t)
+
+
+def _split(a):
+    """Dekker's split of ``a`` into two halves of 26 bits: ``a = hi + lo``."""
+    c = 134217729.0 * a  # 2^27 + 1
+    hi = c - (c - a)
+    return hi, a - hi
+
+
+def _two_product(a, b):
+    """``(p, e)`` with ``p = fl(a b)`` and ``a b = p + e`` exactly (Dekker, no FMA)."""
+    p = a * b
+    a_hi, a_lo = _split(a)
+    b_hi, b_lo = _split(b)
+    return p, ((a_hi * b_hi - p) + a_hi * b_lo + a_lo * b_hi) + a_lo * b_lo
+
+
 def _batched_thomas_is_cheaper(n: int, k: int) -> bool:
     """Cost model [us] measured on numpy 2 / LAPACK: vectorised loop over the DOFs versus one
     LAPACK ``zgtsv`` call per frequency."""
@@ -416,12 +445,17 @@ class _DynamicStiffness:
     tridiagonal elimination with partial pivoting (vectorised over frequency, or one LAPACK
     ``zgtsv`` per frequency, whichever the cost model favours); other banded systems with
     ``n >= 64`` by ``scipy.linalg.solve_banded`` per frequency; everything else by batched
-    dense LU (``np.linalg.solve``).
+    dense LU (``np.linalg.solve``). Systems whose natural frequencies span more than
+    :data:`REFINE_SPREAD` (stiff links on a soft mount) are then refined with residuals
+    computed in twice the working precision (:meth:`residual`), to the digits of the exact
+    solution of the system's own numbers.
     """
 
     def __init__(self, system: LinearSystem, force: np.ndarray, modes: _Modes | None = None):
         self.system = system
-        self._modes = modes  # computed on the first suspect frequency when not given
+        self._modes = modes  # computed when first needed, when not given
+        self._refines = None  # see refines
+        self._diagonal_list = None  # see _offsets
         self.M, self.C, self.K = system.M, system.C, system.K
         self.n = n = system.n_dof
         self.force = force = np.asarray(force, dtype=complex)
@@ -464,6 +498,8 @@ class _DynamicStiffness:
             for start in range(0, k, chunk):
                 sl = slice(start, start + chunk)
                 out[sl] = self._solve(omega[sl])
+                if self.refines:
+                    out[sl] = self._refined(omega[sl], out[sl])
             biggest = _row_max_abs(out)
             singular = ~np.isfinite(biggest)
             suspect = ~singular & self.suspect(omega, biggest)
@@ -503,34 +539,113 @@ class _DynamicStiffness:
             out[sl] = x[np.arange(x.shape[0]), dofs[sl]]
         return out
 
-    def _solve(self, omega: np.ndarray) -> np.ndarray:
+    def _solve(self, omega: np.ndarray, rhs: np.ndarray | None = None) -> np.ndarray:
+        """``A(omega[i])^-1 rhs[i]``, shape (k, n); ``rhs`` (k, n) defaults to the force."""
         w2 = omega * omega
-        F = self.force
+        rhs = np.broadcast_to(self.force, (omega.size, self.n)) if rhs is None else rhs
         M, C, K = self.M, self.C, self.K
         if self.kind == "scalar":
             a = _complex(K[0, 0] - w2 * M[0, 0], omega * C[0, 0])
-            return (F[0] / a)[:, None]
+            return rhs / a[:, None]
         if self.kind == "diagonal":
             kd, md, cd = self.diagonals[1]
-            return F / _complex(kd - w2[:, None] * md, omega[:, None] * cd)
+            return rhs / _complex(kd - w2[:, None] * md, omega[:, None] * cd)
         if self.kind == "tridiagonal":
-            return self._solve_tridiagonal(omega, w2)
+            return self._solve_tridiagonal(omega, w2, rhs)
         if self.kind == "banded":
-            return self._solve_banded(omega, w2)
+            return self._solve_banded(omega, w2, rhs)
         A = K - w2[:, None, None] * M + (1j * omega)[:, None, None] * C
-        rhs = np.broadcast_to(F[:, None], (omega.size, self.n, 1))
         try:
-            return np.linalg.solve(A, rhs)[..., 0]
+            return np.linalg.solve(A, rhs[..., None])[..., 0]
         except np.linalg.LinAlgError:  # an exactly singular matrix in the batch
             out = np.empty((omega.size, self.n), dtype=complex)
             for i in range(omega.size):
                 try:
-                    out[i] = np.linalg.solve(A[i], F)
+                    out[i] = np.linalg.solve(A[i], rhs[i])
                 except np.linalg.LinAlgError:
                     out[i] = np.inf
             return out
 
-    def _solve_tridiagonal(self, omega: np.ndarray, w2: np.ndarray) -> np.ndarray:
+    # -- iterative refinement --------------------------------------------------------------
+    @property
+    def refines(self) -> bool:
+        """Whether :meth:`solve` refines: the natural frequencies span more than
+        :data:`REFINE_SPREAD` (a soft mount under stiff links), so that forming
+        ``K - omega^2 M`` in floating point rounds away digits the solution depends on."""
+        if self._refines is None:
+            if self._modes is not None:
+                lowest, highest = self._modes.lowest**2, self._modes.highest**2
+            else:  # the eigenvalues omega^2 alone: no modes wanted here
+                lam = scipy.linalg.eigh(self.K, self.M, eigvals_only=True)
+                positive = lam[lam > _EPS * max(float(lam[-1]), 0.0) * self.n]
+                lowest = float(positive[0]) if positive.size else 0.0
+                highest = float(lam[-1])
+            self._refines = bool(lowest > 0 and highest > REFINE_SPREAD**2 * lowest)
+        return self._refines
+
+    def residual(self, omega: np.ndarray, x: np.ndarray) -> np.ndarray:
+        """``F - A(omega) x`` for ``x`` of shape (k, n), as if in twice the working precision.
+
+        ``A = K - omega^2 M + i omega C`` is never rounded: its entries and every product
+        with ``x`` are kept as unevaluated sums ``hi + lo`` (error-free transformations:
+        Dekker's product, Knuth's sum), so the residual is exact to about ``eps |r| +
+        eps^2 |A| |x|``, what iterative refinement needs to give ``x`` the digits of the
+        exact solution wherever the problem is well conditioned.
+        """
+        w = omega[:, None]
+        w2, w2_lo = _two_product(w, w)
+        acc = [
+            np.repeat(part[None, :], omega.size, axis=0)
+            for part in (self.force.real, self.force.imag)
+        ]
+        low = [np.zeros_like(acc[0]), np.zeros_like(acc[0])]
+        xr, xi = x.real, x.imag
+        for offset, k_o, m_o, c_o in self._offsets():
+            rows = slice(max(0, -offset), self.n - max(0, offset))
+            cols = slice(max(0, offset), self.n - max(0, -offset))
+            product, product_lo = _two_product(w2, m_o)
+            real, real_lo = _two_sum(k_o, -product)
+            real_lo = real_lo - product_lo - w2_lo * m_o  # A_r = real + real_lo
+            imag, imag_lo = _two_product(w, c_o)  # A_i = imag + imag_lo
+            for part, terms in (
+                (0, ((real, real_lo, xr[:, cols], 1.0), (imag, imag_lo, xi[:, cols], -1.0))),
+                (1, ((real, real_lo, xi[:, cols], 1.0), (imag, imag_lo, xr[:, cols], 1.0))),
+            ):
+                for hi, lo, xs, sign in terms:
+                    q, q_lo = _two_product(hi, xs)
+                    total, err = _two_sum(acc[part][:, rows], -sign * q)
+                    acc[part][:, rows] = total
+                    low[part][:, rows] += err - sign * (q_lo + lo * xs)
+        return _complex(acc[0] + low[0], acc[1] + low[1])
+
+    def _offsets(self) -> list[tuple]:
+        """``(offset, K, M, C diagonals)`` of every non-zero diagonal of ``A``."""
+        if self._diagonal_list is None:
+            p = _bandwidth(self.M, self.C, self.K)
+            self._diagonal_list = [
+                (o, *(np.diagonal(a, o).copy() for a in (self.K, self.M, self.C)))
+                for o in range(-p, p + 1)
+            ]
+        return self._diagonal_list
+
+    def _refined(self, omega: np.ndarray, x: np.ndarray) -> np.ndarray:
+        """``x`` after up to :data:`REFINE_STEPS` steps of iterative refinement (finite rows)."""
+        ok = np.all(np.isfinite(x), axis=1)
+        if not ok.any():
+            return x
+        w, y = omega[ok], x[ok]
+        for _ in range(REFINE_STEPS):
+            step = self._solve(w, self.residual(w, y))
+            if not np.all(np.isfinite(step)):
+                break
+            y = y + step
+            if np.max(np.abs(step)) <= 4.0 * _EPS * np.max(np.abs(y)):
+                break
+        x = x.copy()
+        x[ok] = y
+        return x
+
+    def _solve_tridiagonal(self, omega: np.ndarray, w2: np.ndarray, rhs) -> np.ndarray:
         (kl, ml, cl), (kd, md, cd), (ku, mu, cu) = self.diagonals
         n, k = self.n, omega.size
         if _batched_thomas_is_cheaper(n, k):
@@ -538,8 +653,7 @@ class _DynamicStiffness:
             dl = _complex(kl[:, None] - col_w2 * ml[:, None], col_w * cl[:, None])
             d = _complex(kd[:, None] - col_w2 * md[:, None], col_w * cd[:, None])
             du = _complex(ku[:, None] - col_w2 * mu[:, None], col_w * cu[:, None])
-            b = np.repeat(self.force[:, None], k, axis=1)
-            return _gtsv_batched(dl, d, du, b).T
+            return _gtsv_batched(dl, d, du, np.array(rhs.T, dtype=complex)).T
         row_w, row_w2 = omega[:, None], w2[:, None]
         dl = _complex(kl - row_w2 * ml, row_w * cl)
         d = _complex(kd - row_w2 * md, row_w * cd)
@@ -547,18 +661,18 @@ class _DynamicStiffness:
         out = np.empty((k, n), dtype=complex)
         gtsv = lapack.zgtsv
         for i in range(k):
-            *_, x, info = gtsv(dl[i], d[i], du[i], self.force, 1, 1, 1, 0)
+            *_, x, info = gtsv(dl[i], d[i], du[i], rhs[i], 1, 1, 1, 0)
             out[i] = x if info == 0 else np.inf
         return out
 
-    def _solve_banded(self, omega: np.ndarray, w2: np.ndarray) -> np.ndarray:
+    def _solve_banded(self, omega: np.ndarray, w2: np.ndarray, rhs) -> np.ndarray:
         band_k, band_m, band_c = self.bands
         out = np.empty((omega.size, self.n), dtype=complex)
         for i, (w, ww) in enumerate(zip(omega, w2)):
             ab = _complex(band_k - ww * band_m, w * band_c)
             try:
                 out[i] = scipy.linalg.solve_banded(
-                    (self.p, self.p), ab, self.force, overwrite_ab=True, check_finite=False
+                    (self.p, self.p), ab, rhs[i], overwrite_ab=True, check_finite=False
                 )
             except np.linalg.LinAlgError:
                 out[i] = np.inf
@@ -602,7 +716,8 @@ def frequency_response(system: LinearSystem, force, omega) -> np.ndarray:
     No modal superposition is used (it loses small entries to cancellation): every frequency
     is a direct solve. 1-DOF systems use a closed form vectorised over frequency;
     tridiagonal systems (chains, every 2-DOF system) tridiagonal elimination with partial
-    pivoting (never Cramer's rule, whose determinant cancels); see
+    pivoting (never Cramer's rule, whose determinant cancels), refined iteratively when the
+    natural frequencies span more than :data:`REFINE_SPREAD`; see
     :class:`_DynamicStiffness` for the full dispatch.
     """
     system = _check_system(system)

@@ -531,36 +531,36 @@ def exact_response(system: LinearSystem, force, omega: float) -> np.ndarray:
     return np.array([complex(float(re), float(im)) for re, im in x])
 
 
-def dyadic(value: float, bits: int = 6) -> float:
-    """``value`` rounded to a multiple of ``2^-bits``: then ``omega^2`` has at most ``2 bits``
-    binary places and ``K - omega^2 M`` of the chains below is exact in floating point."""
-    return math.ldexp(round(math.ldexp(value, bits)), -bits)
-
-
 @pytest.mark.parametrize("n", [2, 3, 4])
 @pytest.mark.parametrize(("mount", "link"), [(1.0, 1e12), (1e12, 1.0), (0.7, 3.3e11)])
 @pytest.mark.parametrize("loaded", [0, -1])
-def test_stiff_soft_chains_match_an_exact_rational_solve(n, mount, link, loaded):
+@pytest.mark.parametrize("damper", [0.0, 0.05])
+def test_stiff_soft_chains_match_an_exact_rational_solve(n, mount, link, loaded, damper):
     """Regression: 1 kg masses on a 1 N/m mount with 1e12 N/m links under 1 N deflect
-    exactly 1 m at omega = 0; the sweep gave 1.0000221 (2 masses) and 0.9999111 (3): it
-    divided the system by max|K| = 1e12 + 1, not a power of two, and solved 2 DOF by
-    Cramer's rule (a d - b^2 cancels terms of 1e24). At omega = 0 and near half the first
-    natural frequency (on a dyadic omega, where ``K - omega^2 M`` holds exactly the
-    system's digits: the problem is well conditioned) both the sweep and
-    ``frequency_response`` agree with the exact solve to 1e-9."""
-    system = LinearSystem.chain(np.ones(n), np.r_[mount, np.full(n - 1, link)])
+    exactly 1 m at omega = 0; the sweep gave 1.0000221 (2 masses) and 0.9999111 (3), and
+    ~1e-4 wrong at half the first natural frequency (4/3 for the rigid chain): it divided
+    the system by max|K| = 1e12 + 1, not a power of two, solved 2 DOF by Cramer's rule
+    (a d - b^2 cancels terms of 1e24), and formed K - omega^2 M in floating point, which
+    rounds the mount's digits out of 1e12 + 1 - omega^2. At omega = 0 and at half the
+    first natural frequency both the sweep and ``frequency_response`` agree with the exact
+    solve of the system's own numbers to 1e-9."""
+    system = LinearSystem.chain(
+        np.ones(n), np.r_[mount, np.full(n - 1, link)], np.r_[damper, np.zeros(n - 1)]
+    )
     force = np.zeros(n)
     force[loaded] = 1.0
-    half = dyadic(0.5 * modal_analysis(system).natural_frequencies[0])
+    half = 0.5 * modal_analysis(system).natural_frequencies[0]
     for omega, grid in ((0.0, [0.0, 1.0, 2.0]), (half, [0.0, half, 2.0 * half])):
         expected = exact_response(system, force, omega)
         i = grid.index(omega)
         np.testing.assert_allclose(sweep(system, force, grid).response[i], expected, rtol=1e-9)
         np.testing.assert_allclose(frequency_response(system, force, omega)[0], expected, rtol=1e-9)
-    if (mount, link, loaded) == (1.0, 1e12, 0):
+    if (mount, link, loaded, damper) == (1.0, 1e12, 0, 0.0):
         np.testing.assert_allclose(
             sweep(system, force, [0.0, 1.0, 2.0]).response[0], 1.0, rtol=1e-9
         )
+        rigid = 1.0 / (1.0 - n * half**2)  # the links as rigid: 4/3, to ~1e-12
+        np.testing.assert_allclose(frequency_response(system, force, half)[0], rigid, rtol=1e-9)
 
 
 @pytest.mark.parametrize("n", [2, 3, 5, 8])
