@@ -33,7 +33,7 @@ from pydantic_core import PydanticCustomError
 from .errors import ConfigError, Problem, shown
 from .integrators import INTEGRATORS
 from .output.paths import NAME_PATTERN, RESERVED_NAMES
-from .simulation import DEFAULT_MAX_EVALUATIONS, MAX_PHASE, MAX_POINTS
+from .simulation import DEFAULT_MAX_EVALUATIONS, MAX_PHASE, MAX_POINTS, MAX_SIMULATION_DOF
 from .system import (
     HarmonicForce,
     LinearSystem,
@@ -682,6 +682,10 @@ MAX_STUDY_MEMBERS = 200
 _FIELD_PATH = r"^[A-Za-z_][A-Za-z0-9_]*(\.([A-Za-z_][A-Za-z0-9_]*|[0-9]+))*$"
 
 
+def _member_count(vary: dict) -> int:
+    return math.prod(len(v) if isinstance(v, list) else v.points for v in vary.values())
+
+
 class Study(Model):
     """Vary one or two scalar fields of the scenario; two fields vary over their grid."""
 
@@ -707,7 +711,7 @@ class Study(Model):
                 )
             if isinstance(values, list) and not values:
                 raise _field_error(path, "must hold at least one value")
-        count = math.prod(len(v) if isinstance(v, list) else v.points for v in value.values())
+        count = _member_count(value)
         if count > MAX_STUDY_MEMBERS:
             raise PydanticCustomError(
                 "study_fields",
@@ -715,6 +719,9 @@ class Study(Model):
                 {"count": count, "limit": MAX_STUDY_MEMBERS},
             )
         return value
+
+    def member_count(self) -> int:
+        return _member_count(self.vary)
 
     def grid(self) -> list[dict[str, float]]:
         """Every member's values, the last field varying fastest."""
@@ -728,6 +735,21 @@ class Study(Model):
             dict(zip([p for p, _ in axes], combo))
             for combo in itertools.product(*(values for _, values in axes))
         ]
+
+
+#: Limits that keep the work of a file proportional to its size (the README's table).
+#: Most values one analysis writes: DOF x output times x initial states x study members for
+#: a simulation, DOF x frequencies x members for a sweep (``timeseries.csv`` holds about
+#: four numbers per value: a 1-DOF run of 10^6 points writes 143 MB and peaks at 0.9 GB).
+MAX_VALUES = 1_000_000
+#: Most masses of a chain: its modal analysis is dense (O(n^2) memory, O(n^3) time: ~2 s
+#: at the limit); its sweep is tridiagonal (O(n) per frequency).
+MAX_CHAIN_DOF = 2000
+#: Most DOF of a system given by matrices (a sweep solves a dense n x n system per
+#: frequency: 8 s for 10^6 values at the limit), and of any time simulation or study.
+MAX_DENSE_DOF = MAX_SIMULATION_DOF
+#: Longest title, in characters: it is drawn above every figure.
+MAX_TITLE_LENGTH = 200
 
 
 class Scenario(Model):
@@ -775,6 +797,18 @@ class Scenario(Model):
                 "must be letters, digits, '-', '_' and single inner dots only (it names the "
                 "output folder); got {got}",
                 {"got": shown(value)},
+            )
+        return value
+
+    @field_validator("title")
+    @classmethod
+    def _title(cls, value):
+        if value is not None and len(value) > MAX_TITLE_LENGTH:
+            raise PydanticCustomError(
+                "title",
+                "has {count} characters, more than the limit of {limit} (it heads every "
+                "figure); shorten it and keep the detail in a comment",
+                {"count": f"{len(value):,}", "limit": MAX_TITLE_LENGTH},
             )
         return value
 
@@ -834,9 +868,10 @@ class Scenario(Model):
 
     def _lowest_frequency(self, system: LinearSystem, path: tuple, message: str) -> float:
         """The lowest non-zero natural frequency [rad/s]; a problem at ``path`` if none."""
-        from .modal import modal_analysis
+        from .modal import natural_frequencies
 
-        omega_n = modal_analysis(system).lowest_frequency
+        omega = natural_frequencies(system)
+        omega_n = float(omega[omega > 0][0]) if np.any(omega > 0) else 0.0
         if omega_n <= 0:
             raise ConfigError(self.source, [Problem(path, message)])
         return omega_n
@@ -970,13 +1005,83 @@ class Scenario(Model):
                 ],
             )
 
+    def _limits(self) -> list[Problem]:
+        """Refusals of work out of proportion to the file (see :data:`MAX_VALUES`)."""
+        n, states = self.system.dof_count(), len(self.initial_states)
+        members = self.study.member_count() if self.study is not None else 1
+        if isinstance(self.system, ChainSystem) and n > MAX_CHAIN_DOF:
+            return [
+                Problem(
+                    ("system", "chain", "masses"),
+                    f"has {n:,} masses, more than the limit of {MAX_CHAIN_DOF:,} (the modal "
+                    "analysis is dense: n^2 memory, n^3 time); model fewer, heavier masses",
+                )
+            ]
+        if isinstance(self.system, MatrixSystem) and n > MAX_DENSE_DOF:
+            return [
+                Problem(
+                    ("system", "mass"),
+                    f"is {n}x{n}, more than the limit of {MAX_DENSE_DOF} DOF for a system "
+                    f"given by matrices; a chain of masses and springs (`chain:`) may have up "
+                    f"to {MAX_CHAIN_DOF:,}",
+                )
+            ]
+        problems = []
+        for section, what in (("simulation", "a time simulation"), ("study", "a study")):
+            if getattr(self, section) is not None and n > MAX_DENSE_DOF:
+                problems.append(
+                    Problem(
+                        (section,),
+                        f"is limited to {MAX_DENSE_DOF} DOF ({what} works on dense n x n "
+                        f"matrices, n^3 time) and the system has {n:,}; use fewer masses, or "
+                        "a `sweep:` alone",
+                    )
+                )
+        if problems:
+            return problems
+        many = f" x {members} study members" if members > 1 else ""
+        sim = self.simulation
+        if sim is not None:
+            points = math.floor(sim.duration / sim.step + 1e-9) + 1  # as output_grid counts
+            values = n * points * states * members
+            if values > MAX_VALUES:
+                per_state = f" x {states} initial states" if states > 1 else ""
+                most = max(MAX_VALUES // (n * states * members), 2)
+                problems.append(
+                    Problem(
+                        ("simulation", "step"),
+                        f"gives {n} DOF x {points:,} output times{per_state}{many} = "
+                        f"{values:,} values to write, over the limit of {MAX_VALUES:,}; use a "
+                        f"step of at least {_round_up(sim.duration / (most - 1))} s (at most "
+                        f"{most:,} output times), a shorter duration, or fewer initial states "
+                        "or study members",
+                    )
+                )
+        if self.sweep is not None:
+            key = "ratio" if self.sweep.ratio is not None else "frequency"
+            points = (self.sweep.ratio or self.sweep.frequency).points
+            values = n * points * members
+            if values > MAX_VALUES:
+                most = MAX_VALUES // (n * members)
+                problems.append(
+                    Problem(
+                        ("sweep", key, "points"),
+                        f"gives {n} DOF x {points:,} frequencies{many} = {values:,} values to "
+                        f"write, over the limit of {MAX_VALUES:,}; use at most {most:,} points "
+                        "(peaks are refined on the exact response, so a coarse grid loses none)",
+                    )
+                )
+        return problems
+
     def check(self) -> None:
         """Run every cross-field check (sizes, physics) now; raise one ConfigError for all.
 
         When the system itself is wrong, the initial states and the force are still checked
         against the number of DOF its spec gives, so that one round reports everything.
         """
-        problems: list[Problem] = []
+        problems = self._limits()
+        if problems:  # before any matrix is built: a 20,000-mass chain is 3 GB of them
+            raise ConfigError(self.source, problems)
         try:
             system = self.system_model()
         except ConfigError as exc:
@@ -1003,6 +1108,12 @@ class Scenario(Model):
                 problems.extend(exc.problems)
         if problems:
             raise ConfigError(self.source, problems)
+
+
+def _round_up(x: float) -> str:
+    """``x`` rounded up to 4 significant digits: a bound that still holds as printed."""
+    unit = 10.0 ** (math.floor(math.log10(x)) - 3)
+    return f"{math.ceil(x / unit - 1e-9) * unit:.4g}"
 
 
 class _FieldError(ValueError):

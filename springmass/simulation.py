@@ -16,6 +16,10 @@ from .system import HarmonicForce, LinearSystem
 
 #: Most output times a run may hold (each a row of ``timeseries.csv`` per initial state).
 MAX_POINTS = 1_000_000
+#: Most degrees of freedom a time simulation may have: every engine forms dense functions
+#: of the ``2n x 2n`` state matrix (about 20 exponentials or step maps): O(n^3) time and
+#: O(n^2) memory, 3 s at 200 DOF and 10,000 steps.
+MAX_SIMULATION_DOF = 200
 #: Fewest steps per period of the highest natural frequency before a run is called coarse.
 MIN_STEPS_PER_PERIOD = 20
 #: Defaults for the adaptive solvers.
@@ -149,6 +153,10 @@ def integrate(
     """
     method = get_method(integrator)
     n = system.n_dof
+    if n > MAX_SIMULATION_DOF:
+        raise ValueError(
+            f"`system` has {n} DOF; a time simulation handles at most {MAX_SIMULATION_DOF}"
+        )
     x0 = np.atleast_2d(np.asarray(x0, dtype=float))
     v0 = np.atleast_2d(np.asarray(v0, dtype=float))
     if x0.shape != v0.shape or x0.shape[1] != n:
@@ -382,4 +390,11 @@ def stability_hint(integrator: str, system: LinearSystem, step: float) -> str:
     )
 
 
-__all__ = ["MAX_POINTS", "SimulationDiverged", "integrate", "method_states", "output_grid"]
+__all__ = [
+    "MAX_POINTS",
+    "MAX_SIMULATION_DOF",
+    "SimulationDiverged",
+    "integrate",
+    "method_states",
+    "output_grid",
+]

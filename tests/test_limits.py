@@ -1,0 +1,210 @@
+"""The limits that keep a scenario's work proportional to its file (springmass.config):
+values written, DOF of the dense engines, title length; and a large chain's cheap check."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from springmass.config import (
+    MAX_CHAIN_DOF,
+    MAX_DENSE_DOF,
+    MAX_TITLE_LENGTH,
+    MAX_VALUES,
+    scenario_from_data,
+)
+from springmass.errors import ConfigError
+
+
+def chain(n: int, **sections) -> dict:
+    return {
+        "system": {"chain": {"masses": [1.0] * n, "springs": [100.0] * (n + 1)}},
+        **sections,
+    }
+
+
+def refusal(data: dict) -> ConfigError:
+    with pytest.raises(ConfigError) as info:
+        scenario_from_data(data, "limits.yaml")
+    return info.value
+
+
+def test_a_chain_beyond_the_limit_is_refused_before_its_matrices_are_built(monkeypatch):
+    """Regression: 20,000 masses exhausted memory (three dense 20,000^2 matrices)."""
+    import springmass.system
+
+    def no_matrices(*args, **kwargs):
+        raise AssertionError("the matrices were built")
+
+    monkeypatch.setattr(springmass.system, "chain_matrix", no_matrices)
+    error = refusal(chain(20_000, simulation={"duration": 1.0, "step": 0.1}))
+    assert len(error.problems) == 1
+    (problem,) = error.problems
+    assert problem.path == ("system", "chain", "masses")
+    assert f"limit of {MAX_CHAIN_DOF:,}" in problem.message
+
+
+def test_a_simulation_or_study_of_more_dof_than_the_dense_limit_is_refused():
+    n = MAX_DENSE_DOF + 1
+    error = refusal(chain(n, simulation={"duration": 1.0, "step": 0.1}))
+    assert error.problems[0].path == ("simulation",)
+    assert f"limited to {MAX_DENSE_DOF} DOF" in error.problems[0].message
+    study = {"vary": {"system.chain.masses.0": [1.0, 2.0]}}
+    sweep = {"reference": 1.0, "ratio": {"start": 0.5, "stop": 2.0, "points": 10}}
+    forcing = {"amplitude": [1.0] + [0.0] * (n - 1)}
+    error = refusal(chain(n, forcing=forcing, sweep=sweep, study=study))
+    assert [p.path for p in error.problems] == [("study",)]
+
+
+def test_a_matrix_system_beyond_the_dense_limit_is_refused():
+    n = MAX_DENSE_DOF + 1
+    eye = np.eye(n).tolist()
+    sweep = {"reference": 1.0, "ratio": {"start": 0.5, "stop": 2.0, "points": 10}}
+    data = {"system": {"mass": eye, "stiffness": eye}, "forcing": {"amplitude": [1.0] * n}}
+    error = refusal({**data, "sweep": sweep})
+    assert error.problems[0].path == ("system", "mass")
+    assert f"limit of {MAX_DENSE_DOF} DOF" in error.problems[0].message
+
+
+@pytest.mark.parametrize(
+    "data, path, fragment",
+    [
+        (  # 200 initial states of 10^6 points
+            {
+                "system": {"mass": 1.0, "stiffness": 1.0},
+                "initial": [{"displacement": 1.0}] * 200,
+                "simulation": {"duration": 99_999.9, "step": 0.1},
+            },
+            ("simulation", "step"),
+            "1 DOF x 1,000,000 output times x 200 initial states = 200,000,000 values",
+        ),
+        (  # a 200-member study of 10^6 points
+            {
+                "system": {"mass": 1.0, "stiffness": 1.0, "damping": 0.1},
+                "study": {"vary": {"system.damping": {"start": 0.1, "stop": 1, "points": 200}}},
+                "simulation": {"duration": 99_999.9, "step": 0.1},
+            },
+            ("simulation", "step"),
+            "x 200 study members = 200,000,000 values",
+        ),
+        (  # a 500-DOF sweep at 100,000 points
+            chain(
+                500,
+                forcing={"amplitude": [1.0] + [0.0] * 499},
+                sweep={"reference": 1.0, "ratio": {"start": 0.1, "stop": 2, "points": 100_000}},
+            ),
+            ("sweep", "ratio", "points"),
+            "500 DOF x 100,000 frequencies = 50,000,000 values",
+        ),
+    ],
+)
+def test_values_written_beyond_the_limit_are_refused_with_the_way_under_it(data, path, fragment):
+    (problem,) = refusal(data).problems
+    assert problem.path == path
+    assert fragment in problem.message
+    assert f"over the limit of {MAX_VALUES:,}" in problem.message
+
+
+def test_the_suggested_step_keeps_a_run_under_the_values_limit():
+    """The printed step, taken as written, is accepted: it is rounded up, not to nearest."""
+    import re
+
+    data = {
+        "system": {"mass": 1.0, "stiffness": 1.0},
+        "initial": [{"displacement": 1.0}] * 3,
+        "simulation": {"duration": 100.0, "step": 2.5e-4},
+    }
+    (problem,) = refusal(data).problems
+    step = float(re.search(r"step of at least ([0-9.e+-]+) s", problem.message).group(1))
+    scenario_from_data({**data, "simulation": {"duration": 100.0, "step": step}}, "ok.yaml")
+
+
+def test_exactly_the_values_limit_is_accepted():
+    data = {
+        "system": {"mass": [[1.0, 0.0], [0.0, 1.0]], "stiffness": [[2.0, -1.0], [-1.0, 2.0]]},
+        "initial": [{"displacement": [1.0, 0.0]}] * 5,
+        "simulation": {"duration": MAX_VALUES / 10 - 1.0, "step": 1.0},
+    }
+    scenario_from_data(data, "ok.yaml")  # 2 DOF x 100,000 times x 5 states
+    data["simulation"]["duration"] += 1.0
+    with pytest.raises(ConfigError, match=f"over the limit of {MAX_VALUES:,}"):
+        scenario_from_data(data, "over.yaml")
+
+
+def test_a_long_title_is_refused():
+    """Regression: a 100,000-character title took 25 s to draw (or crashed)."""
+    base = {"system": {"mass": 1.0, "stiffness": 1.0}, "simulation": {"duration": 1, "step": 0.1}}
+    scenario_from_data({**base, "title": "x" * MAX_TITLE_LENGTH}, "ok.yaml")
+    (problem,) = refusal({**base, "title": "word " * 20_000}).problems
+    assert problem.path == ("title",)
+    assert problem.message.startswith(f"has 100,000 characters, more than the limit of {200}")
+
+
+def test_a_large_chain_is_checked_without_a_dense_matrix_solver(monkeypatch):
+    """Regression: validating a 2,000-mass chain took 85 s: the definiteness of M, C and K
+    took three dense eigenvalue problems, the time-scale check the 4,000 x 4,000 state
+    matrix's. A chain's tridiagonal matrices are now decided by their L D L^T pivots and a
+    diagonal mass matrix by its diagonal, so that with a sweep reference given no dense
+    solver runs at all (bench/bench_validate.py times the CLI: under 2 s)."""
+    calls = []
+    for name in ("eig", "eigvals", "eigh", "eigvalsh", "cholesky", "solve", "inv"):
+        original = getattr(np.linalg, name)
+
+        def spy(*args, _name=name, _original=original, **kwargs):
+            calls.append(_name)
+            return _original(*args, **kwargs)
+
+        monkeypatch.setattr(np.linalg, name, spy)
+    n = MAX_CHAIN_DOF
+    data = chain(
+        n,
+        forcing={"amplitude": [1.0] + [0.0] * (n - 1)},
+        sweep={"reference": 1.0, "ratio": {"start": 0.5, "stop": 2.0, "points": 100}},
+    )
+    data["system"]["chain"]["dampers"] = [0.05] * (n + 1)
+    scenario = scenario_from_data(data, "chain.yaml")
+    assert calls == []
+    assert scenario.system.dof_count() == n
+
+
+def test_the_lowest_natural_frequency_needs_no_mode_shapes(monkeypatch):
+    """A sweep's default reference (and a frequency_ratio) solves for the eigenvalues only,
+    half the work of the modes; it is the lowest non-zero one, to rounding."""
+    from springmass.modal import modal_analysis, natural_frequencies
+    from springmass.system import LinearSystem
+
+    n = 50
+    system = LinearSystem.chain(np.ones(n), np.r_[0.0, np.full(n - 1, 100.0)])  # free-free
+    omega = natural_frequencies(system)
+    assert omega[0] == 0.0  # the rigid-body mode
+    exact = 2 * 10.0 * np.sin(np.arange(n) * np.pi / (2 * n))  # 2 sqrt(k/m) sin(j pi / 2n)
+    np.testing.assert_allclose(omega, exact, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(omega, modal_analysis(system).natural_frequencies, rtol=1e-12)
+    monkeypatch.setattr(np.linalg, "eigh", lambda *a, **k: pytest.fail("mode shapes solved"))
+    data = chain(n, forcing={"amplitude": [1.0] * n, "frequency_ratio": 1.5})
+    data["system"]["chain"]["springs"] = [100.0] * n  # a wall on the left only
+    data["simulation"] = {"duration": 1.0, "step": 0.01}
+    force = scenario_from_data(data, "ratio.yaml").force_model(system=_chain_system(n))
+    lowest = 2 * 10.0 * np.sin(np.pi / (2 * (2 * n + 1)))  # fixed-free: sin(pi / (4n + 2))
+    np.testing.assert_allclose(force.omega, 1.5 * lowest, rtol=1e-12)
+
+
+def _chain_system(n):
+    from springmass.system import LinearSystem
+
+    return LinearSystem.chain(np.ones(n), np.full(n, 100.0))
+
+
+def test_a_semi_definite_matrix_is_still_told_apart_from_an_indefinite_one():
+    """The cheap definiteness check of a tridiagonal matrix decides as the eigenvalues do:
+    a free-free chain's singular K is accepted, the same K less 1 N/m at one end is not."""
+    from springmass.system import chain_matrix, matrix_problems
+
+    n = 300
+    K = chain_matrix(np.r_[0.0, np.full(n - 1, 100.0)], n)  # no wall: a rigid-body mode
+    assert matrix_problems(np.eye(n), np.zeros((n, n)), K) == []
+    K[0, 0] -= 1.0
+    lowest = np.linalg.eigvalsh(K)[0]
+    assert lowest < -1e-3
+    (problem,) = matrix_problems(np.eye(n), np.zeros((n, n)), K)
+    assert problem == f"`K` must be positive semi-definite; its smallest eigenvalue is {lowest:.6g}"
