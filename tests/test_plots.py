@@ -570,3 +570,28 @@ def test_only_true_poles_and_zeros_are_drawn_on_an_edge():
         assert np.all(y[x == p.ratio] > hi) if p in poles else np.all(y[x == p.ratio] < lo)
     for line in lines.values():
         assert not np.isnan(np.asarray(line.get_ydata(), dtype=float)).any()
+
+
+def test_a_million_point_run_is_drawn_from_a_decimated_copy_with_its_true_extremes():
+    """Regression: a 10^6-point run drew every point (matplotlib: "Exceeded cell block
+    limit"). Every drawn line is now short, and its extremes are exactly the series'."""
+    from springmass.output.decimate import BUCKETS
+
+    ts = integrate(LinearSystem.single(1.0, 0.002, 1.0), None, [[1.0]], [[0.0]], 99_999.9, 0.1)
+    assert ts.t.size == 1_000_000
+    x, v = ts.x[0, :, 0], ts.v[0, :, 0]
+    for figure, series in (
+        (plots.displacement_figure, {"y": x}),
+        (plots.phase_figure, {"x": x, "y": v}),
+        (plots.energy_figure, {"y": ts.energy[0]}),
+    ):
+        fig = figure(ts, "long")
+        lines = [ln for ax in fig.axes for ln in ax.get_lines() if len(ln.get_xdata()) > 2]
+        assert lines
+        for line in lines:
+            assert len(line.get_xdata()) <= 4 * BUCKETS + 2
+        drawn = lines[0]  # the numerical curve is drawn first
+        for axis, values in series.items():
+            data = np.asarray(drawn.get_xdata() if axis == "x" else drawn.get_ydata())
+            assert data.max() == values.max() and data.min() == values.min()
+        fig.canvas.draw()  # renders without matplotlib's cell block limit

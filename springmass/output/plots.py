@@ -24,6 +24,8 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.transforms import blended_transform_factory
 
+from .decimate import decimate
+
 if TYPE_CHECKING:
     from ..modal import ModalResult
     from ..results import TimeSeries
@@ -313,11 +315,19 @@ def _time_layout(ts: TimeSeries) -> tuple[np.ndarray, np.ndarray, tuple[str, ...
     return states, dofs, tuple(notes)
 
 
+def _thin(x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The points of the curve ``(x, y)`` a figure draws: for a long series, those
+    :func:`~springmass.output.decimate.decimate` keeps of both coordinates, so that every
+    extreme of each (the envelope a reader sees) is the true one."""
+    index = decimate(len(x), np.column_stack((x, y)))
+    return x[index], y[index]
+
+
 def _numeric_and_exact(ax, ts: TimeSeries, x, y, x_exact, y_exact, color) -> None:
     """A numerical curve (wide, pale) with the exact one (dashed, darker) on top of it."""
     if ts.integrator != "exact":
-        ax.plot(x, y, color=color, zorder=2, **NUMERIC)
-    ax.plot(x_exact, y_exact, color=_darker(color), zorder=3, **EXACT)
+        ax.plot(*_thin(x, y), color=color, zorder=2, **NUMERIC)
+    ax.plot(*_thin(x_exact, y_exact), color=_darker(color), zorder=3, **EXACT)
 
 
 def _time_legend(ax, ts: TimeSeries, states: np.ndarray, color, extra: tuple = ()) -> None:
@@ -398,8 +408,8 @@ def displacement_figure(ts: TimeSeries, title: str) -> Figure:
         _numeric_and_exact(ax, ts, ts.t, ts.x[i, :, j], ts.t, ts.x_exact[i, :, j], color)
         envelope = _envelope(ts, i)
         if envelope is not None:
-            ax.plot(ts.t, envelope, color=color, zorder=1, **DOTTED)
-            ax.plot(ts.t, -envelope, color=color, zorder=1, **DOTTED)
+            ax.plot(*_thin(ts.t, envelope), color=color, zorder=1, **DOTTED)
+            ax.plot(*_thin(ts.t, -envelope), color=color, zorder=1, **DOTTED)
 
     def labels(j, bottom):
         name = "x" if ts.n_dof == 1 else f"x{_subscript(j + 1)}"
@@ -506,7 +516,7 @@ def _energy_error_panel(ax, t, energy: np.ndarray, exact: np.ndarray, colors: li
         ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 4), useMathText=False)
         ax.axhline(0.0, color="0.5", lw=0.8, zorder=1)
     for row, color in zip(relative, colors):
-        ax.plot(t, row, color=color, lw=2.2)
+        ax.plot(*_thin(t, row), color=color, lw=2.2)
     _style(ax, "time t [s]", ylabel)
 
 
@@ -1211,9 +1221,9 @@ def displacement_family_figure(members, title: str, varied: str) -> Figure:
 
     def draw(ax, j, colors):
         for ts, wrong, color in zip(runs, dashed, colors):
-            ax.plot(ts.t, ts.x[0, :, j], color=color, lw=FAMILY_LW, zorder=3)
+            ax.plot(*_thin(ts.t, ts.x[0, :, j]), color=color, lw=FAMILY_LW, zorder=3)
             if wrong:
-                ax.plot(ts.t, ts.x_exact[0, :, j], color=_darker(color), zorder=4, **EXACT)
+                ax.plot(*_thin(ts.t, ts.x_exact[0, :, j]), color=_darker(color), zorder=4, **EXACT)
 
     fig, axes, legend_ax, entries = _family_figure(
         members,
