@@ -742,12 +742,11 @@ class Study(Model):
 #: a simulation, DOF x frequencies x members for a sweep (``timeseries.csv`` holds about
 #: four numbers per value: a 1-DOF run of 10^6 points writes 143 MB and peaks at 0.9 GB).
 MAX_VALUES = 1_000_000
-#: Most masses of a chain: its modal analysis is dense (O(n^2) memory, O(n^3) time: ~2 s
-#: at the limit); its sweep is tridiagonal (O(n) per frequency).
-MAX_CHAIN_DOF = 2000
-#: Most DOF of a system given by matrices (a sweep solves a dense n x n system per
-#: frequency: 8 s for 10^6 values at the limit), and of any time simulation or study.
-MAX_DENSE_DOF = MAX_SIMULATION_DOF
+#: Most degrees of freedom of any system: a time simulation forms dense functions of the
+#: 2n x 2n state matrix (the core's own limit) and a sweep refines every mode's peak in
+#: every DOF (n^2 refinements of O(n) each, and as many marks in its figures): a 200-mass
+#: chain's sweep takes some 15 s, a 2,000-mass one took hours.
+MAX_DOF = MAX_SIMULATION_DOF
 #: Longest title, in characters: it is drawn above every figure.
 MAX_TITLE_LENGTH = 200
 
@@ -1009,36 +1008,17 @@ class Scenario(Model):
         """Refusals of work out of proportion to the file (see :data:`MAX_VALUES`)."""
         n, states = self.system.dof_count(), len(self.initial_states)
         members = self.study.member_count() if self.study is not None else 1
-        if isinstance(self.system, ChainSystem) and n > MAX_CHAIN_DOF:
+        if n > MAX_DOF:  # the matrices are not built: 20,000 masses are 3 GB of them
+            chain = isinstance(self.system, ChainSystem)
             return [
                 Problem(
-                    ("system", "chain", "masses"),
-                    f"has {n:,} masses, more than the limit of {MAX_CHAIN_DOF:,} (the modal "
-                    "analysis is dense: n^2 memory, n^3 time); model fewer, heavier masses",
-                )
-            ]
-        if isinstance(self.system, MatrixSystem) and n > MAX_DENSE_DOF:
-            return [
-                Problem(
-                    ("system", "mass"),
-                    f"is {n}x{n}, more than the limit of {MAX_DENSE_DOF} DOF for a system "
-                    f"given by matrices; a chain of masses and springs (`chain:`) may have up "
-                    f"to {MAX_CHAIN_DOF:,}",
+                    ("system", "chain", "masses") if chain else ("system", "mass"),
+                    (f"has {n:,} masses" if chain else f"is {n:,}x{n:,}")
+                    + f", more than the limit of {MAX_DOF} DOF (the work grows as n^3); "
+                    + ("model fewer, heavier masses" if chain else "model fewer DOF"),
                 )
             ]
         problems = []
-        for section, what in (("simulation", "a time simulation"), ("study", "a study")):
-            if getattr(self, section) is not None and n > MAX_DENSE_DOF:
-                problems.append(
-                    Problem(
-                        (section,),
-                        f"is limited to {MAX_DENSE_DOF} DOF ({what} works on dense n x n "
-                        f"matrices, n^3 time) and the system has {n:,}; use fewer masses, or "
-                        "a `sweep:` alone",
-                    )
-                )
-        if problems:
-            return problems
         many = f" x {members} study members" if members > 1 else ""
         sim = self.simulation
         if sim is not None:
@@ -1080,7 +1060,7 @@ class Scenario(Model):
         against the number of DOF its spec gives, so that one round reports everything.
         """
         problems = self._limits()
-        if problems:  # before any matrix is built: a 20,000-mass chain is 3 GB of them
+        if problems:
             raise ConfigError(self.source, problems)
         try:
             system = self.system_model()

@@ -7,8 +7,7 @@ import numpy as np
 import pytest
 
 from springmass.config import (
-    MAX_CHAIN_DOF,
-    MAX_DENSE_DOF,
+    MAX_DOF,
     MAX_TITLE_LENGTH,
     MAX_VALUES,
     scenario_from_data,
@@ -41,29 +40,27 @@ def test_a_chain_beyond_the_limit_is_refused_before_its_matrices_are_built(monke
     assert len(error.problems) == 1
     (problem,) = error.problems
     assert problem.path == ("system", "chain", "masses")
-    assert f"limit of {MAX_CHAIN_DOF:,}" in problem.message
+    assert problem.message.startswith(f"has 20,000 masses, more than the limit of {MAX_DOF} DOF")
 
 
-def test_a_simulation_or_study_of_more_dof_than_the_dense_limit_is_refused():
-    n = MAX_DENSE_DOF + 1
-    error = refusal(chain(n, simulation={"duration": 1.0, "step": 0.1}))
-    assert error.problems[0].path == ("simulation",)
-    assert f"limited to {MAX_DENSE_DOF} DOF" in error.problems[0].message
-    study = {"vary": {"system.chain.masses.0": [1.0, 2.0]}}
-    sweep = {"reference": 1.0, "ratio": {"start": 0.5, "stop": 2.0, "points": 10}}
-    forcing = {"amplitude": [1.0] + [0.0] * (n - 1)}
-    error = refusal(chain(n, forcing=forcing, sweep=sweep, study=study))
-    assert [p.path for p in error.problems] == [("study",)]
-
-
-def test_a_matrix_system_beyond_the_dense_limit_is_refused():
-    n = MAX_DENSE_DOF + 1
+@pytest.mark.parametrize("analysis", ["simulation", "sweep"])
+def test_a_system_of_more_dof_than_the_limit_is_refused(analysis):
+    """Regression: a 2,000-mass chain took 85 s to validate; its sweep would take hours."""
+    n = MAX_DOF + 1
+    sections = {
+        "simulation": {"simulation": {"duration": 1.0, "step": 0.1}},
+        "sweep": {
+            "forcing": {"amplitude": [1.0] * n},
+            "sweep": {"reference": 1.0, "ratio": {"start": 0.5, "stop": 2.0, "points": 10}},
+        },
+    }[analysis]
+    (problem,) = refusal(chain(n, **sections)).problems
+    assert problem.path == ("system", "chain", "masses")
+    assert problem.message.startswith(f"has {n} masses, more than the limit of {MAX_DOF} DOF")
     eye = np.eye(n).tolist()
-    sweep = {"reference": 1.0, "ratio": {"start": 0.5, "stop": 2.0, "points": 10}}
-    data = {"system": {"mass": eye, "stiffness": eye}, "forcing": {"amplitude": [1.0] * n}}
-    error = refusal({**data, "sweep": sweep})
-    assert error.problems[0].path == ("system", "mass")
-    assert f"limit of {MAX_DENSE_DOF} DOF" in error.problems[0].message
+    (problem,) = refusal({"system": {"mass": eye, "stiffness": eye}, **sections}).problems
+    assert problem.path == ("system", "mass")
+    assert problem.message.startswith(f"is {n}x{n}, more than the limit of {MAX_DOF} DOF")
 
 
 @pytest.mark.parametrize(
@@ -87,14 +84,15 @@ def test_a_matrix_system_beyond_the_dense_limit_is_refused():
             ("simulation", "step"),
             "x 200 study members = 200,000,000 values",
         ),
-        (  # a 500-DOF sweep at 100,000 points
+        (  # a 100-DOF sweep at 100,000 points (500 DOF are over the DOF limit)
             chain(
-                500,
-                forcing={"amplitude": [1.0] + [0.0] * 499},
+                100,
+                forcing={"amplitude": [1.0] + [0.0] * 99},
                 sweep={"reference": 1.0, "ratio": {"start": 0.1, "stop": 2, "points": 100_000}},
             ),
             ("sweep", "ratio", "points"),
-            "500 DOF x 100,000 frequencies = 50,000,000 values",
+            "100 DOF x 100,000 frequencies = 10,000,000 values to write, over the limit of "
+            "1,000,000; use at most 10,000 points",
         ),
     ],
 )
@@ -141,11 +139,11 @@ def test_a_long_title_is_refused():
 
 
 def test_a_large_chain_is_checked_without_a_dense_matrix_solver(monkeypatch):
-    """Regression: validating a 2,000-mass chain took 85 s: the definiteness of M, C and K
-    took three dense eigenvalue problems, the time-scale check the 4,000 x 4,000 state
-    matrix's. A chain's tridiagonal matrices are now decided by their L D L^T pivots and a
-    diagonal mass matrix by its diagonal, so that with a sweep reference given no dense
-    solver runs at all (bench/bench_validate.py times the CLI: under 2 s)."""
+    """Regression: validating a 2,000-mass chain took 85 s, most of it in dense eigenvalue
+    problems: three for the definiteness of M, C and K (O(n^3) each). A chain's tridiagonal
+    matrices are now decided by their L D L^T pivots and a diagonal mass matrix by its
+    diagonal, so that with a sweep reference given no dense solver runs at all
+    (bench/bench_validate.py times the CLI)."""
     calls = []
     for name in ("eig", "eigvals", "eigh", "eigvalsh", "cholesky", "solve", "inv"):
         original = getattr(np.linalg, name)
@@ -155,7 +153,7 @@ def test_a_large_chain_is_checked_without_a_dense_matrix_solver(monkeypatch):
             return _original(*args, **kwargs)
 
         monkeypatch.setattr(np.linalg, name, spy)
-    n = MAX_CHAIN_DOF
+    n = MAX_DOF
     data = chain(
         n,
         forcing={"amplitude": [1.0] + [0.0] * (n - 1)},
