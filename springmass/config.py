@@ -33,7 +33,7 @@ from pydantic_core import PydanticCustomError
 from .errors import ConfigError, Problem, shown
 from .integrators import INTEGRATORS
 from .output.paths import NAME_PATTERN, RESERVED_NAMES
-from .simulation import DEFAULT_MAX_EVALUATIONS, MAX_PHASE, MAX_POINTS, MAX_SIMULATION_DOF
+from .simulation import DEFAULT_MAX_EVALUATIONS, MAX_PHASE, MAX_POINTS
 from .system import (
     HarmonicForce,
     LinearSystem,
@@ -742,11 +742,12 @@ class Study(Model):
 #: a simulation, DOF x frequencies x members for a sweep (``timeseries.csv`` holds about
 #: four numbers per value: a 1-DOF run of 10^6 points writes 143 MB and peaks at 0.9 GB).
 MAX_VALUES = 1_000_000
-#: Most degrees of freedom of any system: a time simulation forms dense functions of the
-#: 2n x 2n state matrix (the core's own limit) and a sweep refines every mode's peak in
-#: every DOF (n^2 refinements of O(n) each, and as many marks in its figures): a 200-mass
-#: chain's sweep takes some 15 s, a 2,000-mass one took hours.
-MAX_DOF = MAX_SIMULATION_DOF
+#: Most degrees of freedom of any system. A time simulation forms dense functions of the
+#: 2n x 2n state matrix, and a sweep refines every mode's peak in every DOF (n^2
+#: refinements of O(n) each, and as many marks in its figures): on the 2-core machine,
+#: busy, a 100-mass chain's sweep of 10,000 points takes 23 s, a 200-mass one of 400
+#: points 55 s, and a 2,000-mass one would take hours.
+MAX_DOF = 100
 #: Longest title, in characters: it is drawn above every figure.
 MAX_TITLE_LENGTH = 200
 

@@ -206,3 +206,16 @@ def test_a_semi_definite_matrix_is_still_told_apart_from_an_indefinite_one():
     assert lowest < -1e-3
     (problem,) = matrix_problems(np.eye(n), np.zeros((n, n)), K)
     assert problem == f"`K` must be positive semi-definite; its smallest eigenvalue is {lowest:.6g}"
+
+
+def test_the_core_refuses_a_simulation_beyond_its_dof_limit_before_any_work(monkeypatch):
+    """The API is bounded too: integrate() refuses more than MAX_SIMULATION_DOF at once
+    (2,000 DOF took 20 exponentials of 4,002 x 4,002 matrices, 2.5 GB)."""
+    import springmass.simulation as simulation
+    from springmass.system import LinearSystem
+
+    n = simulation.MAX_SIMULATION_DOF + 1
+    system = LinearSystem.chain(np.ones(n), np.ones(n + 1))
+    monkeypatch.setattr(simulation, "modal_analysis", lambda s: pytest.fail("work was done"))
+    with pytest.raises(ValueError, match=f"`system` has {n} DOF; a time simulation handles at"):
+        simulation.integrate(system, None, np.zeros((1, n)), np.zeros((1, n)), 1.0, 0.1)
