@@ -1027,15 +1027,19 @@ class Scenario(Model):
             values = n * points * states * members
             if values > MAX_VALUES:
                 per_state = f" x {states} initial states" if states > 1 else ""
-                most = max(MAX_VALUES // (n * states * members), 2)
+                most = MAX_VALUES // (n * states * members)
+                fix = "use fewer initial states or study members"
+                if most >= 2:
+                    fix = (
+                        f"use a step of at least {_round_up(sim.duration / (most - 1))} s (at "
+                        f"most {most:,} output times), a shorter duration, or fewer initial "
+                        "states or study members"
+                    )
                 problems.append(
                     Problem(
                         ("simulation", "step"),
                         f"gives {n} DOF x {points:,} output times{per_state}{many} = "
-                        f"{values:,} values to write, over the limit of {MAX_VALUES:,}; use a "
-                        f"step of at least {_round_up(sim.duration / (most - 1))} s (at most "
-                        f"{most:,} output times), a shorter duration, or fewer initial states "
-                        "or study members",
+                        f"{values:,} values to write, over the limit of {MAX_VALUES:,}; {fix}",
                     )
                 )
         if self.sweep is not None:

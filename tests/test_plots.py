@@ -595,3 +595,13 @@ def test_a_million_point_run_is_drawn_from_a_decimated_copy_with_its_true_extrem
             data = np.asarray(drawn.get_xdata() if axis == "x" else drawn.get_ydata())
             assert data.max() == values.max() and data.min() == values.min()
         fig.canvas.draw()  # renders without matplotlib's cell block limit
+
+
+def test_a_run_of_up_to_max_drawn_points_is_drawn_point_for_point():
+    ts = integrate(LinearSystem.single(1.0, 0.0, 1.0), None, [[1.0]], [[0.0]], 4999.9, 0.1)
+    assert ts.t.size == plots.MAX_DRAWN_POINTS
+    fig = plots.displacement_figure(ts, "whole")
+    drawn = [ln for ln in fig.axes[0].get_lines() if len(ln.get_xdata()) > 2]
+    assert len(drawn) == 2  # numerical and exact
+    for line in drawn:
+        np.testing.assert_array_equal(line.get_xdata(), ts.t)

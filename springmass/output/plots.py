@@ -56,6 +56,9 @@ TITLE_SIZE, SUBTITLE_SIZE, LABEL_SIZE, TICK_SIZE, LEGEND_SIZE, NOTE_SIZE = 20, 1
 TITLE_BAND, LINE_BAND, TEXT_WIDTH = 0.095, 0.03, 0.96
 #: Most DOF panels, initial states and modes in one figure; beyond that an even spread.
 MAX_PANELS, MAX_STATES, MAX_MODES = 6, 8, 6
+#: Longest series a time figure draws point for point (fast, and the shipped figures stay
+#: as they were); a longer one is drawn from a min-max decimated copy (:func:`_thin`).
+MAX_DRAWN_POINTS = 50_000
 #: Most decades of amplitude shown below the highest finite amplitude of a sweep.
 MAX_DECADES = 9.0
 #: Sweep labels: at most this many groups of peaks (and of notches) get one, with at most
@@ -316,9 +319,12 @@ def _time_layout(ts: TimeSeries) -> tuple[np.ndarray, np.ndarray, tuple[str, ...
 
 
 def _thin(x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The points of the curve ``(x, y)`` a figure draws: for a long series, those
-    :func:`~springmass.output.decimate.decimate` keeps of both coordinates, so that every
-    extreme of each (the envelope a reader sees) is the true one."""
+    """The points of the curve ``(x, y)`` a figure draws: all of them up to
+    :data:`MAX_DRAWN_POINTS`, else those :func:`~springmass.output.decimate.decimate` keeps
+    of both coordinates, so that every extreme of each (the envelope a reader sees) is the
+    true one."""
+    if len(x) <= MAX_DRAWN_POINTS:
+        return x, y
     index = decimate(len(x), np.column_stack((x, y)))
     return x[index], y[index]
 
