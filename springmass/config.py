@@ -868,10 +868,9 @@ class Scenario(Model):
 
     def _lowest_frequency(self, system: LinearSystem, path: tuple, message: str) -> float:
         """The lowest non-zero natural frequency [rad/s]; a problem at ``path`` if none."""
-        from .modal import natural_frequencies
+        from .modal import modal_analysis
 
-        omega = natural_frequencies(system)
-        omega_n = float(omega[omega > 0][0]) if np.any(omega > 0) else 0.0
+        omega_n = modal_analysis(system).lowest_frequency
         if omega_n <= 0:
             raise ConfigError(self.source, [Problem(path, message)])
         return omega_n

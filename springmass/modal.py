@@ -95,9 +95,7 @@ def _pair_roots(omega_n: float, zeta: float) -> tuple[complex, complex]:
     return complex(-zeta * omega_n + disc), complex(-zeta * omega_n - disc)
 
 
-def undamped_modes(
-    K: np.ndarray, M: np.ndarray, vectors: bool = True
-) -> tuple[np.ndarray, np.ndarray | None]:
+def undamped_modes(K: np.ndarray, M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Solve ``K phi = lambda M phi``: ``(lambda, Phi)``, ascending, ``Phi.T M Phi = I``.
 
     Parameters
@@ -106,8 +104,6 @@ def undamped_modes(
         Symmetric stiffness [N/m].
     M : ndarray, shape (n, n)
         Symmetric positive definite mass [kg].
-    vectors : bool
-        ``False``: the eigenvalues only (half the work), and ``Phi`` is ``None``.
 
     Returns
     -------
@@ -128,47 +124,25 @@ def undamped_modes(
     not import scipy.linalg (~0.1 s).
     """
     L = np.linalg.cholesky(M)
-    S = _congruence(L, K)
-    lam, y = np.linalg.eigh(S) if vectors else (np.linalg.eigvalsh(S), None)
-    phi = np.linalg.solve(L.T, y) if vectors else None
+    lam, y = np.linalg.eigh(_congruence(L, K))
+    phi = np.linalg.solve(L.T, y)
     soft = int(np.count_nonzero(lam < SOFT_RTOL * lam[-1]))
     if soft and lam[-1] > 0:
         try:
             LK = np.linalg.cholesky(K)
         except np.linalg.LinAlgError:  # K is singular: its near-zero modes stay as they are
             return lam, phi
-        S = _congruence(LK, M)
-        mu, z = np.linalg.eigh(S) if vectors else (np.linalg.eigvalsh(S), None)
-        mu = mu[::-1][:soft]  # largest mu = smallest lambda first
+        mu, z = np.linalg.eigh(_congruence(LK, M))
+        mu, z = mu[::-1][:soft], z[:, ::-1][:, :soft]  # largest mu = smallest lambda first
         lam[:soft] = 1.0 / mu
-        if vectors:
-            phi[:, :soft] = np.linalg.solve(LK.T, z[:, ::-1][:, :soft]) / np.sqrt(mu)
+        phi[:, :soft] = np.linalg.solve(LK.T, z) / np.sqrt(mu)
     return lam, phi
 
 
 def _congruence(L: np.ndarray, A: np.ndarray) -> np.ndarray:
-    """``L^-1 A L^-T``, symmetrised; by division when ``L`` is diagonal (a chain's masses):
-    O(n^2) rather than O(n^3)."""
-    d = np.diagonal(L)[:, None]
-    if not np.any(L - np.diag(d[:, 0])):
-        S = (A / d).T / d
-    else:
-        S = np.linalg.solve(L, np.linalg.solve(L, A).T)
+    """``L^-1 A L^-T``, symmetrised."""
+    S = np.linalg.solve(L, np.linalg.solve(L, A).T)
     return 0.5 * (S + S.T)
-
-
-def natural_frequencies(system: LinearSystem) -> np.ndarray:
-    """The undamped natural frequencies [rad/s], ascending, as :func:`modal_analysis` gives
-    them, without the mode shapes (half the work: what a scenario's check needs)."""
-    return _frequencies(undamped_modes(system.K, system.M, vectors=False)[0])
-
-
-def _frequencies(lam: np.ndarray) -> np.ndarray:
-    """``omega_n = sqrt(lambda)`` [rad/s], an eigenvalue that is rounding noise relative to
-    the largest one being zero (a rigid-body mode): a relative cutoff, so that the answer
-    does not depend on the units."""
-    lam = np.where(np.abs(lam) <= RIGID_RTOL * float(np.max(np.abs(lam))), 0.0, lam)
-    return np.sqrt(np.clip(lam, 0.0, None))
 
 
 def modes_without_damping(system: LinearSystem) -> ModalResult:
@@ -196,7 +170,10 @@ def modal_analysis(system: LinearSystem) -> ModalResult:
     M, C, K = system.M, system.C, system.K
     n = system.n_dof
     lam, phi = undamped_modes(K, M)
-    omega = _frequencies(lam)
+    # an eigenvalue is zero (a rigid-body mode) when it is rounding noise relative to the
+    # largest one: a relative cutoff, so that the answer does not depend on the units
+    lam = np.where(np.abs(lam) <= RIGID_RTOL * float(np.max(np.abs(lam))), 0.0, lam)
+    omega = np.sqrt(np.clip(lam, 0.0, None))
     biggest = np.argmax(np.abs(phi), axis=0)
     phi = phi * np.sign(phi[biggest, np.arange(n)])
 

@@ -45,47 +45,21 @@ def _check_definite(name: str, a: np.ndarray, positive: bool) -> None:
             f"(relative {asym / scale:.3g})"
         )
     sym = 0.5 * (a + a.T)
-    n = a.shape[0]
-    tol = SYMMETRY_RTOL * scale * n
+    eigenvalues = np.linalg.eigvalsh(sym)
+    lowest = float(eigenvalues[0])
     if positive:
-        if not np.any(sym[~np.eye(n, dtype=bool)]):  # diagonal: its entries are the eigenvalues
-            lowest = float(np.min(np.diagonal(sym)))
-        else:
-            lowest = float(np.linalg.eigvalsh(sym)[0])
-            if not _cholesky_succeeds(sym):  # Cholesky decides definiteness without a
-                lowest = min(lowest, 0.0)  # tolerance: diag(1, 1e99) is accepted
+        try:  # Cholesky decides definiteness without a tolerance relative to the largest
+            np.linalg.cholesky(sym)  # entry, so diag(1, 1e99) is accepted
+        except np.linalg.LinAlgError:
+            lowest = min(lowest, 0.0)
         if lowest <= 0:
             raise ValueError(
                 f"`{name}` must be positive definite; its smallest eigenvalue is {lowest:.6g}"
             )
-    elif not _cholesky_succeeds(sym + tol * np.eye(n)):  # 1/6 the work of the eigenvalues
-        lowest = float(np.linalg.eigvalsh(sym)[0])
-        if lowest < -tol:
-            raise ValueError(
-                f"`{name}` must be positive semi-definite; its smallest eigenvalue is {lowest:.6g}"
-            )
-
-
-def _cholesky_succeeds(a: np.ndarray) -> bool:
-    """Whether ``a`` (symmetric) has a Cholesky factor: it is positive definite.
-
-    A tridiagonal ``a`` (a chain's matrices) is decided by the pivots of its ``L D L^T``
-    factorisation, ``d_i = a_ii - a_i,i-1^2 / d_i-1``, in O(n) rather than O(n^3).
-    """
-    n = a.shape[0]
-    if n > 2 and not np.any(np.triu(a, 2)):
-        d, e2 = np.diagonal(a).tolist(), (np.diagonal(a, 1) ** 2).tolist()
-        pivot = d[0]
-        for i in range(1, n):
-            if not pivot > 0:
-                return False
-            pivot = d[i] - e2[i - 1] / pivot
-        return pivot > 0
-    try:
-        np.linalg.cholesky(a)
-    except np.linalg.LinAlgError:
-        return False
-    return True
+    if not positive and lowest < -SYMMETRY_RTOL * scale * a.shape[0]:
+        raise ValueError(
+            f"`{name}` must be positive semi-definite; its smallest eigenvalue is {lowest:.6g}"
+        )
 
 
 def matrix_problems(M, C, K) -> list[str]:

@@ -28,19 +28,24 @@ def refusal(data: dict) -> ConfigError:
     return info.value
 
 
-def test_a_chain_beyond_the_limit_is_refused_before_its_matrices_are_built(monkeypatch):
-    """Regression: 20,000 masses exhausted memory (three dense 20,000^2 matrices)."""
+@pytest.mark.parametrize("n", [2000, 20_000])
+def test_a_chain_beyond_the_limit_is_refused_before_its_matrices_are_built(monkeypatch, n):
+    """Regression: validating 2,000 masses took 85 s (the eigenvalues of the 4,000 x 4,000
+    state matrix, three of 2,000 x 2,000 for definiteness) and 20,000 exhausted memory
+    (dense 20,000^2 matrices). Both are refused now before anything is built, after reading
+    the file only (bench/bench_validate.py times it)."""
     import springmass.system
 
     def no_matrices(*args, **kwargs):
         raise AssertionError("the matrices were built")
 
     monkeypatch.setattr(springmass.system, "chain_matrix", no_matrices)
-    error = refusal(chain(20_000, simulation={"duration": 1.0, "step": 0.1}))
+    monkeypatch.setattr(np.linalg, "eigvals", no_matrices)
+    error = refusal(chain(n, simulation={"duration": 1.0, "step": 0.1}))
     assert len(error.problems) == 1
     (problem,) = error.problems
     assert problem.path == ("system", "chain", "masses")
-    assert problem.message.startswith(f"has 20,000 masses, more than the limit of {MAX_DOF} DOF")
+    assert problem.message.startswith(f"has {n:,} masses, more than the limit of {MAX_DOF} DOF")
 
 
 @pytest.mark.parametrize("analysis", ["simulation", "sweep"])
@@ -136,76 +141,6 @@ def test_a_long_title_is_refused():
     (problem,) = refusal({**base, "title": "word " * 20_000}).problems
     assert problem.path == ("title",)
     assert problem.message.startswith(f"has 100,000 characters, more than the limit of {200}")
-
-
-def test_a_large_chain_is_checked_without_a_dense_matrix_solver(monkeypatch):
-    """Regression: validating a 2,000-mass chain took 85 s, most of it in dense eigenvalue
-    problems: three for the definiteness of M, C and K (O(n^3) each). A chain's tridiagonal
-    matrices are now decided by their L D L^T pivots and a diagonal mass matrix by its
-    diagonal, so that with a sweep reference given no dense solver runs at all
-    (bench/bench_validate.py times the CLI)."""
-    calls = []
-    for name in ("eig", "eigvals", "eigh", "eigvalsh", "cholesky", "solve", "inv"):
-        original = getattr(np.linalg, name)
-
-        def spy(*args, _name=name, _original=original, **kwargs):
-            calls.append(_name)
-            return _original(*args, **kwargs)
-
-        monkeypatch.setattr(np.linalg, name, spy)
-    n = MAX_DOF
-    data = chain(
-        n,
-        forcing={"amplitude": [1.0] + [0.0] * (n - 1)},
-        sweep={"reference": 1.0, "ratio": {"start": 0.5, "stop": 2.0, "points": 100}},
-    )
-    data["system"]["chain"]["dampers"] = [0.05] * (n + 1)
-    scenario = scenario_from_data(data, "chain.yaml")
-    assert calls == []
-    assert scenario.system.dof_count() == n
-
-
-def test_the_lowest_natural_frequency_needs_no_mode_shapes(monkeypatch):
-    """A sweep's default reference (and a frequency_ratio) solves for the eigenvalues only,
-    half the work of the modes; it is the lowest non-zero one, to rounding."""
-    from springmass.modal import modal_analysis, natural_frequencies
-    from springmass.system import LinearSystem
-
-    n = 50
-    system = LinearSystem.chain(np.ones(n), np.r_[0.0, np.full(n - 1, 100.0)])  # free-free
-    omega = natural_frequencies(system)
-    assert omega[0] == 0.0  # the rigid-body mode
-    exact = 2 * 10.0 * np.sin(np.arange(n) * np.pi / (2 * n))  # 2 sqrt(k/m) sin(j pi / 2n)
-    np.testing.assert_allclose(omega, exact, rtol=1e-12, atol=1e-12)
-    np.testing.assert_allclose(omega, modal_analysis(system).natural_frequencies, rtol=1e-12)
-    monkeypatch.setattr(np.linalg, "eigh", lambda *a, **k: pytest.fail("mode shapes solved"))
-    data = chain(n, forcing={"amplitude": [1.0] * n, "frequency_ratio": 1.5})
-    data["system"]["chain"]["springs"] = [100.0] * n  # a wall on the left only
-    data["simulation"] = {"duration": 1.0, "step": 0.01}
-    force = scenario_from_data(data, "ratio.yaml").force_model(system=_chain_system(n))
-    lowest = 2 * 10.0 * np.sin(np.pi / (2 * (2 * n + 1)))  # fixed-free: sin(pi / (4n + 2))
-    np.testing.assert_allclose(force.omega, 1.5 * lowest, rtol=1e-12)
-
-
-def _chain_system(n):
-    from springmass.system import LinearSystem
-
-    return LinearSystem.chain(np.ones(n), np.full(n, 100.0))
-
-
-def test_a_semi_definite_matrix_is_still_told_apart_from_an_indefinite_one():
-    """The cheap definiteness check of a tridiagonal matrix decides as the eigenvalues do:
-    a free-free chain's singular K is accepted, the same K less 1 N/m at one end is not."""
-    from springmass.system import chain_matrix, matrix_problems
-
-    n = 300
-    K = chain_matrix(np.r_[0.0, np.full(n - 1, 100.0)], n)  # no wall: a rigid-body mode
-    assert matrix_problems(np.eye(n), np.zeros((n, n)), K) == []
-    K[0, 0] -= 1.0
-    lowest = np.linalg.eigvalsh(K)[0]
-    assert lowest < -1e-3
-    (problem,) = matrix_problems(np.eye(n), np.zeros((n, n)), K)
-    assert problem == f"`K` must be positive semi-definite; its smallest eigenvalue is {lowest:.6g}"
 
 
 def test_the_core_refuses_a_simulation_beyond_its_dof_limit_before_any_work(monkeypatch):
