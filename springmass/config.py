@@ -901,6 +901,10 @@ class Scenario(Model):
             )
         grid = sweep.ratio or sweep.frequency
         if points is not None:
+            where = f"overridden to {points:,} points, "
+            problems = self._sweep_values(system.n_dof, points, where)
+            if problems:
+                raise ConfigError(self.source, problems)
             grid = grid.model_copy(update={"points": points})
         values = grid.grid()
         omega = values * reference if sweep.ratio is not None else values
@@ -1042,20 +1046,26 @@ class Scenario(Model):
                     )
                 )
         if self.sweep is not None:
-            key = "ratio" if self.sweep.ratio is not None else "frequency"
-            points = (self.sweep.ratio or self.sweep.frequency).points
-            values = n * points * members
-            if values > MAX_VALUES:
-                most = MAX_VALUES // (n * members)
-                problems.append(
-                    Problem(
-                        ("sweep", key, "points"),
-                        f"gives {n} DOF x {points:,} frequencies{many} = {values:,} values to "
-                        f"write, over the limit of {MAX_VALUES:,}; use at most {most:,} points "
-                        "(peaks are refined on the exact response, so a coarse grid loses none)",
-                    )
-                )
+            problems += self._sweep_values(n, (self.sweep.ratio or self.sweep.frequency).points)
         return problems
+
+    def _sweep_values(self, n: int, points: int, option: str = "") -> list[Problem]:
+        """The values limit of a sweep of ``points`` frequencies (``option``: where the
+        number came from, when not from the file)."""
+        members = self.study.member_count() if self.study is not None else 1
+        values = n * points * members
+        if values <= MAX_VALUES:
+            return []
+        many = f" x {members} study members" if members > 1 else ""
+        return [
+            Problem(
+                ("sweep", "ratio" if self.sweep.ratio is not None else "frequency", "points"),
+                f"{option}gives {n} DOF x {points:,} frequencies{many} = {values:,} values to "
+                f"write, over the limit of {MAX_VALUES:,}; use at most "
+                f"{MAX_VALUES // (n * members):,} points (peaks are refined on the exact "
+                "response, so a coarse grid loses none)",
+            )
+        ]
 
     def check(self) -> None:
         """Run every cross-field check (sizes, physics) now; raise one ConfigError for all.

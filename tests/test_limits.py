@@ -154,3 +154,19 @@ def test_the_core_refuses_a_simulation_beyond_its_dof_limit_before_any_work(monk
     monkeypatch.setattr(simulation, "modal_analysis", lambda s: pytest.fail("work was done"))
     with pytest.raises(ValueError, match=f"`system` has {n} DOF; a time simulation handles at"):
         simulation.integrate(system, None, np.zeros((1, n)), np.zeros((1, n)), 1.0, 0.1)
+
+
+def test_a_sweep_points_override_is_held_to_the_values_limit():
+    """Regression: `springmass sweep --points N` replaced the file's grid after validation,
+    so 100 DOF x 100,000 points passed although the file could not hold them."""
+    n = 100
+    data = chain(
+        n,
+        forcing={"amplitude": [1.0] + [0.0] * (n - 1)},
+        sweep={"reference": 1.0, "ratio": {"start": 0.5, "stop": 2.0, "points": 100}},
+    )
+    scenario = scenario_from_data(data, "override.yaml")
+    system = scenario.system_model()
+    assert scenario.sweep_grid(system, points=MAX_VALUES // n)[0].size == MAX_VALUES // n
+    with pytest.raises(ConfigError, match=r"overridden to 100,000 points, gives 100 DOF x 100,0"):
+        scenario.sweep_grid(system, points=100_000)
