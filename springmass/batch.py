@@ -12,6 +12,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+import os
 import sys
 import tempfile
 from collections.abc import Callable
@@ -61,22 +62,82 @@ class Report:
 
 def scenario_paths(paths: list[Path]) -> list[Path]:
     """Files as given, folders as their ``*.yaml``/``*.yml`` files, in sorted order; a file
-    reached twice (``configs`` and ``./configs``) counts once."""
-    from .config import unique_paths
-
+    reached twice (``configs`` and ``./configs``) counts once. A link that leads nowhere is
+    kept: loading it is that file's failure."""
     found: list[Path] = []
-    problems = []
     for path in paths:
         if path.is_dir():
-            found += sorted(p for p in path.iterdir() if p.suffix in (".yaml", ".yml"))
-        elif path.exists():
+            try:
+                found += sorted(p for p in path.iterdir() if p.suffix in (".yaml", ".yml"))
+            except OSError as exc:
+                problem = Problem((), f"cannot be listed ({exc.strerror or exc})")
+                raise ConfigError(str(path), [problem]) from None
+        elif path.exists() or path.is_symlink():
             found.append(path)
         else:
-            problems.append(Problem((), "no such file or folder; check the path"))
-            raise ConfigError(str(path), problems)
+            problem = Problem((), "no such file or folder; check the path")
+            raise ConfigError(str(path), [problem])
     if not found:
         raise ConfigError(", ".join(map(str, paths)), [Problem((), "holds no .yaml scenario")])
-    return unique_paths(found)
+    return unique_files(found)
+
+
+def _identity(path: Path) -> Path:
+    """The file ``path`` names, for spotting one file reached twice; a link loop (which
+    ``resolve`` refuses) is itself."""
+    try:
+        return path.resolve()
+    except (OSError, RuntimeError):
+        return path.absolute()
+
+
+def unique_files(paths) -> list[Path]:
+    """``paths`` without repeats of one file (``a.yaml`` and ``./a.yaml``), first kept."""
+    seen, kept = set(), []
+    for path in map(Path, paths):
+        key = _identity(path)
+        if key not in seen:
+            seen.add(key)
+            kept.append(path)
+    return kept
+
+
+#: Longest message of an unexpected failure to read a file, so that one line stays one line.
+_MESSAGE_CHARS = 200
+
+
+def load_file(path: Path):
+    """One scenario file; every way of failing to read it is that file's :class:`ConfigError`.
+
+    This is the per-file boundary of ``batch``, ``validate`` and ``run``: whatever a file
+    holds (nesting deep enough to exhaust the parser's recursion, a literal Python refuses
+    to convert, a link loop, bytes that cannot be read), it is refused in one line naming
+    it, and the files beside it are not affected.
+    """
+    import errno
+
+    from .config import load_scenario
+
+    try:
+        os.stat(path)
+    except OSError as exc:
+        if exc.errno != errno.ENOENT:  # a missing file is load_scenario's to explain
+            problem = f"cannot be read ({exc.strerror or exc})"
+            raise ConfigError(str(path), [Problem((), problem)]) from None
+    try:
+        return load_scenario(path)
+    except ConfigError:
+        raise
+    except RecursionError:
+        problem = "is nested too deeply to be read; a scenario needs only a few levels"
+    except OSError as exc:
+        problem = f"cannot be read ({exc.strerror or exc})"
+    except Exception as exc:  # no input file may be an internal error
+        text = str(exc).split(";")[0] or type(exc).__name__
+        if len(text) > _MESSAGE_CHARS:
+            text = text[: _MESSAGE_CHARS - 3] + "..."
+        problem = f"cannot be read as a scenario ({text})"
+    raise ConfigError(str(path), [Problem((), problem)]) from None
 
 
 # --------------------------------------------------------------------------- pool tasks
@@ -170,7 +231,7 @@ def run(
     report and the others go on. ``progress(outcome, done, total)`` is called as each
     scenario finishes.
     """
-    from .config import load_scenario, name_clash
+    from .config import name_clash
 
     jobs = jobs or available_cpus()
     files = scenario_paths(paths)
@@ -178,7 +239,7 @@ def run(
     scenarios = []
     for path in files:
         try:
-            scenario = load_scenario(path)
+            scenario = load_file(path)
         except ConfigError as exc:
             outcomes[str(path)] = Outcome(path.stem, str(path), error=_message(exc))
             continue
@@ -305,8 +366,8 @@ def _indexed_files(out: Path, paths: list[Path]) -> set[str]:
     """The files ``index.json`` lists for the scenarios that ``paths`` cover: those whose
     source is one of the files checked or lies in a folder checked, or no longer exists
     (checking one scenario of a project says nothing about the others' files)."""
-    files = {p.resolve() for p in scenario_paths(paths)}
-    folders = {p.resolve() for p in paths if p.is_dir()}
+    files = {_identity(p) for p in scenario_paths(paths)}
+    folders = {_identity(p) for p in paths if p.is_dir()}
     try:
         index = json.loads((out / INDEX).read_text(encoding="utf-8"))
         listed = set()
@@ -314,8 +375,8 @@ def _indexed_files(out: Path, paths: list[Path]) -> set[str]:
             source = Path(scenario["source"])
             if (
                 not source.exists()
-                or source.resolve() in files
-                or source.resolve().parent in folders
+                or _identity(source) in files
+                or _identity(source).parent in folders
             ):
                 listed.update(f["path"] for f in scenario["files"])
         return listed

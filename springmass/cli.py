@@ -112,11 +112,12 @@ def load_all(paths: list[Path]):
     import os
     import shlex
 
-    from .config import load_scenario, name_clash, unique_paths
+    from .batch import load_file, unique_files
+    from .config import name_clash
     from .errors import ConfigError
 
     scenarios, problems = [], []
-    for path in unique_paths(paths):
+    for path in unique_files(paths):
         if os.path.isdir(path):
             problems.append(
                 f"{path}: is a folder; give its scenario files ({path / '*.yaml'}), "
@@ -124,7 +125,7 @@ def load_all(paths: list[Path]):
             )
             continue
         try:
-            scenario = load_scenario(path)
+            scenario = load_file(path)
         except ConfigError as exc:
             problems.extend(p.format(exc.source) for p in exc.problems)
             continue
@@ -294,7 +295,7 @@ def _batch_summary(report) -> None:
         for warning in outcome.warnings:
             typer.echo(f"warning: {outcome.name}: {warning}", err=True)
     if report.failures:
-        width = max(len(o.name) for o in report.failures)
+        width = max(len("scenario"), *(len(o.name) for o in report.failures))
         typer.echo(
             f"\n{len(report.failures)} of {len(report.outcomes)} scenarios failed:", err=True
         )

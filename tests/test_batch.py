@@ -239,3 +239,111 @@ def test_progress_bar_on_a_terminal(tmp_path, monkeypatch):
     assert result.exit_code == 0, result.output
     assert "[1/1]" not in result.output  # the rich bar, not plain lines
     assert (tmp_path / "out" / "a" / "summary.json").exists()
+
+
+# --------------------------------------------------------------------------- one bad file
+# Issue 9, item 3: whatever one file holds, it is that file's clean refusal.
+
+
+def _deep(path: Path) -> None:
+    path.write_text("system: " + "[" * 500 + "]" * 500 + "\n")  # RecursionError in PyYAML
+
+
+def _long_integer(path: Path) -> None:  # int() refuses more than 4,300 digits
+    path.write_text(f"system: {{mass: 1{'0' * 5000}, stiffness: 1}}\n")
+
+
+def _link_loop(path: Path) -> None:
+    path.symlink_to(path.name)
+
+
+def _unreadable(path: Path) -> None:
+    import os
+
+    if os.name == "posix" and os.geteuid() != 0:
+        path.write_text(QUICK.format(name="x", c=0.1))
+        path.chmod(0)
+    elif Path("/proc/self/mem").exists():  # root reads anything, but not this: EIO
+        path.symlink_to("/proc/self/mem")
+    else:
+        pytest.skip("no file this user cannot read")
+
+
+BAD_FILES = {"deep": _deep, "long-integer": _long_integer, "loop": _link_loop}
+BAD_FILES["unreadable"] = _unreadable
+
+
+@pytest.fixture(params=list(BAD_FILES))
+def bad_file(request, tmp_path) -> Path:
+    path = tmp_path / "configs" / f"{request.param}.yaml"
+    path.parent.mkdir()
+    BAD_FILES[request.param](path)
+    return path
+
+
+def test_one_unreadable_file_fails_alone_in_a_batch(bad_file, tmp_path):
+    (bad_file.parent / "a.yaml").write_text(QUICK.format(name="a", c=0.1))
+    out = tmp_path / "out"
+    result = invoke("batch", bad_file.parent, "--out", out, "--jobs", "1")
+    assert result.exit_code == 1, result.output
+    assert "internal error" not in result.output and "Traceback" not in result.output
+    assert "1 of 2 scenarios failed" in result.output
+    row = next(line for line in result.output.splitlines() if f"  {bad_file}: " in line)
+    assert row.split()[0] == bad_file.stem
+    assert (out / "a" / "summary.json").exists()
+    index = json.loads((out / "index.json").read_text())
+    errors = {s["name"]: s["error"] for s in index["scenarios"]}
+    assert errors["a"] is None and errors[bad_file.stem].startswith(f"{bad_file}: ")
+
+
+@pytest.mark.parametrize("command", ["validate", "run"])
+def test_one_unreadable_file_is_a_clean_refusal(bad_file, tmp_path, command):
+    good = bad_file.parent / "a.yaml"
+    good.write_text(QUICK.format(name="a", c=0.1))
+    out = ["--out", tmp_path / "out"] if command == "run" else []
+    result = invoke(command, good, bad_file, *out)
+    assert result.exit_code == 2, result.output
+    assert result.output.startswith(f"error: {bad_file}: ")
+    assert len(result.output.splitlines()) == 1  # one line, naming the file
+    assert "internal error" not in result.output
+    assert not (tmp_path / "out").exists()  # nothing runs when a file is bad
+
+
+@pytest.mark.parametrize(
+    ("raised", "message"),
+    [
+        (RecursionError("maximum recursion depth exceeded"), "is nested too deeply to be read"),
+        (PermissionError(13, "Permission denied"), r"cannot be read \(Permission denied\)"),
+        (
+            ValueError("Exceeds the limit (4300 digits); use sys.set_int_max_str_digits()"),
+            r"cannot be read as a scenario \(Exceeds the limit \(4300 digits\)\)$",
+        ),
+        (KeyError("x" * 1000), r"cannot be read as a scenario \('x{196}\.\.\.\)$"),
+    ],
+)
+def test_any_failure_to_load_a_file_is_that_files_problem(tmp_path, monkeypatch, raised, message):
+    """The per-file boundary holds whatever the loader raises (the loader itself refuses
+    each input it knows; this is for the ones it does not)."""
+    from springmass import config
+    from springmass.errors import ConfigError
+
+    def failing(path):
+        raise raised
+
+    monkeypatch.setattr(config, "load_scenario", failing)
+    path = tmp_path / "x.yaml"
+    path.write_text("system: {}\n")
+    with pytest.raises(ConfigError, match=message) as caught:
+        batch.load_file(path)
+    assert caught.value.source == str(path)
+
+
+def test_a_link_loop_given_by_name_fails_that_file_only(tmp_path):
+    """Regression: spotting a file given twice resolved the link loop and raised."""
+    project = make_project(tmp_path / "configs", names=("a",))
+    loop = project / "loop.yaml"
+    _link_loop(loop)
+    result = invoke("batch", project / "a.yaml", loop, "--out", tmp_path / "out", "--jobs", "1")
+    assert result.exit_code == 1, result.output
+    assert "1 of 2 scenarios failed" in result.output
+    assert (tmp_path / "out" / "a" / "summary.json").exists()
