@@ -37,8 +37,14 @@ class Terminated(KeyboardInterrupt):
     and supervisors send it to the main process only)."""
 
 
-def _terminate(signum, frame):
-    raise Terminated()
+def _stop_requested(signum, frame):
+    """SIGINT and SIGTERM in ``main``: the first one stops the command (a second one, while
+    it stops, would interrupt the stopping itself, so it is ignored)."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)
+    raise Terminated() if signum == signal.SIGTERM else KeyboardInterrupt()
 
 
 Configs = Annotated[list[Path], typer.Argument(help="Scenario files (.yaml).", show_default=False)]
@@ -431,7 +437,8 @@ def main() -> None:
     for variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ.setdefault(variable, "1")
     prepare_matplotlib()  # before matplotlib is imported: Agg, a cache folder, its log
-    signal.signal(signal.SIGTERM, _terminate)
+    signal.signal(signal.SIGINT, _stop_requested)
+    signal.signal(signal.SIGTERM, _stop_requested)
     code = 0
     try:
         app()
@@ -439,6 +446,8 @@ def main() -> None:
         code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
     except BrokenPipeError:  # `springmass integrators | head`
         code = 0
+    except KeyboardInterrupt as exc:  # one arriving outside a command's own boundary
+        code = EXIT_TERMINATED if isinstance(exc, Terminated) else EXIT_INTERRUPTED
     # Every file is written, flushed and renamed by now: skip the interpreter's teardown of
     # numpy, scipy and matplotlib (~0.1-0.2 s), which has nothing left to save.
     try:

@@ -347,3 +347,147 @@ def test_a_link_loop_given_by_name_fails_that_file_only(tmp_path):
     assert result.exit_code == 1, result.output
     assert "1 of 2 scenarios failed" in result.output
     assert (tmp_path / "out" / "a" / "summary.json").exists()
+
+
+# --------------------------------------------------------------------------- signals
+# Issue 9, item 4: a signal stops the batch at once, and workers never outlive it.
+
+SLOW = """\
+system: {{mass: 1.0, damping: 0.1, stiffness: 4.0}}
+initial: {{displacement: 1.0}}
+simulation: {{duration: {duration}, step: 0.5, integrator: rk45, rtol: 1.0e-12, atol: 1.0e-14}}
+"""
+
+
+def slow_project(folder: Path) -> Path:
+    """One quick scenario, then five that compute for a few seconds each: when the quick one
+    is reported, the workers are busy computing, far from writing."""
+    folder.mkdir(parents=True)
+    (folder / "a-quick.yaml").write_text(SLOW.format(duration=20.0))
+    for i in range(5):
+        (folder / f"b-slow-{i}.yaml").write_text(SLOW.format(duration=1500.0))
+    return folder
+
+
+def start_batch(tmp_path: Path, *prefix: str, jobs: int = 2):
+    """``springmass batch`` of :func:`slow_project` in its own session (as from a terminal:
+    Ctrl-C reaches its whole process group), once its first scenario is reported."""
+    import subprocess
+    import sys
+
+    project = slow_project(tmp_path / "configs")
+    command = prefix or (sys.executable, "-m", "springmass")
+    proc = subprocess.Popen(
+        [*command, "batch", str(project), "--out", str(tmp_path / "out"), "--jobs", str(jobs)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,
+    )
+    first = proc.stdout.readline()
+    assert first.startswith("[1/6] a-quick: "), first + proc.stderr.read()
+    return proc
+
+
+def children(pid: int) -> list[int]:
+    return [
+        int(child)
+        for task in Path(f"/proc/{pid}/task").iterdir()
+        for child in (task / "children").read_text().split()
+    ]
+
+
+def alive(pid: int) -> bool:
+    """Whether ``pid`` runs (a zombie left for a parent that does not reap it does not)."""
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
+    except (FileNotFoundError, ProcessLookupError):
+        return False
+
+
+def wait_until(condition, seconds: float) -> bool:
+    import time
+
+    deadline = time.monotonic() + seconds
+    while not condition():
+        if time.monotonic() > deadline:
+            return False
+        time.sleep(0.05)
+    return True
+
+
+linux_only = pytest.mark.skipif(
+    not Path("/proc/self/task").exists(), reason="finds the workers through /proc"
+)
+
+
+@linux_only
+@pytest.mark.parametrize(("signal_name", "code"), [("SIGTERM", 143), ("SIGINT", 130)])
+def test_a_signal_stops_the_batch_at_once(tmp_path, signal_name, code):
+    """Regression: after SIGTERM or Ctrl-C, batch took 12-13 s to exit, started and wrote the
+    queued scenarios, and Ctrl-C printed three workers' tracebacks."""
+    import os
+    import signal
+    import subprocess
+    import time
+
+    proc = start_batch(tmp_path)
+    workers = children(proc.pid)
+    try:
+        time.sleep(0.3)
+        before = sorted(p.name for p in (tmp_path / "out").iterdir())
+        sent = time.monotonic()
+        if signal_name == "SIGINT":  # a terminal's Ctrl-C: the whole foreground group
+            os.killpg(proc.pid, signal.SIGINT)
+        else:  # kill, docker stop: the main process only
+            proc.send_signal(signal.SIGTERM)
+        try:
+            out, err = proc.communicate(timeout=15)
+        except subprocess.TimeoutExpired:
+            pytest.fail(f"batch still running 15 s after {signal_name}")
+        took = time.monotonic() - sent
+    finally:
+        for pid in [proc.pid, *workers]:
+            if alive(pid):
+                os.kill(pid, signal.SIGKILL)
+    assert proc.returncode == code
+    assert took < 2.0, f"exit {took:.1f} s after the signal"
+    assert "Traceback" not in err and "Traceback" not in out
+    assert err.endswith("files already written are complete, none is partial\n"), err
+    assert len(err.splitlines()) == 1, err
+    assert before == ["a-quick"]
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == before  # none started since
+    assert not list((tmp_path / "out").rglob("*.tmp"))
+    assert len(workers) == 2 and not any(alive(pid) for pid in workers)
+
+
+@linux_only
+@pytest.mark.parametrize("watch", ["kernel", "thread"])
+def test_workers_exit_when_the_parent_is_killed(tmp_path, watch):
+    """Regression: after ``kill -9`` of batch, its workers were alive 7 minutes later. The
+    kernel tells them on Linux (PR_SET_PDEATHSIG); elsewhere a thread watches for it."""
+    import os
+    import signal
+    import sys
+
+    prefix = ()
+    if watch == "thread":
+        prefix = (
+            sys.executable,
+            "-c",
+            "import sys; from springmass import batch, cli; "
+            "batch._die_with_parent = lambda: False; sys.argv[0] = 'springmass'; cli.main()",
+        )
+    proc = start_batch(tmp_path, *prefix)
+    workers = children(proc.pid)
+    try:
+        assert len(workers) == 2 and all(alive(pid) for pid in workers)
+        proc.kill()
+        proc.wait(timeout=5)
+        assert wait_until(lambda: not any(alive(pid) for pid in workers), 10.0)
+    finally:
+        for pid in workers:
+            if alive(pid):
+                os.kill(pid, signal.SIGKILL)
+        proc.stdout.close()
+        proc.stderr.close()
