@@ -10,6 +10,7 @@ modules are imported inside the commands so that ``springmass --help`` stays fas
 from __future__ import annotations
 
 import sys
+import time
 from collections.abc import Callable
 from pathlib import Path
 from typing import Annotated, Optional
@@ -61,9 +62,26 @@ def _jobs(jobs: int | None) -> int:
     return jobs or available_cpus()
 
 
+def _echo(text: str = "", err: bool = False, nl: bool = True) -> None:
+    """``typer.echo``, except that a closed pipe (``springmass batch | head -1``) ends the
+    output only, never the work: the stream is sent to the null device from then on (as the
+    Python documentation of SIGPIPE recommends) and the command goes on."""
+    try:
+        typer.echo(text, err=err, nl=nl)
+    except BrokenPipeError:
+        import os
+
+        stream = sys.stderr if err else sys.stdout
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        try:
+            os.dup2(devnull, stream.fileno())
+        finally:
+            os.close(devnull)
+
+
 def _fail(code: int, lines: list[str]) -> None:
     for line in lines:
-        typer.echo(f"error: {line}", err=True)
+        _echo(f"error: {line}", err=True)
     raise typer.Exit(code)
 
 
@@ -147,13 +165,13 @@ def load_all(paths: list[Path]):
 
 def _report(paths) -> None:
     for path in paths:
-        typer.echo(f"wrote {path}")
+        _echo(f"wrote {path}")
 
 
 def _note_studies(scenarios) -> None:
     for scenario in scenarios:
         if scenario.study is not None:
-            typer.echo(
+            _echo(
                 f"note: {scenario.name}: its `study:` runs under `springmass batch`; "
                 "this command writes the base scenario only",
                 err=True,
@@ -162,7 +180,7 @@ def _note_studies(scenarios) -> None:
 
 def _warn(scenario_name: str, warnings) -> None:
     for warning in warnings:
-        typer.echo(f"warning: {scenario_name}: {warning}", err=True)
+        _echo(f"warning: {scenario_name}: {warning}", err=True)
 
 
 @app.command()
@@ -278,36 +296,45 @@ def batch(
         from . import batch as batch_module
 
         targets = paths or [Path("configs")]
+        started = time.monotonic()
         with _progress() as progress:
             if check:
                 report, differences = batch_module.check(targets, out, _jobs(jobs), progress)
             else:
                 report, differences = batch_module.run(targets, out, _jobs(jobs), progress), []
         _batch_summary(report)
+        count = sum(len(o.files) for o in report.outcomes)
         if check:
             for line in differences:
-                typer.echo(f"differs: {line}")
+                _echo(f"differs: {line}")
             if not differences and not report.failures:
-                count = sum(len(o.files) for o in report.outcomes)
-                typer.echo(f"check: all {count} files match {out}")
+                _echo(f"check: all {count} files match {out}")
+        else:
+            _echo(
+                f"batch: {_count(len(report.outcomes), 'scenario')}, {_count(count, 'file')}, "
+                f"{len(report.failures)} failed; results in {out} "
+                f"({time.monotonic() - started:.1f} s)"
+            )
         if report.failures or differences:
             raise typer.Exit(EXIT_NUMERICAL)
 
     guarded(action)
 
 
+def _count(n: int, noun: str) -> str:
+    return f"{n} {noun}" if n == 1 else f"{n} {noun}s"
+
+
 def _batch_summary(report) -> None:
     for outcome in report.outcomes:
         for warning in outcome.warnings:
-            typer.echo(f"warning: {outcome.name}: {warning}", err=True)
+            _echo(f"warning: {outcome.name}: {warning}", err=True)
     if report.failures:
         width = max(len("scenario"), *(len(o.name) for o in report.failures))
-        typer.echo(
-            f"\n{len(report.failures)} of {len(report.outcomes)} scenarios failed:", err=True
-        )
-        typer.echo(f"  {'scenario'.ljust(width)}  message", err=True)
+        _echo(f"\n{len(report.failures)} of {len(report.outcomes)} scenarios failed:", err=True)
+        _echo(f"  {'scenario'.ljust(width)}  message", err=True)
         for outcome in report.failures:
-            typer.echo(f"  {outcome.name.ljust(width)}  {outcome.error}", err=True)
+            _echo(f"  {outcome.name.ljust(width)}  {outcome.error}", err=True)
 
 
 class _progress:
@@ -332,7 +359,7 @@ class _progress:
                 self.task, completed=done, total=total, description=f"{outcome.name}: {status}"
             )
         else:
-            typer.echo(f"[{done}/{total}] {outcome.name}: {status}")
+            _echo(f"[{done}/{total}] {outcome.name}: {status}")
 
     def __exit__(self, *exc):
         if self.bar is not None:
@@ -382,7 +409,7 @@ def compare(
         except ValueError as exc:
             option = "--steps" if "steps" in str(exc) else "--integrators"
             _fail(EXIT_BAD_INPUT, [f"{option}: {exc}"])
-        typer.echo(table, nl=False)
+        _echo(table, nl=False)
         _report(paths)
 
     guarded(action)
@@ -395,7 +422,7 @@ def validate(configs: Configs) -> None:
     def action():
         for scenario in load_all(configs):
             _warn(scenario.name, scenario.run_warnings())  # as `run` warns
-            typer.echo(f"ok {scenario.source} ({scenario.name})")
+            _echo(f"ok {scenario.source} ({scenario.name})")
 
     guarded(action)
 
@@ -419,7 +446,7 @@ def integrators() -> None:
     ]
     widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]) - 1)]
     for row in rows:
-        typer.echo("  ".join(c.ljust(w) for c, w in zip(row, widths)) + "  " + row[-1])
+        _echo("  ".join(c.ljust(w) for c, w in zip(row, widths)) + "  " + row[-1])
 
 
 def main() -> None:

@@ -491,3 +491,51 @@ def test_workers_exit_when_the_parent_is_killed(tmp_path, watch):
                 os.kill(pid, signal.SIGKILL)
         proc.stdout.close()
         proc.stderr.close()
+
+
+# --------------------------------------------------------------------------- output
+# Issue 9, items 5 and 16: a closed pipe does not stop the work; a closing line says it all.
+
+
+def test_a_closed_pipe_stops_the_output_not_the_work(tmp_path):
+    """Regression: ``springmass batch | head -1`` ended with BrokenPipeError partway, with no
+    index.json."""
+    import subprocess
+    import sys
+
+    project = make_project(tmp_path / "configs", names=("a", "b", "two"))
+    out = tmp_path / "out"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "springmass", "batch", str(project), "--out", str(out), "-j", "1"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    assert proc.stdout.readline().startswith("[1/3] ")
+    proc.stdout.close()  # as `| head -1` does: every later line meets a closed pipe
+    err = proc.stderr.read()
+    assert proc.wait(timeout=60) == 0, err
+    assert err == ""
+    index = json.loads((out / "index.json").read_text())
+    assert [s["name"] for s in index["scenarios"]] == ["a", "b", "two"]
+    for scenario in index["scenarios"]:
+        assert scenario["error"] is None and len(scenario["files"]) >= 5
+        for entry in scenario["files"]:
+            data = (out / entry["path"]).read_bytes()
+            assert hashlib.sha256(data).hexdigest() == entry["sha256"]
+
+
+@pytest.mark.parametrize("terminal", [True, False])
+def test_batch_ends_with_a_closing_line(tmp_path, monkeypatch, terminal):
+    """Regression: on a terminal the progress bar was erased and nothing followed."""
+    import re
+
+    project = make_project(tmp_path / "configs", names=("a",))
+    (project / "broken.yaml").write_text(BROKEN)
+    monkeypatch.setattr(batch, "is_terminal", lambda: terminal)
+    out = tmp_path / "out"
+    result = invoke("batch", project, "--out", out, "--jobs", "1")
+    assert result.exit_code == 1, result.output
+    last = result.output.splitlines()[-1]
+    closing = rf"batch: 2 scenarios, 6 files, 1 failed; results in {re.escape(str(out))}"
+    assert re.fullmatch(closing + r" \(\d+\.\d s\)", last), last
