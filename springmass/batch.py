@@ -465,8 +465,8 @@ def check(
     """Regenerate into a temporary folder and compare with ``out``; ``out`` is not touched.
 
     Returns the regeneration's report and one line per difference: a file that differs
-    (with the first differing value), one missing from ``out``, or one in ``out``'s
-    ``index.json`` that the scenarios no longer produce.
+    (saying what differs first), one missing from ``out`` or unreadable there, and every
+    way ``out``'s ``index.json`` fails to describe the files (see :func:`_check_index`).
     """
     with tempfile.TemporaryDirectory(prefix="springmass-check-") as tmp:
         fresh = Path(tmp)
@@ -478,60 +478,140 @@ def check(
                 relative = new.relative_to(fresh)
                 produced.add(relative.as_posix())
                 old = out / relative
-                if not old.exists():
+                if not old.exists() and not old.is_symlink():
                     differences.append(f"{old}: missing (not generated yet?)")
                     continue
                 why = compare_files(old, new)
                 if why:
                     differences.append(f"{old}: {why}")
-        listed = _indexed_files(out, paths)
-        for stale in sorted(listed - produced):
-            differences.append(f"{out / stale}: listed in {INDEX} but no longer produced")
+        differences += _check_index(out, paths, produced)
     return report, differences
 
 
-def _indexed_files(out: Path, paths: list[Path]) -> set[str]:
-    """The files ``index.json`` lists for the scenarios that ``paths`` cover: those whose
-    source is one of the files checked or lies in a folder checked, or no longer exists
-    (checking one scenario of a project says nothing about the others' files)."""
+def _check_index(out: Path, paths: list[Path], produced: set[str]) -> list[str]:
+    """How ``out``'s ``index.json`` fails to describe the files: unreadable or missing; a
+    file produced but not listed, or listed but no longer produced; a listed sha256 that is
+    not the file's. Only the scenarios that ``paths`` cover are looked at (see
+    :func:`_covers`): checking one scenario of a project says nothing of the others."""
+    where = out / INDEX
+    try:
+        listed = _indexed_files(where, _covers(paths))
+    except _Unreadable as exc:
+        return [f"{where}: {exc}"]
+    differences = [f"{out / p}: not listed in {INDEX}" for p in sorted(produced - listed.keys())]
+    differences += [
+        f"{out / p}: listed in {INDEX} but no longer produced"
+        for p in sorted(listed.keys() - produced)
+    ]
+    for path in sorted(produced & listed.keys()):
+        try:
+            digest = hashlib.sha256(_read_file(out / path)).hexdigest()
+        except _Unreadable:
+            continue  # reported with the file's comparison
+        if digest != listed[path]:
+            differences.append(
+                f"{where}: lists sha256 {_short(listed[path], 19)} for {path}, "
+                f"the file's is {digest[:16]}..."
+            )
+    return differences
+
+
+def _covers(paths: list[Path]) -> Callable[[str], bool]:
+    """Whether ``paths`` cover a scenario source listed in an index: one of the files
+    checked, a file in a folder checked, or a file that no longer exists."""
     files = {_identity(p) for p in scenario_paths(paths)}
     folders = {_identity(p) for p in paths if p.is_dir()}
+
+    def covered(source: str) -> bool:
+        path = Path(source)
+        return not path.exists() or _identity(path) in files or _identity(path).parent in folders
+
+    return covered
+
+
+def _indexed_files(index: Path, covered: Callable[[str], bool]) -> dict[str, str]:
+    """``{path: sha256}`` of the files ``index`` lists for the scenarios ``covered``;
+    :class:`_Unreadable` saying why when it cannot be read or is not laid out as written."""
+    if not index.exists() and not index.is_symlink():
+        raise _Unreadable("missing; `springmass batch` writes it with the files")
     try:
-        index = json.loads((out / INDEX).read_text(encoding="utf-8"))
-        listed = set()
-        for scenario in index["scenarios"]:
-            source = Path(scenario["source"])
-            if (
-                not source.exists()
-                or _identity(source) in files
-                or _identity(source).parent in folders
-            ):
-                listed.update(f["path"] for f in scenario["files"])
-        return listed
-    except (OSError, ValueError, KeyError, TypeError):
-        return set()
+        data = json.loads(_read_file(index))
+    except (ValueError, RecursionError) as exc:
+        raise _Unreadable(f"is not valid JSON ({_short(exc)})") from None
+    listed = {}
+    try:
+        for scenario in data["scenarios"]:
+            if covered(scenario["source"]):
+                for entry in scenario["files"]:
+                    listed[str(entry["path"])] = str(entry["sha256"])
+    except (KeyError, TypeError, AttributeError) as exc:
+        raise _Unreadable(
+            f"is not laid out as springmass writes it ({type(exc).__name__}: {_short(exc)})"
+        ) from None
+    return listed
+
+
+class _Unreadable(Exception):
+    """A file on disk that cannot be compared; the message says why."""
+
+
+def _short(exc: BaseException, chars: int = 120) -> str:
+    text = str(exc) or type(exc).__name__
+    return text if len(text) <= chars else text[: chars - 3] + "..."
+
+
+def _read_file(path: Path) -> bytes:
+    """``path``'s bytes; :class:`_Unreadable` saying why when it is no regular file (a
+    folder, a pipe that would never end, a link leading nowhere) or cannot be read."""
+    import stat
+
+    try:
+        mode = os.stat(path).st_mode
+        if stat.S_ISDIR(mode):
+            raise _Unreadable("is a folder, not a file")
+        if not stat.S_ISREG(mode):
+            raise _Unreadable("is not a regular file (a pipe, socket or device)")
+        return path.read_bytes()
+    except OSError as exc:
+        raise _Unreadable(f"cannot be read ({exc.strerror or exc})") from None
 
 
 def compare_files(old: Path, new: Path) -> str | None:
-    """Why ``old`` and ``new`` differ beyond tolerance, or ``None`` when they match."""
+    """Why ``old`` and ``new`` differ beyond tolerance, or ``None`` when they match; a file
+    that cannot be read, or is not of the type its name says, is a difference saying so."""
     try:
-        a = old.read_bytes()
-    except OSError as exc:
-        return f"cannot be read ({exc.strerror or exc})"
+        a = _read_file(old)
+    except _Unreadable as exc:
+        return str(exc)
     b = new.read_bytes()
     if a == b:
         return None
     suffix = new.suffix
     try:
         if suffix == ".csv":
-            return _compare_csv(a.decode(), b.decode())
+            return _compare_csv(_text(a), b.decode())
         if suffix == ".json":
-            return _compare_json(json.loads(a), json.loads(b), "")
+            return _compare_json(_json(a), json.loads(b), "")
         if suffix == ".png":
-            return _compare_png(old, new)
-    except (ValueError, UnicodeDecodeError) as exc:
-        return f"cannot be read for comparison ({exc})"
+            return _compare_png(a, b)
+    except _Unreadable as exc:
+        return str(exc)
     return "bytes differ"
+
+
+def _text(data: bytes) -> str:
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        byte = f"0x{data[exc.start]:02x} at offset {exc.start}"
+        raise _Unreadable(f"is not UTF-8 text ({byte})") from None
+
+
+def _json(data: bytes):
+    try:
+        return json.loads(_text(data))
+    except (ValueError, RecursionError) as exc:
+        raise _Unreadable(f"is not valid JSON ({_short(exc)})") from None
 
 
 def _close(a: float, b: float, scale: float) -> bool:
@@ -553,8 +633,8 @@ def _compare_csv(a: str, b: str) -> str | None:
     for row, fields in enumerate(rows_a[1:], start=2):
         if len(fields) != len(header):
             return f"line {row} has {len(fields)} fields, the header {len(header)}"
-    values_a = [[float(v) for v in row] for row in rows_a[1:]]
-    values_b = [[float(v) for v in row] for row in rows_b[1:]]
+    values_a = _numbers(rows_a, header)
+    values_b = _numbers(rows_b, header)
     for column, name in enumerate(header):
         scale = max((abs(r[column]) for r in values_a if math.isfinite(r[column])), default=1.0)
         for row, (ra, rb) in enumerate(zip(values_a, values_b), start=2):
@@ -563,8 +643,52 @@ def _compare_csv(a: str, b: str) -> str | None:
     return None
 
 
+def _numbers(rows: list[list[str]], header: list[str]) -> list[list[float]]:
+    """The values of a CSV's rows below its header; :class:`_Unreadable` naming the first
+    cell that is not a number."""
+    values = []
+    for row, fields in enumerate(rows[1:], start=2):
+        try:
+            values.append([float(v) for v in fields])
+        except ValueError:
+            column, cell = next((i, v) for i, v in enumerate(fields) if not _is_number(v))
+            raise _Unreadable(
+                f"line {row}, column {header[column]}: {_short(repr(cell), 40)} is not a number"
+            ) from None
+    return values
+
+
+def _is_number(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
+def _json_type(value) -> str:
+    """The JSON type of a decoded value (``true`` is a boolean, not the number 1)."""
+    if value is None:
+        return "null"
+    if isinstance(value, bool):
+        return "boolean"
+    if isinstance(value, (int, float)):
+        return "number"
+    if isinstance(value, str):
+        return "string"
+    return "array" if isinstance(value, list) else "object"
+
+
+def _show(value) -> str:
+    """A JSON value as written, cut short."""
+    return _short(json.dumps(value), 60)
+
+
 def _compare_json(a, b, where: str) -> str | None:
-    if isinstance(a, dict) and isinstance(b, dict):
+    kind_a, kind_b = _json_type(a), _json_type(b)
+    if kind_a != kind_b:
+        return f"{where or 'top level'}: {_show(a)} ({kind_a}) vs {_show(b)} ({kind_b}) regenerated"
+    if kind_a == "object":
         if a.keys() != b.keys():
             return f"{where or 'top level'}: keys differ ({sorted(a.keys() ^ b.keys())})"
         for key in a:
@@ -572,33 +696,56 @@ def _compare_json(a, b, where: str) -> str | None:
             if why:
                 return why
         return None
-    if isinstance(a, list) and isinstance(b, list):
+    if kind_a == "array":
         if len(a) != len(b):
-            return f"{where}: {len(a)} entries vs {len(b)} regenerated"
+            return f"{where or 'top level'}: {len(a)} entries vs {len(b)} regenerated"
         for i, (x, y) in enumerate(zip(a, b)):
             why = _compare_json(x, y, f"{where}[{i}]")
             if why:
                 return why
         return None
-    numbers = (int, float)
-    if (
-        isinstance(a, numbers)
-        and isinstance(b, numbers)
-        and not isinstance(a, bool)
-        and not isinstance(b, bool)
-    ):
-        return None if _close(float(a), float(b), 1.0) else f"{where}: {a!r} vs {b!r} regenerated"
-    return None if a == b else f"{where}: {a!r} vs {b!r} regenerated"
+    if kind_a == "number":
+        same = _close(float(a), float(b), 1.0)
+    else:
+        same = a == b
+    return None if same else f"{where or 'top level'}: {_show(a)} vs {_show(b)} regenerated"
 
 
-def _compare_png(old: Path, new: Path) -> str | None:
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+
+
+def _image(data: bytes):
+    """``(mode, channels, (width, height), pixels)`` of a PNG's bytes, pixels as RGBA in
+    [0, 1]; :class:`_Unreadable` when they are not a whole PNG."""
+    import io
+
     import numpy as np
-    from matplotlib.image import imread
+    from PIL import Image
 
-    a, b = imread(old), imread(new)
-    if a.shape != b.shape:
-        return f"image size {a.shape[1]}x{a.shape[0]} vs {b.shape[1]}x{b.shape[0]} regenerated"
-    off = np.any(np.abs(a.astype(float) - b.astype(float)) > PNG_TOLERANCE, axis=-1)
+    if not data.startswith(PNG_SIGNATURE):
+        raise _Unreadable(f"is not a PNG (it starts with {data[:8]!r})")
+    try:
+        with Image.open(io.BytesIO(data)) as image:
+            image.load()
+            rgba = np.asarray(image.convert("RGBA"), dtype=float) / 255.0
+            return image.mode, len(image.getbands()), image.size, rgba
+    except Exception as exc:  # Pillow raises OSError, SyntaxError, ValueError, zlib.error...
+        raise _Unreadable(f"is not a whole PNG ({_short(exc)})") from None
+
+
+def _compare_png(a: bytes, b: bytes) -> str | None:
+    import numpy as np
+
+    mode_a, channels_a, size_a, pixels_a = _image(a)
+    mode_b, channels_b, size_b, pixels_b = _image(b)
+    if mode_a != mode_b:
+        return (
+            f"image mode {mode_a} ({channels_a} channels) vs {mode_b} ({channels_b} channels) "
+            "regenerated"
+        )
+    if size_a != size_b:
+        return f"image size {size_a[0]}x{size_a[1]} vs {size_b[0]}x{size_b[1]} regenerated"
+    off = np.any(np.abs(pixels_a - pixels_b) > PNG_TOLERANCE, axis=-1)
     share = float(np.mean(off))
     if share > PNG_PIXEL_SHARE:
         return f"{share:.2%} of the pixels differ"

@@ -60,6 +60,19 @@ def batched(tmp_path: Path, names) -> tuple[Path, Path]:
     return project, out
 
 
+def rewrite(out: Path, relative: str, text: str) -> None:
+    """Change one file of ``out`` and its sha256 in ``index.json`` to match, as a batch on
+    another platform would have written them."""
+    path = out / relative
+    path.write_text(text)
+    index = json.loads((out / "index.json").read_text())
+    for scenario in index["scenarios"]:
+        for entry in scenario["files"]:
+            if entry["path"] == relative:
+                entry["sha256"] = hashlib.sha256(path.read_bytes()).hexdigest()
+    (out / "index.json").write_text(json.dumps(index))
+
+
 def tree_hashes(folder: Path) -> dict[str, str]:
     return {
         p.relative_to(folder).as_posix(): hashlib.sha256(p.read_bytes()).hexdigest()
@@ -143,16 +156,16 @@ def test_check_passes_then_catches_a_changed_input(built, tmp_path):
 
 def test_check_tolerates_last_bit_differences_only(tmp_path):
     project, out = batched(tmp_path, ("a",))
-    path = out / "a" / "timeseries.csv"
-    lines = path.read_text().splitlines()
+    lines = (out / "a" / "timeseries.csv").read_text().splitlines()
     cells = lines[5].split(",")
     cells[1] = repr(float(cells[1]) * (1 + 4e-16))  # a platform's last-bit difference
     lines[5] = ",".join(cells)
-    path.write_text("\n".join(lines) + "\n")
-    assert invoke("batch", project, "--out", out, "--check").exit_code == 0
+    rewrite(out, "a/timeseries.csv", "\n".join(lines) + "\n")
+    result = invoke("batch", project, "--out", out, "--check")
+    assert result.exit_code == 0, result.output
     cells[1] = repr(float(cells[1]) * (1 + 1e-6))  # a real change
     lines[5] = ",".join(cells)
-    path.write_text("\n".join(lines) + "\n")
+    rewrite(out, "a/timeseries.csv", "\n".join(lines) + "\n")
     result = invoke("batch", project, "--out", out, "--check")
     assert result.exit_code == 1 and "line 6, column x1" in result.output
 
@@ -190,7 +203,7 @@ def test_check_reports_a_damaged_csv_and_an_unreadable_file(tmp_path):
     result = invoke("batch", project, "--out", out, "--check")
     assert result.exit_code == 1 and "Traceback" not in result.output
     assert f"differs: {path}: line 3 has 7 fields, the header 8" in result.output
-    assert "energy.png: cannot be read" in result.output
+    assert f"differs: {out / 'a' / 'energy.png'}: is a folder, not a file" in result.output
 
 
 def test_png_comparison_tolerates_tiny_pixel_noise(tmp_path):
@@ -539,3 +552,149 @@ def test_batch_ends_with_a_closing_line(tmp_path, monkeypatch, terminal):
     last = result.output.splitlines()[-1]
     closing = rf"batch: 2 scenarios, 6 files, 1 failed; results in {re.escape(str(out))}"
     assert re.fullmatch(closing + r" \(\d+\.\d s\)", last), last
+
+
+# --------------------------------------------------------------------------- --check
+# Issue 9, item 8: --check checks everything, and says what differs.
+
+
+def index_of(out: Path) -> dict:
+    return json.loads((out / "index.json").read_text())
+
+
+def test_check_verifies_the_index(tmp_path):
+    """Regression: zeroed sha256s, a removed entry or no index.json at all still gave
+    'all files match'."""
+    project, out = batched(tmp_path, ("a", "b"))
+    index = index_of(out)
+    a, b = index["scenarios"]
+    assert (a["name"], b["name"]) == ("a", "b")
+    for entry in a["files"]:
+        entry["sha256"] = "0" * 64
+    index["scenarios"] = [a]  # b's entry removed
+    (out / "index.json").write_text(json.dumps(index))
+    result = invoke("batch", project, "--out", out, "--check")
+    assert result.exit_code == 1
+    assert "files match" not in result.output
+    for entry in a["files"]:
+        digest = hashlib.sha256((out / entry["path"]).read_bytes()).hexdigest()
+        assert (
+            f"differs: {out / 'index.json'}: lists sha256 0000000000000000... for "
+            f"{entry['path']}, the file's is {digest[:16]}..."
+        ) in result.output
+    for entry in b["files"]:
+        assert f"differs: {out / entry['path']}: not listed in index.json" in result.output
+    assert len([line for line in result.output.splitlines() if "differs" in line]) == 12
+
+    (out / "index.json").unlink()
+    result = invoke("batch", project, "--out", out, "--check")
+    assert result.exit_code == 1
+    assert f"differs: {out / 'index.json'}: missing" in result.output
+    assert "files match" not in result.output
+
+
+def test_check_reports_an_index_it_cannot_read(tmp_path):
+    project, out = batched(tmp_path, ("a",))
+    (out / "index.json").write_text('{"scenarios": [{"name": "a"}]}')
+    result = invoke("batch", project, "--out", out, "--check")
+    assert result.exit_code == 1 and "internal error" not in result.output
+    assert f"differs: {out / 'index.json'}: is not laid out as springmass writes it" in (
+        result.output
+    )
+    (out / "index.json").write_text("[" * 100_000)
+    result = invoke("batch", project, "--out", out, "--check")
+    assert result.exit_code == 1 and "internal error" not in result.output
+    assert f"differs: {out / 'index.json'}: is not valid JSON" in result.output
+
+
+def _png(path: Path, mode: str) -> None:
+    from PIL import Image
+
+    Image.new(mode, (40, 20), "white").save(path)
+
+
+def test_a_file_of_the_wrong_kind_where_a_png_belongs_is_a_difference(tmp_path):
+    """Regression: text or a truncated PNG where a PNG belongs was an internal error."""
+    good = tmp_path / "good.png"
+    _png(good, "RGBA")
+    text = tmp_path / "text.png"
+    text.write_text("not an image")
+    truncated = tmp_path / "truncated.png"
+    truncated.write_bytes(good.read_bytes()[:60])
+    assert batch.compare_files(text, good) == "is not a PNG (it starts with b'not an i')"
+    assert batch.compare_files(truncated, good).startswith("is not a whole PNG (")
+
+
+def test_png_modes_that_differ_are_named(tmp_path):
+    """Regression: RGB vs RGBA was reported as 'image size 1600x1000 vs 1600x1000'."""
+    _png(tmp_path / "rgb.png", "RGB")
+    _png(tmp_path / "rgba.png", "RGBA")
+    why = batch.compare_files(tmp_path / "rgb.png", tmp_path / "rgba.png")
+    assert why == "image mode RGB (3 channels) vs RGBA (4 channels) regenerated"
+    from PIL import Image
+
+    Image.new("RGBA", (40, 21), "white").save(tmp_path / "taller.png")
+    why = batch.compare_files(tmp_path / "taller.png", tmp_path / "rgba.png")
+    assert why == "image size 40x21 vs 40x20 regenerated"
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "why"),
+    [
+        ('{"converged": 1}', '{"converged": true}', "converged: 1 (number) vs true (boolean)"),
+        ('{"x": [true]}', '{"x": [1.0]}', "x[0]: true (boolean) vs 1.0 (number)"),
+        ('{"x": null}', '{"x": 0}', "x: null (null) vs 0 (number)"),
+        ('{"x": "1"}', '{"x": 1}', 'x: "1" (string) vs 1 (number)'),
+        ('{"x": {"y": 2}}', '{"x": [2]}', 'x: {"y": 2} (object) vs [2] (array)'),
+        ("[1, 2]", '{"a": 1}', 'top level: [1, 2] (array) vs {"a": 1} (object)'),
+        ('{"x": 1}', '{"x": 1.0000000000001}', None),  # one JSON type: numbers, in tolerance
+        ('{"x": 1}', '{"x": 1.001}', "x: 1 vs 1.001"),
+        ('{"x": "a"}', '{"x": "b"}', 'x: "a" vs "b"'),
+    ],
+)
+def test_json_types_are_compared(tmp_path, old, new, why):
+    """Regression: JSON ``true`` vs ``1`` passed (Python's True == 1)."""
+    a, b = tmp_path / "a.json", tmp_path / "b.json"
+    a.write_text(old)
+    b.write_text(new)
+    assert batch.compare_files(a, b) == (why and f"{why} regenerated")
+
+
+@pytest.mark.parametrize(
+    ("old", "why"),
+    [
+        (b'{"x": tru', "is not valid JSON (Expecting value: line 1 column 7 (char 6))"),
+        (b'{"x": "\xff"}', "is not UTF-8 text (0xff at offset 7)"),
+        (b"[" * 100_000, "is not valid JSON (maximum recursion depth exceeded while decoding a "),
+    ],
+)
+def test_a_json_file_that_cannot_be_read_says_why(tmp_path, old, why):
+    a, b = tmp_path / "a.json", tmp_path / "b.json"
+    a.write_bytes(old)
+    b.write_text('{"x": true}')
+    assert batch.compare_files(a, b).startswith(why)
+
+
+def test_unreadable_and_wrong_type_files_are_differences(tmp_path):
+    """Every file that cannot be compared says why: a pipe (which reading would wait on
+    for ever), a folder, a cell that is not a number, bytes that are not text."""
+    import os
+
+    project, out = batched(tmp_path, ("a",))
+    folder = out / "a"
+    (folder / "energy.png").unlink()
+    os.mkfifo(folder / "energy.png")
+    (folder / "modes.csv").write_bytes(b"\xfe\xff")
+    lines = (folder / "timeseries.csv").read_text().splitlines()
+    lines[3] = lines[3].replace(lines[3].split(",")[2], "abc", 1)
+    (folder / "timeseries.csv").write_text("\n".join(lines) + "\n")
+    result = invoke("batch", project, "--out", out, "--check")
+    assert result.exit_code == 1 and "internal error" not in result.output
+    column = lines[0].split(",")[2]
+    assert f"differs: {folder / 'energy.png'}: is not a regular file" in result.output
+    assert f"differs: {folder / 'modes.csv'}: is not UTF-8 text (0xfe at offset 0)" in (
+        result.output
+    )
+    assert f"differs: {folder / 'timeseries.csv'}: line 4, column {column}: 'abc' is not a " in (
+        result.output
+    )
