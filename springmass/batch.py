@@ -117,17 +117,9 @@ def load_file(path: Path):
     to convert, a link loop, bytes that cannot be read), it is refused in one line naming
     it, and the files beside it are not affected.
     """
-    import errno
-
     from .config import load_scenario
 
-    try:
-        os.stat(path)
-    except OSError as exc:
-        if exc.errno != errno.ENOENT:  # a missing file is load_scenario's to explain
-            problem = f"cannot be read ({exc.strerror or exc})"
-            raise ConfigError(str(path), [Problem((), problem)]) from None
-    try:
+    try:  # the loader explains links, folders, pipes and unreadable files itself
         return load_scenario(path)
     except ConfigError:
         raise

@@ -301,12 +301,12 @@ def test_one_unreadable_file_fails_alone_in_a_batch(bad_file, tmp_path):
     assert result.exit_code == 1, result.output
     assert "internal error" not in result.output and "Traceback" not in result.output
     assert "1 of 2 scenarios failed" in result.output
-    row = next(line for line in result.output.splitlines() if f"  {bad_file}: " in line)
+    row = next(line for line in result.output.splitlines() if f"  {bad_file}:" in line)
     assert row.split()[0] == bad_file.stem
     assert (out / "a" / "summary.json").exists()
     index = json.loads((out / "index.json").read_text())
     errors = {s["name"]: s["error"] for s in index["scenarios"]}
-    assert errors["a"] is None and errors[bad_file.stem].startswith(f"{bad_file}: ")
+    assert errors["a"] is None and errors[bad_file.stem].startswith(f"{bad_file}:")
 
 
 @pytest.mark.parametrize("command", ["validate", "run"])
@@ -316,7 +316,7 @@ def test_one_unreadable_file_is_a_clean_refusal(bad_file, tmp_path, command):
     out = ["--out", tmp_path / "out"] if command == "run" else []
     result = invoke(command, good, bad_file, *out)
     assert result.exit_code == 2, result.output
-    assert result.output.startswith(f"error: {bad_file}: ")
+    assert result.output.startswith(f"error: {bad_file}:")  # and the line, where known
     assert len(result.output.splitlines()) == 1  # one line, naming the file
     assert "internal error" not in result.output
     assert not (tmp_path / "out").exists()  # nothing runs when a file is bad
