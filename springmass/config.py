@@ -1393,19 +1393,3 @@ def name_clash(scenario: Scenario, earlier) -> str | None:
         f"{scenario.source}: [name] {shown(scenario.name)} is already the name of "
         f"{clash.source}; give one of them another `name:`"
     )
-
-
-def unique_paths(paths) -> list[Path]:
-    """``paths`` without repeats of one file (``a.yaml`` and ``./a.yaml``), first kept."""
-    import os
-
-    seen, kept = set(), []
-    for path in map(Path, paths):
-        try:
-            key = path.resolve()
-        except (OSError, RuntimeError):  # a symbolic link loop: loading will say so
-            key = Path(os.path.abspath(path))
-        if key not in seen:
-            seen.add(key)
-            kept.append(path)
-    return kept
