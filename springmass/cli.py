@@ -395,6 +395,7 @@ def compare(
 
     def action():
         from .compare_runner import run_compare
+        from .comparison import check_integrators, check_steps
 
         names = [n.strip() for n in integrators.split(",") if n.strip()] if integrators else None
         try:
@@ -404,11 +405,19 @@ def compare(
         (scenario,) = load_all([config])
         if scenario.simulation is None:
             _fail(EXIT_BAD_INPUT, [f"{scenario.source}: compare needs a `simulation:` section"])
+        duration = scenario.simulation.duration
+        for option, check in (  # each option on its own, so that an error names its option
+            ("--integrators", lambda: names is None or check_integrators(names)),
+            ("--steps", lambda: values is None or check_steps(values, duration)),
+        ):
+            try:
+                check()
+            except ValueError as exc:
+                _fail(EXIT_BAD_INPUT, [f"{option}: {exc}"])
         try:
             paths, table = run_compare(scenario, out, names, values, jobs=_jobs(jobs))
-        except ValueError as exc:
-            option = "--steps" if "steps" in str(exc) else "--integrators"
-            _fail(EXIT_BAD_INPUT, [f"{option}: {exc}"])
+        except ValueError as exc:  # the options passed: what is left is the scenario's
+            _fail(EXIT_BAD_INPUT, [f"{scenario.source}: {exc}"])
         _echo(table, nl=False)
         _report(paths)
 

@@ -258,7 +258,8 @@ def default_steps(step: float) -> np.ndarray:
     return float(step) * np.asarray(DEFAULT_STEP_FACTORS)
 
 
-def _check_integrators(integrators) -> tuple[str, ...]:
+def check_integrators(integrators) -> tuple[str, ...]:
+    """``integrators`` as registry names, repeats dropped; ValueError naming the bad one."""
     names = tuple(dict.fromkeys(integrators))  # keep order, drop repeats
     if not names:
         raise ValueError("`integrators` must name at least one integrator")
@@ -273,7 +274,8 @@ def _check_integrators(integrators) -> tuple[str, ...]:
     return names
 
 
-def _check_steps(steps, duration: float) -> np.ndarray:
+def check_steps(steps, duration: float) -> np.ndarray:
+    """``steps`` [s], coarsest first; ValueError unless each is > 0 and fits ``duration``."""
     h = np.asarray(steps, dtype=float).ravel()
     if h.size == 0 or not np.all(np.isfinite(h) & (h > 0)):
         raise ValueError(f"`steps` (--steps) must be finite numbers > 0; got {h.tolist()}")
@@ -352,15 +354,16 @@ def compare(
     ------
     ValueError
         An unknown integrator (naming it and listing the known ones), ``exact``, steps that
-        are not positive, exceed ``duration`` or would need more than ``MAX_POINTS`` steps.
+        are not positive, exceed ``duration`` or would need more than ``MAX_POINTS`` steps;
+        a system that stays at rest (there is no motion to compare).
     SimulationDiverged
         When a fixed-step method overflows at the scenario's own step. A failure at another
         step or tolerance (an overflow, an adaptive solver giving up) is recorded as an
         infinite error and a warning instead; so is an adaptive failure at the scenario's
         ``rtol``, whose trajectory is then kept up to where the solver stopped.
     """
-    names = _check_integrators(integrators)
-    h = _check_steps(default_steps(step) if steps is None else steps, duration)
+    names = check_integrators(integrators)
+    h = check_steps(default_steps(step) if steps is None else steps, duration)
     tolerances = np.unique(np.asarray(rtols, dtype=float))[::-1]
     if tolerances.size == 0 or not np.all(np.isfinite(tolerances) & (tolerances > 0)):
         raise ValueError(f"`rtols` must be finite numbers > 0; got {tolerances.tolist()}")
@@ -391,6 +394,11 @@ def compare(
             warnings += list(run.warnings)
         if scale is None:
             scale = float(np.max(np.abs(run.x_exact)))
+            if scale == 0:  # every error would be 0: nothing to compare, nothing to plot
+                raise ValueError(
+                    "the system stays at rest (no initial displacement or velocity, no "
+                    "forcing): give it an initial state or a forcing to compare integrators"
+                )
         settings = h if fixed else tolerances
         errors, times, evaluations = [], [], []
         for value in settings:

@@ -317,3 +317,46 @@ def test_edge_cases_still_render(tmp_path, integrators, steps):
     summary = json.loads(files["summary.json"])
     assert all(m["fitted_order"] is None for m in summary["methods"].values())
     assert all(name in table for name in integrators)
+
+
+def test_compare_of_a_system_at_rest_is_the_scenarios_problem(tmp_path):
+    """Regression: a scenario at rest failed in the log-scaled figures, and the error was
+    blamed on --integrators because compare searched the message for "steps"."""
+    from typer.testing import CliRunner
+
+    from springmass.cli import app
+
+    path = tmp_path / "rest.yaml"
+    path.write_text("system: {mass: 1, stiffness: 1}\nsimulation: {duration: 5, step: 0.1}\n")
+    result = CliRunner().invoke(app, ["compare", str(path), "--out", str(tmp_path / "out")])
+    assert result.exit_code == 2
+    assert result.output == (
+        f"error: {path}: the system stays at rest (no initial displacement or velocity, no "
+        "forcing): give it an initial state or a forcing to compare integrators\n"
+    )
+    assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize(
+    ("option", "value", "message"),
+    [
+        ("--integrators", "rk4,bogus", "error: --integrators: unknown integrator 'bogus'"),
+        ("--integrators", "exact", "error: --integrators: `integrators`: 'exact' is the"),
+        ("--steps", "0.1,-1", "error: --steps: `steps` (--steps) must be finite numbers > 0"),
+        ("--steps", "50", "error: --steps: `steps` (--steps) must not exceed the duration"),
+    ],
+)
+def test_each_compare_option_is_checked_on_its_own(tmp_path, option, value, message):
+    from typer.testing import CliRunner
+
+    from springmass.cli import app
+
+    path = tmp_path / "free.yaml"
+    path.write_text(
+        "system: {mass: 1, stiffness: 1}\ninitial: {displacement: 1}\n"
+        "simulation: {duration: 5, step: 0.1}\n"
+    )
+    args = ["compare", str(path), "--out", str(tmp_path / "out"), option, value]
+    result = CliRunner().invoke(app, args)
+    assert result.exit_code == 2
+    assert result.output.startswith(message), result.output
