@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .system import LinearSystem
+from .system import LinearSystem, require_system
 
 #: Relative tolerance within which a damping ratio counts as exactly 1 (critical) or 0.
 CRITICAL_RTOL = 1e-12
@@ -166,7 +166,11 @@ def modal_analysis(system: LinearSystem) -> ModalResult:
     exactly. Otherwise (the paper's 2-DOF ``C`` is not proportional to ``K``) the damping
     ratio of each mode comes from the eigenvalues ``s`` of the state matrix, paired into
     modes: ``omega_n = sqrt(s1 s2)`` and ``zeta = -(s1 + s2) / (2 omega_n)``.
+
+    ``ValueError`` when ``system`` is not a :class:`LinearSystem` (build one from the
+    matrices with ``LinearSystem(M, C, K)``).
     """
+    require_system(system)
     M, C, K = system.M, system.C, system.K
     n = system.n_dof
     lam, phi = undamped_modes(K, M)

@@ -46,6 +46,7 @@ def simulate(scenario: Scenario, integrator: str | None = None) -> TimeSeries:
     springmass.simulation.SimulationDiverged
         When a fixed-step method overflows (an adaptive one that gives up is a warning).
     """
+    _require_scenario(scenario)
     system, force, x0, v0 = simulation_inputs(scenario)
     sim = scenario.simulation
     return integrate(
@@ -82,16 +83,31 @@ def sweep(scenario: Scenario, points: int | None = None):
     """
     from .frequency import sweep as frequency_sweep
 
+    _require_scenario(scenario)
     system = scenario.system_model()
     omega, reference = scenario.sweep_grid(system, points)
     return frequency_sweep(system, scenario.force_amplitude(system), omega, reference)
 
 
 def modal_analysis(scenario: Scenario):
-    """Modes of the scenario's system: a :class:`springmass.modal.ModalResult`."""
+    """Modes of the scenario's system (or of a :class:`springmass.system.LinearSystem`):
+    a :class:`springmass.modal.ModalResult`."""
     from .modal import modal_analysis as modes_of
+    from .system import LinearSystem
 
+    if isinstance(scenario, LinearSystem):
+        return modes_of(scenario)
+    _require_scenario(scenario, " or a LinearSystem")
     return modes_of(scenario.system_model())
+
+
+def _require_scenario(scenario, alternative: str = "") -> None:
+    """``ValueError`` naming the parameter unless ``scenario`` is a :class:`Scenario`."""
+    if not isinstance(scenario, Scenario):
+        raise ValueError(
+            f"`scenario` must be a Scenario (from springmass.load_scenario){alternative}; "
+            f"got {type(scenario).__name__}"
+        )
 
 
 def fingerprint(scenario: Scenario) -> str:

@@ -23,8 +23,32 @@ import numpy as np
 SYMMETRY_RTOL = 1e-9
 
 
+def real_array(name: str, value) -> np.ndarray:
+    """``value`` as a float array; ``ValueError`` naming ``name`` when it holds anything but
+    real numbers (text, complex numbers, ragged lists, ``None``)."""
+    if value is None or isinstance(value, (str, bytes)):
+        raise ValueError(f"`{name}` must hold real numbers; got {value!r:.40}")
+    try:
+        return np.array(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(
+            f"`{name}` must hold real numbers in a rectangular array; got {value!r:.60}"
+        ) from None
+
+
+def real_number(name: str, value) -> float:
+    """``value`` as one finite float; ``ValueError`` naming ``name`` otherwise."""
+    a = real_array(name, value)
+    if a.ndim != 0:
+        raise ValueError(f"`{name}` must be one number; got shape {a.shape}")
+    if not np.isfinite(a):
+        raise ValueError(f"`{name}` must be a finite number; got {float(a)}")
+    return float(a)
+
+
 def _as_matrix(name: str, value) -> np.ndarray:
-    a = np.array(value, dtype=float)
+    """``value`` as a finite square float matrix; a scalar is a 1 x 1 matrix (one DOF)."""
+    a = real_array(name, value)
     if a.ndim == 0:
         a = a.reshape(1, 1)
     if a.ndim != 2 or a.shape[0] != a.shape[1]:
@@ -95,7 +119,8 @@ class LinearSystem:
     Parameters
     ----------
     M : array_like, shape (n, n)
-        Mass matrix [kg]; symmetric positive definite.
+        Mass matrix [kg]; symmetric positive definite. A scalar is a 1 x 1 matrix (one DOF),
+        for ``M``, ``C`` and ``K`` alike.
     C : array_like, shape (n, n)
         Viscous damping matrix [N s/m]; symmetric positive semi-definite.
     K : array_like, shape (n, n)
@@ -115,8 +140,8 @@ class LinearSystem:
         problems = matrix_problems(self.M, self.C, self.K)
         if problems:
             raise ValueError("; ".join(problems))
-        M, C, K = (np.asarray(a, dtype=float) for a in (self.M, self.C, self.K))
-        for name, a in (("M", M), ("C", C), ("K", K)):
+        for name in ("M", "C", "K"):
+            a = _as_matrix(name, getattr(self, name))
             a = 0.5 * (a + a.T)
             a.setflags(write=False)
             object.__setattr__(self, name, a)
@@ -140,9 +165,8 @@ class LinearSystem:
         dampers : array_like, same shape as ``springs``, optional
             Dashpot coefficients [N s/m] in parallel with the springs; default zero.
         """
-        m = np.asarray(masses, dtype=float).ravel()
-        k = np.asarray(springs, dtype=float).ravel()
-        c = np.zeros_like(k) if dampers is None else np.asarray(dampers, dtype=float).ravel()
+        m, k = _as_vector("masses", masses), _as_vector("springs", springs)
+        c = np.zeros_like(k) if dampers is None else _as_vector("dampers", dampers)
         n = m.size
         if k.size not in (n, n + 1):
             raise ValueError(
@@ -193,6 +217,14 @@ class LinearSystem:
         return kinetic + potential
 
 
+def _as_vector(name: str, value) -> np.ndarray:
+    """``value`` as a non-empty float vector (a scalar is one entry)."""
+    a = np.atleast_1d(real_array(name, value))
+    if a.ndim != 1 or a.size == 0:
+        raise ValueError(f"`{name}` must be a non-empty vector of shape (n,); got shape {a.shape}")
+    return a
+
+
 def chain_matrix(values: np.ndarray, n: int) -> np.ndarray:
     """Assemble the tridiagonal matrix of springs (or dampers) of a chain of ``n`` masses.
 
@@ -213,8 +245,17 @@ def chain_matrix(values: np.ndarray, n: int) -> np.ndarray:
 
 
 def rayleigh_damping(M, K, alpha: float, beta: float) -> np.ndarray:
-    """Rayleigh (proportional) damping ``C = alpha M + beta K``; alpha [1/s], beta [s]."""
-    return alpha * np.asarray(M, dtype=float) + beta * np.asarray(K, dtype=float)
+    """Rayleigh (proportional) damping ``C = alpha M + beta K``; alpha [1/s], beta [s].
+
+    ``alpha`` and ``beta`` must be finite and >= 0 (a negative one feeds energy in).
+    """
+    for name, value in (("alpha", alpha), ("beta", beta)):
+        if real_number(name, value) < 0:
+            raise ValueError(f"`{name}` must be >= 0; got {value}")
+    M, K = _as_matrix("M", M), _as_matrix("K", K)
+    if M.shape != K.shape:
+        raise ValueError(f"`M` and `K` must have the same size; got {M.shape} and {K.shape}")
+    return float(alpha) * M + float(beta) * K
 
 
 def modal_damping(M, K, ratios) -> np.ndarray:
@@ -227,12 +268,30 @@ def modal_damping(M, K, ratios) -> np.ndarray:
 
     M = _as_matrix("M", M)
     K = _as_matrix("K", K)
+    if M.shape != K.shape:
+        raise ValueError(f"`M` and `K` must have the same size; got {M.shape} and {K.shape}")
     _check_definite("M", M, positive=True)
+    _check_definite("K", K, positive=False)
+    zeta = np.atleast_1d(real_array("ratios", ratios))
+    if zeta.ndim != 1 or zeta.size not in (1, M.shape[0]):
+        raise ValueError(
+            f"`ratios` must be one value or one per mode ({M.shape[0]}); got shape {zeta.shape}"
+        )
+    if not np.all(np.isfinite(zeta) & (zeta >= 0)):
+        raise ValueError(f"`ratios` must be finite and >= 0; got {zeta.tolist()}")
     lam, phi = undamped_modes(K, M)
     omega = np.sqrt(np.clip(lam, 0.0, None))
-    zeta = np.broadcast_to(np.asarray(ratios, dtype=float), omega.shape)
+    zeta = np.broadcast_to(zeta, omega.shape)
     MPhi = M @ phi
     return MPhi @ np.diag(2.0 * zeta * omega) @ MPhi.T
+
+
+def require_system(system, name: str = "system") -> None:
+    """``ValueError`` naming ``name`` unless ``system`` is a :class:`LinearSystem`."""
+    if not isinstance(system, LinearSystem):
+        raise ValueError(
+            f"`{name}` must be a LinearSystem (LinearSystem(M, C, K)); got {type(system).__name__}"
+        )
 
 
 @dataclass(frozen=True, eq=False)
@@ -254,17 +313,17 @@ class HarmonicForce:
     phase: float = 0.0
 
     def __post_init__(self):
-        amplitude = np.atleast_1d(np.asarray(self.amplitude, dtype=float))
+        amplitude = np.atleast_1d(real_array("amplitude", self.amplitude))
         if amplitude.ndim != 1 or not np.all(np.isfinite(amplitude)):
             raise ValueError("`amplitude` must be a finite vector of shape (n,)")
-        if not np.isfinite(self.omega) or self.omega < 0:
-            raise ValueError(f"`omega` must be finite and >= 0; got {self.omega}")
-        if not np.isfinite(self.phase):
-            raise ValueError("`phase` must be finite")
+        omega = real_number("omega", self.omega)
+        if omega < 0:
+            raise ValueError(f"`omega` must be finite and >= 0; got {omega}")
+        phase = real_number("phase", self.phase)
         amplitude.setflags(write=False)
         object.__setattr__(self, "amplitude", amplitude)
-        object.__setattr__(self, "omega", float(self.omega))
-        object.__setattr__(self, "phase", float(self.phase))
+        object.__setattr__(self, "omega", omega)
+        object.__setattr__(self, "phase", phase)
 
     @property
     def quadrature(self) -> np.ndarray:

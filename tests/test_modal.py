@@ -184,3 +184,24 @@ def test_undamped_modes_of_badly_scaled_masses():
     lam, phi = undamped_modes(M @ np.diag([4.0, 9.0, 16.0]), M)
     np.testing.assert_allclose(lam, [4.0, 9.0, 16.0], rtol=1e-14)
     np.testing.assert_allclose(np.abs(phi), np.diag([1e15, 1.0, 1e-15]), rtol=1e-14)
+
+
+def test_modal_analysis_of_what_is_not_a_system_is_named():
+    """Issue 9, item 9: modal_analysis([[1]]) raised AttributeError, in the core and the API."""
+    import springmass
+
+    with pytest.raises(ValueError, match=r"`system` must be a LinearSystem .*; got list"):
+        modal_analysis([[1]])
+    with pytest.raises(ValueError, match=r"`scenario` must be a Scenario .*; got list"):
+        springmass.modal_analysis([[1]])
+    with pytest.raises(ValueError, match=r"`scenario` must be a Scenario .*; got str"):
+        springmass.simulate("configs/beats.yaml")
+    with pytest.raises(ValueError, match=r"`scenario` must be a Scenario .*; got dict"):
+        springmass.sweep({})
+
+
+def test_public_modal_analysis_takes_a_system_too():
+    import springmass
+
+    modes = springmass.modal_analysis(springmass.LinearSystem(2.0, 0.0, 8.0))
+    np.testing.assert_allclose(modes.natural_frequencies, [2.0], rtol=1e-15)

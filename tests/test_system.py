@@ -81,3 +81,92 @@ def test_modal_damping_gives_the_ratios(paper_two_dof):
         np.diag(modal_c), 2 * np.array([0.02, 0.05]) * np.sqrt(lam), rtol=1e-12
     )
     np.testing.assert_allclose(modal_c - np.diag(np.diag(modal_c)), 0, atol=1e-15)
+
+
+def test_scalars_are_one_degree_of_freedom():
+    """Issue 9, item 9: LinearSystem(1.0, 0.0, 1.0) was accepted, then IndexError."""
+    s = LinearSystem(2.0, 0.4, 8.0)
+    assert s.n_dof == 1
+    np.testing.assert_array_equal(s.M, [[2.0]])
+    A, _ = s.state_matrices()
+    np.testing.assert_allclose(A, LinearSystem.single(2.0, 0.4, 8.0).state_matrices()[0])
+
+
+@pytest.mark.parametrize(
+    ("M", "C", "K", "match"),
+    [
+        ("a", 0.0, 1.0, r"`M` must hold real numbers; got 'a'"),
+        (1.0, None, 1.0, r"`C` must hold real numbers; got None"),
+        (
+            [[1j]],
+            [[0]],
+            [[1]],
+            r"`M` must hold real numbers in a rectangular array; got \[\[1j\]\]",
+        ),
+        ([[1, 0], [0]], [[0]], [[1]], r"`M` must hold real numbers in a rectangular array"),
+        (1.0, 0.0, np.ones((1, 1, 1)), r"`K` must be a square matrix; got shape \(1, 1, 1\)"),
+        (1.0, 0.0, np.inf, r"`K` must contain only finite numbers"),
+    ],
+)
+def test_wrong_types_are_named(M, C, K, match):
+    with pytest.raises(ValueError, match=match):
+        LinearSystem(M, C, K)
+
+
+@pytest.mark.parametrize(
+    ("args", "match"),
+    [
+        (([], []), r"`masses` must be a non-empty vector of shape \(n,\); got shape \(0,\)"),
+        (([[1.0, 1.0]], [1.0, 1.0]), r"`masses` must be a non-empty vector .* got shape \(1, 2\)"),
+        (([1.0], "k"), r"`springs` must hold real numbers; got 'k'"),
+        (([1.0], [np.nan]), r"`springs` must be finite and >= 0"),
+        (([1.0], [1.0], [-0.1]), r"`dampers` must be finite and >= 0"),
+    ],
+)
+def test_chain_arguments_are_named(args, match):
+    with pytest.raises(ValueError, match=match):
+        LinearSystem.chain(*args)
+
+
+@pytest.mark.parametrize(
+    ("ratios", "match"),
+    [
+        (-0.1, r"`ratios` must be finite and >= 0; got \[-0.1\]"),
+        ([np.nan], r"`ratios` must be finite and >= 0; got \[nan\]"),
+        ([0.1, 0.2, 0.3], r"`ratios` must be one value or one per mode \(2\); got shape \(3,\)"),
+        ("x", r"`ratios` must hold real numbers; got 'x'"),
+    ],
+)
+def test_modal_damping_ratios_are_checked(paper_two_dof, ratios, match):
+    with pytest.raises(ValueError, match=match):
+        modal_damping(paper_two_dof.M, paper_two_dof.K, ratios)
+
+
+def test_rayleigh_coefficients_are_checked():
+    from springmass.system import rayleigh_damping
+
+    np.testing.assert_array_equal(rayleigh_damping([[2.0]], [[8.0]], 0.5, 0.25), [[3.0]])
+    with pytest.raises(ValueError, match=r"`alpha` must be >= 0; got -1"):
+        rayleigh_damping([[1.0]], [[1.0]], -1, 0.0)
+    with pytest.raises(ValueError, match=r"`beta` must be a finite number; got nan"):
+        rayleigh_damping([[1.0]], [[1.0]], 0.0, np.nan)
+    with pytest.raises(ValueError, match=r"`M` and `K` must have the same size"):
+        rayleigh_damping(np.eye(2), [[1.0]], 0.1, 0.1)
+
+
+@pytest.mark.parametrize(
+    ("args", "match"),
+    [
+        (([1.0], "a"), r"`omega` must hold real numbers; got 'a'"),
+        (([1.0], None), r"`omega` must hold real numbers; got None"),
+        (([1.0], -1.0), r"`omega` must be finite and >= 0; got -1"),
+        (([1.0], [1.0, 2.0]), r"`omega` must be one number; got shape \(2,\)"),
+        (([1.0], 1.0, 1j), r"`phase` must hold real numbers in a rectangular array; got 1j"),
+        (([1.0], 1.0, np.inf), r"`phase` must be a finite number; got inf"),
+        (([[1.0]], 1.0), r"`amplitude` must be a finite vector of shape \(n,\)"),
+        ((["a"], 1.0), r"`amplitude` must hold real numbers in a rectangular array"),
+    ],
+)
+def test_harmonic_force_arguments_are_named(args, match):
+    with pytest.raises(ValueError, match=match):
+        HarmonicForce(*args)
