@@ -12,7 +12,7 @@ from .integrators.exact import exact_trajectory
 from .integrators.fixed_step import augment, integrate_loop, one_step_map, propagate
 from .modal import damping_free, modal_analysis, modes_without_damping
 from .results import TimeSeries
-from .system import HarmonicForce, LinearSystem
+from .system import HarmonicForce, LinearSystem, real_array, require_system
 
 #: Most output times a run may hold (each a row of ``timeseries.csv`` per initial state).
 MAX_POINTS = 1_000_000
@@ -28,6 +28,8 @@ DEFAULT_ATOL = 1e-12
 #: Right-hand-side evaluations an adaptive solver may spend per initial state: about 2 s of
 #: scipy's RK45 here, some 500 periods at rtol 1e-9. ``simulation.max_evaluations`` raises it.
 DEFAULT_MAX_EVALUATIONS = 300_000
+#: The engines of the fixed-step methods (see :func:`integrate`).
+ENGINES = ("map", "loop")
 #: Largest ``(fastest rate) x duration`` [rad] a run may span: beyond it, ``omega t`` has
 #: no significant digit left in double precision.
 MAX_PHASE = 1e9
@@ -63,10 +65,7 @@ def output_grid(duration: float, step: float) -> tuple[np.ndarray, str | None]:
     the run ends at the last whole step before ``duration`` and a warning says so: the grid
     stays uniform and every method sees the same times.
     """
-    if not (np.isfinite(step) and step > 0):
-        raise ValueError(f"`step` must be a finite number > 0; got {step}")
-    if not (np.isfinite(duration) and duration > 0):
-        raise ValueError(f"`duration` must be a finite number > 0; got {duration}")
+    step, duration = _number("step", step), _number("duration", duration)
     ratio = duration / step
     n = int(np.floor(ratio + 1e-9))
     if n < 1:
@@ -104,6 +103,64 @@ def coarse_step_warning(omega_max: float, step: float, integrator: str) -> str |
         f"natural frequency ({omega_max:.4g} rad/s); use step <= "
         f"{2 * np.pi / (omega_max * MIN_STEPS_PER_PERIOD):.3g} s {what}"
     )
+
+
+def _number(name: str, value, positive: bool = True) -> float:
+    """``value`` as a finite float, > 0 (``positive``) or >= 0; ``ValueError`` naming
+    ``name`` otherwise (``True`` is not a number here)."""
+    rule = "> 0" if positive else ">= 0"
+    if isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"`{name}` must be a finite number {rule}; got {value}")
+    a = real_array(name, value)
+    if a.ndim != 0:
+        raise ValueError(f"`{name}` must be one number {rule}; got shape {a.shape}")
+    number = float(a)
+    if not np.isfinite(number) or number < 0 or (positive and number == 0):
+        raise ValueError(f"`{name}` must be a finite number {rule}; got {number:g}")
+    return number
+
+
+def check_settings(integrator, rtol, atol, engine, max_evaluations) -> tuple[float, float, int]:
+    """The solver settings of :func:`integrate`, checked: ``(rtol, atol, max_evaluations)``.
+
+    ``ValueError`` naming the parameter when ``integrator`` is not a registry name,
+    ``rtol`` is not a finite number > 0, ``atol`` not one >= 0, ``engine`` not one of
+    :data:`ENGINES` or ``max_evaluations`` not a whole number >= 1.
+    """
+    if not isinstance(integrator, str):
+        raise ValueError(f"`integrator` must be a method's name (text); got {integrator!r}")
+    get_method(integrator)
+    rtol, atol = _number("rtol", rtol), _number("atol", atol, positive=False)
+    if not (isinstance(engine, str) and engine in ENGINES):
+        raise ValueError(f"`engine` must be one of {', '.join(map(repr, ENGINES))}; got {engine!r}")
+    if isinstance(max_evaluations, (bool, np.bool_)) or not isinstance(
+        max_evaluations, (int, np.integer)
+    ):
+        raise ValueError(f"`max_evaluations` must be a whole number >= 1; got {max_evaluations!r}")
+    if max_evaluations < 1:
+        raise ValueError(f"`max_evaluations` must be >= 1; got {max_evaluations}")
+    return rtol, atol, int(max_evaluations)
+
+
+def initial_states(x0, v0, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """``x0`` and ``v0`` as finite arrays of shape (m, n), ``m >= 1`` (a shape (n,) is one
+    state); ``ValueError`` naming the parameter otherwise."""
+    out = []
+    for name, value in (("x0", x0), ("v0", v0)):
+        a = np.atleast_2d(real_array(name, value))
+        if a.ndim != 2 or a.shape[1] != n or a.shape[0] == 0:
+            raise ValueError(
+                f"`{name}` must have shape (m, {n}) (m initial states of {n} DOF) or ({n},); "
+                f"got shape {np.shape(value)}"
+            )
+        if not np.all(np.isfinite(a)):
+            raise ValueError(f"`{name}` must contain only finite numbers")
+        out.append(a)
+    if out[0].shape != out[1].shape:
+        raise ValueError(
+            f"`x0` and `v0` must have the same shape; got {out[0].shape} and {out[1].shape}"
+        )
+    return out[0], out[1]
 
 
 def integrate(
@@ -144,28 +201,29 @@ def integrate(
 
     Raises
     ------
+    ValueError
+        Naming the parameter: ``system`` not a :class:`LinearSystem`, ``force`` not a
+        :class:`HarmonicForce` of ``n`` entries, ``x0``/``v0`` not finite of shape (m, n),
+        a ``duration``/``step`` that is not a finite number > 0 (see :func:`output_grid`),
+        and the settings of :func:`check_settings`.
     SimulationDiverged
-        When the state of a fixed-step method overflows.
+        When the state of a fixed-step method (or its energy) overflows.
+
     Notes
     -----
     An adaptive solver that gives up does not raise: the states after the last time it
     reached are ``nan`` and :attr:`TimeSeries.warnings` says so.
     """
+    require_system(system)
+    rtol, atol, max_evaluations = check_settings(integrator, rtol, atol, engine, max_evaluations)
     method = get_method(integrator)
     n = system.n_dof
     if n > MAX_SIMULATION_DOF:
         raise ValueError(
             f"`system` has {n} DOF; a time simulation handles at most {MAX_SIMULATION_DOF}"
         )
-    x0 = np.atleast_2d(np.asarray(x0, dtype=float))
-    v0 = np.atleast_2d(np.asarray(v0, dtype=float))
-    if x0.shape != v0.shape or x0.shape[1] != n:
-        raise ValueError(
-            f"initial `displacement` and `velocity` must both have shape (m, {n}); "
-            f"got {x0.shape} and {v0.shape}"
-        )
-    if force is not None and force.amplitude.size != n:
-        raise ValueError(f"force `amplitude` must have {n} entries; got {force.amplitude.size}")
+    x0, v0 = initial_states(x0, v0, n)
+    _check_force(force, n)
     t, grid_warning = output_grid(duration, step)
     n_steps = t.size - 1
     modes = modal_analysis(system)
@@ -262,46 +320,86 @@ def method_states(
             label=integrator,
             max_evaluations=max_evaluations,
         )
+    if engine not in ENGINES:
+        raise ValueError(f"`engine` must be one of {', '.join(map(repr, ENGINES))}; got {engine!r}")
     n_steps = t.size - 1
-    y = None
     if engine == "map":
         T = one_step_map(method.step, system, force, step)
         y = propagate(T, augment(y0, force), n_steps)[: y0.shape[0]]
-        if not np.all(np.isfinite(y)):
-            y = None  # locate the first non-finite state exactly with the step loop
-    if y is None:
-        y, completed = integrate_loop(method.step, system, force, y0, step, n_steps)
-        if completed < n_steps:
-            raise SimulationDiverged(
-                f"{integrator} diverged: the state overflowed",
-                float(t[completed]),
-                stability_hint(integrator, system, step),
-            )
+        reached = representable_until(y, system)
+        if reached < t.size:
+            _step_until_overflow(method.step, system, force, y, max(reached - 1, 0), step)
+    else:
+        y = integrate_loop(method.step, system, force, y0, step, n_steps)[0]
+    reached = representable_until(y, system)  # a finite state may still have an inf energy
+    if reached < t.size:
+        raise SimulationDiverged(
+            f"{integrator} diverged: its state overflowed double precision",
+            float(t[reached - 1]),
+            stability_hint(integrator, system, step),
+        )
     return y, method.evaluations_per_step * n_steps * y0.shape[1], []
 
 
-def _check_finite(exact: np.ndarray, t: np.ndarray, system: LinearSystem) -> None:
-    """The exact solution (and its energy) must be representable: else no result is.
+def _step_until_overflow(step_function, system, force, y: np.ndarray, start: int, h: float):
+    """Redo ``y[:, start + 1:]`` (2n, k, m) step by step from ``y[:, start]`` until a state or
+    its energy stops being representable (``nan`` after it).
+
+    A power ``T^p`` of a growing one-step map overflows before the states it gives, so the
+    map's first non-representable state may come early: the method's own steps say where
+    it overflows. They run in chunks that double, so a long way left costs few checks.
+    """
+    n_steps = y.shape[1] - 1
+    k, chunk = start, 16
+    while k < n_steps:
+        count = min(chunk, n_steps - k)
+        part = integrate_loop(step_function, system, force, y[:, k], h, count, start=k)[0]
+        y[:, k : k + count + 1] = part
+        reached = representable_until(part, system)
+        if reached <= count:
+            y[:, k + reached :] = np.nan
+            return
+        k, chunk = k + count, 2 * chunk
+
+
+def _check_force(force, n: int) -> None:
+    if force is not None and not isinstance(force, HarmonicForce):
+        raise ValueError(f"`force` must be a HarmonicForce or None; got {type(force).__name__}")
+    if force is not None and force.amplitude.size != n:
+        raise ValueError(f"force `amplitude` must have {n} entries; got {force.amplitude.size}")
+
+
+def representable_until(states: np.ndarray, system: LinearSystem) -> int:
+    """How many leading times of ``states`` (2n, k, m) are representable: every state and
+    its energy finite (``k`` when all are).
 
     The energy is evaluated point by point only when a cheap bound,
-    ``n^2 (max|M| max|v|^2 + max|K| max|x|^2)``, cannot rule out its overflow.
+    ``n^2 (max|M| max|v|^2 + max|K| max|x|^2)`` (numpy floats: an overflow is ``inf``, not
+    an ``OverflowError``), cannot rule out its overflow.
     """
     n = system.n_dof
+    ok = np.isfinite(states).all(axis=(0, 2))
+    finite = ok.size if ok.all() else int(np.argmin(ok))
+    if finite == 0:
+        return 0
+    states = states[:, :finite]
     with np.errstate(over="ignore", invalid="ignore"):
-        ok = np.isfinite(exact).all(axis=(0, 2))
-        if ok.all():
-            x_max, v_max = float(np.max(np.abs(exact[:n]))), float(np.max(np.abs(exact[n:])))
-            bound = (
-                n * n * (np.max(np.abs(system.M)) * v_max**2 + np.max(np.abs(system.K)) * x_max**2)
-            )
-            if not bound < 1e300:
-                x, v = exact[:n].transpose(2, 1, 0), exact[n:].transpose(2, 1, 0)
-                ok = np.isfinite(system.energy(x, v)).all(axis=0)
-    if not ok.all():
-        first = int(np.argmin(ok))
+        x_max, v_max = np.max(np.abs(states[:n])), np.max(np.abs(states[n:]))
+        M_max, K_max = np.max(np.abs(system.M)), np.max(np.abs(system.K))
+        if n * n * (M_max * v_max**2 + K_max * x_max**2) < 1e300:
+            return finite
+        x, v = states[:n].transpose(2, 1, 0), states[n:].transpose(2, 1, 0)
+        ok = np.isfinite(system.energy(x, v)).all(axis=0)
+    return finite if ok.all() else int(np.argmin(ok))
+
+
+def _check_finite(exact: np.ndarray, t: np.ndarray, system: LinearSystem) -> None:
+    """The exact solution (and its energy) must be representable: else no result is."""
+    reached = representable_until(exact, system)
+    if reached < t.size:
         raise SimulationDiverged(
             "the exact solution overflows double precision",
-            float(t[max(first - 1, 0)]),
+            float(t[max(reached - 1, 0)]),
             "the scenario's magnitudes (forces, stiffnesses, initial states) are out of range; "
             "rescale the units",
         )
@@ -379,6 +477,11 @@ def largest_stable_step(integrator: str, system: LinearSystem, step: float) -> f
 def stability_hint(integrator: str, system: LinearSystem, step: float) -> str:
     """A sentence saying which step would be stable, or which method to use instead."""
     limit = largest_stable_step(integrator, system, step)
+    if limit == step:
+        return (
+            f"{integrator} is stable at this step: the motion itself outgrows double "
+            "precision; rescale the units (forces, stiffnesses, initial states)"
+        )
     if limit is None:
         return (
             f"{integrator} is unstable at every step for this system; "

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -174,3 +175,178 @@ def test_output_grid_holds_at_most_max_points_times():
     assert output_grid(MAX_POINTS - 1.0, 1.0)[0].size == MAX_POINTS
     with pytest.raises(ValueError, match=f"{MAX_POINTS + 1} output times"):
         output_grid(float(MAX_POINTS), 1.0)
+
+
+# --- divergence: every method, beyond its stability limit, ends in SimulationDiverged --------
+#
+# Issue 9, item 11. References: the largest stable step of an explicit Runge-Kutta method on
+# a mode ``s`` is the first h > 0 with |R(h s)| = 1 (R its stability polynomial); that of
+# velocity Verlet and Euler-Cromer on an undamped mode is 2 / omega (trace 2 - (omega h)^2
+# of a map of determinant 1). Beyond it the energy grows as rho^(2k) and overflows after
+# about ln(DBL_MAX / E0) / (2 ln rho) steps.
+
+LIGHT = LinearSystem.single(1.0, 0.1, 1.0)  # zeta = 0.05, omega_n = 1 rad/s
+S_LIGHT = complex(-0.05, math.sqrt(1 - 0.05**2))  # its eigenvalue s [1/s]
+STABILITY_POLYNOMIALS = {  # R(z) = sum_j c_j z^j
+    "euler": [1.0, 1.0],
+    "rk2": [1.0, 1.0, 0.5],
+    "rk4": [1.0, 1.0, 1 / 2, 1 / 6, 1 / 24],
+}
+
+
+def rk_limit(name: str, s: complex) -> tuple[float, callable]:
+    """First h > 0 with |R(h s)| = 1, and h -> |R(h s)|."""
+    P = np.polynomial.Polynomial(
+        np.array(STABILITY_POLYNOMIALS[name]) * s ** np.arange(len(STABILITY_POLYNOMIALS[name]))
+    )
+    Pc = np.polynomial.Polynomial(np.conj(P.coef))
+    excess = (P * Pc).coef.real  # |R(h s)|^2 as a polynomial in real h
+    excess[0] -= 1.0
+    roots = np.polynomial.Polynomial(excess[1:]).roots()  # h = 0 divided out
+    positive = [r.real for r in roots if abs(r.imag) < 1e-12 and r.real > 0]
+    return min(positive), lambda h: abs(P(h))
+
+
+def verlet_radius(omega_h: float) -> float:
+    trace = 2.0 - omega_h**2
+    return (abs(trace) + math.sqrt(trace * trace - 4.0)) / 2.0
+
+
+def beyond_the_limit(name: str):
+    """``(system, step, limit, rho)``: a step past ``name``'s stability limit."""
+    if name in STABILITY_POLYNOMIALS:
+        limit, radius = rk_limit(name, S_LIGHT)
+        step = (1.03 if name == "rk4" else 1.5) * limit  # euler, rk2 grow slowly near it
+        return LIGHT, float(step), float(limit), float(radius(step))
+    step = 2.06  # the issue's case: omega h = 2.06, 3% past the limit 2
+    return UNDAMPED, step, 2.0, verlet_radius(step)
+
+
+EXPLICIT = ["euler", "euler-cromer", "rk2", "rk4", "verlet"]
+STABLE_AT_ANY_STEP = [name for name in INTEGRATORS if name not in EXPLICIT]
+
+
+def test_the_explicit_and_the_stable_methods_are_every_method():
+    assert sorted(EXPLICIT + STABLE_AT_ANY_STEP) == sorted(INTEGRATORS)
+    assert all(get_method(n).stepping == "fixed" for n in EXPLICIT)
+
+
+@pytest.mark.parametrize("engine", ["map", "loop"])
+@pytest.mark.parametrize("name", EXPLICIT)
+def test_beyond_its_stability_limit_a_method_diverges_cleanly(name, engine):
+    """Regression: verlet reached scipy's lu_solve with an overflowed right-hand side
+    ("ValueError: array must not contain infs or NaNs") instead of diverging."""
+    from springmass.simulation import SimulationDiverged, largest_stable_step
+
+    system, step, limit, rho = beyond_the_limit(name)
+    expected_steps = (math.log(np.finfo(float).max) - math.log(0.5)) / (2 * math.log(rho))
+    duration = step * round(2 * expected_steps)
+    with pytest.raises(SimulationDiverged, match=rf"^{name} diverged: .* at t = \S+ s; ") as info:
+        integrate(system, None, [[1.0]], [[0.0]], duration, step, name, engine=engine)
+    np.testing.assert_allclose(largest_stable_step(name, system, step), limit, rtol=1e-5)
+    assert f"stable here only for step < {limit:.4g} s (step is {step:g} s)" in str(info.value)
+    reached = info.value.time_reached / step
+    assert reached == round(reached)
+    assert abs(reached - expected_steps) < 0.02 * expected_steps + 10
+
+
+@pytest.mark.parametrize("name", STABLE_AT_ANY_STEP)
+def test_a_stable_method_at_a_huge_step_stays_finite(name):
+    ts = integrate(LIGHT, None, [[1.0]], [[0.0]], 200.0, 10.0, name)  # omega h = 10
+    assert np.all(np.isfinite(ts.x)) and np.all(np.isfinite(ts.v))
+    if name == "newmark":  # the trapezoidal rule never adds energy to a damped system
+        energy = ts.energy[0]
+        assert np.all(np.diff(energy) <= 1e-12 * energy[0])
+
+
+#: Newmark's undamped oscillator turns at omega_h = (2 / h) atan(omega h / 2), below omega:
+#: forced there it resonates, its amplitude growing like t, while the true (detuned)
+#: response stays bounded. At the largest magnitudes a scenario may hold, its energy then
+#: overflows in about 2.8e4 s although the method is stable at the step.
+DETUNED_STEP = 0.5
+DETUNED = (
+    LinearSystem.single(1e-100, 0.0, 1e-100),
+    HarmonicForce([1e100], 4 * math.atan(DETUNED_STEP / 2)),
+    30000.0,
+)
+
+
+@pytest.mark.parametrize("name", list(INTEGRATORS))
+def test_no_method_raises_anything_but_divergence_at_the_largest_magnitudes(name):
+    """Regression: radau raised scipy's ValueError when its arithmetic overflowed."""
+    from springmass.simulation import SimulationDiverged
+
+    system, force, duration = DETUNED
+    try:
+        ts = integrate(
+            system, force, [[0.0]], [[0.0]], duration, DETUNED_STEP, name, max_evaluations=20000
+        )
+    except SimulationDiverged as exc:
+        assert 0 < exc.time_reached < duration
+        if name == "newmark":
+            assert "newmark is stable at this step: the motion itself outgrows" in str(exc)
+        else:
+            assert name in EXPLICIT and f"{name} is unstable at every step" in str(exc)
+        return
+    assert name not in ("newmark", "euler", "rk2")
+    solved = np.isfinite(ts.x[0, :, 0])
+    assert solved[0] and np.all(solved[: np.argmin(solved)] if not solved.all() else solved)
+    if not solved.all():  # an adaptive solver that gave up says so
+        assert get_method(name).stepping == "adaptive"
+        assert any(f"{name} failed" in w or f"{name} stopped" in w for w in ts.warnings)
+    np.testing.assert_array_equal(np.isfinite(ts.energy[0]), solved)
+
+
+@pytest.mark.parametrize("name", list(INTEGRATORS))
+def test_an_unrepresentable_start_is_the_exact_solutions_overflow(name):
+    from springmass.simulation import SimulationDiverged
+
+    with pytest.raises(SimulationDiverged, match=r"exact solution overflows .* at t = 0 s"):
+        integrate(UNDAMPED, None, [[1e200]], [[0.0]], 10.0, 0.1, name)
+
+
+def scenario_text(name: str) -> str:
+    """A scenario file: ``name`` past its stability limit, or (a method stable at any step)
+    the detuned resonance at the largest magnitudes a file may hold."""
+    if name in EXPLICIT:
+        system, step, _, rho = beyond_the_limit(name)
+        steps = round(2 * (math.log(np.finfo(float).max) - math.log(0.5)) / (2 * math.log(rho)))
+        m, c, k = (float(a[0, 0]) for a in (system.M, system.C, system.K))
+        force, x0, duration = "", 1.0, step * steps
+    else:  # newmark needs the whole 3e4 s; the others' largest |x| comes within 3e3 s
+        (m, c, k), step = (1e-100, 0.0, 1e-100), DETUNED_STEP
+        force = f"forcing: {{amplitude: 1.0e+100, frequency: {DETUNED[1].omega!r}}}\n"
+        x0, duration = 0.0, DETUNED[2] / (1 if name == "newmark" else 10)
+    return (
+        f"name: beyond\nsystem: {{mass: {m!r}, damping: {c!r}, stiffness: {k!r}}}\n{force}"
+        f"initial: {{displacement: {x0!r}, velocity: 0.0}}\n"
+        f"simulation: {{duration: {duration!r}, step: {step!r}, integrator: {name}, "
+        "max_evaluations: 20000}\n"
+    )
+
+
+@pytest.mark.parametrize("name", list(INTEGRATORS))
+def test_run_reports_every_methods_divergence_and_nothing_else(name, tmp_path):
+    """Issue 9, item 11: `run` with verlet at omega h = 2.06 ended in "internal error"."""
+    from typer.testing import CliRunner
+
+    from springmass.cli import app
+
+    path = tmp_path / "beyond.yaml"
+    path.write_text(scenario_text(name))
+    result = CliRunner().invoke(app, ["run", str(path), "--out", str(tmp_path / "out")])
+    assert "internal error" not in result.output and "Traceback" not in result.output
+    assert result.exception is None or isinstance(result.exception, SystemExit)
+    if name in EXPLICIT or name == "newmark":
+        assert result.exit_code == 1, result.output
+        (line,) = [x for x in result.output.splitlines() if x.startswith("error: ")]
+        assert re.match(rf"error: {name} diverged: .* at t = [0-9.e+]+ s; {name} is ", line)
+        if name in EXPLICIT:
+            _, step, limit, _ = beyond_the_limit(name)
+            assert f"stable here only for step < {limit:.4g} s (step is {step:g} s)" in line
+        else:
+            assert "stable at this step: the motion itself outgrows double precision" in line
+        assert not (tmp_path / "out" / "beyond").exists()
+    else:
+        assert result.exit_code == 0, result.output
+        assert (tmp_path / "out" / "beyond" / "summary.json").is_file()

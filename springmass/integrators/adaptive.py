@@ -57,7 +57,13 @@ def integrate_adaptive(
         done = 1  # output times filled
         message = None
         while solver.status == "running":
-            message = solver.step()
+            try:
+                message = solver.step()
+            except (ValueError, ArithmeticError, np.linalg.LinAlgError) as exc:
+                # scipy's own checks of a step gone non-finite (Radau's lu_factor of
+                # MU / h - J once h has collapsed): the solver gave up, like status "failed"
+                message = f"its arithmetic overflowed: {exc}"
+                break
             if solver.status == "failed":
                 break
             reached = int(np.searchsorted(t, solver.t, side="right"))

@@ -36,13 +36,15 @@ def integrate_loop(
     y0: np.ndarray,
     h: float,
     n_steps: int,
+    start: int = 0,
 ) -> tuple[np.ndarray, int]:
-    """Advance ``y0`` (shape (2n, m)) by ``n_steps`` steps of ``h``, one step at a time.
+    """Advance ``y0`` (shape (2n, m)) by ``n_steps`` steps of ``h``, one step at a time,
+    from the time ``start * h`` (the state ``y0`` is that of step ``start``).
 
     Returns
     -------
     y : ndarray, shape (2n, n_steps + 1, m)
-        The states at ``t_k = k h`` (state, time, trajectory); times after a non-finite
+        The states at ``t_k = (start + k) h`` (state, time, trajectory); times after a non-finite
         state are left ``nan``.
     completed : int
         Number of steps taken before the state stopped being finite (``n_steps`` on success).
@@ -54,7 +56,7 @@ def integrate_loop(
     state = y0
     with np.errstate(over="ignore", invalid="ignore"):
         for k in range(n_steps):
-            state = step(p, k * h, state, h)
+            state = step(p, (start + k) * h, state, h)
             if not np.all(np.isfinite(state)):
                 return y, k
             y[:, k + 1] = state

@@ -48,13 +48,17 @@ class LinearProblem:
         return self.Minv @ (self.force(t) - self.C @ v - self.K @ x)
 
     def solve_shifted(self, alpha: float, beta: float, rhs: np.ndarray) -> np.ndarray:
-        """Solve ``(M + alpha C + beta K) u = rhs`` (the matrix factorised once per shift)."""
+        """Solve ``(M + alpha C + beta K) u = rhs`` (the matrix factorised once per shift).
+
+        The matrix is finite (checked once, when factorised); ``rhs`` is not checked, so an
+        overflowed state gives a non-finite ``u`` that the step loop reports as divergence.
+        """
         import scipy.linalg  # only implicit steps need it: a plain run does not import it
 
         key = (alpha, beta)
         if key not in self._factors:
             self._factors[key] = scipy.linalg.lu_factor(self.M + alpha * self.C + beta * self.K)
-        return scipy.linalg.lu_solve(self._factors[key], rhs)
+        return scipy.linalg.lu_solve(self._factors[key], rhs, check_finite=False)
 
 
 def _no_force(t: float) -> float:
