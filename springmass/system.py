@@ -212,6 +212,10 @@ class LinearSystem:
 
         ``x`` and ``v`` have shape ``(..., n)``; the result has shape ``(...)``.
         """
+        x, v = np.asarray(x, dtype=float), np.asarray(v, dtype=float)  # no copy: runs are big
+        for name, a in (("x", x), ("v", v)):
+            if a.ndim == 0 or a.shape[-1] != self.n_dof:
+                raise ValueError(f"`{name}` must have shape (..., {self.n_dof}); got {a.shape}")
         kinetic = 0.5 * np.einsum("...i,ij,...j->...", v, self.M, v)
         potential = 0.5 * np.einsum("...i,ij,...j->...", x, self.K, x)
         return kinetic + potential

@@ -170,3 +170,10 @@ def test_rayleigh_coefficients_are_checked():
 def test_harmonic_force_arguments_are_named(args, match):
     with pytest.raises(ValueError, match=match):
         HarmonicForce(*args)
+
+
+def test_energy_checks_the_shape_of_the_state():
+    system = LinearSystem.single(2.0, 0.0, 8.0)
+    with pytest.raises(ValueError, match=r"`x` must have shape \(\.\.\., 1\); got \(3, 2\)"):
+        system.energy(np.ones((3, 2)), np.ones((3, 2)))
+    np.testing.assert_allclose(system.energy(np.full((4, 1), 0.5), np.ones((4, 1))), 2.0)
