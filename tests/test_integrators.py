@@ -350,3 +350,31 @@ def test_run_reports_every_methods_divergence_and_nothing_else(name, tmp_path):
     else:
         assert result.exit_code == 0, result.output
         assert (tmp_path / "out" / "beyond" / "summary.json").is_file()
+
+
+@pytest.mark.parametrize(("steps", "exit_code"), [(690, 0), (971, 1)])
+def test_verlet_near_overflow_writes_figures_or_diverges(steps, exit_code, tmp_path):
+    """Issue 9, item 11, at omega h = 2.06: 971 steps (2000 s) left a finite state of energy
+    inf ("internal error (ValueError: Axis limits cannot be NaN or Inf)"); 690 steps, an
+    energy of 1e292, ended in matplotlib's OverflowError on the log axis of its drift.
+    The energy overflows after about 727 steps (see beyond_the_limit)."""
+    from typer.testing import CliRunner
+
+    from springmass.cli import app
+
+    path = tmp_path / "verlet.yaml"
+    path.write_text(
+        "name: verlet\nsystem: {mass: 1.0, damping: 0.0, stiffness: 1.0}\n"
+        "initial: {displacement: 1.0, velocity: 0.0}\n"
+        f"simulation: {{duration: {2.06 * steps!r}, step: 2.06, integrator: verlet}}\n"
+    )
+    result = CliRunner().invoke(app, ["run", str(path), "--out", str(tmp_path / "out")])
+    assert "internal error" not in result.output
+    assert result.exit_code == exit_code, result.output
+    if exit_code:
+        assert "error: verlet diverged: its state overflowed double precision at t = " in (
+            result.output
+        )
+    else:
+        assert "the numerical result is meaningless" in result.output
+        assert (tmp_path / "out" / "verlet" / "energy.png").stat().st_size > 0

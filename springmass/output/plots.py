@@ -504,6 +504,24 @@ def energy_figure(ts: TimeSeries, title: str) -> Figure:
     return fig
 
 
+def _bounded_log_axis(ax, values: np.ndarray) -> None:
+    """Fix the limits and decade ticks of a log axis whose ``values`` reach past 1e200.
+
+    matplotlib's own margins and decade stride then run past the largest double, and a
+    tick at ``inf`` ends the drawing in an OverflowError (a diverging run's energy drift).
+    """
+    finite = np.abs(values[np.isfinite(values) & (values != 0)])
+    if not finite.size or finite.max() <= 1e200:
+        return
+    from matplotlib.ticker import FixedLocator, NullLocator
+
+    low, high = np.floor(np.log10(finite.min())), np.ceil(np.log10(finite.max()))
+    stride = max(1, int(np.ceil((high - low) / 8)))
+    ax.set_ylim(10.0**low, min(10.0 ** min(high, 308.0), np.finfo(float).max))
+    ax.yaxis.set_major_locator(FixedLocator(10.0 ** np.arange(low, min(high, 308.0) + 1, stride)))
+    ax.yaxis.set_minor_locator(NullLocator())
+
+
 def _energy_error_panel(ax, t, energy: np.ndarray, exact: np.ndarray, colors: list) -> None:
     """Relative energy error of each initial state (rows of ``energy``) against time."""
     scale = np.max(np.abs(exact), axis=1, keepdims=True)
@@ -513,6 +531,7 @@ def _energy_error_panel(ax, t, energy: np.ndarray, exact: np.ndarray, colors: li
         sign = 1.0 if nonzero[0] > 0 else -1.0
         relative = np.where(relative != 0, sign * relative, np.nan)
         ax.set_yscale("log")
+        _bounded_log_axis(ax, relative)
         verb = "gains" if sign > 0 else "loses"
         _note(ax, f"|E − E_exact| / max E_exact: the numerical solution {verb} energy")
         ylabel = "relative energy drift [-]"
