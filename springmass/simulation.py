@@ -334,7 +334,7 @@ def method_states(
     reached = representable_until(y, system)  # a finite state may still have an inf energy
     if reached < t.size:
         raise SimulationDiverged(
-            f"{integrator} diverged: its state overflowed double precision",
+            f"{integrator} diverged: the state overflowed",
             float(t[reached - 1]),
             stability_hint(integrator, system, step),
         )

@@ -372,9 +372,7 @@ def test_verlet_near_overflow_writes_figures_or_diverges(steps, exit_code, tmp_p
     assert "internal error" not in result.output
     assert result.exit_code == exit_code, result.output
     if exit_code:
-        assert "error: verlet diverged: its state overflowed double precision at t = " in (
-            result.output
-        )
+        assert "error: verlet diverged: the state overflowed at t = " in (result.output)
     else:
         assert "the numerical result is meaningless" in result.output
         assert (tmp_path / "out" / "verlet" / "energy.png").stat().st_size > 0
