@@ -47,7 +47,7 @@ from .simulation import (
     method_states,
     output_grid,
 )
-from .system import HarmonicForce, LinearSystem
+from .system import HarmonicForce, LinearSystem, real_array
 
 __all__ = [
     "DEFAULT_INTEGRATORS",
@@ -260,7 +260,17 @@ def default_steps(step: float) -> np.ndarray:
 
 def check_integrators(integrators) -> tuple[str, ...]:
     """``integrators`` as registry names, repeats dropped; ValueError naming the bad one."""
-    names = tuple(dict.fromkeys(integrators))  # keep order, drop repeats
+    if isinstance(integrators, str):  # one name, not its letters
+        integrators = (integrators,)
+    try:
+        names = tuple(dict.fromkeys(integrators))  # keep order, drop repeats
+    except TypeError:
+        raise ValueError(
+            f"`integrators` must be a list of integrator names; got {integrators!r:.60}"
+        ) from None
+    for name in names:
+        if not isinstance(name, str):
+            raise ValueError(f"`integrators` must be integrator names (text); got {name!r}")
     if not names:
         raise ValueError("`integrators` must name at least one integrator")
     for name in names:
@@ -276,7 +286,7 @@ def check_integrators(integrators) -> tuple[str, ...]:
 
 def check_steps(steps, duration: float) -> np.ndarray:
     """``steps`` [s], coarsest first; ValueError unless each is > 0 and fits ``duration``."""
-    h = np.asarray(steps, dtype=float).ravel()
+    h = real_array("steps", steps).ravel()
     if h.size == 0 or not np.all(np.isfinite(h) & (h > 0)):
         raise ValueError(f"`steps` (--steps) must be finite numbers > 0; got {h.tolist()}")
     if np.any(h > duration * (1 + 1e-9)):
@@ -364,11 +374,12 @@ def compare(
     """
     names = check_integrators(integrators)
     h = check_steps(default_steps(step) if steps is None else steps, duration)
-    tolerances = np.unique(np.asarray(rtols, dtype=float))[::-1]
+    tolerances = np.unique(real_array("rtols", rtols))[::-1]
     if tolerances.size == 0 or not np.all(np.isfinite(tolerances) & (tolerances > 0)):
         raise ValueError(f"`rtols` must be finite numbers > 0; got {tolerances.tolist()}")
-    if int(repeats) < 1:
-        raise ValueError(f"`repeats` must be >= 1; got {repeats}")
+    whole = isinstance(repeats, (int, np.integer)) and not isinstance(repeats, bool)
+    if not (whole and repeats >= 1):
+        raise ValueError(f"`repeats` must be a whole number >= 1; got {repeats!r}")
     repeats = int(repeats)
     x0 = np.atleast_2d(np.asarray(x0, dtype=float))
     v0 = np.atleast_2d(np.asarray(v0, dtype=float))

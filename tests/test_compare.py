@@ -197,6 +197,32 @@ def test_bad_steps_name_the_option(steps, match):
         compare(UNDAMPED, None, [[1.0]], [[0.0]], 1.0, 0.1, ["rk4"], steps=steps)
 
 
+@pytest.mark.parametrize(
+    ("changes", "match"),
+    [
+        ({"repeats": "a"}, r"`repeats` must be a whole number >= 1; got 'a'"),
+        ({"repeats": 0}, r"`repeats` must be a whole number >= 1; got 0"),
+        ({"integrators": [5]}, r"`integrators` must be integrator names \(text\); got 5"),
+        ({"integrators": 5}, r"`integrators` must be a list of integrator names; got 5"),
+        ({"rtols": ["a"]}, r"`rtols` must hold real numbers"),
+        ({"steps": ["a"]}, r"`steps` must hold real numbers"),
+        ({"x0": [[[1.0]]]}, r"`x0` must have shape \(m, 1\)"),
+        ({"rtol": -1}, r"`rtol` must be a finite number > 0; got -1"),
+    ],
+)
+def test_invalid_arguments_are_named(changes, match):
+    """Issue 9, item 9: compare's own arguments gave int()'s and float()'s messages."""
+    arguments = {"integrators": ["rk4", "rk45"], "repeats": 1, "x0": [[1.0]], **changes}
+    x0 = arguments.pop("x0")
+    with pytest.raises(ValueError, match=match):
+        compare(UNDAMPED, None, x0, [[0.0]], 1.0, 0.1, **arguments)
+
+
+def test_one_integrator_name_is_not_its_letters():
+    c = compare(UNDAMPED, None, [[1.0]], [[0.0]], 1.0, 0.1, "rk4", repeats=1)
+    assert [m.name for m in c.methods] == ["rk4"]
+
+
 def test_core_imports_no_edge_library():
     code = (
         "import sys\nimport springmass.comparison\n"
