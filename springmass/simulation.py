@@ -329,9 +329,10 @@ def method_states(
         reached = representable_until(y, system)
         if reached < t.size:
             _step_until_overflow(method.step, system, force, y, max(reached - 1, 0), step)
+            reached = representable_until(y, system)
     else:
         y = integrate_loop(method.step, system, force, y0, step, n_steps)[0]
-    reached = representable_until(y, system)  # a finite state may still have an inf energy
+        reached = representable_until(y, system)  # a finite state may have an inf energy
     if reached < t.size:
         raise SimulationDiverged(
             f"{integrator} diverged: the state overflowed",
