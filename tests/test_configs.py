@@ -5,8 +5,11 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
+from scipy.optimize import brentq
 
+import springmass
 from springmass import batch
 from springmass.config import load_scenario
 
@@ -54,3 +57,130 @@ def test_every_file_written_is_one_stale_removal_knows(report):
     known = {name for names in ANALYSIS_FILES.values() for name in names} | {"summary.json"}
     written = {p.name for o in report.outcomes for p in o.files}
     assert written <= known, written - known
+
+
+# ---------------------------------------------------------------- each demo shows its title
+# (Issue 9, item 15.) Each shipped demo's claim is checked through the library: the shipped
+# file is loaded and its own analysis run; the references are derived by hand in the tests.
+
+
+def _shipped(name: str):
+    return load_scenario(CONFIGS / f"{name}.yaml")
+
+
+def test_absorber_holds_the_main_mass_still():
+    """Started in the undamped absorber's steady state, x_1 = 0 and x_2 = -(F / k_a) cos(w t)
+    solve the equations exactly: the main mass never moves (it swung at +-3 m when started
+    from rest, the free vibration at 0.854 and 1.171 rad/s never dying out)."""
+
+    scenario = _shipped("absorber")
+    system = scenario.system_model()
+    force = scenario.force_model(system)
+    k_a = -system.K[0, 1]
+    m_a = system.M[1, 1]
+    F = force.amplitude[0]
+    np.testing.assert_allclose(k_a / m_a, force.omega**2, rtol=1e-15)  # tuned to the forcing
+    ts = springmass.simulate(scenario)
+    X2 = F / k_a  # 10 m
+    # x_1 is 0 exactly; the bound allows rounding, 1e-11 of the absorber's amplitude
+    assert np.max(np.abs(ts.x[0, :, 0])) < 1e-11 * X2
+    np.testing.assert_allclose(ts.x[0, :, 1], -X2 * np.cos(force.omega * ts.t), atol=1e-11 * X2)
+    # the sweep's notch of the main mass is at the tuning frequency
+    sweep = springmass.sweep(scenario)
+    notches = [a.omega for a in sweep.antiresonances if a.dof == 1]
+    assert np.min(np.abs(np.array(notches) - force.omega)) < 1e-6 * force.omega, notches
+
+
+def return_time(t: np.ndarray, x: np.ndarray, fraction: float = 0.01) -> float:
+    """First output time after which ``|x|`` stays below ``fraction`` of ``|x[0]|`` [s]."""
+    above = np.flatnonzero(np.abs(x) >= fraction * abs(x[0]))
+    assert above[-1] + 1 < t.size, "the run ends before x returns to rest"
+    return float(t[above[-1] + 1])
+
+
+FREE_DECAYS = ("critically-damped", "overdamped", "underdamped")
+
+
+@pytest.fixture(scope="module")
+def free_decays():
+    """The shipped free-decay demos, simulated: ``{name: (scenario, time series)}``."""
+    return {name: (s, springmass.simulate(s)) for name in FREE_DECAYS for s in [_shipped(name)]}
+
+
+def test_critical_damping_returns_to_rest_fastest(free_decays):
+    """Critical damping (zeta = 1) returns before the overdamped zeta = 1.25 and the
+    underdamped zeta = 0.0995 (it came after the overdamped demo when that one had
+    omega_n = sqrt(2), inverting the lesson)."""
+    times = {name: return_time(ts.t, ts.x[0, :, 0]) for name, (_, ts) in free_decays.items()}
+    assert times["critically-damped"] < times["overdamped"] < times["underdamped"], times
+    # underdamped: e^(-0.1 t) (cos t + 0.1 sin t) overshoots, and its envelope
+    # sqrt(1.01) e^(-0.1 t) falls below 1% at ln(100 sqrt(1.01)) / 0.1 = 46.1 s
+    assert times["underdamped"] <= np.log(100 * np.sqrt(1.01)) / 0.1
+    assert np.min(free_decays["underdamped"][1].x[0, :, 0]) < -0.5
+
+
+def test_free_decays_share_mass_stiffness_and_start(free_decays):
+    """The comparison is fair: one mass, one stiffness (omega_n = 1 rad/s; the underdamped
+    demo's sqrt(1.01) is within 0.5%) and one start, x = 1 m at rest."""
+    systems = {name: s.system_model() for name, (s, _) in free_decays.items()}
+    for name in ("overdamped", "underdamped"):
+        np.testing.assert_array_equal(systems[name].M, systems["critically-damped"].M)
+    np.testing.assert_array_equal(systems["overdamped"].K, systems["critically-damped"].K)
+    omega_n = {name: ts.modes.natural_frequencies[0] for name, (_, ts) in free_decays.items()}
+    np.testing.assert_allclose(omega_n["critically-damped"], 1.0, rtol=1e-15)
+    np.testing.assert_allclose(omega_n["underdamped"], 1.0, rtol=5e-3)
+    for name, (scenario, _) in free_decays.items():
+        x0, v0 = scenario.initial_arrays(systems[name])
+        np.testing.assert_array_equal(x0, [[1.0]])
+        np.testing.assert_array_equal(v0, [[0.0]])
+
+
+@pytest.mark.parametrize(
+    ("name", "closed"),
+    [
+        ("critically-damped", lambda t: (1 + t) * np.exp(-t)),
+        ("overdamped", lambda t: (4 * np.exp(-t / 2) - np.exp(-2 * t)) / 3),
+    ],
+)
+def test_non_oscillating_decays_follow_their_titles(free_decays, name, closed):
+    """x follows the closed form of the title (1e-8 m: rk4 at 0.01 s), never overshoots,
+    and, falling monotonically, returns at the root of x(t) = 0.01 m within one step."""
+    _, ts = free_decays[name]
+    x = ts.x[0, :, 0]
+    np.testing.assert_allclose(x, closed(ts.t), rtol=0, atol=1e-8)
+    assert np.min(x) > 0
+    root = brentq(lambda t: closed(t) - 0.01, 0.0, 50.0, xtol=1e-12)
+    assert root <= return_time(ts.t, x) <= root + ts.step * (1 + 1e-9), root
+
+
+def test_tuned_mass_damper_has_two_equal_peaks():
+    """Den Hartog's optimum gives the main mass two equal peaks (they were 0.6% apart with
+    the damping ratio taken relative to the absorber's own frequency), both near the fixed
+    points' height sqrt(1 + 2 / mu) F / k."""
+    scenario = _shipped("tuned-mass-damper")
+    system = scenario.system_model()
+    m, m_a = system.M[0, 0], system.M[1, 1]
+    k_a = -system.K[0, 1]
+    k = system.K[0, 0] - k_a
+    mu = m_a / m
+    sweep = springmass.sweep(scenario)
+    F = scenario.force_amplitude(system)[0]
+    peaks = [r.amplitude * k / F for r in sweep.resonances if r.dof == 1]
+    assert len(peaks) == 2, sweep.resonances
+    assert abs(peaks[0] - peaks[1]) < 5e-3 * max(peaks), peaks
+    np.testing.assert_allclose(peaks, np.sqrt(1 + 2 / mu), rtol=5e-3)
+
+
+def test_tuned_mass_damper_is_den_hartogs_optimum():
+    """k_a = m_a (Omega_n / (1 + mu))^2 and c_a = 2 m_a Omega_n zeta with
+    zeta = sqrt(3 mu / (8 (1 + mu)^3)), Omega_n = sqrt(k / m) the MAIN system's frequency."""
+    system = _shipped("tuned-mass-damper").system_model()
+    m, m_a = system.M[0, 0], system.M[1, 1]
+    k_a, c_a = -system.K[0, 1], -system.C[0, 1]
+    k = system.K[0, 0] - k_a
+    assert system.C[0, 0] - c_a == 0.0  # the main mass has no damper of its own
+    mu = m_a / m
+    omega_n = np.sqrt(k / m)
+    zeta = np.sqrt(3 * mu / (8 * (1 + mu) ** 3))
+    np.testing.assert_allclose(k_a, m_a * (omega_n / (1 + mu)) ** 2, rtol=1e-12)
+    np.testing.assert_allclose(c_a, 2 * m_a * omega_n * zeta, rtol=1e-12)
