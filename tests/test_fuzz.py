@@ -683,6 +683,8 @@ class Emitter:
         #: 0: every construct keeps its YAML 1.2 meaning valid; 1: a few must be refused;
         #: 2: many (undefined aliases, duplicate keys, refused tags and notations)
         self.level = draw(st.sampled_from([0, 0, 0, 1, 1, 2]))
+        #: whole numbers written as 010, 0o12, 0b1010, 1_000 or 1:30 (once in 4 documents)
+        self.odd_integers = draw(st.integers(0, 3)) == 3
         self.anchors: list[tuple[str, object, object]] = []  # (name, source, meaning)
         self.count = 0
         self.block_scalars = False  # per-line text edits would change their content
@@ -913,7 +915,7 @@ class Emitter:
                 forms += [f"+{v}", f"0x{v:x}", f"0x{v:X}"]
             # YAML 1.2 reads 010 as ten and 0o12 as ten, YAML 1.1 reads 010 as eight;
             # 0b1010, 1_000 and 1:30 are text in YAML 1.2
-            if v > 0 and self.level > 0 and self.chance(3):
+            if v > 0 and self.odd_integers and self.chance(2):
                 forms = [
                     f"0{v}",
                     f"00{v}",
