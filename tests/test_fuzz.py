@@ -42,7 +42,7 @@ whose title is long or not plain ASCII (text layout and mathtext fail only when 
 renders for real. Valid documents whose analyses would be long (:func:`costs`) are
 validated only.
 
-The fuzz test is marked ``slow`` (300 examples, ~3-4 minutes on a busy 2-core machine):
+The fuzz test is marked ``slow`` (800 examples, about 2.5 minutes on an idle 2-core machine):
 ``pytest -m "not slow"`` is the quick local loop.
 ``SPRINGMASS_FUZZ_EXAMPLES`` sets the number of examples (default :data:`EXAMPLES`);
 ``--hypothesis-show-statistics`` shows how often each path was taken. Bugs it found keep
@@ -108,7 +108,7 @@ MAX_MEMBERS = 8
 RENDER_ONE_IN = 8
 ADAPTIVE = {"rk45", "dop853", "radau", "lsoda"}
 #: ``SPRINGMASS_FUZZ_EXAMPLES`` overrides the number of examples for local experiments.
-EXAMPLES = int(os.environ.get("SPRINGMASS_FUZZ_EXAMPLES", "300"))
+EXAMPLES = int(os.environ.get("SPRINGMASS_FUZZ_EXAMPLES", "800"))
 
 # ---------------------------------------------------------------- seeds
 
