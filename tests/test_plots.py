@@ -7,6 +7,7 @@ import io
 import math
 import subprocess
 import sys
+from pathlib import Path
 from types import SimpleNamespace
 
 import numpy as np
@@ -605,3 +606,26 @@ def test_a_run_of_up_to_max_drawn_points_is_drawn_point_for_point():
     assert len(drawn) == 2  # numerical and exact
     for line in drawn:
         np.testing.assert_array_equal(line.get_xdata(), ts.t)
+
+
+def test_rounding_is_drawn_flat_not_blown_up_to_a_full_panel():
+    """Regression: the absorber's main mass moves 4e-15 m (rounding) while its absorber
+    swings 10 m; autoscaling drew that rounding as a full-height oscillation under a title
+    saying the mass is still. A panel spans at least 1e-9 of the run's largest value."""
+    from springmass.config import load_scenario
+    from springmass.runner import simulate
+
+    ts = simulate(load_scenario(Path(__file__).parent.parent / "configs" / "absorber.yaml"))
+    largest = float(np.max(np.abs(ts.x_exact)))
+    assert float(np.max(np.abs(ts.x_exact[0, :, 0]))) < 1e-12 * largest  # the claim itself
+    for figure, axis in ((plots.displacement_figure, "y"), (plots.phase_figure, "x")):
+        fig = figure(ts, "absorber")
+        lo, hi = getattr(fig.axes[0], f"get_{axis}lim")()
+        assert hi - lo >= 2e-9 * largest * (1 - 1e-12)
+
+
+def test_a_panel_of_ordinary_motion_keeps_its_autoscaled_limits():
+    ts = integrate(LinearSystem.single(1.0, 0.1, 1.0), None, [[1.0]], [[0.0]], 20.0, 0.01)
+    lo, hi = plots.displacement_figure(ts, "free").axes[0].get_ylim()
+    assert hi - lo < 2.5  # |x| <= 1 m: autoscaled with matplotlib's margins, not widened
+    assert hi > 1.0 and lo < -0.5

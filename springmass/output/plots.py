@@ -61,6 +61,9 @@ MAX_PANELS, MAX_STATES, MAX_MODES = 6, 8, 6
 MAX_DRAWN_POINTS = 50_000
 #: Most decades of amplitude shown below the highest finite amplitude of a sweep.
 MAX_DECADES = 9.0
+#: A time panel spans at least this share of the run's largest value on each side of its
+#: middle, so that rounding (1e-15 of the motion) is drawn as the flat line it is.
+MIN_RELATIVE_SPAN = 1e-9
 #: Sweep labels: at most this many groups of peaks (and of notches) get one, with at most
 #: this many ``|X_j|`` lines and this many ratios listed (beyond: a range, ``+ k more``).
 MAX_LABELLED_GROUPS, MAX_LABEL_LINES, MAX_LABEL_RATIOS = 8, 3, 3
@@ -393,6 +396,22 @@ def _dof_figure(ts: TimeSeries, title: str, labels, draw, share_time: bool):
     return fig, axes, legend_ax, states, color
 
 
+def _floor_span(axes, which: str, values) -> None:
+    """Widen each axis ``which`` ('x' or 'y') of ``axes`` to span at least
+    :data:`MIN_RELATIVE_SPAN` of the largest finite ``|values|`` each side of its middle."""
+    finite = np.abs(np.asarray(values, dtype=float))
+    finite = finite[np.isfinite(finite)]
+    if finite.size == 0 or finite.max() == 0:
+        return
+    half = MIN_RELATIVE_SPAN * float(finite.max())
+    for ax in axes:
+        lo, hi = ax.get_ylim() if which == "y" else ax.get_xlim()
+        if hi - lo < 2 * half:
+            middle = 0.5 * (lo + hi)
+            limits = (middle - half, middle + half)
+            ax.set_ylim(*limits) if which == "y" else ax.set_xlim(*limits)
+
+
 def displacement_figure(ts: TimeSeries, title: str) -> Figure:
     """Displacement against time: numerical solid, exact dashed, decay envelope dotted.
 
@@ -423,6 +442,7 @@ def displacement_figure(ts: TimeSeries, title: str) -> Figure:
 
     fig, axes, legend_ax, states, color = _dof_figure(ts, title, labels, draw, share_time=True)
     axes[0].set_xlim(ts.t[0], ts.t[-1])
+    _floor_span(axes, "y", (ts.x, ts.x_exact))
     extra = ()
     if _envelope(ts, 0) is not None:
         extra = (Line2D([], [], color=color, label="envelope ±A·exp(−ζωₙt)", **DOTTED),)
@@ -459,6 +479,8 @@ def phase_figure(ts: TimeSeries, title: str) -> Figure:
     fig, axes, legend_ax, states, color = _dof_figure(ts, title, labels, draw, share_time=False)
     for ax in axes:
         ax.axvline(0.0, color="0.5", lw=0.8, zorder=1)
+    _floor_span(axes, "x", (ts.x, ts.x_exact))
+    _floor_span(axes, "y", (ts.v, ts.v_exact))
     marker = Line2D([], [], mfc=color, label="start (x₀, v₀)", **start)
     _time_legend(legend_ax, ts, states, color, (marker,))
     return fig
