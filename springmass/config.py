@@ -32,7 +32,7 @@ from pydantic_core import PydanticCustomError
 
 from .errors import ConfigError, Problem, shown
 from .integrators import INTEGRATORS
-from .output.paths import NAME_PATTERN, RESERVED_NAMES
+from .output.paths import MAX_NAME_LENGTH, NAME_PATTERN, RESERVED_NAMES, is_safe_name
 from .simulation import DEFAULT_MAX_EVALUATIONS, MAX_PHASE, MAX_POINTS
 from .system import (
     HarmonicForce,
@@ -798,6 +798,12 @@ class Scenario(Model):
                 "output folder); got {got}",
                 {"got": shown(value)},
             )
+        if len(value) > MAX_NAME_LENGTH:
+            raise PydanticCustomError(
+                "name",
+                "must be at most {limit} characters (it names the output folder); got {count}",
+                {"limit": MAX_NAME_LENGTH, "count": len(value)},
+            )
         return value
 
     @field_validator("title")
@@ -1356,13 +1362,12 @@ def load_scenario(path: str | Path) -> Scenario:
         With one :class:`~springmass.errors.Problem` per thing wrong, each naming the file,
         the line where known, the field path and the fix.
     """
-    import re
 
     path = Path(path)
     source = str(path)
     data, lines = parse(read_text(path), source)
     stem = _stem_name(path)
-    if isinstance(data, dict) and "name" not in data and not re.fullmatch(NAME_PATTERN, stem):
+    if isinstance(data, dict) and "name" not in data and not is_safe_name(stem):
         raise ConfigError(
             source,
             [
@@ -1370,8 +1375,8 @@ def load_scenario(path: str | Path) -> Scenario:
                     (),
                     (
                         f"the file name {shown(stem)} cannot be the scenario's name, which names "
-                        "its output folder (letters, digits, '-', '_' and single inner dots only); "
-                        "add a `name:` or rename the file"
+                        f"its output folder (at most {MAX_NAME_LENGTH} letters, digits, '-', '_' "
+                        "and single inner dots); add a `name:` or rename the file"
                     ),
                 )
             ],

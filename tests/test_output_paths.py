@@ -151,3 +151,28 @@ def test_an_out_below_a_file_names_the_file(tmp_path):
     with pytest.raises(OutputError, match=r"notes is a file, not a folder\); choose another"):
         result_folder(tmp_path / "notes" / "out", "case")
     assert (tmp_path / "notes").read_text() == "mine"
+
+
+def test_a_name_is_at_most_100_characters():
+    """Regression: a 256-character name validated, then failed to write with 'internal
+    error (OSError: File name too long)'."""
+    assert scenario_from_data({**SCENARIO, "name": "b" * 100}).name == "b" * 100
+    with pytest.raises(ConfigError, match=r"\[name\] must be at most 100 characters"):
+        scenario_from_data({**SCENARIO, "name": "b" * 256})
+
+
+def test_a_long_name_that_skipped_validation_is_an_output_error(tmp_path):
+    sneaky = scenario_from_data(SCENARIO, default_name="case").model_copy(
+        update={"name": "a" * 300}
+    )
+    with pytest.raises(OutputError, match="at most 100"):
+        run(sneaky, tmp_path)
+
+
+def test_a_file_whose_stem_is_too_long_needs_a_name(tmp_path):
+    from springmass.config import load_scenario
+
+    path = tmp_path / ("s" * 150 + ".yaml")
+    path.write_text("system: {mass: 1, stiffness: 1}\n")
+    with pytest.raises(ConfigError, match="cannot be the scenario's name"):
+        load_scenario(path)

@@ -13,7 +13,7 @@ import os
 import re
 from pathlib import Path
 
-from ..errors import OutputError
+from ..errors import OutputError, shown
 
 #: Scenario names: letters, digits, '-' and '_', and single dots inside (``ratio-1.5``), so
 #: that a name is always one safe folder name: never ``..``, never a path.
@@ -21,6 +21,10 @@ NAME_PATTERN = r"^[A-Za-z0-9_-]+(\.[A-Za-z0-9_-]+)*$"
 
 #: Names springmass itself writes at the top of ``OUT``; no scenario may take one.
 RESERVED_NAMES = frozenset({"index.json"})
+
+#: Longest scenario name: file systems take 255 bytes a name, and a name is also read in
+#: tables and figure titles.
+MAX_NAME_LENGTH = 100
 
 #: Folders below ``OUT`` that this process created and has not yet written a file into. A
 #: write that fails there (a full disk) removes them again: :func:`discard_if_empty`.
@@ -31,6 +35,7 @@ def is_safe_name(name: object) -> bool:
     """Whether ``name`` can name a scenario's output folder (see :data:`NAME_PATTERN`)."""
     return (
         isinstance(name, str)
+        and len(name) <= MAX_NAME_LENGTH
         and re.fullmatch(NAME_PATTERN, name) is not None
         and name not in RESERVED_NAMES
     )
@@ -48,8 +53,8 @@ def result_folder(out: Path, name: str, *below: str, create: bool = True) -> Pat
     """
     if not is_safe_name(name):
         raise OutputError(
-            f"scenario name {name!r} cannot name an output folder: it must be "
-            "letters, digits, '-', '_' and single inner dots, and not "
+            f"scenario name {shown(name)} cannot name an output folder: it must be at most "
+            f"{MAX_NAME_LENGTH} letters, digits, '-', '_' and single inner dots, and not "
             + ", ".join(sorted(RESERVED_NAMES))
         )
     out = Path(out)
