@@ -353,7 +353,9 @@ def run(
     scenario finishes.
     """
     from .config import name_clash
+    from .output.paths import check_output_folder
 
+    check_output_folder(out)  # a bad --out is refused now, not once per scenario at the end
     jobs = jobs or available_cpus()
     files = scenario_paths(paths)
     outcomes: dict[str, Outcome] = {}
@@ -423,7 +425,7 @@ def run(
     pool.shutdown()
 
     report = Report(out, list(outcomes.values()))
-    if any(o.files for o in report.outcomes):
+    if report.outcomes:  # a batch that failed whole says so in its index too
         atomic_write(out / INDEX, index_bytes(report))
     return report
 

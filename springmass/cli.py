@@ -85,6 +85,14 @@ def _fail(code: int, lines: list[str]) -> None:
     raise typer.Exit(code)
 
 
+def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:
+    """A library's warning as one ``warning:`` line, without its source line."""
+    from .errors import printable
+
+    text = str(message).strip().splitlines()[0] if str(message).strip() else category.__name__
+    _echo(f"warning: {printable(text)}", err=True)
+
+
 def guarded(action: Callable[[], None]) -> None:
     """Run ``action``, turning every expected failure into a message and an exit code."""
     import warnings
@@ -95,6 +103,7 @@ def guarded(action: Callable[[], None]) -> None:
     # numpy's overflow/invalid RuntimeWarnings are not for users: every non-finite result is
     # detected and reported in words (a divergence, an adaptive failure, an overflow)
     warnings.filterwarnings("ignore", category=RuntimeWarning)
+    warnings.showwarning = _show_warning  # any other (matplotlib's): one `warning:` line
     try:
         action()
     except ConfigError as exc:

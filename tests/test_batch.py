@@ -698,3 +698,14 @@ def test_unreadable_and_wrong_type_files_are_differences(tmp_path):
     assert f"differs: {folder / 'timeseries.csv'}: line 4, column {column}: 'abc' is not a " in (
         result.output
     )
+
+
+def test_a_batch_that_fails_whole_still_writes_its_index(tmp_path):
+    """Regression: when every scenario failed, no index.json said so."""
+    (tmp_path / "bad.yaml").write_text("system: {mass: -1, stiffness: 1}\n")
+    out = tmp_path / "out"
+    result = invoke("batch", tmp_path / "bad.yaml", "--out", out, "--jobs", "1")
+    assert result.exit_code == 1
+    index = json.loads((out / "index.json").read_text())
+    assert [(s["name"], s["files"]) for s in index["scenarios"]] == [("bad", [])]
+    assert "[system -> mass] must be > 0" in index["scenarios"][0]["error"]

@@ -360,3 +360,20 @@ def test_validate_warns_as_run_does(tmp_path, integrator):
             ),
         ]
     )
+
+
+def test_a_library_warning_is_one_warning_line(tmp_path):
+    """Regression: a title with a character the font lacks printed matplotlib's
+    'UserWarning: Glyph ... missing from font(s)' and the source line that raised it."""
+    path = write(
+        tmp_path,
+        'title: "tab\\tand \\x01 control"\nsystem: {mass: 1, stiffness: 1}\n'
+        "initial: {displacement: 1}\nsimulation: {duration: 1, step: 0.1}\n",
+    )
+    result = invoke("run", path, "--out", tmp_path / "out", "--jobs", "1")
+    assert result.exit_code == 0, result.output
+    stray = [
+        line for line in result.stderr.splitlines() if not line.startswith(("warning: ", "error: "))
+    ]
+    assert stray == []
+    assert any("missing from font" in line for line in result.stderr.splitlines())

@@ -13,7 +13,7 @@ from springmass.cli import app
 from springmass.compare_runner import run_compare
 from springmass.config import ConfigError, scenario_from_data
 from springmass.errors import OutputError
-from springmass.output.paths import result_folder
+from springmass.output.paths import check_output_folder, result_folder
 from springmass.runner import run
 
 SCENARIO = {
@@ -119,9 +119,13 @@ def test_compare_refuses_an_unwritable_out_before_computing(tmp_path, monkeypatc
 
     out = tmp_path / "out"
     out.mkdir()
-    monkeypatch.setattr(paths.os, "access", lambda path, mode: False)  # root writes anywhere
+
+    def refused(*args, **kwargs):  # root writes anywhere: refuse as for another user
+        raise PermissionError(13, "Permission denied")
+
+    monkeypatch.setattr(paths.tempfile, "mkdtemp", refused)
     monkeypatch.setattr(compare_runner, "compare_files", lambda *a, **k: pytest.fail("ran"))
-    with pytest.raises(OutputError, match="cannot write"):
+    with pytest.raises(OutputError, match=r"cannot create output folder .*Permission denied"):
         run_compare(scenario_from_data(SCENARIO, default_name="case"), out)
 
 
@@ -176,3 +180,41 @@ def test_a_file_whose_stem_is_too_long_needs_a_name(tmp_path):
     path.write_text("system: {mass: 1, stiffness: 1}\n")
     with pytest.raises(ConfigError, match="cannot be the scenario's name"):
         load_scenario(path)
+
+
+@pytest.mark.parametrize("command", ["compare", "batch"])
+def test_an_out_below_a_file_is_refused_before_any_work(tmp_path, monkeypatch, command):
+    """Regression: `compare -o /etc/passwd/x` computed for seconds, and `batch -o /proc/x`
+    ran every scenario, before finding that the folder cannot be made."""
+    import springmass.batch as batch
+    import springmass.compare_runner as compare_runner
+
+    monkeypatch.setattr(compare_runner, "compare_files", lambda *a, **k: pytest.fail("ran"))
+    if command == "batch":  # batch checks --out before it reads a scenario
+        monkeypatch.setattr(batch, "load_file", lambda *a, **k: pytest.fail("ran"))
+    blocker = tmp_path / "passwd"
+    blocker.write_text("root:x:0:0\n")
+    path = tmp_path / "case.yaml"
+    path.write_text(
+        "system: {mass: 1, stiffness: 1}\ninitial: {displacement: 1}\n"
+        "simulation: {duration: 1, step: 0.1}\n"
+    )
+    result = CliRunner().invoke(app, [command, str(path), "--out", str(blocker / "x")])
+    assert result.exit_code == 1
+    assert result.output == (
+        f"error: cannot create output folder {blocker / 'x'} ({blocker} is a file, not a "
+        "folder); choose another folder with --out\n"
+    )
+
+
+def test_a_folder_that_refuses_new_folders_is_found_by_trying(tmp_path, monkeypatch):
+    """os.access says yes to root on /proc; only making a folder tells the truth."""
+    import springmass.output.paths as paths
+
+    def refused(*args, **kwargs):
+        raise FileNotFoundError(2, "No such file or directory")
+
+    monkeypatch.setattr(paths.tempfile, "mkdtemp", refused)
+    with pytest.raises(OutputError, match="does not take new folders"):
+        check_output_folder(tmp_path / "x")
+    assert not (tmp_path / "x").exists()

@@ -11,6 +11,7 @@ from __future__ import annotations
 import errno
 import os
 import re
+import tempfile
 from pathlib import Path
 
 from ..errors import OutputError, shown
@@ -126,21 +127,40 @@ def creation_error(folder: Path, exc: OSError) -> OutputError:
     )
 
 
+def check_output_folder(out: Path, *below: str) -> Path:
+    """``out / *below`` as :func:`result_folder` would make it, checked without making it:
+    no link or file on the way, and the nearest existing folder takes a new folder (tried
+    for real, since ``os.access`` says yes to root on ``/proc``). Commands call it before
+    they compute, so that a bad ``--out`` is refused in a moment, not after the work."""
+    return _checked(Path(out), below)
+
+
 def _checked(out: Path, parts: tuple[str, ...]) -> Path:
-    folder, existing = out, None
+    folder = out
     for part in ("", *parts):
         folder = folder / part if part else folder
         if part:
             _refuse_link(folder)
-        if folder.exists():
-            if not folder.is_dir():
-                raise OutputError(
-                    f"{folder} exists and is not a folder; move it away or choose another --out"
-                )
-            existing = folder
-    nearest = existing or next((p for p in out.absolute().parents if p.is_dir()), Path("/"))
-    if not os.access(nearest, os.W_OK | os.X_OK):
-        raise OutputError(f"cannot write into {nearest}; choose another folder with --out")
+        if folder.exists() and not folder.is_dir():
+            raise OutputError(
+                f"{folder} exists and is not a folder; move it away or choose another --out"
+            )
+    absolute = folder.absolute()
+    nearest = next(p for p in (absolute, *absolute.parents) if os.path.lexists(p))
+    if not nearest.is_dir():
+        raise OutputError(
+            f"cannot create output folder {out} ({nearest} is a file, not a folder); "
+            "choose another folder with --out"
+        )
+    try:  # the one sure test of a folder that must take new ones
+        os.rmdir(tempfile.mkdtemp(prefix=".springmass-probe-", dir=nearest))
+    except OSError as exc:
+        if nearest == absolute:
+            raise OutputError(
+                f"cannot write into {folder} ({exc.strerror or exc}); choose another folder "
+                "with --out"
+            ) from None
+        raise creation_error(folder, exc) from None
     return folder
 
 
