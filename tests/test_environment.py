@@ -105,3 +105,21 @@ def test_a_writable_matplotlib_folder_is_left_as_it_is(tmp_path, monkeypatch):
     assert os.environ["MPLCONFIGDIR"] == str(tmp_path / "not" / "yet" / "made")
     assert os.environ["MPLBACKEND"] == "Agg"
     assert not (tmp_path / "not").exists()  # nothing made: matplotlib makes it if it draws
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="needs Linux's /proc")
+def test_a_folder_that_os_access_calls_writable_but_is_not_leaves_no_folder(tmp_path):
+    """Regression: as root, os.access says /proc is writable, but no folder can be made
+    there: MPLCONFIGDIR=/proc/x left a matplotlib-* folder in TMPDIR per run."""
+    config = tmp_path / "good.yaml"
+    config.write_text(GOOD)
+    temp = tmp_path / "tmp"
+    temp.mkdir()
+    for _ in range(2):
+        done = springmass(
+            tmp_path, "run", config, "--out", tmp_path / "out",
+            MPLCONFIGDIR="/proc/springmass-nope", TMPDIR=str(temp),
+        )  # fmt: skip
+        assert done.returncode == 0, done.stderr
+        assert only_house_lines(done.stderr), done.stderr
+        assert [p.name for p in temp.iterdir()] == [f"springmass-matplotlib-{os.getuid()}"]

@@ -71,7 +71,11 @@ def _writable(folder: Path | None) -> bool:
     try:
         folder = folder.resolve()
         nearest = next(p for p in (folder, *folder.parents) if p.exists())
-        return nearest.is_dir() and os.access(nearest, os.W_OK | os.X_OK)
+        if not (nearest.is_dir() and os.access(nearest, os.W_OK | os.X_OK)):
+            return False
+        if nearest != folder:  # matplotlib must make it: try, since root's os.access says
+            os.rmdir(tempfile.mkdtemp(prefix=".springmass-probe-", dir=nearest))  # yes to /proc
+        return True
     except (OSError, RuntimeError, StopIteration):
         return False
 
