@@ -426,16 +426,37 @@ def run(
 
     report = Report(out, list(outcomes.values()))
     if report.outcomes:  # a batch that failed whole says so in its index too
-        atomic_write(out / INDEX, index_bytes(report))
+        atomic_write(out / INDEX, index_bytes(report, _entries_kept(out / INDEX, report)))
     return report
 
 
-def index_bytes(report: Report) -> bytes:
-    """``index.json``: every scenario with its files (relative to the folder) and sha256."""
+def _entries_kept(index: Path, report: Report) -> list[dict]:
+    """The entries of an earlier ``index.json`` for scenarios this batch did not run (by
+    name and by source), so that ``batch one.yaml`` does not drop the others' listing;
+    none when it cannot be read (``--check`` then verifies what is listed)."""
+    names = {o.name for o in report.outcomes}
+    sources = {o.source for o in report.outcomes}
+    try:
+        entries = json.loads(index.read_text(encoding="utf-8"))["scenarios"]
+        return [
+            e
+            for e in entries
+            if isinstance(e, dict)
+            and isinstance(e.get("name"), str)
+            and e["name"] not in names
+            and e.get("source") not in sources
+        ]
+    except (OSError, ValueError, RecursionError, KeyError, TypeError):
+        return []
+
+
+def index_bytes(report: Report, kept: list[dict] = ()) -> bytes:
+    """``index.json``: every scenario with its files (relative to the folder) and sha256,
+    and the ``kept`` entries of scenarios an earlier batch ran, all sorted by name."""
     from .output.tables import json_bytes
 
-    entries = []
-    for outcome in sorted(report.outcomes, key=lambda o: o.name):
+    entries = list(kept)
+    for outcome in report.outcomes:
         files = [
             {"path": p.relative_to(report.out).as_posix(), "sha256": _sha256(p)}
             for p in sorted(outcome.files)
@@ -443,6 +464,7 @@ def index_bytes(report: Report) -> bytes:
         entries.append(
             {"name": outcome.name, "source": outcome.source, "files": files, "error": outcome.error}
         )
+    entries.sort(key=lambda e: e["name"])
     return json_bytes({"springmass_version": __version__, "scenarios": entries})
 
 

@@ -709,3 +709,18 @@ def test_a_batch_that_fails_whole_still_writes_its_index(tmp_path):
     index = json.loads((out / "index.json").read_text())
     assert [(s["name"], s["files"]) for s in index["scenarios"]] == [("bad", [])]
     assert "[system -> mass] must be > 0" in index["scenarios"][0]["error"]
+
+
+def test_a_batch_of_one_file_keeps_the_others_in_the_index(tmp_path):
+    """Regression: `batch a.yaml` rewrote index.json with `a` alone, so a later `--check`
+    of the whole project said every other scenario's files were not listed."""
+    for name in ("a", "b"):
+        (tmp_path / f"{name}.yaml").write_text(QUICK.format(name=name, c=0.1))
+    out = tmp_path / "out"
+    assert invoke("batch", tmp_path, "--out", out, "--jobs", "1").exit_code == 0
+    (tmp_path / "a.yaml").write_text(QUICK.format(name="a", c=0.2))  # an edit, rerun alone
+    assert invoke("batch", tmp_path / "a.yaml", "--out", out, "--jobs", "1").exit_code == 0
+    index = json.loads((out / "index.json").read_text())
+    assert [s["name"] for s in index["scenarios"]] == ["a", "b"]
+    result = invoke("batch", tmp_path, "--out", out, "--jobs", "1", "--check")
+    assert result.exit_code == 0, result.output
