@@ -637,13 +637,43 @@ class Range(Model):
             )
         if self.spacing == "log" and self.start <= 0:
             raise _field_error("start", "must be > 0 for log spacing")
+        message = self.crowded()
+        if message:
+            raise _field_error("points", message)
         return self
 
-    def grid(self) -> np.ndarray:
-        """The values, shape (points,)."""
+    def grid(self, points: int | None = None, scale: float = 1.0) -> np.ndarray:
+        """The values, shape (points,), times ``scale``; ``points`` overrides the range's."""
+        points = self.points if points is None else points
         if self.spacing == "log":
-            return np.geomspace(self.start, self.stop, self.points)
-        return np.linspace(self.start, self.stop, self.points)
+            values = np.geomspace(self.start, self.stop, points)
+        else:
+            values = np.linspace(self.start, self.stop, points)
+        return values * scale if scale != 1.0 else values
+
+    def _fits(self, points: int, scale: float) -> bool:
+        return bool(np.all(np.diff(self.grid(points, scale)) > 0))
+
+    def crowded(self, points: int | None = None, scale: float = 1.0, what: str = "") -> str:
+        """Why the grid of ``points`` values (times ``scale``, described by ``what``) is not
+        strictly increasing in double precision, with the most points that fit; ``""`` when
+        it is."""
+        points = self.points if points is None else points
+        if self._fits(points, scale):
+            return ""
+        close = f"start ({self.start!r}) and stop ({self.stop!r}) are too close"
+        lo, hi = 2, points  # the most points that fit, by bisection: lo fits, hi does not
+        if not self._fits(lo, scale):
+            return f"{what}{close}: no two values of their grid are distinct; widen the range"
+        while hi - lo > 1:
+            mid = (lo + hi) // 2
+            lo, hi = (mid, hi) if self._fits(mid, scale) else (lo, mid)
+        if lo < 3:
+            return f"{what}{close} for any grid of 3 or more distinct values; widen the range"
+        return (
+            f"{what}{close} for {points:,} distinct values in double precision; use at most "
+            f"{lo:,} points, or widen the range"
+        )
 
 
 class Sweep(Model):
@@ -905,16 +935,22 @@ class Scenario(Model):
                 "is required: the system has no natural frequency (a free mass) to take "
                 "frequency ratios against; give reference in rad/s",
             )
-        grid = sweep.ratio or sweep.frequency
+        grid, kind = (
+            (sweep.ratio, "ratio") if sweep.ratio is not None else (sweep.frequency, "frequency")
+        )
+        where = ""
         if points is not None:
             where = f"overridden to {points:,} points, "
             problems = self._sweep_values(system.n_dof, points, where)
             if problems:
                 raise ConfigError(self.source, problems)
-            grid = grid.model_copy(update={"points": points})
-        values = grid.grid()
-        omega = values * reference if sweep.ratio is not None else values
-        return omega, reference
+        scale = reference if sweep.ratio is not None else 1.0
+        if sweep.ratio is not None:
+            where += f"with reference {reference!r} rad/s (omega = ratio x reference), "
+        message = grid.crowded(points, scale, where)
+        if message:
+            raise ConfigError(self.source, [Problem(("sweep", kind, "points"), message)])
+        return grid.grid(points, scale), reference
 
     def initial_arrays(self, system: LinearSystem) -> tuple[np.ndarray, np.ndarray]:
         """Initial displacements and velocities, each of shape (m, n)."""

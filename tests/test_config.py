@@ -478,3 +478,107 @@ def test_a_short_value_is_echoed_whole():
 )
 def test_a_whole_number_written_as_text_gets_a_hint(section, message):
     assert message in problems(**section)
+
+
+# --- a sweep grid must be strictly increasing in doubles (Issue 9, item 3: the reviewer's F4)
+#
+# Before: `validate` said ok and `sweep` ended "internal error (ValueError: `omega` must be
+# strictly increasing)". References: linspace(1, 1 + 5 ulp, n) holds n distinct doubles
+# exactly for n <= 6 (steps of a whole number of ulps, or rounding to them), never for 7
+# (steps of 5/6 ulp collide); no grid of 3 fits between two adjacent doubles.
+
+TWO_DOF = {"mass": [[1, 0], [0, 1]], "stiffness": [[2, -1], [-1, 2]]}
+ONE_PLUS_5_ULP = 1.0 + 5 * 2.0**-52  # 1.000000000000001 as read
+
+
+def sweep_scenario(sweep: dict):
+    return scenario_from_data(
+        {"system": TWO_DOF, "forcing": {"amplitude": [1, 0]}, "sweep": sweep}, "test.yaml"
+    )
+
+
+@pytest.mark.parametrize(
+    ("sweep", "message"),
+    [
+        (
+            {"frequency": {"start": 1, "stop": 1.0000000000000002, "points": 3}},
+            "[sweep -> frequency -> points] start (1.0) and stop (1.0000000000000002) are too "
+            "close for any grid of 3 or more distinct values; widen the range",
+        ),
+        (
+            {"ratio": {"start": 0.5, "stop": 0.5000000000000001, "points": 3}},
+            "[sweep -> ratio -> points] start (0.5) and stop (0.5000000000000001) are too "
+            "close for any grid of 3 or more distinct values; widen the range",
+        ),
+        (
+            {"frequency": {"start": 1, "stop": 1.000000000000001, "points": 100}},
+            "[sweep -> frequency -> points] start (1.0) and stop (1.000000000000001) are too "
+            "close for 100 distinct values in double precision; use at most 6 points, or "
+            "widen the range",
+        ),
+        (
+            {"frequency": {"start": 1, "stop": 1.000000000000001, "points": 7, "spacing": "log"}},
+            "[sweep -> frequency -> points] start (1.0) and stop (1.000000000000001) are too "
+            "close for 7 distinct values in double precision; use at most",
+        ),
+        (  # distinct ratios whose products with the reference round together: spacing
+            # eps below 2, 2 eps above 2 = 1.0000001 x 1.99...
+            {
+                "reference": 1.0000001,
+                "ratio": {"start": 1.9999999999999993, "stop": 1.9999999999999998, "points": 3},
+            },
+            "[sweep -> ratio -> points] with reference 1.0000001 rad/s (omega = ratio x "
+            "reference), start (1.9999999999999993) and stop (1.9999999999999998) are too "
+            "close for any grid of 3 or more distinct values; widen the range",
+        ),
+    ],
+)
+def test_a_sweep_grid_of_values_no_double_separates_is_refused(sweep, message):
+    with pytest.raises(ConfigError) as info:
+        sweep_scenario(sweep)
+    (problem,) = info.value.problems
+    assert message in str(info.value)
+    assert "\n" not in problem.message
+
+
+@pytest.mark.parametrize("spacing", ["linear", "log"])
+def test_the_most_points_a_crowded_sweep_is_told_to_use_do_fit(spacing):
+    """The number the message gives is a grid that loads and sweeps; one more is refused."""
+    from springmass.runner import sweep
+
+    crowded = {"start": 1, "stop": ONE_PLUS_5_ULP, "points": 50, "spacing": spacing}
+    with pytest.raises(ConfigError, match=r"use at most (\d+) points") as info:
+        sweep_scenario({"frequency": crowded})
+    most = int(re.search(r"use at most (\d+) points", str(info.value)).group(1))
+    assert most == 6 if spacing == "linear" else 3 <= most <= 6
+    fits = sweep_scenario({"frequency": {**crowded, "points": most}})
+    omega, _ = fits.sweep_grid(fits.system_model())
+    assert omega.size == most and np.all(np.diff(omega) > 0)
+    assert omega[0] == 1.0 and omega[-1] == ONE_PLUS_5_ULP
+    assert sweep(fits).omega.size == most
+    with pytest.raises(ConfigError, match=rf"too close for {most + 1} distinct values"):
+        sweep_scenario({"frequency": {**crowded, "points": most + 1}})
+
+
+def test_a_points_override_is_held_to_the_same_rule():
+    """`sweep --points N` goes through sweep_grid(points=N): refused there, not in the core."""
+    scenario = sweep_scenario({"frequency": {"start": 1, "stop": ONE_PLUS_5_ULP, "points": 5}})
+    system = scenario.system_model()
+    with pytest.raises(ConfigError) as info:
+        scenario.sweep_grid(system, points=50)
+    assert str(info.value).endswith(
+        "[sweep -> frequency -> points] overridden to 50 points, start (1.0) and stop "
+        "(1.000000000000001) are too close for 50 distinct values in double precision; use "
+        "at most 6 points, or widen the range"
+    )
+    omega, _ = scenario.sweep_grid(system, points=6)
+    np.testing.assert_array_equal(omega, 1.0 + np.arange(6) * 2.0**-52)
+
+
+def test_a_ratio_grid_is_checked_against_the_computed_reference():
+    """Without `reference:`, the omega grid is ratio x the lowest natural frequency (1 rad/s
+    here, exact: eigenvalues 1 and 3 of K): distinct ratios, distinct omegas."""
+    scenario = sweep_scenario({"ratio": {"start": 0.5, "stop": 2.0, "points": 4}})
+    omega, reference = scenario.sweep_grid(scenario.system_model())
+    assert reference == pytest.approx(1.0, rel=1e-15)
+    np.testing.assert_array_equal(omega, np.linspace(0.5, 2.0, 4) * reference)
