@@ -1020,7 +1020,8 @@ class Scenario(Model):
 
     def run_warnings(self) -> list[str]:
         """The warnings ``run`` gives before simulating (``validate`` prints them too): a
-        duration that is not a whole number of steps, a step too coarse for the system."""
+        duration that is not a whole number of steps, a step too coarse for the system or the
+        forcing."""
         from .modal import modal_analysis
         from .simulation import coarse_step_warning, output_grid
 
@@ -1028,8 +1029,12 @@ class Scenario(Model):
         if sim is None:
             return []
         _, grid = output_grid(sim.duration, sim.step)
-        omega_max = float(modal_analysis(self.system_model()).natural_frequencies[-1])
-        return [w for w in (grid, coarse_step_warning(omega_max, sim.step, sim.integrator)) if w]
+        system = self.system_model()
+        omega_max = float(modal_analysis(system).natural_frequencies[-1])
+        force = self.force_model(system)
+        omega_force = force.omega if force is not None else 0.0
+        coarse = coarse_step_warning(omega_max, sim.step, sim.integrator, omega_force)
+        return [w for w in (grid, coarse) if w]
 
     def _time_scales(self, system: LinearSystem) -> None:
         """Refuse runs whose fastest rate times the duration no double can resolve."""

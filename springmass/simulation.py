@@ -20,7 +20,8 @@ MAX_POINTS = 1_000_000
 #: of the ``2n x 2n`` state matrix (about 20 exponentials or step maps): O(n^3) time and
 #: O(n^2) memory, 3 s at 200 DOF and 10,000 steps.
 MAX_SIMULATION_DOF = 200
-#: Fewest steps per period of the highest natural frequency before a run is called coarse.
+#: Fewest steps per period of the fastest motion (the highest natural frequency or the
+#: forcing frequency) before a run is called coarse.
 MIN_STEPS_PER_PERIOD = 20
 #: Defaults for the adaptive solvers.
 DEFAULT_RTOL = 1e-9
@@ -85,24 +86,40 @@ def output_grid(duration: float, step: float) -> tuple[np.ndarray, str | None]:
     return t, warning
 
 
-def coarse_step_warning(omega_max: float, step: float, integrator: str) -> str | None:
-    """The warning of a ``step`` [s] too coarse for the highest natural frequency
-    ``omega_max`` [rad/s] (fewer than :data:`MIN_STEPS_PER_PERIOD` per period), or None."""
-    if omega_max <= 0:
+def coarse_step_warning(
+    omega_max: float, step: float, integrator: str, forcing_frequency: float = 0.0
+) -> str | None:
+    """The warning of a ``step`` [s] too coarse for the fastest motion of a run (fewer than
+    :data:`MIN_STEPS_PER_PERIOD` steps per period), or None: the highest natural frequency
+    ``omega_max`` [rad/s] or, when it is higher, the ``forcing_frequency`` [rad/s]."""
+    omega, what = fastest_motion(omega_max, forcing_frequency)
+    if omega <= 0:
         return None
-    per_period = 2 * np.pi / (omega_max * step)
+    per_period = 2 * np.pi / (omega * step)
     if per_period >= MIN_STEPS_PER_PERIOD:
         return None
-    what = (
+    purpose = (
         "for accurate results"
         if get_method(integrator).stepping == "fixed"
         else "for the output (CSV, plots) to resolve the motion"
     )
     return (
-        f"step {step:g} s gives only {per_period:.1f} steps per period of the highest "
-        f"natural frequency ({omega_max:.4g} rad/s); use step <= "
-        f"{2 * np.pi / (omega_max * MIN_STEPS_PER_PERIOD):.3g} s {what}"
+        f"step {step:g} s gives only {per_period:.1f} steps per period of the {what} "
+        f"({omega:.4g} rad/s); use step <= {resolving_step(omega):.3g} s {purpose}"
     )
+
+
+def fastest_motion(omega_max: float, forcing_frequency: float = 0.0) -> tuple[float, str]:
+    """``(omega, what)``: the faster of the highest natural frequency ``omega_max`` and the
+    ``forcing_frequency`` [rad/s], and its name in a sentence."""
+    if forcing_frequency > omega_max:
+        return forcing_frequency, "forcing frequency"
+    return omega_max, "highest natural frequency"
+
+
+def resolving_step(omega: float) -> float:
+    """The largest step [s] with :data:`MIN_STEPS_PER_PERIOD` steps per period of ``omega``."""
+    return 2 * np.pi / (omega * MIN_STEPS_PER_PERIOD)
 
 
 def _number(name: str, value, positive: bool = True) -> float:
@@ -241,7 +258,9 @@ def integrate(
 
     warnings = [grid_warning] if grid_warning else []
     warnings += failures
-    coarse = coarse_step_warning(float(modes.natural_frequencies[-1]), step, integrator)
+    omega_max = float(modes.natural_frequencies[-1])
+    omega_force = force.omega if force is not None else 0.0
+    coarse = coarse_step_warning(omega_max, step, integrator, omega_force)
     if coarse:
         warnings.append(coarse)
 
@@ -267,7 +286,7 @@ def integrate(
     scale = float(np.max(np.abs(exact[:n]), initial=0.0))
     if scale > 0 and ts.max_error > scale:
         hint = (
-            stability_hint(integrator, system, step)
+            error_hint(integrator, system, step, fastest_motion(omega_max, omega_force))
             if method.stepping == "fixed"
             else "tighten rtol/atol or use another method"
         )
@@ -476,8 +495,13 @@ def largest_stable_step(integrator: str, system: LinearSystem, step: float) -> f
 
 
 def stability_hint(integrator: str, system: LinearSystem, step: float) -> str:
-    """A sentence saying which step would be stable, or which method to use instead."""
-    limit = largest_stable_step(integrator, system, step)
+    """A sentence saying which step would be stable, or which method to use instead, for a
+    run whose state overflowed."""
+    return _stability_sentence(integrator, step, largest_stable_step(integrator, system, step))
+
+
+def _stability_sentence(integrator: str, step: float, limit: float | None) -> str:
+    """:func:`stability_hint` given ``limit``, the :func:`largest_stable_step`."""
     if limit == step:
         return (
             f"{integrator} is stable at this step: the motion itself outgrows double "
@@ -491,6 +515,28 @@ def stability_hint(integrator: str, system: LinearSystem, step: float) -> str:
     return (
         f"{integrator} is stable here only for step < {limit:.4g} s (step is {step:g} s); "
         "use a smaller step, or newmark or exact, which are stable at any step"
+    )
+
+
+def error_hint(
+    integrator: str, system: LinearSystem, step: float, fastest: tuple[float, str]
+) -> str:
+    """What to change when a fixed-step method's error exceeds the motion: a stable step
+    (see :func:`stability_hint`) or, at a step that is stable, one that resolves the
+    fastest motion ``fastest`` (``(omega, what)`` of :func:`fastest_motion`)."""
+    limit = largest_stable_step(integrator, system, step)
+    if limit != step:
+        return _stability_sentence(integrator, step, limit)
+    omega, what = fastest
+    if omega > 0 and 2 * np.pi / (omega * step) < MIN_STEPS_PER_PERIOD:
+        return (
+            f"{integrator} is stable at this step, but step {step:g} s is too coarse for the "
+            f"{what} ({omega:.4g} rad/s, {2 * np.pi / (omega * step):.1f} steps per period); "
+            f"use step <= {resolving_step(omega):.3g} s"
+        )
+    return (
+        f"{integrator} is stable at this step; the error is its truncation error "
+        "accumulated over the run: use a smaller step, or exact"
     )
 
 

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import json
+import math
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -377,3 +379,68 @@ def test_a_library_warning_is_one_warning_line(tmp_path):
     ]
     assert stray == []
     assert any("missing from font" in line for line in result.stderr.splitlines())
+
+
+FORCED_FAST = """\
+system: {mass: 1, stiffness: 1}
+forcing: {amplitude: 1, frequency: 50}
+simulation: {duration: 10, step: 0.1}
+"""
+
+
+def test_a_stable_step_too_coarse_for_the_forcing_is_warned_truly(tmp_path):
+    """Issue 9, item 16. Before: `validate` said only ok (the coarse-step rule counted the
+    1 rad/s mode, not the 50 rad/s forcing) and `run` said "rk4 is stable here only for step
+    < 0.1 s (step is 0.1 s)", false: |R(0.1 i)| < 1 for RK4's R(z) = sum z^j / j!, j <= 4."""
+    assert abs(sum((0.1j) ** j / math.factorial(j) for j in range(5))) < 1.0
+    path = write(tmp_path, FORCED_FAST)
+    coarse = (
+        "warning: case: step 0.1 s gives only 1.3 steps per period of the forcing frequency "
+        "(50 rad/s); use step <= 0.00628 s for accurate results"
+    )
+    checked = invoke("validate", path)
+    assert checked.exit_code == 0, checked.output
+    assert sorted(checked.output.splitlines()) == [f"ok {path} (case)", coarse]
+    ran = invoke("run", path, "--out", tmp_path / "out")
+    assert ran.exit_code == 0, ran.output
+    warnings = [line for line in ran.output.splitlines() if line.startswith("warning: ")]
+    assert warnings[0] == coarse
+    assert re.fullmatch(
+        r"warning: case: rk4's error \(\S+ m\) exceeds the motion itself \(largest \|x_exact\| "
+        r"\S+ m\): the numerical result is meaningless; rk4 is stable at this step, but step "
+        r"0\.1 s is too coarse for the forcing frequency \(50 rad/s, 1\.3 steps per period\); "
+        r"use step <= 0\.00628 s",
+        warnings[1],
+    )
+    assert len(warnings) == 2
+    assert "stable here only" not in ran.output
+
+
+@pytest.mark.parametrize(
+    ("points", "sweep"),
+    [
+        (None, "frequency: {start: 1, stop: 1.0000000000000002, points: 3}"),
+        (None, "ratio: {start: 0.5, stop: 0.5000000000000001, points: 3}"),
+        (50, "frequency: {start: 1, stop: 1.000000000000001, points: 5}"),
+    ],
+)
+def test_a_sweep_grid_no_double_separates_is_one_line_of_bad_input(tmp_path, points, sweep):
+    """Issue 9, item 3 (the reviewer's F4): was "internal error (ValueError: `omega` must be
+    strictly increasing)", exit 1, after `validate` said ok."""
+    path = write(
+        tmp_path,
+        "system: {mass: [[1,0],[0,1]], stiffness: [[2,-1],[-1,2]], "
+        "damping: [[0.01,0],[0,0.01]]}\nforcing: {amplitude: [1, 0]}\n"
+        f"sweep:\n  {sweep}\n",
+    )
+    override = ["--points", points] if points else []
+    result = invoke("sweep", path, "--out", tmp_path / "out", *override)
+    assert result.exit_code == 2, result.output
+    (line,) = result.output.splitlines()
+    assert line.startswith(f"error: {path}") and "are too close for" in line
+    assert "internal error" not in line
+    assert not (tmp_path / "out").exists()
+    if points:
+        assert "overridden to 50 points" in line and "use at most 6 points" in line
+    else:
+        assert invoke("validate", path).exit_code == 2

@@ -85,3 +85,77 @@ def test_one_initial_state_may_be_a_vector():
     b = integrate(ONE, None, [[1.0]], [[0.0]], 1.0, 0.1)
     np.testing.assert_array_equal(a.x, b.x)
     assert a.x.shape == (1, 11, 1)
+
+
+# --- warnings at a stable step that is too coarse for the forcing (Issue 9, item 16) --------
+#
+# A 1 rad/s oscillator forced at 50 rad/s: the forcing is the fastest motion of the run,
+# 2 pi / (50 h) steps per period (1.26 at h = 0.1 s); 20 steps of it need h <= 2 pi / 1000.
+# Before: no coarse-step warning (only the natural frequency was counted), and the hint said
+# "rk4 is stable here only for step < 0.1 s (step is 0.1 s)", or "outgrows double precision".
+
+RK4 = np.polynomial.Polynomial([1.0, 1.0, 1 / 2, 1 / 6, 1 / 24])  # R(z) of classical RK4
+
+
+@pytest.mark.parametrize("step", [0.1, 0.2])
+def test_a_stable_step_too_coarse_for_the_forcing_says_so(step):
+    from springmass.simulation import coarse_step_warning
+
+    system = LinearSystem.single(1.0, 0.0, 1.0)  # s = +-i rad/s
+    assert abs(RK4(1j * step)) <= 1.0  # the step is stable: |R(h s)| <= 1
+    ts = integrate(system, HarmonicForce([1.0], 50.0), [[0.0]], [[0.0]], 10.0, step, "rk4")
+    per_period = f"{2 * np.pi / (50.0 * step):.1f}"
+    coarse = (
+        f"step {step:g} s gives only {per_period} steps per period of the forcing frequency "
+        "(50 rad/s); use step <= 0.00628 s for accurate results"
+    )
+    assert ts.warnings[0] == coarse
+    assert coarse_step_warning(1.0, step, "rk4", 50.0) == coarse
+    (meaningless,) = ts.warnings[1:]
+    assert meaningless.endswith(
+        "the numerical result is meaningless; rk4 is stable at this step, but step "
+        f"{step:g} s is too coarse for the forcing frequency (50 rad/s, {per_period} steps "
+        "per period); use step <= 0.00628 s"
+    )
+    assert not any("stable here only" in w or "double precision" in w for w in ts.warnings)
+
+
+def test_the_step_the_hint_gives_resolves_the_forcing():
+    """At the step the warnings give (20 steps per forcing period), rk4's error is a small
+    part of the motion: the advice is true."""
+    system = LinearSystem.single(1.0, 0.0, 1.0)
+    ts = integrate(system, HarmonicForce([1.0], 50.0), [[0.0]], [[0.0]], 10.0, 0.00625, "rk4")
+    assert ts.warnings == ()
+    assert ts.max_error < 1e-2 * np.max(np.abs(ts.x_exact))
+
+
+def test_the_coarse_step_warning_names_the_faster_of_mode_and_forcing():
+    from springmass.simulation import coarse_step_warning
+
+    natural = (
+        "step 0.5 s gives only 6.3 steps per period of the highest natural frequency "
+        "(2 rad/s); use step <= 0.157 s for accurate results"
+    )
+    assert coarse_step_warning(2.0, 0.5, "rk4") == natural
+    assert coarse_step_warning(2.0, 0.5, "rk4", 1.5) == natural  # slower forcing: the mode
+    assert coarse_step_warning(2.0, 0.5, "rk45", 4.0) == (
+        "step 0.5 s gives only 3.1 steps per period of the forcing frequency (4 rad/s); "
+        "use step <= 0.0785 s for the output (CSV, plots) to resolve the motion"
+    )
+    assert coarse_step_warning(0.0, 0.5, "rk4", 0.0) is None  # a free mass under a static load
+    assert coarse_step_warning(1.0, 0.01, "rk4", 10.0) is None  # 62.8 steps per period
+
+
+def test_a_stable_resolved_step_that_drifts_blames_truncation_not_precision():
+    """rk4 at 20.9 steps per period for 4,775 periods: stable (|R(0.3 i)| < 1) and resolved,
+    its phase error of (omega h)^5 / 120 a step adds up to more than the motion. Before: the
+    hint said the motion "outgrows double precision" (|x| <= 1 m here) and to rescale."""
+    system = LinearSystem.single(1.0, 0.0, 1.0)
+    assert abs(RK4(0.3j)) < 1.0
+    ts = integrate(system, None, [[1.0]], [[0.0]], 30000.0, 0.3, "rk4")
+    (warning,) = ts.warnings
+    assert warning.endswith(
+        "the numerical result is meaningless; rk4 is stable at this step; the error is its "
+        "truncation error accumulated over the run: use a smaller step, or exact"
+    )
+    assert np.max(np.abs(ts.x_exact)) == pytest.approx(1.0, abs=1e-12)
