@@ -738,6 +738,7 @@ class _Modes:
     undamped: np.ndarray  # (g,) bool: C phi = 0 (singular there) or zeta < UNRESOLVED_ZETA
     zeta: np.ndarray  # (g,) modal damping ratio estimate phi^T C phi / (2 omega)
     participates: np.ndarray  # (g, n) bool: residue phi_j (phi^T F) non-zero
+    multiplicity: np.ndarray  # (g,) int: number of modes in the group
     lowest: float  # lowest non-zero natural frequency [rad/s]
     highest: float  # highest natural frequency [rad/s]
     rigid: bool  # a rigid-body mode (omega_n = 0): A(0) = K is singular
@@ -755,7 +756,7 @@ def _modes(system: LinearSystem, force: np.ndarray) -> _Modes:
         if i == w.size or w[i] - w[start] > CLUSTER_RTOL * w[i]:
             groups.append(np.arange(start, i))
             start = i
-    omega, undamped, zeta, participates = [], [], [], []
+    omega, undamped, zeta, participates, multiplicity = [], [], [], [], []
     for idx in groups:
         w_g = float(np.mean(w[idx]))
         if w_g <= 0:
@@ -771,11 +772,13 @@ def _modes(system: LinearSystem, force: np.ndarray) -> _Modes:
         )
         zeta.append(zeta_g)
         participates.append(np.abs(residue) > PARTICIPATION_RTOL * scale)
+        multiplicity.append(idx.size)
     return _Modes(
         omega=np.array(omega, dtype=float),
         undamped=np.array(undamped, dtype=bool),
         zeta=np.array(zeta, dtype=float),
         participates=np.array(participates, dtype=bool).reshape(len(omega), system.n_dof),
+        multiplicity=np.array(multiplicity, dtype=int),
         lowest=modal.lowest_frequency,
         highest=float(w[-1]),
         rigid=bool(w[0] == 0.0),
@@ -1115,7 +1118,9 @@ def _find_extrema(engine, omega, response, modes, ref):
     samples = {}
     minimise = []  # (dof, lo, hi, x0, code, scale)
     zeros = []  # (dof, lo, hi)
-    candidates = []  # (dof, omega): the real zeros of the undamped response
+    candidates = []  # (dof, omega): the real zeros of the undamped response, off the poles
+    at_poles = []  # (dof, omega): zeros that outnumber the poles they meet (exact omega_p)
+    barriers = {}  # dof: the natural frequencies a notch search may not cross
     for j in range(n):
         poles = modes.omega[inside & modes.participates[:, j]]
         resonances.extend(Resonance(j + 1, float(p), float(p / ref), math.inf) for p in poles)
@@ -1124,7 +1129,10 @@ def _find_extrema(engine, omega, response, modes, ref):
         if a.size == 0 or a.max() <= NOISE_RTOL * finite_max:
             continue
         samples[j] = (g, a, np.searchsorted(poles, g))
-        candidates.extend((j, w_z) for w_z in _numerator_zeros(engine, j, rot, lo, hi))
+        free, cancelled = _cancel(_numerator_zeros(engine, j, rot, lo, hi), modes, j)
+        candidates.extend((j, w_z) for w_z in free)
+        at_poles.extend((j, float(modes.omega[g_p])) for g_p in cancelled)
+        barriers[j] = np.delete(modes.omega, cancelled)
         if g.size < 3:
             continue
         seg = samples[j][2]
@@ -1135,8 +1143,10 @@ def _find_extrema(engine, omega, response, modes, ref):
     if real:
         zeros = _zero_brackets(engine, rot, candidates, modes.omega)
     else:
-        minimise += _notch_brackets(engine, candidates, samples, modes.omega)
-    peaks, notches, half_power = [], [], []
+        minimise += _notch_brackets(engine, candidates + at_poles, samples, barriers)
+    peaks, half_power = [], []
+    notches = at_poles if real else []
+    exact = set(at_poles) if real else set()  # the zeros of an undamped response: |X_j| = 0
     if minimise:
         dof, m_lo, m_hi, x0, code, scale = (np.array(c) for c in zip(*minimise))
         best_x, best_f = _brent_min(_Objective(engine, rot, dof, code, scale), m_lo, m_hi, x0)
@@ -1164,7 +1174,6 @@ def _find_extrema(engine, omega, response, modes, ref):
     roots = [(j, z_lo, z_hi, _ZERO, 0.0) for j, z_lo, z_hi in zeros]
     roots += [(j, h_lo, h_hi, _LEVEL, level) for _, _, j, h_lo, h_hi, level in half_power]
     edges = {}
-    exact = set()  # the zeros of an undamped response: |X_j| = 0 there, not rounding
     if roots:
         dof, r_lo, r_hi, code, scale = (np.array(c) for c in zip(*roots))
         found = _illinois(_Objective(engine, rot, dof, code, scale), r_lo, r_hi)
@@ -1219,6 +1228,43 @@ def _numerator_zeros(engine, j: int, rot: complex, lo: float, hi: float) -> list
     return sorted(float(w) for w in omega[keep])
 
 
+#: Zeros of ``X_j`` and poles (natural frequencies) closer than this many units in the last
+#: place of the largest eigenvalue ``lam_max = omega_max^2`` are at one ``omega^2``. Both
+#: come from backward-stable eigensolvers (``eigh`` of ``(K, M)``, QZ of the bordered
+#: pencil of :func:`_numerator_zeros`), which find each semisimple eigenvalue within a
+#: small multiple of ``eps * lam_max`` (Weyl's bound on the pencil scaled to entries ~ 1);
+#: a zero on a pole is such a semisimple eigenvalue (its eigenvectors are ``(phi, 0)`` for
+#: the mode shapes ``phi`` with ``phi_j = 0``). 512 ulps leaves room for the dimension
+#: and the scaling of ``M`` while staying far below the 1e-12 (relative, in omega) at which
+#: :func:`_zero_brackets` already calls a zero and a pole indistinguishable. A defective
+#: zero (split by ``sqrt(eps)``) is not merged: its pole then looks uncancelled and the
+#: zeros beside it are dropped as indistinguishable from it (missed, never false).
+ZERO_POLE_ULPS = 512
+
+
+def _cancel(zeros: list[float], modes: _Modes, j: int) -> tuple[list[float], list[int]]:
+    """Pole-zero cancellation of ``X_j = N_j / det``, multiplicities counted.
+
+    ``zeros`` are the real roots ``omega`` of the numerator ``N_j`` (with repetitions) and
+    ``modes.omega`` the roots of ``det(K - omega^2 M)``, of multiplicity
+    ``modes.multiplicity``. At each natural frequency the zeros at the same ``omega^2``
+    (within :data:`ZERO_POLE_ULPS`) are counted against the poles: more zeros than poles
+    leave a zero of ``X_j`` there (an antiresonance exactly at ``omega_p``; ``X_j``'s modal
+    expansion has at most a simple pole, so it needs the mode not to take part,
+    ``participates`` false); as many or fewer leave no zero (finite, or the pole whose
+    residue is non-zero: a resonance). Returns the zeros met by no pole and the indices of
+    the natural frequencies that are zeros of ``X_j``.
+    """
+    lam = np.asarray(zeros, dtype=float) ** 2
+    lam_p = modes.omega**2
+    biggest = max(modes.highest**2, float(lam.max(initial=0.0)))
+    near = np.abs(lam[:, None] - lam_p[None, :]) <= ZERO_POLE_ULPS * _EPS * biggest
+    met = near.any(axis=1)
+    excess = near.sum(axis=0) - modes.multiplicity
+    cancelled = np.flatnonzero((excess > 0) & ~modes.participates[:, j])
+    return [z for z, m in zip(zeros, met) if not m], [int(g) for g in cancelled]
+
+
 def _room(omega: float, others: np.ndarray) -> float:
     """Half the relative distance from ``omega`` to the nearest of ``others``, at most 1e-3."""
     others = others[others != omega]
@@ -1249,10 +1295,11 @@ def _zero_brackets(engine, rot, candidates, natural) -> list[tuple]:
     return [b for b, c in zip(brackets, change) if c]
 
 
-def _notch_brackets(engine, candidates, samples, natural) -> list[tuple]:
+def _notch_brackets(engine, candidates, samples, barriers) -> list[tuple]:
     """Brent tasks ``(dof, lo, hi, x0, _NOTCH, 0)`` of the damped notch beside each zero of
     the undamped response: downhill from the zero on the samples of ``|X_j|`` (the zero
-    itself among them), without passing a natural frequency, to a local minimum. A zero
+    itself among them), without passing a natural frequency of ``barriers[j]`` (those whose
+    pole the zeros of ``X_j`` do not cancel), to a local minimum. A zero
     whose notch damping has filled (the walk reaches a natural frequency or the end of the
     sweep) gives none: no valley without a zero, no zero without a valley."""
     if not candidates:
@@ -1266,6 +1313,7 @@ def _notch_brackets(engine, candidates, samples, natural) -> list[tuple]:
         if int(j) not in samples or not np.isfinite(a_z):
             continue
         g, a, _ = samples[int(j)]
+        natural = barriers[int(j)]
         i = int(np.searchsorted(g, w_z))
         g, a = np.insert(g, i, w_z), np.insert(a, i, a_z)
         below, above = natural[natural < w_z], natural[natural > w_z]

@@ -635,3 +635,36 @@ def test_a_zero_on_a_pole_cancels():
         np.testing.assert_allclose(
             [a.omega for a in sw.antiresonances], [1.0, math.sqrt(3.0)], rtol=1e-3
         )
+
+
+@pytest.mark.parametrize("damper", [0.0, 1e-3])
+def test_a_double_zero_on_a_simple_pole_leaves_a_zero(damper):
+    """Regression (multiplicities): 3 equal masses between walls, F = e_2: X_2 = cof_22 / det
+    = (2 - w^2)^2 / ((2 - w^2)((2 - w^2)^2 - 2)) = (2 - w^2) / ((2 - w^2)^2 - 2). A double
+    zero meets the simple pole w^2 = 2: a simple zero is left at sqrt(2) (no pole of DOF 2
+    there), and it was missed, with or without dampers beside the springs."""
+    chain = LinearSystem.chain([1.0, 1.0, 1.0], [1.0, 1.0, 1.0, 1.0])
+    system = LinearSystem(chain.M, damper * chain.K, chain.K)
+    sw = sweep(system, [0.0, 1.0, 0.0], np.linspace(0.1, 2.5, 97))
+    assert [a.dof for a in sw.antiresonances] == [2]
+    (a,) = sw.antiresonances
+    assert not [r for r in sw.resonances if r.dof == 2 and abs(r.omega - math.sqrt(2)) < 0.1]
+    if damper == 0.0:
+        assert a.omega == pytest.approx(math.sqrt(2.0), rel=1e-14)
+        assert a.amplitude == 0.0
+        return
+    fine = np.linspace(math.sqrt(2.0) * (1 - 1e-3), math.sqrt(2.0) * (1 + 1e-3), 20_001)
+    x2 = np.abs(frequency_response(system, [0.0, 1.0, 0.0], fine)[:, 1])
+    assert a.omega == pytest.approx(fine[np.argmin(x2)], rel=1e-6)
+    np.testing.assert_allclose(a.amplitude, x2.min(), rtol=1e-6)
+
+
+def test_a_simple_zero_on_a_double_pole_is_a_pole():
+    """Regression (multiplicities): M = K = I, F = e_1: X_1 = (1 - w^2) / (1 - w^2)^2 =
+    1 / (1 - w^2). The simple zero of the numerator meets the double pole at 1: what is left
+    is a simple pole (a resonance, inf), and no antiresonance (one of amplitude 0 was
+    reported at 1)."""
+    system = LinearSystem(np.eye(2), np.zeros((2, 2)), np.eye(2))
+    sw = sweep(system, [1.0, 0.0], np.linspace(0.1, 2.0, 20))
+    assert sw.antiresonances == ()
+    assert [(r.dof, r.omega, r.amplitude) for r in sw.resonances] == [(1, 1.0, math.inf)]
