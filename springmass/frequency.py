@@ -221,26 +221,58 @@ class FrequencySweep:
 
     @property
     def phase_unwrapped(self) -> np.ndarray:
-        """:attr:`phase` without its jumps of 360 degrees, shape (k, n) [deg].
+        """:attr:`phase` made continuous over frequency, shape (k, n) [deg].
 
-        ``np.unwrap`` (period 360) over the frequencies of each DOF where ``X`` is finite,
-        from the first one's phase; ``nan`` where ``X`` is infinite (a pole: undefined). The
-        flips of exactly 180 degrees of an undamped response at its poles and zeros stay.
+        The limit of damping ``C -> 0+``: from the first frequency where ``X_j`` is finite
+        and non-zero (its :attr:`phase`), each next such frequency takes the value of its
+        :attr:`phase` plus a multiple of 360 nearest to the previous value
+        ``+ 180 * (zeros - poles)``, the exact zeros (antiresonances of amplitude 0) and
+        poles (resonances of amplitude ``inf``) of that DOF passed since (a lightly damped
+        phase falls by 180 across a resonance and rises by 180 across a notch); a tie goes
+        the way of that sum (a double zero, reported once, is a rise of 360). Without exact
+        poles and zeros this is ``np.unwrap`` (period 360). ``nan`` where ``X_j`` is infinite
+        (a pole) or exactly 0 (a zero of an undamped response): no phase there.
         """
         phase = self.phase
         out = np.full(phase.shape, np.nan)
-        finite = np.isfinite(self.response)
+        poles = [[] for _ in range(self.n_dof)]
+        zeros = [[] for _ in range(self.n_dof)]
+        for r in self.resonances:
+            if math.isinf(r.amplitude):
+                poles[r.dof - 1].append(r.omega)
+        for a in self.antiresonances:
+            if a.amplitude == 0.0:
+                zeros[a.dof - 1].append(a.omega)
+        x = self.response
         for j in range(phase.shape[1]):
-            keep = finite[:, j]
-            if keep.any():
-                out[keep, j] = np.unwrap(phase[keep, j], period=360.0)
+            keep = np.flatnonzero(np.isfinite(x[:, j]) & (x[:, j] != 0))
+            if keep.size == 0:
+                continue
+            w = self.omega[keep]
+            # exact poles and zeros in (w[i - 1], w[i]]: the turn expected between samples
+            passed = np.zeros(w.size)
+            for events, turn in ((zeros[j], 180.0), (poles[j], -180.0)):
+                if events:
+                    at = np.searchsorted(w, np.asarray(events), side="left")
+                    np.add.at(passed, at[(at > 0) & (at < w.size)], turn)
+            p = phase[keep, j]
+            u = np.empty(w.size)
+            u[0] = p[0]
+            for i in range(1, w.size):
+                target = u[i - 1] + passed[i]
+                turns = (target - p[i]) / 360.0
+                k = math.floor(turns + 0.5)
+                if turns + 0.5 == k and passed[i] < 0:  # a tie, while the phase falls
+                    k -= 1
+                u[i] = p[i] + 360.0 * k
+            out[keep, j] = u + 0.0  # never -0.0
         return out
 
 
 def _phase_degrees(x: np.ndarray) -> np.ndarray:
     """``angle(x)`` [deg] in ``[-180, 180)``: a negative real ``x`` is -180 (damping -> 0+)."""
     deg = np.degrees(np.angle(x))
-    return np.where(deg >= 180.0, deg - 360.0, deg)
+    return np.where(deg >= 180.0, deg - 360.0, deg) + 0.0  # + 0.0: never -0.0
 
 
 # --------------------------------------------------------------------------------------------

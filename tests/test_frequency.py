@@ -668,3 +668,33 @@ def test_a_simple_zero_on_a_double_pole_is_a_pole():
     sw = sweep(system, [1.0, 0.0], np.linspace(0.1, 2.0, 20))
     assert sw.antiresonances == ()
     assert [(r.dof, r.omega, r.amplitude) for r in sw.resonances] == [(1, 1.0, math.inf)]
+
+
+def test_undamped_phase_crosses_a_pole_downwards():
+    """Regression (Issue 9, item 13): 1 DOF, m = k = 1, F = -1, ratios 0 .. 3 (7 points):
+    X = -1 / (1 - w^2) is -1 below the pole and positive above it. The undamped unwrapped
+    phase was -180, nan, 0 (flipped back up); light damping gives -180, -270, -359.8, and
+    its limit zeta -> 0+ is -180 below and -360 above (nan at the pole: no phase there)."""
+    system = LinearSystem(np.eye(1), np.zeros((1, 1)), np.eye(1))
+    sw = sweep(system, [-1.0], np.linspace(0.0, 3.0, 7))
+    expected = [-180.0, -180.0, np.nan, -360.0, -360.0, -360.0, -360.0]
+    np.testing.assert_array_equal(sw.phase_unwrapped[:, 0], expected)
+    damped = sweep(LinearSystem(np.eye(1), 1e-9 * np.eye(1), np.eye(1)), [-1.0], sw.omega)
+    away = np.abs(sw.omega - 1.0) > 0.1
+    np.testing.assert_allclose(
+        damped.phase_unwrapped[away, 0], sw.phase_unwrapped[away, 0], rtol=0, atol=1e-6
+    )
+
+
+def test_undamped_phase_rises_across_a_zero_left_on_a_pole():
+    """3 equal masses, F = e_2 (the double zero on a simple pole above): X_2 = (2 - w^2) /
+    ((2 - w^2)^2 - 2) has poles at 2 -/+ sqrt(2) and a zero at 2 (in w^2). The limit phase:
+    0, -180 after the first pole, -180 + 180 = 0 after the zero, -180 after the last pole."""
+    chain = LinearSystem.chain([1.0, 1.0, 1.0], [1.0, 1.0, 1.0, 1.0])
+    w = np.linspace(0.1, 2.5, 97)
+    sw = sweep(chain, [0.0, 1.0, 0.0], w)
+    w2 = w**2
+    expected = np.select(
+        [w2 < 2 - math.sqrt(2), w2 < 2, w2 < 2 + math.sqrt(2)], [0.0, -180.0, 0.0], -180.0
+    )
+    np.testing.assert_array_equal(sw.phase_unwrapped[:, 1], expected)

@@ -357,3 +357,51 @@ def test_sweep_csv_unwrapped_phase_is_continuous():
     assert np.max(np.abs(np.diff(unwrapped))) <= 180.0 and unwrapped.min() < -180.0
     turns = (unwrapped - table["phase_2"]) / 360.0
     np.testing.assert_allclose(turns, np.round(turns), atol=1e-12)
+
+
+def test_undamped_unwrapped_phase_is_the_limit_of_light_damping():
+    """Regression (Issue 9, item 13): configs/two-dof-undamped.yaml wrote
+    phase_unwrapped_2 = 0 at ratios 2.925 to 3.787 (between its second pole and DOF 2's
+    zero) where the same system with a little damping is -360: across a pole the phase must
+    fall by 180 and across a zero rise by 180, not flip back. Compared at every grid point
+    farther than 1e-4 (relative) from a pole or zero, where beta = 1e-9 (zeta ~ 1e-9) is not
+    yet felt (the damped phase differs from the limit by ~ zeta / distance degrees)."""
+    from pathlib import Path
+
+    import yaml
+
+    from springmass.runner import sweep_csv
+
+    path = Path(__file__).resolve().parents[1] / "configs" / "two-dof-undamped.yaml"
+    data = yaml.safe_load(path.read_text())
+    undamped = springmass.sweep(scenario_from_data({**data, "name": "u"}))
+    data["system"]["damping"] = {"rayleigh": {"alpha": 0.0, "beta": 1e-9}}
+    damped = springmass.sweep(scenario_from_data({**data, "name": "d"}))
+    events = [r.omega for r in undamped.resonances] + [a.omega for a in undamped.antiresonances]
+    assert len(events) == 6  # two poles of each DOF, one zero of each DOF
+    distance = np.min(np.abs(undamped.omega[:, None] / np.array(events)[None, :] - 1), axis=1)
+    away = distance > 1e-4
+    table = _csv(sweep_csv(undamped))
+    for j in (1, 2):
+        u, d = table[f"phase_unwrapped_{j}"], damped.phase_unwrapped[:, j - 1]
+        np.testing.assert_allclose(u[away], d[away], rtol=0, atol=0.1)
+    between = (undamped.ratio > 2.93) & (undamped.ratio < 3.78)
+    np.testing.assert_array_equal(table["phase_unwrapped_2"][between], -360.0)
+
+
+def test_sweep_csv_writes_no_negative_zero_phase():
+    """An undamped response above the zero of X_1 is real positive with a -0 imaginary part
+    (angle -0.0): its phases are written 0.0, never -0.0."""
+    from springmass.runner import sweep_csv
+
+    path_data = {
+        "system": {"mass": [[2, 0], [0, 3]], "stiffness": [[2, -1], [-1, 1]]},
+        "forcing": {"amplitude": [2, 1]},
+        "sweep": {"ratio": {"start": 0.05, "stop": 4.0, "points": 200}},
+        "name": "z",
+    }
+    lines = sweep_csv(springmass.sweep(scenario_from_data(path_data))).decode().splitlines()
+    header = lines[0].split(",")
+    phases = [i for i, name in enumerate(header) if name.startswith("phase")]
+    cells = {line.split(",")[i] for line in lines[1:] for i in phases}
+    assert "0.0" in cells and not [c for c in cells if float(c) == 0 and c != "0.0"]
