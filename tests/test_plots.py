@@ -310,7 +310,7 @@ def test_amplitude_figure_axes_and_dof_colours(sweeps):
     np.testing.assert_allclose(verticals, inside, rtol=1e-12)
     labels = [t.get_text() for t in ax.texts]
     assert any("|X₁| = " in t and " m" in t for t in labels)  # resonance label, amplitude
-    assert {"resonance (ratio, |X|)", "antiresonance (ratio)"} <= set(legend_texts(fig))
+    assert {"resonance (ratio, |X|)", "antiresonance (ratio, |X|)"} <= set(legend_texts(fig))
 
 
 @pytest.mark.parametrize("name", ["undamped", "sdof-undamped"])
@@ -500,13 +500,10 @@ def test_a_dense_sweep_keeps_its_labels_few_short_and_apart():
     labels = [t for t in ax.texts if t.get_text().startswith("ratio")]
     assert 0 < len(labels) <= 2 * plots.MAX_LABELLED_GROUPS
     assert all(t.get_text().count("\n") <= plots.MAX_LABEL_LINES + 1 for t in labels)
-    for kind in ("|X", None):  # peak labels, then notch labels: apart from each other
-        xs = sorted(
-            plots._x_fraction(ax, t.xy[0])
-            for t in labels
-            if ("|X" in t.get_text()) == (kind is not None)
-        )
-        assert np.all(np.diff(xs) >= plots.LABEL_SPACING - 1e-9)
+    for kind in (sw.resonances, sw.antiresonances):  # peak labels, notch labels: apart
+        at = {p.ratio for p in kind}
+        xs = sorted(plots._x_fraction(ax, t.xy[0]) for t in labels if t.xy[0] in at)
+        assert len(xs) > 1 and np.all(np.diff(xs) >= plots.LABEL_SPACING - 1e-9)
     assert "summary.json lists every one" in ax.get_title(loc="left")
     assert ax.get_position().width > 0.6  # the axes keep most of the figure
 
@@ -629,3 +626,32 @@ def test_a_panel_of_ordinary_motion_keeps_its_autoscaled_limits():
     lo, hi = plots.displacement_figure(ts, "free").axes[0].get_ylim()
     assert hi - lo < 2.5  # |x| <= 1 m: autoscaled with matplotlib's margins, not widened
     assert hi > 1.0 and lo < -0.5
+
+
+def test_a_finite_notch_deeper_than_the_decades_shown_is_drawn_where_it_is():
+    """Regression (Issue 9, item 14): the paper's 2-DOF with a million times less damping
+    (C = [[3e-9, -1e-9], [-1e-9, 1e-9]]), 50 points: the finite notches (1.41e-9 m and
+    7.86e-10 m, ~11 decades under the peaks) were triangles on the bottom edge, like exact
+    zeros, with labels that gave no amplitude, because the axis showed at most MAX_DECADES.
+    The axis now reaches every finite notch: each is a point of its curve, marked in data
+    coordinates inside the axes, and labelled with its amplitude."""
+    system = LinearSystem(PAPER_2DOF["M"], 1e-6 * np.array(PAPER_2DOF["C"]), PAPER_2DOF["K"])
+    reference = modal_analysis(system).natural_frequencies[0]
+    sw = frequency.sweep(system, [2.0, 1.0], reference * np.linspace(0.05, 4.0, 50))
+    notches = sw.antiresonances
+    assert len(notches) == 2 and all(0 < a.amplitude < 2e-9 for a in notches)
+    peak = max(r.amplitude for r in sw.resonances)
+    assert peak / min(a.amplitude for a in notches) > 10**plots.MAX_DECADES  # the hard case
+    (ax,) = plots.amplitude_figure(sw, "t").axes
+    lo, hi = ax.get_ylim()
+    lines = dof_lines(ax)
+    drawn = markers(ax)
+    for a in notches:
+        assert lo < a.amplitude < hi
+        x, y = (np.asarray(d, dtype=float) for d in lines[f"DOF {a.dof}"].get_data())
+        assert np.any((x == a.ratio) & (y == a.amplitude))
+        (marker,) = [m for m in drawn if m.get_xdata()[0] == a.ratio]
+        assert marker.get_transform() == ax.transData and marker.get_ydata()[0] == a.amplitude
+    texts = [t.get_text() for t in ax.texts]
+    for a in notches:
+        assert any(f"|X{plots._subscript(a.dof)}| = {a.amplitude:.3g} m" in t for t in texts)

@@ -59,7 +59,10 @@ MAX_PANELS, MAX_STATES, MAX_MODES = 6, 8, 6
 #: Longest series a time figure draws point for point (fast, and the shipped figures stay
 #: as they were); a longer one is drawn from a min-max decimated copy (:func:`_thin`).
 MAX_DRAWN_POINTS = 50_000
-#: Most decades of amplitude shown below the highest finite amplitude of a sweep.
+#: Most decades of amplitude shown below the highest finite amplitude of a sweep, unless a
+#: finite notch (a refined antiresonance) lies deeper: the axis then reaches down to it,
+#: since the curve must be drawn through every refined extremum (only an exact zero sits on
+#: the bottom edge).
 MAX_DECADES = 9.0
 #: A time panel spans at least this share of the run's largest value on each side of its
 #: middle, so that rounding (1e-15 of the motion) is drawn as the flat line it is.
@@ -682,14 +685,19 @@ def _through_extrema(ratio, amplitude, points, dof: int, lims=None):
     return x, np.where(_shown(y), y, np.nan)
 
 
-def _amplitude_limits(amplitude: np.ndarray) -> tuple[float, float]:
-    """Log-axis limits [m]: all finite positive amplitudes (within MAX_DECADES) and room
-    for the labels."""
+def _amplitude_limits(amplitude: np.ndarray, notches=()) -> tuple[float, float]:
+    """Log-axis limits [m]: all finite positive amplitudes (within MAX_DECADES of the
+    highest), every finite positive amplitude of ``notches`` (however deep) and room for
+    the labels."""
     finite = amplitude[_shown(amplitude)]
     if finite.size == 0:
         return 1e-3, 1.0
     hi = float(finite.max())
     lo = max(float(finite.min()), hi * 10.0**-MAX_DECADES)
+    deep = np.asarray(notches, dtype=float)
+    deep = deep[_shown(deep)]
+    if deep.size:
+        lo = min(lo, float(deep.min()))
     span = max(np.log10(hi / lo), 1.0)
     return lo * 10.0 ** (-0.12 * span), hi * 10.0 ** (0.2 * span)
 
@@ -707,13 +715,16 @@ def _groups(points, width: float) -> list[list]:
 
 
 def _amplitude_text(amplitude: float) -> str:
+    if amplitude == 0.0:
+        return "0"  # an exact zero: no unit needed
     return "∞" if not np.isfinite(amplitude) else f"{amplitude:.3g} m"
 
 
-def _group_label(group: list, amplitudes: bool) -> str:
-    """``ratio r`` and, with ``amplitudes``, ``|X_j| = ...`` lines for the highest points of
-    ``group`` (at most :data:`MAX_LABEL_LINES`, then ``+ k more``), in Unicode (no
-    mathtext: a chain can carry a hundred such labels)."""
+def _group_label(group: list, highest: bool) -> str:
+    """``ratio r`` and ``|X_j| = ...`` lines for the highest (``highest``: peaks) or lowest
+    (notches) points of ``group`` (at most :data:`MAX_LABEL_LINES`, then ``+ k more``), in
+    Unicode (no mathtext: a chain can carry a hundred such labels); an exact zero is
+    ``|X_j| = 0``."""
     ratios = sorted({f"{p.ratio:.3g}" for p in group}, key=float)
     head = (
         f"ratio {', '.join(ratios)}"
@@ -721,16 +732,15 @@ def _group_label(group: list, amplitudes: bool) -> str:
         else f"ratio {ratios[0]} to {ratios[-1]}"
     )
     lines = [head]
-    if amplitudes:
-        ranked = sorted(group, key=lambda p: -p.amplitude)
-        shown = ranked[:MAX_LABEL_LINES]
-        lines += [
-            f"|X{_subscript(p.dof)}| = {_amplitude_text(p.amplitude)}"
-            + (f" at {p.ratio:.3g}" if len(ratios) > 1 else "")
-            for p in shown
-        ]
-        if len(ranked) > len(shown):
-            lines.append(f"+ {len(ranked) - len(shown)} more")
+    ranked = sorted(group, key=lambda p: -p.amplitude if highest else p.amplitude)
+    shown = ranked[:MAX_LABEL_LINES]
+    lines += [
+        f"|X{_subscript(p.dof)}| = {_amplitude_text(p.amplitude)}"
+        + (f" at {p.ratio:.3g}" if len(ratios) > 1 else "")
+        for p in shown
+    ]
+    if len(ranked) > len(shown):
+        lines.append(f"+ {len(ranked) - len(shown)} more")
     return "\n".join(lines)
 
 
@@ -828,7 +838,7 @@ def _mark_group(ax, group: list, lims, resonance: bool, label: bool = True) -> N
     _, xy, transform, pinned = (max if resonance else min)(anchors, key=lambda a: a[0])
     color = _darker(dof_color(group[0].dof - 1)) if len(group) == 1 else "0.15"
     ax.annotate(
-        _group_label(group, amplitudes=resonance),
+        _group_label(group, highest=resonance),
         xy,
         xycoords=transform,
         textcoords="offset points",
@@ -870,7 +880,8 @@ def amplitude_figure(
     n = amplitude.shape[1]
     points = [*sweep.resonances, *sweep.antiresonances]
     curves = [_through_extrema(ratio, amplitude[:, j], points, j + 1) for j in range(n)]
-    lims = _amplitude_limits(np.concatenate([y for _, y in curves]))
+    notches = [p.amplitude for p in sweep.antiresonances]
+    lims = _amplitude_limits(np.concatenate([y for _, y in curves]), notches)
     curves = [_through_extrema(ratio, amplitude[:, j], points, j + 1, lims) for j in range(n)]
     ax.set_yscale("log")
     ax.set_ylim(*lims)
@@ -892,7 +903,7 @@ def amplitude_figure(
     if omitted:
         _note(ax, f"labels on {' and '.join(omitted)}; summary.json lists every one")
     handles.append(_marker_entry("resonance (ratio, |X|)", RESONANCE))
-    handles.append(_marker_entry("antiresonance (ratio)", ANTIRESONANCE, mfc="white"))
+    handles.append(_marker_entry("antiresonance (ratio, |X|)", ANTIRESONANCE, mfc="white"))
     handles += _infinite_entry(sweep.resonances, RESONANCE)
     _style(ax, RATIO_LABEL, "amplitude |X| [m]")
     _legend(ax, handles)
