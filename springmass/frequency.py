@@ -19,7 +19,8 @@ Conventions used in this module
   positive): ``0`` below a resonance, ``-90`` at it, towards ``-180`` above it. A real
   negative response (undamped above a resonance) is ``-180``, the limit of damping
   ``C -> 0+``, never ``+180``; ``phase_unwrapped`` is the same phase made continuous over
-  frequency (``np.unwrap``, period 360).
+  frequency, the limit ``C -> 0+`` too (-180 across each pole, +180 across each zero of
+  an undamped response; see :attr:`FrequencySweep.phase_unwrapped`).
 * DOFs in :class:`Resonance` / :class:`Antiresonance` are numbered from 1; array columns from 0.
 * Where the dynamic stiffness ``K - omega^2 M + i omega C`` is singular to working precision
   (an undamped system exactly at a natural frequency, or ``omega = 0`` with a rigid-body mode)
@@ -256,6 +257,9 @@ class FrequencySweep:
                     at = np.searchsorted(w, np.asarray(events), side="left")
                     np.add.at(passed, at[(at > 0) & (at < w.size)], turn)
             p = phase[keep, j]
+            if not passed.any():
+                out[keep, j] = np.unwrap(p, period=360.0) + 0.0
+                continue
             u = np.empty(w.size)
             u[0] = p[0]
             for i in range(1, w.size):

@@ -370,8 +370,8 @@ def sweep_csv(sw) -> bytes:
 
     omega [rad/s], ratio [-], amplitude [m], phase [deg] in [-180, 180) relative to the
     force's cosine (-180 for a negative real response), the same phase continuous over
-    frequency [deg] (``nan`` at a pole), and the complex response's real and imaginary
-    parts [m].
+    frequency [deg] (``nan`` at a pole and at an exact zero), and the complex response's
+    real and imaginary parts [m].
     """
     n = sw.n_dof
     dofs = range(1, n + 1)
