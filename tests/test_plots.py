@@ -655,3 +655,29 @@ def test_a_finite_notch_deeper_than_the_decades_shown_is_drawn_where_it_is():
     texts = [t.get_text() for t in ax.texts]
     for a in notches:
         assert any(f"|X{plots._subscript(a.dof)}| = {a.amplitude:.3g} m" in t for t in texts)
+
+
+def test_a_long_chains_sweep_legend_lists_a_spread_of_dofs_and_fits():
+    """Regression: a 100-DOF sweep listed 100 legend entries, which ran off the figure and
+    made constrained layout give up (a raw UserWarning on stderr)."""
+    import warnings
+
+    n = 30
+    system = LinearSystem.chain([1.0] * n, [1.0] * n, [0.01] * n)
+    sw = frequency.sweep(system, [1.0] + [0.0] * (n - 1), np.linspace(0.01, 0.2, 200))
+    modes = modal_analysis(system)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # constrained layout's warning fails the test
+        for figure in (plots.amplitude_figure, plots.phase_response_figure):
+            fig = figure(sw, "chain", modes.natural_frequencies, sw.reference)
+            fig.canvas.draw()
+            texts = [
+                t.get_text()
+                for ax in fig.axes
+                if ax.get_legend()
+                for t in ax.get_legend().get_texts()
+            ]
+            dofs = [t for t in texts if t.startswith("DOF ")]
+            assert dofs[0] == "DOF 1" and dofs[-1] == f"DOF {n}"
+            assert len(dofs) == plots.MAX_LEGEND_DOFS
+            assert f"… {n - plots.MAX_LEGEND_DOFS} more DOFs drawn" in texts

@@ -56,6 +56,8 @@ TITLE_SIZE, SUBTITLE_SIZE, LABEL_SIZE, TICK_SIZE, LEGEND_SIZE, NOTE_SIZE = 20, 1
 TITLE_BAND, LINE_BAND, TEXT_WIDTH = 0.095, 0.03, 0.96
 #: Most DOF panels, initial states and modes in one figure; beyond that an even spread.
 MAX_PANELS, MAX_STATES, MAX_MODES = 6, 8, 6
+#: DOF entries a sweep legend lists at most (evenly spread); the rest are named by count.
+MAX_LEGEND_DOFS = 10
 #: Longest series a time figure draws point for point (fast, and the shipped figures stay
 #: as they were); a longer one is drawn from a min-max decimated copy (:func:`_thin`).
 MAX_DRAWN_POINTS = 50_000
@@ -634,6 +636,16 @@ def _dof_curve(ax, j: int, n: int, ratio: np.ndarray, values: np.ndarray):
     return ax.plot(ratio, values, color=dof_color(j), lw=width, label=f"DOF {j + 1}")[0]
 
 
+def _dof_entries(handles: list) -> list:
+    """The legend's DOF entries: all of them, or :data:`MAX_LEGEND_DOFS` evenly spread and
+    one line naming how many more are drawn, so that a long chain's legend fits."""
+    if len(handles) <= MAX_LEGEND_DOFS:
+        return handles
+    shown = [handles[i] for i in _spread(len(handles), MAX_LEGEND_DOFS)]
+    more = Line2D([], [], ls="none", label=f"… {len(handles) - len(shown)} more DOFs drawn")
+    return [*shown, more]
+
+
 def _natural_frequency_lines(ax, natural_frequencies, reference: float) -> list:
     """Dotted lines at ``omega_i / reference`` inside the sweep, named on a top axis.
 
@@ -885,7 +897,7 @@ def amplitude_figure(
     curves = [_through_extrema(ratio, amplitude[:, j], points, j + 1, lims) for j in range(n)]
     ax.set_yscale("log")
     ax.set_ylim(*lims)
-    handles = [_dof_curve(ax, j, n, x, y) for j, (x, y) in enumerate(curves)]
+    handles = _dof_entries([_dof_curve(ax, j, n, x, y) for j, (x, y) in enumerate(curves)])
     handles += _natural_frequency_lines(ax, natural_frequencies, reference)
     width = 0.05 * (ratio[-1] - ratio[0])
     omitted = []
@@ -959,7 +971,9 @@ def phase_response_figure(
     fig, ax, reference, ratio = _sweep_axes(sweep, title, reference)
     phase = np.asarray(sweep.phase_unwrapped, dtype=float)
     n = phase.shape[1]
-    handles = [_dof_curve(ax, j, n, *_break_jumps(ratio, phase[:, j])) for j in range(n)]
+    handles = _dof_entries(
+        [_dof_curve(ax, j, n, *_break_jumps(ratio, phase[:, j])) for j in range(n)]
+    )
     handles += _natural_frequency_lines(ax, natural_frequencies, reference)
     _phase_axis(ax, 90, [phase])
     _style(ax, RATIO_LABEL, r"phase $\varphi$ [deg]")
