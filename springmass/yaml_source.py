@@ -234,8 +234,9 @@ def parse(text: str, source: str) -> tuple[object, dict[tuple, int]]:
             line,
         )
         raise ConfigError(source, [problem]) from None
-    except yaml.YAMLError as exc:
-        raise ConfigError(source, [Problem((), f"is not valid YAML: {exc}")]) from None
+    except yaml.YAMLError:  # unmarked: none is known to be raised while reading
+        problem = Problem((), "is not valid YAML; check the indentation, colons and brackets")
+        raise ConfigError(source, [problem]) from None
     finally:
         if loader is not None:
             loader.dispose()
@@ -292,6 +293,15 @@ def _syntax_error(exc: yaml.MarkedYAMLError, lines: list[str]) -> tuple[int | No
     token = found[1] if found else ""
     if problem.startswith("found character '\\t'"):
         return row + 1, f"a tab at column {column}; YAML indents with spaces only: use spaces"
+    if problem in ("could not find expected ':'", "mapping values are not allowed here"):
+        # PyYAML forgets a key longer than 1024 characters: its colon seems to be missing
+        for i in sorted({row} | ({opened.line} if opened else set())):
+            colon = re.search(r":(\s|$)", text(i))
+            if colon and colon.start() - indent(i) > 1024:
+                return i + 1, (
+                    f"a key of {colon.start() - indent(i):,} characters; keys are short words "
+                    "(a YAML key is at most 1024 characters), as in `mass: 1.0`"
+                )
     if problem == "could not find expected ':'" and opened is not None:
         return no_colon(opened.line)
     if problem == "mapping values are not allowed here":
@@ -308,6 +318,14 @@ def _syntax_error(exc: yaml.MarkedYAMLError, lines: list[str]) -> tuple[int | No
                 f"{quoted(row)} is indented more than {quoted(prev)} above it, which already "
                 "has a value; indent the keys of one mapping alike"
             )
+    if (
+        problem.startswith("expected <block end>")
+        and token == ":"
+        and re.match(r"\?(\s|$)", text(row).lstrip())
+    ):
+        return row + 1, (
+            "a `?` (complex key) with no key after it; write the key's name, as in `mass: 1.0`"
+        )
     if problem.startswith("expected <block end>"):
         if token in ("}", "]"):
             return row + 1, f"a `{token}` at column {column} closes no bracket; remove it"
@@ -347,14 +365,19 @@ def _syntax_error(exc: yaml.MarkedYAMLError, lines: list[str]) -> tuple[int | No
             f"{where}); add the `{close}`, or a `,` between two entries"
         )
     if context.startswith("while scanning a") and "quoted scalar" in context and opened:
-        if problem.startswith("found unknown escape character"):
+        if problem.startswith(("found unknown escape character", "expected escape sequence")):
+            # PyYAML marks the letter after the backslash, or the first digit after `\x`
+            start = at.column - (1 if problem.startswith("found") else 2)
+            escape = re.match(r"\\.[0-9A-Fa-f]*", text(row)[start:])
+            escape = escape[0][:10] if escape else "\\"
             return row + 1, (
-                f"an unknown escape at column {column} in a double-quoted text; write \\\\ "
-                "for a backslash, or use single quotes"
+                f"a bad escape `{shown(escape, quote=False)}` at column {start + 1} in a "
+                "double-quoted text; use single quotes, or write \\\\ for a backslash"
             )
-        return opened.line + 1, (
-            f"the quote at column {opened.column + 1} is never closed; add the closing quote"
-        )
+        if problem.startswith("found unexpected"):
+            return opened.line + 1, (
+                f"the quote at column {opened.column + 1} is never closed; add the closing quote"
+            )
     if problem.startswith("found undefined alias"):
         name = problem.split("'")[1] if "'" in problem else "?"
         return row + 1, (
@@ -394,10 +417,81 @@ def _syntax_error(exc: yaml.MarkedYAMLError, lines: list[str]) -> tuple[int | No
         )
     if problem.startswith("found unhashable key"):
         return row + 1, f"a list or mapping used as a key at column {column}; keys are names"
-    detail = f" ({context})" if context else ""
+    if problem.startswith("expected '<document start>'"):
+        # content after `...`, or a `%` directive without its `---` (or after the content)
+        marker = next((i for i in range(row, -1, -1) if text(i).startswith(("%", "..."))), None)
+        if marker is not None and text(marker).startswith("%"):
+            return marker + 1, (
+                f"the directive {quoted(marker)} must stand at the top of the file, followed "
+                "by a `---` line; remove it (a scenario needs no directive)"
+            )
+        if marker is not None:
+            return row + 1, (
+                f"{quoted(row)} comes after `...` (line {marker + 1}), which ends the document; "
+                "remove the `...`, or the lines after it"
+            )
+        return row + 1, f"{quoted(row)} cannot follow what is above it; start a key here"
+    if problem == "found duplicate YAML directive":
+        return row + 1, "a second `%YAML` directive; keep one (a scenario needs none)"
+    if problem.startswith("found incompatible YAML document"):
+        return row + 1, (
+            f"{quoted(row)} asks for a YAML version other than 1.x; write `%YAML 1.2` or "
+            "remove the line"
+        )
+    if context == "while scanning a directive" or problem.startswith("duplicate tag handle"):
+        return row + 1, (
+            f"{quoted(row)} is not a directive this reader knows (`%YAML 1.2`); remove the line"
+        )
+    if problem.startswith("expected the node content") and token == "<document end>":
+        return row + 1, (
+            "`...` (the end-of-document marker) stands where a value is expected; remove it"
+        )
+    if problem.startswith("expected the node content") and token == "<stream end>":
+        return row + 1, (
+            "the file ends where a value is expected; add the value, and close any `[` or `{`"
+        )
+    if context == "while scanning a block scalar":
+        return row + 1, (
+            f"after `|` or `>` only `-`, `+` or a digit 1-9 may follow on the line (found "
+            f"{'`' + token + '`' if token else 'something else'} at column {column}); put the "
+            "text on the lines below, indented, or the value in quotes"
+        )
+    if found := re.match(r"expected an? (mapping|sequence|scalar) node, but found (\w+)", problem):
+        tag = re.match(r"!\S*", text(row)[at.column :])
+        tag = f"`{shown(tag[0], quote=False)}`" if tag else "its tag"
+        value = {"mapping": "a mapping", "sequence": "a list", "scalar": "a single value"}
+        return row + 1, (
+            f"the value at column {column} is {value.get(found[2], found[2])}, which {tag} does "
+            "not fit; remove the tag"
+        )
+    if (
+        isinstance(exc, yaml.constructor.ConstructorError)
+        or context.startswith(("while parsing a tag", "while scanning a tag"))
+        or problem.startswith("found undefined tag handle")
+    ):
+        mark = opened or at
+        return mark.line + 1, (
+            f"the tag at column {mark.column + 1} cannot be read here: a scenario is plain "
+            "data; remove the tag"
+        )
+    found_words = {
+        "<stream end>": "the end of the file",
+        "<document end>": "`...`",
+        "<document start>": "`---`",
+        "<block mapping start>": "a new key",
+        "<block sequence start>": "a `-` list",
+        "<block end>": "the end of an indented block",
+        "<scalar>": "a value",
+        "<alias>": "an alias",
+        "<anchor>": "an anchor",
+        "<tag>": "a tag",
+        "<directive>": "a `%` directive",
+        "?": "a `?` key",
+    }
+    what = found_words.get(token, f"`{shown(token, quote=False)}`" if token else "text")
     return row + 1, (
-        f"{problem or context} at column {column}{detail}; check the indentation, colons and "
-        "brackets here and on the line above"
+        f"cannot read {what} at column {column} here; check the indentation, colons, brackets "
+        "and quotes on this line and the one above"
     )
 
 
@@ -439,17 +533,35 @@ def _check_size(root: yaml.Node, source: str) -> None:
         if depths[key] > MAX_DEPTH:  # nested through aliases: the text is checked sooner
             raise ConfigError(source, [Problem((), _too_deep(), node.start_mark.line + 1)])
         if sizes[key] > MAX_EXPANDED_NODES:
-            raise ConfigError(
-                source,
-                [
-                    Problem(
-                        (),
-                        f"expands to more than {MAX_EXPANDED_NODES} values through YAML "
-                        "aliases; write the values out or remove the anchors",
-                        node.start_mark.line + 1,
-                    )
-                ],
+            past = _past_limit(root)
+            if past is not None:  # the text itself holds too much, aliases or not
+                message = (
+                    f"holds more than {MAX_EXPANDED_NODES} values (keys and entries, counted "
+                    "from the top; the limit is passed on this line); a scenario needs far "
+                    "fewer: shorten the lists or split the file"
+                )
+                raise ConfigError(source, [Problem((), message, past.start_mark.line + 1)])
+            message = (
+                f"expands to more than {MAX_EXPANDED_NODES} values through YAML aliases; "
+                "write the values out or remove the anchors"
             )
+            raise ConfigError(source, [Problem((), message, node.start_mark.line + 1)])
+
+
+def _past_limit(root: yaml.Node) -> yaml.Node | None:
+    """The value written in the text that takes the count of values over the limit, in the
+    order of the text (each alias counted once, as written), or None if the text is under it."""
+    seen: set[int] = set()
+    stack = [root]
+    while stack:
+        node = stack.pop()
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        if len(seen) > MAX_EXPANDED_NODES:
+            return node
+        stack.extend(reversed(_children(node)))
+    return None
 
 
 def _children(node: yaml.Node) -> list[yaml.Node]:
@@ -464,7 +576,12 @@ def _index(node: yaml.Node, path: tuple, lines: dict, source: str) -> None:
     lines.setdefault(path, node.start_mark.line + 1)
     if isinstance(node, yaml.MappingNode):
         seen = set()
+        previous = None
         for key_node, value_node in node.value:
+            message = _key_problem(key_node, previous, node.flow_style)
+            if message:
+                raise ConfigError(source, [Problem(path, message, key_node.start_mark.line + 1)])
+            previous = value_node
             key = key_node.value if isinstance(key_node, yaml.ScalarNode) else str(key_node.tag)
             if key in seen:
                 raise ConfigError(
@@ -485,6 +602,42 @@ def _index(node: yaml.Node, path: tuple, lines: dict, source: str) -> None:
         message = _literal_problem(node)
         if message:
             raise ConfigError(source, [Problem(path, message, node.start_mark.line + 1)])
+
+
+_STR = "tag:yaml.org,2002:str"
+
+
+def _key_problem(key: yaml.Node, previous: yaml.Node | None, flow: bool) -> str | None:
+    """Why a mapping key is not a name (keys are words: ``mass``, ``damping_ratio``), or None.
+
+    ``previous`` is the value before it in its mapping; ``flow`` whether the mapping is written
+    in braces, where ``{stiffness: 1,5}`` reads as the value ``1`` and then a key ``5``.
+    """
+    if not isinstance(key, yaml.ScalarNode) or key.tag in (_STR, _MERGE):
+        return None  # a list or mapping as a key is refused when it is built
+    text = shown(key.value, quote=False)
+    if key.tag == _NULL:
+        if not key.value:
+            return "a key is missing before a `:`; write the key's name, as in `mass: 1.0`"
+        return f"`{text}` (null) is not a key's name; keys are words, as in `mass: 1.0`"
+    if key.tag in (_INT, _FLOAT):
+        if (
+            flow
+            and key.tag == _INT
+            and isinstance(previous, yaml.ScalarNode)
+            and previous.tag == _INT
+            and previous.end_mark.index + 1 == key.start_mark.index  # `1,5`, no space
+        ):
+            return (
+                f"`{shown(previous.value, quote=False)},{text}` is read as the value "
+                f"{shown(previous.value, quote=False)} and a key {text}: a comma inside a "
+                f"number? write {shown(previous.value, quote=False)}.{text} with a decimal point"
+            )
+        return f"the number `{text}` is not a key's name; keys are words, as in `mass: 1.0`"
+    if key.tag == _BOOL:
+        return f"`{text}` (a boolean) is not a key's name; keys are words, as in `mass: 1.0`"
+    tag = key.tag.replace("tag:yaml.org,2002:", "!!")
+    return f"a key tagged `{shown(tag, quote=False)}` is not a name; remove the tag"
 
 
 def _literal_problem(node: yaml.ScalarNode) -> str | None:

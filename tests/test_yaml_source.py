@@ -13,7 +13,7 @@ import pytest
 
 from springmass.config import load_scenario
 from springmass.errors import ConfigError
-from springmass.yaml_source import MAX_DEPTH, parse, read_text
+from springmass.yaml_source import MAX_DEPTH, MAX_EXPANDED_NODES, parse, read_text
 
 VALID = "system: {mass: 1.0, stiffness: 4.0}\nsimulation: {duration: 1.0, step: 0.01}\n"
 
@@ -129,9 +129,12 @@ def test_integer_of_5000_digits_is_refused_with_its_field():
 
 
 def test_huge_integer_key_is_refused():
-    # a key is constructed without the field walk: the constructor refuses it
+    # refused as a key before it is converted (Python's limit on integer digits)
     problem = refusal(VALID + "? " + "9" * 5000 + "\n: 1\n")
-    assert problem.line == 3 and "is beyond the range of double precision" in problem.message
+    assert problem.line == 3 and problem.message == (
+        "the number `" + "9" * 57 + "... (5,000 characters)` is not a key's name; keys are "
+        "words, as in `mass: 1.0`"
+    )
 
 
 def test_integer_in_range_of_a_double_is_read():
@@ -365,8 +368,186 @@ def test_explicit_int_tag_on_digits_is_read():
             "the tag `!!python/object/apply:os.system` at column 9 is not allowed: a scenario "
             "is plain data; remove the tag",
         ),
+        # was: PyYAML's own text, or a wrong cause
+        (
+            VALID + "...\ngarbage: [\n",
+            4,  # PyYAML: "expected '<document start>', but found '<block mapping start>'"
+            "`garbage: [` comes after `...` (line 3), which ends the document; remove the "
+            "`...`, or the lines after it",
+        ),
+        (
+            VALID + "%YAML 1.2\n",
+            3,  # PyYAML: "expected '<document start>', but found '<stream end>'", line 4
+            "the directive `%YAML 1.2` must stand at the top of the file, followed by a `---` "
+            "line; remove it (a scenario needs no directive)",
+        ),
+        (
+            "%YAML 1.1\n%YAML 1.1\n---\n" + VALID,
+            2,  # PyYAML: "found duplicate YAML directive"
+            "a second `%YAML` directive; keep one (a scenario needs none)",
+        ),
+        (
+            "%YAML 2.0\n---\n" + VALID,
+            1,  # PyYAML: "found incompatible YAML document"
+            "`%YAML 2.0` asks for a YAML version other than 1.x; write `%YAML 1.2` or remove "
+            "the line",
+        ),
+        (
+            "...\n",
+            1,  # PyYAML: "expected the node content, but found '<document end>'"
+            "`...` (the end-of-document marker) stands where a value is expected; remove it",
+        ),
+        (
+            "system: |x\n  a\n",
+            1,  # PyYAML: "expected chomping or indentation indicators, but found 'x'"
+            "after `|` or `>` only `-`, `+` or a digit 1-9 may follow on the line (found `x` at "
+            "column 10); put the text on the lines below, indented, or the value in quotes",
+        ),
+        (
+            "system: !!map\n- 1\n",
+            1,  # PyYAML: "expected a mapping node, but found sequence"
+            "the value at column 9 is a list, which `!!map` does not fit; remove the tag",
+        ),
+        (
+            "a: !!binary xx\n",
+            1,  # PyYAML: "failed to decode base64 data"
+            "the tag at column 4 cannot be read here: a scenario is plain data; remove the tag",
+        ),
+        (
+            "k" * 1100 + ": 1\n",
+            1,  # was: "has no `:` after its key" (PyYAML: "mapping values are not allowed here")
+            "a key of 1,100 characters; keys are short words (a YAML key is at most 1024 "
+            "characters), as in `mass: 1.0`",
+        ),
+        (
+            VALID + "k" * 1100 + ": 1\n",
+            3,  # was: "has no `:` after its key; write `kkk...:`"
+            "a key of 1,100 characters; keys are short words (a YAML key is at most 1024 "
+            "characters), as in `mass: 1.0`",
+        ),
+        (
+            'system:\n  mass: "\\x4"\n',
+            2,  # was: "the quote ... is never closed"
+            "a bad escape `\\x4` at column 10 in a double-quoted text; use single quotes, or "
+            "write \\\\ for a backslash",
+        ),
+        (
+            'title: "a \\q"\n',
+            1,
+            "a bad escape `\\q` at column 11 in a double-quoted text; use single quotes, or "
+            "write \\\\ for a backslash",
+        ),
+        (
+            "system:\n  mass: 1\n  ? : 3\n",
+            3,  # was: "`? : 3` is indented by 2 spaces, unlike the lines above it"
+            "a `?` (complex key) with no key after it; write the key's name, as in `mass: 1.0`",
+        ),
+        (
+            "a: !foo!x 1\n",
+            1,  # PyYAML: "found undefined tag handle '!foo!'"
+            "the tag at column 4 cannot be read here: a scenario is plain data; remove the tag",
+        ),
     ],
 )
 def test_syntax_errors_say_where_and_what_to_fix(text, line, message):
     problem = refusal(text)
     assert (problem.line, problem.message) == (line, f"is not valid YAML: {message}")
+
+
+def test_no_pyyaml_text_reaches_the_user_for_an_unmapped_error():
+    # an error no rule above names gets the house-style fallback, in plain words
+    # PyYAML: "expected the node content, but found '-'" (while parsing a flow node)
+    problem = refusal("system: {-\n")
+    assert (problem.line, problem.message) == (
+        1,
+        "is not valid YAML: cannot read `-` at column 10 here; check the indentation, colons, "
+        "brackets and quotes on this line and the one above",
+    )
+    # PyYAML: "expected the node content, but found '<stream end>'"
+    problem = refusal("system: [\n")
+    assert problem.message == (
+        "is not valid YAML: the file ends where a value is expected; add the value, and close "
+        "any `[` or `{`"
+    )
+
+
+# ---------------------------------------------------------------- keys are names
+
+
+@pytest.mark.parametrize(
+    ("text", "line", "message"),
+    [
+        # was (from pydantic): "[system -> 5] Keys should be strings", no hint
+        (
+            "system: {mass: 1, stiffness: 1,5}\n",
+            1,
+            "`1,5` is read as the value 1 and a key 5: a comma inside a number? write 1.5 with "
+            "a decimal point",
+        ),
+        # was: "[system -> 1] Keys should be strings"
+        (
+            "system: {mass: 1, stiffness: 1, true: 2}\n",
+            1,
+            "`true` (a boolean) is not a key's name; keys are words, as in `mass: 1.0`",
+        ),
+        # was: "fn.yaml:1: [system -> None] Keys should be strings", on the wrong line
+        (
+            "system:\n  mass: 1\n  stiffness: 1\n  ~: 2\n",
+            4,
+            "`~` (null) is not a key's name; keys are words, as in `mass: 1.0`",
+        ),
+        (
+            "system: {mass: 1,\n  ? : 3}\n",
+            2,
+            "a key is missing before a `:`; write the key's name, as in `mass: 1.0`",
+        ),
+        (
+            "system:\n  mass: 1\n  2.5: 3\n",
+            3,
+            "the number `2.5` is not a key's name; keys are words, as in `mass: 1.0`",
+        ),
+        (
+            "system: {mass: 1, 5: 3}\n",  # a key after a text value: no comma hint
+            1,
+            "the number `5` is not a key's name; keys are words, as in `mass: 1.0`",
+        ),
+    ],
+)
+def test_keys_that_are_not_text_are_refused_on_their_line(text, line, message):
+    problem = refusal(text)
+    assert (problem.path, problem.line, problem.message) == (("system",), line, message)
+
+
+def test_merge_keys_are_not_refused_as_keys():
+    data, _ = parse("a: &a {x: 1}\nb: {<<: *a, y: 2}\n", "case.yaml")
+    assert data["b"] == {"x": 1, "y": 2}
+
+
+# ---------------------------------------------------------------- size
+
+
+def test_a_long_list_without_aliases_holds_too_many_values():
+    # was: "expands to more than 100000 values through YAML aliases; ... remove the anchors"
+    text = VALID + "initial: {displacement: [" + ",".join(["1"] * MAX_EXPANDED_NODES) + "]}\n"
+    problem = refusal(text)
+    assert problem.line == 3 and problem.message.startswith(
+        f"holds more than {MAX_EXPANDED_NODES} values (keys and entries, counted from the top; "
+        "the limit is passed on this line); a scenario needs far fewer"
+    )
+    assert "alias" not in problem.message
+
+
+def test_many_keys_are_refused_on_the_line_that_passes_the_limit():
+    # was: the alias message, on line 1
+    text = VALID + "".join(f"k{i}: 1\n" for i in range(MAX_EXPANDED_NODES // 2))
+    problem = refusal(text)
+    # VALID holds 13 values in document order (the document, 6 keys, 2 mappings, 4 numbers);
+    # then each line holds a key and its value
+    assert problem.line == 3 + (MAX_EXPANDED_NODES + 1 - 13 - 1) // 2
+    assert "holds more than" in problem.message and "alias" not in problem.message
+
+
+def test_aliases_are_named_only_when_they_expand_the_document():
+    text = "a: &a [" + ",".join(["1"] * 1000) + "]\nb: [" + ",".join(["*a"] * 200) + "]\n"
+    problem = refusal(text)
+    assert problem.message.startswith(f"expands to more than {MAX_EXPANDED_NODES} values through")
