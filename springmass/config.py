@@ -111,18 +111,25 @@ def _vector(value: Any) -> list[float]:
     if isinstance(value, list):
         if not value:
             raise PydanticCustomError("vector", "must not be an empty list")
-        return [_element(v, "a list of numbers") for v in value]
+        return [_element(v, "a list of numbers", (i,)) for i, v in enumerate(value)]
     return [_number(value)]
 
 
-def _element(value: Any, what: str) -> float:
+def _element(value: Any, what: str, at: tuple) -> float:
+    """``value`` as an entry of a list (``at`` its index path in the list, for the line)."""
     try:
         return _number(value)
     except PydanticCustomError:
         raise PydanticCustomError(
             "vector",
             _NOT_NUMBER["vector"],
-            {"what": what, "got": _describe(value), "hint": _number_hint(value), "text": value},
+            {
+                "what": what,
+                "got": _describe(value),
+                "hint": _number_hint(value),
+                "text": value,
+                "at": at,
+            },
         ) from None
 
 
@@ -220,7 +227,10 @@ def _matrix(value: Any) -> list[list[float]]:
         raise PydanticCustomError(
             "matrix", "must be a square matrix written as a list of rows, e.g. [[2, 0], [0, 3]]"
         )
-    rows = [[_element(v, "a matrix of numbers") for v in row] for row in value]
+    rows = [
+        [_element(v, "a matrix of numbers", (i, j)) for j, v in enumerate(row)]
+        for i, row in enumerate(value)
+    ]
     n = len(rows)
     if any(len(row) != n for row in rows):
         shape = "x".join(str(len(r)) for r in rows)
@@ -611,10 +621,14 @@ class Range(Model):
     @classmethod
     def _points(cls, value):
         if isinstance(value, bool) or not isinstance(value, int):
+            whole = isinstance(value, float) and value.is_integer() and abs(value) < 1e15
             raise PydanticCustomError(
                 "points",
                 "must be a whole number, not {got}{hint}",
-                {"got": _describe(value), "hint": _number_hint(value)},
+                {
+                    "got": _describe(value),
+                    "hint": f" (write {int(value)})" if whole else _number_hint(value),
+                },
             )
         if value < 3:
             raise PydanticCustomError(
@@ -821,7 +835,12 @@ class Scenario(Model):
                 "choose another name",
                 {"got": shown(value)},
             )
-        if not re.fullmatch(NAME_PATTERN, value or ""):
+        if value is None:
+            raise PydanticCustomError(
+                "name",
+                "is empty (null); write a name, or remove the line to use the file's name",
+            )
+        if not re.fullmatch(NAME_PATTERN, value):
             raise PydanticCustomError(
                 "name",
                 "must be letters, digits, '-', '_' and single inner dots only (it names the "
@@ -1311,7 +1330,8 @@ def _problem(error: dict, lines: dict[tuple, int]) -> Problem:
         key = str(path[-1]) if path else ""
         allowed = _keys_at(tuple(error["loc"][:-1]))
         synonyms = [k for k in _SYNONYMS.get(key.lower(), ()) if k in allowed]
-        close = synonyms[:1] or difflib.get_close_matches(key, allowed, n=1)
+        # close: a typo (stifness, stpo), not another word of a shared suffix (mass_ratio)
+        close = synonyms[:1] or difflib.get_close_matches(key, allowed, n=1, cutoff=0.7)
         hint = (
             f"; did you mean {close[0]!r}?"
             if close
@@ -1325,7 +1345,14 @@ def _problem(error: dict, lines: dict[tuple, int]) -> Problem:
     elif kind == "list_type":
         message = f"must be a list, not {_describe(error.get('input'))}"
     elif kind == "string_type":
-        message = f"must be text, not {_describe(error.get('input'))}"
+        plain = getattr(lines, "plain", {}).get(path)
+        key = path[-1] if path and isinstance(path[-1], str) else None
+        hint = (
+            f' (write {key}: "{shown(plain, quote=False)}" to keep it as text)'
+            if plain and key
+            else ""
+        )
+        message = f"must be text, not {_describe(error.get('input'))}{hint}"
     elif kind in ("int_type", "int_from_float", "int_parsing"):
         value = error.get("input")
         hint = (
@@ -1345,12 +1372,7 @@ def _problem(error: dict, lines: dict[tuple, int]) -> Problem:
         message = error["msg"]
         if message.startswith("Value error, "):
             message = message[len("Value error, ") :]
-    line = None
-    for cut in range(len(path), -1, -1):
-        if path[:cut] in lines:
-            line = lines[path[:cut]]
-            break
-    return Problem(path, message, line)
+    return Problem(path, message, _line_of(path + tuple(ctx.get("at", ())), lines))
 
 
 def scenario_from_data(

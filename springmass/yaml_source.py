@@ -206,7 +206,16 @@ def _too_deep() -> str:
     )
 
 
-def parse(text: str, source: str) -> tuple[object, dict[tuple, int]]:
+class Lines(dict):
+    """A map from field path to 1-based line; ``plain[path]`` is the text as written of each
+    plain scalar not read as text (``010`` for the 10 at ``("name",)``), for hints."""
+
+    def __init__(self):
+        super().__init__()
+        self.plain: dict[tuple, str] = {}
+
+
+def parse(text: str, source: str) -> tuple[object, Lines]:
     """Parse one YAML document into plain data and a map from field path to 1-based line."""
     loader = None
     try:
@@ -217,7 +226,7 @@ def parse(text: str, source: str) -> tuple[object, dict[tuple, int]]:
                 source, [Problem((), "is empty; a scenario needs a `system:` section")]
             )
         _check_size(node, source)
-        lines: dict[tuple, int] = {}
+        lines = Lines()
         _index(node, (), lines, source)
         data = loader.construct_document(node)
     except _Refused as exc:
@@ -602,6 +611,8 @@ def _index(node: yaml.Node, path: tuple, lines: dict, source: str) -> None:
         message = _literal_problem(node)
         if message:
             raise ConfigError(source, [Problem(path, message, node.start_mark.line + 1)])
+        if node.tag != _STR and node.style is None and isinstance(lines, Lines):
+            lines.plain[path] = node.value
 
 
 _STR = "tag:yaml.org,2002:str"

@@ -582,3 +582,82 @@ def test_a_ratio_grid_is_checked_against_the_computed_reference():
     omega, reference = scenario.sweep_grid(scenario.system_model())
     assert reference == pytest.approx(1.0, rel=1e-15)
     np.testing.assert_array_equal(omega, np.linspace(0.5, 2.0, 4) * reference)
+
+
+# ---------------------------------------------------------------- hints that fit
+
+
+def refusal_of(tmp_path, text: str):
+    """The one problem of loading ``text`` as a file."""
+    path = tmp_path / "case.yaml"
+    path.write_text(text)
+    with pytest.raises(ConfigError) as info:
+        load_scenario(path)
+    (problem,) = info.value.problems
+    return problem
+
+
+VALID_TEXT = "system: {mass: 1.0, stiffness: 4.0}\nsimulation: {duration: 1.0, step: 0.01}\n"
+
+
+@pytest.mark.parametrize(
+    ("text", "path", "line", "message"),
+    [
+        # was: "must be a whole number, not 5.0" with no hint (max_evaluations: 1e3 had one)
+        (
+            "system: {mass: 1.0, stiffness: 4.0}\nforcing: {amplitude: 1.0}\n"
+            "sweep: {ratio: {start: 0.1, stop: 3.0, points: 5.0}}\n",
+            ("sweep", "ratio", "points"),
+            3,
+            "must be a whole number, not 5.0 (write 5)",
+        ),
+        # was: "must be text, not 10", no hint that quotes keep 010 as text
+        (
+            "name: 010\n" + VALID_TEXT,
+            ("name",),
+            1,
+            'must be text, not 10 (write name: "010" to keep it as text)',
+        ),
+        (
+            VALID_TEXT + "title: 1.50\n",
+            ("title",),
+            3,
+            'must be text, not 1.5 (write title: "1.50" to keep it as text)',
+        ),
+        # was: "... single inner dots only (it names the output folder); got None"
+        (
+            "name: ~\n" + VALID_TEXT,
+            ("name",),
+            1,
+            "is empty (null); write a name, or remove the line to use the file's name",
+        ),
+        # was: "did you mean 'damping_ratio'?", a word that only shares a suffix
+        (
+            "system: {mass: 1.0, stiffness: 4.0, mass_ratio: 2}\n"
+            "simulation: {duration: 1.0, step: 0.01}\n",
+            ("system", "mass_ratio"),
+            1,
+            "unknown key 'mass_ratio'; remove it (allowed here: damping, damping_ratio, mass, "
+            "natural_frequency, stiffness)",
+        ),
+        # was: reported on line 2, the key's, not the bad entry's
+        (
+            "system:\n  mass: [[1, 0],\n         [0, x]]\n  stiffness: [[2, -1], [-1, 2]]\n"
+            "simulation: {duration: 1.0, step: 0.01}\n",
+            ("system", "mass"),
+            3,
+            "must be a number or a matrix of numbers; found the string 'x' in it",
+        ),
+        (
+            "system:\n  mass: 1.0\n  stiffness: 1.0\ninitial:\n  displacement:\n    - 1\n"
+            "    - 1 m\nsimulation: {duration: 1.0, step: 0.01}\n",
+            ("initial", "displacement"),
+            7,
+            "must be a number or a list of numbers; found the string '1 m' in it (units are not "
+            "written: write 1, in m)",
+        ),
+    ],
+)
+def test_refusals_carry_the_hint_that_fits_on_the_right_line(tmp_path, text, path, line, message):
+    problem = refusal_of(tmp_path, text)
+    assert (problem.path, problem.line, problem.message) == (path, line, message)
