@@ -439,7 +439,10 @@ def _syntax_error(exc: yaml.MarkedYAMLError, lines: list[str]) -> tuple[int | No
                 f"{quoted(row)} comes after `...` (line {marker + 1}), which ends the document; "
                 "remove the `...`, or the lines after it"
             )
-        return row + 1, f"{quoted(row)} cannot follow what is above it; start a key here"
+        return row + 1, (
+            f"{quoted(row)} has more after its value (at column {column}); a scenario is one "
+            "mapping of `key: value` lines: put the value in quotes, or start a key here"
+        )
     if problem == "found duplicate YAML directive":
         return row + 1, "a second `%YAML` directive; keep one (a scenario needs none)"
     if problem.startswith("found incompatible YAML document"):
@@ -639,10 +642,13 @@ def _key_problem(key: yaml.Node, previous: yaml.Node | None, flow: bool) -> str 
             and previous.tag == _INT
             and previous.end_mark.index + 1 == key.start_mark.index  # `1,5`, no space
         ):
+            number = shown(previous.value, quote=False)
+            fix = f"write {number}.{text} with a decimal point"
+            if len(key.value) == 3:  # 1,500 may be a thousands separator
+                fix = f"write {number}{text} (no separators), or {number}.{text}"
             return (
-                f"`{shown(previous.value, quote=False)},{text}` is read as the value "
-                f"{shown(previous.value, quote=False)} and a key {text}: a comma inside a "
-                f"number? write {shown(previous.value, quote=False)}.{text} with a decimal point"
+                f"`{number},{text}` is read as the value {number} and a key {text}: a comma "
+                f"inside a number? {fix}"
             )
         return f"the number `{text}` is not a key's name; keys are words, as in `mass: 1.0`"
     if key.tag == _BOOL:

@@ -404,6 +404,12 @@ def test_explicit_int_tag_on_digits_is_read():
             "column 10); put the text on the lines below, indented, or the value in quotes",
         ),
         (
+            '"abc" def\n',
+            1,  # PyYAML: "expected '<document start>', but found '<scalar>'"
+            '`"abc" def` has more after its value (at column 7); a scenario is one mapping of '
+            "`key: value` lines: put the value in quotes, or start a key here",
+        ),
+        (
             "system: !!map\n- 1\n",
             1,  # PyYAML: "expected a mapping node, but found sequence"
             "the value at column 9 is a list, which `!!map` does not fit; remove the tag",
@@ -483,6 +489,12 @@ def test_no_pyyaml_text_reaches_the_user_for_an_unmapped_error():
             1,
             "`1,5` is read as the value 1 and a key 5: a comma inside a number? write 1.5 with "
             "a decimal point",
+        ),
+        (
+            "system: {mass: 1,500, stiffness: 1}\n",
+            1,
+            "`1,500` is read as the value 1 and a key 500: a comma inside a number? write 1500 "
+            "(no separators), or 1.500",
         ),
         # was: "[system -> 1] Keys should be strings"
         (
