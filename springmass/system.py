@@ -113,6 +113,20 @@ def matrix_problems(M, C, K) -> list[str]:
 
 
 @dataclass(frozen=True, eq=False)
+class ChainElements:
+    """The elements of a chain (:meth:`LinearSystem.chain`) as given: ``masses`` [kg], shape
+    (n,); ``springs`` [N/m] and ``dampers`` [N s/m], shape (n,) or (n + 1,).
+
+    ``K`` and ``C`` hold ``k_i + k_{i+1}`` rounded (a 0.1 N/m spring beside a 1e12 N/m one
+    keeps 3 of its digits); a solver that wants the chain's own digits uses these.
+    """
+
+    masses: np.ndarray
+    springs: np.ndarray
+    dampers: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
 class LinearSystem:
     """A linear, time-invariant mechanical system ``M x'' + C x' + K x = f(t)``.
 
@@ -180,7 +194,16 @@ class LinearSystem:
         for name, a in (("masses", m), ("springs", k), ("dampers", c)):
             if np.any(a < 0) or not np.all(np.isfinite(a)):
                 raise ValueError(f"`{name}` must be finite and >= 0")
-        return cls(np.diag(m), chain_matrix(c, n), chain_matrix(k, n))
+            a.setflags(write=False)
+        system = cls(np.diag(m), chain_matrix(c, n), chain_matrix(k, n))
+        object.__setattr__(system, "_elements", ChainElements(m, k, c))
+        return system
+
+    @property
+    def elements(self) -> ChainElements | None:
+        """The masses, springs and dampers of a system built by :meth:`chain`, else ``None``
+        (a copy made with ``dataclasses.replace`` has none: its matrices are the system)."""
+        return self.__dict__.get("_elements")
 
     @property
     def n_dof(self) -> int:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -20,6 +22,19 @@ def test_chain_left_wall_only_is_the_papers_matrices():
     s = LinearSystem.chain([2, 3], [1, 1], [0.002, 0.001])
     np.testing.assert_array_equal(s.K, [[2, -1], [-1, 1]])
     np.testing.assert_allclose(s.C, [[0.003, -0.001], [-0.001, 0.001]], rtol=0, atol=1e-18)
+
+
+def test_chain_keeps_its_elements_and_a_matrix_system_has_none():
+    """The sweep needs a chain's own springs: K[0, 0] = 0.1 + 1e12 is rounded."""
+    s = LinearSystem.chain([1, 2], [0.1, 1e12], [0.0, 3.0])
+    assert s.K[0, 0] - 1e12 == 0.0999755859375  # K holds the rounded sum, the elements 0.1
+    np.testing.assert_array_equal(s.elements.masses, [1.0, 2.0])
+    np.testing.assert_array_equal(s.elements.springs, [0.1, 1e12])
+    np.testing.assert_array_equal(s.elements.dampers, [0.0, 3.0])
+    with pytest.raises(ValueError, match="read-only"):
+        s.elements.springs[0] = 1.0
+    assert LinearSystem(s.M, s.C, s.K).elements is None
+    assert dataclasses.replace(s, K=2 * s.K).elements is None  # the new matrices are the system
 
 
 def test_chain_matrix_single_mass():
