@@ -85,6 +85,11 @@ UNRESOLVED_ZETA = 1e-11
 REFINE_SPREAD = 1e3
 #: Most refinement steps per frequency.
 REFINE_STEPS = 4
+#: A chain that refines is solved from its elements (:meth:`_DynamicStiffness._solve_chain`)
+#: by elimination without row exchanges; a frequency at which a pivot cancels below this
+#: fraction of its two terms (a leading sub-chain near its natural frequency) is solved by
+#: the pivoted elimination of the assembled matrix instead.
+CHAIN_PIVOT_RTOL = 2.0**-26
 #: Natural frequencies closer than this (relative) are one repeated frequency.
 CLUSTER_RTOL = 1e-9
 #: Relative tolerance on the frequency at which the refinement of a peak or a notch stops;
@@ -467,6 +472,18 @@ def _two_product(a, b):
     return p, ((a_hi * b_hi - p) + a_hi * b_lo + a_lo * b_hi) + a_lo * b_lo
 
 
+def _dd_product(a, a_lo, b, b_lo):
+    """``(a + a_lo)(b + b_lo)`` as ``(hi, lo)``, to about ``eps^2`` relative."""
+    p, e = _two_product(a, b)
+    return p, e + a * b_lo + a_lo * b
+
+
+def _dd_sum(x, y):
+    """``x + y`` for pairs ``(hi, lo)``, as ``(hi, lo)``."""
+    s, e = _two_sum(x[0], y[0])
+    return s, e + x[1] + y[1]
+
+
 def _batched_thomas_is_cheaper(n: int, k: int) -> bool:
     """Cost model [us] measured on numpy 2 / LAPACK: vectorised loop over the DOFs versus one
     LAPACK ``zgtsv`` call per frequency."""
@@ -484,7 +501,10 @@ class _DynamicStiffness:
     dense LU (``np.linalg.solve``). Systems whose natural frequencies span more than
     :data:`REFINE_SPREAD` (stiff links on a soft mount) are then refined with residuals
     computed in twice the working precision (:meth:`residual`), to the digits of the exact
-    solution of the system's own numbers.
+    solution of the system's own numbers. For a chain (``system.elements``) those numbers
+    are its masses, springs and dampers, not ``K[i, i] = k_i + k_{i+1}`` rounded: it is
+    solved (:meth:`_solve_chain`) and its residual computed (:meth:`_chain_residual`) from
+    them.
     """
 
     def __init__(self, system: LinearSystem, force: np.ndarray, modes: _Modes | None = None):
@@ -493,6 +513,7 @@ class _DynamicStiffness:
         self._refines = None  # see refines
         self._diagonal_list = None  # see _offsets
         self.M, self.C, self.K = system.M, system.C, system.K
+        self.elements = system.elements  # a chain's masses, springs, dampers, or None
         self.n = n = system.n_dof
         self.force = force = np.asarray(force, dtype=complex)
         self.force_norm = float(np.max(np.abs(force)))
@@ -559,7 +580,7 @@ class _DynamicStiffness:
         modes = self._modes
         poles = modes.omega[modes.undamped]
         near = np.zeros(omega.shape, dtype=bool)
-        if modes.rigid:
+        if modes.rigid if self.elements is None else _chain_floats(self.elements):
             near |= omega <= rtol * modes.highest
         for pole in poles:
             near |= np.abs(omega - pole) <= rtol * pole
@@ -577,8 +598,14 @@ class _DynamicStiffness:
 
     def _solve(self, omega: np.ndarray, rhs: np.ndarray | None = None) -> np.ndarray:
         """``A(omega[i])^-1 rhs[i]``, shape (k, n); ``rhs`` (k, n) defaults to the force."""
-        w2 = omega * omega
         rhs = np.broadcast_to(self.force, (omega.size, self.n)) if rhs is None else rhs
+        if self.elements is not None and self.refines:
+            return self._solve_chain(omega, rhs)
+        return self._solve_assembled(omega, rhs)
+
+    def _solve_assembled(self, omega: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+        """:meth:`_solve` with the matrices ``M``, ``C``, ``K``."""
+        w2 = omega * omega
         M, C, K = self.M, self.C, self.K
         if self.kind == "scalar":
             a = _complex(K[0, 0] - w2 * M[0, 0], omega * C[0, 0])
@@ -607,7 +634,15 @@ class _DynamicStiffness:
     def refines(self) -> bool:
         """Whether :meth:`solve` refines: the natural frequencies span more than
         :data:`REFINE_SPREAD` (a soft mount under stiff links), so that forming
-        ``K - omega^2 M`` in floating point rounds away digits the solution depends on."""
+        ``K - omega^2 M`` in floating point rounds away digits the solution depends on; or,
+        for a chain, two springs (or dampers) meeting at a mass differ by more than that
+        factor, so that their sum in ``K`` (``C``) rounds the smaller one."""
+        if self._refines is None and self.elements is not None:
+            for values in (self.elements.springs, self.elements.dampers):
+                pairs = np.stack([values[:-1], values[1:]])
+                small, big = np.min(pairs, axis=0), np.max(pairs, axis=0)
+                if np.any((small > 0) & (big > REFINE_SPREAD * small)):
+                    self._refines = True
         if self._refines is None:
             if self._modes is not None:
                 lowest, highest = self._modes.lowest**2, self._modes.highest**2
@@ -626,8 +661,11 @@ class _DynamicStiffness:
         with ``x`` are kept as unevaluated sums ``hi + lo`` (error-free transformations:
         Dekker's product, Knuth's sum), so the residual is exact to about ``eps |r| +
         eps^2 |A| |x|``, what iterative refinement needs to give ``x`` the digits of the
-        exact solution wherever the problem is well conditioned.
+        exact solution wherever the problem is well conditioned. A chain's residual is that
+        of its elements (:meth:`_chain_residual`).
         """
+        if self.elements is not None:
+            return self._chain_residual(omega, x)
         w = omega[:, None]
         w2, w2_lo = _two_product(w, w)
         acc = [
@@ -653,6 +691,77 @@ class _DynamicStiffness:
                     acc[part][:, rows] = total
                     low[part][:, rows] += err - sign * (q_lo + lo * xs)
         return _complex(acc[0] + low[0], acc[1] + low[1])
+
+    def _chain_residual(self, omega: np.ndarray, x: np.ndarray) -> np.ndarray:
+        """:meth:`residual` of a chain from its element forces, as if in twice the precision:
+        ``r_i = F_i - T_i + T_{i+1} + omega^2 m_i x_i``, the tension of element ``e`` being
+        ``T_e = (k_e + i omega c_e) (x_e - x_{e-1})`` (``x_{-1} = x_n = 0``, the walls).
+        The deformations ``x_e - x_{e-1}`` are exact (Knuth's sum), so a 0.1 N/m spring
+        beside a 1e12 N/m one keeps all its digits."""
+        chain, n, k = self.elements, self.n, omega.size
+        n_el = chain.springs.size
+        w = omega[:, None]
+        w2, w2_lo = _two_product(w, w)
+        wc, wc_lo = _two_product(w, chain.dampers[None, :])  # omega c_e = wc + wc_lo
+        springs, wall = chain.springs[None, :], np.zeros((k, 1))
+        deformation = []  # (hi, lo) of the real and imaginary parts, shape (k, n_el)
+        for xp in (x.real, x.imag):
+            right = np.concatenate([xp, wall], axis=1)[:, :n_el]
+            left = np.concatenate([wall, xp], axis=1)[:, :n_el]
+            deformation.append(_two_sum(right, -left))
+        (dr, dr_lo), (di, di_lo) = deformation
+        tension = (  # real and imaginary parts of s_e (dr + i di), s_e = k_e + i omega c_e
+            _dd_sum(_dd_product(springs, 0.0, dr, dr_lo), _dd_product(-wc, -wc_lo, di, di_lo)),
+            _dd_sum(_dd_product(springs, 0.0, di, di_lo), _dd_product(wc, wc_lo, dr, dr_lo)),
+        )
+        inertia = _dd_product(w2, w2_lo, chain.masses[None, :], 0.0)
+        pad = ((0, 0), (0, n + 1 - n_el))  # T_n = 0 without a right wall
+        out = []
+        for part, t, xp in zip((self.force.real, self.force.imag), tension, (x.real, x.imag)):
+            t_hi, t_lo = (np.pad(a, pad) for a in t)
+            acc = (np.repeat(part[None, :], k, axis=0), np.zeros((k, n)))
+            acc = _dd_sum(acc, (-t_hi[:, :n], -t_lo[:, :n]))
+            acc = _dd_sum(acc, (t_hi[:, 1:], t_lo[:, 1:]))
+            acc = _dd_sum(acc, _dd_product(*inertia, xp, 0.0))
+            out.append(acc[0] + acc[1])
+        return _complex(*out)
+
+    def _solve_chain(self, omega: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+        """:meth:`_solve` of a chain from its elements, vectorised over frequency.
+
+        Eliminating from the left wall, node ``i`` sees to its left the ground stiffness
+        ``g_i`` (``g_0 = s_0 - omega^2 m_0``, ``g_{i+1} = s_{i+1} g_i / (g_i + s_{i+1}) -
+        omega^2 m_{i+1}``, ``s_e = k_e + i omega c_e``: the series combination). The pivots
+        ``g_i + s_{i+1}`` are those of Gaussian elimination on ``A``, but the elimination
+        on ``K`` forms ``s - s^2 / (s + g)``, which cancels the digits of a soft ``g``
+        beside a stiff ``s``; ``s g / (g + s)`` keeps them. Frequencies with a pivot below
+        :data:`CHAIN_PIVOT_RTOL` of its terms go to :meth:`_solve_assembled` (row
+        exchanges).
+        """
+        chain, n = self.elements, self.n
+        s = _complex(
+            np.repeat(chain.springs[:, None], omega.size, axis=1), chain.dampers[:, None] * omega
+        )
+        inertia = -(omega * omega) * chain.masses[:, None]  # shape (n, k)
+        b = np.array(rhs.T, dtype=complex)
+        d = np.empty_like(b)
+        g = s[0] + inertia[0]
+        exchange = np.zeros(omega.size, dtype=bool)
+        for i in range(n - 1):
+            d[i] = g + s[i + 1]
+            exchange |= ~(np.abs(d[i]) > CHAIN_PIVOT_RTOL * (np.abs(g) + np.abs(s[i + 1])))
+            q = s[i + 1] / d[i]
+            g = q * g + inertia[i + 1]
+            b[i + 1] += q * b[i]
+        d[n - 1] = g + s[n] if s.shape[0] > n else g
+        b[n - 1] /= d[n - 1]
+        for i in range(n - 2, -1, -1):
+            b[i] = (b[i] + s[i + 1] * b[i + 1]) / d[i]
+        out = b.T
+        exchange |= ~np.all(np.isfinite(out), axis=1)  # a zero last pivot, or its nan
+        if exchange.any():
+            out[exchange] = self._solve_assembled(omega[exchange], rhs[exchange])
+        return out
 
     def _offsets(self) -> list[tuple]:
         """``(offset, K, M, C diagonals)`` of every non-zero diagonal of ``A``."""
@@ -715,6 +824,16 @@ class _DynamicStiffness:
         return out
 
 
+def _chain_floats(chain) -> bool:
+    """Whether some stretch of the chain is held by no wall (a rigid-body mode), decided on
+    the springs themselves: from ``K``, an eigenvalue below ``16 eps`` of the largest is
+    taken for zero (a 1e-3 N/m mount under 1e12 N/m links)."""
+    k, n = chain.springs, chain.masses.size
+    left, right = k[0] > 0, k.size > n and k[n] > 0
+    gaps = int(np.count_nonzero(k[1:n] == 0))  # the chain falls into gaps + 1 stretches
+    return not (left or right) if gaps == 0 else gaps > 1 or not (left and right)
+
+
 def _band_storage(a: np.ndarray, p: int) -> np.ndarray:
     """LAPACK band storage ``ab[p + i - j, j] = a[i, j]``, shape (2p + 1, n)."""
     n = a.shape[0]
@@ -753,7 +872,8 @@ def frequency_response(system: LinearSystem, force, omega) -> np.ndarray:
     is a direct solve. 1-DOF systems use a closed form vectorised over frequency;
     tridiagonal systems (chains, every 2-DOF system) tridiagonal elimination with partial
     pivoting (never Cramer's rule, whose determinant cancels), refined iteratively when the
-    natural frequencies span more than :data:`REFINE_SPREAD`; see
+    natural frequencies span more than :data:`REFINE_SPREAD` (or, for a chain, two springs
+    meeting at a mass do: a chain is then solved from its own springs, not from ``K``); see
     :class:`_DynamicStiffness` for the full dispatch.
     """
     system = _check_system(system)
@@ -1092,9 +1212,18 @@ def _dimensionless_sweep(
     e_f = _exponent(F)
     f0 = math.ldexp(1.0, e_f)
     w0, gain = math.ldexp(1.0, (e_k - e_m) // 2), math.ldexp(1.0, e_f - e_k)
-    unit = LinearSystem(
-        np.ldexp(system.M, -e_m), np.ldexp(system.C, -((e_k + e_m) // 2)), np.ldexp(system.K, -e_k)
-    )
+    e_c = (e_k + e_m) // 2
+    chain = system.elements
+    if chain is None:
+        unit = LinearSystem(
+            np.ldexp(system.M, -e_m), np.ldexp(system.C, -e_c), np.ldexp(system.K, -e_k)
+        )
+    else:  # the chain of the scaled elements: the scaled matrices, and the elements kept
+        unit = LinearSystem.chain(
+            np.ldexp(chain.masses, -e_m),
+            np.ldexp(chain.springs, -e_k),
+            np.ldexp(chain.dampers, -e_c),
+        )
     Fu = F / f0
     unit_modes = dataclasses.replace(
         modes, omega=modes.omega / w0, lowest=modes.lowest / w0, highest=modes.highest / w0

@@ -491,7 +491,6 @@ def test_no_finite_peak_is_reported_in_the_rounding_beside_a_pole():
 def exact_response(system: LinearSystem, force, omega: float) -> np.ndarray:
     """``(K - omega^2 M + i omega C)^-1 F`` in exact rational arithmetic on the system's own
     floats (Gaussian elimination over Q(i) with ``fractions.Fraction``), rounded at the end."""
-    n = system.n_dof
     w = Fraction(omega)
 
     def entry(i, j):
@@ -500,6 +499,29 @@ def exact_response(system: LinearSystem, force, omega: float) -> np.ndarray:
             w * Fraction(system.C[i, j]),
         )
 
+    return _exact_solve(system.n_dof, entry, force)
+
+
+def exact_chain_response(masses, springs, dampers, force, omega: float) -> np.ndarray:
+    """As :func:`exact_response` for the chain of these (float) elements, assembled exactly:
+    ``A[i, i] = s_i + s_{i+1} - omega^2 m_i`` with ``s_e = k_e + i omega c_e`` in Q(i), not
+    the rounded ``K[i, i]`` of the float matrix."""
+    n, w = len(masses), Fraction(omega)
+    s = [(Fraction(k), w * Fraction(c)) for k, c in zip(springs, dampers)] + [(0, 0)]
+
+    def entry(i, j):
+        if i == j:
+            a, b = s[i], s[i + 1]
+            return a[0] + b[0] - w * w * Fraction(masses[i]), a[1] + b[1]
+        if abs(i - j) == 1:
+            a = s[max(i, j)]
+            return -a[0], -a[1]
+        return Fraction(0), Fraction(0)
+
+    return _exact_solve(n, entry, force)
+
+
+def _exact_solve(n: int, entry, force) -> np.ndarray:
     def mul(x, y):
         return x[0] * y[0] - x[1] * y[1], x[0] * y[1] + x[1] * y[0]
 
@@ -543,15 +565,14 @@ def test_stiff_soft_chains_match_an_exact_rational_solve(n, mount, link, loaded,
     (a d - b^2 cancels terms of 1e24), and formed K - omega^2 M in floating point, which
     rounds the mount's digits out of 1e12 + 1 - omega^2. At omega = 0 and at half the
     first natural frequency both the sweep and ``frequency_response`` agree with the exact
-    solve of the system's own numbers to 1e-9."""
-    system = LinearSystem.chain(
-        np.ones(n), np.r_[mount, np.full(n - 1, link)], np.r_[damper, np.zeros(n - 1)]
-    )
+    solve of the chain's own springs (0.7 + 3.3e11 is not a double) to 1e-9."""
+    springs, dampers = np.r_[mount, np.full(n - 1, link)], np.r_[damper, np.zeros(n - 1)]
+    system = LinearSystem.chain(np.ones(n), springs, dampers)
     force = np.zeros(n)
     force[loaded] = 1.0
     half = 0.5 * modal_analysis(system).natural_frequencies[0]
     for omega, grid in ((0.0, [0.0, 1.0, 2.0]), (half, [0.0, half, 2.0 * half])):
-        expected = exact_response(system, force, omega)
+        expected = exact_chain_response(np.ones(n), springs, dampers, force, omega)
         i = grid.index(omega)
         np.testing.assert_allclose(sweep(system, force, grid).response[i], expected, rtol=1e-9)
         np.testing.assert_allclose(frequency_response(system, force, omega)[0], expected, rtol=1e-9)
@@ -574,6 +595,86 @@ def test_random_well_conditioned_systems_match_an_exact_rational_solve(n):
     response = sweep(system, force, omega).response
     for w, x in zip(omega, response):
         np.testing.assert_allclose(x, exact_response(system, force, w), rtol=1e-9)
+
+
+def _assert_chain_matches_exact(masses, springs, dampers, force, omega):
+    """The sweep (on the power-of-two scaled chain) and ``frequency_response`` against the
+    exact solve of the chain's own elements, at each ``omega`` (increasing, >= 3)."""
+    system = LinearSystem.chain(masses, springs, dampers)
+    dampers = np.zeros(len(springs)) if dampers is None else dampers
+    swept = sweep(system, force, omega).response
+    direct = frequency_response(system, force, omega)
+    for w, x, y in zip(omega, swept, direct):
+        expected = exact_chain_response(masses, springs, dampers, force, w)
+        np.testing.assert_allclose(x, expected, rtol=1e-9, err_msg=f"sweep, omega = {w}")
+        np.testing.assert_allclose(y, expected, rtol=1e-9, err_msg=f"response, omega = {w}")
+
+
+@pytest.mark.parametrize(
+    ("springs", "force", "omega"),
+    [
+        ([0.1, 1e12], [0.0, 1.0], [0.0, 0.025, 0.05, 0.075, 0.1]),
+        ([0.1, 1e12, 1e12], [0.0, 0.0, 1.0], [0.0, 0.025, 0.05, 0.075, 0.1]),
+        ([1e-6, 1e6], [1.0, 0.0], [0.0, 7e-4, 1e-3]),
+        ([1e-6, 1e12], [0.0, 1.0], [0.0, 1e-4, 6e-4]),  # K[0, 0] = 1e12: K is singular
+        ([1.0, 3.0, 1e6], [1.0, 0.0], [1.0, 2.0, 3.0]),  # pivot 1 + 3 - 2^2 = 0 at 2
+        ([1.0, 3.0, 1e6], [1.0, 0.0, 0.0], [1.0, 2.0, 3.0]),
+    ],
+)
+def test_chain_springs_that_do_not_add_exactly_match_an_exact_solve(springs, force, omega):
+    """Regression: with springs [0.1, 1e12] the sweep gave X = 10.0024 at omega = 0 (exact
+    10): K[0, 0] = 0.1 + 1e12 is rounded to the ulp of 1e12 (1.2e-4) when the matrix is
+    assembled, and refinement computed its residual from that K. With 1e-6 beside 1e12,
+    K[0, 0] = 1e12 exactly: K is singular, its modes have a rigid-body mode and omega = 0
+    was a pole (inf). A chain is well conditioned in its springs: it is now solved, and its
+    residual computed, from its elements."""
+    _assert_chain_matches_exact(np.ones(len(force)), springs, None, force, omega)
+
+
+def exact_chain_frequencies(masses, springs) -> np.ndarray:
+    """Undamped natural frequencies [rad/s] of the chain of these float elements, to ~1e-15:
+    bisection on Sylvester's inertia of the exact ``K - lambda M`` (its negative pivots,
+    in rational arithmetic, count the eigenvalues below ``lambda``)."""
+    n = len(masses)
+    k = [Fraction(v) for v in springs] + [Fraction(0)]
+
+    def below(lam: float) -> int:
+        lam, count, pivot = Fraction(lam), 0, None
+        for i in range(n):
+            a = k[i] + k[i + 1] - lam * Fraction(masses[i])
+            pivot = a if pivot is None else a - k[i] ** 2 / pivot
+            if pivot == 0:  # a zero pivot: lambda is an eigenvalue of the leading block
+                pivot = Fraction(1, 10**400)
+            count += pivot < 0
+        return count
+
+    bound = 4.0 * max(springs) / min(masses) * 2  # Gershgorin
+    out = []
+    for j in range(n):
+        lo, hi = 0.0, bound
+        while hi - lo > 1e-15 * hi:
+            mid = math.sqrt(lo * hi) if lo > 0 and hi / lo > 4 else 0.5 * (lo + hi)
+            lo, hi = (lo, mid) if below(mid) > j else (mid, hi)
+        out.append(math.sqrt(hi))
+    return np.array(out)
+
+
+@pytest.mark.parametrize("seed", range(16))
+def test_random_stiff_soft_chains_match_an_exact_solve_of_their_springs(seed):
+    """Springs log-uniform over 1e-6..1e12, masses over 0.1..10 kg, with or without dashpots
+    and a right wall, at omega = 0, between the modes and 1e-3 beside each (exact) natural
+    frequency (seeds 5 and 13 have neighbours 1e17 and 1e16 apart)."""
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(2, 6))
+    masses = 10.0 ** rng.uniform(-1, 1, n)
+    springs = 10.0 ** rng.uniform(-6, 12, n + int(rng.integers(0, 2)))
+    dampers = None
+    if seed % 2:  # zeta ~ 1e-3..1e-1 of each spring with a unit mass
+        dampers = 2.0 * np.sqrt(springs) * 10.0 ** rng.uniform(-3, -1, springs.size)
+    force = rng.normal(size=n) + 1j * rng.normal(size=n) * (seed % 3 == 0)
+    wn = exact_chain_frequencies(masses, springs)
+    omega = np.unique(np.r_[0.0, wn * (1.0 - 1e-3), wn * (1.0 + 1e-3), np.sqrt(wn[:-1] * wn[1:])])
+    _assert_chain_matches_exact(masses, springs, dampers, force, omega)
 
 
 # --------------------------------------------------------------------------------------------
