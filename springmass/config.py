@@ -796,6 +796,11 @@ MAX_DOF = 100
 MAX_TITLE_LENGTH = 200
 
 
+def member_label(values: dict) -> str:
+    """A study member in words: ``zeta = 0.1, ratio = 2``."""
+    return ", ".join(f"{path.split('.')[-1]} = {value:g}" for path, value in values.items())
+
+
 class Scenario(Model):
     """A whole scenario file. See the README for every key and its unit."""
 
@@ -1040,20 +1045,25 @@ class Scenario(Model):
     def run_warnings(self) -> list[str]:
         """The warnings ``run`` gives before simulating (``validate`` prints them too): a
         duration that is not a whole number of steps, a step too coarse for the system or the
-        forcing."""
+        forcing; and each study member's, as ``batch`` gives them."""
         from .modal import modal_analysis
         from .simulation import coarse_step_warning, output_grid
 
+        members = [
+            f"study member {member_label(values)}: {w}"
+            for values, member in self.study_members()
+            for w in member.run_warnings()
+        ]
         sim = self.simulation
         if sim is None:
-            return []
+            return members
         _, grid = output_grid(sim.duration, sim.step)
         system = self.system_model()
         omega_max = float(modal_analysis(system).natural_frequencies[-1])
         force = self.force_model(system)
         omega_force = force.omega if force is not None else 0.0
         coarse = coarse_step_warning(omega_max, sim.step, sim.integrator, omega_force)
-        return [w for w in (grid, coarse) if w]
+        return [w for w in (grid, coarse) if w] + members
 
     def _time_scales(self, system: LinearSystem) -> None:
         """Refuse runs whose fastest rate times the duration no double can resolve."""

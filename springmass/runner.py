@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from . import __version__
-from .config import Scenario
+from .config import Scenario, member_label
 from .output.files import write_files
 from .output.paths import result_folder
 from .output.render import Deferred, png, render_files
@@ -259,10 +259,6 @@ def run_study_members(scenario: Scenario) -> list[tuple[dict, TimeSeries | None,
     return [(values, *study_member(member)) for values, member in scenario.study_members()]
 
 
-def _member_label(values: dict) -> str:
-    return ", ".join(f"{path.split('.')[-1]} = {value:g}" for path, value in values.items())
-
-
 def study_summary(scenario: Scenario, members) -> dict:
     """The ``study`` key of ``summary.json``: each member's values and headline results."""
     rows = []
@@ -313,7 +309,7 @@ def study_files(scenario: Scenario, members) -> dict[str, bytes | Deferred]:
             stacked = np.vstack([getattr(sw, part) for _, sw in sweeps])
             columns += list(stacked.T)
         files["study_sweep.csv"] = csv_bytes(header, columns)
-        labelled = [(_member_label(values), sw) for values, sw in sweeps]
+        labelled = [(member_label(values), sw) for values, sw in sweeps]
         files["study_amplitude.png"] = png(plots.amplitude_family_figure, labelled, title, varied)
         files["study_phase.png"] = png(plots.phase_family_figure, labelled, title, varied)
     series = [(values, ts) for values, ts, _ in members if ts is not None]
@@ -337,7 +333,7 @@ def study_files(scenario: Scenario, members) -> dict[str, bytes | Deferred]:
             for column, part in zip(columns, parts):
                 column.append(part)
         files["study_timeseries.csv"] = csv_bytes(header, [np.concatenate(c) for c in columns])
-        labelled = [(_member_label(values), ts) for values, ts in series]
+        labelled = [(member_label(values), ts) for values, ts in series]
         files["study_displacement.png"] = png(
             plots.displacement_family_figure, labelled, title, varied
         )
@@ -546,5 +542,5 @@ def run_all(scenario: Scenario, out: Path = DEFAULT_OUT, study=None) -> tuple[li
     warnings = list(ts.warnings) if ts is not None else []
     for values, member_ts, _ in study or []:
         if member_ts is not None:
-            warnings += [f"study member {_member_label(values)}: {w}" for w in member_ts.warnings]
+            warnings += [f"study member {member_label(values)}: {w}" for w in member_ts.warnings]
     return write_results(out, scenario, ts=ts, sw=sw, study=study), warnings

@@ -444,3 +444,23 @@ def test_a_sweep_grid_no_double_separates_is_one_line_of_bad_input(tmp_path, poi
         assert "overridden to 50 points" in line and "use at most 6 points" in line
     else:
         assert invoke("validate", path).exit_code == 2
+
+
+def test_validate_gives_the_study_members_warnings_as_batch_does(tmp_path):
+    """Regression: a study member's coarse step was warned by `batch` only."""
+    path = write(
+        tmp_path,
+        "system: {natural_frequency: 1.0}\ninitial: {displacement: 1}\n"
+        "simulation: {duration: 10, step: 0.1}\n"
+        "study: {vary: {system.natural_frequency: [1.0, 10.0]}}\n",
+    )
+    expected = (
+        "warning: case: study member natural_frequency = 10: step 0.1 s gives only 6.3 steps "
+        "per period of the highest natural frequency (10 rad/s); use step <= 0.0314 s for "
+        "accurate results"
+    )
+    checked = invoke("validate", path)
+    assert checked.exit_code == 0
+    assert checked.stderr.splitlines() == [expected]
+    batched = invoke("batch", path, "--out", tmp_path / "out", "--jobs", "1")
+    assert expected in batched.stderr.splitlines()
