@@ -301,19 +301,9 @@ def test_one_bad_file_among_good_ones_stops_everything(work, tmp_path):
     assert not out.exists()
 
 
-def test_unreadable_file_is_refused(work, tmp_path, monkeypatch):
-    """Regression: a PermissionError escaped as an internal error (exit 1). The tests run as
-    root, whom chmod 000 does not stop, so open() is made to fail as it would for a user."""
-    import pathlib
-
+def test_unreadable_file_is_refused(work, tmp_path, unreadable):
+    """Regression: a PermissionError escaped as an internal error (exit 1)."""
     path = tmp_path / "locked.yaml"
     path.write_text(VALID)
-    real_open = pathlib.Path.open
-
-    def denied(self, *args, **kwargs):
-        if self == path:
-            raise PermissionError(13, "Permission denied", str(self))
-        return real_open(self, *args, **kwargs)
-
-    monkeypatch.setattr(pathlib.Path, "open", denied)
+    unreadable(path)
     assert_refused(path, "cannot be read (permission denied)", work)

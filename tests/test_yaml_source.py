@@ -7,7 +7,6 @@ side (exit 2, one line per problem) is checked by ``tests/test_bad_corpus.py``.
 from __future__ import annotations
 
 import os
-import pathlib
 
 import pytest
 
@@ -45,19 +44,10 @@ def test_dangling_link_is_refused(tmp_path):
         read_text(link)
 
 
-def test_unreadable_file_is_refused(tmp_path, monkeypatch):
-    # the tests run as root, for whom chmod 000 does not stop a read: make open() fail as it
-    # does for anyone else
+def test_unreadable_file_is_refused(tmp_path, unreadable):
     path = tmp_path / "locked.yaml"
     path.write_text(VALID)
-    real_open = pathlib.Path.open
-
-    def denied(self, *args, **kwargs):
-        if self == path:
-            raise PermissionError(13, "Permission denied", str(self))
-        return real_open(self, *args, **kwargs)
-
-    monkeypatch.setattr(pathlib.Path, "open", denied)
+    unreadable(path)
     with pytest.raises(ConfigError, match=r"locked\.yaml: cannot be read \(permission denied\)"):
         load_scenario(path)
 
