@@ -30,17 +30,12 @@ from pydantic import (
 )
 from pydantic_core import PydanticCustomError
 
+from .damping import modal_damping, rayleigh_damping
 from .errors import ConfigError, Problem, shown
 from .integrators import INTEGRATORS
 from .output.paths import MAX_NAME_LENGTH, NAME_PATTERN, RESERVED_NAMES, is_safe_name
 from .simulation import DEFAULT_MAX_EVALUATIONS, MAX_PHASE, MAX_POINTS
-from .system import (
-    HarmonicForce,
-    LinearSystem,
-    matrix_problems,
-    modal_damping,
-    rayleigh_damping,
-)
+from .system import HarmonicForce, LinearSystem, matrix_problems
 from .yaml_source import parse, read_text
 
 # --------------------------------------------------------------------------- value types

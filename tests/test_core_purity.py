@@ -11,6 +11,7 @@ ROOT = Path(__file__).parent.parent
 CORE = [
     "springmass.system",
     "springmass.modal",
+    "springmass.damping",
     "springmass.integrators",
     "springmass.simulation",
     "springmass.results",
