@@ -9,11 +9,12 @@ modules are imported inside the commands so that ``springmass --help`` stays fas
 
 from __future__ import annotations
 
+import functools
 import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import Annotated
 
 import typer
 
@@ -51,7 +52,7 @@ def _stop_requested(signum, frame):
 Configs = Annotated[list[Path], typer.Argument(help="Scenario files (.yaml).", show_default=False)]
 Out = Annotated[Path, typer.Option("--out", "-o", help="Output folder; results go to OUT/<name>/.")]
 Jobs = Annotated[
-    Optional[int],  # noqa: UP045
+    int | None,
     typer.Option("--jobs", "-j", min=1, help="Parallel processes [default: one per core]."),
 ]
 
@@ -93,8 +94,18 @@ def _show_warning(message, category, filename, lineno, file=None, line=None) -> 
     _echo(f"warning: {printable(text)}", err=True)
 
 
-def guarded(action: Callable[[], None]) -> None:
-    """Run ``action``, turning every expected failure into a message and an exit code."""
+def guarded(command: Callable[..., None]) -> Callable[..., None]:
+    """The error boundary: ``command``, with every expected failure turned into a message
+    and an exit code (typer reads the signature through ``functools.wraps``)."""
+
+    @functools.wraps(command)
+    def bounded(*args, **kwargs) -> None:
+        _run_guarded(lambda: command(*args, **kwargs))
+
+    return bounded
+
+
+def _run_guarded(action: Callable[[], None]) -> None:
     import warnings
 
     from .errors import ConfigError, OutputError
@@ -193,11 +204,12 @@ def _warn(scenario_name: str, warnings) -> None:
 
 
 @app.command()
+@guarded
 def run(
     configs: Configs,
     out: Out = Path("outputs"),
     integrator: Annotated[
-        Optional[str], typer.Option(help="Override the scenario's integrator.")  # noqa: UP045
+        str | None, typer.Option(help="Override the scenario's integrator.")
     ] = None,
     jobs: Jobs = None,
 ) -> None:
@@ -208,41 +220,39 @@ def run(
     validated before anything is run.
     """
 
-    def action():
-        from . import runner
-        from .integrators import INTEGRATORS
+    from . import runner
+    from .integrators import INTEGRATORS
 
-        if integrator is not None and integrator not in INTEGRATORS:
-            _fail(
-                EXIT_BAD_INPUT,
-                [
-                    f"--integrator: unknown integrator {integrator!r}; choose "
-                    f"one of: {', '.join(INTEGRATORS)}"
-                ],
-            )
-        scenarios = load_all(configs)
-        missing = [
-            f"{s.source}: has no `simulation:` section; add one, or use `springmass sweep`"
-            for s in scenarios
-            if s.simulation is None
-        ]
-        if missing:
-            _fail(EXIT_BAD_INPUT, missing)
-        _note_studies(scenarios)
-        for scenario in scenarios:
-            ts = runner.simulate(scenario, integrator)
-            _warn(scenario.name, ts.warnings)
-            _report(runner.write_results(out, scenario, ts=ts, jobs=_jobs(jobs)))
-
-    guarded(action)
+    if integrator is not None and integrator not in INTEGRATORS:
+        _fail(
+            EXIT_BAD_INPUT,
+            [
+                f"--integrator: unknown integrator {integrator!r}; choose "
+                f"one of: {', '.join(INTEGRATORS)}"
+            ],
+        )
+    scenarios = load_all(configs)
+    missing = [
+        f"{s.source}: has no `simulation:` section; add one, or use `springmass sweep`"
+        for s in scenarios
+        if s.simulation is None
+    ]
+    if missing:
+        _fail(EXIT_BAD_INPUT, missing)
+    _note_studies(scenarios)
+    for scenario in scenarios:
+        ts = runner.simulate(scenario, integrator)
+        _warn(scenario.name, ts.warnings)
+        _report(runner.write_results(out, scenario, ts=ts, jobs=_jobs(jobs)))
 
 
 @app.command()
+@guarded
 def sweep(
     configs: Configs,
     out: Out = Path("outputs"),
     points: Annotated[
-        Optional[int],  # noqa: UP045
+        int | None,
         typer.Option(min=3, help="Override the number of frequencies of each sweep."),
     ] = None,
     jobs: Jobs = None,
@@ -253,35 +263,33 @@ def sweep(
     modes.csv and mode_shapes.png for each scenario.
     """
 
-    def action():
-        from . import runner
-        from .config import MAX_SWEEP_POINTS
+    from . import runner
+    from .config import MAX_SWEEP_POINTS
 
-        if points is not None and points > MAX_SWEEP_POINTS:
-            _fail(
-                EXIT_BAD_INPUT,
-                [f"--points: {points:,} is over the limit of {MAX_SWEEP_POINTS:,} frequencies"],
-            )
-        scenarios = load_all(configs)
-        missing = [
-            f"{s.source}: has no `sweep:` section; add one, or use `springmass run`"
-            for s in scenarios
-            if s.sweep is None
-        ]
-        if missing:
-            _fail(EXIT_BAD_INPUT, missing)
-        _note_studies(scenarios)
-        for scenario in scenarios:
-            sw = runner.sweep(scenario, points)
-            _report(runner.write_results(out, scenario, sw=sw, jobs=_jobs(jobs)))
-
-    guarded(action)
+    if points is not None and points > MAX_SWEEP_POINTS:
+        _fail(
+            EXIT_BAD_INPUT,
+            [f"--points: {points:,} is over the limit of {MAX_SWEEP_POINTS:,} frequencies"],
+        )
+    scenarios = load_all(configs)
+    missing = [
+        f"{s.source}: has no `sweep:` section; add one, or use `springmass run`"
+        for s in scenarios
+        if s.sweep is None
+    ]
+    if missing:
+        _fail(EXIT_BAD_INPUT, missing)
+    _note_studies(scenarios)
+    for scenario in scenarios:
+        sw = runner.sweep(scenario, points)
+        _report(runner.write_results(out, scenario, sw=sw, jobs=_jobs(jobs)))
 
 
 @app.command()
+@guarded
 def batch(
     paths: Annotated[
-        Optional[list[Path]],  # noqa: UP045
+        list[Path] | None,
         typer.Argument(help="Scenario files or folders [default: configs].", show_default=False),
     ] = None,
     out: Out = Path("outputs"),
@@ -301,33 +309,30 @@ def batch(
     (numbers within a relative 1e-9), else 1 with the files that differ.
     """
 
-    def action():
-        from . import batch as batch_module
+    from . import batch as batch_module
 
-        targets = paths or [Path("configs")]
-        started = time.monotonic()
-        with _progress() as progress:
-            if check:
-                report, differences = batch_module.check(targets, out, _jobs(jobs), progress)
-            else:
-                report, differences = batch_module.run(targets, out, _jobs(jobs), progress), []
-        _batch_summary(report)
-        count = sum(len(o.files) for o in report.outcomes)
+    targets = paths or [Path("configs")]
+    started = time.monotonic()
+    with _progress() as progress:
         if check:
-            for line in differences:
-                _echo(f"differs: {line}")
-            if not differences and not report.failures:
-                _echo(f"check: all {count} files match {out}")
+            report, differences = batch_module.check(targets, out, _jobs(jobs), progress)
         else:
-            _echo(
-                f"batch: {_count(len(report.outcomes), 'scenario')}, {_count(count, 'file')}, "
-                f"{len(report.failures)} failed; results in {out} "
-                f"({time.monotonic() - started:.1f} s)"
-            )
-        if report.failures or differences:
-            raise typer.Exit(EXIT_NUMERICAL)
-
-    guarded(action)
+            report, differences = batch_module.run(targets, out, _jobs(jobs), progress), []
+    _batch_summary(report)
+    count = sum(len(o.files) for o in report.outcomes)
+    if check:
+        for line in differences:
+            _echo(f"differs: {line}")
+        if not differences and not report.failures:
+            _echo(f"check: all {count} files match {out}")
+    else:
+        _echo(
+            f"batch: {_count(len(report.outcomes), 'scenario')}, {_count(count, 'file')}, "
+            f"{len(report.failures)} failed; results in {out} "
+            f"({time.monotonic() - started:.1f} s)"
+        )
+    if report.failures or differences:
+        raise typer.Exit(EXIT_NUMERICAL)
 
 
 def _count(n: int, noun: str) -> str:
@@ -377,17 +382,18 @@ class _progress:
 
 
 @app.command()
+@guarded
 def compare(
     config: Annotated[Path, typer.Argument(help="One scenario file.", show_default=False)],
     integrators: Annotated[
-        Optional[str],  # noqa: UP045
+        str | None,
         typer.Option(
             help="Comma-separated integrators [default: euler, euler-cromer, rk4, "
             "verlet, newmark, rk45, dop853]."
         ),
     ] = None,
     steps: Annotated[
-        Optional[str],  # noqa: UP045
+        str | None,
         typer.Option(
             help="Comma-separated fixed steps in s [default: the scenario's step "
             "x 8, 4, 2, 1, 1/2, 1/4]."
@@ -402,47 +408,42 @@ def compare(
     table. Wall times vary from run to run, so compare is not part of batch.
     """
 
-    def action():
-        from .compare_runner import run_compare
-        from .comparison import check_integrators, check_steps
+    from .compare_runner import run_compare
+    from .comparison import check_integrators, check_steps
 
-        names = [n.strip() for n in integrators.split(",") if n.strip()] if integrators else None
+    names = [n.strip() for n in integrators.split(",") if n.strip()] if integrators else None
+    try:
+        values = [float(v) for v in steps.split(",")] if steps else None
+    except ValueError:
+        _fail(EXIT_BAD_INPUT, [f"--steps: {steps!r} must be comma-separated numbers in s"])
+    (scenario,) = load_all([config])
+    if scenario.simulation is None:
+        _fail(EXIT_BAD_INPUT, [f"{scenario.source}: compare needs a `simulation:` section"])
+    duration = scenario.simulation.duration
+    for option, check in (  # each option on its own, so that an error names its option
+        ("--integrators", lambda: names is None or check_integrators(names)),
+        ("--steps", lambda: values is None or check_steps(values, duration)),
+    ):
         try:
-            values = [float(v) for v in steps.split(",")] if steps else None
-        except ValueError:
-            _fail(EXIT_BAD_INPUT, [f"--steps: {steps!r} must be comma-separated numbers in s"])
-        (scenario,) = load_all([config])
-        if scenario.simulation is None:
-            _fail(EXIT_BAD_INPUT, [f"{scenario.source}: compare needs a `simulation:` section"])
-        duration = scenario.simulation.duration
-        for option, check in (  # each option on its own, so that an error names its option
-            ("--integrators", lambda: names is None or check_integrators(names)),
-            ("--steps", lambda: values is None or check_steps(values, duration)),
-        ):
-            try:
-                check()
-            except ValueError as exc:
-                _fail(EXIT_BAD_INPUT, [f"{option}: {exc}"])
-        try:
-            paths, table = run_compare(scenario, out, names, values, jobs=_jobs(jobs))
-        except ValueError as exc:  # the options passed: what is left is the scenario's
-            _fail(EXIT_BAD_INPUT, [f"{scenario.source}: {exc}"])
-        _echo(table, nl=False)
-        _report(paths)
-
-    guarded(action)
+            check()
+        except ValueError as exc:
+            _fail(EXIT_BAD_INPUT, [f"{option}: {exc}"])
+    try:
+        paths, table = run_compare(scenario, out, names, values, jobs=_jobs(jobs))
+    except ValueError as exc:  # the options passed: what is left is the scenario's
+        _fail(EXIT_BAD_INPUT, [f"{scenario.source}: {exc}"])
+    _echo(table, nl=False)
+    _report(paths)
 
 
 @app.command()
+@guarded
 def validate(configs: Configs) -> None:
     """Check scenario files without running them."""
 
-    def action():
-        for scenario in load_all(configs):
-            _warn(scenario.name, scenario.run_warnings())  # as `run` warns
-            _echo(f"ok {scenario.source} ({scenario.name})")
-
-    guarded(action)
+    for scenario in load_all(configs):
+        _warn(scenario.name, scenario.run_warnings())  # as `run` warns
+        _echo(f"ok {scenario.source} ({scenario.name})")
 
 
 @app.command()
