@@ -21,13 +21,11 @@ from pathlib import Path
 
 import pytest
 import yaml
-from typer.testing import CliRunner
+from cli_runner import invoke
 
-from springmass.cli import app
 from springmass.yaml_source import MAX_DEPTH, MAX_EXPANDED_NODES, MAX_FILE_BYTES
 
 BAD = Path(__file__).parent / "bad"
-runner = CliRunner()
 
 VALID = "system: {mass: 1.0, stiffness: 4.0}\nsimulation: {duration: 1.0, step: 0.01}\n"
 
@@ -163,10 +161,6 @@ GENERATED = [
 
 def _snapshot(folder: Path) -> set[str]:
     return {str(p.relative_to(folder)) for p in folder.rglob("*")}
-
-
-def invoke(*args):
-    return runner.invoke(app, [str(a) for a in args])
 
 
 def assert_refused(path: Path, fragment: str, work: Path) -> None:

@@ -8,12 +8,9 @@ import shutil
 from pathlib import Path
 
 import pytest
-from typer.testing import CliRunner
+from cli_runner import invoke
 
 from springmass import batch
-from springmass.cli import app
-
-runner = CliRunner()
 
 QUICK = """\
 title: quick {name}
@@ -46,10 +43,6 @@ def make_project(folder: Path, names=("a", "b", "two", "family")) -> Path:
     for name in names:
         (folder / f"{name}.yaml").write_text(texts[name])
     return folder
-
-
-def invoke(*args):
-    return runner.invoke(app, [str(a) for a in args])
 
 
 def batched(tmp_path: Path, names) -> tuple[Path, Path]:

@@ -10,12 +10,9 @@ import sys
 from pathlib import Path
 
 import pytest
-from typer.testing import CliRunner
-
-from springmass.cli import app
+from cli_runner import invoke
 
 ROOT = Path(__file__).parent.parent
-runner = CliRunner()
 
 GOOD = """\
 name: good
@@ -24,10 +21,6 @@ forcing: {amplitude: 1.0, frequency_ratio: 0.5}
 initial: {displacement: 0.1, velocity: 0.0}
 simulation: {duration: 5.0, step: 0.01, integrator: rk4}
 """
-
-
-def invoke(*args):
-    return runner.invoke(app, [str(a) for a in args])
 
 
 def write(tmp_path: Path, text: str, name: str = "case.yaml") -> Path:

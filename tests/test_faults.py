@@ -9,12 +9,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from typer.testing import CliRunner
+from cli_runner import invoke
 
-from springmass.cli import app
 from springmass.output import files as output_files
-
-runner = CliRunner()
 
 GOOD = """\
 name: case
@@ -22,10 +19,6 @@ system: {mass: 1.0, damping: 0.1, stiffness: 4.0}
 initial: {displacement: 0.1}
 simulation: {duration: 5.0, step: 0.01, integrator: rk4}
 """
-
-
-def invoke(*args):
-    return runner.invoke(app, [str(a) for a in args])
 
 
 def hashes(folder: Path) -> dict[str, str]:

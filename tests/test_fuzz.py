@@ -1626,8 +1626,8 @@ def test_time_limit_catches_a_hang():
 
 
 # ---------------------------------------------------------------- regressions: known bugs
-# Minimal reproducers of what the fuzz test found. Each must end cleanly (exit 0, or 1/2 with
-# an `error:` message) once fixed; until then xfail(strict=True), so a fix is noticed.
+# Minimal reproducers of what the fuzz test found; each must end cleanly (exit 0, or 1/2 with
+# an `error:` message).
 
 
 def end_cleanly(text: str, *commands: str, seconds: float = HANG_SECONDS):

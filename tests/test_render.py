@@ -128,5 +128,12 @@ def test_figures_are_the_same_bytes_whichever_process_draws_them():
     assert all(v.startswith(b"\x89PNG\r\n\x1a\n") for v in serial.values())
 
 
-def test_available_cpus_is_positive():
-    assert available_cpus() >= 1
+def test_available_cpus_follows_the_affinity_mask(monkeypatch):
+    """A process pinned to 3 CPUs of many gets 3 jobs by default, not os.cpu_count()."""
+    import os
+
+    monkeypatch.setattr(os, "sched_getaffinity", lambda pid: {0, 2, 5}, raising=False)
+    assert available_cpus() == 3
+    monkeypatch.delattr(os, "sched_getaffinity")
+    monkeypatch.setattr(os, "cpu_count", lambda: None)  # unknown: one job, never zero
+    assert available_cpus() == 1
