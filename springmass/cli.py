@@ -146,6 +146,21 @@ def _run_guarded(action: Callable[[], None]) -> None:
         )
 
 
+def _load_with(configs: list[Path], section: str, instead: str) -> list:
+    """Every scenario, each of which must have ``section`` (else bad input that points to
+    the command ``instead``); a note for those that declare a study."""
+    scenarios = load_all(configs)
+    missing = [
+        f"{s.source}: has no `{section}:` section; add one, or use `springmass {instead}`"
+        for s in scenarios
+        if getattr(s, section) is None
+    ]
+    if missing:
+        _fail(EXIT_BAD_INPUT, missing)
+    _note_studies(scenarios)
+    return scenarios
+
+
 def load_all(paths: list[Path]):
     """Load every scenario, collecting all problems of all files before failing.
 
@@ -231,15 +246,7 @@ def run(
                 f"one of: {', '.join(INTEGRATORS)}"
             ],
         )
-    scenarios = load_all(configs)
-    missing = [
-        f"{s.source}: has no `simulation:` section; add one, or use `springmass sweep`"
-        for s in scenarios
-        if s.simulation is None
-    ]
-    if missing:
-        _fail(EXIT_BAD_INPUT, missing)
-    _note_studies(scenarios)
+    scenarios = _load_with(configs, "simulation", instead="sweep")
     for scenario in scenarios:
         ts = runner.simulate(scenario, integrator)
         _warn(scenario.name, ts.warnings)
@@ -271,15 +278,7 @@ def sweep(
             EXIT_BAD_INPUT,
             [f"--points: {points:,} is over the limit of {MAX_SWEEP_POINTS:,} frequencies"],
         )
-    scenarios = load_all(configs)
-    missing = [
-        f"{s.source}: has no `sweep:` section; add one, or use `springmass run`"
-        for s in scenarios
-        if s.sweep is None
-    ]
-    if missing:
-        _fail(EXIT_BAD_INPUT, missing)
-    _note_studies(scenarios)
+    scenarios = _load_with(configs, "sweep", instead="run")
     for scenario in scenarios:
         sw = runner.sweep(scenario, points)
         _report(runner.write_results(out, scenario, sw=sw, jobs=_jobs(jobs)))
