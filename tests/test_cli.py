@@ -457,3 +457,18 @@ def test_validate_gives_the_study_members_warnings_as_batch_does(tmp_path):
     assert checked.stderr.splitlines() == [expected]
     batched = invoke("batch", path, "--out", tmp_path / "out", "--jobs", "1")
     assert expected in batched.stderr.splitlines()
+
+
+@pytest.mark.parametrize(
+    ("command", "section", "other"), [("run", "simulation", "sweep"), ("sweep", "sweep", "run")]
+)
+def test_a_scenario_without_the_commands_section_points_to_the_other(
+    tmp_path, command, section, other
+):
+    path = write(tmp_path, "system: {mass: 1, stiffness: 1}\n")
+    result = invoke(command, path, "--out", tmp_path / "out")
+    assert result.exit_code == 2
+    assert result.output == (
+        f"error: {path}: has no `{section}:` section; add one, or use `springmass {other}`\n"
+    )
+    assert not (tmp_path / "out").exists()
