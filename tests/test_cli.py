@@ -465,7 +465,11 @@ def test_validate_gives_the_study_members_warnings_as_batch_does(tmp_path):
 def test_a_scenario_without_the_commands_section_points_to_the_other(
     tmp_path, command, section, other
 ):
-    path = write(tmp_path, "system: {mass: 1, stiffness: 1}\n")
+    other_section = {
+        "simulation": "forcing: {amplitude: 1}\nsweep: {ratio: {start: 0.5, stop: 2, points: 9}}\n",
+        "sweep": "simulation: {duration: 1, step: 0.1}\n",
+    }[section]
+    path = write(tmp_path, "system: {mass: 1, stiffness: 1}\n" + other_section)
     result = invoke(command, path, "--out", tmp_path / "out")
     assert result.exit_code == 2
     assert result.output == (
