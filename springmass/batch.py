@@ -497,7 +497,7 @@ def check(
                 if not old.exists() and not old.is_symlink():
                     differences.append(f"{old}: missing (not generated yet?)")
                     continue
-                why = compare_files(old, new)
+                why = file_difference(old, new)
                 if why:
                     differences.append(f"{old}: {why}")
         differences += _check_index(out, paths, produced)
@@ -592,7 +592,7 @@ def _read_file(path: Path) -> bytes:
         raise _Unreadable(f"cannot be read ({exc.strerror or exc})") from None
 
 
-def compare_files(old: Path, new: Path) -> str | None:
+def file_difference(old: Path, new: Path) -> str | None:
     """Why ``old`` and ``new`` differ beyond tolerance, or ``None`` when they match; a file
     that cannot be read, or is not of the type its name says, is a difference saying so."""
     try:
