@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import __version__
-from .errors import ConfigError, Problem
+from .errors import ConfigError, Problem, cut
 from .output.files import atomic_write
 from .output.render import available_cpus
 
@@ -128,9 +128,7 @@ def load_file(path: Path):
     except OSError as exc:
         problem = f"cannot be read ({exc.strerror or exc})"
     except Exception as exc:  # no input file may be an internal error
-        text = str(exc).split(";")[0] or type(exc).__name__
-        if len(text) > _MESSAGE_CHARS:
-            text = text[: _MESSAGE_CHARS - 3] + "..."
+        text = cut(str(exc).split(";")[0] or type(exc).__name__, _MESSAGE_CHARS)
         problem = f"cannot be read as a scenario ({text})"
     raise ConfigError(str(path), [Problem((), problem)]) from None
 
@@ -572,8 +570,7 @@ class _Unreadable(Exception):
 
 
 def _short(exc: BaseException, chars: int = 120) -> str:
-    text = str(exc) or type(exc).__name__
-    return text if len(text) <= chars else text[: chars - 3] + "..."
+    return cut(str(exc) or type(exc).__name__, chars)
 
 
 def _read_file(path: Path) -> bytes:

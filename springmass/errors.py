@@ -51,6 +51,11 @@ def printable(text: str) -> str:
 MAX_SHOWN = 60
 
 
+def cut(text: str, chars: int) -> str:
+    """``text``, or its first ``chars - 3`` characters and ``...`` when it is longer."""
+    return text if len(text) <= chars else text[: chars - 3] + "..."
+
+
 def shown(value: object, quote: bool = True) -> str:
     """``value`` for a message: a text quoted as ``repr`` does (unless ``quote`` is false),
     anything else as its ``repr``; cut to :data:`MAX_SHOWN` characters, with the length,
@@ -59,8 +64,7 @@ def shown(value: object, quote: bool = True) -> str:
         value, quote = repr(value), False
     if len(value) <= MAX_SHOWN:
         return repr(value) if quote else value
-    head = value[: MAX_SHOWN - 3]
-    head = repr(head)[:-1] + "...'" if quote else head + "..."
+    head = repr(value[: MAX_SHOWN - 3])[:-1] + "...'" if quote else cut(value, MAX_SHOWN)
     return f"{head} ({len(value):,} characters)"
 
 
