@@ -24,7 +24,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import __version__
-from .errors import ConfigError, Problem, cut
+from .errors import ConfigError, cut
+from .inputs import file_identity, load_file, scenario_paths
 from .output.files import atomic_write
 from .output.render import available_cpus
 
@@ -61,76 +62,6 @@ class Report:
     @property
     def failures(self) -> list[Outcome]:
         return [o for o in self.outcomes if o.error is not None]
-
-
-def scenario_paths(paths: list[Path]) -> list[Path]:
-    """Files as given, folders as their ``*.yaml``/``*.yml`` files, in sorted order; a file
-    reached twice (``configs`` and ``./configs``) counts once. A link that leads nowhere is
-    kept: loading it is that file's failure."""
-    found: list[Path] = []
-    for path in paths:
-        if path.is_dir():
-            try:
-                found += sorted(p for p in path.iterdir() if p.suffix in (".yaml", ".yml"))
-            except OSError as exc:
-                problem = Problem((), f"cannot be listed ({exc.strerror or exc})")
-                raise ConfigError(str(path), [problem]) from None
-        elif path.exists() or path.is_symlink():
-            found.append(path)
-        else:
-            problem = Problem((), "no such file or folder; check the path")
-            raise ConfigError(str(path), [problem])
-    if not found:
-        raise ConfigError(", ".join(map(str, paths)), [Problem((), "holds no .yaml scenario")])
-    return unique_files(found)
-
-
-def _identity(path: Path) -> Path:
-    """The file ``path`` names, for spotting one file reached twice; a link loop (which
-    ``resolve`` refuses) is itself."""
-    try:
-        return path.resolve()
-    except (OSError, RuntimeError):
-        return path.absolute()
-
-
-def unique_files(paths) -> list[Path]:
-    """``paths`` without repeats of one file (``a.yaml`` and ``./a.yaml``), first kept."""
-    seen, kept = set(), []
-    for path in map(Path, paths):
-        key = _identity(path)
-        if key not in seen:
-            seen.add(key)
-            kept.append(path)
-    return kept
-
-
-#: Longest message of an unexpected failure to read a file, so that one line stays one line.
-_MESSAGE_CHARS = 200
-
-
-def load_file(path: Path):
-    """One scenario file; every way of failing to read it is that file's :class:`ConfigError`.
-
-    This is the per-file boundary of ``batch``, ``validate`` and ``run``: whatever a file
-    holds (nesting deep enough to exhaust the parser's recursion, a literal Python refuses
-    to convert, a link loop, bytes that cannot be read), it is refused in one line naming
-    it, and the files beside it are not affected.
-    """
-    from .config import load_scenario
-
-    try:  # the loader explains links, folders, pipes and unreadable files itself
-        return load_scenario(path)
-    except ConfigError:
-        raise
-    except RecursionError:
-        problem = "is nested too deeply to be read; a scenario needs only a few levels"
-    except OSError as exc:
-        problem = f"cannot be read ({exc.strerror or exc})"
-    except Exception as exc:  # no input file may be an internal error
-        text = cut(str(exc).split(";")[0] or type(exc).__name__, _MESSAGE_CHARS)
-        problem = f"cannot be read as a scenario ({text})"
-    raise ConfigError(str(path), [Problem((), problem)]) from None
 
 
 # --------------------------------------------------------------------------- pool tasks
@@ -533,12 +464,15 @@ def _check_index(out: Path, paths: list[Path], produced: set[str]) -> list[str]:
 def _covers(paths: list[Path]) -> Callable[[str], bool]:
     """Whether ``paths`` cover a scenario source listed in an index: one of the files
     checked, a file in a folder checked, or a file that no longer exists."""
-    files = {_identity(p) for p in scenario_paths(paths)}
-    folders = {_identity(p) for p in paths if p.is_dir()}
+    files = {file_identity(p) for p in scenario_paths(paths)}
+    folders = {file_identity(p) for p in paths if p.is_dir()}
 
     def covered(source: str) -> bool:
         path = Path(source)
-        return not path.exists() or _identity(path) in files or _identity(path).parent in folders
+        if not path.exists():
+            return True
+        found = file_identity(path)
+        return found in files or found.parent in folders
 
     return covered
 

@@ -171,9 +171,9 @@ def load_all(paths: list[Path]):
     import os
     import shlex
 
-    from .batch import load_file, unique_files
     from .config import name_clash
     from .errors import ConfigError
+    from .inputs import load_file, unique_files
 
     scenarios, problems = [], []
     for path in unique_files(paths):

@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 from cli_runner import invoke
 
-from springmass import batch
+from springmass import batch, inputs
 
 QUICK = """\
 title: quick {name}
@@ -340,7 +340,7 @@ def test_any_failure_to_load_a_file_is_that_files_problem(tmp_path, monkeypatch,
     path = tmp_path / "x.yaml"
     path.write_text("system: {}\n")
     with pytest.raises(ConfigError, match=message) as caught:
-        batch.load_file(path)
+        inputs.load_file(path)
     assert caught.value.source == str(path)
 
 
