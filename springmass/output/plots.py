@@ -1241,12 +1241,13 @@ def phase_family_figure(members, title: str, varied: str) -> Figure:
         out where the amplitude is infinite or zero (it is undefined there).
     """
 
+    phases = [np.asarray(s.phase_unwrapped, dtype=float) for _, s in members]  # once, not per DOF
+
     def draw(ax, j, colors):
         drawn = []
-        for (_, s), color in zip(members, colors):
+        for (_, s), whole, color in zip(members, phases, colors):
             amplitude = np.asarray(s.amplitude, dtype=float)[:, j]
-            phase = np.asarray(s.phase_unwrapped, dtype=float)[:, j]
-            phase = np.where(_shown(amplitude), phase, np.nan)
+            phase = np.where(_shown(amplitude), whole[:, j], np.nan)
             ax.plot(
                 *_break_jumps(np.asarray(s.ratio, dtype=float), phase), color=color, lw=FAMILY_LW
             )
