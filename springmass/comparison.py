@@ -45,6 +45,7 @@ from .simulation import (
     SimulationDiverged,
     integrate,
     method_states,
+    output_count,
     output_grid,
 )
 from .system import HarmonicForce, LinearSystem, real_array
@@ -294,7 +295,7 @@ def check_steps(steps, duration: float) -> np.ndarray:
             f"`steps` (--steps) must not exceed the duration ({duration:g} s); got {h.max():g} s"
         )
     finest = float(h.min())
-    if np.floor(duration / finest + 1e-9) + 1 > MAX_POINTS:  # output times, as output_grid
+    if output_count(duration, finest) > MAX_POINTS:
         raise ValueError(
             f"`steps` (--steps): the finest step {finest:g} s needs {duration / finest + 1:.3g} "
             f"output times over {duration:g} s, more than {MAX_POINTS:,}; pass coarser --steps "

@@ -34,7 +34,7 @@ from .damping import modal_damping, rayleigh_damping
 from .errors import ConfigError, Problem, shown
 from .integrators import INTEGRATORS
 from .output.paths import MAX_NAME_LENGTH, NAME_PATTERN, RESERVED_NAMES, is_safe_name
-from .simulation import DEFAULT_MAX_EVALUATIONS, MAX_PHASE, MAX_POINTS
+from .simulation import DEFAULT_MAX_EVALUATIONS, MAX_PHASE, MAX_POINTS, output_count
 from .system import HarmonicForce, LinearSystem, matrix_problems
 from .yaml_source import parse, read_text
 
@@ -590,7 +590,7 @@ class Simulation(Model):
             raise _field_error(
                 "step", f"({self.step:g} s) must not exceed duration ({self.duration:g} s)"
             )
-        points = math.floor(self.duration / self.step + 1e-9) + 1  # as output_grid counts
+        points = output_count(self.duration, self.step)
         if points > MAX_POINTS:
             raise _field_error(
                 "step",
@@ -1097,7 +1097,7 @@ class Scenario(Model):
         many = f" x {members} study members" if members > 1 else ""
         sim = self.simulation
         if sim is not None:
-            points = math.floor(sim.duration / sim.step + 1e-9) + 1  # as output_grid counts
+            points = output_count(sim.duration, sim.step)
             values = n * points * states * members
             if values > MAX_VALUES:
                 per_state = f" x {states} initial states" if states > 1 else ""

@@ -59,6 +59,13 @@ class SimulationDiverged(ArithmeticError):
         self.hint = hint
 
 
+def output_count(duration: float, step: float) -> int:
+    """How many output times a run of ``duration`` [s] at ``step`` [s] has: the start and
+    ``floor(duration / step)`` steps, a duration within ``1e-9`` steps of whole counting as
+    whole (see :func:`output_grid`)."""
+    return int(np.floor(duration / step + 1e-9)) + 1
+
+
 def output_grid(duration: float, step: float) -> tuple[np.ndarray, str | None]:
     """Times ``t_k = k * step`` for ``k = 0..N``, ``N = floor(duration / step)``.
 
@@ -68,7 +75,7 @@ def output_grid(duration: float, step: float) -> tuple[np.ndarray, str | None]:
     """
     step, duration = _number("step", step), _number("duration", duration)
     ratio = duration / step
-    n = int(np.floor(ratio + 1e-9))
+    n = output_count(duration, step) - 1
     if n < 1:
         raise ValueError(f"`step` ({step:g} s) must not exceed `duration` ({duration:g} s)")
     if n + 1 > MAX_POINTS:
@@ -546,5 +553,6 @@ __all__ = [
     "SimulationDiverged",
     "integrate",
     "method_states",
+    "output_count",
     "output_grid",
 ]
