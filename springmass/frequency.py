@@ -580,7 +580,7 @@ class _DynamicStiffness:
         modes = self._modes
         poles = modes.omega[modes.undamped]
         near = np.zeros(omega.shape, dtype=bool)
-        if modes.rigid if self.elements is None else _chain_floats(self.elements):
+        if modes.rigid:
             near |= omega <= rtol * modes.highest
         for pole in poles:
             near |= np.abs(omega - pole) <= rtol * pole
@@ -937,7 +937,9 @@ def _modes(system: LinearSystem, force: np.ndarray) -> _Modes:
         multiplicity=np.array(multiplicity, dtype=int),
         lowest=modal.lowest_frequency,
         highest=float(w[-1]),
-        rigid=bool(w[0] == 0.0),
+        # a chain's own springs say whether a stretch floats: K's rounding can hide a soft
+        # mount under stiff links (w[0] == 0) or make one up
+        rigid=bool(w[0] == 0.0) if system.elements is None else _chain_floats(system.elements),
     )
 
 
