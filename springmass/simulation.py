@@ -144,6 +144,11 @@ def _number(name: str, value, positive: bool = True) -> float:
     return number
 
 
+def _check_engine(engine) -> None:
+    if not (isinstance(engine, str) and engine in ENGINES):
+        raise ValueError(f"`engine` must be one of {', '.join(map(repr, ENGINES))}; got {engine!r}")
+
+
 def check_settings(integrator, rtol, atol, engine, max_evaluations) -> tuple[float, float, int]:
     """The solver settings of :func:`integrate`, checked: ``(rtol, atol, max_evaluations)``.
 
@@ -155,8 +160,7 @@ def check_settings(integrator, rtol, atol, engine, max_evaluations) -> tuple[flo
         raise ValueError(f"`integrator` must be a method's name (text); got {integrator!r}")
     get_method(integrator)
     rtol, atol = _number("rtol", rtol), _number("atol", atol, positive=False)
-    if not (isinstance(engine, str) and engine in ENGINES):
-        raise ValueError(f"`engine` must be one of {', '.join(map(repr, ENGINES))}; got {engine!r}")
+    _check_engine(engine)
     if isinstance(max_evaluations, (bool, np.bool_)) or not isinstance(
         max_evaluations, (int, np.integer)
     ):
@@ -346,8 +350,7 @@ def method_states(
             label=integrator,
             max_evaluations=max_evaluations,
         )
-    if engine not in ENGINES:
-        raise ValueError(f"`engine` must be one of {', '.join(map(repr, ENGINES))}; got {engine!r}")
+    _check_engine(engine)
     n_steps = t.size - 1
     if engine == "map":
         T = one_step_map(method.step, system, force, step)
