@@ -15,6 +15,13 @@ from .system import _as_matrix, _check_definite, real_array, real_number
 __all__ = ["modal_damping", "rayleigh_damping"]
 
 
+def _mass_and_stiffness(M, K) -> tuple[np.ndarray, np.ndarray]:
+    M, K = _as_matrix("M", M), _as_matrix("K", K)
+    if M.shape != K.shape:
+        raise ValueError(f"`M` and `K` must have the same size; got {M.shape} and {K.shape}")
+    return M, K
+
+
 def rayleigh_damping(M, K, alpha: float, beta: float) -> np.ndarray:
     """Rayleigh (proportional) damping ``C = alpha M + beta K``; alpha [1/s], beta [s].
 
@@ -23,9 +30,7 @@ def rayleigh_damping(M, K, alpha: float, beta: float) -> np.ndarray:
     for name, value in (("alpha", alpha), ("beta", beta)):
         if real_number(name, value) < 0:
             raise ValueError(f"`{name}` must be >= 0; got {value}")
-    M, K = _as_matrix("M", M), _as_matrix("K", K)
-    if M.shape != K.shape:
-        raise ValueError(f"`M` and `K` must have the same size; got {M.shape} and {K.shape}")
+    M, K = _mass_and_stiffness(M, K)
     return float(alpha) * M + float(beta) * K
 
 
@@ -35,10 +40,7 @@ def modal_damping(M, K, ratios) -> np.ndarray:
     ``C = M Phi diag(2 zeta_i omega_i) Phi^T M`` with mass-normalised undamped modes
     ``Phi`` (lowest frequency first). ``ratios`` is one value for every mode or one per mode.
     """
-    M = _as_matrix("M", M)
-    K = _as_matrix("K", K)
-    if M.shape != K.shape:
-        raise ValueError(f"`M` and `K` must have the same size; got {M.shape} and {K.shape}")
+    M, K = _mass_and_stiffness(M, K)
     _check_definite("M", M, positive=True)
     _check_definite("K", K, positive=False)
     zeta = np.atleast_1d(real_array("ratios", ratios))
