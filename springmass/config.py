@@ -958,7 +958,13 @@ class Scenario(Model):
             (sweep.ratio, "ratio") if sweep.ratio is not None else (sweep.frequency, "frequency")
         )
         where = ""
-        if points is not None:
+        if points is not None:  # an override, from the API or --points: the file's rule
+            whole = isinstance(points, (int, np.integer)) and not isinstance(points, bool)
+            if not (whole and 3 <= points <= MAX_SWEEP_POINTS):
+                raise ValueError(
+                    f"`points` must be a whole number from 3 to {MAX_SWEEP_POINTS:,}; "
+                    f"got {points!r}"
+                )
             where = f"overridden to {points:,} points, "
             problems = self._sweep_values(system.n_dof, points, where)
             if problems:

@@ -84,14 +84,6 @@ def sweep(scenario: Scenario, points: int | None = None):
     from .frequency import sweep as frequency_sweep
 
     _require_scenario(scenario)
-    if points is not None:
-        from .config import MAX_SWEEP_POINTS
-
-        whole = isinstance(points, (int, np.integer)) and not isinstance(points, bool)
-        if not (whole and 3 <= points <= MAX_SWEEP_POINTS):
-            raise ValueError(
-                f"`points` must be a whole number from 3 to {MAX_SWEEP_POINTS:,}; got {points!r}"
-            )
     system = scenario.system_model()
     omega, reference = scenario.sweep_grid(system, points)
     return frequency_sweep(system, scenario.force_amplitude(system), omega, reference)
