@@ -8,9 +8,17 @@ import numpy as np
 
 from .integrators import get_method
 from .integrators.adaptive import integrate_adaptive
+from .integrators.divergence import representable_until, step_until_overflow
 from .integrators.exact import exact_trajectory
 from .integrators.fixed_step import augment, integrate_loop, one_step_map, propagate
-from .modal import damping_free, modal_analysis, modes_without_damping
+from .integrators.step_advice import (
+    MIN_STEPS_PER_PERIOD,
+    error_hint,
+    fastest_motion,
+    resolving_step,
+    stability_hint,
+)
+from .modal import modal_analysis
 from .results import TimeSeries
 from .system import HarmonicForce, LinearSystem, real_array, require_system
 
@@ -20,9 +28,6 @@ MAX_POINTS = 1_000_000
 #: of the ``2n x 2n`` state matrix (about 20 exponentials or step maps): O(n^3) time and
 #: O(n^2) memory, 3 s at 200 DOF and 10,000 steps.
 MAX_SIMULATION_DOF = 200
-#: Fewest steps per period of the fastest motion (the highest natural frequency or the
-#: forcing frequency) before a run is called coarse.
-MIN_STEPS_PER_PERIOD = 20
 #: Defaults for the adaptive solvers.
 DEFAULT_RTOL = 1e-9
 DEFAULT_ATOL = 1e-12
@@ -114,19 +119,6 @@ def coarse_step_warning(
         f"step {step:g} s gives only {per_period:.1f} steps per period of the {what} "
         f"({omega:.4g} rad/s); use step <= {resolving_step(omega):.3g} s {purpose}"
     )
-
-
-def fastest_motion(omega_max: float, forcing_frequency: float = 0.0) -> tuple[float, str]:
-    """``(omega, what)``: the faster of the highest natural frequency ``omega_max`` and the
-    ``forcing_frequency`` [rad/s], and its name in a sentence."""
-    if forcing_frequency > omega_max:
-        return forcing_frequency, "forcing frequency"
-    return omega_max, "highest natural frequency"
-
-
-def resolving_step(omega: float) -> float:
-    """The largest step [s] with :data:`MIN_STEPS_PER_PERIOD` steps per period of ``omega``."""
-    return 2 * np.pi / (omega * MIN_STEPS_PER_PERIOD)
 
 
 def _number(name: str, value, positive: bool = True) -> float:
@@ -357,7 +349,7 @@ def method_states(
         y = propagate(T, augment(y0, force), n_steps)[: y0.shape[0]]
         reached = representable_until(y, system)
         if reached < t.size:
-            _step_until_overflow(method.step, system, force, y, max(reached - 1, 0), step)
+            step_until_overflow(method.step, system, force, y, max(reached - 1, 0), step)
             reached = representable_until(y, system)
     else:
         y = integrate_loop(method.step, system, force, y0, step, n_steps)[0]
@@ -371,56 +363,11 @@ def method_states(
     return y, method.evaluations_per_step * n_steps * y0.shape[1], []
 
 
-def _step_until_overflow(step_function, system, force, y: np.ndarray, start: int, h: float):
-    """Redo ``y[:, start + 1:]`` (2n, k, m) step by step from ``y[:, start]`` until a state or
-    its energy stops being representable (``nan`` after it).
-
-    A power ``T^p`` of a growing one-step map overflows before the states it gives, so the
-    map's first non-representable state may come early: the method's own steps say where
-    it overflows. They run in chunks that double, so a long way left costs few checks.
-    """
-    n_steps = y.shape[1] - 1
-    k, chunk = start, 16
-    while k < n_steps:
-        count = min(chunk, n_steps - k)
-        part = integrate_loop(step_function, system, force, y[:, k], h, count, start=k)[0]
-        y[:, k : k + count + 1] = part
-        reached = representable_until(part, system)
-        if reached <= count:
-            y[:, k + reached :] = np.nan
-            return
-        k, chunk = k + count, 2 * chunk
-
-
 def _check_force(force, n: int) -> None:
     if force is not None and not isinstance(force, HarmonicForce):
         raise ValueError(f"`force` must be a HarmonicForce or None; got {type(force).__name__}")
     if force is not None and force.amplitude.size != n:
         raise ValueError(f"force `amplitude` must have {n} entries; got {force.amplitude.size}")
-
-
-def representable_until(states: np.ndarray, system: LinearSystem) -> int:
-    """How many leading times of ``states`` (2n, k, m) are representable: every state and
-    its energy finite (``k`` when all are).
-
-    The energy is evaluated point by point only when a cheap bound,
-    ``n^2 (max|M| max|v|^2 + max|K| max|x|^2)`` (numpy floats: an overflow is ``inf``, not
-    an ``OverflowError``), cannot rule out its overflow.
-    """
-    n = system.n_dof
-    ok = np.isfinite(states).all(axis=(0, 2))
-    finite = ok.size if ok.all() else int(np.argmin(ok))
-    if finite == 0:
-        return 0
-    states = states[:, :finite]
-    with np.errstate(over="ignore", invalid="ignore"):
-        x_max, v_max = np.max(np.abs(states[:n])), np.max(np.abs(states[n:]))
-        M_max, K_max = np.max(np.abs(system.M)), np.max(np.abs(system.K))
-        if n * n * (M_max * v_max**2 + K_max * x_max**2) < 1e300:
-            return finite
-        x, v = states[:n].transpose(2, 1, 0), states[n:].transpose(2, 1, 0)
-        ok = np.isfinite(system.energy(x, v)).all(axis=0)
-    return finite if ok.all() else int(np.argmin(ok))
 
 
 def _check_finite(exact: np.ndarray, t: np.ndarray, system: LinearSystem) -> None:
@@ -433,121 +380,6 @@ def _check_finite(exact: np.ndarray, t: np.ndarray, system: LinearSystem) -> Non
             "the scenario's magnitudes (forces, stiffnesses, initial states) are out of range; "
             "rescale the units",
         )
-
-
-def spectral_radius(
-    integrator: str, system: LinearSystem, step: float, drift: np.ndarray | None = None
-) -> float:
-    """Spectral radius of the free one-step map of a fixed-step method (> 1: unstable).
-
-    An undamped rigid-body mode (``K phi = 0``, ``C phi = 0``) is a free drift
-    ``x = x0 + v0 t`` that every method reproduces exactly: a Jordan block at eigenvalue 1,
-    which ``eigvals`` returns as ``1 +/- sqrt(eps)``. Its invariant subspace
-    ``{(phi a, phi b)}`` (``drift``, from :func:`drift_subspace` unless given) is therefore
-    split off, and the radius is that of the map on the rest (the block ``Q_E^T T Q_E`` of
-    the map in an orthonormal basis ``[Q_R, Q_E]``).
-    """
-    T = one_step_map(get_method(integrator).step, system, None, step)
-    n2 = 2 * system.n_dof
-    T = T[:n2, :n2]
-    drift = drift_subspace(system) if drift is None else drift
-    if drift.shape[1]:
-        Q = np.linalg.qr(drift, mode="complete")[0]
-        rest = Q[:, drift.shape[1] :]
-        T = rest.T @ T @ rest
-    return float(np.max(np.abs(np.linalg.eigvals(T)), initial=0.0))
-
-
-def drift_subspace(system: LinearSystem) -> np.ndarray:
-    """Basis (2n, 2r) of ``{(phi a, phi b)}`` over the undamped rigid-body modes ``phi``."""
-    modes = modes_without_damping(system)
-    rigid = modes.mode_shapes[:, modes.natural_frequencies == 0.0]
-    free = rigid[:, [damping_free(system.C, rigid[:, [i]]) for i in range(rigid.shape[1])]]
-    n, r = free.shape
-    basis = np.zeros((2 * n, 2 * r))
-    basis[:n, :r] = free
-    basis[n:, r:] = free
-    return basis
-
-
-def largest_stable_step(integrator: str, system: LinearSystem, step: float) -> float | None:
-    """The largest step [s] below ``step`` at which the method's free map is stable.
-
-    Found by bisection on the spectral radius of the one-step map, so it holds for every
-    fixed-step method (``2 / omega_max`` for Verlet and Euler-Cromer undamped, about
-    ``2.83 / omega_max`` for RK4). ``None`` when only steps below ``1e-3 / omega_max`` are
-    stable (forward Euler on an undamped system is unstable at every step).
-    """
-    tol = 1e-12
-    omega_max = max(float(modal_analysis(system).natural_frequencies[-1]), 1e-300)
-    drift = drift_subspace(system)  # once: the bisection evaluates ~30 radii
-
-    def radius(h: float) -> float:
-        return spectral_radius(integrator, system, h, drift)
-
-    if radius(step) <= 1 + tol:
-        return step
-    lo = step
-    while radius(lo) > 1 + tol:
-        lo /= 2
-        if lo * omega_max < 1e-3:
-            return None  # "stable" only at steps far too small to be of use
-    hi = 2 * lo
-    for _ in range(60):
-        mid = 0.5 * (lo + hi)
-        if radius(mid) > 1 + tol:
-            hi = mid
-        else:
-            lo = mid
-        if hi - lo <= 1e-6 * lo:
-            break
-    return lo
-
-
-def stability_hint(integrator: str, system: LinearSystem, step: float) -> str:
-    """A sentence saying which step would be stable, or which method to use instead, for a
-    run whose state overflowed."""
-    return _stability_sentence(integrator, step, largest_stable_step(integrator, system, step))
-
-
-def _stability_sentence(integrator: str, step: float, limit: float | None) -> str:
-    """:func:`stability_hint` given ``limit``, the :func:`largest_stable_step`."""
-    if limit == step:
-        return (
-            f"{integrator} is stable at this step: the motion itself outgrows double "
-            "precision; rescale the units (forces, stiffnesses, initial states)"
-        )
-    if limit is None:
-        return (
-            f"{integrator} is unstable at every step for this system; "
-            "use euler-cromer, verlet, newmark, rk4 or exact"
-        )
-    return (
-        f"{integrator} is stable here only for step < {limit:.4g} s (step is {step:g} s); "
-        "use a smaller step, or newmark or exact, which are stable at any step"
-    )
-
-
-def error_hint(
-    integrator: str, system: LinearSystem, step: float, fastest: tuple[float, str]
-) -> str:
-    """What to change when a fixed-step method's error exceeds the motion: a stable step
-    (see :func:`stability_hint`) or, at a step that is stable, one that resolves the
-    fastest motion ``fastest`` (``(omega, what)`` of :func:`fastest_motion`)."""
-    limit = largest_stable_step(integrator, system, step)
-    if limit != step:
-        return _stability_sentence(integrator, step, limit)
-    omega, what = fastest
-    if omega > 0 and 2 * np.pi / (omega * step) < MIN_STEPS_PER_PERIOD:
-        return (
-            f"{integrator} is stable at this step, but step {step:g} s is too coarse for the "
-            f"{what} ({omega:.4g} rad/s, {2 * np.pi / (omega * step):.1f} steps per period); "
-            f"use step <= {resolving_step(omega):.3g} s"
-        )
-    return (
-        f"{integrator} is stable at this step; the error is its truncation error "
-        "accumulated over the run: use a smaller step, or exact"
-    )
 
 
 __all__ = [

@@ -154,7 +154,7 @@ def test_stable_step_of_a_free_free_chain_ignores_its_rigid_drift(method, limit)
     map, returned by eigvals as 1 + O(sqrt(eps)), so every step looked unstable and the
     bisection stopped where that noise crossed 1e-12: 0.854 s for RK4 on this chain, whose
     limit is 2 sqrt(2) / omega_max = 1.633 s (omega_max = sqrt(3))."""
-    from springmass.simulation import largest_stable_step, spectral_radius
+    from springmass.integrators.step_advice import largest_stable_step, spectral_radius
 
     system = LinearSystem.chain([1.0, 1.0, 1.0], [0.0, 1.0, 1.0])  # free-free: one rigid mode
     omega_max = math.sqrt(3.0)
@@ -236,7 +236,8 @@ def test_the_explicit_and_the_stable_methods_are_every_method():
 def test_beyond_its_stability_limit_a_method_diverges_cleanly(name, engine):
     """Regression: verlet reached scipy's lu_solve with an overflowed right-hand side
     ("ValueError: array must not contain infs or NaNs") instead of diverging."""
-    from springmass.simulation import SimulationDiverged, largest_stable_step
+    from springmass.integrators.step_advice import largest_stable_step
+    from springmass.simulation import SimulationDiverged
 
     system, step, limit, rho = beyond_the_limit(name)
     expected_steps = (math.log(np.finfo(float).max) - math.log(0.5)) / (2 * math.log(rho))

@@ -1,0 +1,146 @@
+"""Advice on a fixed step: which steps are stable, and which resolve the fastest motion.
+
+A method's one-step map (:func:`~springmass.integrators.fixed_step.one_step_map`) decides its
+stability: the largest stable step is found by bisection on the map's spectral radius.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..modal import damping_free, modal_analysis, modes_without_damping
+from ..system import LinearSystem
+from . import get_method
+from .fixed_step import one_step_map
+
+#: Fewest steps per period of the fastest motion (the highest natural frequency or the
+#: forcing frequency) before a run is called coarse.
+MIN_STEPS_PER_PERIOD = 20
+
+
+def fastest_motion(omega_max: float, forcing_frequency: float = 0.0) -> tuple[float, str]:
+    """``(omega, what)``: the faster of the highest natural frequency ``omega_max`` and the
+    ``forcing_frequency`` [rad/s], and its name in a sentence."""
+    if forcing_frequency > omega_max:
+        return forcing_frequency, "forcing frequency"
+    return omega_max, "highest natural frequency"
+
+
+def resolving_step(omega: float) -> float:
+    """The largest step [s] with :data:`MIN_STEPS_PER_PERIOD` steps per period of ``omega``."""
+    return 2 * np.pi / (omega * MIN_STEPS_PER_PERIOD)
+
+
+def spectral_radius(
+    integrator: str, system: LinearSystem, step: float, drift: np.ndarray | None = None
+) -> float:
+    """Spectral radius of the free one-step map of a fixed-step method (> 1: unstable).
+
+    An undamped rigid-body mode (``K phi = 0``, ``C phi = 0``) is a free drift
+    ``x = x0 + v0 t`` that every method reproduces exactly: a Jordan block at eigenvalue 1,
+    which ``eigvals`` returns as ``1 +/- sqrt(eps)``. Its invariant subspace
+    ``{(phi a, phi b)}`` (``drift``, from :func:`drift_subspace` unless given) is therefore
+    split off, and the radius is that of the map on the rest (the block ``Q_E^T T Q_E`` of
+    the map in an orthonormal basis ``[Q_R, Q_E]``).
+    """
+    T = one_step_map(get_method(integrator).step, system, None, step)
+    n2 = 2 * system.n_dof
+    T = T[:n2, :n2]
+    drift = drift_subspace(system) if drift is None else drift
+    if drift.shape[1]:
+        Q = np.linalg.qr(drift, mode="complete")[0]
+        rest = Q[:, drift.shape[1] :]
+        T = rest.T @ T @ rest
+    return float(np.max(np.abs(np.linalg.eigvals(T)), initial=0.0))
+
+
+def drift_subspace(system: LinearSystem) -> np.ndarray:
+    """Basis (2n, 2r) of ``{(phi a, phi b)}`` over the undamped rigid-body modes ``phi``."""
+    modes = modes_without_damping(system)
+    rigid = modes.mode_shapes[:, modes.natural_frequencies == 0.0]
+    free = rigid[:, [damping_free(system.C, rigid[:, [i]]) for i in range(rigid.shape[1])]]
+    n, r = free.shape
+    basis = np.zeros((2 * n, 2 * r))
+    basis[:n, :r] = free
+    basis[n:, r:] = free
+    return basis
+
+
+def largest_stable_step(integrator: str, system: LinearSystem, step: float) -> float | None:
+    """The largest step [s] below ``step`` at which the method's free map is stable.
+
+    Found by bisection on the spectral radius of the one-step map, so it holds for every
+    fixed-step method (``2 / omega_max`` for Verlet and Euler-Cromer undamped, about
+    ``2.83 / omega_max`` for RK4). ``None`` when only steps below ``1e-3 / omega_max`` are
+    stable (forward Euler on an undamped system is unstable at every step).
+    """
+    tol = 1e-12
+    omega_max = max(float(modal_analysis(system).natural_frequencies[-1]), 1e-300)
+    drift = drift_subspace(system)  # once: the bisection evaluates ~30 radii
+
+    def radius(h: float) -> float:
+        return spectral_radius(integrator, system, h, drift)
+
+    if radius(step) <= 1 + tol:
+        return step
+    lo = step
+    while radius(lo) > 1 + tol:
+        lo /= 2
+        if lo * omega_max < 1e-3:
+            return None  # "stable" only at steps far too small to be of use
+    hi = 2 * lo
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        if radius(mid) > 1 + tol:
+            hi = mid
+        else:
+            lo = mid
+        if hi - lo <= 1e-6 * lo:
+            break
+    return lo
+
+
+def stability_hint(integrator: str, system: LinearSystem, step: float) -> str:
+    """A sentence saying which step would be stable, or which method to use instead, for a
+    run whose state overflowed."""
+    return _stability_sentence(integrator, step, largest_stable_step(integrator, system, step))
+
+
+def _stability_sentence(integrator: str, step: float, limit: float | None) -> str:
+    """:func:`stability_hint` given ``limit``, the :func:`largest_stable_step`."""
+    if limit == step:
+        return (
+            f"{integrator} is stable at this step: the motion itself outgrows double "
+            "precision; rescale the units (forces, stiffnesses, initial states)"
+        )
+    if limit is None:
+        return (
+            f"{integrator} is unstable at every step for this system; "
+            "use euler-cromer, verlet, newmark, rk4 or exact"
+        )
+    return (
+        f"{integrator} is stable here only for step < {limit:.4g} s (step is {step:g} s); "
+        "use a smaller step, or newmark or exact, which are stable at any step"
+    )
+
+
+def error_hint(
+    integrator: str, system: LinearSystem, step: float, fastest: tuple[float, str]
+) -> str:
+    """What to change when a fixed-step method's error exceeds the motion: a stable step
+    (see :func:`stability_hint`) or, at a step that is stable, one that resolves the
+    fastest motion ``fastest`` (``(omega, what)`` of :func:`fastest_motion`)."""
+    limit = largest_stable_step(integrator, system, step)
+    if limit != step:
+        return _stability_sentence(integrator, step, limit)
+    omega, what = fastest
+    if omega > 0 and 2 * np.pi / (omega * step) < MIN_STEPS_PER_PERIOD:
+        return (
+            f"{integrator} is stable at this step, but step {step:g} s is too coarse for the "
+            f"{what} ({omega:.4g} rad/s, {2 * np.pi / (omega * step):.1f} steps per period); "
+            f"use step <= {resolving_step(omega):.3g} s"
+        )
+    return (
+        f"{integrator} is stable at this step; the error is its truncation error "
+        "accumulated over the run: use a smaller step, or exact"
+    )
