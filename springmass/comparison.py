@@ -32,23 +32,27 @@ Pure numerical core: numpy and scipy only; it never prints, exits or touches fil
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .integrators import INTEGRATORS, get_method
 from .results import TimeSeries
 from .simulation import (
     DEFAULT_ATOL,
+    DEFAULT_MAX_EVALUATIONS,
     DEFAULT_RTOL,
     MAX_POINTS,
     SimulationDiverged,
-    integrate,
-    method_states,
+    check_settings,
+    initial_value_problem,
     output_count,
     output_grid,
+    solve,
 )
-from .system import HarmonicForce, LinearSystem, real_array
+from .system import HarmonicForce, LinearSystem, real_array, require_system
 
 __all__ = [
     "DEFAULT_INTEGRATORS",
@@ -103,7 +107,9 @@ class OrderFit:
     used: tuple[bool, ...]
 
 
-def fit_order(steps, errors, scale: float = 1.0, floor: float = ROUNDING_FLOOR) -> OrderFit:
+def fit_order(
+    steps: ArrayLike, errors: ArrayLike, scale: float = 1.0, floor: float = ROUNDING_FLOOR
+) -> OrderFit:
     """Fit the convergence order: the log-log least-squares slope of error against step.
 
     Parameters
@@ -131,7 +137,7 @@ def fit_order(steps, errors, scale: float = 1.0, floor: float = ROUNDING_FLOOR) 
     return OrderFit(float(slope), float(np.exp(intercept)), tuple(bool(u) for u in used))
 
 
-def fitted_order(steps, errors, scale: float = 1.0) -> float | None:
+def fitted_order(steps: ArrayLike, errors: ArrayLike, scale: float = 1.0) -> float | None:
     """The order of :func:`fit_order` alone (``None`` when it cannot be fitted)."""
     return fit_order(steps, errors, scale).order
 
@@ -259,7 +265,7 @@ def default_steps(step: float) -> np.ndarray:
     return float(step) * np.asarray(DEFAULT_STEP_FACTORS)
 
 
-def check_integrators(integrators) -> tuple[str, ...]:
+def check_integrators(integrators: str | Sequence[str]) -> tuple[str, ...]:
     """``integrators`` as registry names, repeats dropped; ValueError naming the bad one."""
     if isinstance(integrators, str):  # one name, not its letters
         integrators = (integrators,)
@@ -285,7 +291,7 @@ def check_integrators(integrators) -> tuple[str, ...]:
     return names
 
 
-def check_steps(steps, duration: float) -> np.ndarray:
+def check_steps(steps: ArrayLike, duration: float) -> np.ndarray:
     """``steps`` [s], coarsest first; ValueError unless each is > 0 and fits ``duration``."""
     h = real_array("steps", steps).ravel()
     if h.size == 0 or not np.all(np.isfinite(h) & (h > 0)):
@@ -321,25 +327,18 @@ def _best_time(action, repeats: int) -> float:
     return best
 
 
-def _engine(name, system, force, x0, v0, duration, step, rtol, atol):
-    """The method's own work, as :func:`integrate` does it, without the exact reference."""
-    t, _ = output_grid(duration, step)
-    y0 = np.concatenate((x0, v0), axis=1).T
-    return lambda: method_states(name, system, force, y0, t, step, rtol, atol)
-
-
 def compare(
     system: LinearSystem,
     force: HarmonicForce | None,
-    x0,
-    v0,
+    x0: ArrayLike,
+    v0: ArrayLike,
     duration: float,
     step: float,
-    integrators=DEFAULT_INTEGRATORS,
-    steps=None,
+    integrators: str | Sequence[str] = DEFAULT_INTEGRATORS,
+    steps: ArrayLike | None = None,
     repeats: int = 3,
     *,
-    rtols=DEFAULT_RTOLS,
+    rtols: ArrayLike = DEFAULT_RTOLS,
     rtol: float = DEFAULT_RTOL,
     atol: float = DEFAULT_ATOL,
 ) -> Comparison:
@@ -388,10 +387,32 @@ def compare(
     grids = (*h, step) if any_fixed else (step,)
     warnings = [w for w in (output_grid(duration, s)[1] for s in grids) if w]
 
+    problems = {}  # step -> (problem, grid warning): one exact reference per grid
+    modes = []  # the system's modes, once
+
     def measure(name, s, tol):
-        ts = integrate(system, force, x0, v0, duration, s, name, rtol=tol, atol=atol)
-        seconds = _best_time(_engine(name, system, force, x0, v0, duration, s, tol, atol), repeats)
-        return ts, seconds
+        require_system(system)
+        checked_rtol, checked_atol, budget = check_settings(
+            name, tol, atol, "map", DEFAULT_MAX_EVALUATIONS
+        )
+        if s not in problems:
+            problems[s] = initial_value_problem(system, force, x0, v0, duration, s)
+        problem, grid_warning = problems[s]
+        ts = solve(
+            problem,
+            name,
+            rtol=checked_rtol,
+            atol=checked_atol,
+            modes=modes[0] if modes else None,
+            warnings=(grid_warning,) if grid_warning else (),
+        )
+        modes[:] = [ts.modes]
+        method = get_method(name)
+
+        def work():  # the method's own work, without the reference: what is timed
+            method.integrate(problem, rtol=tol, atol=atol, max_evaluations=budget, engine="map")
+
+        return ts, _best_time(work, repeats)
 
     def failed(ts) -> bool:  # an adaptive solver that gave up leaves nan states behind
         return not np.all(np.isfinite(ts.x))

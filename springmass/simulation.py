@@ -5,12 +5,11 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .integrators import get_method
-from .integrators.adaptive import integrate_adaptive
-from .integrators.divergence import representable_until, step_until_overflow
-from .integrators.exact import exact_trajectory
-from .integrators.fixed_step import augment, integrate_loop, one_step_map, propagate
+from .integrators.divergence import representable_until
+from .integrators.methods import InitialValueProblem, StateOverflow
 from .integrators.step_advice import (
     MIN_STEPS_PER_PERIOD,
     error_hint,
@@ -18,7 +17,7 @@ from .integrators.step_advice import (
     resolving_step,
     stability_hint,
 )
-from .modal import modal_analysis
+from .modal import ModalResult, modal_analysis
 from .results import TimeSeries
 from .system import HarmonicForce, LinearSystem, real_array, require_system
 
@@ -110,14 +109,10 @@ def coarse_step_warning(
     per_period = 2 * np.pi / (omega * step)
     if per_period >= MIN_STEPS_PER_PERIOD:
         return None
-    purpose = (
-        "for accurate results"
-        if get_method(integrator).stepping == "fixed"
-        else "for the output (CSV, plots) to resolve the motion"
-    )
     return (
         f"step {step:g} s gives only {per_period:.1f} steps per period of the {what} "
-        f"({omega:.4g} rad/s); use step <= {resolving_step(omega):.3g} s {purpose}"
+        f"({omega:.4g} rad/s); use step <= {resolving_step(omega):.3g} s "
+        f"{get_method(integrator).step_role}"
     )
 
 
@@ -141,7 +136,9 @@ def _check_engine(engine) -> None:
         raise ValueError(f"`engine` must be one of {', '.join(map(repr, ENGINES))}; got {engine!r}")
 
 
-def check_settings(integrator, rtol, atol, engine, max_evaluations) -> tuple[float, float, int]:
+def check_settings(
+    integrator: str, rtol: float, atol: float, engine: str, max_evaluations: int
+) -> tuple[float, float, int]:
     """The solver settings of :func:`integrate`, checked: ``(rtol, atol, max_evaluations)``.
 
     ``ValueError`` naming the parameter when ``integrator`` is not a registry name,
@@ -162,7 +159,7 @@ def check_settings(integrator, rtol, atol, engine, max_evaluations) -> tuple[flo
     return rtol, atol, int(max_evaluations)
 
 
-def initial_states(x0, v0, n: int) -> tuple[np.ndarray, np.ndarray]:
+def initial_states(x0: ArrayLike, v0: ArrayLike, n: int) -> tuple[np.ndarray, np.ndarray]:
     """``x0`` and ``v0`` as finite arrays of shape (m, n), ``m >= 1`` (a shape (n,) is one
     state); ``ValueError`` naming the parameter otherwise."""
     out = []
@@ -236,7 +233,32 @@ def integrate(
     """
     require_system(system)
     rtol, atol, max_evaluations = check_settings(integrator, rtol, atol, engine, max_evaluations)
-    method = get_method(integrator)
+    problem, grid_warning = initial_value_problem(system, force, x0, v0, duration, step)
+    return solve(
+        problem,
+        integrator,
+        rtol=rtol,
+        atol=atol,
+        max_evaluations=max_evaluations,
+        engine=engine,
+        warnings=(grid_warning,) if grid_warning else (),
+    )
+
+
+def initial_value_problem(
+    system: LinearSystem,
+    force: HarmonicForce | None,
+    x0: ArrayLike,
+    v0: ArrayLike,
+    duration: float,
+    step: float,
+) -> tuple[InitialValueProblem, str | None]:
+    """The checked problem of :func:`integrate` and the output grid's warning (or None).
+
+    ``ValueError`` naming the parameter as :func:`integrate` describes; more than
+    :data:`MAX_SIMULATION_DOF` DOF is refused.
+    """
+    require_system(system)
     n = system.n_dof
     if n > MAX_SIMULATION_DOF:
         raise ValueError(
@@ -245,22 +267,46 @@ def integrate(
     x0, v0 = initial_states(x0, v0, n)
     _check_force(force, n)
     t, grid_warning = output_grid(duration, step)
-    n_steps = t.size - 1
-    modes = modal_analysis(system)
     y0 = np.concatenate((x0, v0), axis=1).T  # (2n, m)
-    Y0 = augment(y0, force)
+    return InitialValueProblem(system, force, y0, t, float(step)), grid_warning
 
-    exact = exact_trajectory(system, force, Y0, step, n_steps)[: 2 * n]
+
+def solve(
+    problem: InitialValueProblem,
+    integrator: str,
+    *,
+    rtol: float = DEFAULT_RTOL,
+    atol: float = DEFAULT_ATOL,
+    max_evaluations: int = DEFAULT_MAX_EVALUATIONS,
+    engine: str = "map",
+    modes: ModalResult | None = None,
+    warnings: tuple[str, ...] = (),
+) -> TimeSeries:
+    """Integrate a checked ``problem`` with ``integrator`` beside its exact reference.
+
+    The settings are those of :func:`integrate`, already checked (:func:`check_settings`).
+    ``modes`` is the system's :func:`~springmass.modal.modal_analysis` when the caller has
+    it; ``warnings`` (the grid's) come first in :attr:`TimeSeries.warnings`. The reference
+    is the problem's own, computed once however many methods or tolerances are solved.
+    """
+    method = get_method(integrator)
+    system, force, t, step = problem.system, problem.force, problem.t, problem.step
+    n = system.n_dof
+    modes = modal_analysis(system) if modes is None else modes
+    exact = problem.reference
     _check_finite(exact, t, system)
-    if method.stepping == "exact":
-        y, evaluations, failures = exact, 0, []
-    else:
-        y, evaluations, failures = method_states(
-            integrator, system, force, y0, t, step, rtol, atol, max_evaluations, engine
+    try:
+        trajectory = method.integrate(
+            problem, rtol=rtol, atol=atol, max_evaluations=max_evaluations, engine=engine
         )
+    except StateOverflow as exc:
+        raise SimulationDiverged(
+            f"{integrator} diverged: the state overflowed",
+            float(t[exc.reached - 1]),
+            stability_hint(integrator, system, step),
+        ) from None
 
-    warnings = [grid_warning] if grid_warning else []
-    warnings += failures
+    warnings = [*warnings, *trajectory.failures]
     omega_max = float(modes.natural_frequencies[-1])
     omega_force = force.omega if force is not None else 0.0
     coarse = coarse_step_warning(omega_max, step, integrator, omega_force)
@@ -270,7 +316,7 @@ def integrate(
     def split(states):  # (2n, k, m) -> x, v of shape (m, k, n)
         return states[:n].transpose(2, 1, 0), states[n:].transpose(2, 1, 0)
 
-    x, v = split(y)
+    x, v = split(trajectory.states)
     x_exact, v_exact = split(exact)
     ts = TimeSeries(
         system=system,
@@ -283,7 +329,7 @@ def integrate(
         v=v,
         x_exact=x_exact,
         v_exact=v_exact,
-        evaluations=int(evaluations),
+        evaluations=int(trajectory.evaluations),
         warnings=tuple(warnings),
     )
     scale = float(np.max(np.abs(exact[:n]), initial=0.0))
@@ -305,62 +351,6 @@ def integrate(
             ),
         )
     return ts
-
-
-def method_states(
-    integrator: str,
-    system: LinearSystem,
-    force: HarmonicForce | None,
-    y0: np.ndarray,
-    t: np.ndarray,
-    step: float,
-    rtol: float = DEFAULT_RTOL,
-    atol: float = DEFAULT_ATOL,
-    max_evaluations: int = DEFAULT_MAX_EVALUATIONS,
-    engine: str = "map",
-) -> tuple[np.ndarray, int, list[str]]:
-    """The method's own work of :func:`integrate`, without the exact reference.
-
-    Parameters are as for :func:`integrate`; ``y0`` has shape (2n, m) and ``t`` is the
-    output grid ``t_k = k * step`` of :func:`output_grid`. Returns the states, shape (2n, k, m), the
-    right-hand-side evaluations, and the adaptive solver's failure messages. This is what
-    ``springmass compare`` times.
-    """
-    method = get_method(integrator)
-    if method.stepping == "exact":
-        Y0 = augment(y0, force)
-        return exact_trajectory(system, force, Y0, step, t.size - 1)[: y0.shape[0]], 0, []
-    if method.stepping == "adaptive":
-        return integrate_adaptive(
-            method.scipy_name,
-            system,
-            force,
-            y0,
-            t,
-            rtol,
-            atol,
-            label=integrator,
-            max_evaluations=max_evaluations,
-        )
-    _check_engine(engine)
-    n_steps = t.size - 1
-    if engine == "map":
-        T = one_step_map(method.step, system, force, step)
-        y = propagate(T, augment(y0, force), n_steps)[: y0.shape[0]]
-        reached = representable_until(y, system)
-        if reached < t.size:
-            step_until_overflow(method.step, system, force, y, max(reached - 1, 0), step)
-            reached = representable_until(y, system)
-    else:
-        y = integrate_loop(method.step, system, force, y0, step, n_steps)[0]
-        reached = representable_until(y, system)  # a finite state may have an inf energy
-    if reached < t.size:
-        raise SimulationDiverged(
-            f"{integrator} diverged: the state overflowed",
-            float(t[reached - 1]),
-            stability_hint(integrator, system, step),
-        )
-    return y, method.evaluations_per_step * n_steps * y0.shape[1], []
 
 
 def _check_force(force, n: int) -> None:
@@ -386,8 +376,9 @@ __all__ = [
     "MAX_POINTS",
     "MAX_SIMULATION_DOF",
     "SimulationDiverged",
+    "initial_value_problem",
     "integrate",
-    "method_states",
     "output_count",
     "output_grid",
+    "solve",
 ]

@@ -23,57 +23,16 @@ rule, though it is not symplectic in the canonical variables.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from functools import partial
 
-from .fixed_step import StepFunction
+from .methods import AdaptiveMethod, ExactMethod, FixedStepMethod, Method
 from .second_order import euler_cromer_step, newmark_step, verlet_step
 from .tableaux import EULER, MIDPOINT, RK4, rk_step
 
 
-@dataclass(frozen=True)
-class Method:
-    """One entry of the registry.
-
-    Attributes
-    ----------
-    name : str
-        The key used in scenario files and on the command line.
-    order : int or None
-        Order of accuracy used for convergence checks (``None`` for ``lsoda`` and ``exact``).
-    order_label : str
-        The order as printed in the table (``"5(4)"`` for an embedded pair).
-    kind : str
-        ``"explicit"``, ``"semi-implicit"``, ``"implicit"``, ``"switching"`` or ``"closed form"``.
-    symplectic : bool
-        Whether the method preserves the symplectic form of an undamped system.
-    stepping : str
-        ``"fixed"``, ``"adaptive"`` or ``"exact"``.
-    step : callable or None
-        The fixed-step function ``step(problem, t, y, h) -> y_next``.
-    evaluations_per_step : int
-        Force (right-hand-side) evaluations per fixed step, for work-precision comparisons.
-    scipy_name : str or None
-        scipy.integrate's solver class of an adaptive entry (also its ``solve_ivp`` name).
-    description : str
-        One line for the table.
-    """
-
-    name: str
-    order: int | None
-    order_label: str
-    kind: str
-    symplectic: bool
-    stepping: str
-    description: str
-    step: StepFunction | None = None
-    evaluations_per_step: int = 0
-    scipy_name: str | None = None
-
-
 def _fixed(name, order, kind, symplectic, step, evaluations, description):
-    return Method(
-        name, order, str(order), kind, symplectic, "fixed", description, step, evaluations
+    return FixedStepMethod(
+        name, order, str(order), kind, symplectic, description, step, evaluations
     )
 
 
@@ -91,7 +50,7 @@ def _runge_kutta(name, tableau, description):
 
 
 def _adaptive(name, order, label, kind, scipy_name, description):
-    return Method(name, order, label, kind, False, "adaptive", description, scipy_name=scipy_name)
+    return AdaptiveMethod(name, order, label, kind, False, description, scipy_name)
 
 
 INTEGRATORS: dict[str, Method] = {
@@ -131,13 +90,12 @@ INTEGRATORS: dict[str, Method] = {
         _adaptive("dop853", 8, "8(5,3)", "explicit", "DOP853", "scipy Dormand-Prince 8(5,3)"),
         _adaptive("radau", 5, "5", "implicit", "Radau", "scipy Radau IIA, exact Jacobian"),
         _adaptive("lsoda", None, "1-12", "switching", "LSODA", "scipy LSODA, Adams/BDF switching"),
-        Method(
+        ExactMethod(
             "exact",
             None,
             "exact",
             "closed form",
             False,
-            "exact",
             "matrix exponential of the linear system: the reference",
         ),
     )
