@@ -8,6 +8,7 @@ those two imports the other's way back. Part of the pure core: numpy only, no I/
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .modal import undamped_modes
 from .system import _as_matrix, _check_definite, real_array, real_number
@@ -22,7 +23,7 @@ def _mass_and_stiffness(M, K) -> tuple[np.ndarray, np.ndarray]:
     return M, K
 
 
-def rayleigh_damping(M, K, alpha: float, beta: float) -> np.ndarray:
+def rayleigh_damping(M: ArrayLike, K: ArrayLike, alpha: float, beta: float) -> np.ndarray:
     """Rayleigh (proportional) damping ``C = alpha M + beta K``; alpha [1/s], beta [s].
 
     ``alpha`` and ``beta`` must be finite and >= 0 (a negative one feeds energy in).
@@ -34,7 +35,7 @@ def rayleigh_damping(M, K, alpha: float, beta: float) -> np.ndarray:
     return float(alpha) * M + float(beta) * K
 
 
-def modal_damping(M, K, ratios) -> np.ndarray:
+def modal_damping(M: ArrayLike, K: ArrayLike, ratios: ArrayLike) -> np.ndarray:
     """The damping matrix that gives mode ``i`` the damping ratio ``ratios[i]``.
 
     ``C = M Phi diag(2 zeta_i omega_i) Phi^T M`` with mass-normalised undamped modes

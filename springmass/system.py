@@ -18,12 +18,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 #: Relative tolerance used to accept a matrix as symmetric and as (semi-)definite.
 SYMMETRY_RTOL = 1e-9
 
 
-def real_array(name: str, value) -> np.ndarray:
+def real_array(name: str, value: ArrayLike) -> np.ndarray:
     """``value`` as a float array; ``ValueError`` naming ``name`` when it holds anything but
     real numbers (text, complex numbers, ragged lists, ``None``)."""
     if value is None or isinstance(value, (str, bytes)):
@@ -36,7 +37,7 @@ def real_array(name: str, value) -> np.ndarray:
         ) from None
 
 
-def real_number(name: str, value) -> float:
+def real_number(name: str, value: ArrayLike) -> float:
     """``value`` as one finite float; ``ValueError`` naming ``name`` otherwise."""
     a = real_array(name, value)
     if a.ndim != 0:
@@ -86,7 +87,7 @@ def _check_definite(name: str, a: np.ndarray, positive: bool) -> None:
         )
 
 
-def matrix_problems(M, C, K) -> list[str]:
+def matrix_problems(M: ArrayLike, C: ArrayLike, K: ArrayLike) -> list[str]:
     """Every rule that ``M``, ``C`` and ``K`` break, one message each, each beginning with
     the matrix's name (``"`K` must be symmetric; ..."``); empty when they make a system.
 
@@ -166,7 +167,9 @@ class LinearSystem:
         return cls([[mass]], [[damping]], [[stiffness]])
 
     @classmethod
-    def chain(cls, masses, springs, dampers=None) -> LinearSystem:
+    def chain(
+        cls, masses: ArrayLike, springs: ArrayLike, dampers: ArrayLike | None = None
+    ) -> LinearSystem:
         """A chain ``wall - k1/c1 - m1 - k2/c2 - m2 - ... [- k_{n+1}/c_{n+1} - wall]``.
 
         Parameters
@@ -271,7 +274,7 @@ def chain_matrix(values: np.ndarray, n: int) -> np.ndarray:
     return out
 
 
-def require_system(system, name: str = "system") -> None:
+def require_system(system: object, name: str = "system") -> None:
     """``ValueError`` naming ``name`` unless ``system`` is a :class:`LinearSystem`."""
     if not isinstance(system, LinearSystem):
         raise ValueError(

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..system import LinearSystem
-from .fixed_step import integrate_loop
+from ..system import HarmonicForce, LinearSystem
+from .fixed_step import StepFunction, integrate_loop
 
 
 def representable_until(states: np.ndarray, system: LinearSystem) -> int:
@@ -32,7 +32,14 @@ def representable_until(states: np.ndarray, system: LinearSystem) -> int:
     return finite if ok.all() else int(np.argmin(ok))
 
 
-def step_until_overflow(step_function, system, force, y: np.ndarray, start: int, h: float):
+def step_until_overflow(
+    step_function: StepFunction,
+    system: LinearSystem,
+    force: HarmonicForce | None,
+    y: np.ndarray,
+    start: int,
+    h: float,
+) -> None:
     """Redo ``y[:, start + 1:]`` (2n, k, m) step by step from ``y[:, start]`` until a state or
     its energy stops being representable (``nan`` after it).
 

@@ -63,7 +63,9 @@ def integrate_loop(
     return y, n_steps
 
 
-def one_step_map(step: StepFunction, system: LinearSystem, force: HarmonicForce | None, h: float):
+def one_step_map(
+    step: StepFunction, system: LinearSystem, force: HarmonicForce | None, h: float
+) -> np.ndarray:
     """The matrix ``T`` with ``Y_{k+1} = T Y_k`` for ``step``.
 
     Free vibration: ``Y = [x, v]`` and ``T`` has shape (2n, 2n). Forced: ``Y = [x, v,
@@ -88,7 +90,9 @@ def doubling_rounds(n_steps: int) -> int:
     return max(int(n_steps).bit_length(), 1) if n_steps > 0 else 0
 
 
-def propagate(T: np.ndarray, Y0: np.ndarray, n_steps: int, powers=None) -> np.ndarray:
+def propagate(
+    T: np.ndarray, Y0: np.ndarray, n_steps: int, powers: np.ndarray | None = None
+) -> np.ndarray:
     """All of ``Y_k = T^k Y_0`` for ``k = 0..n_steps`` by doubling.
 
     Parameters

@@ -80,7 +80,9 @@ def harmonic_force(quadrature: np.ndarray, omega: float) -> Callable[[float], np
     return force
 
 
-def phasor_force(quadrature: np.ndarray, omega: float, z: np.ndarray):
+def phasor_force(
+    quadrature: np.ndarray, omega: float, z: np.ndarray
+) -> Callable[[float], np.ndarray]:
     """Force ``[Fc, Fs] R(omega t) z`` for columns ``z = [cos wt0, sin wt0]`` at step start.
 
     With ``t`` measured from the start of a step, this is the same force as

@@ -47,7 +47,9 @@ class ButcherTableau:
         return len(self.b)
 
 
-def rk_step(tableau: ButcherTableau, p: LinearProblem, t: float, y: np.ndarray, h: float):
+def rk_step(
+    tableau: ButcherTableau, p: LinearProblem, t: float, y: np.ndarray, h: float
+) -> np.ndarray:
     """One explicit Runge-Kutta step of size ``h`` from ``(t, y)``; ``y`` shape (2n, m)."""
     k = []
     for a_i, c_i in zip(tableau.a, tableau.c):
