@@ -31,7 +31,6 @@ from .comparison import (
     DEFAULT_INTEGRATORS,
     ROUNDING_FLOOR,
     TIMING_BUDGET,
-    Comparison,
     compare,
     relative_energy_error,
 )
@@ -40,6 +39,7 @@ from .output.files import write_files
 from .output.paths import result_folder
 from .output.render import png, render_files
 from .output.tables import csv_bytes, json_bytes
+from .results import Comparison
 from .runner import DEFAULT_OUT, scenario_header, simulation_inputs
 
 __all__ = [

@@ -17,8 +17,8 @@ from .integrators.step_advice import (
     resolving_step,
     stability_hint,
 )
-from .modal import ModalResult, modal_analysis
-from .results import TimeSeries
+from .modal import modal_analysis
+from .results import ModalResult, TimeSeries
 from .system import HarmonicForce, LinearSystem, real_array, require_system
 
 #: Most output times a run may hold (each a row of ``timeseries.csv`` per initial state).

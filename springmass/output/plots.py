@@ -27,8 +27,7 @@ from matplotlib.transforms import blended_transform_factory
 from .decimate import decimate
 
 if TYPE_CHECKING:
-    from ..modal import ModalResult
-    from ..results import TimeSeries
+    from ..results import ModalResult, TimeSeries
 
 __all__ = [
     "amplitude_family_figure",

@@ -1,6 +1,6 @@
-"""Result objects of the numerical core: raw arrays plus named, documented properties.
+"""A time simulation's result: the method's states beside the exact ones.
 
-Axis order, once for all time results: ``[initial_state, time, dof]``. Units are SI:
+Axis order, for all time results: ``[initial_state, time, dof]``. Units are SI:
 time [s], displacement [m], velocity [m/s], energy [J].
 """
 
@@ -11,8 +11,8 @@ from functools import cached_property
 
 import numpy as np
 
-from .modal import ModalResult
-from .system import HarmonicForce, LinearSystem
+from ..system import HarmonicForce, LinearSystem
+from .modes import ModalResult
 
 
 @dataclass(frozen=True, eq=False)

@@ -1,0 +1,11 @@
+"""Result objects of the numerical core: raw arrays plus named, documented properties.
+
+Axis order, once for all time results: ``[initial_state, time, dof]``. Units are SI:
+time [s], displacement [m], velocity [m/s], energy [J].
+"""
+
+from .comparison import Comparison, MethodResult, OrderFit
+from .modes import ModalResult
+from .time_series import TimeSeries
+
+__all__ = ["Comparison", "MethodResult", "ModalResult", "OrderFit", "TimeSeries"]
