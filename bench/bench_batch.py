@@ -44,8 +44,8 @@ def breakdown() -> None:
     start = time.perf_counter()
     import scipy.integrate  # noqa: F401
 
+    import springmass.output.figures  # noqa: F401
     from springmass import batch
-    from springmass.output import plots  # noqa: F401
 
     imports = time.perf_counter() - start
     out = Path(tempfile.mkdtemp(prefix="bench-batch-"))
@@ -76,12 +76,12 @@ def breakdown() -> None:
     figures = sum(
         v[3]
         for (path, _, name), v in stats.items()
-        if path.endswith("plots.py")
+        if "/output/figures/" in path
         and name.endswith("_figure")
         and not name.startswith("_")
         and name != "save_figure"
     )
-    png = cumulative("plots.py", "save_figure")
+    png = cumulative("figures/style.py", "save_figure")
     print("\none process, --jobs 1, under cProfile (inflates Python-heavy parts ~1.5-2x):")
     print(f"  imports (numpy, scipy, matplotlib, pydantic) {imports:6.2f} s")
     print(f"  batch total                                  {total:6.2f} s")

@@ -198,7 +198,7 @@ PHASES_SCRIPT = textwrap.dedent(
     from springmass import runner; from springmass.output import tables
     res["import springmass config/runner"] = T() - t
     try:
-        t = T(); from springmass.output import plots  # noqa: F401
+        t = T(); from springmass.output import figures  # noqa: F401
         res["import plots (matplotlib, no pyplot)"] = T() - t
     except Exception as exc:
         res["plots_error"] = repr(exc)

@@ -225,7 +225,7 @@ class _Pool:
         import scipy.integrate  # noqa: F401
 
         from . import frequency, runner  # noqa: F401
-        from .output import plots  # noqa: F401
+        from .output import figures  # noqa: F401
 
         methods = multiprocessing.get_all_start_methods()
         context = multiprocessing.get_context("fork" if "fork" in methods else None)

@@ -15,7 +15,7 @@ the ``summary.json`` of ``springmass run``:
     run at the scenario's step.
 ``compare_trajectories.png``, ``compare_error.png``, ``compare_convergence.png``,
 ``compare_energy.png``, ``compare_work_precision.png``
-    See :mod:`springmass.output.compare_plots`.
+    See :mod:`springmass.output.figures.compare` and :mod:`~springmass.output.figures.convergence`.
 
 Wall times make these files differ from run to run; they are not part of ``batch``.
 """
@@ -227,7 +227,7 @@ def compare_files(
     Names are relative to ``OUT/<name>/compare/`` (:data:`COMPARE_FOLDER`); the figures are
     drawn by ``jobs`` processes (:func:`springmass.output.render.render_files`).
     """
-    from .output import compare_plots as plots
+    from .output import figures as plots
 
     c = compare_scenario(scenario, integrators, steps, repeats)
     title = scenario.title or scenario.name

@@ -273,7 +273,7 @@ def study_files(scenario: Scenario, members) -> dict[str, bytes | Deferred]:
     ``study_timeseries.csv``: ``<varied fields>,t,x1..xn,v1..vn,initial``, one row per
     member, initial state and time.
     """
-    from .output import plots
+    from .output import figures as plots
 
     title = scenario.title or scenario.name
     fields = list(scenario.study.vary)
@@ -380,7 +380,7 @@ def sweep_csv(sw) -> bytes:
 
 def modal_files(scenario: Scenario, modes) -> dict[str, bytes | Deferred]:
     """``modes.csv``, and ``mode_shapes.png`` when there is more than one DOF to draw."""
-    from .output import plots
+    from .output import figures as plots
 
     files = {"modes.csv": modes_csv(modes)}
     if modes.natural_frequencies.size > 1:
@@ -391,7 +391,7 @@ def modal_files(scenario: Scenario, modes) -> dict[str, bytes | Deferred]:
 
 def simulation_files(scenario: Scenario, ts: TimeSeries) -> dict[str, bytes | Deferred]:
     """The files of ``springmass run`` but ``summary.json`` (see :func:`render_files`)."""
-    from .output import plots
+    from .output import figures as plots
 
     title = scenario.title or scenario.name
     return {
@@ -406,7 +406,7 @@ def simulation_files(scenario: Scenario, ts: TimeSeries) -> dict[str, bytes | De
 
 def sweep_files(scenario: Scenario, sw, modes) -> dict[str, bytes | Deferred]:
     """The files of ``springmass sweep`` but ``summary.json`` (see :func:`render_files`)."""
-    from .output import plots
+    from .output import figures as plots
 
     title = scenario.title or scenario.name
     omega_n = modes.natural_frequencies

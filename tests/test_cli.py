@@ -242,7 +242,7 @@ def test_compare_bad_options(tmp_path, option, value, fragment):
 def test_a_bug_in_figure_code_is_one_line_and_leaves_no_folder(tmp_path, monkeypatch):
     """Regression: an exception in figure code reached the user as a traceback, after an
     empty output folder had been created."""
-    from springmass.output import plots
+    from springmass.output import figures as plots
 
     def broken(ts, title):
         raise ValueError("figure code broke")

@@ -23,7 +23,7 @@ from springmass.comparison import (
 )
 from springmass.config import load_scenario
 from springmass.integrators import INTEGRATORS
-from springmass.output import compare_plots
+from springmass.output import figures as compare_plots
 from springmass.system import LinearSystem
 
 CONFIGS = Path(__file__).resolve().parent.parent / "configs"

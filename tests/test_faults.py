@@ -118,7 +118,7 @@ def test_interrupt_while_writing_leaves_no_partial_file(done, monkeypatch):
 def test_render_failure_writes_nothing(done, monkeypatch):
     config, folder = done
     before = hashes(folder)
-    from springmass.output import plots
+    from springmass.output import figures as plots
 
     def broken(*args, **kwargs):
         raise OSError(5, "Input/output error")

@@ -79,7 +79,7 @@ from hypothesis.errors import InvalidArgument
 from typer.testing import CliRunner
 
 from springmass.cli import app
-from springmass.output import plots
+from springmass.output.figures import style as plots
 
 ROOT = Path(__file__).parent.parent
 CONFIGS = sorted((ROOT / "configs").glob("*.yaml"))

@@ -1,4 +1,4 @@
-"""Figures of springmass.output.plots: labels with units, legends, dashed exact curves,
+"""Figures of springmass.output.figures: labels with units, legends, dashed exact curves,
 consistent DOF colours, robustness to infinite amplitudes and byte-identical PNGs."""
 
 from __future__ import annotations
@@ -18,7 +18,11 @@ from matplotlib.lines import Line2D
 
 from springmass import frequency
 from springmass.modal import modal_analysis
-from springmass.output import plots
+from springmass.output import figures as plots
+from springmass.output.figures import labels as label_plots
+from springmass.output.figures import style as style_plots
+from springmass.output.figures import sweep as sweep_plots
+from springmass.output.figures import time as time_plots
 from springmass.simulation import integrate
 from springmass.system import HarmonicForce, LinearSystem
 
@@ -239,7 +243,7 @@ def test_one_panel_per_dof_in_its_colour(runs):
 
 def test_many_dof_show_an_even_spread_of_panels(runs):
     fig = plots.displacement_figure(runs["chain"], "chain")
-    assert len(fig.axes) == plots.MAX_PANELS
+    assert len(fig.axes) == time_plots.MAX_PANELS
     assert "of 8" in " ".join(t.get_text() for t in fig.texts)
     assert sum(bool(ax.get_xlabel()) for ax in fig.axes) == 2  # bottom of each column
 
@@ -355,7 +359,7 @@ def test_phase_response_ticks_and_wraps(sweeps):
         y = np.asarray(line.get_ydata(), dtype=float)
         if y.size > 2:  # no stroke across a wrap from -180 to 180
             finite = np.abs(np.diff(y))
-            assert np.all(finite[np.isfinite(finite)] <= plots.PHASE_JUMP)
+            assert np.all(finite[np.isfinite(finite)] <= sweep_plots.PHASE_JUMP)
 
 
 def dof_lines(ax) -> dict[str, Line2D]:
@@ -447,7 +451,7 @@ def test_dof_colors_are_distinct_and_stable():
 
 def test_plots_use_no_pyplot():
     code = (
-        "import sys; import springmass.output.plots as p; "
+        "import sys; import springmass.output.figures as p; "
         "from springmass.system import LinearSystem; from springmass.simulation import "
         "integrate; p.displacement_figure(integrate(LinearSystem.single(1, 0.2, 1), None, "
         "[[1.0]], [[0.0]], 1.0, 0.1, 'rk4'), 't'); "
@@ -498,12 +502,12 @@ def test_a_dense_sweep_keeps_its_labels_few_short_and_apart():
     plots.save_figure(fig, io.BytesIO())
     ax = fig.axes[0]
     labels = [t for t in ax.texts if t.get_text().startswith("ratio")]
-    assert 0 < len(labels) <= 2 * plots.MAX_LABELLED_GROUPS
-    assert all(t.get_text().count("\n") <= plots.MAX_LABEL_LINES + 1 for t in labels)
+    assert 0 < len(labels) <= 2 * label_plots.MAX_LABELLED_GROUPS
+    assert all(t.get_text().count("\n") <= label_plots.MAX_LABEL_LINES + 1 for t in labels)
     for kind in (sw.resonances, sw.antiresonances):  # peak labels, notch labels: apart
         at = {p.ratio for p in kind}
-        xs = sorted(plots._x_fraction(ax, t.xy[0]) for t in labels if t.xy[0] in at)
-        assert len(xs) > 1 and np.all(np.diff(xs) >= plots.LABEL_SPACING - 1e-9)
+        xs = sorted(label_plots._x_fraction(ax, t.xy[0]) for t in labels if t.xy[0] in at)
+        assert len(xs) > 1 and np.all(np.diff(xs) >= label_plots.LABEL_SPACING - 1e-9)
     assert "summary.json lists every one" in ax.get_title(loc="left")
     assert ax.get_position().width > 0.6  # the axes keep most of the figure
 
@@ -597,7 +601,7 @@ def test_a_million_point_run_is_drawn_from_a_decimated_copy_with_its_true_extrem
 
 def test_a_run_of_up_to_max_drawn_points_is_drawn_point_for_point():
     ts = integrate(LinearSystem.single(1.0, 0.0, 1.0), None, [[1.0]], [[0.0]], 4999.9, 0.1)
-    assert ts.t.size == plots.MAX_DRAWN_POINTS
+    assert ts.t.size == time_plots.MAX_DRAWN_POINTS
     fig = plots.displacement_figure(ts, "whole")
     drawn = [ln for ln in fig.axes[0].get_lines() if len(ln.get_xdata()) > 2]
     assert len(drawn) == 2  # numerical and exact
@@ -641,7 +645,7 @@ def test_a_finite_notch_deeper_than_the_decades_shown_is_drawn_where_it_is():
     notches = sw.antiresonances
     assert len(notches) == 2 and all(0 < a.amplitude < 2e-9 for a in notches)
     peak = max(r.amplitude for r in sw.resonances)
-    assert peak / min(a.amplitude for a in notches) > 10**plots.MAX_DECADES  # the hard case
+    assert peak / min(a.amplitude for a in notches) > 10**sweep_plots.MAX_DECADES  # the hard case
     (ax,) = plots.amplitude_figure(sw, "t").axes
     lo, hi = ax.get_ylim()
     lines = dof_lines(ax)
@@ -654,7 +658,7 @@ def test_a_finite_notch_deeper_than_the_decades_shown_is_drawn_where_it_is():
         assert marker.get_transform() == ax.transData and marker.get_ydata()[0] == a.amplitude
     texts = [t.get_text() for t in ax.texts]
     for a in notches:
-        assert any(f"|X{plots._subscript(a.dof)}| = {a.amplitude:.3g} m" in t for t in texts)
+        assert any(f"|X{style_plots._subscript(a.dof)}| = {a.amplitude:.3g} m" in t for t in texts)
 
 
 def test_a_long_chains_sweep_legend_lists_a_spread_of_dofs_and_fits():
@@ -679,5 +683,5 @@ def test_a_long_chains_sweep_legend_lists_a_spread_of_dofs_and_fits():
             ]
             dofs = [t for t in texts if t.startswith("DOF ")]
             assert dofs[0] == "DOF 1" and dofs[-1] == f"DOF {n}"
-            assert len(dofs) == plots.MAX_LEGEND_DOFS
-            assert f"… {n - plots.MAX_LEGEND_DOFS} more DOFs drawn" in texts
+            assert len(dofs) == sweep_plots.MAX_LEGEND_DOFS
+            assert f"… {n - sweep_plots.MAX_LEGEND_DOFS} more DOFs drawn" in texts

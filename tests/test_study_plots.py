@@ -1,4 +1,4 @@
-"""Family figures of parameter studies in springmass.output.plots: one curve per member,
+"""Family figures of parameter studies in springmass.output.figures: one curve per member,
 a legend titled by the varied fields, masked infinite amplitudes, DOF panels, PNG bytes."""
 
 from __future__ import annotations
@@ -11,7 +11,10 @@ import pytest
 from matplotlib.figure import Figure
 
 from springmass.frequency import sweep
-from springmass.output import plots
+from springmass.output import figures as plots
+from springmass.output.figures import study as study_plots
+from springmass.output.figures import style as style_plots
+from springmass.output.figures import sweep as sweep_plots
 from springmass.simulation import integrate
 from springmass.system import HarmonicForce, LinearSystem
 
@@ -118,7 +121,7 @@ def test_amplitude_family_frame_and_log_axis(damping_sweeps):
     (ax,) = fig.axes
     assert ax.get_yscale() == "log"
     assert ax.get_xscale() == "linear"  # an evenly spaced grid: the classic linear ratio axis
-    assert ax.get_xlabel() == plots.RATIO_LABEL
+    assert ax.get_xlabel() == style_plots.RATIO_LABEL
     assert ax.get_ylabel() == "amplitude $|X|$ [m]"
     assert "reference $\\omega_{ref}$ = 1 rad/s" in subtitle(fig)
     assert "5 members" in subtitle(fig)
@@ -128,7 +131,7 @@ def test_amplitude_family_frame_and_log_axis(damping_sweeps):
 def test_amplitude_family_colours_are_an_ordered_sequence(damping_sweeps):
     (ax,) = build(plots.amplitude_family_figure, damping_sweeps).axes
     colors = [tuple(line.get_color()) for line in member_curves(ax)]
-    assert colors == [tuple(c) for c in plots._sequence_colors(len(damping_sweeps))]
+    assert colors == [tuple(c) for c in style_plots._sequence_colors(len(damping_sweeps))]
 
 
 def test_infinite_amplitude_runs_off_the_top_edge_to_its_marker(damping_sweeps):
@@ -237,7 +240,7 @@ def test_many_dof_show_the_first_four_panels():
     chain = LinearSystem.chain(np.ones(6), np.ones(6), 0.05 * np.ones(6))
     members = [("c = 0.05", sweep(chain, np.eye(6)[0], np.linspace(0.05, 4.0, 200)))]
     fig = build(plots.amplitude_family_figure, members)
-    assert len(fig.axes) == plots.MAX_FAMILY_PANELS == 4
+    assert len(fig.axes) == study_plots.MAX_FAMILY_PANELS == 4
     assert [ax.get_title(loc="left") for ax in fig.axes] == [f"DOF {j}" for j in range(1, 5)]
     assert "DOF 1 to 4 of 6 shown" in subtitle(fig)
 
@@ -264,7 +267,7 @@ def test_phase_family_axis_and_breaks(damping_sweeps):
     for line, zeta in zip(curves[1:], ZETAS[1:]):
         y = np.asarray(line.get_ydata(), dtype=float)
         assert not np.isnan(y).any(), zeta
-        assert np.all(np.abs(np.diff(y)) <= plots.PHASE_JUMP)
+        assert np.all(np.abs(np.diff(y)) <= sweep_plots.PHASE_JUMP)
         at_one = y[np.asarray(line.get_xdata()) == 1.0]
         np.testing.assert_allclose(at_one, -90.0, atol=1e-9)
     assert render(fig).startswith(PNG_MAGIC)

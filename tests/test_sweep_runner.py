@@ -320,7 +320,7 @@ def test_undamped_phase_above_resonance_is_minus_180_in_csv_and_figures():
     """Regression (Issue 9, item 13): an undamped 1-DOF above resonance (X real, negative)
     had phase +180 in the CSVs while the study figure drew -180. The limit of damping
     -> 0+ is -180: in sweep.csv, in study_sweep.csv (wrapped and unwrapped) and drawn."""
-    from springmass.output import plots
+    from springmass.output import figures as plots
     from springmass.runner import run_study_members, study_files, sweep_csv
 
     scenario = scenario_from_data({**AMPLIFICATION, "name": "u"})

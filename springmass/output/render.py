@@ -43,7 +43,7 @@ def png(build: Callable, *args) -> Deferred:
 
 
 def _draw_png(build: Callable, *args) -> bytes:
-    from .plots import save_figure
+    from .figures.style import save_figure
 
     buffer = io.BytesIO()
     save_figure(build(*args), buffer)

@@ -1,0 +1,306 @@
+"""Figures of a frequency sweep: amplitude (log axis) and phase of each DOF against the
+frequency ratio, natural frequencies dotted; resonance and antiresonance markers come
+from :mod:`.labels`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+
+from .labels import _groups, _infinite_entry, _labelled, _mark_group, _marker_entry
+from .style import (
+    ANTIRESONANCE,
+    RATIO_LABEL,
+    RESONANCE,
+    SEPARATOR,
+    TICK_SIZE,
+    _count,
+    _g,
+    _legend,
+    _new_figure,
+    _note,
+    _spread,
+    _style,
+    _subscript,
+    dof_color,
+)
+
+__all__ = [
+    "amplitude_figure",
+    "phase_response_figure",
+]
+
+#: DOF entries a sweep legend lists at most (evenly spread); the rest are named by count.
+MAX_LEGEND_DOFS = 10
+#: Most decades of amplitude shown below the highest finite amplitude of a sweep, unless a
+#: finite notch (a refined antiresonance) lies deeper: the axis then reaches down to it,
+#: since the curve must be drawn through every refined extremum (only an exact zero sits on
+#: the bottom edge).
+MAX_DECADES = 9.0
+#: A phase jump bigger than this [deg] between neighbouring frequencies breaks the line.
+#: The phase drawn is unwrapped (neighbours differ by at most 180): only the sign flips of
+#: an undamped response at its poles and zeros (exactly 180) reach it; a damped curve,
+#: however steep on a coarse grid, is continuous and drawn whole.
+PHASE_JUMP = 175.0
+#: Most ticks on a phase axis.
+MAX_PHASE_TICKS = 13
+
+
+def _sweep_axes(sweep, title: str, reference: float | None):
+    """Figure, axes, reference [rad/s] and ratio grid shared by the two sweep figures."""
+    reference = float(sweep.reference if reference is None else reference)
+    ratio = np.asarray(sweep.ratio, dtype=float)
+    subtitle = SEPARATOR.join(
+        [
+            _reference_text([reference]),
+            _grid_text([ratio.size], ratio[0], ratio[-1]),
+            f"{_count(len(sweep.resonances), 'resonance')}, "
+            f"{_count(len(sweep.antiresonances), 'antiresonance')}",
+        ]
+    )
+    fig = _new_figure(title, subtitle)
+    ax = fig.add_subplot()
+    _ratio_axis(ax, [ratio])
+    return fig, ax, reference, ratio
+
+
+def _one_reference(references) -> bool:
+    """Whether the references [rad/s] of several sweeps are one (to rounding)."""
+    return bool(np.isclose(np.min(references), np.max(references), rtol=1e-9, atol=0.0))
+
+
+def _reference_text(references) -> str:
+    """The reference frequency [rad/s] of the ratio, or the range of them when they differ."""
+    lo, hi = float(np.min(references)), float(np.max(references))
+    if _one_reference(references):
+        return f"reference $\\omega_{{ref}}$ = {_g(lo)} rad/s"
+    return f"ratio to each member's own reference $\\omega_{{ref}}$ = {_g(lo)} to {_g(hi)} rad/s"
+
+
+def _grid_text(sizes, lo: float, hi: float) -> str:
+    """``300 frequencies, ratio 0.01 to 3`` (``200 to 300 frequencies`` for several grids)."""
+    few, many = min(sizes), max(sizes)
+    count = f"{few}" if few == many else f"{few} to {many}"
+    return f"{count} frequencies, ratio {_g(lo, 3)} to {_g(hi, 3)}"
+
+
+def _ratio_axis(ax, grids) -> None:
+    """The ratio axis over every grid of ``grids`` (ratios, one grid per sweep).
+
+    Logarithmic when it spans more than 100x from a ratio > 0, unless every grid is evenly
+    spaced: equal steps (the classic amplification plot from ratio ~0) read best on a
+    linear axis.
+    """
+    lo, hi = min(g[0] for g in grids), max(g[-1] for g in grids)
+    even = all(np.ptp(np.diff(g)) <= 1e-6 * np.max(np.diff(g)) for g in grids if g.size > 2)
+    if lo > 0 and hi / lo > 100 and not even:
+        ax.set_xscale("log")
+    ax.set_xlim(lo, hi)
+
+
+def _dof_curve(ax, j: int, n: int, ratio: np.ndarray, values: np.ndarray):
+    """The line of DOF ``j`` (0-based) of ``n`` in its colour; ``nan`` values leave gaps.
+
+    Lower DOFs are drawn wider, so that a line that coincides with a later one still shows.
+    """
+    width = 2.0 + 1.6 * (n - 1 - j) / max(n - 1, 1)
+    return ax.plot(ratio, values, color=dof_color(j), lw=width, label=f"DOF {j + 1}")[0]
+
+
+def _dof_entries(handles: list) -> list:
+    """The legend's DOF entries: all of them, or :data:`MAX_LEGEND_DOFS` evenly spread and
+    one line naming how many more are drawn, so that a long chain's legend fits."""
+    if len(handles) <= MAX_LEGEND_DOFS:
+        return handles
+    shown = [handles[i] for i in _spread(len(handles), MAX_LEGEND_DOFS)]
+    more = Line2D([], [], ls="none", label=f"… {len(handles) - len(shown)} more DOFs drawn")
+    return [*shown, more]
+
+
+def _natural_frequency_lines(ax, natural_frequencies, reference: float) -> list:
+    """Dotted lines at ``omega_i / reference`` inside the sweep, named on a top axis.
+
+    Returns the legend entry (none when no natural frequency lies in the sweep).
+    """
+    if natural_frequencies is None:
+        return []
+    lo, hi = ax.get_xlim()
+    ratios = np.asarray(natural_frequencies, dtype=float) / reference
+    inside = [(i, r) for i, r in enumerate(ratios) if lo <= r <= hi]
+    if not inside:
+        return []
+    style = dict(color="0.35", lw=1.4, ls=":")
+    for _, r in inside:
+        ax.axvline(r, zorder=1, **style)
+    top = ax.secondary_xaxis("top")
+    names = [f"ω{_subscript(i + 1)}" for i, _ in inside] if len(inside) <= 12 else None
+    top.set_xticks([r for _, r in inside], labels=names or [""] * len(inside))
+    top.tick_params(labelsize=TICK_SIZE + 3, length=6, color="0.35")
+    return [Line2D([], [], label=r"natural frequencies $\omega_i\,/\,\omega_{ref}$", **style)]
+
+
+def _shown(amplitude: np.ndarray) -> np.ndarray:
+    """Where an amplitude can be drawn on a log axis: finite and positive (``inf`` at an
+    undamped resonance, 0 at a true zero are left out: gaps in the curve)."""
+    return np.isfinite(amplitude) & (amplitude > 0)
+
+
+def _through_extrema(ratio, amplitude, points, dof: int, lims=None):
+    """The curve ``(ratio, amplitude)`` of DOF ``dof`` (1-based) with every refined peak and
+    notch of ``points`` (objects with ``dof``, ``ratio``, ``amplitude``) inserted in order of
+    ratio, so that the line drawn passes through each marker: a grid steps over the top of
+    a sharp peak and the bottom of a notch.
+
+    Without ``lims`` the values that a log axis cannot show (``inf`` at a pole, 0 at a true
+    zero) are ``nan``, for :func:`_amplitude_limits`; with the axis limits ``lims`` they lie
+    beyond the top or the bottom edge, so that the line runs off the axes there, through
+    the pole's or the zero's marker on the edge.
+    """
+    extra = [(float(p.ratio), float(p.amplitude)) for p in points if p.dof == dof]
+    x = np.concatenate([np.asarray(ratio, dtype=float), [r for r, _ in extra]])
+    y = np.concatenate([np.asarray(amplitude, dtype=float), [a for _, a in extra]])
+    order = np.argsort(x, kind="stable")
+    x, y = x[order], y[order]
+    if lims is None:
+        return x, np.where(_shown(y), y, np.nan)
+    lo, hi = lims
+    y = np.where(np.isposinf(y), hi * 1e3, np.where(y == 0.0, lo * 1e-3, y))
+    return x, np.where(_shown(y), y, np.nan)
+
+
+def _amplitude_limits(amplitude: np.ndarray, notches=()) -> tuple[float, float]:
+    """Log-axis limits [m]: all finite positive amplitudes (within MAX_DECADES of the
+    highest), every finite positive amplitude of ``notches`` (however deep) and room for
+    the labels."""
+    finite = amplitude[_shown(amplitude)]
+    if finite.size == 0:
+        return 1e-3, 1.0
+    hi = float(finite.max())
+    lo = max(float(finite.min()), hi * 10.0**-MAX_DECADES)
+    deep = np.asarray(notches, dtype=float)
+    deep = deep[_shown(deep)]
+    if deep.size:
+        lo = min(lo, float(deep.min()))
+    span = max(np.log10(hi / lo), 1.0)
+    return lo * 10.0 ** (-0.12 * span), hi * 10.0 ** (0.2 * span)
+
+
+def amplitude_figure(
+    sweep, title: str, natural_frequencies=None, reference: float | None = None
+) -> Figure:
+    """Amplitude ``|X|`` [m] of each DOF against the frequency ratio, on a log axis.
+
+    Parameters
+    ----------
+    sweep : FrequencySweep
+        Anything with ``ratio`` (k,), ``amplitude`` (k, n) [m] (``inf`` and 0 allowed:
+        left out of the curve), ``reference`` [rad/s] and lists ``resonances`` and
+        ``antiresonances`` of objects with ``dof`` (1-based), ``ratio`` and ``amplitude``.
+    title : str
+        Scenario title.
+    natural_frequencies : array_like, optional
+        Undamped natural frequencies [rad/s], drawn dotted at ``omega_i / reference``.
+    reference : float, optional
+        Reference frequency [rad/s] of the ratio; default ``sweep.reference``.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Resonances are filled circles labelled with ratio and amplitude (a triangle on the
+        top edge when the amplitude is infinite); antiresonances are hollow triangles.
+    """
+    fig, ax, reference, ratio = _sweep_axes(sweep, title, reference)
+    amplitude = np.asarray(sweep.amplitude, dtype=float)
+    n = amplitude.shape[1]
+    points = [*sweep.resonances, *sweep.antiresonances]
+    curves = [_through_extrema(ratio, amplitude[:, j], points, j + 1) for j in range(n)]
+    notches = [p.amplitude for p in sweep.antiresonances]
+    lims = _amplitude_limits(np.concatenate([y for _, y in curves]), notches)
+    curves = [_through_extrema(ratio, amplitude[:, j], points, j + 1, lims) for j in range(n)]
+    ax.set_yscale("log")
+    ax.set_ylim(*lims)
+    handles = _dof_entries([_dof_curve(ax, j, n, x, y) for j, (x, y) in enumerate(curves)])
+    handles += _natural_frequency_lines(ax, natural_frequencies, reference)
+    width = 0.05 * (ratio[-1] - ratio[0])
+    omitted = []
+    for points, resonance in ((sweep.resonances, True), (sweep.antiresonances, False)):
+        groups = _groups(points, width)
+        labelled = _labelled(ax, groups, resonance)
+        for group in groups:
+            _mark_group(ax, group, lims, resonance, label=id(group) in labelled)
+        if len(labelled) < len(groups):
+            what = "peak" if resonance else "notch"
+            omitted.append(
+                f"{len(labelled)} of {len(groups)} {what} groups "
+                f"(the {'highest' if resonance else 'deepest'} that fit)"
+            )
+    if omitted:
+        _note(ax, f"labels on {' and '.join(omitted)}; summary.json lists every one")
+    handles.append(_marker_entry("resonance (ratio, |X|)", RESONANCE))
+    handles.append(_marker_entry("antiresonance (ratio, |X|)", ANTIRESONANCE, mfc="white"))
+    handles += _infinite_entry(sweep.resonances, RESONANCE)
+    _style(ax, RATIO_LABEL, "amplitude |X| [m]")
+    _legend(ax, handles)
+    return fig
+
+
+def _break_jumps(ratio: np.ndarray, phase: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``ratio`` and ``phase`` [deg] with ``nan`` inserted where the phase jumps > PHASE_JUMP."""
+    jumps = np.flatnonzero(np.abs(np.diff(phase)) > PHASE_JUMP) + 1
+    return np.insert(ratio, jumps, np.nan), np.insert(phase, jumps, np.nan)
+
+
+def _phase_axis(ax, step: int, phases) -> None:
+    """Phase axis over -180 to 180 degrees and every finite value of ``phases`` (unwrapped:
+    it may run on below -180), with a margin; a tick every ``step`` degrees, or every
+    multiple of it that keeps the ticks to :data:`MAX_PHASE_TICKS`."""
+    values = np.concatenate([np.ravel(p) for p in phases] + [np.array([-180.0, 180.0])])
+    values = values[np.isfinite(values)]
+    lo = step * np.floor(values.min() / step)
+    hi = step * np.ceil(values.max() / step)
+    step *= max(1, int(np.ceil((hi - lo) / step / (MAX_PHASE_TICKS - 1))))
+    lo, hi = step * np.floor(lo / step), step * np.ceil(hi / step)
+    margin = (hi - lo) / 24.0
+    ax.set_ylim(lo - margin, hi + margin)
+    ax.set_yticks(np.arange(lo, hi + 0.5 * step, step))
+
+
+def phase_response_figure(
+    sweep, title: str, natural_frequencies=None, reference: float | None = None
+) -> Figure:
+    """Phase [deg] of each DOF's response against the frequency ratio.
+
+    Parameters
+    ----------
+    sweep : FrequencySweep
+        Anything with ``ratio`` (k,), ``phase_unwrapped`` (k, n) [deg] (continuous over
+        frequency, ``nan`` where undefined), ``reference`` [rad/s], ``resonances`` and
+        ``antiresonances``.
+    title : str
+        Scenario title.
+    natural_frequencies : array_like, optional
+        Undamped natural frequencies [rad/s], drawn dotted at ``omega_i / reference``.
+    reference : float, optional
+        Reference frequency [rad/s] of the ratio; default ``sweep.reference``.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The unwrapped phase, so that a damped curve passing -180 degrees goes on below it
+        without a jump; the sudden 180-degree flips of an undamped system (jumps of more
+        than :data:`PHASE_JUMP`) break the line rather than draw a vertical stroke.
+    """
+    fig, ax, reference, ratio = _sweep_axes(sweep, title, reference)
+    phase = np.asarray(sweep.phase_unwrapped, dtype=float)
+    n = phase.shape[1]
+    handles = _dof_entries(
+        [_dof_curve(ax, j, n, *_break_jumps(ratio, phase[:, j])) for j in range(n)]
+    )
+    handles += _natural_frequency_lines(ax, natural_frequencies, reference)
+    _phase_axis(ax, 90, [phase])
+    _style(ax, RATIO_LABEL, r"phase $\varphi$ [deg]")
+    _note(ax, r"phase of the response $X_j$ relative to the force")
+    _legend(ax, handles)
+    return fig
