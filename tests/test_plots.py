@@ -658,7 +658,7 @@ def test_a_finite_notch_deeper_than_the_decades_shown_is_drawn_where_it_is():
         assert marker.get_transform() == ax.transData and marker.get_ydata()[0] == a.amplitude
     texts = [t.get_text() for t in ax.texts]
     for a in notches:
-        assert any(f"|X{style_plots._subscript(a.dof)}| = {a.amplitude:.3g} m" in t for t in texts)
+        assert any(f"|X{style_plots.subscript(a.dof)}| = {a.amplitude:.3g} m" in t for t in texts)
 
 
 def test_a_long_chains_sweep_legend_lists_a_spread_of_dofs_and_fits():

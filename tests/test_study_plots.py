@@ -131,7 +131,7 @@ def test_amplitude_family_frame_and_log_axis(damping_sweeps):
 def test_amplitude_family_colours_are_an_ordered_sequence(damping_sweeps):
     (ax,) = build(plots.amplitude_family_figure, damping_sweeps).axes
     colors = [tuple(line.get_color()) for line in member_curves(ax)]
-    assert colors == [tuple(c) for c in style_plots._sequence_colors(len(damping_sweeps))]
+    assert colors == [tuple(c) for c in style_plots.sequence_colors(len(damping_sweeps))]
 
 
 def test_infinite_amplitude_runs_off_the_top_edge_to_its_marker(damping_sweeps):

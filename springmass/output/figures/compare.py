@@ -26,19 +26,20 @@ from .style import (
     EXACT,
     NUMERIC,
     SEPARATOR,
-    _darker,
-    _g,
-    _legend,
-    _log_limits,
-    _new_figure,
-    _note,
-    _panels,
-    _positive,
-    _style,
+    add_legend,
+    add_note,
+    darker,
+    fmt_number,
+    log_limits,
+    new_figure,
+    panels,
+    positive_or_nan,
+    style_axes,
 )
-from .time import _forcing_and_regime
+from .time import forcing_and_regime
 
 __all__ = [
+    "comparison_subtitle",
     "energy_drift_figure",
     "error_figure",
     "method_color",
@@ -61,18 +62,18 @@ def method_color(name: str) -> str:
     return _PALETTE[_ORDER.index(name) % len(_PALETTE)]
 
 
-def _subtitle(c: Comparison, topic: str) -> str:
+def comparison_subtitle(c: Comparison, topic: str) -> str:
     """``topic | forcing | regime | duration, initial states``."""
     run = c.methods[0].run
-    parts = [topic, *_forcing_and_regime(run)]
+    parts = [topic, *forcing_and_regime(run)]
     states = "" if run.n_initial == 1 else f", {run.n_initial} initial states"
-    parts.append(f"{_g(float(run.t[-1]))} s{states}")
+    parts.append(f"{fmt_number(float(run.t[-1]))} s{states}")
     return SEPARATOR.join(parts)
 
 
 def _setting(c: Comparison, m: MethodResult) -> str:
     """How the method's trajectory was run: ``step 0.01 s`` or ``rtol 1e-09``."""
-    return f"step {_g(c.step)} s" if m.stepping == "fixed" else f"rtol {c.rtol:.0e}"
+    return f"step {fmt_number(c.step)} s" if m.stepping == "fixed" else f"rtol {c.rtol:.0e}"
 
 
 def trajectories_figure(c: Comparison, title: str) -> Figure:
@@ -83,41 +84,43 @@ def trajectories_figure(c: Comparison, title: str) -> Figure:
     """
     run0 = c.methods[0].run
     shown = "" if run0.n_dof == 1 and run0.n_initial == 1 else "DOF 1, initial state 1"
-    fig = _new_figure(
+    fig = new_figure(
         title,
-        _subtitle(c, "Trajectories against the exact solution" + (f" ({shown})" if shown else "")),
+        comparison_subtitle(
+            c, "Trajectories against the exact solution" + (f" ({shown})" if shown else "")
+        ),
     )
-    axes, bottom, legend_ax = _panels(fig, len(c.methods), sharex=True)
+    axes, bottom, legend_ax = panels(fig, len(c.methods), sharex=True)
     limit = 1.1 * max(float(np.max(np.abs(m.run.x_exact[0, :, 0]))) for m in c.methods)
     handles = []
     for ax, is_bottom, m in zip(axes, bottom, c.methods):
         color = method_color(m.name)
         ts = m.run
         ax.plot(ts.t, ts.x[0, :, 0], color=color, zorder=2, **NUMERIC)
-        ax.plot(ts.t, ts.x_exact[0, :, 0], color=_darker(color, 0.6), zorder=3, **EXACT)
+        ax.plot(ts.t, ts.x_exact[0, :, 0], color=darker(color, 0.6), zorder=3, **EXACT)
         ax.axhline(0.0, color="0.5", lw=0.8, zorder=1)
         finite = np.abs(ts.x[0, :, 0])
         top = max(limit, min(float(np.nanmax(finite)) * 1.1, 3 * limit))
         ax.set_ylim(-top, top)
-        _style(ax, "time t [s]" if is_bottom else None, "x [m]")
-        _note(
+        style_axes(ax, "time t [s]" if is_bottom else None, "x [m]")
+        add_note(
             ax, f"{m.name} ({_setting(c, m)}):  max $|x - x_{{exact}}|$ = {m.run.max_error:.2e} m"
         )
         handles.append(Line2D([], [], color=color, label=f"{m.name}, {_setting(c, m)}", **NUMERIC))
     axes[0].set_xlim(run0.t[0], run0.t[-1])
     handles.append(Line2D([], [], color="0.25", label="exact (matrix exponential)", **EXACT))
-    _legend(legend_ax, handles)
+    add_legend(legend_ax, handles)
     return fig
 
 
 def error_figure(c: Comparison, title: str) -> Figure:
     """``max |x - x_exact|`` [m] against time, log scale, one line per method."""
-    fig = _new_figure(title, _subtitle(c, "Error against time"))
+    fig = new_figure(title, comparison_subtitle(c, "Error against time"))
     ax = fig.subplots()
     handles = []
     histories = []
     for m in c.methods:
-        error = _positive(error_history(m.run))
+        error = positive_or_nan(error_history(m.run))
         histories.append(error)
         style = FIXED if m.stepping == "fixed" else ADAPTIVE
         handles += ax.plot(
@@ -129,16 +132,16 @@ def error_figure(c: Comparison, title: str) -> Figure:
             label=f"{m.name}, {_setting(c, m)}",
         )
     ax.set_yscale("log")
-    _log_limits(ax, histories, top=OFF_SCALE_FACTOR * c.scale)
+    log_limits(ax, histories, top=OFF_SCALE_FACTOR * c.scale)
     ax.set_xlim(c.methods[0].run.t[0], c.methods[0].run.t[-1])
-    _style(ax, "time t [s]", r"error $\max\,|x - x_{exact}|$ [m]")
-    _note(
+    style_axes(ax, "time t [s]", r"error $\max\,|x - x_{exact}|$ [m]")
+    add_note(
         ax,
         "largest over DOFs and initial states at each time; fixed-step methods at the "
-        f"scenario's step {_g(c.step)} s, adaptive ones (dashed) at rtol {c.rtol:.0e}, "
+        f"scenario's step {fmt_number(c.step)} s, adaptive ones (dashed) at rtol {c.rtol:.0e}, "
         f"atol {c.atol:.0e}",
     )
-    _legend(ax, handles)
+    add_legend(ax, handles)
     return fig
 
 
@@ -149,8 +152,11 @@ def energy_drift_figure(c: Comparison, title: str) -> Figure:
     grows); otherwise ``|E - E_exact| / max E_exact``. The worst initial state at each time.
     """
     free = c.undamped_free
-    fig = _new_figure(
-        title, _subtitle(c, "Energy drift" if free else "Energy error against the exact solution")
+    fig = new_figure(
+        title,
+        comparison_subtitle(
+            c, "Energy drift" if free else "Energy error against the exact solution"
+        ),
     )
     ax = fig.subplots()
     handles, curves = [], []
@@ -158,7 +164,7 @@ def energy_drift_figure(c: Comparison, title: str) -> Figure:
         relative = relative_energy_error(m.run)  # (m, k)
         worst = np.argmax(np.abs(relative), axis=0)
         signed = relative[worst, np.arange(relative.shape[1])]
-        magnitude = _positive(np.abs(signed))
+        magnitude = positive_or_nan(np.abs(signed))
         curves.append(magnitude)
         style = FIXED if m.stepping == "fixed" else ADAPTIVE
         peak = float(np.max(np.abs(signed)))
@@ -167,7 +173,7 @@ def energy_drift_figure(c: Comparison, title: str) -> Figure:
             m.run.t, magnitude, color=method_color(m.name), lw=2.2, ls=style["ls"], label=label
         )
     ax.set_yscale("log")
-    _log_limits(ax, curves, top=OFF_SCALE_FACTOR)
+    log_limits(ax, curves, top=OFF_SCALE_FACTOR)
     ax.set_xlim(c.methods[0].run.t[0], c.methods[0].run.t[-1])
     if free:
         ylabel = r"relative energy drift $|E - E_0|\,/\,E_0$ [-]"
@@ -181,7 +187,9 @@ def energy_drift_figure(c: Comparison, title: str) -> Figure:
             r"$E = (v^T M v + x^T K x)/2$ against the exact solution's at the same time "
             "(damped or forced: E is not conserved)"
         )
-    _style(ax, "time t [s]", ylabel)
-    _note(ax, note + f"; at the scenario's step {_g(c.step)} s (adaptive: rtol {c.rtol:.0e})")
-    _legend(ax, handles)
+    style_axes(ax, "time t [s]", ylabel)
+    add_note(
+        ax, note + f"; at the scenario's step {fmt_number(c.step)} s (adaptive: rtol {c.rtol:.0e})"
+    )
+    add_legend(ax, handles)
     return fig

@@ -12,19 +12,22 @@ from matplotlib.ticker import NullFormatter
 from matplotlib.transforms import blended_transform_factory
 
 from ...comparison import ROUNDING_FLOOR, Comparison
-from .compare import ADAPTIVE, FIXED, MARKER, OFF_SCALE_FACTOR, _subtitle, method_color
+from .compare import ADAPTIVE, FIXED, MARKER, OFF_SCALE_FACTOR, comparison_subtitle, method_color
 from .style import (
-    _darker,
-    _g,
-    _legend,
-    _log_limits,
-    _new_figure,
-    _note,
-    _positive,
-    _style,
+    add_legend,
+    add_note,
+    darker,
+    fmt_number,
+    log_limits,
+    new_figure,
+    positive_or_nan,
+    style_axes,
 )
 
-__all__ = ["convergence_figure", "work_precision_figure"]
+__all__ = [
+    "convergence_figure",
+    "work_precision_figure",
+]
 
 OFF_SCALE = dict(ls="none", marker="^", ms=11, mew=1.2)
 
@@ -34,9 +37,9 @@ def _span(values, unit: str = "") -> str:
     values = np.asarray(values, dtype=float)
     end = f" {unit}" if unit else ""
     return (
-        f"{_g(values[0], 3)}{end}"
+        f"{fmt_number(values[0], 3)}{end}"
         if values.size == 1
-        else f"{_g(values[0], 3)} ... {_g(values[-1], 3)}{end}"
+        else f"{fmt_number(values[0], 3)} ... {fmt_number(values[-1], 3)}{end}"
     )
 
 
@@ -53,7 +56,7 @@ def _off_scale(ax, x, y, color) -> bool:
             transform=edge,
             clip_on=False,
             zorder=5,
-            **{**OFF_SCALE, "mfc": color, "mec": _darker(color)},
+            **{**OFF_SCALE, "mfc": color, "mec": darker(color)},
         )
     return bool(np.any(above))
 
@@ -76,19 +79,19 @@ def convergence_figure(c: Comparison, title: str) -> Figure:
     accuracy left); the dashed line is the fit. Adaptive methods have no step and are
     named in a note: their tolerance sweep is in :func:`work_precision_figure`.
     """
-    fig = _new_figure(title, _subtitle(c, "Convergence: max error against step size"))
+    fig = new_figure(title, comparison_subtitle(c, "Convergence: max error against step size"))
     ax = fig.subplots()
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlim(c.steps.min() / 1.4, c.steps.max() * 1.4)
-    ax.set_xticks(c.steps, labels=[_g(h, 3) for h in c.steps])
+    ax.set_xticks(c.steps, labels=[fmt_number(h, 3) for h in c.steps])
     ax.xaxis.set_minor_formatter(NullFormatter())
     fixed = [m for m in c.methods if m.stepping == "fixed"]
     adaptive = [m.name for m in c.methods if m.stepping != "fixed"]
     handles = []
     for m in fixed:
         color = method_color(m.name)
-        errors = _positive(m.errors)
+        errors = positive_or_nan(m.errors)
         used = np.array(m.fit.used)
         ax.plot(
             m.steps[used],
@@ -97,7 +100,7 @@ def convergence_figure(c: Comparison, title: str) -> Figure:
             marker="o",
             ms=10,
             color=color,
-            mec=_darker(color),
+            mec=darker(color),
             mew=1.2,
             zorder=4,
         )
@@ -118,18 +121,18 @@ def convergence_figure(c: Comparison, title: str) -> Figure:
         else:
             h = m.steps[used]
             line = m.fit.constant * h**m.fit.order
-            ax.plot(h, line, color=_darker(color), lw=1.6, ls="--", zorder=3)
+            ax.plot(h, line, color=darker(color), lw=1.6, ls="--", zorder=3)
             count = int(used.sum())
             points = "" if count == used.size else f", from {count} of {used.size} steps"
             label = f"{m.name}: fitted order {m.fit.order:.2f}{expected}{points}"
         handles.append(
-            Line2D([], [], color=color, marker="o", ms=10, mec=_darker(color), lw=1.6, label=label)
+            Line2D([], [], color=color, marker="o", ms=10, mec=darker(color), lw=1.6, label=label)
         )
     floor = ROUNDING_FLOOR * c.scale
     values = [m.errors for m in fixed]
-    lowest = np.nanmin(np.concatenate([_positive(e) for e in values] + [[np.inf]]))
+    lowest = np.nanmin(np.concatenate([positive_or_nan(e) for e in values] + [[np.inf]]))
     near_floor = lowest < 10 * floor  # draw the floor only when a point comes near it
-    _log_limits(
+    log_limits(
         ax, values + ([np.array([floor])] if near_floor else []), top=OFF_SCALE_FACTOR * c.scale
     )
     pinned = [_off_scale(ax, m.steps, m.errors, method_color(m.name)) for m in fixed]
@@ -149,7 +152,7 @@ def convergence_figure(c: Comparison, title: str) -> Figure:
         )
     ax.axvline(c.step, color="0.35", zorder=1, lw=1.5, ls=":")
     handles.append(
-        Line2D([], [], color="0.35", lw=1.5, ls=":", label=f"scenario step {_g(c.step)} s")
+        Line2D([], [], color="0.35", lw=1.5, ls=":", label=f"scenario step {fmt_number(c.step)} s")
     )
     handles.append(
         Line2D([], [], color="0.35", lw=1.6, ls="--", label="least-squares fit (log-log)")
@@ -168,7 +171,7 @@ def convergence_figure(c: Comparison, title: str) -> Figure:
                 label="left out of the fit",
             )
         )
-    _style(ax, "step size h [s]", r"max error $\max\,|x - x_{exact}|$ [m]")
+    style_axes(ax, "step size h [s]", r"max error $\max\,|x - x_{exact}|$ [m]")
     ax.grid(True, which="minor", axis="x", color="0.94", linewidth=0.5)
     note = "fixed-step methods at every step"
     if adaptive:
@@ -187,8 +190,8 @@ def convergence_figure(c: Comparison, title: str) -> Figure:
             fontsize=16,
             color="0.4",
         )
-    _note(ax, note)
-    _legend(ax, handles)
+    add_note(ax, note)
+    add_legend(ax, handles)
     return fig
 
 
@@ -198,17 +201,17 @@ def work_precision_figure(c: Comparison, title: str) -> Figure:
     Fixed-step methods: one point per step (circles, solid); adaptive methods: one point
     per relative tolerance (squares, dashed).
     """
-    fig = _new_figure(title, _subtitle(c, "Work-precision"))
+    fig = new_figure(title, comparison_subtitle(c, "Work-precision"))
     time_ax, eval_ax = fig.subplots(1, 2, sharey=True)
     handles = []
     for m in c.methods:
         color = method_color(m.name)
         style = {**(FIXED if m.stepping == "fixed" else ADAPTIVE), **MARKER}
         ok = np.isfinite(m.errors) & (m.evaluations >= 0)
-        errors = _positive(m.errors[ok])
-        time_ax.plot(m.times[ok], errors, color=color, mec=_darker(color), **style)
+        errors = positive_or_nan(m.errors[ok])
+        time_ax.plot(m.times[ok], errors, color=color, mec=darker(color), **style)
         eval_ax.plot(
-            np.maximum(m.evaluations[ok], 1), errors, color=color, mec=_darker(color), **style
+            np.maximum(m.evaluations[ok], 1), errors, color=color, mec=darker(color), **style
         )
         sweep = (
             f"steps {_span(m.steps, 's')}"
@@ -216,12 +219,12 @@ def work_precision_figure(c: Comparison, title: str) -> Figure:
             else f"rtol {m.rtols[0]:.0e} ... {m.rtols[-1]:.0e}"
         )
         handles.append(
-            Line2D([], [], color=color, mec=_darker(color), label=f"{m.name} ({sweep})", **style)
+            Line2D([], [], color=color, mec=darker(color), label=f"{m.name} ({sweep})", **style)
         )
     for ax in (time_ax, eval_ax):
         ax.set_xscale("log")
         ax.set_yscale("log")
-    _log_limits(time_ax, [m.errors for m in c.methods], top=OFF_SCALE_FACTOR * c.scale)
+    log_limits(time_ax, [m.errors for m in c.methods], top=OFF_SCALE_FACTOR * c.scale)
     pinned = False
     for m in c.methods:
         ok = np.isfinite(m.times) & (m.evaluations >= 0)
@@ -229,22 +232,22 @@ def work_precision_figure(c: Comparison, title: str) -> Figure:
             pinned |= _off_scale(ax, x, m.errors[ok], method_color(m.name))
     if pinned:
         handles.append(_off_scale_entry())
-    _style(time_ax, "wall time [s]", r"max error $\max\,|x - x_{exact}|$ [m]")
-    _style(eval_ax, "right-hand-side (force) evaluations [-]", "")
+    style_axes(time_ax, "wall time [s]", r"max error $\max\,|x - x_{exact}|$ [m]")
+    style_axes(eval_ax, "right-hand-side (force) evaluations [-]", "")
     for ax in (time_ax, eval_ax):
         ax.grid(True, which="minor", axis="x", color="0.94", linewidth=0.5)
     eval_ax.tick_params(labelleft=True)
-    _note(
+    add_note(
         time_ax,
         f"best of {c.repeats}, the method alone (exact reference not timed);\n"
         "fixed-step runs are log2(N) products of the one-step map",
     )
-    _note(eval_ax, f"all initial states; adaptive: tolerance sweep at atol {c.atol:.0e}")
+    add_note(eval_ax, f"all initial states; adaptive: tolerance sweep at atol {c.atol:.0e}")
     handles += [
         Line2D([], [], color="0.35", label="fixed step: one point per step", **{**FIXED, **MARKER}),
         Line2D(
             [], [], color="0.35", label="adaptive: one point per rtol", **{**ADAPTIVE, **MARKER}
         ),
     ]
-    _legend(eval_ax, handles)
+    add_legend(eval_ax, handles)
     return fig

@@ -13,7 +13,16 @@ import numpy as np
 from matplotlib.lines import Line2D
 from matplotlib.transforms import blended_transform_factory
 
-from .style import ANTIRESONANCE, NEUTRAL, NOTE_SIZE, RESONANCE, _darker, _subscript, dof_color
+from .style import ANTIRESONANCE, NEUTRAL, NOTE_SIZE, RESONANCE, darker, dof_color, subscript
+
+__all__ = [
+    "choose_labelled",
+    "group_points",
+    "infinite_entry",
+    "mark_group",
+    "mark_point",
+    "marker_entry",
+]
 
 #: Sweep labels: at most this many groups of peaks (and of notches) get one, with at most
 #: this many ``|X_j|`` lines and this many ratios listed (beyond: a range, ``+ k more``).
@@ -22,7 +31,7 @@ MAX_LABELLED_GROUPS, MAX_LABEL_LINES, MAX_LABEL_RATIOS = 8, 3, 3
 LABEL_SPACING = 0.1
 
 
-def _groups(points, width: float) -> list[list]:
+def group_points(points, width: float) -> list[list]:
     """Resonances (or antiresonances) by ratio, grouped when closer than ``width``."""
     groups = []
     for p in sorted(points, key=lambda p: (p.ratio, p.dof)):
@@ -55,7 +64,7 @@ def _group_label(group: list, highest: bool) -> str:
     ranked = sorted(group, key=lambda p: -p.amplitude if highest else p.amplitude)
     shown = ranked[:MAX_LABEL_LINES]
     lines += [
-        f"|X{_subscript(p.dof)}| = {_amplitude_text(p.amplitude)}"
+        f"|X{subscript(p.dof)}| = {_amplitude_text(p.amplitude)}"
         + (f" at {p.ratio:.3g}" if len(ratios) > 1 else "")
         for p in shown
     ]
@@ -93,7 +102,7 @@ def _placement(ax, x: float, pinned: int, above: bool) -> dict:
     return dict(xytext=(0, 14 if above else -14), ha=ha, va="bottom" if above else "top")
 
 
-def _mark_point(ax, point, lims, style: dict) -> tuple[tuple, object, int]:
+def mark_point(ax, point, lims, style: dict) -> tuple[tuple, object, int]:
     """A marker of ``style`` at ``point``, a triangle instead where it is pinned to an edge;
     returns its position as :func:`_position` does."""
     xy, transform, pinned = _position(ax, point, lims)
@@ -103,16 +112,16 @@ def _mark_point(ax, point, lims, style: dict) -> tuple[tuple, object, int]:
     return xy, transform, pinned
 
 
-def _marker_entry(label: str, style: dict, mfc="0.7") -> Line2D:
+def marker_entry(label: str, style: dict, mfc="0.7") -> Line2D:
     """A legend entry for markers of ``style`` in every colour: drawn neutral."""
     return Line2D([], [], ls="none", mec=NEUTRAL, mfc=mfc, label=label, **style)
 
 
-def _infinite_entry(resonances, style: dict) -> list:
+def infinite_entry(resonances, style: dict) -> list:
     """The legend entry of infinite peaks (on the top edge), if ``resonances`` have one."""
     if all(np.isfinite(p.amplitude) for p in resonances):
         return []
-    return [_marker_entry(r"$|X| = \infty$ (undamped): top edge", {**style, "marker": "^"})]
+    return [marker_entry(r"$|X| = \infty$ (undamped): top edge", {**style, "marker": "^"})]
 
 
 def _x_fraction(ax, x: float) -> float:
@@ -120,7 +129,7 @@ def _x_fraction(ax, x: float) -> float:
     return float((ax.transScale + ax.transLimits).transform((x, 1.0))[0])
 
 
-def _labelled(ax, groups: list, resonance: bool) -> set[int]:
+def choose_labelled(ax, groups: list, resonance: bool) -> set[int]:
     """``id`` of the groups that get a label: the highest peaks (deepest notches) first,
     each at least :data:`LABEL_SPACING` of the axes width from those already taken, at
     most :data:`MAX_LABELLED_GROUPS`, so that labels never pile up on a dense sweep."""
@@ -139,24 +148,24 @@ def _labelled(ax, groups: list, resonance: bool) -> set[int]:
     return chosen
 
 
-def _mark_group(ax, group: list, lims, resonance: bool, label: bool = True) -> None:
+def mark_group(ax, group: list, lims, resonance: bool, label: bool = True) -> None:
     """A marker per point of ``group`` and, with ``label``, one label by its highest
     (resonances) or lowest (antiresonances) point."""
     anchors = []
     for p in group:
         color = dof_color(p.dof - 1)
         style = (
-            {**RESONANCE, "mfc": color, "mec": _darker(color)}
+            {**RESONANCE, "mfc": color, "mec": darker(color)}
             if resonance
             else {**ANTIRESONANCE, "mfc": "white", "mec": color}
         )
-        xy, transform, pinned = _mark_point(ax, p, lims, style)
+        xy, transform, pinned = mark_point(ax, p, lims, style)
         height = pinned * np.inf if pinned else np.log10(p.amplitude)
         anchors.append((height, xy, transform, pinned))
     if not label:
         return
     _, xy, transform, pinned = (max if resonance else min)(anchors, key=lambda a: a[0])
-    color = _darker(dof_color(group[0].dof - 1)) if len(group) == 1 else "0.15"
+    color = darker(dof_color(group[0].dof - 1)) if len(group) == 1 else "0.15"
     ax.annotate(
         _group_label(group, highest=resonance),
         xy,

@@ -13,33 +13,33 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from .labels import _infinite_entry, _mark_point, _marker_entry
+from .labels import infinite_entry, mark_point, marker_entry
 from .style import (
     EXACT,
     NEUTRAL,
     RATIO_LABEL,
     SEPARATOR,
-    _count,
-    _darker,
-    _legend,
-    _new_figure,
-    _note,
-    _panels,
-    _sequence_colors,
-    _style,
+    add_legend,
+    add_note,
+    darker,
+    fmt_count,
+    new_figure,
+    panels,
+    sequence_colors,
+    style_axes,
 )
 from .sweep import (
-    _amplitude_limits,
-    _break_jumps,
-    _grid_text,
-    _one_reference,
-    _phase_axis,
-    _ratio_axis,
-    _reference_text,
-    _shown,
-    _through_extrema,
+    amplitude_limits,
+    break_jumps,
+    drawable,
+    grid_text,
+    one_reference,
+    phase_axis,
+    ratio_axis,
+    reference_text,
+    through_extrema,
 )
-from .time import _error_text, _method_text, _thin
+from .time import error_text, method_text, thin_curve
 
 if TYPE_CHECKING:
     from ...results import TimeSeries
@@ -84,14 +84,14 @@ def _family_figure(members, title: str, parts: list[str], n: int, xlabel: str, y
     shown = min(n, MAX_FAMILY_PANELS)
     if shown < n:
         parts = [*parts, f"DOF 1 to {shown} of {n} shown"]
-    fig = _new_figure(title, SEPARATOR.join(parts))
-    axes, bottom, legend_ax = _panels(fig, shown, sharex=True)
-    colors = _sequence_colors(len(members))
+    fig = new_figure(title, SEPARATOR.join(parts))
+    axes, bottom, legend_ax = panels(fig, shown, sharex=True)
+    colors = sequence_colors(len(members))
     for j, (ax, is_bottom) in enumerate(zip(axes, bottom)):
         draw(ax, j, colors)
-        _style(ax, xlabel if is_bottom else None, ylabel(j))
+        style_axes(ax, xlabel if is_bottom else None, ylabel(j))
         if n > 1:
-            _note(ax, f"DOF {j + 1}")
+            add_note(ax, f"DOF {j + 1}")
     entries = [
         Line2D([], [], color=c, lw=3.0, label=label) for (label, _), c in zip(members, colors)
     ]
@@ -116,13 +116,13 @@ def _sweep_family(members, title: str, varied: str, quantity: str, draw, extra=l
     ratios = [np.asarray(s.ratio, dtype=float) for _, s in members]
     lo, hi = min(r[0] for r in ratios), max(r[-1] for r in ratios)
     parts = [
-        _count(len(members), "member"),
-        _reference_text(references),
-        _grid_text([r.size for r in ratios], lo, hi),
+        fmt_count(len(members), "member"),
+        reference_text(references),
+        grid_text([r.size for r in ratios], lo, hi),
     ]
     xlabel = (
         RATIO_LABEL
-        if _one_reference(references)
+        if one_reference(references)
         else RATIO_LABEL.replace(" [-]", ", to each member's own reference [-]")
     )
     fig, axes, legend_ax, entries = _family_figure(
@@ -135,9 +135,9 @@ def _sweep_family(members, title: str, varied: str, quantity: str, draw, extra=l
         draw,
     )
     for ax in axes:
-        _ratio_axis(ax, ratios)
+        ratio_axis(ax, ratios)
         guide = _unit_ratio_line(ax)  # the same entry for every panel
-    _legend(legend_ax, entries + guide + list(extra()), title=varied)
+    add_legend(legend_ax, entries + guide + list(extra()), title=varied)
     return fig
 
 
@@ -168,22 +168,22 @@ def amplitude_family_figure(members, title: str, varied: str) -> Figure:
 
     def draw(ax, j, colors):
         columns = [(s.ratio, np.asarray(s.amplitude)[:, j], s.resonances) for _, s in members]
-        curves = [_through_extrema(*c, j + 1) for c in columns]
-        lims = _amplitude_limits(np.concatenate([y for _, y in curves]))
-        curves = [_through_extrema(*c, j + 1, lims) for c in columns]
+        curves = [through_extrema(*c, j + 1) for c in columns]
+        lims = amplitude_limits(np.concatenate([y for _, y in curves]))
+        curves = [through_extrema(*c, j + 1, lims) for c in columns]
         ax.set_yscale("log")
         ax.set_ylim(*lims)
         for (_, s), (x, y), color in zip(members, curves, colors):
             ax.plot(x, y, color=color, lw=FAMILY_LW, zorder=3)
             for p in s.resonances:
                 if p.dof == j + 1:
-                    _mark_point(ax, p, lims, {**FAMILY_PEAK, "mfc": color, "mec": _darker(color)})
+                    mark_point(ax, p, lims, {**FAMILY_PEAK, "mfc": color, "mec": darker(color)})
 
     def extra():
         peaks = [p for _, s in members for p in s.resonances]
         if not peaks:
             return []
-        return [_marker_entry("resonance peak", FAMILY_PEAK), *_infinite_entry(peaks, FAMILY_PEAK)]
+        return [marker_entry("resonance peak", FAMILY_PEAK), *infinite_entry(peaks, FAMILY_PEAK)]
 
     return _sweep_family(members, title, varied, "amplitude $|X{}|$ [m]", draw, extra)
 
@@ -204,7 +204,7 @@ def phase_family_figure(members, title: str, varied: str) -> Figure:
     -------
     matplotlib.figure.Figure
         Each member's unwrapped phase (``phase_unwrapped``); jumps of more than
-        :data:`PHASE_JUMP` degrees (an undamped flip) break the lines; the phase is left
+        :data:`~.sweep.PHASE_JUMP` degrees (an undamped flip) break the lines; the phase is left
         out where the amplitude is infinite or zero (it is undefined there).
     """
 
@@ -214,12 +214,12 @@ def phase_family_figure(members, title: str, varied: str) -> Figure:
         drawn = []
         for (_, s), whole, color in zip(members, phases, colors):
             amplitude = np.asarray(s.amplitude, dtype=float)[:, j]
-            phase = np.where(_shown(amplitude), whole[:, j], np.nan)
+            phase = np.where(drawable(amplitude), whole[:, j], np.nan)
             ax.plot(
-                *_break_jumps(np.asarray(s.ratio, dtype=float), phase), color=color, lw=FAMILY_LW
+                *break_jumps(np.asarray(s.ratio, dtype=float), phase), color=color, lw=FAMILY_LW
             )
             drawn.append(phase)
-        _phase_axis(ax, 45, drawn)
+        phase_axis(ax, 45, drawn)
 
     return _sweep_family(members, title, varied, r"phase $\varphi{}$ [deg]", draw)
 
@@ -252,18 +252,20 @@ def displacement_family_figure(members, title: str, varied: str) -> Figure:
     """
     n = _check_members(members, lambda ts: ts.n_dof)
     runs = [ts for _, ts in members]
-    parts = [_count(len(members), "member"), "; ".join(dict.fromkeys(map(_method_text, runs)))]
+    parts = [fmt_count(len(members), "member"), "; ".join(dict.fromkeys(map(method_text, runs)))]
     if any(ts.integrator != "exact" for ts in runs):
-        parts.append(_error_text(max(ts.max_error for ts in runs)) + " (largest of the members)")
+        parts.append(error_text(max(ts.max_error for ts in runs)) + " (largest of the members)")
     if any(ts.n_initial > 1 for ts in runs):
         parts.append("first initial state of each member")
     dashed = [_visibly_wrong(ts) for ts in runs]
 
     def draw(ax, j, colors):
         for ts, wrong, color in zip(runs, dashed, colors):
-            ax.plot(*_thin(ts.t, ts.x[0, :, j]), color=color, lw=FAMILY_LW, zorder=3)
+            ax.plot(*thin_curve(ts.t, ts.x[0, :, j]), color=color, lw=FAMILY_LW, zorder=3)
             if wrong:
-                ax.plot(*_thin(ts.t, ts.x_exact[0, :, j]), color=_darker(color), zorder=4, **EXACT)
+                ax.plot(
+                    *thin_curve(ts.t, ts.x_exact[0, :, j]), color=darker(color), zorder=4, **EXACT
+                )
 
     fig, axes, legend_ax, entries = _family_figure(
         members,
@@ -279,5 +281,5 @@ def displacement_family_figure(members, title: str, varied: str) -> Figure:
         entries.append(
             Line2D([], [], color=NEUTRAL, label="exact (where visibly different)", **EXACT)
         )
-    _legend(legend_ax, entries, title=varied)
+    add_legend(legend_ax, entries, title=varied)
     return fig

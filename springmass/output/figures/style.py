@@ -21,8 +21,22 @@ from matplotlib.colors import to_rgb
 from matplotlib.figure import Figure
 
 __all__ = [
+    "add_legend",
+    "add_note",
+    "darker",
     "dof_color",
+    "fmt_count",
+    "fmt_number",
+    "fmt_vector",
+    "log_limits",
+    "new_figure",
+    "panels",
+    "positive_or_nan",
     "save_figure",
+    "sequence_colors",
+    "spread_indices",
+    "style_axes",
+    "subscript",
 ]
 
 #: Figure size [in] and resolution [dots per inch]: 1600 x 1000 px.
@@ -68,7 +82,7 @@ def dof_color(j: int) -> str:
     return DOF_PALETTE[j % len(DOF_PALETTE)]
 
 
-def _sequence_colors(count: int) -> list:
+def sequence_colors(count: int) -> list:
     """``count`` ordered colours (initial states, modes) from the "viridis" map."""
     return (
         [colormaps["viridis"](f) for f in np.linspace(0.0, 0.8, count)]
@@ -77,38 +91,38 @@ def _sequence_colors(count: int) -> list:
     )
 
 
-def _darker(color, share: float = 0.45) -> tuple:
+def darker(color, share: float = 0.45) -> tuple:
     """``color`` mixed with ``share`` of black: the exact curve beside a numerical one."""
     return tuple((1.0 - share) * c for c in to_rgb(color))
 
 
-def _spread(count: int, limit: int) -> np.ndarray:
+def spread_indices(count: int, limit: int) -> np.ndarray:
     """At most ``limit`` indices of ``range(count)``, evenly spread, first and last included."""
     if count <= limit:
         return np.arange(count)
     return np.unique(np.round(np.linspace(0, count - 1, limit)).astype(int))
 
 
-def _g(value: float, digits: int = 4) -> str:
+def fmt_number(value: float, digits: int = 4) -> str:
     """``value`` to ``digits`` significant figures."""
     return f"{value:.{digits}g}"
 
 
-def _count(count: int, noun: str) -> str:
+def fmt_count(count: int, noun: str) -> str:
     """``1 resonance``, ``2 resonances``."""
     return f"{count} {noun}{'' if count == 1 else 's'}"
 
 
-def _vector(values, unit: str) -> str:
+def fmt_vector(values, unit: str) -> str:
     """``1 m`` or ``(1, 0, ...) m``: a short label for a value per DOF."""
     values = np.asarray(values, dtype=float).ravel()
     if values.size == 1:
-        return f"{_g(values[0])} {unit}"
-    shown = ", ".join(_g(v) for v in values[:4]) + (", ..." if values.size > 4 else "")
+        return f"{fmt_number(values[0])} {unit}"
+    shown = ", ".join(fmt_number(v) for v in values[:4]) + (", ..." if values.size > 4 else "")
     return f"({shown}) {unit}"
 
 
-def _subscript(number: int) -> str:
+def subscript(number: int) -> str:
     """``12`` as ``₁₂``: Unicode subscripts, drawn as plain text (no mathtext parsing)."""
     return str(number).translate(str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉"))
 
@@ -116,7 +130,7 @@ def _subscript(number: int) -> str:
 # --- layout and style ----------------------------------------------------------------------
 
 
-def _new_figure(title: str, subtitle: str) -> Figure:
+def new_figure(title: str, subtitle: str) -> Figure:
     """An empty figure on the Agg canvas with the title band filled in.
 
     The title is the user's text, drawn literally (no mathtext: ``$`` is a dollar). A title
@@ -171,7 +185,7 @@ def _fit(text, renderer, pieces: list[str], joiner: str) -> int:
         chars = int(chars * 0.9)
 
 
-def _style(ax, xlabel: str | None, ylabel: str) -> None:
+def style_axes(ax, xlabel: str | None, ylabel: str) -> None:
     """Labels, grid and font sizes of one axes (``xlabel=None``: an inner panel)."""
     if xlabel is None:
         ax.tick_params(labelbottom=False)
@@ -185,7 +199,7 @@ def _style(ax, xlabel: str | None, ylabel: str) -> None:
     ax.set_axisbelow(True)
 
 
-def _legend(ax, handles: list, title: str | None = None) -> None:
+def add_legend(ax, handles: list, title: str | None = None) -> None:
     """The figure's one legend, outside ``ax`` (the top-right panel) on its right, under an
     optional bold ``title``."""
     heading = (
@@ -208,12 +222,12 @@ def _legend(ax, handles: list, title: str | None = None) -> None:
     )
 
 
-def _note(ax, text: str) -> None:
+def add_note(ax, text: str) -> None:
     """A short remark above the top-left corner of a panel."""
     ax.set_title(text, loc="left", fontsize=NOTE_SIZE, color="0.3")
 
 
-def _panels(fig: Figure, count: int, sharex: bool) -> tuple[list, list, object]:
+def panels(fig: Figure, count: int, sharex: bool) -> tuple[list, list, object]:
     """``count`` panels filled column by column: one column up to three, else two.
 
     Returns the axes, whether each is the lowest of its column, and the top-right axes
@@ -233,16 +247,16 @@ def _panels(fig: Figure, count: int, sharex: bool) -> tuple[list, list, object]:
 # --- log axes ------------------------------------------------------------------------------
 
 
-def _positive(values: np.ndarray) -> np.ndarray:
+def positive_or_nan(values: np.ndarray) -> np.ndarray:
     """``values`` with zeros and non-finite entries as ``nan`` (gaps on a log axis)."""
     values = np.asarray(values, dtype=float)
     return np.where(np.isfinite(values) & (values > 0), values, np.nan)
 
 
-def _log_limits(ax, arrays, top: float = np.inf, decades: float = 16.0) -> None:
+def log_limits(ax, arrays, top: float = np.inf, decades: float = 16.0) -> None:
     """Log y-limits around every finite positive value, at most ``top`` and at most
     ``decades`` below the highest value shown."""
-    finite = np.concatenate([np.ravel(_positive(a)) for a in arrays] + [np.empty(0)])
+    finite = np.concatenate([np.ravel(positive_or_nan(a)) for a in arrays] + [np.empty(0)])
     finite = finite[np.isfinite(finite)]
     if finite.size:
         hi = min(float(finite.max()), top)

@@ -9,27 +9,36 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from .labels import _groups, _infinite_entry, _labelled, _mark_group, _marker_entry
+from .labels import choose_labelled, group_points, infinite_entry, mark_group, marker_entry
 from .style import (
     ANTIRESONANCE,
     RATIO_LABEL,
     RESONANCE,
     SEPARATOR,
     TICK_SIZE,
-    _count,
-    _g,
-    _legend,
-    _new_figure,
-    _note,
-    _spread,
-    _style,
-    _subscript,
+    add_legend,
+    add_note,
     dof_color,
+    fmt_count,
+    fmt_number,
+    new_figure,
+    spread_indices,
+    style_axes,
+    subscript,
 )
 
 __all__ = [
     "amplitude_figure",
+    "amplitude_limits",
+    "break_jumps",
+    "drawable",
+    "grid_text",
+    "one_reference",
+    "phase_axis",
     "phase_response_figure",
+    "ratio_axis",
+    "reference_text",
+    "through_extrema",
 ]
 
 #: DOF entries a sweep legend lists at most (evenly spread); the rest are named by count.
@@ -54,39 +63,42 @@ def _sweep_axes(sweep, title: str, reference: float | None):
     ratio = np.asarray(sweep.ratio, dtype=float)
     subtitle = SEPARATOR.join(
         [
-            _reference_text([reference]),
-            _grid_text([ratio.size], ratio[0], ratio[-1]),
-            f"{_count(len(sweep.resonances), 'resonance')}, "
-            f"{_count(len(sweep.antiresonances), 'antiresonance')}",
+            reference_text([reference]),
+            grid_text([ratio.size], ratio[0], ratio[-1]),
+            f"{fmt_count(len(sweep.resonances), 'resonance')}, "
+            f"{fmt_count(len(sweep.antiresonances), 'antiresonance')}",
         ]
     )
-    fig = _new_figure(title, subtitle)
+    fig = new_figure(title, subtitle)
     ax = fig.add_subplot()
-    _ratio_axis(ax, [ratio])
+    ratio_axis(ax, [ratio])
     return fig, ax, reference, ratio
 
 
-def _one_reference(references) -> bool:
+def one_reference(references) -> bool:
     """Whether the references [rad/s] of several sweeps are one (to rounding)."""
     return bool(np.isclose(np.min(references), np.max(references), rtol=1e-9, atol=0.0))
 
 
-def _reference_text(references) -> str:
+def reference_text(references) -> str:
     """The reference frequency [rad/s] of the ratio, or the range of them when they differ."""
     lo, hi = float(np.min(references)), float(np.max(references))
-    if _one_reference(references):
-        return f"reference $\\omega_{{ref}}$ = {_g(lo)} rad/s"
-    return f"ratio to each member's own reference $\\omega_{{ref}}$ = {_g(lo)} to {_g(hi)} rad/s"
+    if one_reference(references):
+        return f"reference $\\omega_{{ref}}$ = {fmt_number(lo)} rad/s"
+    return (
+        f"ratio to each member's own reference $\\omega_{{ref}}$ = "
+        f"{fmt_number(lo)} to {fmt_number(hi)} rad/s"
+    )
 
 
-def _grid_text(sizes, lo: float, hi: float) -> str:
+def grid_text(sizes, lo: float, hi: float) -> str:
     """``300 frequencies, ratio 0.01 to 3`` (``200 to 300 frequencies`` for several grids)."""
     few, many = min(sizes), max(sizes)
     count = f"{few}" if few == many else f"{few} to {many}"
-    return f"{count} frequencies, ratio {_g(lo, 3)} to {_g(hi, 3)}"
+    return f"{count} frequencies, ratio {fmt_number(lo, 3)} to {fmt_number(hi, 3)}"
 
 
-def _ratio_axis(ax, grids) -> None:
+def ratio_axis(ax, grids) -> None:
     """The ratio axis over every grid of ``grids`` (ratios, one grid per sweep).
 
     Logarithmic when it spans more than 100x from a ratio > 0, unless every grid is evenly
@@ -114,7 +126,7 @@ def _dof_entries(handles: list) -> list:
     one line naming how many more are drawn, so that a long chain's legend fits."""
     if len(handles) <= MAX_LEGEND_DOFS:
         return handles
-    shown = [handles[i] for i in _spread(len(handles), MAX_LEGEND_DOFS)]
+    shown = [handles[i] for i in spread_indices(len(handles), MAX_LEGEND_DOFS)]
     more = Line2D([], [], ls="none", label=f"… {len(handles) - len(shown)} more DOFs drawn")
     return [*shown, more]
 
@@ -135,26 +147,26 @@ def _natural_frequency_lines(ax, natural_frequencies, reference: float) -> list:
     for _, r in inside:
         ax.axvline(r, zorder=1, **style)
     top = ax.secondary_xaxis("top")
-    names = [f"ω{_subscript(i + 1)}" for i, _ in inside] if len(inside) <= 12 else None
+    names = [f"ω{subscript(i + 1)}" for i, _ in inside] if len(inside) <= 12 else None
     top.set_xticks([r for _, r in inside], labels=names or [""] * len(inside))
     top.tick_params(labelsize=TICK_SIZE + 3, length=6, color="0.35")
     return [Line2D([], [], label=r"natural frequencies $\omega_i\,/\,\omega_{ref}$", **style)]
 
 
-def _shown(amplitude: np.ndarray) -> np.ndarray:
+def drawable(amplitude: np.ndarray) -> np.ndarray:
     """Where an amplitude can be drawn on a log axis: finite and positive (``inf`` at an
     undamped resonance, 0 at a true zero are left out: gaps in the curve)."""
     return np.isfinite(amplitude) & (amplitude > 0)
 
 
-def _through_extrema(ratio, amplitude, points, dof: int, lims=None):
+def through_extrema(ratio, amplitude, points, dof: int, lims=None):
     """The curve ``(ratio, amplitude)`` of DOF ``dof`` (1-based) with every refined peak and
     notch of ``points`` (objects with ``dof``, ``ratio``, ``amplitude``) inserted in order of
     ratio, so that the line drawn passes through each marker: a grid steps over the top of
     a sharp peak and the bottom of a notch.
 
     Without ``lims`` the values that a log axis cannot show (``inf`` at a pole, 0 at a true
-    zero) are ``nan``, for :func:`_amplitude_limits`; with the axis limits ``lims`` they lie
+    zero) are ``nan``, for :func:`amplitude_limits`; with the axis limits ``lims`` they lie
     beyond the top or the bottom edge, so that the line runs off the axes there, through
     the pole's or the zero's marker on the edge.
     """
@@ -164,23 +176,23 @@ def _through_extrema(ratio, amplitude, points, dof: int, lims=None):
     order = np.argsort(x, kind="stable")
     x, y = x[order], y[order]
     if lims is None:
-        return x, np.where(_shown(y), y, np.nan)
+        return x, np.where(drawable(y), y, np.nan)
     lo, hi = lims
     y = np.where(np.isposinf(y), hi * 1e3, np.where(y == 0.0, lo * 1e-3, y))
-    return x, np.where(_shown(y), y, np.nan)
+    return x, np.where(drawable(y), y, np.nan)
 
 
-def _amplitude_limits(amplitude: np.ndarray, notches=()) -> tuple[float, float]:
+def amplitude_limits(amplitude: np.ndarray, notches=()) -> tuple[float, float]:
     """Log-axis limits [m]: all finite positive amplitudes (within MAX_DECADES of the
     highest), every finite positive amplitude of ``notches`` (however deep) and room for
     the labels."""
-    finite = amplitude[_shown(amplitude)]
+    finite = amplitude[drawable(amplitude)]
     if finite.size == 0:
         return 1e-3, 1.0
     hi = float(finite.max())
     lo = max(float(finite.min()), hi * 10.0**-MAX_DECADES)
     deep = np.asarray(notches, dtype=float)
-    deep = deep[_shown(deep)]
+    deep = deep[drawable(deep)]
     if deep.size:
         lo = min(lo, float(deep.min()))
     span = max(np.log10(hi / lo), 1.0)
@@ -215,10 +227,10 @@ def amplitude_figure(
     amplitude = np.asarray(sweep.amplitude, dtype=float)
     n = amplitude.shape[1]
     points = [*sweep.resonances, *sweep.antiresonances]
-    curves = [_through_extrema(ratio, amplitude[:, j], points, j + 1) for j in range(n)]
+    curves = [through_extrema(ratio, amplitude[:, j], points, j + 1) for j in range(n)]
     notches = [p.amplitude for p in sweep.antiresonances]
-    lims = _amplitude_limits(np.concatenate([y for _, y in curves]), notches)
-    curves = [_through_extrema(ratio, amplitude[:, j], points, j + 1, lims) for j in range(n)]
+    lims = amplitude_limits(np.concatenate([y for _, y in curves]), notches)
+    curves = [through_extrema(ratio, amplitude[:, j], points, j + 1, lims) for j in range(n)]
     ax.set_yscale("log")
     ax.set_ylim(*lims)
     handles = _dof_entries([_dof_curve(ax, j, n, x, y) for j, (x, y) in enumerate(curves)])
@@ -226,10 +238,10 @@ def amplitude_figure(
     width = 0.05 * (ratio[-1] - ratio[0])
     omitted = []
     for points, resonance in ((sweep.resonances, True), (sweep.antiresonances, False)):
-        groups = _groups(points, width)
-        labelled = _labelled(ax, groups, resonance)
+        groups = group_points(points, width)
+        labelled = choose_labelled(ax, groups, resonance)
         for group in groups:
-            _mark_group(ax, group, lims, resonance, label=id(group) in labelled)
+            mark_group(ax, group, lims, resonance, label=id(group) in labelled)
         if len(labelled) < len(groups):
             what = "peak" if resonance else "notch"
             omitted.append(
@@ -237,22 +249,22 @@ def amplitude_figure(
                 f"(the {'highest' if resonance else 'deepest'} that fit)"
             )
     if omitted:
-        _note(ax, f"labels on {' and '.join(omitted)}; summary.json lists every one")
-    handles.append(_marker_entry("resonance (ratio, |X|)", RESONANCE))
-    handles.append(_marker_entry("antiresonance (ratio, |X|)", ANTIRESONANCE, mfc="white"))
-    handles += _infinite_entry(sweep.resonances, RESONANCE)
-    _style(ax, RATIO_LABEL, "amplitude |X| [m]")
-    _legend(ax, handles)
+        add_note(ax, f"labels on {' and '.join(omitted)}; summary.json lists every one")
+    handles.append(marker_entry("resonance (ratio, |X|)", RESONANCE))
+    handles.append(marker_entry("antiresonance (ratio, |X|)", ANTIRESONANCE, mfc="white"))
+    handles += infinite_entry(sweep.resonances, RESONANCE)
+    style_axes(ax, RATIO_LABEL, "amplitude |X| [m]")
+    add_legend(ax, handles)
     return fig
 
 
-def _break_jumps(ratio: np.ndarray, phase: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def break_jumps(ratio: np.ndarray, phase: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """``ratio`` and ``phase`` [deg] with ``nan`` inserted where the phase jumps > PHASE_JUMP."""
     jumps = np.flatnonzero(np.abs(np.diff(phase)) > PHASE_JUMP) + 1
     return np.insert(ratio, jumps, np.nan), np.insert(phase, jumps, np.nan)
 
 
-def _phase_axis(ax, step: int, phases) -> None:
+def phase_axis(ax, step: int, phases) -> None:
     """Phase axis over -180 to 180 degrees and every finite value of ``phases`` (unwrapped:
     it may run on below -180), with a margin; a tick every ``step`` degrees, or every
     multiple of it that keeps the ticks to :data:`MAX_PHASE_TICKS`."""
@@ -296,11 +308,11 @@ def phase_response_figure(
     phase = np.asarray(sweep.phase_unwrapped, dtype=float)
     n = phase.shape[1]
     handles = _dof_entries(
-        [_dof_curve(ax, j, n, *_break_jumps(ratio, phase[:, j])) for j in range(n)]
+        [_dof_curve(ax, j, n, *break_jumps(ratio, phase[:, j])) for j in range(n)]
     )
     handles += _natural_frequency_lines(ax, natural_frequencies, reference)
-    _phase_axis(ax, 90, [phase])
-    _style(ax, RATIO_LABEL, r"phase $\varphi$ [deg]")
-    _note(ax, r"phase of the response $X_j$ relative to the force")
-    _legend(ax, handles)
+    phase_axis(ax, 90, [phase])
+    style_axes(ax, RATIO_LABEL, r"phase $\varphi$ [deg]")
+    add_note(ax, r"phase of the response $X_j$ relative to the force")
+    add_legend(ax, handles)
     return fig

@@ -20,18 +20,18 @@ from .style import (
     NEUTRAL,
     NUMERIC,
     SEPARATOR,
-    _darker,
-    _g,
-    _legend,
-    _new_figure,
-    _note,
-    _panels,
-    _sequence_colors,
-    _spread,
-    _style,
-    _subscript,
-    _vector,
+    add_legend,
+    add_note,
+    darker,
     dof_color,
+    fmt_number,
+    fmt_vector,
+    new_figure,
+    panels,
+    sequence_colors,
+    spread_indices,
+    style_axes,
+    subscript,
 )
 
 if TYPE_CHECKING:
@@ -40,58 +40,63 @@ if TYPE_CHECKING:
 __all__ = [
     "displacement_figure",
     "energy_figure",
+    "error_text",
+    "forcing_and_regime",
+    "method_text",
     "phase_figure",
+    "thin_curve",
 ]
 
 #: Most DOF panels and initial states in one figure; beyond that an even spread.
 MAX_PANELS, MAX_STATES = 6, 8
 #: Longest series a time figure draws point for point (fast, and the shipped figures stay
-#: as they were); a longer one is drawn from a min-max decimated copy (:func:`_thin`).
+#: as they were); a longer one is drawn from a min-max decimated copy (:func:`thin_curve`).
 MAX_DRAWN_POINTS = 50_000
 #: A time panel spans at least this share of the run's largest value on each side of its
 #: middle, so that rounding (1e-15 of the motion) is drawn as the flat line it is.
 MIN_RELATIVE_SPAN = 1e-9
 
 
-def _method_text(ts: TimeSeries) -> str:
+def method_text(ts: TimeSeries) -> str:
     """``rk4, step 0.05 s``: the method and the step of a run."""
     name = "exact solution (matrix exponential)" if ts.integrator == "exact" else ts.integrator
-    return f"{name}, step {_g(ts.step)} s"
+    return f"{name}, step {fmt_number(ts.step)} s"
 
 
-def _error_text(error: float) -> str:
+def error_text(error: float) -> str:
     """The largest displacement error [m] against the exact solution."""
     return f"max |x − x_exact| = {error:.2e} m"
 
 
-def _forcing_and_regime(ts: TimeSeries) -> list[str]:
+def forcing_and_regime(ts: TimeSeries) -> list[str]:
     """``["forced: F = .. at ω = ..", "underdamped (ωₙ = .., ζ = ..)"]`` of a run."""
     if ts.force is None:
         forcing = "free vibration"
     else:
         forcing = (
-            f"forced: F = {_vector(ts.force.amplitude, 'N')} at ω = {_g(ts.force.omega)} rad/s"
+            f"forced: F = {fmt_vector(ts.force.amplitude, 'N')} "
+            f"at ω = {fmt_number(ts.force.omega)} rad/s"
         )
     regime = ts.modes.regime
     if ts.n_dof == 1 and ts.modes.natural_frequencies[0] > 0:
         regime += (
-            f" (ωₙ = {_g(ts.modes.natural_frequencies[0])} rad/s, "
-            f"ζ = {_g(ts.modes.damping_ratios[0], 3)})"
+            f" (ωₙ = {fmt_number(ts.modes.natural_frequencies[0])} rad/s, "
+            f"ζ = {fmt_number(ts.modes.damping_ratios[0], 3)})"
         )
     return [forcing, regime]
 
 
 def _run_subtitle(ts: TimeSeries, extra: tuple[str, ...] = ()) -> str:
     """Method, step, error against the exact solution, forcing and regime of a run."""
-    parts = [_method_text(ts)]
+    parts = [method_text(ts)]
     if ts.integrator != "exact":
-        parts.append(_error_text(ts.max_error))
-    return SEPARATOR.join(parts + _forcing_and_regime(ts) + list(extra))
+        parts.append(error_text(ts.max_error))
+    return SEPARATOR.join(parts + forcing_and_regime(ts) + list(extra))
 
 
 def _time_layout(ts: TimeSeries) -> tuple[np.ndarray, np.ndarray, tuple[str, ...]]:
     """The initial states and DOFs a time figure shows, and a note when some are left out."""
-    states, dofs = _spread(ts.n_initial, MAX_STATES), _spread(ts.n_dof, MAX_PANELS)
+    states, dofs = spread_indices(ts.n_initial, MAX_STATES), spread_indices(ts.n_dof, MAX_PANELS)
     notes = []
     if dofs.size < ts.n_dof:
         notes.append(f"DOF {', '.join(str(j + 1) for j in dofs)} of {ts.n_dof}")
@@ -100,7 +105,7 @@ def _time_layout(ts: TimeSeries) -> tuple[np.ndarray, np.ndarray, tuple[str, ...
     return states, dofs, tuple(notes)
 
 
-def _thin(x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def thin_curve(x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The points of the curve ``(x, y)`` a figure draws: all of them up to
     :data:`MAX_DRAWN_POINTS`, else those :func:`~springmass.output.decimate.decimate` keeps
     of both coordinates, so that every extreme of each (the envelope a reader sees) is the
@@ -114,8 +119,8 @@ def _thin(x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 def _numeric_and_exact(ax, ts: TimeSeries, x, y, x_exact, y_exact, color) -> None:
     """A numerical curve (wide, pale) with the exact one (dashed, darker) on top of it."""
     if ts.integrator != "exact":
-        ax.plot(*_thin(x, y), color=color, zorder=2, **NUMERIC)
-    ax.plot(*_thin(x_exact, y_exact), color=_darker(color), zorder=3, **EXACT)
+        ax.plot(*thin_curve(x, y), color=color, zorder=2, **NUMERIC)
+    ax.plot(*thin_curve(x_exact, y_exact), color=darker(color), zorder=3, **EXACT)
 
 
 def _time_legend(ax, ts: TimeSeries, states: np.ndarray, color, extra: tuple = ()) -> None:
@@ -126,14 +131,14 @@ def _time_legend(ax, ts: TimeSeries, states: np.ndarray, color, extra: tuple = (
     handles = []
     if ts.integrator != "exact":
         handles.append(Line2D([], [], color=color, label=ts.integrator, **NUMERIC))
-    handles.append(Line2D([], [], color=_darker(color), label="exact", **EXACT))
+    handles.append(Line2D([], [], color=darker(color), label="exact", **EXACT))
     handles += list(extra)
     if ts.n_initial > 1:
-        for i, c in zip(states, _sequence_colors(states.size)):
+        for i, c in zip(states, sequence_colors(states.size)):
             x0, v0 = ts.x_exact[i, 0], ts.v_exact[i, 0]  # the initial state, never nan
-            label = f"x₀ = {_vector(x0, 'm')},  v₀ = {_vector(v0, 'm/s')}"
+            label = f"x₀ = {fmt_vector(x0, 'm')},  v₀ = {fmt_vector(v0, 'm/s')}"
             handles.append(Line2D([], [], color=c, lw=3.0, label=label))
-    _legend(ax, handles)
+    add_legend(ax, handles)
 
 
 def _envelope(ts: TimeSeries, i: int) -> np.ndarray | None:
@@ -161,16 +166,16 @@ def _dof_figure(ts: TimeSeries, title: str, labels, draw, share_time: bool):
     legend's style entries.
     """
     states, dofs, notes = _time_layout(ts)
-    fig = _new_figure(title, _run_subtitle(ts, notes))
-    axes, bottom, legend_ax = _panels(fig, dofs.size, sharex=share_time)
+    fig = new_figure(title, _run_subtitle(ts, notes))
+    axes, bottom, legend_ax = panels(fig, dofs.size, sharex=share_time)
     for ax, j, is_bottom in zip(axes, dofs, bottom):
-        colors = [dof_color(j)] if ts.n_initial == 1 else _sequence_colors(states.size)
+        colors = [dof_color(j)] if ts.n_initial == 1 else sequence_colors(states.size)
         for i, color in zip(states, colors):
             draw(ax, i, j, color)
-        _style(ax, *labels(j, is_bottom))
+        style_axes(ax, *labels(j, is_bottom))
         ax.axhline(0.0, color="0.5", lw=0.8, zorder=1)
         if ts.n_dof > 1:
-            _note(ax, f"DOF {j + 1}")
+            add_note(ax, f"DOF {j + 1}")
     color = dof_color(0) if ts.n_initial == 1 and ts.n_dof == 1 else NEUTRAL
     return fig, axes, legend_ax, states, color
 
@@ -212,11 +217,11 @@ def displacement_figure(ts: TimeSeries, title: str) -> Figure:
         _numeric_and_exact(ax, ts, ts.t, ts.x[i, :, j], ts.t, ts.x_exact[i, :, j], color)
         envelope = _envelope(ts, i)
         if envelope is not None:
-            ax.plot(*_thin(ts.t, envelope), color=color, zorder=1, **DOTTED)
-            ax.plot(*_thin(ts.t, -envelope), color=color, zorder=1, **DOTTED)
+            ax.plot(*thin_curve(ts.t, envelope), color=color, zorder=1, **DOTTED)
+            ax.plot(*thin_curve(ts.t, -envelope), color=color, zorder=1, **DOTTED)
 
     def labels(j, bottom):
-        name = "x" if ts.n_dof == 1 else f"x{_subscript(j + 1)}"
+        name = "x" if ts.n_dof == 1 else f"x{subscript(j + 1)}"
         return ("time t [s]" if bottom else None), f"displacement {name} [m]"
 
     fig, axes, legend_ax, states, color = _dof_figure(ts, title, labels, draw, share_time=True)
@@ -252,7 +257,7 @@ def phase_figure(ts: TimeSeries, title: str) -> Figure:
         ax.plot(ts.x_exact[i, 0, j], ts.v_exact[i, 0, j], mfc=color, zorder=4, **start)
 
     def labels(j, bottom):
-        x, v = ("x", "v") if ts.n_dof == 1 else (f"x{_subscript(j + 1)}", f"v{_subscript(j + 1)}")
+        x, v = ("x", "v") if ts.n_dof == 1 else (f"x{subscript(j + 1)}", f"v{subscript(j + 1)}")
         return f"displacement {x} [m]", f"velocity {v} [m/s]"
 
     fig, axes, legend_ax, states, color = _dof_figure(ts, title, labels, draw, share_time=False)
@@ -283,12 +288,12 @@ def energy_figure(ts: TimeSeries, title: str) -> Figure:
     matplotlib.figure.Figure
     """
     states, _, notes = _time_layout(ts)
-    fig = _new_figure(title, _run_subtitle(ts, notes))
+    fig = new_figure(title, _run_subtitle(ts, notes))
     numeric = ts.integrator != "exact"
     axes = np.atleast_1d(
         fig.subplots(2 if numeric else 1, 1, sharex=True, height_ratios=[3, 2] if numeric else None)
     )
-    colors = _sequence_colors(states.size)
+    colors = sequence_colors(states.size)
     energy, exact = ts.energy[states], ts.energy_exact[states]
     ax = axes[0]
     for row, row_exact, color in zip(energy, exact, colors):
@@ -297,8 +302,8 @@ def energy_figure(ts: TimeSeries, title: str) -> Figure:
     ax.set_xlim(ts.t[0], ts.t[-1])
     ax.set_ylim(0.0, 1.08 * top if top > 0 else 1.0)
     ax.ticklabel_format(axis="y", useOffset=False)
-    _style(ax, None if numeric else "time t [s]", "mechanical energy E [J]")
-    _note(ax, "E = (vᵀMv + xᵀKx) / 2")
+    style_axes(ax, None if numeric else "time t [s]", "mechanical energy E [J]")
+    add_note(ax, "E = (vᵀMv + xᵀKx) / 2")
     if numeric:
         _energy_error_panel(axes[1], ts.t, energy, exact, colors)
     _time_legend(ax, ts, states, colors[0] if ts.n_initial == 1 else NEUTRAL)
@@ -334,13 +339,13 @@ def _energy_error_panel(ax, t, energy: np.ndarray, exact: np.ndarray, colors: li
         ax.set_yscale("log")
         _bounded_log_axis(ax, relative)
         verb = "gains" if sign > 0 else "loses"
-        _note(ax, f"|E − E_exact| / max E_exact: the numerical solution {verb} energy")
+        add_note(ax, f"|E − E_exact| / max E_exact: the numerical solution {verb} energy")
         ylabel = "relative energy drift [-]"
     else:
-        _note(ax, "(E − E_exact) / max E_exact")
+        add_note(ax, "(E − E_exact) / max E_exact")
         ylabel = "relative energy error [-]"
         ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 4), useMathText=False)
         ax.axhline(0.0, color="0.5", lw=0.8, zorder=1)
     for row, color in zip(relative, colors):
-        ax.plot(*_thin(t, row), color=color, lw=2.2)
-    _style(ax, "time t [s]", ylabel)
+        ax.plot(*thin_curve(t, row), color=color, lw=2.2)
+    style_axes(ax, "time t [s]", ylabel)
