@@ -13,14 +13,9 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from ...comparison import (
-    DEFAULT_INTEGRATORS,
-    Comparison,
-    MethodResult,
-    error_history,
-    relative_energy_error,
-)
+from ...comparison import DEFAULT_INTEGRATORS, error_history, relative_energy_error
 from ...integrators import INTEGRATORS
+from ...results import Comparison, MethodResult
 from .style import (
     DOF_PALETTE,
     EXACT,

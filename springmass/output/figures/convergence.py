@@ -11,7 +11,8 @@ from matplotlib.lines import Line2D
 from matplotlib.ticker import NullFormatter
 from matplotlib.transforms import blended_transform_factory
 
-from ...comparison import ROUNDING_FLOOR, Comparison
+from ...comparison import ROUNDING_FLOOR
+from ...results import Comparison
 from .compare import ADAPTIVE, FIXED, MARKER, OFF_SCALE_FACTOR, comparison_subtitle, method_color
 from .style import (
     add_legend,
