@@ -36,7 +36,8 @@ from collections.abc import Callable
 
 import numpy as np
 
-from springmass.frequency import _batched_thomas_is_cheaper, _DynamicStiffness, frequency_response
+from springmass.frequency.stiffness import _DynamicStiffness, frequency_response
+from springmass.frequency.tridiagonal import _batched_thomas_is_cheaper
 from springmass.modal import modal_analysis
 from springmass.system import LinearSystem, chain_matrix
 
@@ -153,7 +154,7 @@ def two_dof(repeats: int) -> None:
 
 def _gtsv_path(engine: _DynamicStiffness, omega: np.ndarray, batched: bool) -> np.ndarray:
     """The engine with the tridiagonal cost model overridden (both paths pivot)."""
-    import springmass.frequency as frequency
+    import springmass.frequency.stiffness as frequency
 
     saved = frequency._batched_thomas_is_cheaper
     frequency._batched_thomas_is_cheaper = lambda n, k: batched

@@ -19,6 +19,8 @@ from springmass.frequency import (
     find_resonances,
     frequency_response,
     ratio_grid,
+    results,
+    stiffness,
     sweep,
 )
 from springmass.modal import modal_analysis
@@ -80,7 +82,7 @@ def test_phase_range_and_quadrants():
     undamped = sweep(single(0.0, m, k), [1.0], omega)  # exactly out of phase above omega_n
     np.testing.assert_array_equal(undamped.phase[[0, 2], 0], [0.0, -180.0])  # zeta -> 0+
     x = np.array([[-1.0 - 0.0j, -1.0 + 0.0j, 1j, -1j]])
-    np.testing.assert_array_equal(frequency._phase_degrees(x), [[-180.0, -180.0, 90.0, -90.0]])
+    np.testing.assert_array_equal(results._phase_degrees(x), [[-180.0, -180.0, 90.0, -90.0]])
 
 
 def test_complex_phasor_and_harmonic_force_convention():
@@ -213,13 +215,13 @@ def damped_chain(n: int, rng=None) -> LinearSystem:
 
 @pytest.mark.parametrize("batched", [True, False])
 def test_ten_mass_chain_equals_dense(batched, monkeypatch):
-    monkeypatch.setattr(frequency, "_batched_thomas_is_cheaper", lambda n, k: batched)
+    monkeypatch.setattr(stiffness, "_batched_thomas_is_cheaper", lambda n, k: batched)
     rng = np.random.default_rng(42)
     system = damped_chain(10, rng)
     force = rng.normal(size=10) + 1j * rng.normal(size=10)
     wn = modal_analysis(system).natural_frequencies
     omega = np.concatenate([np.linspace(0.0, 300.0, 301), wn, wn * (1 + 1e-3)])
-    assert frequency._DynamicStiffness(system, force).kind == "tridiagonal"
+    assert stiffness._DynamicStiffness(system, force).kind == "tridiagonal"
     X = frequency_response(system, force, omega)
     assert_entries_close(X, dense_response(system, force, omega), rtol=1e-9)
 
@@ -240,7 +242,7 @@ def test_thousand_mass_chain_equals_dense_including_resonances():
 def test_tridiagonal_zero_leading_pivot_needs_pivoting(batched, monkeypatch):
     """At omega = 2 the first pivot 2 - 4 * 0.5 is exactly 0 (the matrix is regular): plain
     Thomas elimination would divide by zero."""
-    monkeypatch.setattr(frequency, "_batched_thomas_is_cheaper", lambda n, k: batched)
+    monkeypatch.setattr(stiffness, "_batched_thomas_is_cheaper", lambda n, k: batched)
     system = LinearSystem(
         np.diag([0.5, 1.0, 1.0]), np.zeros((3, 3)), [[2, -1, 0], [-1, 3, -1], [0, -1, 1]]
     )
@@ -262,7 +264,7 @@ def test_other_structures_equal_dense(n, kind):
         M = np.eye(n) + 0.1 * np.diag(rng.uniform(size=n))
         C = 0.01 * K
     system = LinearSystem(M, C, K)
-    assert frequency._DynamicStiffness(system, np.ones(n)).kind == kind
+    assert stiffness._DynamicStiffness(system, np.ones(n)).kind == kind
     omega = np.linspace(0.0, 3.0 * math.sqrt(np.max(np.diag(K))), 97)
     X = frequency_response(system, np.ones(n), omega)
     assert_entries_close(X, dense_response(system, np.ones(n), omega), rtol=1e-9)

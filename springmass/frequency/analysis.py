@@ -1,0 +1,196 @@
+"""The public frequency analyses, run on the dimensionless system: sweep, find_resonances."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from ..system import LinearSystem
+from .checks import _as_force, _as_omega, _as_reference, _check_system
+from .modes import _Modes, _modes
+from .resonances import _find_extrema
+from .results import Antiresonance, FrequencySweep, Resonance
+from .stiffness import _DynamicStiffness
+
+
+def find_resonances(
+    system: LinearSystem, force, omega, response=None, reference: float | None = None
+) -> tuple[tuple[Resonance, ...], tuple[Antiresonance, ...]]:
+    """Every resonance (local maximum) and anti-resonance (notch at a zero) of every DOF.
+
+    Parameters
+    ----------
+    system : LinearSystem
+        The system, ``n`` DOF.
+    force : array_like, shape (n,), real or complex, or HarmonicForce
+        Force phasor ``F`` [N].
+    omega : array_like, shape (k,)
+        Strictly increasing sweep frequencies [rad/s], at least 3; peaks and notches are
+        searched strictly inside ``(omega[0], omega[-1])``.
+    response : array_like, shape (k, n), complex, optional
+        ``frequency_response(system, force, omega)`` if already computed.
+    reference : float, optional
+        Reference frequency [rad/s] for the ratios; default the lowest non-zero natural
+        frequency.
+
+    Returns
+    -------
+    resonances : tuple of Resonance
+    antiresonances : tuple of Antiresonance
+        Sorted by DOF, then frequency.
+
+    Notes
+    -----
+    The grid is augmented with points around every natural frequency (see
+    :func:`_seed_frequencies`); every local extremum of ``|X_j|`` on it is refined by Brent's
+    method (batched over all extrema) on the exact response, not an interpolant, so peak
+    amplitudes are exact to rounding even on a coarse grid; a peak's frequency is located to
+    about ``sqrt(eps)`` times its bandwidth, where ``|X_j|`` is flat. Half-power points are
+    roots of ``|X_j|^2 - peak^2 / 2`` (Illinois method). Natural frequencies of undamped modes
+    are poles: they are reported with ``amplitude = inf`` for each DOF whose residue
+    ``phi_j (phi^T F)`` is non-zero, and they split the curve into segments searched
+    separately; a pole at an end of the sweep counts. Every local maximum is a resonance,
+    including broad ones not tied to a mode (e.g. between an anti-resonance and the end of
+    the sweep). Anti-resonances are not valleys but zeros: the real roots of the numerator
+    ``e_j^T adj(K - omega^2 M) F`` of the undamped ``X_j`` (:func:`_numerator_zeros`) in
+    ``[omega[0], omega[-1]]``, each refined on the real response between sign changes
+    (``C = 0``, load of uniform phase: amplitude exactly 0) or to the damped notch beside it
+    (none when damping has filled it); a zero on a pole the DOF misses cancels. Peaks
+    narrower than the augmented grid spacing that leave no trace on its samples can be
+    missed. The cost grows as ``n^4 + n * n_extrema``: fine for tens of DOF, slow for
+    hundreds.
+    """
+    system = _check_system(system)
+    F = _as_force(force, system.n_dof)
+    w = _as_omega(omega, increasing=True)
+    modes = _modes(system, F)
+    ref = _as_reference(reference, modes)
+    if response is not None:
+        response = np.asarray(response, dtype=complex)
+        if response.shape != (w.size, system.n_dof):
+            raise ValueError(
+                f"`response` must have shape ({w.size}, {system.n_dof}); got {response.shape}"
+            )
+    _, resonances, antiresonances = _dimensionless_sweep(system, F, w, ref, modes, response)
+    return resonances, antiresonances
+
+
+def _exponent(a: np.ndarray) -> int:
+    """``e`` with ``2^(e - 1) <= max|a| < 2^e`` (0 for an all-zero ``a``)."""
+    return math.frexp(float(np.max(np.abs(a))))[1]
+
+
+def _scaled(response: np.ndarray, gain: float) -> np.ndarray:
+    """``response * gain`` part by part, so that ``inf + 0j`` stays ``inf + 0j``."""
+    out = np.empty_like(response)
+    out.real, out.imag = response.real * gain, response.imag * gain
+    return out
+
+
+def _dimensionless_sweep(
+    system: LinearSystem,
+    F: np.ndarray,
+    w: np.ndarray,
+    ref: float,
+    modes: _Modes,
+    response: np.ndarray | None = None,
+):
+    """``(response, resonances, antiresonances)``, computed on the dimensionless system.
+
+    ``K/k0``, ``M/m0`` and ``C/sqrt(k0 m0)`` at ``omega/omega0`` under ``F/f0`` (``k0``,
+    ``m0``, ``f0`` powers of two near the largest entries, so that scaling is exact,
+    ``omega0 = sqrt(k0/m0)`` also one) has the response
+    ``X k0 / f0`` exactly; the peak search then never squares a number near the ends of the
+    double range (a heavy, soft, lightly damped system under a large load has
+    ``|X| ~ 1e200``, whose ``1/|X|^2`` underflows). ``modes`` are the system's own
+    (:func:`_modes`); scaling changes only their frequencies. Results come back in SI units,
+    poles at the system's own natural frequencies.
+    """
+    # Powers of two only: the scaled numbers are the system's own digits (dividing by
+    # max|K| = 1e12 + 1 rounds a 1 N/m mount under 1e12 N/m links to ~1e-4).
+    e_k = _exponent(system.K)
+    e_m = _exponent(system.M)
+    e_k += (e_k - e_m) % 2  # even e_k - e_m (and e_k + e_m): omega0 and sqrt(k0 m0) exact
+    e_f = _exponent(F)
+    f0 = math.ldexp(1.0, e_f)
+    w0, gain = math.ldexp(1.0, (e_k - e_m) // 2), math.ldexp(1.0, e_f - e_k)
+    e_c = (e_k + e_m) // 2
+    chain = system.elements
+    if chain is None:
+        unit = LinearSystem(
+            np.ldexp(system.M, -e_m), np.ldexp(system.C, -e_c), np.ldexp(system.K, -e_k)
+        )
+    else:  # the chain of the scaled elements: the scaled matrices, and the elements kept
+        unit = LinearSystem.chain(
+            np.ldexp(chain.masses, -e_m),
+            np.ldexp(chain.springs, -e_k),
+            np.ldexp(chain.dampers, -e_c),
+        )
+    Fu = F / f0
+    unit_modes = dataclasses.replace(
+        modes, omega=modes.omega / w0, lowest=modes.lowest / w0, highest=modes.highest / w0
+    )
+    engine = _DynamicStiffness(unit, Fu, unit_modes)
+    unit_response = engine.solve(w / w0) if response is None else _scaled(response, 1 / gain)
+    resonances, antiresonances = _find_extrema(engine, w / w0, unit_response, unit_modes, ref / w0)
+
+    def in_si(r: Resonance) -> Resonance:
+        omega = r.omega * w0
+        if math.isinf(r.amplitude):  # a pole: exactly the system's natural frequency
+            omega = float(modes.omega[np.argmin(np.abs(modes.omega - omega))])
+        bandwidth = None if r.bandwidth is None else r.bandwidth * w0
+        return dataclasses.replace(
+            r,
+            omega=omega,
+            amplitude=r.amplitude * gain,
+            bandwidth=bandwidth,
+            q=None if bandwidth is None else omega / bandwidth,
+        )
+
+    resonances = tuple(in_si(r) for r in resonances)
+    antiresonances = tuple(
+        dataclasses.replace(a, omega=a.omega * w0, amplitude=a.amplitude * gain)
+        for a in antiresonances
+    )
+    if response is None:
+        response = _scaled(unit_response, gain)
+    return response, resonances, antiresonances
+
+
+def sweep(system: LinearSystem, force, omega, reference: float | None = None) -> FrequencySweep:
+    """Frequency response over ``omega`` with every resonance and anti-resonance.
+
+    Parameters
+    ----------
+    system : LinearSystem
+        The system, ``n`` DOF.
+    force : array_like, shape (n,), real or complex, or HarmonicForce
+        Force phasor ``F`` [N].
+    omega : array_like, shape (k,)
+        Strictly increasing angular frequencies [rad/s], at least 3, all >= 0 (build them as
+        ``reference * ratio_grid(...)``).
+    reference : float, optional
+        Reference angular frequency [rad/s] of ``ratio``; default the lowest non-zero
+        undamped natural frequency.
+
+    Returns
+    -------
+    FrequencySweep
+        ``response`` of shape (k, n) [m], peaks and notches from :func:`find_resonances`.
+    """
+    system = _check_system(system)
+    F = _as_force(force, system.n_dof)
+    w = _as_omega(omega, increasing=True)
+    modes = _modes(system, F)
+    ref = _as_reference(reference, modes)
+    response, resonances, antiresonances = _dimensionless_sweep(system, F, w, ref, modes)
+    return FrequencySweep(
+        omega=w,
+        ratio=w / ref,
+        reference=ref,
+        response=response,
+        resonances=resonances,
+        antiresonances=antiresonances,
+    )

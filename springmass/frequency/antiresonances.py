@@ -1,0 +1,140 @@
+"""Anti-resonances: the zeros of the undamped response, and the notches beside them."""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.linalg
+
+from .modes import _Modes
+from .tasks import _NOTCH
+
+_EPS = np.finfo(float).eps
+
+
+def _numerator_zeros(engine, j: int, rot: complex, lo: float, hi: float) -> list[float]:
+    """Frequencies in ``[lo, hi]`` where the undamped response ``X_j`` has a zero.
+
+    ``X_j = e_j^T adj(K - lam M) F / det(K - lam M)``, and by the Schur complement
+    ``det [[K - lam M, F], [e_j^T, 0]] = -e_j^T adj(K - lam M) F``: the zeros are the finite
+    real ``lam = omega^2 >= 0`` of the bordered pencil ``([[K, F], [e_j^T, 0]],
+    [[M, 0], [0, 0]])`` (QZ). Roots that are natural frequencies (a mode the DOF or the load
+    misses: the pole cancels) are left to the callers, which check every root on the curve.
+    """
+    n = engine.n
+    f = engine.force * rot
+    a = np.zeros((n + 1, n + 1), dtype=float if np.all(f.imag == 0) else complex)
+    b = np.zeros((n + 1, n + 1))
+    a[:n, :n], a[:n, n], a[n, j] = engine.K, f if a.dtype == complex else f.real, 1.0
+    b[:n, :n] = engine.M
+    alpha, beta = scipy.linalg.eig(a, b, right=False, homogeneous_eigvals=True)
+    scale = max(float(np.max(np.abs(a))), float(np.max(np.abs(b))))
+    finite = np.abs(beta) > 1e3 * _EPS * scale  # the singular B gives two infinite ones
+    lam = alpha[finite] / beta[finite]
+    real = np.abs(lam.imag) <= 1e-6 * np.abs(lam) + 1e3 * _EPS * scale
+    lam = lam.real[real & (lam.real >= -1e3 * _EPS * scale)]
+    omega = np.sqrt(np.maximum(lam, 0.0))
+    keep = (omega >= lo * (1.0 - 1e-9)) & (omega <= hi * (1.0 + 1e-9))
+    return sorted(float(w) for w in omega[keep])
+
+
+#: Zeros of ``X_j`` and poles (natural frequencies) closer than this many units in the last
+#: place of the largest eigenvalue ``lam_max = omega_max^2`` are at one ``omega^2``. Both
+#: come from backward-stable eigensolvers (``eigh`` of ``(K, M)``, QZ of the bordered
+#: pencil of :func:`_numerator_zeros`), which find each semisimple eigenvalue within a
+#: small multiple of ``eps * lam_max`` (Weyl's bound on the pencil scaled to entries ~ 1);
+#: a zero on a pole is such a semisimple eigenvalue (its eigenvectors are ``(phi, 0)`` for
+#: the mode shapes ``phi`` with ``phi_j = 0``). 512 ulps leaves room for the dimension
+#: and the scaling of ``M`` while staying far below the 1e-12 (relative, in omega) at which
+#: :func:`_zero_brackets` already calls a zero and a pole indistinguishable. A defective
+#: zero (split by ``sqrt(eps)``) is not merged: its pole then looks uncancelled and the
+#: zeros beside it are dropped as indistinguishable from it (missed, never false).
+ZERO_POLE_ULPS = 512
+
+
+def _cancel(zeros: list[float], modes: _Modes, j: int) -> tuple[list[float], list[int]]:
+    """Pole-zero cancellation of ``X_j = N_j / det``, multiplicities counted.
+
+    ``zeros`` are the real roots ``omega`` of the numerator ``N_j`` (with repetitions) and
+    ``modes.omega`` the roots of ``det(K - omega^2 M)``, of multiplicity
+    ``modes.multiplicity``. At each natural frequency the zeros at the same ``omega^2``
+    (within :data:`ZERO_POLE_ULPS`) are counted against the poles: more zeros than poles
+    leave a zero of ``X_j`` there (an antiresonance exactly at ``omega_p``; ``X_j``'s modal
+    expansion has at most a simple pole, so it needs the mode not to take part,
+    ``participates`` false); as many or fewer leave no zero (finite, or the pole whose
+    residue is non-zero: a resonance). Returns the zeros met by no pole and the indices of
+    the natural frequencies that are zeros of ``X_j``.
+    """
+    lam = np.asarray(zeros, dtype=float) ** 2
+    lam_p = modes.omega**2
+    biggest = max(modes.highest**2, float(lam.max(initial=0.0)))
+    near = np.abs(lam[:, None] - lam_p[None, :]) <= ZERO_POLE_ULPS * _EPS * biggest
+    met = near.any(axis=1)
+    excess = near.sum(axis=0) - modes.multiplicity
+    cancelled = np.flatnonzero((excess > 0) & ~modes.participates[:, j])
+    return [z for z, m in zip(zeros, met) if not m], [int(g) for g in cancelled]
+
+
+def _room(omega: float, others: np.ndarray) -> float:
+    """Half the relative distance from ``omega`` to the nearest of ``others``, at most 1e-3."""
+    others = others[others != omega]
+    if others.size == 0 or omega == 0.0:
+        return 1e-3
+    return min(1e-3, 0.5 * float(np.min(np.abs(others - omega))) / omega)
+
+
+def _zero_brackets(engine, rot, candidates, natural) -> list[tuple]:
+    """``(dof, lo, hi)`` brackets of a sign change of the real undamped ``X_j`` around each
+    candidate zero, no wider than half the way to a natural frequency or another zero; a
+    candidate without a sign change (a cancelled pole, rounding) is dropped."""
+    brackets = []
+    for j, w_z in candidates:
+        others = np.array([w for d, w in candidates if d == j] + list(natural))
+        delta = _room(w_z, others)
+        if delta < 1e-12:
+            continue  # a zero on a pole: the pole cancels, the DOF misses that mode
+        brackets.append((j, w_z * (1.0 - delta), w_z * (1.0 + delta)))
+    if not brackets:
+        return []
+    dof = np.array([j for j, _, _ in brackets])
+    ends = np.array([[b_lo, b_hi] for _, b_lo, b_hi in brackets])
+    with np.errstate(all="ignore"):
+        x_lo = (engine.entries(ends[:, 0], dof) * rot).real
+        x_hi = (engine.entries(ends[:, 1], dof) * rot).real
+    change = np.isfinite(x_lo) & np.isfinite(x_hi) & (np.sign(x_lo) * np.sign(x_hi) < 0)
+    return [b for b, c in zip(brackets, change) if c]
+
+
+def _notch_brackets(engine, candidates, samples, barriers) -> list[tuple]:
+    """Brent tasks ``(dof, lo, hi, x0, _NOTCH, 0)`` of the damped notch beside each zero of
+    the undamped response: downhill from the zero on the samples of ``|X_j|`` (the zero
+    itself among them), without passing a natural frequency of ``barriers[j]`` (those whose
+    pole the zeros of ``X_j`` do not cancel), to a local minimum. A zero
+    whose notch damping has filled (the walk reaches a natural frequency or the end of the
+    sweep) gives none: no valley without a zero, no zero without a valley."""
+    if not candidates:
+        return []
+    dof = np.array([j for j, _ in candidates])
+    where = np.array([w for _, w in candidates])
+    with np.errstate(all="ignore"):
+        at_zero = np.abs(engine.entries(where, dof))
+    tasks = []
+    for j, w_z, a_z in zip(dof, where, at_zero):
+        if int(j) not in samples or not np.isfinite(a_z):
+            continue
+        g, a, _ = samples[int(j)]
+        natural = barriers[int(j)]
+        i = int(np.searchsorted(g, w_z))
+        g, a = np.insert(g, i, w_z), np.insert(a, i, a_z)
+        below, above = natural[natural < w_z], natural[natural > w_z]
+        lo = below[-1] if below.size else -np.inf
+        hi = above[0] if above.size else np.inf
+        while True:
+            if i > 0 and a[i - 1] < a[i]:
+                i -= 1
+            elif i + 1 < g.size and a[i + 1] < a[i]:
+                i += 1
+            else:
+                break
+        if 0 < i < g.size - 1 and lo < g[i - 1] and g[i + 1] < hi:
+            tasks.append((int(j), g[i - 1], g[i + 1], g[i], _NOTCH, 0.0))
+    return tasks

@@ -1,0 +1,87 @@
+"""The undamped modes as the frequency analysis needs them: poles, participation, damping."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..modal import damping_free, modes_without_damping
+from ..system import LinearSystem
+
+#: Relative size below which a modal residue ``phi_j (phi^T F)`` counts as zero (the DOF does
+#: not take part in the mode); whether ``C phi`` is zero is :func:`springmass.modal.damping_free`.
+PARTICIPATION_RTOL = 1e-10
+#: A mode damped less than this is reported as a pole (``inf``): its peak ``~1/(2 zeta)`` and
+#: half-power width ``~zeta omega`` are beyond what double precision resolves near
+#: ``omega_n`` (the response is then capped by rounding, not by damping).
+UNRESOLVED_ZETA = 1e-11
+#: Natural frequencies closer than this (relative) are one repeated frequency.
+CLUSTER_RTOL = 1e-9
+
+
+def _chain_floats(chain) -> bool:
+    """Whether some stretch of the chain is held by no wall (a rigid-body mode), decided on
+    the springs themselves: from ``K``, an eigenvalue below ``16 eps`` of the largest is
+    taken for zero (a 1e-3 N/m mount under 1e12 N/m links)."""
+    k, n = chain.springs, chain.masses.size
+    left, right = k[0] > 0, k.size > n and k[n] > 0
+    gaps = int(np.count_nonzero(k[1:n] == 0))  # the chain falls into gaps + 1 stretches
+    return not (left or right) if gaps == 0 else gaps > 1 or not (left and right)
+
+
+@dataclass(frozen=True, eq=False)
+class _Modes:
+    """Undamped natural frequencies grouped by multiplicity, with per-DOF participation."""
+
+    omega: np.ndarray  # (g,) [rad/s], > 0, ascending
+    undamped: np.ndarray  # (g,) bool: C phi = 0 (singular there) or zeta < UNRESOLVED_ZETA
+    zeta: np.ndarray  # (g,) modal damping ratio estimate phi^T C phi / (2 omega)
+    participates: np.ndarray  # (g, n) bool: residue phi_j (phi^T F) non-zero
+    multiplicity: np.ndarray  # (g,) int: number of modes in the group
+    lowest: float  # lowest non-zero natural frequency [rad/s]
+    highest: float  # highest natural frequency [rad/s]
+    rigid: bool  # a rigid-body mode (omega_n = 0): A(0) = K is singular
+
+
+def _modes(system: LinearSystem, force: np.ndarray) -> _Modes:
+    # The undamped modes do not depend on C; analysing the undamped copy keeps to the
+    # symmetric eigenproblem (no 2n x 2n state-space eigenvalues for non-proportional C).
+    modal = modes_without_damping(system)
+    w, phi = modal.natural_frequencies, modal.mode_shapes
+    c_phi = system.C @ phi
+    modal_c = np.einsum("ij,ij->j", phi, c_phi)  # phi_i^T C phi_i = 2 zeta_i omega_i
+    groups, start = [], 0
+    for i in range(1, w.size + 1):
+        if i == w.size or w[i] - w[start] > CLUSTER_RTOL * w[i]:
+            groups.append(np.arange(start, i))
+            start = i
+    omega, undamped, zeta, participates, multiplicity = [], [], [], [], []
+    for idx in groups:
+        w_g = float(np.mean(w[idx]))
+        if w_g <= 0:
+            continue  # rigid-body modes: singular only at omega = 0, never inside a sweep
+        shapes = phi[:, idx]
+        shape_max = float(np.max(np.abs(shapes)))
+        residue = shapes @ (shapes.T @ force)
+        scale = shape_max**2 * float(np.sum(np.abs(force)))
+        zeta_g = float(np.max(modal_c[idx])) / (2.0 * w_g)
+        omega.append(w_g)
+        undamped.append(  # a peak no double resolves is a pole too
+            damping_free(system.C, shapes) or zeta_g < UNRESOLVED_ZETA
+        )
+        zeta.append(zeta_g)
+        participates.append(np.abs(residue) > PARTICIPATION_RTOL * scale)
+        multiplicity.append(idx.size)
+    return _Modes(
+        omega=np.array(omega, dtype=float),
+        undamped=np.array(undamped, dtype=bool),
+        zeta=np.array(zeta, dtype=float),
+        participates=np.array(participates, dtype=bool).reshape(len(omega), system.n_dof),
+        multiplicity=np.array(multiplicity, dtype=int),
+        lowest=modal.lowest_frequency,
+        highest=float(w[-1]),
+        # a chain's own springs say whether a stretch floats: K's rounding can hide a soft
+        # mount under stiff links (w[0] == 0) or make one up
+        rigid=bool(w[0] == 0.0) if system.elements is None else _chain_floats(system.elements),
+    )

@@ -1,0 +1,182 @@
+"""Resonances and anti-resonances of every DOF, found on the exact response."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .antiresonances import _cancel, _notch_brackets, _numerator_zeros, _zero_brackets
+from .finders import _brent_min, _illinois
+from .modes import _Modes
+from .results import Antiresonance, Resonance
+from .stiffness import POLE_RTOL
+from .tasks import _LEVEL, _PEAK, _ZERO, _Objective
+
+#: A suspect finite peak within this relative distance of an undamped pole is rounding
+#: noise beside the pole, not a resonance (see :func:`_find_extrema`).
+ROUNDING_ZONE = 1e-2
+#: DOFs whose largest finite amplitude is below this fraction of the largest amplitude of all
+#: DOFs are rounding noise (e.g. a DOF decoupled from the load) and get no peaks or notches.
+NOISE_RTOL = 1e-12
+
+_EPS = np.finfo(float).eps
+
+
+def _seed_frequencies(omega: np.ndarray, modes: _Modes) -> np.ndarray:
+    """Extra frequencies around each natural frequency inside the sweep.
+
+    A coarse grid can step over a lightly damped peak, or hold a peak and a notch between two
+    samples. Damped modes get ``omega_i`` and ``omega_i (1 +/- 4^m zeta_i)``; undamped modes
+    (poles) get ``omega_i (1 +/- 10^-e)``, e = 2, 4, ..., 12, so that zeros near a pole are
+    bracketed (a zero closer than 1e-12 to a pole is indistinguishable from it). Only
+    offsets smaller than the local grid spacing are added.
+    """
+    lo, hi = omega[0], omega[-1]
+    seeds = []
+    for w_i, undamped, zeta in zip(modes.omega, modes.undamped, modes.zeta):
+        if not lo < w_i < hi:
+            continue
+        j = int(np.searchsorted(omega, w_i))
+        spacing = (omega[j] - omega[j - 1]) / w_i
+        if undamped:
+            offsets = 10.0 ** -np.arange(12.0, 0.0, -2.0)
+        else:
+            seeds.append(w_i)
+            offsets = max(zeta, 1e-12) * 4.0 ** np.arange(0.0, 30.0)
+        offsets = offsets[offsets < spacing]
+        seeds.extend(w_i * (1.0 - offsets))
+        seeds.extend(w_i * (1.0 + offsets))
+    seeds = np.unique(np.asarray(seeds, dtype=float))
+    return seeds[(seeds > lo) & (seeds < hi) & ~np.isin(seeds, omega)]
+
+
+def _half_power_bracket(g, a, seg, omega_p, amp_p, side):
+    """Bracket of the first crossing of ``amp_p / sqrt(2)`` on one side of a peak, or None."""
+    target = amp_p / math.sqrt(2.0)
+    segment = seg[min(int(np.searchsorted(g, omega_p)), g.size - 1)]
+    if side < 0:
+        s = int(np.searchsorted(g, omega_p, side="left")) - 1
+    else:
+        s = int(np.searchsorted(g, omega_p, side="right"))
+    prev_w, prev_a = omega_p, amp_p
+    while 0 <= s < g.size and seg[s] == segment:
+        if a[s] <= target:
+            return (g[s], prev_w) if side < 0 else (prev_w, g[s])
+        if a[s] > prev_a:
+            return None  # rises again into another peak before reaching half power
+        prev_w, prev_a = g[s], a[s]
+        s += side
+    return None
+
+
+def _find_extrema(engine, omega, response, modes, ref):
+    n, F = engine.n, engine.force
+    resonances, antiresonances = [], []
+    if engine.force_norm == 0.0:
+        return (), ()
+    seeds = _seed_frequencies(omega, modes)
+    grid = np.concatenate([omega, seeds])
+    values = np.concatenate([response, engine.solve(seeds)])
+    order = np.argsort(grid, kind="stable")
+    grid, values = grid[order], values[order]
+
+    iref = int(np.argmax(np.abs(F)))
+    rot = np.conj(F[iref]) / abs(F[iref])
+    real = not engine.damped and bool(np.all(np.abs((F * rot).imag) <= 16 * _EPS * abs(F[iref])))
+    lo, hi = omega[0], omega[-1]
+    # closed: a sweep that ends on an undamped natural frequency ends on its pole (inf)
+    inside = (
+        (modes.omega >= lo * (1.0 - POLE_RTOL))
+        & (modes.omega <= hi * (1.0 + POLE_RTOL))
+        & modes.undamped
+    )
+    with np.errstate(invalid="ignore"):
+        amplitude = np.abs(values)
+    finite_max = float(np.max(amplitude, where=np.isfinite(amplitude), initial=0.0))
+
+    samples = {}
+    minimise = []  # (dof, lo, hi, x0, code, scale)
+    zeros = []  # (dof, lo, hi)
+    candidates = []  # (dof, omega): the real zeros of the undamped response, off the poles
+    at_poles = []  # (dof, omega): zeros that outnumber the poles they meet (exact omega_p)
+    barriers = {}  # dof: the natural frequencies a notch search may not cross
+    for j in range(n):
+        poles = modes.omega[inside & modes.participates[:, j]]
+        resonances.extend(Resonance(j + 1, float(p), float(p / ref), math.inf) for p in poles)
+        ok = np.isfinite(values[:, j])
+        g, a = grid[ok], amplitude[ok, j]
+        if a.size == 0 or a.max() <= NOISE_RTOL * finite_max:
+            continue
+        samples[j] = (g, a, np.searchsorted(poles, g))
+        free, cancelled = _cancel(_numerator_zeros(engine, j, rot, lo, hi), modes, j)
+        candidates.extend((j, w_z) for w_z in free)
+        at_poles.extend((j, float(modes.omega[g_p])) for g_p in cancelled)
+        barriers[j] = np.delete(modes.omega, cancelled)
+        if g.size < 3:
+            continue
+        seg = samples[j][2]
+        inner = (seg[1:-1] == seg[:-2]) & (seg[1:-1] == seg[2:])
+        left, mid, right = a[:-2], a[1:-1], a[2:]
+        for i in np.flatnonzero(inner & (mid > left) & (mid >= right)) + 1:
+            minimise.append((j, g[i - 1], g[i + 1], g[i], _PEAK, 0.0))
+    if real:
+        zeros = _zero_brackets(engine, rot, candidates, modes.omega)
+    else:
+        minimise += _notch_brackets(engine, candidates + at_poles, samples, barriers)
+    peaks, half_power = [], []
+    notches = at_poles if real else []
+    exact = set(at_poles) if real else set()  # the zeros of an undamped response: |X_j| = 0
+    if minimise:
+        dof, m_lo, m_hi, x0, code, scale = (np.array(c) for c in zip(*minimise))
+        best_x, best_f = _brent_min(_Objective(engine, rot, dof, code, scale), m_lo, m_hi, x0)
+        for p in range(dof.size):
+            j, w_p, f_p = int(dof[p]), float(best_x[p]), float(best_f[p])
+            if code[p] == _PEAK:
+                peaks.append((j, w_p, f_p**-0.5))
+            else:
+                notches.append((j, w_p))
+    # A finite maximum beside an undamped pole, where the response is rounding (suspect)
+    # rather than the pole's 1 / (omega_p^2 - omega^2) rising to it, is noise: the stiff
+    # links of a soft mount put such noise 1e-4 from the pole.
+    if peaks and modes.undamped.any():
+        where = np.array([w_p for _, w_p, _ in peaks])
+        size = np.array([f_p for _, _, f_p in peaks])
+        noise = engine.suspect(where, size) & engine._at_pole(where, ROUNDING_ZONE)
+        peaks = [peak for peak, drop in zip(peaks, noise) if not drop]
+    for p, (j, w_p, f_p) in enumerate(peaks):
+        g, a, seg = samples[j]
+        for side in (-1, 1):
+            bracket = _half_power_bracket(g, a, seg, w_p, f_p, side)
+            if bracket is not None:
+                half_power.append((p, side, j, bracket[0], bracket[1], f_p / math.sqrt(2.0)))
+
+    roots = [(j, z_lo, z_hi, _ZERO, 0.0) for j, z_lo, z_hi in zeros]
+    roots += [(j, h_lo, h_hi, _LEVEL, level) for _, _, j, h_lo, h_hi, level in half_power]
+    edges = {}
+    if roots:
+        dof, r_lo, r_hi, code, scale = (np.array(c) for c in zip(*roots))
+        found = _illinois(_Objective(engine, rot, dof, code, scale), r_lo, r_hi)
+        for (j, _, _), w_z in zip(zeros, found[: len(zeros)]):
+            notches.append((j, float(w_z)))
+            exact.add((j, float(w_z)))
+        for (p, side, *_), w_h in zip(half_power, found[len(zeros) :]):
+            edges[p, side] = float(w_h)
+
+    for p, (j, w_p, f_p) in enumerate(peaks):
+        bandwidth = q = None
+        if (p, -1) in edges and (p, 1) in edges:
+            bandwidth = edges[p, 1] - edges[p, -1]
+            q = w_p / bandwidth if bandwidth > 0 else None
+        resonances.append(Resonance(j + 1, w_p, w_p / ref, f_p, bandwidth, q))
+    notches = sorted(set(notches))  # two zeros that damping merges into one notch: one
+    if notches:
+        dof = np.array([j for j, _ in notches])
+        where = np.array([w_n for _, w_n in notches])
+        depth = np.abs(engine.entries(where, dof))
+        for j, w_n, amp in zip(dof, where, depth):
+            amp = 0.0 if (int(j), float(w_n)) in exact else float(amp)
+            antiresonances.append(Antiresonance(int(j) + 1, float(w_n), float(w_n / ref), amp))
+    resonances.sort(key=lambda r: (r.dof, r.omega))
+    antiresonances.sort(key=lambda r: (r.dof, r.omega))
+    return tuple(resonances), tuple(antiresonances)

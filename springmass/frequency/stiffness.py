@@ -1,0 +1,431 @@
+"""The dynamic stiffness ``K - omega^2 M + i omega C`` and the steady-state response."""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.linalg
+from scipy.linalg import lapack
+
+from ..system import LinearSystem
+from .banded import _band_storage, _bandwidth
+from .checks import _as_force, _as_omega, _check_system
+from .double_double import _dd_product, _dd_sum, _two_product, _two_sum
+from .modes import _Modes, _modes
+from .tridiagonal import _batched_thomas_is_cheaper, _gtsv_batched
+
+#: A frequency is suspected singular when
+#: ``max|X| * (||K|| + omega^2 ||M|| + omega ||C||) * SINGULAR_RTOL > max|F|``, i.e. when the
+#: response amplifies the load by more than ``1 / SINGULAR_RTOL`` relative to the size of the
+#: terms of the dynamic stiffness, a normwise bound beyond which the solution may carry no
+#: significant digit. It is singular (response ``inf``) only if it is also at a pole (see
+#: :data:`POLE_RTOL`): the bound is far too pessimistic for a soft mount under stiff links,
+#: whose large responses the elimination computes to ~1e-11.
+SINGULAR_RTOL = 1e3 * np.finfo(float).eps
+#: ``A(omega) = K - omega^2 M + i omega C`` is singular only at ``omega = 0`` with a
+#: rigid-body mode and at the natural frequency of a mode with ``C phi = 0``
+#: (``x^H A x = 0`` needs ``x^H C x = 0``, ``C`` being positive semi-definite). A suspect
+#: frequency is at such a pole when within ``POLE_RTOL`` of it (relative; for ``omega = 0``,
+#: relative to the highest natural frequency).
+POLE_RTOL = 1e-6
+#: Iterative refinement (with residuals in twice the precision) is used when the highest
+#: natural frequency exceeds this many times the lowest: ``K - omega^2 M`` is then formed
+#: with an error up to ``eps (omega_max / omega_min)^2`` relative to the solution (a 1 N/m
+#: mount under 1e12 N/m links loses 1e-4), and each step gains that factor.
+REFINE_SPREAD = 1e3
+#: Most refinement steps per frequency.
+REFINE_STEPS = 4
+#: A chain that refines is solved from its elements (:meth:`_DynamicStiffness._solve_chain`)
+#: by elimination without row exchanges; a frequency at which a pivot cancels below this
+#: fraction of its two terms (a leading sub-chain near its natural frequency) is solved by
+#: the pivoted elimination of the assembled matrix instead.
+CHAIN_PIVOT_RTOL = 2.0**-26
+
+_EPS = np.finfo(float).eps
+#: Memory budget (number of complex entries) of one batch of frequencies.
+_CHUNK_ENTRIES = 1 << 20
+
+
+def _complex(real: np.ndarray, imag: np.ndarray) -> np.ndarray:
+    out = np.empty(np.broadcast_shapes(np.shape(real), np.shape(imag)), dtype=complex)
+    out.real = real
+    out.imag = imag
+    return out
+
+
+def _row_max_abs(x: np.ndarray) -> np.ndarray:
+    """``max_j |x[:, j]|`` (nan-propagating); a column loop is much faster for few columns."""
+    if x.shape[1] > 8:
+        return np.max(np.abs(x), axis=1)
+    biggest = np.abs(x[:, 0])
+    for j in range(1, x.shape[1]):
+        np.maximum(biggest, np.abs(x[:, j]), out=biggest)
+    return biggest
+
+
+class _DynamicStiffness:
+    """``A(omega) = K - omega^2 M + i omega C`` of one system, and ``A(omega)^-1 F``.
+
+    The structure is detected once: 1 DOF is solved in closed form (vectorised over
+    frequency); diagonal and tridiagonal systems (2 DOF among them) by division and by
+    tridiagonal elimination with partial pivoting (vectorised over frequency, or one LAPACK
+    ``zgtsv`` per frequency, whichever the cost model favours); other banded systems with
+    ``n >= 64`` by ``scipy.linalg.solve_banded`` per frequency; everything else by batched
+    dense LU (``np.linalg.solve``). Systems whose natural frequencies span more than
+    :data:`REFINE_SPREAD` (stiff links on a soft mount) are then refined with residuals
+    computed in twice the working precision (:meth:`residual`), to the digits of the exact
+    solution of the system's own numbers. For a chain (``system.elements``) those numbers
+    are its masses, springs and dampers, not ``K[i, i] = k_i + k_{i+1}`` rounded: it is
+    solved (:meth:`_solve_chain`) and its residual computed (:meth:`_chain_residual`) from
+    them.
+    """
+
+    def __init__(self, system: LinearSystem, force: np.ndarray, modes: _Modes | None = None):
+        self.system = system
+        self._modes = modes  # computed when first needed, when not given
+        self._refines = None  # see refines
+        self._diagonal_list = None  # see _offsets
+        self.M, self.C, self.K = system.M, system.C, system.K
+        self.elements = system.elements  # a chain's masses, springs, dampers, or None
+        self.n = n = system.n_dof
+        self.force = force = np.asarray(force, dtype=complex)
+        self.force_norm = float(np.max(np.abs(force)))
+        self.damped = bool(np.any(self.C != 0))
+        self.norms = tuple(  # infinity norms of K, M, C
+            float(np.max(np.sum(np.abs(a), axis=1))) for a in (self.K, self.M, self.C)
+        )
+        p = _bandwidth(self.M, self.C, self.K)
+        if n == 1:
+            self.kind = "scalar"
+        elif p == 0:
+            self.kind = "diagonal"
+        elif p == 1 or n == 2:  # 2 x 2 too: Cramer's a d - b^2 cancels (1e24 - 1e24 + 1e12)
+            self.kind = "tridiagonal"
+        elif n >= 64 and p <= n // 8:
+            self.kind = "banded"
+        else:
+            self.kind = "dense"
+        if self.kind in ("diagonal", "tridiagonal"):
+            # (sub, main, super) x (K, M, C)
+            self.diagonals = tuple(
+                tuple(np.diagonal(a, o).copy() for a in (self.K, self.M, self.C))
+                for o in (-1, 0, 1)
+            )
+        if self.kind == "banded":
+            self.p = p
+            self.bands = tuple(_band_storage(a, p) for a in (self.K, self.M, self.C))
+
+    # -- batches ---------------------------------------------------------------------------
+    def solve(self, omega: np.ndarray) -> np.ndarray:
+        """Response ``X``, shape (k, n) [m], at ``omega`` of shape (k,) [rad/s]."""
+        omega = np.asarray(omega, dtype=float).ravel()
+        k, n = omega.size, self.n
+        out = np.zeros((k, n), dtype=complex)
+        if k == 0 or self.force_norm == 0.0:
+            return out
+        chunk = max(1, _CHUNK_ENTRIES // (n * n if self.kind == "dense" else n))
+        with np.errstate(all="ignore"):
+            for start in range(0, k, chunk):
+                sl = slice(start, start + chunk)
+                out[sl] = self._solve(omega[sl])
+                if self.refines:
+                    out[sl] = self._refined(omega[sl], out[sl])
+            biggest = _row_max_abs(out)
+            singular = ~np.isfinite(biggest)
+            suspect = ~singular & self.suspect(omega, biggest)
+        if suspect.any():
+            singular |= suspect & self._at_pole(omega)
+        out[singular] = complex(np.inf, 0.0)
+        return out
+
+    def suspect(self, omega: np.ndarray, amplitude: np.ndarray) -> np.ndarray:
+        """Whether a response of size ``amplitude`` [m] at ``omega`` passes the normwise
+        bound of :data:`SINGULAR_RTOL` (it may then carry no significant digit)."""
+        norm_k, norm_m, norm_c = self.norms
+        terms = norm_k + omega * omega * norm_m + omega * norm_c
+        with np.errstate(all="ignore"):
+            return amplitude * terms * SINGULAR_RTOL > self.force_norm
+
+    def _at_pole(self, omega: np.ndarray, rtol: float = POLE_RTOL) -> np.ndarray:
+        """Whether each ``omega`` is within :data:`POLE_RTOL` of a pole of ``A(omega)^-1``."""
+        if self._modes is None:
+            self._modes = _modes(self.system, self.force)
+        modes = self._modes
+        poles = modes.omega[modes.undamped]
+        near = np.zeros(omega.shape, dtype=bool)
+        if modes.rigid:
+            near |= omega <= rtol * modes.highest
+        for pole in poles:
+            near |= np.abs(omega - pole) <= rtol * pole
+        return near
+
+    def entries(self, omega: np.ndarray, dofs: np.ndarray) -> np.ndarray:
+        """``X[dofs[p]]`` at ``omega[p]`` for each ``p``, shape (P,), complex."""
+        out = np.empty(omega.size, dtype=complex)
+        chunk = max(1, _CHUNK_ENTRIES // self.n)
+        for start in range(0, omega.size, chunk):
+            sl = slice(start, start + chunk)
+            x = self.solve(omega[sl])
+            out[sl] = x[np.arange(x.shape[0]), dofs[sl]]
+        return out
+
+    def _solve(self, omega: np.ndarray, rhs: np.ndarray | None = None) -> np.ndarray:
+        """``A(omega[i])^-1 rhs[i]``, shape (k, n); ``rhs`` (k, n) defaults to the force."""
+        rhs = np.broadcast_to(self.force, (omega.size, self.n)) if rhs is None else rhs
+        if self.elements is not None and self.refines:
+            return self._solve_chain(omega, rhs)
+        return self._solve_assembled(omega, rhs)
+
+    def _solve_assembled(self, omega: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+        """:meth:`_solve` with the matrices ``M``, ``C``, ``K``."""
+        w2 = omega * omega
+        M, C, K = self.M, self.C, self.K
+        if self.kind == "scalar":
+            a = _complex(K[0, 0] - w2 * M[0, 0], omega * C[0, 0])
+            return rhs / a[:, None]
+        if self.kind == "diagonal":
+            kd, md, cd = self.diagonals[1]
+            return rhs / _complex(kd - w2[:, None] * md, omega[:, None] * cd)
+        if self.kind == "tridiagonal":
+            return self._solve_tridiagonal(omega, w2, rhs)
+        if self.kind == "banded":
+            return self._solve_banded(omega, w2, rhs)
+        A = K - w2[:, None, None] * M + (1j * omega)[:, None, None] * C
+        try:
+            return np.linalg.solve(A, rhs[..., None])[..., 0]
+        except np.linalg.LinAlgError:  # an exactly singular matrix in the batch
+            out = np.empty((omega.size, self.n), dtype=complex)
+            for i in range(omega.size):
+                try:
+                    out[i] = np.linalg.solve(A[i], rhs[i])
+                except np.linalg.LinAlgError:
+                    out[i] = np.inf
+            return out
+
+    # -- iterative refinement --------------------------------------------------------------
+    @property
+    def refines(self) -> bool:
+        """Whether :meth:`solve` refines: the natural frequencies span more than
+        :data:`REFINE_SPREAD` (a soft mount under stiff links), so that forming
+        ``K - omega^2 M`` in floating point rounds away digits the solution depends on; or,
+        for a chain, two springs (or dampers) meeting at a mass differ by more than that
+        factor, so that their sum in ``K`` (``C``) rounds the smaller one."""
+        if self._refines is None and self.elements is not None:
+            for values in (self.elements.springs, self.elements.dampers):
+                pairs = np.stack([values[:-1], values[1:]])
+                small, big = np.min(pairs, axis=0), np.max(pairs, axis=0)
+                if np.any((small > 0) & (big > REFINE_SPREAD * small)):
+                    self._refines = True
+        if self._refines is None:
+            if self._modes is not None:
+                lowest, highest = self._modes.lowest**2, self._modes.highest**2
+            else:  # the eigenvalues omega^2 alone: no modes wanted here
+                lam = scipy.linalg.eigh(self.K, self.M, eigvals_only=True)
+                positive = lam[lam > _EPS * max(float(lam[-1]), 0.0) * self.n]
+                lowest = float(positive[0]) if positive.size else 0.0
+                highest = float(lam[-1])
+            self._refines = bool(lowest > 0 and highest > REFINE_SPREAD**2 * lowest)
+        return self._refines
+
+    def residual(self, omega: np.ndarray, x: np.ndarray) -> np.ndarray:
+        """``F - A(omega) x`` for ``x`` of shape (k, n), as if in twice the working precision.
+
+        ``A = K - omega^2 M + i omega C`` is never rounded: its entries and every product
+        with ``x`` are kept as unevaluated sums ``hi + lo`` (error-free transformations:
+        Dekker's product, Knuth's sum), so the residual is exact to about ``eps |r| +
+        eps^2 |A| |x|``, what iterative refinement needs to give ``x`` the digits of the
+        exact solution wherever the problem is well conditioned. A chain's residual is that
+        of its elements (:meth:`_chain_residual`).
+        """
+        if self.elements is not None:
+            return self._chain_residual(omega, x)
+        w = omega[:, None]
+        w2, w2_lo = _two_product(w, w)
+        acc = [
+            np.repeat(part[None, :], omega.size, axis=0)
+            for part in (self.force.real, self.force.imag)
+        ]
+        low = [np.zeros_like(acc[0]), np.zeros_like(acc[0])]
+        xr, xi = x.real, x.imag
+        for offset, k_o, m_o, c_o in self._offsets():
+            rows = slice(max(0, -offset), self.n - max(0, offset))
+            cols = slice(max(0, offset), self.n - max(0, -offset))
+            product, product_lo = _two_product(w2, m_o)
+            real, real_lo = _two_sum(k_o, -product)
+            real_lo = real_lo - product_lo - w2_lo * m_o  # A_r = real + real_lo
+            imag, imag_lo = _two_product(w, c_o)  # A_i = imag + imag_lo
+            for part, terms in (
+                (0, ((real, real_lo, xr[:, cols], 1.0), (imag, imag_lo, xi[:, cols], -1.0))),
+                (1, ((real, real_lo, xi[:, cols], 1.0), (imag, imag_lo, xr[:, cols], 1.0))),
+            ):
+                for hi, lo, xs, sign in terms:
+                    q, q_lo = _two_product(hi, xs)
+                    total, err = _two_sum(acc[part][:, rows], -sign * q)
+                    acc[part][:, rows] = total
+                    low[part][:, rows] += err - sign * (q_lo + lo * xs)
+        return _complex(acc[0] + low[0], acc[1] + low[1])
+
+    def _chain_residual(self, omega: np.ndarray, x: np.ndarray) -> np.ndarray:
+        """:meth:`residual` of a chain from its element forces, as if in twice the precision:
+        ``r_i = F_i - T_i + T_{i+1} + omega^2 m_i x_i``, the tension of element ``e`` being
+        ``T_e = (k_e + i omega c_e) (x_e - x_{e-1})`` (``x_{-1} = x_n = 0``, the walls).
+        The deformations ``x_e - x_{e-1}`` are exact (Knuth's sum), so a 0.1 N/m spring
+        beside a 1e12 N/m one keeps all its digits."""
+        chain, n, k = self.elements, self.n, omega.size
+        n_el = chain.springs.size
+        w = omega[:, None]
+        w2, w2_lo = _two_product(w, w)
+        wc, wc_lo = _two_product(w, chain.dampers[None, :])  # omega c_e = wc + wc_lo
+        springs, wall = chain.springs[None, :], np.zeros((k, 1))
+        deformation = []  # (hi, lo) of the real and imaginary parts, shape (k, n_el)
+        for xp in (x.real, x.imag):
+            right = np.concatenate([xp, wall], axis=1)[:, :n_el]
+            left = np.concatenate([wall, xp], axis=1)[:, :n_el]
+            deformation.append(_two_sum(right, -left))
+        (dr, dr_lo), (di, di_lo) = deformation
+        tension = (  # real and imaginary parts of s_e (dr + i di), s_e = k_e + i omega c_e
+            _dd_sum(_dd_product(springs, 0.0, dr, dr_lo), _dd_product(-wc, -wc_lo, di, di_lo)),
+            _dd_sum(_dd_product(springs, 0.0, di, di_lo), _dd_product(wc, wc_lo, dr, dr_lo)),
+        )
+        inertia = _dd_product(w2, w2_lo, chain.masses[None, :], 0.0)
+        pad = ((0, 0), (0, n + 1 - n_el))  # T_n = 0 without a right wall
+        out = []
+        for part, t, xp in zip((self.force.real, self.force.imag), tension, (x.real, x.imag)):
+            t_hi, t_lo = (np.pad(a, pad) for a in t)
+            acc = (np.repeat(part[None, :], k, axis=0), np.zeros((k, n)))
+            acc = _dd_sum(acc, (-t_hi[:, :n], -t_lo[:, :n]))
+            acc = _dd_sum(acc, (t_hi[:, 1:], t_lo[:, 1:]))
+            acc = _dd_sum(acc, _dd_product(*inertia, xp, 0.0))
+            out.append(acc[0] + acc[1])
+        return _complex(*out)
+
+    def _solve_chain(self, omega: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+        """:meth:`_solve` of a chain from its elements, vectorised over frequency.
+
+        Eliminating from the left wall, node ``i`` sees to its left the ground stiffness
+        ``g_i`` (``g_0 = s_0 - omega^2 m_0``, ``g_{i+1} = s_{i+1} g_i / (g_i + s_{i+1}) -
+        omega^2 m_{i+1}``, ``s_e = k_e + i omega c_e``: the series combination). The pivots
+        ``g_i + s_{i+1}`` are those of Gaussian elimination on ``A``, but the elimination
+        on ``K`` forms ``s - s^2 / (s + g)``, which cancels the digits of a soft ``g``
+        beside a stiff ``s``; ``s g / (g + s)`` keeps them. Frequencies with a pivot below
+        :data:`CHAIN_PIVOT_RTOL` of its terms go to :meth:`_solve_assembled` (row
+        exchanges).
+        """
+        chain, n = self.elements, self.n
+        s = _complex(
+            np.repeat(chain.springs[:, None], omega.size, axis=1), chain.dampers[:, None] * omega
+        )
+        inertia = -(omega * omega) * chain.masses[:, None]  # shape (n, k)
+        b = np.array(rhs.T, dtype=complex)
+        d = np.empty_like(b)
+        g = s[0] + inertia[0]
+        exchange = np.zeros(omega.size, dtype=bool)
+        for i in range(n - 1):
+            d[i] = g + s[i + 1]
+            exchange |= ~(np.abs(d[i]) > CHAIN_PIVOT_RTOL * (np.abs(g) + np.abs(s[i + 1])))
+            q = s[i + 1] / d[i]
+            g = q * g + inertia[i + 1]
+            b[i + 1] += q * b[i]
+        d[n - 1] = g + s[n] if s.shape[0] > n else g
+        b[n - 1] /= d[n - 1]
+        for i in range(n - 2, -1, -1):
+            b[i] = (b[i] + s[i + 1] * b[i + 1]) / d[i]
+        out = b.T
+        exchange |= ~np.all(np.isfinite(out), axis=1)  # a zero last pivot, or its nan
+        if exchange.any():
+            out[exchange] = self._solve_assembled(omega[exchange], rhs[exchange])
+        return out
+
+    def _offsets(self) -> list[tuple]:
+        """``(offset, K, M, C diagonals)`` of every non-zero diagonal of ``A``."""
+        if self._diagonal_list is None:
+            p = _bandwidth(self.M, self.C, self.K)
+            self._diagonal_list = [
+                (o, *(np.diagonal(a, o).copy() for a in (self.K, self.M, self.C)))
+                for o in range(-p, p + 1)
+            ]
+        return self._diagonal_list
+
+    def _refined(self, omega: np.ndarray, x: np.ndarray) -> np.ndarray:
+        """``x`` after up to :data:`REFINE_STEPS` steps of iterative refinement (finite rows)."""
+        ok = np.all(np.isfinite(x), axis=1)
+        if not ok.any():
+            return x
+        w, y = omega[ok], x[ok]
+        for _ in range(REFINE_STEPS):
+            step = self._solve(w, self.residual(w, y))
+            if not np.all(np.isfinite(step)):
+                break
+            y = y + step
+            if np.max(np.abs(step)) <= 4.0 * _EPS * np.max(np.abs(y)):
+                break
+        x = x.copy()
+        x[ok] = y
+        return x
+
+    def _solve_tridiagonal(self, omega: np.ndarray, w2: np.ndarray, rhs) -> np.ndarray:
+        (kl, ml, cl), (kd, md, cd), (ku, mu, cu) = self.diagonals
+        n, k = self.n, omega.size
+        if _batched_thomas_is_cheaper(n, k):
+            col_w, col_w2 = omega[None, :], w2[None, :]
+            dl = _complex(kl[:, None] - col_w2 * ml[:, None], col_w * cl[:, None])
+            d = _complex(kd[:, None] - col_w2 * md[:, None], col_w * cd[:, None])
+            du = _complex(ku[:, None] - col_w2 * mu[:, None], col_w * cu[:, None])
+            return _gtsv_batched(dl, d, du, np.array(rhs.T, dtype=complex)).T
+        row_w, row_w2 = omega[:, None], w2[:, None]
+        dl = _complex(kl - row_w2 * ml, row_w * cl)
+        d = _complex(kd - row_w2 * md, row_w * cd)
+        du = _complex(ku - row_w2 * mu, row_w * cu)
+        out = np.empty((k, n), dtype=complex)
+        gtsv = lapack.zgtsv
+        for i in range(k):
+            *_, x, info = gtsv(dl[i], d[i], du[i], rhs[i], 1, 1, 1, 0)
+            out[i] = x if info == 0 else np.inf
+        return out
+
+    def _solve_banded(self, omega: np.ndarray, w2: np.ndarray, rhs) -> np.ndarray:
+        band_k, band_m, band_c = self.bands
+        out = np.empty((omega.size, self.n), dtype=complex)
+        for i, (w, ww) in enumerate(zip(omega, w2)):
+            ab = _complex(band_k - ww * band_m, w * band_c)
+            try:
+                out[i] = scipy.linalg.solve_banded(
+                    (self.p, self.p), ab, rhs[i], overwrite_ab=True, check_finite=False
+                )
+            except np.linalg.LinAlgError:
+                out[i] = np.inf
+        return out
+
+
+def frequency_response(system: LinearSystem, force, omega) -> np.ndarray:
+    """Steady-state complex amplitude ``X(omega) = (K - omega^2 M + i omega C)^-1 F``.
+
+    Parameters
+    ----------
+    system : LinearSystem
+        ``M`` [kg], ``C`` [N s/m], ``K`` [N/m], shape (n, n); ``C = 0`` is allowed.
+    force : array_like, shape (n,), real or complex, or HarmonicForce
+        Force phasor ``F`` [N]: the load is ``Re(F exp(i omega t))``.
+    omega : array_like, shape (k,)
+        Angular frequencies [rad/s], finite and >= 0, in any order (a scalar is shape (1,)).
+
+    Returns
+    -------
+    ndarray, shape (k, n), complex
+        ``X`` [m], axis order ``[frequency, dof]``: ``x(t) = Re(X exp(i omega t))``. At a
+        frequency where the dynamic stiffness is singular to working precision (see
+        :data:`SINGULAR_RTOL` and :data:`POLE_RTOL`) every entry is ``inf + 0j``.
+
+    Notes
+    -----
+    No modal superposition is used (it loses small entries to cancellation): every frequency
+    is a direct solve. 1-DOF systems use a closed form vectorised over frequency;
+    tridiagonal systems (chains, every 2-DOF system) tridiagonal elimination with partial
+    pivoting (never Cramer's rule, whose determinant cancels), refined iteratively when the
+    natural frequencies span more than :data:`REFINE_SPREAD` (or, for a chain, two springs
+    meeting at a mass do: a chain is then solved from its own springs, not from ``K``); see
+    :class:`_DynamicStiffness` for the full dispatch.
+    """
+    system = _check_system(system)
+    F = _as_force(force, system.n_dof)
+    w = _as_omega(omega, increasing=False)
+    return _DynamicStiffness(system, F).solve(w)

@@ -1,0 +1,55 @@
+"""Tridiagonal solves, vectorised over frequency."""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def _gtsv_batched(dl: np.ndarray, d: np.ndarray, du: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Tridiagonal solve with partial pivoting, vectorised over the last axis.
+
+    The algorithm of LAPACK ``?gtsv`` (elimination with row interchanges, one fill-in
+    super-super-diagonal; rows are exchanged where ``|dl| > |d|``), looping over the ``n``
+    rows and vectorised over ``k`` systems. Without the interchanges (plain Thomas) a zero or
+    tiny leading pivot, which ``K - omega^2 M`` has at the natural frequencies of its leading
+    sub-chains, would ruin the solution.
+
+    Parameters
+    ----------
+    dl, du : ndarray, shape (n - 1, k), complex
+        Sub- and super-diagonals (``A[i + 1, i]``, ``A[i, i + 1]``); overwritten.
+    d : ndarray, shape (n, k), complex
+        Diagonal; overwritten.
+    b : ndarray, shape (n, k), complex
+        Right-hand sides; overwritten by the solutions, which are returned.
+    """
+    n, k = d.shape
+    du = np.concatenate([du, np.zeros((1, k), dtype=complex)])
+    du2 = np.zeros((n, k), dtype=complex)
+    for i in range(n - 1):
+        swap = np.abs(dl[i]) > np.abs(d[i])
+        if swap.any():  # rows i, i + 1 exchanged where the sub-diagonal is larger
+            piv, oth = np.where(swap, dl[i], d[i]), np.where(swap, d[i], dl[i])
+            p1, o1 = np.where(swap, d[i + 1], du[i]), np.where(swap, du[i], d[i + 1])
+            p2, o2 = np.where(swap, du[i + 1], 0.0), np.where(swap, 0.0, du[i + 1])
+            pb, ob = np.where(swap, b[i + 1], b[i]), np.where(swap, b[i], b[i + 1])
+            mult = oth / piv
+            d[i], du[i], du2[i], b[i] = piv, p1, p2, pb
+            d[i + 1] = o1 - mult * p1
+            du[i + 1] = o2 - mult * p2
+            b[i + 1] = ob - mult * pb
+        else:
+            mult = dl[i] / d[i]
+            d[i + 1] -= mult * du[i]
+            b[i + 1] -= mult * b[i]
+    b[n - 1] /= d[n - 1]
+    b[n - 2] = (b[n - 2] - du[n - 2] * b[n - 1]) / d[n - 2]
+    for i in range(n - 3, -1, -1):
+        b[i] = (b[i] - du[i] * b[i + 1] - du2[i] * b[i + 2]) / d[i]
+    return b
+
+
+def _batched_thomas_is_cheaper(n: int, k: int) -> bool:
+    """Cost model [us] measured on numpy 2 / LAPACK: vectorised loop over the DOFs versus one
+    LAPACK ``zgtsv`` call per frequency."""
+    return n * (20.0 + 0.085 * k) < k * (3.0 + 0.03 * n)
