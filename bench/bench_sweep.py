@@ -154,7 +154,7 @@ def two_dof(repeats: int) -> None:
 
 def _gtsv_path(engine: _DynamicStiffness, omega: np.ndarray, batched: bool) -> np.ndarray:
     """The engine with the tridiagonal cost model overridden (both paths pivot)."""
-    import springmass.frequency.stiffness as frequency
+    import springmass.frequency.tridiagonal as frequency
 
     saved = frequency._batched_thomas_is_cheaper
     frequency._batched_thomas_is_cheaper = lambda n, k: batched

@@ -18,6 +18,7 @@ CORE = [
     "springmass.frequency.analysis",
     "springmass.frequency.antiresonances",
     "springmass.frequency.banded",
+    "springmass.frequency.chain",
     "springmass.frequency.checks",
     "springmass.frequency.double_double",
     "springmass.frequency.finders",

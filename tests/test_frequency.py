@@ -22,6 +22,7 @@ from springmass.frequency import (
     results,
     stiffness,
     sweep,
+    tridiagonal,
 )
 from springmass.modal import modal_analysis
 from springmass.system import HarmonicForce, LinearSystem, chain_matrix
@@ -215,7 +216,7 @@ def damped_chain(n: int, rng=None) -> LinearSystem:
 
 @pytest.mark.parametrize("batched", [True, False])
 def test_ten_mass_chain_equals_dense(batched, monkeypatch):
-    monkeypatch.setattr(stiffness, "_batched_thomas_is_cheaper", lambda n, k: batched)
+    monkeypatch.setattr(tridiagonal, "_batched_thomas_is_cheaper", lambda n, k: batched)
     rng = np.random.default_rng(42)
     system = damped_chain(10, rng)
     force = rng.normal(size=10) + 1j * rng.normal(size=10)
@@ -242,7 +243,7 @@ def test_thousand_mass_chain_equals_dense_including_resonances():
 def test_tridiagonal_zero_leading_pivot_needs_pivoting(batched, monkeypatch):
     """At omega = 2 the first pivot 2 - 4 * 0.5 is exactly 0 (the matrix is regular): plain
     Thomas elimination would divide by zero."""
-    monkeypatch.setattr(stiffness, "_batched_thomas_is_cheaper", lambda n, k: batched)
+    monkeypatch.setattr(tridiagonal, "_batched_thomas_is_cheaper", lambda n, k: batched)
     system = LinearSystem(
         np.diag([0.5, 1.0, 1.0]), np.zeros((3, 3)), [[2, -1, 0], [-1, 3, -1], [0, -1, 1]]
     )

@@ -1,8 +1,11 @@
-"""Band structure of the system matrices."""
+"""Banded systems: the band structure of the matrices, and a banded solve per frequency."""
 
 from __future__ import annotations
 
 import numpy as np
+import scipy.linalg
+
+from .double_double import _complex
 
 
 def _bandwidth(*matrices: np.ndarray) -> int:
@@ -21,3 +24,19 @@ def _band_storage(a: np.ndarray, p: int) -> np.ndarray:
         else:
             ab[p - offset, : n + offset] = diag
     return ab
+
+
+def solve_banded(bands, p: int, omega: np.ndarray, w2: np.ndarray, rhs) -> np.ndarray:
+    """``A(omega[i])^-1 rhs[i]``, shape (k, n), from the band storage of ``K``, ``M``, ``C``
+    (half-bandwidth ``p``), one LAPACK banded solve per frequency."""
+    band_k, band_m, band_c = bands
+    out = np.empty((omega.size, band_k.shape[1]), dtype=complex)
+    for i, (w, ww) in enumerate(zip(omega, w2)):
+        ab = _complex(band_k - ww * band_m, w * band_c)
+        try:
+            out[i] = scipy.linalg.solve_banded(
+                (p, p), ab, rhs[i], overwrite_ab=True, check_finite=False
+            )
+        except np.linalg.LinAlgError:
+            out[i] = np.inf
+    return out

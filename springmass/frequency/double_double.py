@@ -1,6 +1,17 @@
-"""Error-free transformations: sums and products as unevaluated pairs ``hi + lo``."""
+"""Exact arithmetic: complex arrays from their parts, and error-free sums and products kept
+as unevaluated pairs ``hi + lo`` (double-double)."""
 
 from __future__ import annotations
+
+import numpy as np
+
+
+def _complex(real: np.ndarray, imag: np.ndarray) -> np.ndarray:
+    """``real + i imag``, parts set exactly: ``1j * inf`` would be ``nan + inf j``."""
+    out = np.empty(np.broadcast_shapes(np.shape(real), np.shape(imag)), dtype=complex)
+    out.real = real
+    out.imag = imag
+    return out
 
 
 def _two_sum(a, b):

@@ -4,14 +4,14 @@ from __future__ import annotations
 
 import numpy as np
 import scipy.linalg
-from scipy.linalg import lapack
 
 from ..system import LinearSystem
-from .banded import _band_storage, _bandwidth
+from .banded import _band_storage, _bandwidth, solve_banded
+from .chain import chain_residual, solve_chain
 from .checks import _as_force, _as_omega, _check_system
-from .double_double import _dd_product, _dd_sum, _two_product, _two_sum
+from .double_double import _complex, _two_product, _two_sum
 from .modes import _Modes, _modes
-from .tridiagonal import _batched_thomas_is_cheaper, _gtsv_batched
+from .tridiagonal import solve_tridiagonal
 
 #: A frequency is suspected singular when
 #: ``max|X| * (||K|| + omega^2 ||M|| + omega ||C||) * SINGULAR_RTOL > max|F|``, i.e. when the
@@ -34,22 +34,10 @@ POLE_RTOL = 1e-6
 REFINE_SPREAD = 1e3
 #: Most refinement steps per frequency.
 REFINE_STEPS = 4
-#: A chain that refines is solved from its elements (:meth:`_DynamicStiffness._solve_chain`)
-#: by elimination without row exchanges; a frequency at which a pivot cancels below this
-#: fraction of its two terms (a leading sub-chain near its natural frequency) is solved by
-#: the pivoted elimination of the assembled matrix instead.
-CHAIN_PIVOT_RTOL = 2.0**-26
 
 _EPS = np.finfo(float).eps
 #: Memory budget (number of complex entries) of one batch of frequencies.
 _CHUNK_ENTRIES = 1 << 20
-
-
-def _complex(real: np.ndarray, imag: np.ndarray) -> np.ndarray:
-    out = np.empty(np.broadcast_shapes(np.shape(real), np.shape(imag)), dtype=complex)
-    out.real = real
-    out.imag = imag
-    return out
 
 
 def _row_max_abs(x: np.ndarray) -> np.ndarray:
@@ -75,8 +63,7 @@ class _DynamicStiffness:
     computed in twice the working precision (:meth:`residual`), to the digits of the exact
     solution of the system's own numbers. For a chain (``system.elements``) those numbers
     are its masses, springs and dampers, not ``K[i, i] = k_i + k_{i+1}`` rounded: it is
-    solved (:meth:`_solve_chain`) and its residual computed (:meth:`_chain_residual`) from
-    them.
+    solved and its residual computed from them (:mod:`springmass.frequency.chain`).
     """
 
     def __init__(self, system: LinearSystem, force: np.ndarray, modes: _Modes | None = None):
@@ -172,7 +159,10 @@ class _DynamicStiffness:
         """``A(omega[i])^-1 rhs[i]``, shape (k, n); ``rhs`` (k, n) defaults to the force."""
         rhs = np.broadcast_to(self.force, (omega.size, self.n)) if rhs is None else rhs
         if self.elements is not None and self.refines:
-            return self._solve_chain(omega, rhs)
+            out, exchange = solve_chain(self.elements, omega, rhs)
+            if exchange.any():  # a pivot cancelled: row exchanges needed
+                out[exchange] = self._solve_assembled(omega[exchange], rhs[exchange])
+            return out
         return self._solve_assembled(omega, rhs)
 
     def _solve_assembled(self, omega: np.ndarray, rhs: np.ndarray) -> np.ndarray:
@@ -186,9 +176,9 @@ class _DynamicStiffness:
             kd, md, cd = self.diagonals[1]
             return rhs / _complex(kd - w2[:, None] * md, omega[:, None] * cd)
         if self.kind == "tridiagonal":
-            return self._solve_tridiagonal(omega, w2, rhs)
+            return solve_tridiagonal(self.diagonals, omega, w2, rhs)
         if self.kind == "banded":
-            return self._solve_banded(omega, w2, rhs)
+            return solve_banded(self.bands, self.p, omega, w2, rhs)
         A = K - w2[:, None, None] * M + (1j * omega)[:, None, None] * C
         try:
             return np.linalg.solve(A, rhs[..., None])[..., 0]
@@ -234,10 +224,10 @@ class _DynamicStiffness:
         Dekker's product, Knuth's sum), so the residual is exact to about ``eps |r| +
         eps^2 |A| |x|``, what iterative refinement needs to give ``x`` the digits of the
         exact solution wherever the problem is well conditioned. A chain's residual is that
-        of its elements (:meth:`_chain_residual`).
+        of its elements (:func:`~springmass.frequency.chain.chain_residual`).
         """
         if self.elements is not None:
-            return self._chain_residual(omega, x)
+            return chain_residual(self.elements, self.force, omega, x)
         w = omega[:, None]
         w2, w2_lo = _two_product(w, w)
         acc = [
@@ -263,77 +253,6 @@ class _DynamicStiffness:
                     acc[part][:, rows] = total
                     low[part][:, rows] += err - sign * (q_lo + lo * xs)
         return _complex(acc[0] + low[0], acc[1] + low[1])
-
-    def _chain_residual(self, omega: np.ndarray, x: np.ndarray) -> np.ndarray:
-        """:meth:`residual` of a chain from its element forces, as if in twice the precision:
-        ``r_i = F_i - T_i + T_{i+1} + omega^2 m_i x_i``, the tension of element ``e`` being
-        ``T_e = (k_e + i omega c_e) (x_e - x_{e-1})`` (``x_{-1} = x_n = 0``, the walls).
-        The deformations ``x_e - x_{e-1}`` are exact (Knuth's sum), so a 0.1 N/m spring
-        beside a 1e12 N/m one keeps all its digits."""
-        chain, n, k = self.elements, self.n, omega.size
-        n_el = chain.springs.size
-        w = omega[:, None]
-        w2, w2_lo = _two_product(w, w)
-        wc, wc_lo = _two_product(w, chain.dampers[None, :])  # omega c_e = wc + wc_lo
-        springs, wall = chain.springs[None, :], np.zeros((k, 1))
-        deformation = []  # (hi, lo) of the real and imaginary parts, shape (k, n_el)
-        for xp in (x.real, x.imag):
-            right = np.concatenate([xp, wall], axis=1)[:, :n_el]
-            left = np.concatenate([wall, xp], axis=1)[:, :n_el]
-            deformation.append(_two_sum(right, -left))
-        (dr, dr_lo), (di, di_lo) = deformation
-        tension = (  # real and imaginary parts of s_e (dr + i di), s_e = k_e + i omega c_e
-            _dd_sum(_dd_product(springs, 0.0, dr, dr_lo), _dd_product(-wc, -wc_lo, di, di_lo)),
-            _dd_sum(_dd_product(springs, 0.0, di, di_lo), _dd_product(wc, wc_lo, dr, dr_lo)),
-        )
-        inertia = _dd_product(w2, w2_lo, chain.masses[None, :], 0.0)
-        pad = ((0, 0), (0, n + 1 - n_el))  # T_n = 0 without a right wall
-        out = []
-        for part, t, xp in zip((self.force.real, self.force.imag), tension, (x.real, x.imag)):
-            t_hi, t_lo = (np.pad(a, pad) for a in t)
-            acc = (np.repeat(part[None, :], k, axis=0), np.zeros((k, n)))
-            acc = _dd_sum(acc, (-t_hi[:, :n], -t_lo[:, :n]))
-            acc = _dd_sum(acc, (t_hi[:, 1:], t_lo[:, 1:]))
-            acc = _dd_sum(acc, _dd_product(*inertia, xp, 0.0))
-            out.append(acc[0] + acc[1])
-        return _complex(*out)
-
-    def _solve_chain(self, omega: np.ndarray, rhs: np.ndarray) -> np.ndarray:
-        """:meth:`_solve` of a chain from its elements, vectorised over frequency.
-
-        Eliminating from the left wall, node ``i`` sees to its left the ground stiffness
-        ``g_i`` (``g_0 = s_0 - omega^2 m_0``, ``g_{i+1} = s_{i+1} g_i / (g_i + s_{i+1}) -
-        omega^2 m_{i+1}``, ``s_e = k_e + i omega c_e``: the series combination). The pivots
-        ``g_i + s_{i+1}`` are those of Gaussian elimination on ``A``, but the elimination
-        on ``K`` forms ``s - s^2 / (s + g)``, which cancels the digits of a soft ``g``
-        beside a stiff ``s``; ``s g / (g + s)`` keeps them. Frequencies with a pivot below
-        :data:`CHAIN_PIVOT_RTOL` of its terms go to :meth:`_solve_assembled` (row
-        exchanges).
-        """
-        chain, n = self.elements, self.n
-        s = _complex(
-            np.repeat(chain.springs[:, None], omega.size, axis=1), chain.dampers[:, None] * omega
-        )
-        inertia = -(omega * omega) * chain.masses[:, None]  # shape (n, k)
-        b = np.array(rhs.T, dtype=complex)
-        d = np.empty_like(b)
-        g = s[0] + inertia[0]
-        exchange = np.zeros(omega.size, dtype=bool)
-        for i in range(n - 1):
-            d[i] = g + s[i + 1]
-            exchange |= ~(np.abs(d[i]) > CHAIN_PIVOT_RTOL * (np.abs(g) + np.abs(s[i + 1])))
-            q = s[i + 1] / d[i]
-            g = q * g + inertia[i + 1]
-            b[i + 1] += q * b[i]
-        d[n - 1] = g + s[n] if s.shape[0] > n else g
-        b[n - 1] /= d[n - 1]
-        for i in range(n - 2, -1, -1):
-            b[i] = (b[i] + s[i + 1] * b[i + 1]) / d[i]
-        out = b.T
-        exchange |= ~np.all(np.isfinite(out), axis=1)  # a zero last pivot, or its nan
-        if exchange.any():
-            out[exchange] = self._solve_assembled(omega[exchange], rhs[exchange])
-        return out
 
     def _offsets(self) -> list[tuple]:
         """``(offset, K, M, C diagonals)`` of every non-zero diagonal of ``A``."""
@@ -361,39 +280,6 @@ class _DynamicStiffness:
         x = x.copy()
         x[ok] = y
         return x
-
-    def _solve_tridiagonal(self, omega: np.ndarray, w2: np.ndarray, rhs) -> np.ndarray:
-        (kl, ml, cl), (kd, md, cd), (ku, mu, cu) = self.diagonals
-        n, k = self.n, omega.size
-        if _batched_thomas_is_cheaper(n, k):
-            col_w, col_w2 = omega[None, :], w2[None, :]
-            dl = _complex(kl[:, None] - col_w2 * ml[:, None], col_w * cl[:, None])
-            d = _complex(kd[:, None] - col_w2 * md[:, None], col_w * cd[:, None])
-            du = _complex(ku[:, None] - col_w2 * mu[:, None], col_w * cu[:, None])
-            return _gtsv_batched(dl, d, du, np.array(rhs.T, dtype=complex)).T
-        row_w, row_w2 = omega[:, None], w2[:, None]
-        dl = _complex(kl - row_w2 * ml, row_w * cl)
-        d = _complex(kd - row_w2 * md, row_w * cd)
-        du = _complex(ku - row_w2 * mu, row_w * cu)
-        out = np.empty((k, n), dtype=complex)
-        gtsv = lapack.zgtsv
-        for i in range(k):
-            *_, x, info = gtsv(dl[i], d[i], du[i], rhs[i], 1, 1, 1, 0)
-            out[i] = x if info == 0 else np.inf
-        return out
-
-    def _solve_banded(self, omega: np.ndarray, w2: np.ndarray, rhs) -> np.ndarray:
-        band_k, band_m, band_c = self.bands
-        out = np.empty((omega.size, self.n), dtype=complex)
-        for i, (w, ww) in enumerate(zip(omega, w2)):
-            ab = _complex(band_k - ww * band_m, w * band_c)
-            try:
-                out[i] = scipy.linalg.solve_banded(
-                    (self.p, self.p), ab, rhs[i], overwrite_ab=True, check_finite=False
-                )
-            except np.linalg.LinAlgError:
-                out[i] = np.inf
-        return out
 
 
 def frequency_response(system: LinearSystem, force, omega) -> np.ndarray:

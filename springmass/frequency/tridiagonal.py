@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import numpy as np
+from scipy.linalg import lapack
+
+from .double_double import _complex
 
 
 def _gtsv_batched(dl: np.ndarray, d: np.ndarray, du: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -53,3 +56,26 @@ def _batched_thomas_is_cheaper(n: int, k: int) -> bool:
     """Cost model [us] measured on numpy 2 / LAPACK: vectorised loop over the DOFs versus one
     LAPACK ``zgtsv`` call per frequency."""
     return n * (20.0 + 0.085 * k) < k * (3.0 + 0.03 * n)
+
+
+def solve_tridiagonal(diagonals, omega: np.ndarray, w2: np.ndarray, rhs) -> np.ndarray:
+    """``A(omega[i])^-1 rhs[i]``, shape (k, n), from the ``(sub, main, super) x (K, M, C)``
+    diagonals, by whichever of the two pivoted eliminations the cost model favours."""
+    (kl, ml, cl), (kd, md, cd), (ku, mu, cu) = diagonals
+    n, k = kd.size, omega.size
+    if _batched_thomas_is_cheaper(n, k):
+        col_w, col_w2 = omega[None, :], w2[None, :]
+        dl = _complex(kl[:, None] - col_w2 * ml[:, None], col_w * cl[:, None])
+        d = _complex(kd[:, None] - col_w2 * md[:, None], col_w * cd[:, None])
+        du = _complex(ku[:, None] - col_w2 * mu[:, None], col_w * cu[:, None])
+        return _gtsv_batched(dl, d, du, np.array(rhs.T, dtype=complex)).T
+    row_w, row_w2 = omega[:, None], w2[:, None]
+    dl = _complex(kl - row_w2 * ml, row_w * cl)
+    d = _complex(kd - row_w2 * md, row_w * cd)
+    du = _complex(ku - row_w2 * mu, row_w * cu)
+    out = np.empty((k, n), dtype=complex)
+    gtsv = lapack.zgtsv
+    for i in range(k):
+        *_, x, info = gtsv(dl[i], d[i], du[i], rhs[i], 1, 1, 1, 0)
+        out[i] = x if info == 0 else np.inf
+    return out
