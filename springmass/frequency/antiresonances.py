@@ -6,7 +6,7 @@ import numpy as np
 import scipy.linalg
 
 from .modes import _Modes
-from .tasks import _NOTCH
+from .tasks import Goal, MinimumTask, RootTask
 
 _EPS = np.finfo(float).eps
 
@@ -82,8 +82,8 @@ def _room(omega: float, others: np.ndarray) -> float:
     return min(1e-3, 0.5 * float(np.min(np.abs(others - omega))) / omega)
 
 
-def _zero_brackets(engine, rot, candidates, natural) -> list[tuple]:
-    """``(dof, lo, hi)`` brackets of a sign change of the real undamped ``X_j`` around each
+def _zero_brackets(engine, rot, candidates, natural) -> list[RootTask]:
+    """Root tasks: brackets of a sign change of the real undamped ``X_j`` around each
     candidate zero, no wider than half the way to a natural frequency or another zero; a
     candidate without a sign change (a cancelled pole, rounding) is dropped."""
     brackets = []
@@ -92,11 +92,11 @@ def _zero_brackets(engine, rot, candidates, natural) -> list[tuple]:
         delta = _room(w_z, others)
         if delta < 1e-12:
             continue  # a zero on a pole: the pole cancels, the DOF misses that mode
-        brackets.append((j, w_z * (1.0 - delta), w_z * (1.0 + delta)))
+        brackets.append(RootTask(j, w_z * (1.0 - delta), w_z * (1.0 + delta), Goal.ZERO))
     if not brackets:
         return []
-    dof = np.array([j for j, _, _ in brackets])
-    ends = np.array([[b_lo, b_hi] for _, b_lo, b_hi in brackets])
+    dof = np.array([b.dof for b in brackets])
+    ends = np.array([[b.lo, b.hi] for b in brackets])
     with np.errstate(all="ignore"):
         x_lo = (engine.entries(ends[:, 0], dof) * rot).real
         x_hi = (engine.entries(ends[:, 1], dof) * rot).real
@@ -104,8 +104,8 @@ def _zero_brackets(engine, rot, candidates, natural) -> list[tuple]:
     return [b for b, c in zip(brackets, change) if c]
 
 
-def _notch_brackets(engine, candidates, samples, barriers) -> list[tuple]:
-    """Brent tasks ``(dof, lo, hi, x0, _NOTCH, 0)`` of the damped notch beside each zero of
+def _notch_brackets(engine, candidates, samples, barriers) -> list[MinimumTask]:
+    """Minimum tasks of the damped notch beside each zero of
     the undamped response: downhill from the zero on the samples of ``|X_j|`` (the zero
     itself among them), without passing a natural frequency of ``barriers[j]`` (those whose
     pole the zeros of ``X_j`` do not cancel), to a local minimum. A zero
@@ -136,5 +136,5 @@ def _notch_brackets(engine, candidates, samples, barriers) -> list[tuple]:
             else:
                 break
         if 0 < i < g.size - 1 and lo < g[i - 1] and g[i + 1] < hi:
-            tasks.append((int(j), g[i - 1], g[i + 1], g[i], _NOTCH, 0.0))
+            tasks.append(MinimumTask(int(j), g[i - 1], g[i + 1], g[i], Goal.NOTCH))
     return tasks

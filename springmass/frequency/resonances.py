@@ -11,7 +11,7 @@ from .finders import _brent_min, _illinois
 from .modes import _Modes
 from .results import Antiresonance, Resonance
 from .stiffness import POLE_RTOL
-from .tasks import _LEVEL, _PEAK, _ZERO, _Objective
+from .tasks import Goal, MinimumTask, Objective, RootTask
 
 #: A suspect finite peak within this relative distance of an undamped pole is rounding
 #: noise beside the pole, not a resonance (see :func:`_find_extrema`).
@@ -96,8 +96,8 @@ def _find_extrema(engine, omega, response, modes, ref):
     finite_max = float(np.max(amplitude, where=np.isfinite(amplitude), initial=0.0))
 
     samples = {}
-    minimise = []  # (dof, lo, hi, x0, code, scale)
-    zeros = []  # (dof, lo, hi)
+    minimise: list[MinimumTask] = []
+    zeros: list[RootTask] = []
     candidates = []  # (dof, omega): the real zeros of the undamped response, off the poles
     at_poles = []  # (dof, omega): zeros that outnumber the poles they meet (exact omega_p)
     barriers = {}  # dof: the natural frequencies a notch search may not cross
@@ -119,7 +119,7 @@ def _find_extrema(engine, omega, response, modes, ref):
         inner = (seg[1:-1] == seg[:-2]) & (seg[1:-1] == seg[2:])
         left, mid, right = a[:-2], a[1:-1], a[2:]
         for i in np.flatnonzero(inner & (mid > left) & (mid >= right)) + 1:
-            minimise.append((j, g[i - 1], g[i + 1], g[i], _PEAK, 0.0))
+            minimise.append(MinimumTask(j, g[i - 1], g[i + 1], g[i], Goal.PEAK))
     if real:
         zeros = _zero_brackets(engine, rot, candidates, modes.omega)
     else:
@@ -128,11 +128,15 @@ def _find_extrema(engine, omega, response, modes, ref):
     notches = at_poles if real else []
     exact = set(at_poles) if real else set()  # the zeros of an undamped response: |X_j| = 0
     if minimise:
-        dof, m_lo, m_hi, x0, code, scale = (np.array(c) for c in zip(*minimise))
-        best_x, best_f = _brent_min(_Objective(engine, rot, dof, code, scale), m_lo, m_hi, x0)
-        for p in range(dof.size):
-            j, w_p, f_p = int(dof[p]), float(best_x[p]), float(best_f[p])
-            if code[p] == _PEAK:
+        best_x, best_f = _brent_min(
+            Objective(engine, rot, minimise),
+            [t.lo for t in minimise],
+            [t.hi for t in minimise],
+            [t.start for t in minimise],
+        )
+        for task, w_p, f_p in zip(minimise, best_x, best_f):
+            j, w_p, f_p = task.dof, float(w_p), float(f_p)
+            if task.goal == Goal.PEAK:
                 peaks.append((j, w_p, f_p**-0.5))
             else:
                 notches.append((j, w_p))
@@ -149,19 +153,20 @@ def _find_extrema(engine, omega, response, modes, ref):
         for side in (-1, 1):
             bracket = _half_power_bracket(g, a, seg, w_p, f_p, side)
             if bracket is not None:
-                half_power.append((p, side, j, bracket[0], bracket[1], f_p / math.sqrt(2.0)))
+                level = f_p / math.sqrt(2.0)
+                task = RootTask(j, bracket[0], bracket[1], Goal.LEVEL, level)
+                half_power.append(((p, side), task))
 
-    roots = [(j, z_lo, z_hi, _ZERO, 0.0) for j, z_lo, z_hi in zeros]
-    roots += [(j, h_lo, h_hi, _LEVEL, level) for _, _, j, h_lo, h_hi, level in half_power]
-    edges = {}
+    roots = zeros + [task for _, task in half_power]
+    edges = {}  # (peak index, side): the half-power frequency on that side
     if roots:
-        dof, r_lo, r_hi, code, scale = (np.array(c) for c in zip(*roots))
-        found = _illinois(_Objective(engine, rot, dof, code, scale), r_lo, r_hi)
-        for (j, _, _), w_z in zip(zeros, found[: len(zeros)]):
-            notches.append((j, float(w_z)))
-            exact.add((j, float(w_z)))
-        for (p, side, *_), w_h in zip(half_power, found[len(zeros) :]):
-            edges[p, side] = float(w_h)
+        lows, highs = [t.lo for t in roots], [t.hi for t in roots]
+        found = _illinois(Objective(engine, rot, roots), lows, highs)
+        for task, w_z in zip(zeros, found[: len(zeros)]):
+            notches.append((task.dof, float(w_z)))
+            exact.add((task.dof, float(w_z)))
+        for (edge, _), w_h in zip(half_power, found[len(zeros) :]):
+            edges[edge] = float(w_h)
 
     for p, (j, w_p, f_p) in enumerate(peaks):
         bandwidth = q = None

@@ -1,39 +1,78 @@
-"""The real functions of the response whose roots and minima locate peaks and notches."""
+"""The tasks that locate peaks, notches, half-power points and zeros on the exact response.
+
+Each task is a small record (a bracket on one DOF and what is sought in it); an
+:class:`Objective` evaluates the real function of ``X_j(omega)`` of many tasks at once, for
+the batched finders of :mod:`springmass.frequency.finders`.
+"""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from enum import IntEnum
+
 import numpy as np
 
-_PEAK, _NOTCH, _LEVEL, _ZERO = range(4)
+
+class Goal(IntEnum):
+    """What a task seeks on ``X_j(omega)``, and so which function of it is evaluated."""
+
+    PEAK = 0  #: minimum of ``1 / |X_j|^2``
+    NOTCH = 1  #: minimum of ``|X_j|^2``
+    LEVEL = 2  #: root of ``|X_j|^2 - level^2`` (a half-power point)
+    ZERO = 3  #: root of ``Re(X_j rot)`` (a zero of the undamped response)
 
 
-class _Objective:
-    """Batched real functions of ``X_j(omega)``, one per task, by task code.
+@dataclass(frozen=True)
+class MinimumTask:
+    """A minimum sought on ``[lo, hi]`` [rad/s] from ``start``, whose value is no greater
+    than at the ends; ``dof`` is a column index (from 0)."""
 
-    ``_PEAK``: ``1 / |X_j|^2`` (minimised at a peak; exactly quadratic in ``omega^2`` for one
-    DOF, so parabolic steps converge at once); ``_NOTCH``: ``|X_j|^2``;
-    ``_LEVEL``: ``|X_j|^2 - level^2``; ``_ZERO``: ``Re(X_j rot)``, where
+    dof: int
+    lo: float
+    hi: float
+    start: float
+    goal: Goal
+
+
+@dataclass(frozen=True)
+class RootTask:
+    """A sign change of the task's function on ``[lo, hi]`` [rad/s]; ``level`` [m] is the
+    amplitude a :attr:`Goal.LEVEL` task crosses."""
+
+    dof: int
+    lo: float
+    hi: float
+    goal: Goal
+    level: float = 0.0
+
+
+class Objective:
+    """Batched real functions of ``X_j(omega)``, one per task, by :class:`Goal`.
+
+    ``PEAK``: ``1 / |X_j|^2`` (minimised at a peak; exactly quadratic in ``omega^2`` for one
+    DOF, so parabolic steps converge at once); ``NOTCH``: ``|X_j|^2``;
+    ``LEVEL``: ``|X_j|^2 - level^2``; ``ZERO``: ``Re(X_j rot)``, where
     ``rot`` turns the load's phase to 0 (the response is then real for ``C = 0``).
     """
 
-    def __init__(self, engine, rot, dofs, codes, scale):
+    def __init__(self, engine, rot: complex, tasks):
         self.engine, self.rot = engine, rot
-        self.dofs = np.asarray(dofs, dtype=int)
-        self.codes = np.asarray(codes, dtype=int)
-        self.scale = np.asarray(scale, dtype=float)
+        self.dofs = np.array([t.dof for t in tasks], dtype=int)
+        self.goals = np.array([t.goal for t in tasks], dtype=int)
+        self.level = np.array([getattr(t, "level", 0.0) for t in tasks], dtype=float)
 
     def __call__(self, omega: np.ndarray, tasks: np.ndarray | None = None) -> np.ndarray:
         """Values at ``omega[i]`` for task ``tasks[i]`` (all tasks when ``tasks`` is None)."""
         if tasks is None:
             tasks = np.arange(self.dofs.size)
         x = self.engine.entries(omega, self.dofs[tasks])
-        codes, scale = self.codes[tasks], self.scale[tasks]
+        goals, level = self.goals[tasks], self.level[tasks]
         with np.errstate(all="ignore"):
             a2 = x.real**2 + x.imag**2
             re = (x * self.rot).real
             value = np.select(
-                [codes == _PEAK, codes == _NOTCH, codes == _LEVEL],
-                [1.0 / a2, a2, a2 - scale**2],
+                [goals == Goal.PEAK, goals == Goal.NOTCH, goals == Goal.LEVEL],
+                [1.0 / a2, a2, a2 - level**2],
                 default=re,
             )
         return np.where(np.isfinite(x), value, np.inf)  # a singular point is never a best
