@@ -27,22 +27,36 @@ Conventions used in this package
   every entry of the response at that frequency is ``inf + 0j``; no error is raised and no
   numpy warning is emitted.
 
-Pure core: numpy/scipy only, no I/O.
+Pure core: numpy/scipy only, no I/O. The public names below are imported lazily, so that
+importing one light module of the package (``springmass.frequency.grid``) does not import
+scipy with the solvers.
 """
 
 from __future__ import annotations
 
-from .analysis import find_resonances, sweep
-from .grid import ratio_grid
-from .results import Antiresonance, FrequencySweep, Resonance
-from .stiffness import frequency_response
+_API = {
+    "Antiresonance": "results",
+    "FrequencySweep": "results",
+    "Resonance": "results",
+    "find_resonances": "analysis",
+    "frequency_response": "stiffness",
+    "ratio_grid": "grid",
+    "sweep": "analysis",
+}
 
-__all__ = [
-    "Antiresonance",
-    "FrequencySweep",
-    "Resonance",
-    "find_resonances",
-    "frequency_response",
-    "ratio_grid",
-    "sweep",
-]
+__all__ = sorted(_API)
+
+
+def __getattr__(name: str):
+    if name in _API:
+        from . import analysis, grid, results, stiffness  # relative: no importlib here
+
+        modules = {"analysis": analysis, "grid": grid, "results": results, "stiffness": stiffness}
+        value = getattr(modules[_API[name]], name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(__all__)
