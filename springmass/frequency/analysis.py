@@ -43,24 +43,14 @@ def find_resonances(
 
     Notes
     -----
-    The grid is augmented with points around every natural frequency (see
-    :func:`_seed_frequencies`); every local extremum of ``|X_j|`` on it is refined by Brent's
-    method (batched over all extrema) on the exact response, not an interpolant, so peak
-    amplitudes are exact to rounding even on a coarse grid; a peak's frequency is located to
-    about ``sqrt(eps)`` times its bandwidth, where ``|X_j|`` is flat. Half-power points are
-    roots of ``|X_j|^2 - peak^2 / 2`` (Illinois method). Natural frequencies of undamped modes
-    are poles: they are reported with ``amplitude = inf`` for each DOF whose residue
-    ``phi_j (phi^T F)`` is non-zero, and they split the curve into segments searched
-    separately; a pole at an end of the sweep counts. Every local maximum is a resonance,
-    including broad ones not tied to a mode (e.g. between an anti-resonance and the end of
-    the sweep). Anti-resonances are not valleys but zeros: the real roots of the numerator
-    ``e_j^T adj(K - omega^2 M) F`` of the undamped ``X_j`` (:func:`_numerator_zeros`) in
-    ``[omega[0], omega[-1]]``, each refined on the real response between sign changes
-    (``C = 0``, load of uniform phase: amplitude exactly 0) or to the damped notch beside it
-    (none when damping has filled it); a zero on a pole the DOF misses cancels. Peaks
-    narrower than the augmented grid spacing that leave no trace on its samples can be
-    missed. The cost grows as ``n^4 + n * n_extrema``: fine for tens of DOF, slow for
-    hundreds.
+    Every local maximum of ``|X_j|`` is a resonance, refined on the exact response (not an
+    interpolant): amplitudes are exact to rounding, frequencies to about ``sqrt(eps)`` times
+    the bandwidth. An undamped natural frequency in ``[omega[0], omega[-1]]`` is a pole,
+    reported with ``amplitude = inf`` for each DOF that takes part in the mode.
+    Anti-resonances are the zeros of the undamped ``X_j``, reported at the damped notch
+    beside each (none where damping has filled it). A peak too narrow to touch a sample, even
+    with the points added around each natural frequency, is missed. The cost grows as
+    ``n^4 + n * n_extrema``.
     """
     system = _check_system(system)
     F = _as_force(force, system.n_dof)

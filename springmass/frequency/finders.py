@@ -15,6 +15,7 @@ _EPS = np.finfo(float).eps
 _CGOLD = 0.5 * (3.0 - math.sqrt(5.0))
 
 
+# Not elementwise.find_minimum (scipy): peaks move ~1e-11, not byte-identical; sweeps 20% slower
 def _brent_min(fun, a, b, x):
     """Batched Brent minimisation (parabolic steps, golden-section fallback).
 
@@ -73,6 +74,7 @@ def _brent_min(fun, a, b, x):
     return x, fx
 
 
+# Not elementwise.find_root (scipy): other last bits of the same roots; sweeps 8% slower
 def _illinois(fun, lo, hi):
     """Batched Illinois (modified regula falsi) root finding in brackets ``[lo, hi]``.
 

@@ -1,4 +1,12 @@
-"""Resonances and anti-resonances of every DOF, found on the exact response."""
+"""Resonances and anti-resonances of every DOF, found on the exact response.
+
+The sweep grid gains points around each natural frequency (:func:`_seed_frequencies`); each
+local maximum of ``|X_j|`` on it is refined by the batched Brent of
+:mod:`~springmass.frequency.finders`, and its half-power points are roots of
+``|X_j|^2 - peak^2 / 2`` (Illinois). Undamped natural frequencies are poles that split each
+curve into segments searched separately. Anti-resonances start from the zeros of the
+undamped numerator (:mod:`~springmass.frequency.antiresonances`).
+"""
 
 from __future__ import annotations
 
