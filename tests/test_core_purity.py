@@ -8,29 +8,26 @@ from pathlib import Path
 
 ROOT = Path(__file__).parent.parent
 
-CORE = [
+#: The core: these modules and every module of these packages.
+CORE_MODULES = [
     "springmass.system",
     "springmass.modal",
     "springmass.damping",
-    "springmass.integrators",
     "springmass.simulation",
-    "springmass.results",
-    "springmass.frequency.analysis",
-    "springmass.frequency.antiresonances",
-    "springmass.frequency.banded",
-    "springmass.frequency.chain",
-    "springmass.frequency.checks",
-    "springmass.frequency.double_double",
-    "springmass.frequency.finders",
-    "springmass.frequency.grid",
-    "springmass.frequency.modes",
-    "springmass.frequency.resonances",
-    "springmass.frequency.results",
-    "springmass.frequency.stiffness",
-    "springmass.frequency.tasks",
-    "springmass.frequency.tridiagonal",
     "springmass.comparison",
 ]
+CORE_PACKAGES = ["springmass.integrators", "springmass.results", "springmass.frequency"]
+
+
+def _core() -> list[str]:
+    names = list(CORE_MODULES)
+    for package in CORE_PACKAGES:
+        folder = ROOT / Path(*package.split("."))
+        names += [package] + [f"{package}.{p.stem}" for p in sorted(folder.glob("[!_]*.py"))]
+    return names
+
+
+CORE = _core()
 EDGES = ["yaml", "pydantic", "matplotlib", "typer", "rich"]
 
 

@@ -419,14 +419,16 @@ def test_sweep_and_find_resonances_reject():
 
 
 def test_core_imports_only_numpy_and_scipy():
-    tree = ast.parse(Path(frequency.__file__).read_text())
     modules = set()
-    for node in ast.walk(tree):
-        if isinstance(node, ast.Import):
-            modules.update(alias.name.split(".")[0] for alias in node.names)
-        elif isinstance(node, ast.ImportFrom) and node.level == 0:
-            modules.add(node.module.split(".")[0])
-    assert modules <= {"__future__", "dataclasses", "math", "operator", "numpy", "scipy"}
+    for path in Path(frequency.__file__).parent.glob("*.py"):  # every module of the package
+        tree = ast.parse(path.read_text())
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Import):
+                modules.update(alias.name.split(".")[0] for alias in node.names)
+            elif isinstance(node, ast.ImportFrom) and node.level == 0:
+                modules.add(node.module.split(".")[0])
+    allowed = {"__future__", "dataclasses", "enum", "math", "operator", "numpy", "scipy"}
+    assert modules <= allowed
 
 
 def _soft_mount_response(w, k1, c1, k2, m1=1.0, m2=1.0):
