@@ -36,7 +36,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from springmass.frequency.stiffness import _DynamicStiffness, frequency_response
+from springmass.frequency.stiffness import DynamicStiffness, frequency_response
 from springmass.frequency.tridiagonal import _batched_thomas_is_cheaper
 from springmass.modal import modal_analysis
 from springmass.system import LinearSystem, chain_matrix
@@ -119,7 +119,7 @@ def time_engine(
     t_engine = best_of(lambda: engine.solve(omega), repeats)
     t_public = best_of(lambda: frequency_response(system, force, omega), repeats)
     line(
-        f"{first}springmass engine (_DynamicStiffness.solve)",
+        f"{first}springmass engine (DynamicStiffness.solve)",
         t_engine,
         f"target {target * 1e3:.0f} ms: {status(t_engine <= target)}",
     )
@@ -133,7 +133,7 @@ def two_dof(repeats: int) -> None:
     )
     force = np.array([2.0, 1.0])
     omega = np.linspace(1e-3, 2.5, 100_000)
-    engine = _DynamicStiffness(system, force.astype(complex))
+    engine = DynamicStiffness(system, force.astype(complex))
     print(f"\n(a-c) paper 2-DOF system, {omega.size:,} frequencies (path: {engine.kind})")
     t_engine = time_engine(engine, system, force, omega, repeats, TWO_DOF_TARGET_S, "(a) ", "    ")
     t_loop, reference = once(lambda: dense_loop(system, force, omega))
@@ -152,7 +152,7 @@ def two_dof(repeats: int) -> None:
         print(f"      python-control  {max_relative_error(x_ctrl, reference):.2e}")
 
 
-def _gtsv_path(engine: _DynamicStiffness, omega: np.ndarray, batched: bool) -> np.ndarray:
+def _gtsv_path(engine: DynamicStiffness, omega: np.ndarray, batched: bool) -> np.ndarray:
     """The engine with the tridiagonal cost model overridden (both paths pivot)."""
     import springmass.frequency.tridiagonal as frequency
 
@@ -175,7 +175,7 @@ def chain(repeats: int, dense_points: int, control_points: int) -> None:
     force = np.zeros(n)
     force[0] = 1.0
     omega = np.linspace(0.0, 220.0, 1000)
-    engine = _DynamicStiffness(system, force.astype(complex))
+    engine = DynamicStiffness(system, force.astype(complex))
     how = "batched Thomas" if _batched_thomas_is_cheaper(n, omega.size) else "LAPACK zgtsv loop"
     print(
         f"\n(d) chain of {n} masses, {omega.size} frequencies (path: {engine.kind}, pivoted, {how})"

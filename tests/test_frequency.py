@@ -222,7 +222,7 @@ def test_ten_mass_chain_equals_dense(batched, monkeypatch):
     force = rng.normal(size=10) + 1j * rng.normal(size=10)
     wn = modal_analysis(system).natural_frequencies
     omega = np.concatenate([np.linspace(0.0, 300.0, 301), wn, wn * (1 + 1e-3)])
-    assert stiffness._DynamicStiffness(system, force).kind == "tridiagonal"
+    assert stiffness.DynamicStiffness(system, force).kind == "tridiagonal"
     X = frequency_response(system, force, omega)
     assert_entries_close(X, dense_response(system, force, omega), rtol=1e-9)
 
@@ -265,7 +265,7 @@ def test_other_structures_equal_dense(n, kind):
         M = np.eye(n) + 0.1 * np.diag(rng.uniform(size=n))
         C = 0.01 * K
     system = LinearSystem(M, C, K)
-    assert stiffness._DynamicStiffness(system, np.ones(n)).kind == kind
+    assert stiffness.DynamicStiffness(system, np.ones(n)).kind == kind
     omega = np.linspace(0.0, 3.0 * math.sqrt(np.max(np.diag(K))), 97)
     X = frequency_response(system, np.ones(n), omega)
     assert_entries_close(X, dense_response(system, np.ones(n), omega), rtol=1e-9)

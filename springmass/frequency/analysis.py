@@ -8,11 +8,11 @@ import math
 import numpy as np
 
 from ..system import LinearSystem
-from .checks import _as_force, _as_omega, _as_reference, _check_system
-from .modes import _Modes, _modes
-from .resonances import _find_extrema
+from .checks import as_force, as_omega, as_reference, check_system
+from .modes import SweepModes, sweep_modes
+from .resonances import find_extrema
 from .results import Antiresonance, FrequencySweep, Resonance
-from .stiffness import _DynamicStiffness
+from .stiffness import DynamicStiffness
 
 
 def find_resonances(
@@ -52,11 +52,11 @@ def find_resonances(
     with the points added around each natural frequency, is missed. The cost grows as
     ``n^4 + n * n_extrema``.
     """
-    system = _check_system(system)
-    F = _as_force(force, system.n_dof)
-    w = _as_omega(omega, increasing=True)
-    modes = _modes(system, F)
-    ref = _as_reference(reference, modes)
+    system = check_system(system)
+    F = as_force(force, system.n_dof)
+    w = as_omega(omega, increasing=True)
+    modes = sweep_modes(system, F)
+    ref = as_reference(reference, modes)
     if response is not None:
         response = np.asarray(response, dtype=complex)
         if response.shape != (w.size, system.n_dof):
@@ -84,7 +84,7 @@ def _dimensionless_sweep(
     F: np.ndarray,
     w: np.ndarray,
     ref: float,
-    modes: _Modes,
+    modes: SweepModes,
     response: np.ndarray | None = None,
 ):
     """``(response, resonances, antiresonances)``, computed on the dimensionless system.
@@ -95,7 +95,7 @@ def _dimensionless_sweep(
     ``X k0 / f0`` exactly; the peak search then never squares a number near the ends of the
     double range (a heavy, soft, lightly damped system under a large load has
     ``|X| ~ 1e200``, whose ``1/|X|^2`` underflows). ``modes`` are the system's own
-    (:func:`_modes`); scaling changes only their frequencies. Results come back in SI units,
+    (:func:`sweep_modes`); scaling changes only their frequencies. Results come back in SI units,
     poles at the system's own natural frequencies.
     """
     # Powers of two only: the scaled numbers are the system's own digits (dividing by
@@ -122,9 +122,9 @@ def _dimensionless_sweep(
     unit_modes = dataclasses.replace(
         modes, omega=modes.omega / w0, lowest=modes.lowest / w0, highest=modes.highest / w0
     )
-    engine = _DynamicStiffness(unit, Fu, unit_modes)
+    engine = DynamicStiffness(unit, Fu, unit_modes)
     unit_response = engine.solve(w / w0) if response is None else _scaled(response, 1 / gain)
-    resonances, antiresonances = _find_extrema(engine, w / w0, unit_response, unit_modes, ref / w0)
+    resonances, antiresonances = find_extrema(engine, w / w0, unit_response, unit_modes, ref / w0)
 
     def in_si(r: Resonance) -> Resonance:
         omega = r.omega * w0
@@ -170,11 +170,11 @@ def sweep(system: LinearSystem, force, omega, reference: float | None = None) ->
     FrequencySweep
         ``response`` of shape (k, n) [m], peaks and notches from :func:`find_resonances`.
     """
-    system = _check_system(system)
-    F = _as_force(force, system.n_dof)
-    w = _as_omega(omega, increasing=True)
-    modes = _modes(system, F)
-    ref = _as_reference(reference, modes)
+    system = check_system(system)
+    F = as_force(force, system.n_dof)
+    w = as_omega(omega, increasing=True)
+    modes = sweep_modes(system, F)
+    ref = as_reference(reference, modes)
     response, resonances, antiresonances = _dimensionless_sweep(system, F, w, ref, modes)
     return FrequencySweep(
         omega=w,

@@ -5,13 +5,13 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg
 
-from .modes import _Modes
+from .modes import SweepModes
 from .tasks import Goal, MinimumTask, RootTask
 
 _EPS = np.finfo(float).eps
 
 
-def _numerator_zeros(engine, j: int, rot: complex, lo: float, hi: float) -> list[float]:
+def numerator_zeros(engine, j: int, rot: complex, lo: float, hi: float) -> list[float]:
     """Frequencies in ``[lo, hi]`` where the undamped response ``X_j`` has a zero.
 
     ``X_j = e_j^T adj(K - lam M) F / det(K - lam M)``, and by the Schur complement
@@ -40,18 +40,18 @@ def _numerator_zeros(engine, j: int, rot: complex, lo: float, hi: float) -> list
 #: Zeros of ``X_j`` and poles (natural frequencies) closer than this many units in the last
 #: place of the largest eigenvalue ``lam_max = omega_max^2`` are at one ``omega^2``. Both
 #: come from backward-stable eigensolvers (``eigh`` of ``(K, M)``, QZ of the bordered
-#: pencil of :func:`_numerator_zeros`), which find each semisimple eigenvalue within a
+#: pencil of :func:`numerator_zeros`), which find each semisimple eigenvalue within a
 #: small multiple of ``eps * lam_max`` (Weyl's bound on the pencil scaled to entries ~ 1);
 #: a zero on a pole is such a semisimple eigenvalue (its eigenvectors are ``(phi, 0)`` for
 #: the mode shapes ``phi`` with ``phi_j = 0``). 512 ulps leaves room for the dimension
 #: and the scaling of ``M`` while staying far below the 1e-12 (relative, in omega) at which
-#: :func:`_zero_brackets` already calls a zero and a pole indistinguishable. A defective
+#: :func:`zero_brackets` already calls a zero and a pole indistinguishable. A defective
 #: zero (split by ``sqrt(eps)``) is not merged: its pole then looks uncancelled and the
 #: zeros beside it are dropped as indistinguishable from it (missed, never false).
 ZERO_POLE_ULPS = 512
 
 
-def _cancel(zeros: list[float], modes: _Modes, j: int) -> tuple[list[float], list[int]]:
+def cancel_poles(zeros: list[float], modes: SweepModes, j: int) -> tuple[list[float], list[int]]:
     """Pole-zero cancellation of ``X_j = N_j / det``, multiplicities counted.
 
     ``zeros`` are the real roots ``omega`` of the numerator ``N_j`` (with repetitions) and
@@ -82,7 +82,7 @@ def _room(omega: float, others: np.ndarray) -> float:
     return min(1e-3, 0.5 * float(np.min(np.abs(others - omega))) / omega)
 
 
-def _zero_brackets(engine, rot, candidates, natural) -> list[RootTask]:
+def zero_brackets(engine, rot, candidates, natural) -> list[RootTask]:
     """Root tasks: brackets of a sign change of the real undamped ``X_j`` around each
     candidate zero, no wider than half the way to a natural frequency or another zero; a
     candidate without a sign change (a cancelled pole, rounding) is dropped."""
@@ -104,7 +104,7 @@ def _zero_brackets(engine, rot, candidates, natural) -> list[RootTask]:
     return [b for b, c in zip(brackets, change) if c]
 
 
-def _notch_brackets(engine, candidates, samples, barriers) -> list[MinimumTask]:
+def notch_brackets(engine, candidates, samples, barriers) -> list[MinimumTask]:
     """Minimum tasks of the damped notch beside each zero of
     the undamped response: downhill from the zero on the samples of ``|X_j|`` (the zero
     itself among them), without passing a natural frequency of ``barriers[j]`` (those whose

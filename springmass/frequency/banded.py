@@ -5,15 +5,15 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg
 
-from .double_double import _complex
+from .double_double import complex_array
 
 
-def _bandwidth(*matrices: np.ndarray) -> int:
+def matrix_bandwidth(*matrices: np.ndarray) -> int:
     rows, cols = np.nonzero(np.logical_or.reduce([a != 0 for a in matrices]))
     return int(np.max(np.abs(rows - cols))) if rows.size else 0
 
 
-def _band_storage(a: np.ndarray, p: int) -> np.ndarray:
+def band_storage(a: np.ndarray, p: int) -> np.ndarray:
     """LAPACK band storage ``ab[p + i - j, j] = a[i, j]``, shape (2p + 1, n)."""
     n = a.shape[0]
     ab = np.zeros((2 * p + 1, n))
@@ -32,7 +32,7 @@ def solve_banded(bands, p: int, omega: np.ndarray, w2: np.ndarray, rhs) -> np.nd
     band_k, band_m, band_c = bands
     out = np.empty((omega.size, band_k.shape[1]), dtype=complex)
     for i, (w, ww) in enumerate(zip(omega, w2)):
-        ab = _complex(band_k - ww * band_m, w * band_c)
+        ab = complex_array(band_k - ww * band_m, w * band_c)
         try:
             out[i] = scipy.linalg.solve_banded(
                 (p, p), ab, rhs[i], overwrite_ab=True, check_finite=False

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .double_double import _complex, _dd_product, _dd_sum, _two_product, _two_sum
+from .double_double import complex_array, dd_product, dd_sum, two_product, two_sum
 
 #: A chain that refines is solved from its elements (:func:`solve_chain`)
 #: by elimination without row exchanges; a frequency at which a pivot cancels below this
@@ -27,7 +27,7 @@ def solve_chain(chain, omega: np.ndarray, rhs: np.ndarray) -> tuple[np.ndarray, 
     caller to solve with row exchanges; returns ``(x, exchange)``, shapes (k, n), (k,).
     """
     n = chain.masses.size
-    s = _complex(
+    s = complex_array(
         np.repeat(chain.springs[:, None], omega.size, axis=1), chain.dampers[:, None] * omega
     )
     inertia = -(omega * omega) * chain.masses[:, None]  # shape (n, k)
@@ -59,27 +59,27 @@ def chain_residual(chain, force: np.ndarray, omega: np.ndarray, x: np.ndarray) -
     n, k = chain.masses.size, omega.size
     n_el = chain.springs.size
     w = omega[:, None]
-    w2, w2_lo = _two_product(w, w)
-    wc, wc_lo = _two_product(w, chain.dampers[None, :])  # omega c_e = wc + wc_lo
+    w2, w2_lo = two_product(w, w)
+    wc, wc_lo = two_product(w, chain.dampers[None, :])  # omega c_e = wc + wc_lo
     springs, wall = chain.springs[None, :], np.zeros((k, 1))
     deformation = []  # (hi, lo) of the real and imaginary parts, shape (k, n_el)
     for xp in (x.real, x.imag):
         right = np.concatenate([xp, wall], axis=1)[:, :n_el]
         left = np.concatenate([wall, xp], axis=1)[:, :n_el]
-        deformation.append(_two_sum(right, -left))
+        deformation.append(two_sum(right, -left))
     (dr, dr_lo), (di, di_lo) = deformation
     tension = (  # real and imaginary parts of s_e (dr + i di), s_e = k_e + i omega c_e
-        _dd_sum(_dd_product(springs, 0.0, dr, dr_lo), _dd_product(-wc, -wc_lo, di, di_lo)),
-        _dd_sum(_dd_product(springs, 0.0, di, di_lo), _dd_product(wc, wc_lo, dr, dr_lo)),
+        dd_sum(dd_product(springs, 0.0, dr, dr_lo), dd_product(-wc, -wc_lo, di, di_lo)),
+        dd_sum(dd_product(springs, 0.0, di, di_lo), dd_product(wc, wc_lo, dr, dr_lo)),
     )
-    inertia = _dd_product(w2, w2_lo, chain.masses[None, :], 0.0)
+    inertia = dd_product(w2, w2_lo, chain.masses[None, :], 0.0)
     pad = ((0, 0), (0, n + 1 - n_el))  # T_n = 0 without a right wall
     out = []
     for part, t, xp in zip((force.real, force.imag), tension, (x.real, x.imag)):
         t_hi, t_lo = (np.pad(a, pad) for a in t)
         acc = (np.repeat(part[None, :], k, axis=0), np.zeros((k, n)))
-        acc = _dd_sum(acc, (-t_hi[:, :n], -t_lo[:, :n]))
-        acc = _dd_sum(acc, (t_hi[:, 1:], t_lo[:, 1:]))
-        acc = _dd_sum(acc, _dd_product(*inertia, xp, 0.0))
+        acc = dd_sum(acc, (-t_hi[:, :n], -t_lo[:, :n]))
+        acc = dd_sum(acc, (t_hi[:, 1:], t_lo[:, 1:]))
+        acc = dd_sum(acc, dd_product(*inertia, xp, 0.0))
         out.append(acc[0] + acc[1])
-    return _complex(*out)
+    return complex_array(*out)

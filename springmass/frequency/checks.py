@@ -5,16 +5,16 @@ from __future__ import annotations
 import numpy as np
 
 from ..system import HarmonicForce, LinearSystem
-from .modes import _Modes
+from .modes import SweepModes
 
 
-def _check_system(system) -> LinearSystem:
+def check_system(system) -> LinearSystem:
     if not isinstance(system, LinearSystem):
         raise TypeError(f"`system` must be a LinearSystem; got {type(system).__name__}")
     return system
 
 
-def _as_force(force, n: int) -> np.ndarray:
+def as_force(force, n: int) -> np.ndarray:
     if isinstance(force, HarmonicForce):
         force = force.amplitude * np.exp(1j * force.phase)
     try:
@@ -28,7 +28,7 @@ def _as_force(force, n: int) -> np.ndarray:
     return f
 
 
-def _as_omega(omega, increasing: bool) -> np.ndarray:
+def as_omega(omega, increasing: bool) -> np.ndarray:
     try:
         w = np.asarray(omega, dtype=float)
     except (TypeError, ValueError):
@@ -47,7 +47,7 @@ def _as_omega(omega, increasing: bool) -> np.ndarray:
     return w
 
 
-def _as_reference(reference, modes: _Modes | None) -> float:
+def as_reference(reference, modes: SweepModes | None) -> float:
     if reference is None:
         if modes is None or modes.lowest == 0.0:
             raise ValueError(

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 
-def _complex(real: np.ndarray, imag: np.ndarray) -> np.ndarray:
+def complex_array(real: np.ndarray, imag: np.ndarray) -> np.ndarray:
     """``real + i imag``, parts set exactly: ``1j * inf`` would be ``nan + inf j``."""
     out = np.empty(np.broadcast_shapes(np.shape(real), np.shape(imag)), dtype=complex)
     out.real = real
@@ -14,7 +14,7 @@ def _complex(real: np.ndarray, imag: np.ndarray) -> np.ndarray:
     return out
 
 
-def _two_sum(a, b):
+def two_sum(a, b):
     """``(s, e)`` with ``s = fl(a + b)`` and ``a + b = s + e`` exactly (Knuth)."""
     s = a + b
     t = s - a
@@ -28,7 +28,7 @@ def _split(a):
     return hi, a - hi
 
 
-def _two_product(a, b):
+def two_product(a, b):
     """``(p, e)`` with ``p = fl(a b)`` and ``a b = p + e`` exactly (Dekker, no FMA)."""
     p = a * b
     a_hi, a_lo = _split(a)
@@ -36,13 +36,13 @@ def _two_product(a, b):
     return p, ((a_hi * b_hi - p) + a_hi * b_lo + a_lo * b_hi) + a_lo * b_lo
 
 
-def _dd_product(a, a_lo, b, b_lo):
+def dd_product(a, a_lo, b, b_lo):
     """``(a + a_lo)(b + b_lo)`` as ``(hi, lo)``, to about ``eps^2`` relative."""
-    p, e = _two_product(a, b)
+    p, e = two_product(a, b)
     return p, e + a * b_lo + a_lo * b
 
 
-def _dd_sum(x, y):
+def dd_sum(x, y):
     """``x + y`` for pairs ``(hi, lo)``, as ``(hi, lo)``."""
-    s, e = _two_sum(x[0], y[0])
+    s, e = two_sum(x[0], y[0])
     return s, e + x[1] + y[1]

@@ -16,7 +16,7 @@ _CGOLD = 0.5 * (3.0 - math.sqrt(5.0))
 
 
 # Not elementwise.find_minimum (scipy): peaks move ~1e-11, not byte-identical; sweeps 20% slower
-def _brent_min(fun, a, b, x):
+def brent_minimum(fun, a, b, x):
     """Batched Brent minimisation (parabolic steps, golden-section fallback).
 
     Each task ``p`` is minimised on ``[a[p], b[p]]`` from the interior point ``x[p]``, whose
@@ -75,7 +75,7 @@ def _brent_min(fun, a, b, x):
 
 
 # Not elementwise.find_root (scipy): other last bits of the same roots; sweeps 8% slower
-def _illinois(fun, lo, hi):
+def illinois_root(fun, lo, hi):
     """Batched Illinois (modified regula falsi) root finding in brackets ``[lo, hi]``.
 
     ``fun`` changes sign in each bracket; the brackets shrink to rounding (superlinearly).

@@ -31,7 +31,7 @@ def _chain_floats(chain) -> bool:
 
 
 @dataclass(frozen=True, eq=False)
-class _Modes:
+class SweepModes:
     """Undamped natural frequencies grouped by multiplicity, with per-DOF participation."""
 
     omega: np.ndarray  # (g,) [rad/s], > 0, ascending
@@ -44,7 +44,7 @@ class _Modes:
     rigid: bool  # a rigid-body mode (omega_n = 0): A(0) = K is singular
 
 
-def _modes(system: LinearSystem, force: np.ndarray) -> _Modes:
+def sweep_modes(system: LinearSystem, force: np.ndarray) -> SweepModes:
     # The undamped modes do not depend on C; analysing the undamped copy keeps to the
     # symmetric eigenproblem (no 2n x 2n state-space eigenvalues for non-proportional C).
     modal = modes_without_damping(system)
@@ -73,7 +73,7 @@ def _modes(system: LinearSystem, force: np.ndarray) -> _Modes:
         zeta.append(zeta_g)
         participates.append(np.abs(residue) > PARTICIPATION_RTOL * scale)
         multiplicity.append(idx.size)
-    return _Modes(
+    return SweepModes(
         omega=np.array(omega, dtype=float),
         undamped=np.array(undamped, dtype=bool),
         zeta=np.array(zeta, dtype=float),

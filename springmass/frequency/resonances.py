@@ -14,15 +14,15 @@ import math
 
 import numpy as np
 
-from .antiresonances import _cancel, _notch_brackets, _numerator_zeros, _zero_brackets
-from .finders import _brent_min, _illinois
-from .modes import _Modes
+from .antiresonances import cancel_poles, notch_brackets, numerator_zeros, zero_brackets
+from .finders import brent_minimum, illinois_root
+from .modes import SweepModes
 from .results import Antiresonance, Resonance
 from .stiffness import POLE_RTOL
 from .tasks import Goal, MinimumTask, Objective, RootTask
 
 #: A suspect finite peak within this relative distance of an undamped pole is rounding
-#: noise beside the pole, not a resonance (see :func:`_find_extrema`).
+#: noise beside the pole, not a resonance (see :func:`find_extrema`).
 ROUNDING_ZONE = 1e-2
 #: DOFs whose largest finite amplitude is below this fraction of the largest amplitude of all
 #: DOFs are rounding noise (e.g. a DOF decoupled from the load) and get no peaks or notches.
@@ -31,7 +31,7 @@ NOISE_RTOL = 1e-12
 _EPS = np.finfo(float).eps
 
 
-def _seed_frequencies(omega: np.ndarray, modes: _Modes) -> np.ndarray:
+def _seed_frequencies(omega: np.ndarray, modes: SweepModes) -> np.ndarray:
     """Extra frequencies around each natural frequency inside the sweep.
 
     A coarse grid can step over a lightly damped peak, or hold a peak and a notch between two
@@ -78,7 +78,7 @@ def _half_power_bracket(g, a, seg, omega_p, amp_p, side):
     return None
 
 
-def _find_extrema(engine, omega, response, modes, ref):
+def find_extrema(engine, omega, response, modes, ref):
     n, F = engine.n, engine.force
     resonances, antiresonances = [], []
     if engine.force_norm == 0.0:
@@ -117,7 +117,7 @@ def _find_extrema(engine, omega, response, modes, ref):
         if a.size == 0 or a.max() <= NOISE_RTOL * finite_max:
             continue
         samples[j] = (g, a, np.searchsorted(poles, g))
-        free, cancelled = _cancel(_numerator_zeros(engine, j, rot, lo, hi), modes, j)
+        free, cancelled = cancel_poles(numerator_zeros(engine, j, rot, lo, hi), modes, j)
         candidates.extend((j, w_z) for w_z in free)
         at_poles.extend((j, float(modes.omega[g_p])) for g_p in cancelled)
         barriers[j] = np.delete(modes.omega, cancelled)
@@ -129,14 +129,14 @@ def _find_extrema(engine, omega, response, modes, ref):
         for i in np.flatnonzero(inner & (mid > left) & (mid >= right)) + 1:
             minimise.append(MinimumTask(j, g[i - 1], g[i + 1], g[i], Goal.PEAK))
     if real:
-        zeros = _zero_brackets(engine, rot, candidates, modes.omega)
+        zeros = zero_brackets(engine, rot, candidates, modes.omega)
     else:
-        minimise += _notch_brackets(engine, candidates + at_poles, samples, barriers)
+        minimise += notch_brackets(engine, candidates + at_poles, samples, barriers)
     peaks, half_power = [], []
     notches = at_poles if real else []
     exact = set(at_poles) if real else set()  # the zeros of an undamped response: |X_j| = 0
     if minimise:
-        best_x, best_f = _brent_min(
+        best_x, best_f = brent_minimum(
             Objective(engine, rot, minimise),
             [t.lo for t in minimise],
             [t.hi for t in minimise],
@@ -169,7 +169,7 @@ def _find_extrema(engine, omega, response, modes, ref):
     edges = {}  # (peak index, side): the half-power frequency on that side
     if roots:
         lows, highs = [t.lo for t in roots], [t.hi for t in roots]
-        found = _illinois(Objective(engine, rot, roots), lows, highs)
+        found = illinois_root(Objective(engine, rot, roots), lows, highs)
         for task, w_z in zip(zeros, found[: len(zeros)]):
             notches.append((task.dof, float(w_z)))
             exact.add((task.dof, float(w_z)))

@@ -6,11 +6,11 @@ import numpy as np
 import scipy.linalg
 
 from ..system import LinearSystem
-from .banded import _band_storage, _bandwidth, solve_banded
+from .banded import band_storage, matrix_bandwidth, solve_banded
 from .chain import chain_residual, solve_chain
-from .checks import _as_force, _as_omega, _check_system
-from .double_double import _complex, _two_product, _two_sum
-from .modes import _Modes, _modes
+from .checks import as_force, as_omega, check_system
+from .double_double import complex_array, two_product, two_sum
+from .modes import SweepModes, sweep_modes
 from .tridiagonal import solve_tridiagonal
 
 #: A frequency is suspected singular when
@@ -50,7 +50,7 @@ def _row_max_abs(x: np.ndarray) -> np.ndarray:
     return biggest
 
 
-class _DynamicStiffness:
+class DynamicStiffness:
     """``A(omega) = K - omega^2 M + i omega C`` of one system, and ``A(omega)^-1 F``.
 
     The structure is detected once: 1 DOF is solved in closed form (vectorised over
@@ -66,7 +66,7 @@ class _DynamicStiffness:
     solved and its residual computed from them (:mod:`springmass.frequency.chain`).
     """
 
-    def __init__(self, system: LinearSystem, force: np.ndarray, modes: _Modes | None = None):
+    def __init__(self, system: LinearSystem, force: np.ndarray, modes: SweepModes | None = None):
         self.system = system
         self._modes = modes  # computed when first needed, when not given
         self._refines = None  # see refines
@@ -80,7 +80,7 @@ class _DynamicStiffness:
         self.norms = tuple(  # infinity norms of K, M, C
             float(np.max(np.sum(np.abs(a), axis=1))) for a in (self.K, self.M, self.C)
         )
-        p = _bandwidth(self.M, self.C, self.K)
+        p = matrix_bandwidth(self.M, self.C, self.K)
         if n == 1:
             self.kind = "scalar"
         elif p == 0:
@@ -99,7 +99,7 @@ class _DynamicStiffness:
             )
         if self.kind == "banded":
             self.p = p
-            self.bands = tuple(_band_storage(a, p) for a in (self.K, self.M, self.C))
+            self.bands = tuple(band_storage(a, p) for a in (self.K, self.M, self.C))
 
     # -- batches ---------------------------------------------------------------------------
     def solve(self, omega: np.ndarray) -> np.ndarray:
@@ -135,7 +135,7 @@ class _DynamicStiffness:
     def _at_pole(self, omega: np.ndarray, rtol: float = POLE_RTOL) -> np.ndarray:
         """Whether each ``omega`` is within :data:`POLE_RTOL` of a pole of ``A(omega)^-1``."""
         if self._modes is None:
-            self._modes = _modes(self.system, self.force)
+            self._modes = sweep_modes(self.system, self.force)
         modes = self._modes
         poles = modes.omega[modes.undamped]
         near = np.zeros(omega.shape, dtype=bool)
@@ -170,11 +170,11 @@ class _DynamicStiffness:
         w2 = omega * omega
         M, C, K = self.M, self.C, self.K
         if self.kind == "scalar":
-            a = _complex(K[0, 0] - w2 * M[0, 0], omega * C[0, 0])
+            a = complex_array(K[0, 0] - w2 * M[0, 0], omega * C[0, 0])
             return rhs / a[:, None]
         if self.kind == "diagonal":
             kd, md, cd = self.diagonals[1]
-            return rhs / _complex(kd - w2[:, None] * md, omega[:, None] * cd)
+            return rhs / complex_array(kd - w2[:, None] * md, omega[:, None] * cd)
         if self.kind == "tridiagonal":
             return solve_tridiagonal(self.diagonals, omega, w2, rhs)
         if self.kind == "banded":
@@ -229,7 +229,7 @@ class _DynamicStiffness:
         if self.elements is not None:
             return chain_residual(self.elements, self.force, omega, x)
         w = omega[:, None]
-        w2, w2_lo = _two_product(w, w)
+        w2, w2_lo = two_product(w, w)
         acc = [
             np.repeat(part[None, :], omega.size, axis=0)
             for part in (self.force.real, self.force.imag)
@@ -239,25 +239,25 @@ class _DynamicStiffness:
         for offset, k_o, m_o, c_o in self._offsets():
             rows = slice(max(0, -offset), self.n - max(0, offset))
             cols = slice(max(0, offset), self.n - max(0, -offset))
-            product, product_lo = _two_product(w2, m_o)
-            real, real_lo = _two_sum(k_o, -product)
+            product, product_lo = two_product(w2, m_o)
+            real, real_lo = two_sum(k_o, -product)
             real_lo = real_lo - product_lo - w2_lo * m_o  # A_r = real + real_lo
-            imag, imag_lo = _two_product(w, c_o)  # A_i = imag + imag_lo
+            imag, imag_lo = two_product(w, c_o)  # A_i = imag + imag_lo
             for part, terms in (
                 (0, ((real, real_lo, xr[:, cols], 1.0), (imag, imag_lo, xi[:, cols], -1.0))),
                 (1, ((real, real_lo, xi[:, cols], 1.0), (imag, imag_lo, xr[:, cols], 1.0))),
             ):
                 for hi, lo, xs, sign in terms:
-                    q, q_lo = _two_product(hi, xs)
-                    total, err = _two_sum(acc[part][:, rows], -sign * q)
+                    q, q_lo = two_product(hi, xs)
+                    total, err = two_sum(acc[part][:, rows], -sign * q)
                     acc[part][:, rows] = total
                     low[part][:, rows] += err - sign * (q_lo + lo * xs)
-        return _complex(acc[0] + low[0], acc[1] + low[1])
+        return complex_array(acc[0] + low[0], acc[1] + low[1])
 
     def _offsets(self) -> list[tuple]:
         """``(offset, K, M, C diagonals)`` of every non-zero diagonal of ``A``."""
         if self._diagonal_list is None:
-            p = _bandwidth(self.M, self.C, self.K)
+            p = matrix_bandwidth(self.M, self.C, self.K)
             self._diagonal_list = [
                 (o, *(np.diagonal(a, o).copy() for a in (self.K, self.M, self.C)))
                 for o in range(-p, p + 1)
@@ -309,9 +309,9 @@ def frequency_response(system: LinearSystem, force, omega) -> np.ndarray:
     pivoting (never Cramer's rule, whose determinant cancels), refined iteratively when the
     natural frequencies span more than :data:`REFINE_SPREAD` (or, for a chain, two springs
     meeting at a mass do: a chain is then solved from its own springs, not from ``K``); see
-    :class:`_DynamicStiffness` for the full dispatch.
+    :class:`DynamicStiffness` for the full dispatch.
     """
-    system = _check_system(system)
-    F = _as_force(force, system.n_dof)
-    w = _as_omega(omega, increasing=False)
-    return _DynamicStiffness(system, F).solve(w)
+    system = check_system(system)
+    F = as_force(force, system.n_dof)
+    w = as_omega(omega, increasing=False)
+    return DynamicStiffness(system, F).solve(w)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.linalg import lapack
 
-from .double_double import _complex
+from .double_double import complex_array
 
 
 def _gtsv_batched(dl: np.ndarray, d: np.ndarray, du: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -65,14 +65,14 @@ def solve_tridiagonal(diagonals, omega: np.ndarray, w2: np.ndarray, rhs) -> np.n
     n, k = kd.size, omega.size
     if _batched_thomas_is_cheaper(n, k):
         col_w, col_w2 = omega[None, :], w2[None, :]
-        dl = _complex(kl[:, None] - col_w2 * ml[:, None], col_w * cl[:, None])
-        d = _complex(kd[:, None] - col_w2 * md[:, None], col_w * cd[:, None])
-        du = _complex(ku[:, None] - col_w2 * mu[:, None], col_w * cu[:, None])
+        dl = complex_array(kl[:, None] - col_w2 * ml[:, None], col_w * cl[:, None])
+        d = complex_array(kd[:, None] - col_w2 * md[:, None], col_w * cd[:, None])
+        du = complex_array(ku[:, None] - col_w2 * mu[:, None], col_w * cu[:, None])
         return _gtsv_batched(dl, d, du, np.array(rhs.T, dtype=complex)).T
     row_w, row_w2 = omega[:, None], w2[:, None]
-    dl = _complex(kl - row_w2 * ml, row_w * cl)
-    d = _complex(kd - row_w2 * md, row_w * cd)
-    du = _complex(ku - row_w2 * mu, row_w * cu)
+    dl = complex_array(kl - row_w2 * ml, row_w * cl)
+    d = complex_array(kd - row_w2 * md, row_w * cd)
+    du = complex_array(ku - row_w2 * mu, row_w * cu)
     out = np.empty((k, n), dtype=complex)
     gtsv = lapack.zgtsv
     for i in range(k):
