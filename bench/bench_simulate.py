@@ -194,7 +194,7 @@ PHASES_SCRIPT = textwrap.dedent(
     t = T(); import springmass.cli; res["import typer + springmass.cli"] = T() - t
     t = T(); import numpy; res["import numpy"] = T() - t
     t = T(); import pydantic, yaml; res["import pydantic + yaml"] = T() - t
-    t = T(); from springmass.config import load_scenario
+    t = T(); from springmass.scenario import load_scenario
     from springmass import runner; from springmass.output import tables
     res["import springmass config/runner"] = T() - t
     try:

@@ -26,7 +26,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from springmass.config import MAX_DOF
+from springmass.scenario import MAX_DOF
 
 SPRINGMASS = Path(sys.executable).with_name("springmass")
 

@@ -14,8 +14,8 @@ from __future__ import annotations
 __version__ = "0.1.0"
 
 _API = {
-    "load_scenario": ("springmass.config", "load_scenario"),
-    "Scenario": ("springmass.config", "Scenario"),
+    "load_scenario": ("springmass.scenario", "load_scenario"),
+    "Scenario": ("springmass.scenario", "Scenario"),
     "ConfigError": ("springmass.errors", "ConfigError"),
     "simulate": ("springmass.runner", "simulate"),
     "sweep": ("springmass.runner", "sweep"),

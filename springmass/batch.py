@@ -281,8 +281,8 @@ def run(
     report and the others go on. ``progress(outcome, done, total)`` is called as each
     scenario finishes.
     """
-    from .config import name_clash
     from .output.paths import check_output_folder
+    from .scenario import name_clash
 
     check_output_folder(out)  # a bad --out is refused now, not once per scenario at the end
     jobs = jobs or available_cpus()

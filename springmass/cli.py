@@ -171,9 +171,9 @@ def load_all(paths: list[Path]):
     import os
     import shlex
 
-    from .config import name_clash
     from .errors import ConfigError
     from .inputs import load_file, unique_files
+    from .scenario import name_clash
 
     scenarios, problems = [], []
     for path in unique_files(paths):
@@ -271,7 +271,7 @@ def sweep(
     """
 
     from . import runner
-    from .config import MAX_SWEEP_POINTS
+    from .scenario import MAX_SWEEP_POINTS
 
     if points is not None and points > MAX_SWEEP_POINTS:
         _fail(

@@ -34,13 +34,13 @@ from .comparison import (
     compare,
     relative_energy_error,
 )
-from .config import Scenario
 from .output.files import write_files
 from .output.paths import result_folder
 from .output.render import png, render_files
 from .output.tables import csv_bytes, json_bytes
 from .results import Comparison
 from .runner import DEFAULT_OUT, scenario_header, simulation_inputs
+from .scenario import Scenario
 
 __all__ = [
     "COMPARE_FOLDER",

@@ -13,10 +13,10 @@ from pathlib import Path
 import numpy as np
 
 from . import __version__
-from .config import Scenario, member_label
 from .output.files import write_files
 from .output.paths import result_folder
 from .output.render import Deferred, png, render_files
+from .scenario import Scenario, member_label
 
 __all__ = [
     "modal_analysis",

@@ -23,7 +23,7 @@ import pytest
 import yaml
 from cli_runner import invoke
 
-from springmass.yaml_source import MAX_DEPTH, MAX_EXPANDED_NODES, MAX_FILE_BYTES
+from springmass.scenario import MAX_DEPTH, MAX_EXPANDED_NODES, MAX_FILE_BYTES
 
 BAD = Path(__file__).parent / "bad"
 

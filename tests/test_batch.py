@@ -330,7 +330,7 @@ def test_one_unreadable_file_is_a_clean_refusal(bad_file, tmp_path, command):
 def test_any_failure_to_load_a_file_is_that_files_problem(tmp_path, monkeypatch, raised, message):
     """The per-file boundary holds whatever the loader raises (the loader itself refuses
     each input it knows; this is for the ones it does not)."""
-    from springmass import config
+    from springmass import scenario as config
     from springmass.errors import ConfigError
 
     def failing(path):

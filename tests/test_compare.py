@@ -21,9 +21,9 @@ from springmass.comparison import (
     fitted_order,
     relative_energy_error,
 )
-from springmass.config import load_scenario
 from springmass.integrators import INTEGRATORS
 from springmass.output import figures as compare_plots
+from springmass.scenario import load_scenario
 from springmass.system import LinearSystem
 
 CONFIGS = Path(__file__).resolve().parent.parent / "configs"

@@ -9,8 +9,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from springmass.config import load_scenario, scenario_from_data
 from springmass.errors import ConfigError
+from springmass.scenario import load_scenario, scenario_from_data
 
 CONFIGS = sorted((Path(__file__).parent.parent / "configs").glob("*.yaml"))
 

@@ -11,7 +11,7 @@ from scipy.optimize import brentq
 
 import springmass
 from springmass import batch
-from springmass.config import load_scenario
+from springmass.scenario import load_scenario
 
 CONFIGS = Path(__file__).parent.parent / "configs"
 

@@ -12,10 +12,10 @@ from pathlib import Path
 import pytest
 
 from springmass.compare_runner import run_compare
-from springmass.config import scenario_from_data
 from springmass.errors import OutputError
 from springmass.output import files as output_files
 from springmass.runner import run
+from springmass.scenario import scenario_from_data
 
 posix_proc = pytest.mark.skipif(
     not Path("/proc/self/ns/pid").exists(), reason="owners are judged from Linux's /proc"

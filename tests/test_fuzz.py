@@ -1294,8 +1294,8 @@ def check_result(result, command: str, context: str) -> None:
 def costs(path: Path) -> dict[str, str | None]:
     """Why each analysis of the valid scenario at ``path`` is too long for the fuzz test
     (``None``: run it)."""
-    from springmass.config import load_scenario
     from springmass.modal import modal_analysis
+    from springmass.scenario import load_scenario
 
     scenario = load_scenario(path)
     system = scenario.system_model()
@@ -1426,7 +1426,7 @@ def _verify_index(out: Path, context: str) -> None:
 
 
 def _compare_args(case: Case, path: Path) -> list[str]:
-    from springmass.config import load_scenario
+    from springmass.scenario import load_scenario
 
     step = load_scenario(path).simulation.step
     values = {"STEP": repr(step), "HALF": repr(step / 2)}
@@ -1510,8 +1510,8 @@ def _check_meaning(ws: Workspace, case: Case) -> None:
     assert case.expect is not REFUSE, f"accepted, but must be refused ({case.why}):\n{case.text}"
     if case.expect is None:
         return
-    from springmass.config import load_scenario
     from springmass.errors import ConfigError
+    from springmass.scenario import load_scenario
 
     canonical = ws.root / "canonical" / "fuzz.yaml"
     canonical.parent.mkdir()
@@ -1783,7 +1783,7 @@ def test_adaptive_solver_is_bounded():
 def test_exponent_numbers_are_numbers(number, tmp_path):
     # was: PyYAML's YAML 1.1 resolver read 1e-3 and 1.0e3 as text, and the message said
     # "write numbers without quotes" of a number written without quotes
-    from springmass.yaml_source import parse
+    from springmass.scenario.yaml_reader import parse
 
     data, _ = parse(f"value: {number}\n", "case.yaml")
     assert data["value"] == float(number)

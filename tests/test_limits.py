@@ -6,13 +6,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from springmass.config import (
+from springmass.errors import ConfigError
+from springmass.scenario import (
     MAX_DOF,
     MAX_TITLE_LENGTH,
     MAX_VALUES,
     scenario_from_data,
 )
-from springmass.errors import ConfigError
 
 
 def chain(n: int, **sections) -> dict:

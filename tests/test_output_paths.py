@@ -11,10 +11,10 @@ from typer.testing import CliRunner
 
 from springmass.cli import app
 from springmass.compare_runner import run_compare
-from springmass.config import ConfigError, scenario_from_data
-from springmass.errors import OutputError
+from springmass.errors import ConfigError, OutputError
 from springmass.output.paths import check_output_folder, result_folder
 from springmass.runner import run
+from springmass.scenario import scenario_from_data
 
 SCENARIO = {
     "system": {"mass": 1.0, "stiffness": 1.0, "damping": 0.1},
@@ -174,7 +174,7 @@ def test_a_long_name_that_skipped_validation_is_an_output_error(tmp_path):
 
 
 def test_a_file_whose_stem_is_too_long_needs_a_name(tmp_path):
-    from springmass.config import load_scenario
+    from springmass.scenario import load_scenario
 
     path = tmp_path / ("s" * 150 + ".yaml")
     path.write_text("system: {mass: 1, stiffness: 1}\n")

@@ -11,7 +11,7 @@ from typer.testing import CliRunner
 
 import springmass
 from springmass.cli import app
-from springmass.config import scenario_from_data
+from springmass.scenario import scenario_from_data
 from springmass.simulation import integrate
 from springmass.system import HarmonicForce
 

@@ -10,9 +10,9 @@ import os
 
 import pytest
 
-from springmass.config import load_scenario
 from springmass.errors import ConfigError
-from springmass.yaml_source import MAX_DEPTH, MAX_EXPANDED_NODES, parse, read_text
+from springmass.scenario import MAX_DEPTH, MAX_EXPANDED_NODES, load_scenario
+from springmass.scenario.yaml_reader import parse, read_text
 
 VALID = "system: {mass: 1.0, stiffness: 4.0}\nsimulation: {duration: 1.0, step: 0.01}\n"
 

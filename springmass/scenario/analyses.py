@@ -1,0 +1,218 @@
+"""The ``forcing:``, ``initial:``, ``simulation:`` and ``sweep:`` sections (and ``Range``)."""
+
+from __future__ import annotations
+
+import difflib
+from typing import Annotated, Any, Literal
+
+import numpy as np
+from pydantic import Field, PlainValidator, field_validator, model_validator
+from pydantic_core import PydanticCustomError
+
+from ..errors import shown
+from ..integrators import INTEGRATORS
+from ..simulation import DEFAULT_MAX_EVALUATIONS, MAX_POINTS, output_count
+from .values import (
+    MAX_SWEEP_POINTS,
+    Model,
+    NonNegative,
+    Number,
+    Positive,
+    Vector,
+    _describe,
+    _field_error,
+    _number_hint,
+    _tagged,
+)
+
+
+class Forcing(Model):
+    """``F(t) = amplitude * cos(omega t + phase)``; ``omega`` given directly or as a ratio.
+
+    A scenario with only a ``sweep:`` may leave the frequency out: the sweep supplies it.
+    """
+
+    amplitude: Vector
+    frequency: NonNegative | None = None
+    frequency_ratio: Positive | None = None
+    phase: Number = 0.0
+
+    @model_validator(mode="after")
+    def _one_frequency(self):
+        if self.frequency is not None and self.frequency_ratio is not None:
+            raise PydanticCustomError(
+                "frequency_form",
+                "give exactly one of frequency (rad/s) or frequency_ratio (omega / omega_n); "
+                "both given",
+            )
+        return self
+
+    def check_frequency(self):
+        """The time simulation needs a frequency; a sweep alone does not."""
+        if self.frequency is None and self.frequency_ratio is None:
+            raise PydanticCustomError(
+                "frequency_form",
+                "needs frequency (rad/s) or frequency_ratio (omega / omega_n) for the time "
+                "simulation; neither given",
+            )
+
+
+class InitialState(Model):
+    displacement: Vector = Field(default_factory=lambda: [0.0])
+    velocity: Vector = Field(default_factory=lambda: [0.0])
+
+
+def _initial_kind(value: Any) -> str | None:
+    if isinstance(value, (dict, InitialState)):
+        return "initial-one"
+    if isinstance(value, list):
+        return "initial-list"
+    return None
+
+
+InitialSpec = _tagged(
+    _initial_kind,
+    "initial_form",
+    "must be one state {displacement: .., velocity: ..} or a list of such states",
+    initial_one=InitialState,
+    initial_list=list[InitialState],
+)
+
+
+def _integrator(value: Any) -> str:
+    if not isinstance(value, str):
+        raise PydanticCustomError(
+            "integrator", "must be an integrator name, not {got}", {"got": _describe(value)}
+        )
+    if value not in INTEGRATORS:
+        close = difflib.get_close_matches(value, INTEGRATORS, n=1)
+        hint = f"did you mean {close[0]!r}? " if close else ""
+        raise PydanticCustomError(
+            "integrator",
+            "unknown integrator {got}; {hint}choose one of: {known}",
+            {"got": shown(value), "hint": hint, "known": ", ".join(INTEGRATORS)},
+        )
+    return value
+
+
+IntegratorName = Annotated[str, PlainValidator(_integrator)]
+
+
+class Simulation(Model):
+    duration: Positive
+    step: Positive
+    integrator: IntegratorName = "rk4"
+    rtol: Positive = 1e-9
+    atol: Positive = 1e-12
+    max_evaluations: int = Field(default=DEFAULT_MAX_EVALUATIONS, gt=0)
+
+    @model_validator(mode="after")
+    def _grid(self):
+        if self.step > self.duration * (1 + 1e-9):
+            raise _field_error(
+                "step", f"({self.step:g} s) must not exceed duration ({self.duration:g} s)"
+            )
+        points = output_count(self.duration, self.step)
+        if points > MAX_POINTS:
+            raise _field_error(
+                "step",
+                f"gives {points:,} output times, over the limit of {MAX_POINTS:,}; use a step "
+                f"larger than {self.duration / MAX_POINTS:.4g} s or a shorter duration",
+            )
+        return self
+
+
+class Range(Model):
+    """A grid from ``start`` to ``stop`` (both included) of ``points`` values."""
+
+    start: NonNegative
+    stop: Positive
+    points: int = Field(default=1000)
+    spacing: Literal["linear", "log"] = "linear"
+
+    @field_validator("points", mode="before")
+    @classmethod
+    def _points(cls, value):
+        if isinstance(value, bool) or not isinstance(value, int):
+            whole = isinstance(value, float) and value.is_integer() and abs(value) < 1e15
+            raise PydanticCustomError(
+                "points",
+                "must be a whole number, not {got}{hint}",
+                {
+                    "got": _describe(value),
+                    "hint": f" (write {int(value)})" if whole else _number_hint(value),
+                },
+            )
+        if value < 3:
+            raise PydanticCustomError(
+                "points", "must be >= 3 so that peaks can be found (got {got})", {"got": value}
+            )
+        if value > MAX_SWEEP_POINTS:
+            raise PydanticCustomError(
+                "points",
+                "must be at most {limit} (got {got}); peaks are refined on the exact "
+                "response, so a coarse grid loses none",
+                {"limit": f"{MAX_SWEEP_POINTS:,}", "got": f"{value:.3g}"},
+            )
+        return value
+
+    @model_validator(mode="after")
+    def _ordered(self):
+        if self.start >= self.stop:
+            raise _field_error(
+                "stop", f"({self.stop:g}) must be greater than start ({self.start:g})"
+            )
+        if self.spacing == "log" and self.start <= 0:
+            raise _field_error("start", "must be > 0 for log spacing")
+        message = self.crowded()
+        if message:
+            raise _field_error("points", message)
+        return self
+
+    def grid(self, points: int | None = None, scale: float = 1.0) -> np.ndarray:
+        """The values, shape (points,), times ``scale``; ``points`` overrides the range's."""
+        points = self.points if points is None else points
+        if self.spacing == "log":
+            values = np.geomspace(self.start, self.stop, points)
+        else:
+            values = np.linspace(self.start, self.stop, points)
+        return values * scale if scale != 1.0 else values
+
+    def _fits(self, points: int, scale: float) -> bool:
+        return bool(np.all(np.diff(self.grid(points, scale)) > 0))
+
+    def crowded(self, points: int | None = None, scale: float = 1.0, what: str = "") -> str:
+        """Why the grid of ``points`` values (times ``scale``, described by ``what``) is not
+        strictly increasing in double precision, with the most points that fit; ``""`` when
+        it is."""
+        points = self.points if points is None else points
+        if self._fits(points, scale):
+            return ""
+        close = f"start ({self.start!r}) and stop ({self.stop!r}) are too close"
+        lo, hi = 2, points  # the most points that fit, by bisection: lo fits, hi does not
+        if not self._fits(lo, scale):
+            return f"{what}{close}: no two values of their grid are distinct; widen the range"
+        while hi - lo > 1:
+            mid = (lo + hi) // 2
+            lo, hi = (mid, hi) if self._fits(mid, scale) else (lo, mid)
+        if lo < 3:
+            return f"{what}{close} for any grid of 3 or more distinct values; widen the range"
+        return (
+            f"{what}{close} for {points:,} distinct values in double precision; use at most "
+            f"{lo:,} points, or widen the range"
+        )
+
+
+class Sweep(Model):
+    ratio: Range | None = None
+    frequency: Range | None = None
+    reference: Positive | None = None
+
+    @model_validator(mode="after")
+    def _one_range(self):
+        if (self.ratio is None) == (self.frequency is None):
+            raise PydanticCustomError(
+                "sweep_form",
+                "give exactly one of ratio (omega / reference) or frequency (rad/s) ranges",
+            )
+        return self

@@ -1,0 +1,279 @@
+"""From a :class:`~springmass.scenario.model.Scenario` to the numerical core's objects.
+
+:class:`CoreObjects` holds the methods of ``Scenario`` that build the system, force, initial
+states and sweep grid, and :meth:`~CoreObjects.check`, which builds them all to check the
+sections together; it is a mixin so that ``model.py`` holds the contract's fields.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..errors import ConfigError, Problem
+from ..simulation import MAX_PHASE, output_count
+from ..system import HarmonicForce, LinearSystem
+from .study import member_label
+from .system import ChainSystem, _FieldError
+from .values import MAX_DOF, MAX_SWEEP_POINTS, MAX_VALUES
+
+
+class CoreObjects:
+    """The core's objects of a scenario (a mixin of :class:`Scenario`)."""
+
+    # -- to the numerical core ------------------------------------------------------
+
+    def system_model(self) -> LinearSystem:
+        """The :class:`LinearSystem` described by ``system:``."""
+        try:
+            return self.system.build()
+        except _FieldError as exc:
+            raise ConfigError(
+                self.source, [Problem(("system",) + path, message) for path, message in exc.items]
+            ) from None
+
+    def force_model(self, system: LinearSystem) -> HarmonicForce | None:
+        """The :class:`HarmonicForce` of ``forcing:``, or ``None`` for free vibration."""
+        f = self.forcing
+        if f is None:
+            return None
+        omega = f.frequency
+        if omega is None:
+            omega = f.frequency_ratio * self._lowest_frequency(
+                system,
+                ("forcing", "frequency_ratio"),
+                "needs a natural frequency, but this system has none (zero stiffness: a free "
+                "mass); give frequency in rad/s instead",
+            )
+        return HarmonicForce(self.force_amplitude(system), omega, math.radians(f.phase))
+
+    def _lowest_frequency(self, system: LinearSystem, path: tuple, message: str) -> float:
+        """The lowest non-zero natural frequency [rad/s]; a problem at ``path`` if none."""
+        from ..modal import modal_analysis
+
+        omega_n = modal_analysis(system).lowest_frequency
+        if omega_n <= 0:
+            raise ConfigError(self.source, [Problem(path, message)])
+        return omega_n
+
+    def force_amplitude(self, system: LinearSystem) -> np.ndarray:
+        """The force vector [N], shape (n,), that a sweep applies at every frequency."""
+        if self.forcing is None:
+            raise ConfigError(self.source, [Problem(("forcing",), "is required by `sweep:`")])
+        return _broadcast(
+            self.forcing.amplitude, system.n_dof, ("forcing", "amplitude"), self.source
+        )
+
+    def sweep_grid(self, system: LinearSystem, points: int | None = None):
+        """``(omega, reference)``: the sweep's angular frequencies [rad/s] and reference.
+
+        ``points`` overrides the scenario's number of points.
+        """
+        sweep = self.sweep
+        if sweep is None:
+            raise ConfigError(self.source, [Problem((), "has no `sweep:` section")])
+        reference = sweep.reference
+        if reference is None:
+            reference = self._lowest_frequency(
+                system,
+                ("sweep", "reference"),
+                "is required: the system has no natural frequency (a free mass) to take "
+                "frequency ratios against; give reference in rad/s",
+            )
+        grid, kind = (
+            (sweep.ratio, "ratio") if sweep.ratio is not None else (sweep.frequency, "frequency")
+        )
+        where = ""
+        if points is not None:  # an override, from the API or --points: the file's rule
+            whole = isinstance(points, (int, np.integer)) and not isinstance(points, bool)
+            if not (whole and 3 <= points <= MAX_SWEEP_POINTS):
+                raise ValueError(
+                    f"`points` must be a whole number from 3 to {MAX_SWEEP_POINTS:,}; "
+                    f"got {points!r}"
+                )
+            where = f"overridden to {points:,} points, "
+            problems = self._sweep_values(system.n_dof, points, where)
+            if problems:
+                raise ConfigError(self.source, problems)
+        scale = reference if sweep.ratio is not None else 1.0
+        if sweep.ratio is not None:
+            where += f"with reference {reference!r} rad/s (omega = ratio x reference), "
+        message = grid.crowded(points, scale, where)
+        if message:
+            raise ConfigError(self.source, [Problem(("sweep", kind, "points"), message)])
+        return grid.grid(points, scale), reference
+
+    def initial_arrays(self, system: LinearSystem) -> tuple[np.ndarray, np.ndarray]:
+        """Initial displacements and velocities, each of shape (m, n)."""
+        return self._initial_arrays(system.n_dof)
+
+    def _initial_arrays(self, n: int) -> tuple[np.ndarray, np.ndarray]:
+        x0, v0, problems = [], [], []
+        for i, s in enumerate(self.initial_states):
+            base = ("initial", i) if isinstance(self.initial, list) else ("initial",)
+            for values, key, into in (
+                (s.displacement, "displacement", x0),
+                (s.velocity, "velocity", v0),
+            ):
+                try:
+                    into.append(_broadcast(values, n, base + (key,), self.source))
+                except ConfigError as exc:
+                    problems.extend(exc.problems)
+        if problems:
+            raise ConfigError(self.source, problems)
+        return np.array(x0), np.array(v0)
+
+    def run_warnings(self) -> list[str]:
+        """The warnings ``run`` gives before simulating (``validate`` prints them too): a
+        duration that is not a whole number of steps, a step too coarse for the system or the
+        forcing; and each study member's, as ``batch`` gives them."""
+        from ..modal import modal_analysis
+        from ..simulation import coarse_step_warning, output_grid
+
+        members = [
+            f"study member {member_label(values)}: {w}"
+            for values, member in self.study_members()
+            for w in member.run_warnings()
+        ]
+        sim = self.simulation
+        if sim is None:
+            return members
+        _, grid = output_grid(sim.duration, sim.step)
+        system = self.system_model()
+        omega_max = float(modal_analysis(system).natural_frequencies[-1])
+        force = self.force_model(system)
+        omega_force = force.omega if force is not None else 0.0
+        coarse = coarse_step_warning(omega_max, sim.step, sim.integrator, omega_force)
+        return [w for w in (grid, coarse) if w] + members
+
+    def _time_scales(self, system: LinearSystem) -> None:
+        """Refuse runs whose fastest rate times the duration no double can resolve."""
+        from ..simulation import fastest_rate
+
+        rate = fastest_rate(system)
+        phase = rate * self.simulation.duration
+        if phase > MAX_PHASE:
+            raise ConfigError(
+                self.source,
+                [
+                    Problem(
+                        ("simulation", "duration"),
+                        f"covers {phase:.3g} rad of the system's fastest motion "
+                        f"({rate:.3g} rad/s), more than {MAX_PHASE:.0e}: no solution, exact or "
+                        "not, keeps any digit over that; shorten the duration or check the units",
+                    )
+                ],
+            )
+
+    def _limits(self) -> list[Problem]:
+        """Refusals of work out of proportion to the file (see :data:`MAX_VALUES`)."""
+        n, states = self.system.dof_count(), len(self.initial_states)
+        members = self.study.member_count() if self.study is not None else 1
+        if n > MAX_DOF:  # the matrices are not built: 20,000 masses are 3 GB of them
+            chain = isinstance(self.system, ChainSystem)
+            return [
+                Problem(
+                    ("system", "chain", "masses") if chain else ("system", "mass"),
+                    (f"has {n:,} masses" if chain else f"is {n:,}x{n:,}")
+                    + f", more than the limit of {MAX_DOF} DOF (the work grows as n^3); "
+                    + ("model fewer, heavier masses" if chain else "model fewer DOF"),
+                )
+            ]
+        problems = []
+        many = f" x {members} study members" if members > 1 else ""
+        sim = self.simulation
+        if sim is not None:
+            points = output_count(sim.duration, sim.step)
+            values = n * points * states * members
+            if values > MAX_VALUES:
+                per_state = f" x {states} initial states" if states > 1 else ""
+                most = MAX_VALUES // (n * states * members)
+                fix = "use fewer initial states or study members"
+                if most >= 2:
+                    fix = (
+                        f"use a step of at least {_round_up(sim.duration / (most - 1))} s (at "
+                        f"most {most:,} output times), a shorter duration, or fewer initial "
+                        "states or study members"
+                    )
+                problems.append(
+                    Problem(
+                        ("simulation", "step"),
+                        f"gives {n} DOF x {points:,} output times{per_state}{many} = "
+                        f"{values:,} values to write, over the limit of {MAX_VALUES:,}; {fix}",
+                    )
+                )
+        if self.sweep is not None:
+            problems += self._sweep_values(n, (self.sweep.ratio or self.sweep.frequency).points)
+        return problems
+
+    def _sweep_values(self, n: int, points: int, option: str = "") -> list[Problem]:
+        """The values limit of a sweep of ``points`` frequencies (``option``: where the
+        number came from, when not from the file)."""
+        members = self.study.member_count() if self.study is not None else 1
+        values = n * points * members
+        if values <= MAX_VALUES:
+            return []
+        many = f" x {members} study members" if members > 1 else ""
+        return [
+            Problem(
+                ("sweep", "ratio" if self.sweep.ratio is not None else "frequency", "points"),
+                f"{option}gives {n} DOF x {points:,} frequencies{many} = {values:,} values to "
+                f"write, over the limit of {MAX_VALUES:,}; use at most "
+                f"{MAX_VALUES // (n * members):,} points (peaks are refined on the exact "
+                "response, so a coarse grid loses none)",
+            )
+        ]
+
+    def check(self) -> None:
+        """Run every cross-field check (sizes, physics) now; raise one ConfigError for all.
+
+        When the system itself is wrong, the initial states and the force are still checked
+        against the number of DOF its spec gives, so that one round reports everything.
+        """
+        problems = self._limits()
+        if problems:
+            raise ConfigError(self.source, problems)
+        try:
+            system = self.system_model()
+        except ConfigError as exc:
+            problems, n = list(exc.problems), self.system.dof_count()
+            checks = [lambda: self._initial_arrays(n)]
+            if self.forcing is not None:
+                checks.append(
+                    lambda: _broadcast(
+                        self.forcing.amplitude, n, ("forcing", "amplitude"), self.source
+                    )
+                )
+        else:
+            checks = [lambda: self.initial_arrays(system)]
+            if self.simulation is not None:
+                checks += [lambda: self.force_model(system), lambda: self._time_scales(system)]
+            if self.sweep is not None:
+                checks += [lambda: self.force_amplitude(system), lambda: self.sweep_grid(system)]
+            if self.study is not None:
+                checks.append(self.study_members)
+        for build in checks:
+            try:
+                build()
+            except ConfigError as exc:
+                problems.extend(exc.problems)
+        if problems:
+            raise ConfigError(self.source, problems)
+
+
+def _round_up(x: float) -> str:
+    """``x`` rounded up to 4 significant digits: a bound that still holds as printed."""
+    unit = 10.0 ** (math.floor(math.log10(x)) - 3)
+    return f"{math.ceil(x / unit - 1e-9) * unit:.4g}"
+
+
+def _broadcast(values: list[float], n: int, path: tuple, source: str) -> np.ndarray:
+    if len(values) == n:
+        return np.array(values)
+    if len(values) == 1 and n > 1 and values[0] == 0:
+        return np.zeros(n)
+    raise ConfigError(
+        source,
+        [Problem(path, f"must have {n} entries, one per degree of freedom; got {len(values)}")],
+    )

@@ -1,0 +1,131 @@
+"""Loading a scenario: :func:`load_scenario` (a file) and :func:`scenario_from_data`."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from pydantic import ValidationError
+
+from ..errors import ConfigError, Problem, shown
+from ..output.paths import MAX_NAME_LENGTH, is_safe_name
+from .model import Scenario
+from .pydantic_errors import _line_of, _problem
+from .values import _describe
+from .yaml_reader import parse, read_text
+
+
+def scenario_from_data(
+    data: Any, source: str = "<memory>", lines=None, default_name: str = "scenario"
+) -> Scenario:
+    """Validate already-parsed data (a dict) into a checked :class:`Scenario`."""
+    lines = lines or {}
+    if not isinstance(data, dict):
+        raise ConfigError(
+            source,
+            [
+                Problem(
+                    (),
+                    f"must be a mapping of sections (system:, simulation:, ...), not "
+                    f"{_describe(data)}",
+                    1,
+                )
+            ],
+        )
+    try:
+        scenario = Scenario.model_validate({"name": default_name, **data})
+    except ValidationError as exc:
+        problems = [_problem(e, lines) for e in exc.errors(include_url=False)]
+        raise ConfigError(source, problems) from None
+    scenario._source = source
+    scenario._document = data
+    try:
+        scenario.check()
+    except ConfigError as exc:
+        problems = [
+            Problem(p.path, p.message, p.line or _line_of(p.path, lines)) for p in exc.problems
+        ]
+        raise ConfigError(source, problems) from None
+    return scenario
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read, parse and validate one scenario file.
+
+    Raises
+    ------
+    ConfigError
+        With one :class:`~springmass.errors.Problem` per thing wrong, each naming the file,
+        the line where known, the field path and the fix.
+    """
+
+    path = Path(path)
+    source = str(path)
+    data, lines = parse(read_text(path), source)
+    stem = _stem_name(path)
+    if isinstance(data, dict) and "name" not in data and not is_safe_name(stem):
+        raise ConfigError(
+            source,
+            [
+                Problem(
+                    (),
+                    (
+                        f"the file name {shown(stem)} cannot be the scenario's name, which names "
+                        f"its output folder (at most {MAX_NAME_LENGTH} letters, digits, '-', '_' "
+                        "and single inner dots); add a `name:` or rename the file"
+                    ),
+                )
+            ],
+        )
+    return scenario_from_data(data, source, lines, default_name=stem)
+
+
+def _stem_name(path: Path) -> str:
+    return path.stem
+
+
+def name_clash(scenario: Scenario, earlier) -> str | None:
+    """Why ``scenario`` cannot run beside ``earlier`` ones, or None: two scenarios of one
+    ``name`` would write into one output folder, the second silently replacing the first."""
+    clash = next((s for s in earlier if s.name == scenario.name), None)
+    if clash is None:
+        return None
+    return (
+        f"{scenario.source}: [name] {shown(scenario.name)} is already the name of "
+        f"{clash.source}; give one of them another `name:`"
+    )
+
+
+def _varied_field(values: dict, path: tuple) -> str:
+    """The varied field (``"system.mass"``) that a member's problem at ``path`` lies under,
+    else the first one."""
+    at = [str(x) for x in path]
+    for field in values:
+        parts = field.split(".")
+        if at[: len(parts)] == parts:
+            return field
+    return next(iter(values))
+
+
+def _set_path(data: dict, path: str, value: float) -> str | None:
+    """Set ``data[a][b]... = value`` for ``path = "a.b..."``; a message when it cannot be."""
+    parts = [int(p) if p.isdigit() else p for p in path.split(".")]
+    node = data
+    for depth, part in enumerate(parts):
+        last = depth == len(parts) - 1
+        where = shown(".".join(str(p) for p in parts[: depth + 1]), quote=False)
+        if isinstance(part, int):
+            if not isinstance(node, list) or not 0 <= part < len(node):
+                return f"{where}: there is no list entry {part} to vary"
+            if last:
+                node[part] = value
+            else:
+                node = node[part]
+        else:
+            if not isinstance(node, dict):
+                return f"{where}: the scenario has no mapping here to vary a key in"
+            if last:
+                node[part] = value
+            else:
+                node = node.setdefault(part, {})
+    return None

@@ -1,0 +1,163 @@
+"""The :class:`Scenario` model: a whole file's sections, its name and title, and what
+needs more than one section (something to do, a frequency for the forcing)."""
+
+from __future__ import annotations
+
+from pydantic import Field, PrivateAttr, field_validator, model_validator
+from pydantic_core import PydanticCustomError
+
+from ..errors import ConfigError, Problem, shown
+from ..output.paths import MAX_NAME_LENGTH, NAME_PATTERN, RESERVED_NAMES
+from .analyses import Forcing, InitialSpec, InitialState, Simulation, Sweep
+from .build import CoreObjects
+from .study import Study
+from .system import SystemSpec
+from .values import MAX_TITLE_LENGTH, Model, _field_error
+
+
+class Scenario(Model, CoreObjects):
+    """A whole scenario file. See the README for every key and its unit."""
+
+    name: str | None = None
+    title: str | None = None
+    system: SystemSpec
+    forcing: Forcing | None = None
+    initial: InitialSpec = Field(default_factory=InitialState)
+    simulation: Simulation | None = None
+    sweep: Sweep | None = None
+    study: Study | None = None
+    _source: str = PrivateAttr(default="<memory>")
+    _document: dict = PrivateAttr(default_factory=dict)
+    _members: list | None = PrivateAttr(default=None)
+
+    @property
+    def source(self) -> str:
+        """The file the scenario came from (``"<memory>"`` when built from data)."""
+        return self._source
+
+    @property
+    def document(self) -> dict:
+        """The parsed YAML document the scenario was validated from (a deep copy)."""
+        import copy
+
+        return copy.deepcopy(self._document)
+
+    @field_validator("name")
+    @classmethod
+    def _name(cls, value):
+        import re
+
+        if value in RESERVED_NAMES:
+            raise PydanticCustomError(
+                "name",
+                "{got} is a file springmass writes at the top of the output folder; "
+                "choose another name",
+                {"got": shown(value)},
+            )
+        if value is None:
+            raise PydanticCustomError(
+                "name",
+                "is empty (null); write a name, or remove the line to use the file's name",
+            )
+        if not re.fullmatch(NAME_PATTERN, value):
+            raise PydanticCustomError(
+                "name",
+                "must be letters, digits, '-', '_' and single inner dots only (it names the "
+                "output folder); got {got}",
+                {"got": shown(value)},
+            )
+        if len(value) > MAX_NAME_LENGTH:
+            raise PydanticCustomError(
+                "name",
+                "must be at most {limit} characters (it names the output folder); got {count}",
+                {"limit": MAX_NAME_LENGTH, "count": len(value)},
+            )
+        return value
+
+    @field_validator("title")
+    @classmethod
+    def _title(cls, value):
+        if value is not None and len(value) > MAX_TITLE_LENGTH:
+            raise PydanticCustomError(
+                "title",
+                "has {count} characters, more than the limit of {limit} (it heads every "
+                "figure); shorten it and keep the detail in a comment",
+                {"count": f"{len(value):,}", "limit": MAX_TITLE_LENGTH},
+            )
+        return value
+
+    @field_validator("initial")
+    @classmethod
+    def _states(cls, value):
+        if isinstance(value, list) and not value:
+            raise PydanticCustomError("initial", "must hold at least one state")
+        return value
+
+    @model_validator(mode="after")
+    def _something_to_do(self):
+        if self.simulation is None and self.sweep is None:
+            raise PydanticCustomError(
+                "analysis", "needs a `simulation:` section, a `sweep:` section, or both"
+            )
+        if self.simulation is not None and self.forcing is not None:
+            try:
+                self.forcing.check_frequency()
+            except PydanticCustomError as exc:
+                raise _field_error("forcing", exc.message()) from None
+        if self.sweep is not None and self.forcing is None:
+            raise _field_error(
+                "forcing", "is required by `sweep:`: give forcing.amplitude, the force vector [N]"
+            )
+        return self
+
+    @property
+    def initial_states(self) -> list[InitialState]:
+        return self.initial if isinstance(self.initial, list) else [self.initial]
+
+    def study_members(self) -> list[tuple[dict[str, float], Scenario]]:
+        """``(values, scenario)`` for every member of ``study:`` (``[]`` without one).
+
+        Each member is this scenario's document without ``study:`` and with the varied
+        fields set, validated like a file of its own; a member that is not a valid scenario
+        is a :class:`ConfigError` at ``study -> vary -> <field>``. They are built once (by the
+        load-time check) and kept.
+        """
+        if self.study is None:
+            return []
+        if self._members is not None:
+            return list(self._members)
+        from .loading import _set_path, _varied_field, scenario_from_data
+
+        base = self.document
+        base.pop("study", None)
+        members, problems = [], []
+        for values in self.study.grid():
+            import copy
+
+            data = copy.deepcopy(base)
+            for path, value in values.items():
+                message = _set_path(data, path, value)
+                if message:
+                    problems.append(Problem(("study", "vary", path), message))
+            if problems:
+                break
+            try:
+                member = scenario_from_data(data, self.source, default_name=self.name)
+            except ConfigError as exc:
+                setting = ", ".join(f"{p} = {v:g}" for p, v in values.items())
+                for p in exc.problems:
+                    field = " -> ".join(str(x) for x in p.path)
+                    problems.append(
+                        Problem(
+                            ("study", "vary", _varied_field(values, p.path)),
+                            f"with {setting}: [{field}] {p.message}"
+                            if field
+                            else f"with {setting}: {p.message}",
+                        )
+                    )
+                break
+            members.append((values, member))
+        if problems:
+            raise ConfigError(self.source, problems)
+        self._members = members
+        return list(members)

@@ -1,0 +1,92 @@
+"""The ``study:`` section: one or two scalar fields varied over lists or ranges."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from pydantic import field_validator
+from pydantic_core import PydanticCustomError
+
+from ..errors import shown
+from .analyses import Range
+from .values import MAX_STUDY_MEMBERS, Model, Number, _field_error, _tagged
+
+
+def _values_kind(value: Any) -> str | None:
+    if isinstance(value, list):
+        return "values-list"
+    if isinstance(value, (dict, Range)):
+        return "values-range"
+    return None
+
+
+StudyValues = _tagged(
+    _values_kind,
+    "study_values",
+    "must be a list of numbers or a range {start: .., stop: .., points: .., spacing: linear|log}",
+    values_list=list[Number],
+    values_range=Range,
+)
+
+_FIELD_PATH = r"^[A-Za-z_][A-Za-z0-9_]*(\.([A-Za-z_][A-Za-z0-9_]*|[0-9]+))*$"
+
+
+def _member_count(vary: dict) -> int:
+    return math.prod(len(v) if isinstance(v, list) else v.points for v in vary.values())
+
+
+class Study(Model):
+    """Vary one or two scalar fields of the scenario; two fields vary over their grid."""
+
+    vary: dict[str, StudyValues]
+
+    @field_validator("vary")
+    @classmethod
+    def _fields(cls, value):
+        import re
+
+        if not 1 <= len(value) <= 2:
+            raise PydanticCustomError(
+                "study_fields",
+                "must name one or two fields to vary; got {count}",
+                {"count": len(value)},
+            )
+        for path, values in value.items():
+            if not re.fullmatch(_FIELD_PATH, path) or path.split(".")[0] in ("study", "name"):
+                raise PydanticCustomError(
+                    "study_fields",
+                    "{path} is not a field path like system.damping_ratio or forcing.amplitude.0",
+                    {"path": shown(path)},
+                )
+            if isinstance(values, list) and not values:
+                raise _field_error(path, "must hold at least one value")
+        count = _member_count(value)
+        if count > MAX_STUDY_MEMBERS:
+            raise PydanticCustomError(
+                "study_fields",
+                "would have {count} members, more than {limit}; vary fewer values",
+                {"count": count, "limit": MAX_STUDY_MEMBERS},
+            )
+        return value
+
+    def member_count(self) -> int:
+        return _member_count(self.vary)
+
+    def grid(self) -> list[dict[str, float]]:
+        """Every member's values, the last field varying fastest."""
+        import itertools
+
+        axes = [
+            (path, list(v) if isinstance(v, list) else v.grid().tolist())
+            for path, v in self.vary.items()
+        ]
+        return [
+            dict(zip([p for p, _ in axes], combo))
+            for combo in itertools.product(*(values for _, values in axes))
+        ]
+
+
+def member_label(values: dict) -> str:
+    """A study member in words: ``zeta = 0.1, ratio = 2``."""
+    return ", ".join(f"{path.split('.')[-1]} = {value:g}" for path, value in values.items())

@@ -1,0 +1,269 @@
+"""The ``system:`` section: one DOF, matrices (with damping specs) or a chain.
+
+Each form builds the core's :class:`~springmass.system.LinearSystem`; the core's
+``ValueError`` becomes a :class:`_FieldError` located at the scenario's key.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+from pydantic import BaseModel, field_validator, model_validator
+from pydantic_core import PydanticCustomError
+
+from ..damping import modal_damping, rayleigh_damping
+from ..system import LinearSystem, matrix_problems
+from .values import Matrix, Model, NonNegative, Positive, Vector, _tagged
+
+
+class OneDofSystem(Model):
+    """One degree of freedom, by ``mass``/``damping``/``stiffness`` or by
+    ``natural_frequency``/``damping_ratio`` (and ``mass``, default 1 kg)."""
+
+    mass: Positive | None = None
+    damping: NonNegative | None = None
+    stiffness: NonNegative | None = None
+    natural_frequency: Positive | None = None
+    damping_ratio: NonNegative | None = None
+
+    @model_validator(mode="after")
+    def _one_form(self):
+        modal = self.natural_frequency is not None or self.damping_ratio is not None
+        physical = self.stiffness is not None or self.damping is not None
+        if modal and physical:
+            raise PydanticCustomError(
+                "system_form",
+                "give either stiffness/damping or natural_frequency/damping_ratio, not both",
+            )
+        if modal and self.natural_frequency is None:
+            raise PydanticCustomError(
+                "system_form", "damping_ratio needs natural_frequency (rad/s) beside it"
+            )
+        if not modal:
+            if self.stiffness is None:
+                raise PydanticCustomError(
+                    "system_form",
+                    "needs stiffness (N/m) with mass (kg), or natural_frequency (rad/s)",
+                )
+            if self.mass is None:
+                raise PydanticCustomError("system_form", "needs mass (kg) beside stiffness")
+        return self
+
+    def dof_count(self) -> int:
+        return 1
+
+    def build(self) -> LinearSystem:
+        m = 1.0 if self.mass is None else self.mass
+        if self.natural_frequency is not None:
+            k = m * self.natural_frequency**2
+            c = 2.0 * (self.damping_ratio or 0.0) * math.sqrt(k * m)
+            return LinearSystem.single(m, c, k)
+        return LinearSystem.single(m, self.damping or 0.0, self.stiffness)
+
+
+class RayleighCoefficients(Model):
+    alpha: NonNegative = 0.0
+    beta: NonNegative = 0.0
+
+
+class RayleighDamping(Model):
+    """``C = alpha M + beta K``."""
+
+    rayleigh: RayleighCoefficients
+
+
+class ModalDamping(Model):
+    """The same damping ratio for every mode, or one per mode (lowest first)."""
+
+    modal: Vector
+
+    @field_validator("modal")
+    @classmethod
+    def _ratios(cls, value):
+        if any(z < 0 for z in value):
+            raise PydanticCustomError("non_negative", "damping ratios must be >= 0")
+        return value
+
+
+def _damping_kind(value: Any) -> str | None:
+    if isinstance(value, RayleighDamping):
+        return "damping-rayleigh"
+    if isinstance(value, ModalDamping):
+        return "damping-modal"
+    if isinstance(value, dict):
+        if "rayleigh" in value:
+            return "damping-rayleigh"
+        if "modal" in value:
+            return "damping-modal"
+        return None
+    return "damping-matrix"
+
+
+DampingSpec = _tagged(
+    _damping_kind,
+    "damping_form",
+    "must be a matrix, {rayleigh: {alpha: .., beta: ..}} or {modal: ratio or [ratios]}",
+    damping_matrix=Matrix,
+    damping_rayleigh=RayleighDamping,
+    damping_modal=ModalDamping,
+)
+
+
+class MatrixSystem(Model):
+    """N degrees of freedom by matrices (lists of rows, SI units)."""
+
+    mass: Matrix
+    stiffness: Matrix
+    damping: DampingSpec | None = None
+
+    def dof_count(self) -> int:
+        return len(self.mass)
+
+    def build(self) -> LinearSystem:
+        """The system; a :class:`_FieldError` with every problem of the matrices at once."""
+        n = len(self.mass)
+        errors = []
+        for name, a in (("stiffness", self.stiffness), ("damping", self.damping)):
+            if isinstance(a, list) and len(a) != n:
+                errors.append(((name,), f"must be {n}x{n} like mass; got {len(a)}x{len(a)}"))
+        if errors:  # the matrices cannot even be compared
+            raise _FieldError(items=errors)
+        damping = self.damping
+        M, K = np.array(self.mass), np.array(self.stiffness)
+        given = np.array(damping) if isinstance(damping, list) else np.zeros_like(M)
+        errors = _matrix_errors(M, given, K, _MATRIX_FIELDS)
+        if isinstance(damping, ModalDamping) and len(damping.modal) not in (1, n):
+            errors.append(
+                (
+                    ("damping", "modal"),
+                    f"must be one ratio or {n} (one per mode); got {len(damping.modal)}",
+                )
+            )
+        if errors:
+            raise _FieldError(items=errors)
+        if isinstance(damping, RayleighDamping):
+            C = rayleigh_damping(M, K, damping.rayleigh.alpha, damping.rayleigh.beta)
+        elif isinstance(damping, ModalDamping):
+            C = _core(("damping", "modal"), lambda: modal_damping(M, K, damping.modal))
+        else:
+            C = given
+        return _core((), lambda: LinearSystem(M, C, K), names=_MATRIX_FIELDS)
+
+
+_MATRIX_FIELDS = {"`M`": "mass", "`C`": "damping", "`K`": "stiffness"}
+_CHAIN_FIELDS = {
+    "`M`": ("chain", "masses"),
+    "`C`": ("chain", "dampers"),
+    "`K`": ("chain", "springs"),
+}
+
+
+class ChainSpec(Model):
+    masses: Vector
+    springs: Vector
+    dampers: Vector | None = None
+
+
+class ChainSystem(Model):
+    """``wall - k1/c1 - m1 - k2/c2 - m2 ... [- k_{n+1}/c_{n+1} - wall]``."""
+
+    chain: ChainSpec
+
+    def dof_count(self) -> int:
+        return len(self.chain.masses)
+
+    def build(self) -> LinearSystem:
+        """The system; a :class:`_FieldError` with every problem of the chain at once."""
+        c = self.chain
+        errors = []
+        for name, values in (
+            ("masses", c.masses),
+            ("springs", c.springs),
+            ("dampers", c.dampers or []),
+        ):
+            if any(v < 0 for v in values):
+                errors.append((("chain", name), "must all be >= 0"))
+        if any(v == 0 for v in c.masses):
+            errors.append((("chain", "masses"), "must all be > 0"))
+        n = len(c.masses)
+        if len(c.springs) not in (n, n + 1):
+            errors.append(
+                (
+                    ("chain", "springs"),
+                    f"needs {n} entries (left wall only) or {n + 1} (walls at both "
+                    f"ends) for {n} masses; got {len(c.springs)}",
+                )
+            )
+        if c.dampers is not None and len(c.dampers) != len(c.springs):
+            errors.append(
+                (
+                    ("chain", "dampers"),
+                    f"needs as many entries as springs ({len(c.springs)}); got {len(c.dampers)}",
+                )
+            )
+        if errors:
+            raise _FieldError(items=errors)
+        return _core(
+            (), lambda: LinearSystem.chain(c.masses, c.springs, c.dampers), names=_CHAIN_FIELDS
+        )
+
+
+def _system_kind(value: Any) -> str | None:
+    if isinstance(value, BaseModel):
+        return {
+            OneDofSystem: "system-one-dof",
+            MatrixSystem: "system-matrices",
+            ChainSystem: "system-chain",
+        }.get(type(value))
+    if not isinstance(value, dict):
+        return None
+    if "chain" in value:
+        return "system-chain"
+    if isinstance(value.get("mass"), list) or isinstance(value.get("stiffness"), list):
+        return "system-matrices"
+    return "system-one-dof"
+
+
+SystemSpec = _tagged(
+    _system_kind,
+    "system_form",
+    "must be a mapping: mass/damping/stiffness, natural_frequency/damping_ratio, matrices, "
+    "or chain",
+    system_one_dof=OneDofSystem,
+    system_matrices=MatrixSystem,
+    system_chain=ChainSystem,
+)
+
+
+class _FieldError(ValueError):
+    """Problems of a ``system:`` spec: ``items`` is a list of ``(path, message)``."""
+
+    def __init__(self, path: tuple = (), message: str = "", items=None):
+        self.items = list(items) if items is not None else [(path, message)]
+        super().__init__("; ".join(m for _, m in self.items))
+
+
+def _located(path: tuple, message: str, names: dict | None) -> tuple[tuple, str]:
+    """``(path, message)`` of a core message: ``names`` maps the core's parameter names
+    (the message's first word, e.g. ``"`M`"``) to scenario keys, so that
+    ``"`K` must be symmetric"`` lands on ``stiffness``."""
+    for core_name, field in (names or {}).items():
+        if message.startswith(core_name):
+            field = field if isinstance(field, tuple) else (field,)
+            return path + field, message[len(core_name) :].strip()
+    return path, message
+
+
+def _core(path: tuple, build, names: dict[str, str] | None = None):
+    """Call into the core; turn its ``ValueError`` into a field error at ``path``."""
+    try:
+        return build()
+    except ValueError as exc:
+        raise _FieldError(*_located(path, str(exc), names)) from None
+
+
+def _matrix_errors(M, C, K, names: dict) -> list[tuple[tuple, str]]:
+    """Every rule the matrices break (:func:`springmass.system.matrix_problems`), located."""
+    return [_located((), message, names) for message in matrix_problems(M, C, K)]

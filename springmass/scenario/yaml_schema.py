@@ -1,0 +1,42 @@
+"""How a plain (unquoted) YAML scalar is read: YAML 1.2's core schema, decimal only."""
+
+from __future__ import annotations
+
+import math
+import re
+
+#: Tags of YAML 1.2's core schema and the plain scalars each resolves (the whole text must
+#: match). Decimal only: ``0x10`` and ``0o17`` stay text, and a number field says to write
+#: 16 or 15 (a scenario's numbers are physical quantities; hexadecimal and octal are never
+#: meant, and YAML 1.1 readers take ``0o17`` as text and ``010`` as 8).
+_NULL = "tag:yaml.org,2002:null"
+_BOOL = "tag:yaml.org,2002:bool"
+_INT = "tag:yaml.org,2002:int"
+_FLOAT = "tag:yaml.org,2002:float"
+_MERGE = "tag:yaml.org,2002:merge"
+_DECIMAL_INT = re.compile(r"[-+]?[0-9]+")
+_DECIMAL_FLOAT = re.compile(r"[-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?")
+_INF_NAN = {
+    **{
+        f"{sign}.{word}": sign_value * math.inf
+        for sign, sign_value in (("", 1), ("+", 1), ("-", -1))
+        for word in ("inf", "Inf", "INF")
+    },
+    **{f".{word}": math.nan for word in ("nan", "NaN", "NAN")},
+}
+_TRUE, _FALSE = ("true", "True", "TRUE"), ("false", "False", "FALSE")
+_CORE_SCHEMA = [
+    (_NULL, r"~|null|Null|NULL|", ["~", "n", "N", ""]),
+    (_BOOL, "|".join(_TRUE + _FALSE), list("tTfF")),
+    (_INT, _DECIMAL_INT.pattern, list("-+0123456789")),
+    (_FLOAT, _DECIMAL_FLOAT.pattern, list("-+0123456789.")),
+    (_FLOAT, "|".join(re.escape(text) for text in _INF_NAN), list("-+.")),
+]
+
+
+_STR = "tag:yaml.org,2002:str"
+
+
+def reads_as_number(text: str) -> bool:
+    """Whether ``text``, written as a plain (unquoted) scalar, is read as a number."""
+    return bool(_DECIMAL_FLOAT.fullmatch(text)) or text in _INF_NAN
