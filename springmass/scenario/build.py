@@ -8,6 +8,8 @@ sections together; it is a mixin so that ``model.py`` holds the contract's field
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
@@ -225,11 +227,13 @@ class CoreObjects:
             )
         ]
 
-    def check(self) -> None:
+    def check(self, expand_study: Callable[[Any], object] | None = None) -> None:
         """Run every cross-field check (sizes, physics) now; raise one ConfigError for all.
 
         When the system itself is wrong, the initial states and the force are still checked
         against the number of DOF its spec gives, so that one round reports everything.
+        ``expand_study`` (the loader's :func:`~springmass.scenario.loading.expand_study`)
+        builds a study's members, each a scenario checked like a file of its own.
         """
         problems = self._limits()
         if problems:
@@ -251,8 +255,8 @@ class CoreObjects:
                 checks += [lambda: self.force_model(system), lambda: self._time_scales(system)]
             if self.sweep is not None:
                 checks += [lambda: self.force_amplitude(system), lambda: self.sweep_grid(system)]
-            if self.study is not None:
-                checks.append(self.study_members)
+            if self.study is not None and expand_study is not None:
+                checks.append(lambda: expand_study(self))
         for build in checks:
             try:
                 build()

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 from pathlib import Path
 from typing import Any
 
@@ -40,7 +41,7 @@ def scenario_from_data(
     scenario._source = source
     scenario._document = data
     try:
-        scenario.check()
+        scenario.check(expand_study)
     except ConfigError as exc:
         problems = [
             Problem(p.path, p.message, p.line or _line_of(p.path, lines)) for p in exc.problems
@@ -94,6 +95,48 @@ def name_clash(scenario: Scenario, earlier) -> str | None:
         f"{scenario.source}: [name] {shown(scenario.name)} is already the name of "
         f"{clash.source}; give one of them another `name:`"
     )
+
+
+def expand_study(scenario: Scenario) -> list[tuple[dict[str, float], Scenario]]:
+    """``(values, member)`` for every member of ``scenario``'s ``study:``, kept on it
+    (:meth:`Scenario.study_members` gives them back).
+
+    Each member is the scenario's document without ``study:`` and with the varied fields
+    set, validated like a file of its own; a member that is not a valid scenario is a
+    :class:`ConfigError` at ``study -> vary -> <field>``. :meth:`Scenario.check` calls this
+    once the system is known to build, so that one round reports every problem.
+    """
+    base = scenario.document
+    base.pop("study", None)
+    members, problems = [], []
+    for values in scenario.study.grid():
+        data = copy.deepcopy(base)
+        for path, value in values.items():
+            message = _set_path(data, path, value)
+            if message:
+                problems.append(Problem(("study", "vary", path), message))
+        if problems:
+            break
+        try:
+            member = scenario_from_data(data, scenario.source, default_name=scenario.name)
+        except ConfigError as exc:
+            setting = ", ".join(f"{p} = {v:g}" for p, v in values.items())
+            for p in exc.problems:
+                field = " -> ".join(str(x) for x in p.path)
+                problems.append(
+                    Problem(
+                        ("study", "vary", _varied_field(values, p.path)),
+                        f"with {setting}: [{field}] {p.message}"
+                        if field
+                        else f"with {setting}: {p.message}",
+                    )
+                )
+            break
+        members.append((values, member))
+    if problems:
+        raise ConfigError(scenario.source, problems)
+    scenario._members = members
+    return list(members)
 
 
 def _varied_field(values: dict, path: tuple) -> str:

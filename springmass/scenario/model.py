@@ -6,7 +6,7 @@ from __future__ import annotations
 from pydantic import Field, PrivateAttr, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
-from ..errors import ConfigError, Problem, shown
+from ..errors import shown
 from ..output.paths import MAX_NAME_LENGTH, NAME_PATTERN, RESERVED_NAMES
 from .analyses import Forcing, InitialSpec, InitialState, Simulation, Sweep
 from .build import CoreObjects
@@ -115,49 +115,13 @@ class Scenario(Model, CoreObjects):
         return self.initial if isinstance(self.initial, list) else [self.initial]
 
     def study_members(self) -> list[tuple[dict[str, float], Scenario]]:
-        """``(values, scenario)`` for every member of ``study:`` (``[]`` without one).
-
-        Each member is this scenario's document without ``study:`` and with the varied
-        fields set, validated like a file of its own; a member that is not a valid scenario
-        is a :class:`ConfigError` at ``study -> vary -> <field>``. They are built once (by the
-        load-time check) and kept.
-        """
+        """``(values, scenario)`` for every member of ``study:`` (``[]`` without one), as
+        the loader built them (:func:`~springmass.scenario.loading.expand_study`)."""
         if self.study is None:
             return []
-        if self._members is not None:
-            return list(self._members)
-        from .loading import _set_path, _varied_field, scenario_from_data
-
-        base = self.document
-        base.pop("study", None)
-        members, problems = [], []
-        for values in self.study.grid():
-            import copy
-
-            data = copy.deepcopy(base)
-            for path, value in values.items():
-                message = _set_path(data, path, value)
-                if message:
-                    problems.append(Problem(("study", "vary", path), message))
-            if problems:
-                break
-            try:
-                member = scenario_from_data(data, self.source, default_name=self.name)
-            except ConfigError as exc:
-                setting = ", ".join(f"{p} = {v:g}" for p, v in values.items())
-                for p in exc.problems:
-                    field = " -> ".join(str(x) for x in p.path)
-                    problems.append(
-                        Problem(
-                            ("study", "vary", _varied_field(values, p.path)),
-                            f"with {setting}: [{field}] {p.message}"
-                            if field
-                            else f"with {setting}: {p.message}",
-                        )
-                    )
-                break
-            members.append((values, member))
-        if problems:
-            raise ConfigError(self.source, problems)
-        self._members = members
-        return list(members)
+        if self._members is None:
+            raise RuntimeError(
+                "a study's members are built when the scenario is loaded; "
+                "use load_scenario or scenario_from_data"
+            )
+        return list(self._members)
