@@ -23,6 +23,7 @@ from pydantic import (
 from pydantic_core import PydanticCustomError
 
 from ..errors import shown
+from .yaml_schema import DECIMAL, DECIMAL_NUMBER, reads_as_number
 
 
 def _describe(value: Any) -> str:
@@ -131,7 +132,6 @@ _NUMBER_WORDS = dict(
     ),
     half="0.5",
 )
-_PLAIN = r"[-+]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)"
 
 
 def _unit_of(path: tuple) -> tuple[tuple[str, ...], str] | None:
@@ -149,8 +149,6 @@ def _number_hint(value: Any, unit: tuple[tuple[str, ...], str] | None = None) ->
     import re
     from decimal import Decimal
 
-    from .yaml_schema import reads_as_number
-
     if not isinstance(value, str) or len(value) > 40:  # no number is that long
         return ""
     text = value.strip()
@@ -160,7 +158,7 @@ def _number_hint(value: Any, unit: tuple[tuple[str, ...], str] | None = None) ->
 
     if reads_as_number(text):
         return " (write numbers without quotes)"
-    if found := match(rf"({_PLAIN})\s*%"):
+    if found := match(rf"({DECIMAL})\s*%"):
         return f" (write {format((Decimal(found[1]) / 100).normalize(), 'f')})"
     if found := match(r"([-+]?[0-9]+),([0-9]+)"):
         if len(found[2]) == 3:
@@ -184,7 +182,7 @@ def _number_hint(value: Any, unit: tuple[tuple[str, ...], str] | None = None) ->
         except ValueError:
             return ""
         return f" (write numbers in decimal: {decimal})"
-    if found := match(rf"({_PLAIN}(?:[eE][-+]?[0-9]+)?)\s*([^\W\d_].*|\u00b0|\u00b5.*)"):
+    if found := match(rf"({DECIMAL_NUMBER})\s*([^\W\d_].*|\u00b0|\u00b5.*)"):
         number, written = found[1], found[2].replace(" ", "").lower()
         if unit is None:
             return f" (units are not written: write {number})"

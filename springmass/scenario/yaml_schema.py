@@ -15,7 +15,13 @@ _INT = "tag:yaml.org,2002:int"
 _FLOAT = "tag:yaml.org,2002:float"
 _MERGE = "tag:yaml.org,2002:merge"
 _DECIMAL_INT = re.compile(r"[-+]?[0-9]+")
-_DECIMAL_FLOAT = re.compile(r"[-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?")
+#: A plain decimal number: without exponent (``2``, ``-1.``, ``.5``), and with one. The one
+#: definition of a number as written, for the reader and for the hints of number fields
+#: (which read it before a unit or a ``%``); its groups do not capture, so that patterns
+#: built on it keep their group numbers.
+DECIMAL = r"[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)"
+DECIMAL_NUMBER = rf"{DECIMAL}(?:[eE][-+]?[0-9]+)?"
+_DECIMAL_FLOAT = re.compile(DECIMAL_NUMBER)
 _INF_NAN = {
     **{
         f"{sign}.{word}": sign_value * math.inf
