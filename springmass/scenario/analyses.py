@@ -19,10 +19,10 @@ from .values import (
     Number,
     Positive,
     Vector,
-    _describe,
-    _field_error,
-    _number_hint,
-    _tagged,
+    describe,
+    field_error,
+    number_hint,
+    tagged,
 )
 
 
@@ -70,7 +70,7 @@ def _initial_kind(value: Any) -> str | None:
     return None
 
 
-InitialSpec = _tagged(
+InitialSpec = tagged(
     _initial_kind,
     "initial_form",
     "must be one state {displacement: .., velocity: ..} or a list of such states",
@@ -82,7 +82,7 @@ InitialSpec = _tagged(
 def _integrator(value: Any) -> str:
     if not isinstance(value, str):
         raise PydanticCustomError(
-            "integrator", "must be an integrator name, not {got}", {"got": _describe(value)}
+            "integrator", "must be an integrator name, not {got}", {"got": describe(value)}
         )
     if value not in INTEGRATORS:
         close = difflib.get_close_matches(value, INTEGRATORS, n=1)
@@ -109,12 +109,12 @@ class Simulation(Model):
     @model_validator(mode="after")
     def _grid(self):
         if self.step > self.duration * (1 + 1e-9):
-            raise _field_error(
+            raise field_error(
                 "step", f"({self.step:g} s) must not exceed duration ({self.duration:g} s)"
             )
         points = output_count(self.duration, self.step)
         if points > MAX_POINTS:
-            raise _field_error(
+            raise field_error(
                 "step",
                 f"gives {points:,} output times, over the limit of {MAX_POINTS:,}; use a step "
                 f"larger than {self.duration / MAX_POINTS:.4g} s or a shorter duration",
@@ -139,8 +139,8 @@ class Range(Model):
                 "points",
                 "must be a whole number, not {got}{hint}",
                 {
-                    "got": _describe(value),
-                    "hint": f" (write {int(value)})" if whole else _number_hint(value),
+                    "got": describe(value),
+                    "hint": f" (write {int(value)})" if whole else number_hint(value),
                 },
             )
         if value < 3:
@@ -159,14 +159,14 @@ class Range(Model):
     @model_validator(mode="after")
     def _ordered(self):
         if self.start >= self.stop:
-            raise _field_error(
+            raise field_error(
                 "stop", f"({self.stop:g}) must be greater than start ({self.start:g})"
             )
         if self.spacing == "log" and self.start <= 0:
-            raise _field_error("start", "must be > 0 for log spacing")
+            raise field_error("start", "must be > 0 for log spacing")
         message = self.crowded()
         if message:
-            raise _field_error("points", message)
+            raise field_error("points", message)
         return self
 
     def grid(self, points: int | None = None, scale: float = 1.0) -> np.ndarray:

@@ -17,7 +17,7 @@ from ..errors import ConfigError, Problem
 from ..simulation import MAX_PHASE, output_count
 from ..system import HarmonicForce, LinearSystem
 from .study import member_label
-from .system import ChainSystem, _FieldError
+from .system import ChainSystem, FieldError
 from .values import MAX_DOF, MAX_SWEEP_POINTS, MAX_VALUES
 
 
@@ -30,7 +30,7 @@ class CoreObjects:
         """The :class:`LinearSystem` described by ``system:``."""
         try:
             return self.system.build()
-        except _FieldError as exc:
+        except FieldError as exc:
             raise ConfigError(
                 self.source, [Problem(("system",) + path, message) for path, message in exc.items]
             ) from None

@@ -11,8 +11,8 @@ from pydantic import ValidationError
 from ..errors import ConfigError, Problem, shown
 from ..output.paths import MAX_NAME_LENGTH, is_safe_name
 from .model import Scenario
-from .pydantic_errors import _line_of, _problem
-from .values import _describe
+from .pydantic_errors import line_of, problem_from_error
+from .values import describe
 from .yaml_reader import parse, read_text
 
 
@@ -28,7 +28,7 @@ def scenario_from_data(
                 Problem(
                     (),
                     f"must be a mapping of sections (system:, simulation:, ...), not "
-                    f"{_describe(data)}",
+                    f"{describe(data)}",
                     1,
                 )
             ],
@@ -36,7 +36,7 @@ def scenario_from_data(
     try:
         scenario = Scenario.model_validate({"name": default_name, **data})
     except ValidationError as exc:
-        problems = [_problem(e, lines) for e in exc.errors(include_url=False)]
+        problems = [problem_from_error(e, lines) for e in exc.errors(include_url=False)]
         raise ConfigError(source, problems) from None
     scenario._source = source
     scenario._document = data
@@ -44,7 +44,7 @@ def scenario_from_data(
         scenario.check(expand_study)
     except ConfigError as exc:
         problems = [
-            Problem(p.path, p.message, p.line or _line_of(p.path, lines)) for p in exc.problems
+            Problem(p.path, p.message, p.line or line_of(p.path, lines)) for p in exc.problems
         ]
         raise ConfigError(source, problems) from None
     return scenario

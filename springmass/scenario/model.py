@@ -12,7 +12,7 @@ from .analyses import Forcing, InitialSpec, InitialState, Simulation, Sweep
 from .build import CoreObjects
 from .study import Study
 from .system import SystemSpec
-from .values import MAX_TITLE_LENGTH, Model, _field_error
+from .values import MAX_TITLE_LENGTH, Model, field_error
 
 
 class Scenario(Model, CoreObjects):
@@ -103,9 +103,9 @@ class Scenario(Model, CoreObjects):
             try:
                 self.forcing.check_frequency()
             except PydanticCustomError as exc:
-                raise _field_error("forcing", exc.message()) from None
+                raise field_error("forcing", exc.message()) from None
         if self.sweep is not None and self.forcing is None:
-            raise _field_error(
+            raise field_error(
                 "forcing", "is required by `sweep:`: give forcing.amplitude, the force vector [N]"
             )
         return self

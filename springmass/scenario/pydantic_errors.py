@@ -10,7 +10,7 @@ from pydantic import BaseModel
 
 from ..errors import Problem, shown
 from .model import Scenario
-from .values import _NOT_NUMBER, _describe, _number_hint, _unit_of
+from .values import NOT_NUMBER, describe, number_hint, unit_of
 
 #: Union members by the tag pydantic puts in an error's location.
 _TAGGED = {
@@ -86,7 +86,7 @@ _SYNONYMS = {
 }
 
 
-def _problem(error: dict, lines: dict[tuple, int]) -> Problem:
+def problem_from_error(error: dict, lines: dict[tuple, int]) -> Problem:
     path = tuple(p for p in error["loc"] if p not in _TAGGED)
     kind = error["type"]
     field = (error.get("ctx") or {}).get("field")
@@ -94,8 +94,8 @@ def _problem(error: dict, lines: dict[tuple, int]) -> Problem:
         path += (field,)
     ctx = error.get("ctx") or {}
     if kind in ("number", "vector") and isinstance(ctx.get("text"), str):
-        hint = _number_hint(ctx["text"], _unit_of(path))
-        message = _NOT_NUMBER[kind].format(**{**ctx, "hint": hint})
+        hint = number_hint(ctx["text"], unit_of(path))
+        message = NOT_NUMBER[kind].format(**{**ctx, "hint": hint})
     elif kind == "extra_forbidden":
         key = str(path[-1]) if path else ""
         allowed = _keys_at(tuple(error["loc"][:-1]))
@@ -111,9 +111,9 @@ def _problem(error: dict, lines: dict[tuple, int]) -> Problem:
     elif kind == "missing":
         message = "is required"
     elif kind in ("model_type", "model_attributes_type", "dict_type"):
-        message = f"must be a mapping of keys to values, not {_describe(error.get('input'))}"
+        message = f"must be a mapping of keys to values, not {describe(error.get('input'))}"
     elif kind == "list_type":
-        message = f"must be a list, not {_describe(error.get('input'))}"
+        message = f"must be a list, not {describe(error.get('input'))}"
     elif kind == "string_type":
         plain = getattr(lines, "plain", {}).get(path)
         key = path[-1] if path and isinstance(path[-1], str) else None
@@ -122,30 +122,30 @@ def _problem(error: dict, lines: dict[tuple, int]) -> Problem:
             if plain and key
             else ""
         )
-        message = f"must be text, not {_describe(error.get('input'))}{hint}"
+        message = f"must be text, not {describe(error.get('input'))}{hint}"
     elif kind in ("int_type", "int_from_float", "int_parsing"):
         value = error.get("input")
         hint = (
             f" (write {int(value)})"
             if isinstance(value, float) and value.is_integer()
-            else _number_hint(value)
+            else number_hint(value)
         )
-        message = f"must be a whole number, not {_describe(value)}{hint}"
+        message = f"must be a whole number, not {describe(value)}{hint}"
     elif kind in _BOUNDS:
         symbol, key = _BOUNDS[kind]
         bound = (error.get("ctx") or {}).get(key)
-        message = f"must be {symbol} {bound}, not {_describe(error.get('input'))}"
+        message = f"must be {symbol} {bound}, not {describe(error.get('input'))}"
     elif kind == "literal_error":
         expected = error.get("ctx", {}).get("expected", "")
-        message = f"must be one of {expected}, not {_describe(error.get('input'))}"
+        message = f"must be one of {expected}, not {describe(error.get('input'))}"
     else:
         message = error["msg"]
         if message.startswith("Value error, "):
             message = message[len("Value error, ") :]
-    return Problem(path, message, _line_of(path + tuple(ctx.get("at", ())), lines))
+    return Problem(path, message, line_of(path + tuple(ctx.get("at", ())), lines))
 
 
-def _line_of(path: tuple, lines: dict) -> int | None:
+def line_of(path: tuple, lines: dict) -> int | None:
     for cut in range(len(path), -1, -1):
         if path[:cut] in lines:
             return lines[path[:cut]]

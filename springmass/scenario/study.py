@@ -10,7 +10,7 @@ from pydantic_core import PydanticCustomError
 
 from ..errors import shown
 from .analyses import Range
-from .values import MAX_STUDY_MEMBERS, Model, Number, _field_error, _tagged
+from .values import MAX_STUDY_MEMBERS, Model, Number, field_error, tagged
 
 
 def _values_kind(value: Any) -> str | None:
@@ -21,7 +21,7 @@ def _values_kind(value: Any) -> str | None:
     return None
 
 
-StudyValues = _tagged(
+StudyValues = tagged(
     _values_kind,
     "study_values",
     "must be a list of numbers or a range {start: .., stop: .., points: .., spacing: linear|log}",
@@ -60,7 +60,7 @@ class Study(Model):
                     {"path": shown(path)},
                 )
             if isinstance(values, list) and not values:
-                raise _field_error(path, "must hold at least one value")
+                raise field_error(path, "must hold at least one value")
         count = _member_count(value)
         if count > MAX_STUDY_MEMBERS:
             raise PydanticCustomError(

@@ -1,7 +1,7 @@
 """The ``system:`` section: one DOF, matrices (with damping specs) or a chain.
 
 Each form builds the core's :class:`~springmass.system.LinearSystem`; the core's
-``ValueError`` becomes a :class:`_FieldError` located at the scenario's key.
+``ValueError`` becomes a :class:`FieldError` located at the scenario's key.
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ from pydantic_core import PydanticCustomError
 
 from ..damping import modal_damping, rayleigh_damping
 from ..system import LinearSystem, matrix_problems
-from .values import Matrix, Model, NonNegative, Positive, Vector, _tagged
+from .values import Matrix, Model, NonNegative, Positive, Vector, tagged
 
 
 class OneDofSystem(Model):
@@ -101,7 +101,7 @@ def _damping_kind(value: Any) -> str | None:
     return "damping-matrix"
 
 
-DampingSpec = _tagged(
+DampingSpec = tagged(
     _damping_kind,
     "damping_form",
     "must be a matrix, {rayleigh: {alpha: .., beta: ..}} or {modal: ratio or [ratios]}",
@@ -122,14 +122,14 @@ class MatrixSystem(Model):
         return len(self.mass)
 
     def build(self) -> LinearSystem:
-        """The system; a :class:`_FieldError` with every problem of the matrices at once."""
+        """The system; a :class:`FieldError` with every problem of the matrices at once."""
         n = len(self.mass)
         errors = []
         for name, a in (("stiffness", self.stiffness), ("damping", self.damping)):
             if isinstance(a, list) and len(a) != n:
                 errors.append(((name,), f"must be {n}x{n} like mass; got {len(a)}x{len(a)}"))
         if errors:  # the matrices cannot even be compared
-            raise _FieldError(items=errors)
+            raise FieldError(items=errors)
         damping = self.damping
         M, K = np.array(self.mass), np.array(self.stiffness)
         given = np.array(damping) if isinstance(damping, list) else np.zeros_like(M)
@@ -142,7 +142,7 @@ class MatrixSystem(Model):
                 )
             )
         if errors:
-            raise _FieldError(items=errors)
+            raise FieldError(items=errors)
         if isinstance(damping, RayleighDamping):
             C = rayleigh_damping(M, K, damping.rayleigh.alpha, damping.rayleigh.beta)
         elif isinstance(damping, ModalDamping):
@@ -175,7 +175,7 @@ class ChainSystem(Model):
         return len(self.chain.masses)
 
     def build(self) -> LinearSystem:
-        """The system; a :class:`_FieldError` with every problem of the chain at once."""
+        """The system; a :class:`FieldError` with every problem of the chain at once."""
         c = self.chain
         errors = []
         for name, values in (
@@ -204,7 +204,7 @@ class ChainSystem(Model):
                 )
             )
         if errors:
-            raise _FieldError(items=errors)
+            raise FieldError(items=errors)
         return _core(
             (), lambda: LinearSystem.chain(c.masses, c.springs, c.dampers), names=_CHAIN_FIELDS
         )
@@ -226,7 +226,7 @@ def _system_kind(value: Any) -> str | None:
     return "system-one-dof"
 
 
-SystemSpec = _tagged(
+SystemSpec = tagged(
     _system_kind,
     "system_form",
     "must be a mapping: mass/damping/stiffness, natural_frequency/damping_ratio, matrices, "
@@ -237,7 +237,7 @@ SystemSpec = _tagged(
 )
 
 
-class _FieldError(ValueError):
+class FieldError(ValueError):
     """Problems of a ``system:`` spec: ``items`` is a list of ``(path, message)``."""
 
     def __init__(self, path: tuple = (), message: str = "", items=None):
@@ -261,7 +261,7 @@ def _core(path: tuple, build, names: dict[str, str] | None = None):
     try:
         return build()
     except ValueError as exc:
-        raise _FieldError(*_located(path, str(exc), names)) from None
+        raise FieldError(*_located(path, str(exc), names)) from None
 
 
 def _matrix_errors(M, C, K, names: dict) -> list[tuple[tuple, str]]:

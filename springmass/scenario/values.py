@@ -2,7 +2,7 @@
 
 A number field takes a finite number of moderate magnitude (bools and text refused, with a
 hint of what to write instead); vectors and matrices are lists of them. The limits keep the
-work of a file proportional to its size. ``Model`` and ``_tagged`` are the base of every
+work of a file proportional to its size. ``Model`` and ``tagged`` are the base of every
 section's model.
 """
 
@@ -26,7 +26,7 @@ from ..errors import shown
 from .yaml_schema import DECIMAL, DECIMAL_NUMBER, reads_as_number
 
 
-def _describe(value: Any) -> str:
+def describe(value: Any) -> str:
     if isinstance(value, bool):
         return f"the boolean {str(value).lower()}"
     if isinstance(value, str):
@@ -46,9 +46,9 @@ def _describe(value: Any) -> str:
 MAX_MAGNITUDE = 1e100
 
 
-#: Messages for a value that is not a number, by error type; ``_problem`` refines ``{hint}``
-#: with the unit of the field.
-_NOT_NUMBER = {
+#: Messages for a value that is not a number, by error type; ``problem_from_error``
+#: refines ``{hint}`` with the unit of the field.
+NOT_NUMBER = {
     "number": "must be a number, not {got}{hint}",
     "vector": "must be a number or {what}; found {got} in it{hint}",
 }
@@ -58,8 +58,8 @@ def _number(value: Any) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise PydanticCustomError(
             "number",
-            _NOT_NUMBER["number"],
-            {"got": _describe(value), "hint": _number_hint(value), "text": value},
+            NOT_NUMBER["number"],
+            {"got": describe(value), "hint": number_hint(value), "text": value},
         )
     if isinstance(value, float) and not math.isfinite(value):
         raise PydanticCustomError(
@@ -102,11 +102,11 @@ def _element(value: Any, what: str, at: tuple) -> float:
     except PydanticCustomError:
         raise PydanticCustomError(
             "vector",
-            _NOT_NUMBER["vector"],
+            NOT_NUMBER["vector"],
             {
                 "what": what,
-                "got": _describe(value),
-                "hint": _number_hint(value),
+                "got": describe(value),
+                "hint": number_hint(value),
                 "text": value,
                 "at": at,
             },
@@ -134,7 +134,7 @@ _NUMBER_WORDS = dict(
 )
 
 
-def _unit_of(path: tuple) -> tuple[tuple[str, ...], str] | None:
+def unit_of(path: tuple) -> tuple[tuple[str, ...], str] | None:
     keys = [p for p in path if isinstance(p, str)]
     if not keys:
         return None
@@ -143,7 +143,7 @@ def _unit_of(path: tuple) -> tuple[tuple[str, ...], str] | None:
     return _UNITS.get(keys[-1])
 
 
-def _number_hint(value: Any, unit: tuple[tuple[str, ...], str] | None = None) -> str:
+def number_hint(value: Any, unit: tuple[tuple[str, ...], str] | None = None) -> str:
     """What to write instead of the text ``value`` in a number field (``unit`` that of the
     field, where known), as `` (...)``; ``""`` when nothing fits."""
     import re
@@ -224,12 +224,12 @@ Vector = Annotated[list[float], PlainValidator(_vector)]
 Matrix = Annotated[list[list[float]], PlainValidator(_matrix)]
 
 
-def _field_error(field: str, message: str) -> PydanticCustomError:
+def field_error(field: str, message: str) -> PydanticCustomError:
     """An error reported at ``<model path> -> field`` from inside a model validator."""
     return PydanticCustomError("field", "{message}", {"message": message, "field": field})
 
 
-def _tagged(kind, error: str, message: str, **members):
+def tagged(kind, error: str, message: str, **members):
     """A union whose member is chosen by ``kind(value) -> tag`` (pydantic's callable
     discriminator), so that errors come from the one member meant, not from all of them.
     ``members`` maps tags (with ``_`` for ``-``) to types; ``message`` is the error when

@@ -12,15 +12,15 @@ import yaml
 
 from ..errors import ConfigError, Problem, shown
 from .yaml_schema import (
-    _BOOL,
-    _DECIMAL_FLOAT,
-    _DECIMAL_INT,
-    _FLOAT,
-    _INF_NAN,
-    _INT,
-    _MERGE,
-    _NULL,
-    _STR,
+    BOOL,
+    DECIMAL_FLOAT,
+    DECIMAL_INT,
+    FLOAT,
+    INF_NAN,
+    INT,
+    MERGE,
+    NULL,
+    STR,
 )
 
 #: Largest scenario file read [bytes].
@@ -31,26 +31,26 @@ MAX_EXPANDED_NODES = 100_000
 MAX_DEPTH = 50
 
 
-class _Refused(yaml.MarkedYAMLError):
+class Refused(yaml.MarkedYAMLError):
     """A document the loader refuses; ``problem`` is the whole message, in house style."""
 
 
-def _check_literal(node: yaml.ScalarNode) -> None:
+def check_literal(node: yaml.ScalarNode) -> None:
     """Refuse a literal that cannot be read (keys included: values are checked sooner,
     with their field path)."""
-    message = _literal_problem(node)
+    message = literal_problem(node)
     if message:
-        raise _Refused(problem=message, problem_mark=node.start_mark)
+        raise Refused(problem=message, problem_mark=node.start_mark)
 
 
-def _too_deep() -> str:
+def too_deep() -> str:
     return (
         f"is nested more than {MAX_DEPTH} levels deep (lists and mappings inside one "
         "another); a scenario needs a handful: check the brackets and the indentation"
     )
 
 
-def _check_size(root: yaml.Node, source: str) -> None:
+def check_size(root: yaml.Node, source: str) -> None:
     """Refuse documents whose alias-expanded size exceeds the limit, or that refer to themselves."""
     sizes: dict[int, int] = {}
     depths: dict[int, int] = {}
@@ -86,7 +86,7 @@ def _check_size(root: yaml.Node, source: str) -> None:
             else 1 + max((depths[id(c)] for c in children), default=0)
         )
         if depths[key] > MAX_DEPTH:  # nested through aliases: the text is checked sooner
-            raise ConfigError(source, [Problem((), _too_deep(), node.start_mark.line + 1)])
+            raise ConfigError(source, [Problem((), too_deep(), node.start_mark.line + 1)])
         if sizes[key] > MAX_EXPANDED_NODES:
             past = _past_limit(root)
             if past is not None:  # the text itself holds too much, aliases or not
@@ -127,25 +127,25 @@ def _children(node: yaml.Node) -> list[yaml.Node]:
     return []
 
 
-def _key_problem(key: yaml.Node, previous: yaml.Node | None, flow: bool) -> str | None:
+def key_problem(key: yaml.Node, previous: yaml.Node | None, flow: bool) -> str | None:
     """Why a mapping key is not a name (keys are words: ``mass``, ``damping_ratio``), or None.
 
     ``previous`` is the value before it in its mapping; ``flow`` whether the mapping is written
     in braces, where ``{stiffness: 1,5}`` reads as the value ``1`` and then a key ``5``.
     """
-    if not isinstance(key, yaml.ScalarNode) or key.tag in (_STR, _MERGE):
+    if not isinstance(key, yaml.ScalarNode) or key.tag in (STR, MERGE):
         return None  # a list or mapping as a key is refused when it is built
     text = shown(key.value, quote=False)
-    if key.tag == _NULL:
+    if key.tag == NULL:
         if not key.value:
             return "a key is missing before a `:`; write the key's name, as in `mass: 1.0`"
         return f"`{text}` (null) is not a key's name; keys are words, as in `mass: 1.0`"
-    if key.tag in (_INT, _FLOAT):
+    if key.tag in (INT, FLOAT):
         if (
             flow
-            and key.tag == _INT
+            and key.tag == INT
             and isinstance(previous, yaml.ScalarNode)
-            and previous.tag == _INT
+            and previous.tag == INT
             and previous.end_mark.index + 1 == key.start_mark.index  # `1,5`, no space
         ):
             number = shown(previous.value, quote=False)
@@ -157,13 +157,13 @@ def _key_problem(key: yaml.Node, previous: yaml.Node | None, flow: bool) -> str 
                 f"inside a number? {fix}"
             )
         return f"the number `{text}` is not a key's name; keys are words, as in `mass: 1.0`"
-    if key.tag == _BOOL:
+    if key.tag == BOOL:
         return f"`{text}` (a boolean) is not a key's name; keys are words, as in `mass: 1.0`"
     tag = key.tag.replace("tag:yaml.org,2002:", "!!")
     return f"a key tagged `{shown(tag, quote=False)}` is not a name; remove the tag"
 
 
-def _literal_problem(node: yaml.ScalarNode) -> str | None:
+def literal_problem(node: yaml.ScalarNode) -> str | None:
     """Why a number literal cannot be read faithfully as a double, or None.
 
     Checked on the text, before Python converts it: an integer of thousands of digits would
@@ -171,11 +171,11 @@ def _literal_problem(node: yaml.ScalarNode) -> str | None:
     infinite and ``1e-400`` silently 0.
     """
     text = node.value
-    if node.tag == _INT and not _DECIMAL_INT.fullmatch(text):
+    if node.tag == INT and not DECIMAL_INT.fullmatch(text):
         return f"!!int {shown(text)} is not a decimal integer; write it in digits 0-9"
-    if node.tag == _FLOAT and text not in _INF_NAN and not _DECIMAL_FLOAT.fullmatch(text):
+    if node.tag == FLOAT and text not in INF_NAN and not DECIMAL_FLOAT.fullmatch(text):
         return f"!!float {shown(text)} is not a decimal number; write it like 1.5 or 2e-3"
-    if node.tag not in (_INT, _FLOAT) or text in _INF_NAN:
+    if node.tag not in (INT, FLOAT) or text in INF_NAN:
         return None
     value = abs(float(text))  # no digit limit, unlike int()
     if value == math.inf:

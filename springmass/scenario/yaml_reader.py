@@ -20,15 +20,15 @@ from ..errors import ConfigError, Problem, shown
 from .yaml_limits import (
     MAX_DEPTH,
     MAX_FILE_BYTES,
-    _check_literal,
-    _check_size,
-    _key_problem,
-    _literal_problem,
-    _Refused,
-    _too_deep,
+    Refused,
+    check_literal,
+    check_size,
+    key_problem,
+    literal_problem,
+    too_deep,
 )
-from .yaml_schema import _BOOL, _CORE_SCHEMA, _FALSE, _FLOAT, _INF_NAN, _INT, _MERGE, _STR, _TRUE
-from .yaml_syntax import _syntax_error
+from .yaml_schema import BOOL, CORE_SCHEMA, FALSE, FLOAT, INF_NAN, INT, MERGE, STR, TRUE
+from .yaml_syntax import syntax_error
 
 
 def read_text(path: Path) -> str:
@@ -108,7 +108,7 @@ class _Loader(yaml.SafeLoader):
         self._depth += 1
         try:
             if self._depth > MAX_DEPTH:
-                raise _Refused(problem=_too_deep(), problem_mark=self.peek_event().start_mark)
+                raise Refused(problem=too_deep(), problem_mark=self.peek_event().start_mark)
             return compose(anchor)
         finally:
             self._depth -= 1
@@ -116,24 +116,24 @@ class _Loader(yaml.SafeLoader):
     # Explicitly tagged scalars (``!!int 0x10``) reach these without the resolver's checks.
 
     def construct_yaml_int(self, node):
-        _check_literal(node)
+        check_literal(node)
         return int(node.value)
 
     def construct_yaml_float(self, node):
-        _check_literal(node)
-        return _INF_NAN[node.value] if node.value in _INF_NAN else float(node.value)
+        check_literal(node)
+        return INF_NAN[node.value] if node.value in INF_NAN else float(node.value)
 
     def construct_yaml_bool(self, node):
-        if node.value not in _TRUE + _FALSE:
-            raise _Refused(
+        if node.value not in TRUE + FALSE:
+            raise Refused(
                 problem=f"!!bool {shown(node.value)} is not true or false; write true or false",
                 problem_mark=node.start_mark,
             )
-        return node.value in _TRUE
+        return node.value in TRUE
 
     def construct_yaml_timestamp(self, node):
         if not self.timestamp_regexp.match(node.value):
-            raise _Refused(
+            raise Refused(
                 problem=f"!!timestamp {shown(node.value)} is not a date; remove the tag",
                 problem_mark=node.start_mark,
             )
@@ -142,15 +142,15 @@ class _Loader(yaml.SafeLoader):
 
 # A copy, so that PyYAML's own loaders keep their resolvers: merge keys only, then the core's.
 _Loader.yaml_implicit_resolvers = {
-    first: [(tag, regexp) for tag, regexp in resolvers if tag == _MERGE]
+    first: [(tag, regexp) for tag, regexp in resolvers if tag == MERGE]
     for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
 }
-for _tag, _pattern, _first in _CORE_SCHEMA:
+for _tag, _pattern, _first in CORE_SCHEMA:
     _Loader.add_implicit_resolver(_tag, re.compile(rf"^(?:{_pattern})$"), _first)
 for _tag, _construct in (
-    (_INT, _Loader.construct_yaml_int),
-    (_FLOAT, _Loader.construct_yaml_float),
-    (_BOOL, _Loader.construct_yaml_bool),
+    (INT, _Loader.construct_yaml_int),
+    (FLOAT, _Loader.construct_yaml_float),
+    (BOOL, _Loader.construct_yaml_bool),
     ("tag:yaml.org,2002:timestamp", _Loader.construct_yaml_timestamp),
 ):
     _Loader.add_constructor(_tag, _construct)
@@ -175,14 +175,14 @@ def parse(text: str, source: str) -> tuple[object, Lines]:
             raise ConfigError(
                 source, [Problem((), "is empty; a scenario needs a `system:` section")]
             )
-        _check_size(node, source)
+        check_size(node, source)
         lines = Lines()
         _index(node, (), lines, source)
         data = loader.construct_document(node)
-    except _Refused as exc:
+    except Refused as exc:
         raise ConfigError(source, [Problem((), exc.problem, exc.problem_mark.line + 1)]) from None
     except yaml.MarkedYAMLError as exc:
-        line, message = _syntax_error(exc, text.splitlines())
+        line, message = syntax_error(exc, text.splitlines())
         raise ConfigError(source, [Problem((), f"is not valid YAML: {message}", line)]) from None
     except yaml.reader.ReaderError as exc:
         line = text[: exc.position].count("\n") + 1
@@ -208,7 +208,7 @@ def _index(node: yaml.Node, path: tuple, lines: dict, source: str) -> None:
         seen = set()
         previous = None
         for key_node, value_node in node.value:
-            message = _key_problem(key_node, previous, node.flow_style)
+            message = key_problem(key_node, previous, node.flow_style)
             if message:
                 raise ConfigError(source, [Problem(path, message, key_node.start_mark.line + 1)])
             previous = value_node
@@ -229,8 +229,8 @@ def _index(node: yaml.Node, path: tuple, lines: dict, source: str) -> None:
         for i, child in enumerate(node.value):
             _index(child, path + (i,), lines, source)
     else:
-        message = _literal_problem(node)
+        message = literal_problem(node)
         if message:
             raise ConfigError(source, [Problem(path, message, node.start_mark.line + 1)])
-        if node.tag != _STR and node.style is None and isinstance(lines, Lines):
+        if node.tag != STR and node.style is None and isinstance(lines, Lines):
             lines.plain[path] = node.value

@@ -9,7 +9,7 @@ import yaml
 from ..errors import shown
 
 
-def _syntax_error(exc: yaml.MarkedYAMLError, lines: list[str]) -> tuple[int | None, str]:
+def syntax_error(exc: yaml.MarkedYAMLError, lines: list[str]) -> tuple[int | None, str]:
     """``(line, message)`` of PyYAML's error: where the mistake is (not where PyYAML gave up,
     often the line after) and what to fix, in words."""
     problem, context = exc.problem or "", exc.context or ""
