@@ -10,6 +10,7 @@ from pydantic import Field, PlainValidator, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
 from ..errors import shown
+from ..frequency.grid import spaced_grid
 from ..integrators import INTEGRATORS
 from ..simulation import DEFAULT_MAX_EVALUATIONS, MAX_POINTS, output_count
 from .values import (
@@ -171,11 +172,9 @@ class Range(Model):
 
     def grid(self, points: int | None = None, scale: float = 1.0) -> np.ndarray:
         """The values, shape (points,), times ``scale``; ``points`` overrides the range's."""
-        points = self.points if points is None else points
-        if self.spacing == "log":
-            values = np.geomspace(self.start, self.stop, points)
-        else:
-            values = np.linspace(self.start, self.stop, points)
+        values = spaced_grid(
+            self.start, self.stop, self.points if points is None else points, self.spacing
+        )
         return values * scale if scale != 1.0 else values
 
     def _fits(self, points: int, scale: float) -> bool:
