@@ -88,6 +88,7 @@ def compare_scenario(
         repeats,
         rtol=sim.rtol,
         atol=sim.atol,
+        modes=scenario.case.modes,
     )
 
 

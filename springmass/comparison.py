@@ -38,7 +38,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .integrators import INTEGRATORS, get_method
-from .results import Comparison, MethodResult, OrderFit, TimeSeries
+from .results import Comparison, MethodResult, ModalResult, OrderFit, TimeSeries
 from .simulation import (
     DEFAULT_ATOL,
     DEFAULT_MAX_EVALUATIONS,
@@ -216,6 +216,7 @@ def compare(
     rtols: ArrayLike = DEFAULT_RTOLS,
     rtol: float = DEFAULT_RTOL,
     atol: float = DEFAULT_ATOL,
+    modes: ModalResult | None = None,
 ) -> Comparison:
     """Run every method of ``integrators`` against the exact solution.
 
@@ -234,6 +235,8 @@ def compare(
         The adaptive methods' tolerance sweep (with ``atol`` fixed).
     rtol, atol : float
         The scenario's tolerances, for the adaptive methods' trajectory.
+    modes : ModalResult, optional
+        The system's :func:`~springmass.modal.modal_analysis`, when the caller has it.
 
     Raises
     ------
@@ -263,7 +266,7 @@ def compare(
     warnings = [w for w in (output_grid(duration, s)[1] for s in grids) if w]
 
     problems = {}  # step -> (problem, grid warning): one exact reference per grid
-    modes = []  # the system's modes, once
+    modes = [] if modes is None else [modes]  # the system's modes, once
 
     def measure(name, s, tol):
         require_system(system)

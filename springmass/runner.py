@@ -60,6 +60,7 @@ def simulate(scenario: Scenario, integrator: str | None = None) -> TimeSeries:
         rtol=sim.rtol,
         atol=sim.atol,
         max_evaluations=sim.max_evaluations,
+        modes=scenario.case.modes,
     )
 
 
@@ -70,9 +71,8 @@ def simulation_inputs(scenario: Scenario):
     """
     if scenario.simulation is None:
         raise ValueError(f"{scenario.source}: has no `simulation:` section to run")
-    system = scenario.system_model()
-    x0, v0 = scenario.initial_arrays(system)
-    return system, scenario.force_model(system), x0, v0
+    case = scenario.case
+    return case.system, case.force, case.x0, case.v0
 
 
 def sweep(scenario: Scenario, points: int | None = None):
@@ -84,9 +84,12 @@ def sweep(scenario: Scenario, points: int | None = None):
     from .frequency import sweep as frequency_sweep
 
     _require_scenario(scenario)
-    system = scenario.system_model()
-    omega, reference = scenario.sweep_grid(system, points)
-    return frequency_sweep(system, scenario.force_amplitude(system), omega, reference)
+    case = scenario.case
+    if points is None and case.omega is not None:
+        omega, reference = case.omega, case.reference
+    else:  # another grid (or no sweep: the error of one)
+        omega, reference = scenario.sweep_grid(case.system, points, modes=case.modes)
+    return frequency_sweep(case.system, case.force_amplitude, omega, reference, modes=case.modes)
 
 
 def modal_analysis(scenario: Scenario):
@@ -98,7 +101,7 @@ def modal_analysis(scenario: Scenario):
     if isinstance(scenario, LinearSystem):
         return modes_of(scenario)
     _require_scenario(scenario, " or a LinearSystem")
-    return modes_of(scenario.system_model())
+    return scenario.case.modes
 
 
 def _require_scenario(scenario, alternative: str = "") -> None:

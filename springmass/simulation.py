@@ -192,6 +192,7 @@ def integrate(
     atol: float = DEFAULT_ATOL,
     engine: str = "map",
     max_evaluations: int = DEFAULT_MAX_EVALUATIONS,
+    modes: ModalResult | None = None,
 ) -> TimeSeries:
     """Simulate ``system`` from each initial state and compare with the exact solution.
 
@@ -215,6 +216,8 @@ def integrate(
         Fixed-step methods only: ``"map"`` forms the method's one-step linear map and
         propagates it without a Python loop over steps; ``"loop"`` calls the step function
         once per step. Both give the same numbers to rounding.
+    modes : ModalResult, optional
+        The system's :func:`~springmass.modal.modal_analysis`, when the caller has it.
 
     Raises
     ------
@@ -241,6 +244,7 @@ def integrate(
         atol=atol,
         max_evaluations=max_evaluations,
         engine=engine,
+        modes=modes,
         warnings=(grid_warning,) if grid_warning else (),
     )
 

@@ -6,8 +6,10 @@ import dataclasses
 import math
 
 import numpy as np
+from numpy.typing import ArrayLike
 
-from ..system import LinearSystem
+from ..results import ModalResult
+from ..system import HarmonicForce, LinearSystem
 from .checks import as_force, as_omega, as_reference, check_system
 from .modes import SweepModes, sweep_modes
 from .resonances import find_extrema
@@ -149,7 +151,13 @@ def _dimensionless_sweep(
     return response, resonances, antiresonances
 
 
-def sweep(system: LinearSystem, force, omega, reference: float | None = None) -> FrequencySweep:
+def sweep(
+    system: LinearSystem,
+    force: ArrayLike | HarmonicForce,
+    omega: ArrayLike,
+    reference: float | None = None,
+    modes: ModalResult | None = None,
+) -> FrequencySweep:
     """Frequency response over ``omega`` with every resonance and anti-resonance.
 
     Parameters
@@ -164,6 +172,8 @@ def sweep(system: LinearSystem, force, omega, reference: float | None = None) ->
     reference : float, optional
         Reference angular frequency [rad/s] of ``ratio``; default the lowest non-zero
         undamped natural frequency.
+    modes : ModalResult, optional
+        The system's :func:`~springmass.modal.modal_analysis`, when the caller has it.
 
     Returns
     -------
@@ -173,7 +183,7 @@ def sweep(system: LinearSystem, force, omega, reference: float | None = None) ->
     system = check_system(system)
     F = as_force(force, system.n_dof)
     w = as_omega(omega, increasing=True)
-    modes = sweep_modes(system, F)
+    modes = sweep_modes(system, F, modes)
     ref = as_reference(reference, modes)
     response, resonances, antiresonances = _dimensionless_sweep(system, F, w, ref, modes)
     return FrequencySweep(

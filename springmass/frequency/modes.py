@@ -7,6 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..modal import damping_free, modes_without_damping
+from ..results import ModalResult
 from ..system import LinearSystem
 
 #: Relative size below which a modal residue ``phi_j (phi^T F)`` counts as zero (the DOF does
@@ -44,10 +45,15 @@ class SweepModes:
     rigid: bool  # a rigid-body mode (omega_n = 0): A(0) = K is singular
 
 
-def sweep_modes(system: LinearSystem, force: np.ndarray) -> SweepModes:
-    # The undamped modes do not depend on C; analysing the undamped copy keeps to the
-    # symmetric eigenproblem (no 2n x 2n state-space eigenvalues for non-proportional C).
-    modal = modes_without_damping(system)
+def sweep_modes(
+    system: LinearSystem, force: np.ndarray, modes: ModalResult | None = None
+) -> SweepModes:
+    """The modes of ``system`` under ``force`` (n,) as the sweep needs them; ``modes``, the
+    system's modal analysis when the caller has it, gives the undamped frequencies and
+    shapes (which do not depend on ``C``)."""
+    # Without them, the undamped copy keeps to the symmetric eigenproblem (no 2n x 2n
+    # state-space eigenvalues for non-proportional C).
+    modal = modes_without_damping(system) if modes is None else modes
     w, phi = modal.natural_frequencies, modal.mode_shapes
     c_phi = system.C @ phi
     modal_c = np.einsum("ij,ij->j", phi, c_phi)  # phi_i^T C phi_i = 2 zeta_i omega_i

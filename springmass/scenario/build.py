@@ -14,8 +14,10 @@ from typing import Any
 import numpy as np
 
 from ..errors import ConfigError, Problem
+from ..results import ModalResult
 from ..simulation import MAX_PHASE, output_count
 from ..system import HarmonicForce, LinearSystem
+from .case import Case
 from .study import member_label
 from .system import ChainSystem, FieldError
 from .values import MAX_DOF, MAX_SWEEP_POINTS, MAX_VALUES
@@ -35,8 +37,11 @@ class CoreObjects:
                 self.source, [Problem(("system",) + path, message) for path, message in exc.items]
             ) from None
 
-    def force_model(self, system: LinearSystem) -> HarmonicForce | None:
-        """The :class:`HarmonicForce` of ``forcing:``, or ``None`` for free vibration."""
+    def force_model(
+        self, system: LinearSystem, modes: ModalResult | None = None
+    ) -> HarmonicForce | None:
+        """The :class:`HarmonicForce` of ``forcing:``, or ``None`` for free vibration
+        (``modes``: the system's, when the caller has them)."""
         f = self.forcing
         if f is None:
             return None
@@ -47,14 +52,17 @@ class CoreObjects:
                 ("forcing", "frequency_ratio"),
                 "needs a natural frequency, but this system has none (zero stiffness: a free "
                 "mass); give frequency in rad/s instead",
+                modes,
             )
         return HarmonicForce(self.force_amplitude(system), omega, math.radians(f.phase))
 
-    def _lowest_frequency(self, system: LinearSystem, path: tuple, message: str) -> float:
+    def _lowest_frequency(
+        self, system: LinearSystem, path: tuple, message: str, modes: ModalResult | None
+    ) -> float:
         """The lowest non-zero natural frequency [rad/s]; a problem at ``path`` if none."""
         from ..modal import modal_analysis
 
-        omega_n = modal_analysis(system).lowest_frequency
+        omega_n = (modal_analysis(system) if modes is None else modes).lowest_frequency
         if omega_n <= 0:
             raise ConfigError(self.source, [Problem(path, message)])
         return omega_n
@@ -67,10 +75,13 @@ class CoreObjects:
             self.forcing.amplitude, system.n_dof, ("forcing", "amplitude"), self.source
         )
 
-    def sweep_grid(self, system: LinearSystem, points: int | None = None):
+    def sweep_grid(
+        self, system: LinearSystem, points: int | None = None, modes: ModalResult | None = None
+    ) -> tuple[np.ndarray, float]:
         """``(omega, reference)``: the sweep's angular frequencies [rad/s] and reference.
 
-        ``points`` overrides the scenario's number of points.
+        ``points`` overrides the scenario's number of points; ``modes`` are the system's,
+        when the caller has them.
         """
         sweep = self.sweep
         if sweep is None:
@@ -82,6 +93,7 @@ class CoreObjects:
                 ("sweep", "reference"),
                 "is required: the system has no natural frequency (a free mass) to take "
                 "frequency ratios against; give reference in rad/s",
+                modes,
             )
         grid, kind = (
             (sweep.ratio, "ratio") if sweep.ratio is not None else (sweep.frequency, "frequency")
@@ -130,7 +142,6 @@ class CoreObjects:
         """The warnings ``run`` gives before simulating (``validate`` prints them too): a
         duration that is not a whole number of steps, a step too coarse for the system or the
         forcing; and each study member's, as ``batch`` gives them."""
-        from ..modal import modal_analysis
         from ..simulation import coarse_step_warning, output_grid
 
         members = [
@@ -142,9 +153,9 @@ class CoreObjects:
         if sim is None:
             return members
         _, grid = output_grid(sim.duration, sim.step)
-        system = self.system_model()
-        omega_max = float(modal_analysis(system).natural_frequencies[-1])
-        force = self.force_model(system)
+        case = self.case
+        omega_max = float(case.modes.natural_frequencies[-1])
+        force = case.force
         omega_force = force.omega if force is not None else 0.0
         coarse = coarse_step_warning(omega_max, sim.step, sim.integrator, omega_force)
         return [w for w in (grid, coarse) if w] + members
@@ -250,11 +261,25 @@ class CoreObjects:
                     )
                 )
         else:
-            checks = [lambda: self.initial_arrays(system)]
+            from ..modal import modal_analysis
+
+            modes = modal_analysis(system)  # once: the checks, the warnings and every run
+            built = {}  # what the checks build, kept for the case
+
+            def keep(key: str, build: Callable[[], object]) -> Callable[[], None]:
+                return lambda: built.__setitem__(key, build())
+
+            checks = [keep("initial", lambda: self.initial_arrays(system))]
             if self.simulation is not None:
-                checks += [lambda: self.force_model(system), lambda: self._time_scales(system)]
+                checks += [
+                    keep("force", lambda: self.force_model(system, modes)),
+                    lambda: self._time_scales(system),
+                ]
             if self.sweep is not None:
-                checks += [lambda: self.force_amplitude(system), lambda: self.sweep_grid(system)]
+                checks += [
+                    keep("amplitude", lambda: self.force_amplitude(system)),
+                    keep("grid", lambda: self.sweep_grid(system, modes=modes)),
+                ]
             if self.study is not None and expand_study is not None:
                 checks.append(lambda: expand_study(self))
         for build in checks:
@@ -264,6 +289,25 @@ class CoreObjects:
                 problems.extend(exc.problems)
         if problems:
             raise ConfigError(self.source, problems)
+        omega, reference = built.get("grid", (None, None))
+        self._case = Case(
+            system=system,
+            modes=modes,
+            force=built.get("force"),
+            force_amplitude=built.get("amplitude"),
+            x0=built["initial"][0],
+            v0=built["initial"][1],
+            omega=omega,
+            reference=reference,
+        )
+
+    @property
+    def case(self) -> Case:
+        """The scenario's core objects, as its load-time :meth:`check` built them (built
+        now, by that check, for a scenario that did not come through the loader)."""
+        if self._case is None:
+            self.check()
+        return self._case
 
 
 def _round_up(x: float) -> str:

@@ -29,6 +29,7 @@ class Scenario(Model, CoreObjects):
     _source: str = PrivateAttr(default="<memory>")
     _document: dict = PrivateAttr(default_factory=dict)
     _members: list | None = PrivateAttr(default=None)
+    _case: object = PrivateAttr(default=None)  # the Case its check built
 
     @property
     def source(self) -> str:

@@ -1,0 +1,42 @@
+"""A scenario's core objects, built once when it is loaded and handed to every engine."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..results import ModalResult
+from ..system import HarmonicForce, LinearSystem
+
+
+@dataclass(frozen=True, eq=False)
+class Case:
+    """What the numerical core needs of one scenario, built by its load-time check.
+
+    Attributes
+    ----------
+    system : LinearSystem
+        ``system:``, ``n`` DOF.
+    modes : ModalResult
+        The system's :func:`~springmass.modal.modal_analysis`.
+    force : HarmonicForce or None
+        The time simulation's load; ``None`` without ``forcing:`` or ``simulation:``.
+    force_amplitude : ndarray, shape (n,), or None
+        The sweep's force vector [N]; ``None`` without ``sweep:``.
+    x0, v0 : ndarray, shape (m, n)
+        The ``m`` initial displacements [m] and velocities [m/s].
+    omega : ndarray, shape (k,), or None
+        The sweep's angular frequencies [rad/s]; ``None`` without ``sweep:``.
+    reference : float or None
+        The sweep's reference frequency [rad/s] (of its ratios).
+    """
+
+    system: LinearSystem
+    modes: ModalResult
+    force: HarmonicForce | None
+    force_amplitude: np.ndarray | None
+    x0: np.ndarray
+    v0: np.ndarray
+    omega: np.ndarray | None = None
+    reference: float | None = None
