@@ -45,7 +45,7 @@ def breakdown() -> None:
     import scipy.integrate  # noqa: F401
 
     import springmass.output.figures  # noqa: F401
-    from springmass import batch
+    from springmass.app import batch
 
     imports = time.perf_counter() - start
     out = Path(tempfile.mkdtemp(prefix="bench-batch-"))
@@ -66,13 +66,13 @@ def breakdown() -> None:
         )
 
     engines = (
-        cumulative("runner.py", "simulate")
-        + cumulative("runner.py", "sweep")
-        + cumulative("runner.py", "study_member")
+        cumulative("app/run.py", "simulate")
+        + cumulative("app/sweep.py", "sweep")
+        + cumulative("app/run.py", "study_member")
     )
     csv = cumulative("tables.py", "csv_bytes")
     writing = cumulative("files.py", "write_files")
-    profiled = cumulative("runner.py", "run_all")
+    profiled = cumulative("app/run.py", "run_all")
     figures = sum(
         v[3]
         for (path, _, name), v in stats.items()

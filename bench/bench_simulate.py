@@ -195,8 +195,10 @@ PHASES_SCRIPT = textwrap.dedent(
     t = T(); import numpy; res["import numpy"] = T() - t
     t = T(); import pydantic, yaml; res["import pydantic + yaml"] = T() - t
     t = T(); from springmass.scenario import load_scenario
-    from springmass import runner; from springmass.output import tables
-    res["import springmass config/runner"] = T() - t
+    from springmass.app import run as runner
+    from springmass.output import manifest, summaries, tables
+    from springmass.output.files import write_files
+    res["import springmass scenario/app"] = T() - t
     try:
         t = T(); from springmass.output import figures  # noqa: F401
         res["import plots (matplotlib, no pyplot)"] = T() - t
@@ -204,11 +206,11 @@ PHASES_SCRIPT = textwrap.dedent(
         res["plots_error"] = repr(exc)
     t = T(); scenario = load_scenario(sys.argv[1]); res["load scenario (YAML)"] = T() - t
     t = T(); ts = runner.simulate(scenario); res["engine (integrate)"] = T() - t
-    t = T(); js = tables.json_bytes(runner.simulation_summary(scenario, ts))
+    t = T(); js = tables.json_bytes(summaries.simulation_summary(scenario, ts))
     res["summary JSON"] = T() - t
     try:
         from springmass.output.render import available_cpus, render_files
-        deferred = runner.simulation_files(scenario, ts)
+        deferred = manifest.simulation_files(scenario, ts)
         jobs = available_cpus()
         t = T(); files = render_files(deferred, jobs)
         res[f"CSV + 3 PNG by render_files, jobs={jobs}"] = T() - t
@@ -217,7 +219,7 @@ PHASES_SCRIPT = textwrap.dedent(
         t = T(); files = {"timeseries.csv": tables.timeseries_csv(ts)}
         res["CSV render"] = T() - t
     files["summary.json"] = js
-    t = T(); runner.write_files(out / scenario.name, files); res["writing files"] = T() - t
+    t = T(); write_files(out / scenario.name, files); res["writing files"] = T() - t
     res["csv_bytes"] = len(files["timeseries.csv"])
     print(json.dumps(res))
     """

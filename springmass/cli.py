@@ -1,4 +1,4 @@
-"""The ``springmass`` command line: thin commands over :mod:`springmass.runner`, and the one
+"""The ``springmass`` command line: thin commands over :mod:`springmass.app`, and the one
 error boundary.
 
 Exit codes: 0 success; 1 a numerical failure (a diverging method, a failing solver) or an
@@ -171,8 +171,8 @@ def load_all(paths: list[Path]):
     import os
     import shlex
 
+    from .app.inputs import load_file, unique_files
     from .errors import ConfigError
-    from .inputs import load_file, unique_files
     from .scenario import name_clash
 
     scenarios, problems = [], []
@@ -235,8 +235,9 @@ def run(
     validated before anything is run.
     """
 
-    from . import runner
+    from .app import run as run_app
     from .integrators import INTEGRATORS
+    from .output.writing import write_results
 
     if integrator is not None and integrator not in INTEGRATORS:
         _fail(
@@ -248,9 +249,9 @@ def run(
         )
     scenarios = _load_with(configs, "simulation", instead="sweep")
     for scenario in scenarios:
-        ts = runner.simulate(scenario, integrator)
+        ts = run_app.simulate(scenario, integrator)
         _warn(scenario.name, ts.warnings)
-        _report(runner.write_results(out, scenario, ts=ts, jobs=_jobs(jobs)))
+        _report(write_results(out, scenario, ts=ts, jobs=_jobs(jobs)))
 
 
 @app.command()
@@ -270,7 +271,8 @@ def sweep(
     modes.csv and mode_shapes.png for each scenario.
     """
 
-    from . import runner
+    from .app import sweep as sweep_app
+    from .output.writing import write_results
     from .scenario import MAX_SWEEP_POINTS
 
     if points is not None and points > MAX_SWEEP_POINTS:
@@ -280,8 +282,8 @@ def sweep(
         )
     scenarios = _load_with(configs, "sweep", instead="run")
     for scenario in scenarios:
-        sw = runner.sweep(scenario, points)
-        _report(runner.write_results(out, scenario, sw=sw, jobs=_jobs(jobs)))
+        sw = sweep_app.sweep(scenario, points)
+        _report(write_results(out, scenario, sw=sw, jobs=_jobs(jobs)))
 
 
 @app.command()
@@ -308,13 +310,14 @@ def batch(
     (numbers within a relative 1e-9), else 1 with the files that differ.
     """
 
-    from . import batch as batch_module
+    from .app import batch as batch_module
+    from .app.check import check as check_all
 
     targets = paths or [Path("configs")]
     started = time.monotonic()
     with _progress() as progress:
         if check:
-            report, differences = batch_module.check(targets, out, _jobs(jobs), progress)
+            report, differences = check_all(targets, out, _jobs(jobs), progress)
         else:
             report, differences = batch_module.run(targets, out, _jobs(jobs), progress), []
     _batch_summary(report)
@@ -354,7 +357,7 @@ class _progress:
     """A rich progress bar on a terminal; one plain line per scenario otherwise."""
 
     def __enter__(self):
-        from .batch import is_terminal
+        from .app.batch import is_terminal
 
         self.bar = None
         if is_terminal():
@@ -407,7 +410,7 @@ def compare(
     table. Wall times vary from run to run, so compare is not part of batch.
     """
 
-    from .compare_runner import run_compare
+    from .app.compare import run_compare
     from .comparison import check_integrators, check_steps
 
     names = [n.strip() for n in integrators.split(",") if n.strip()] if integrators else None

@@ -10,7 +10,8 @@ from pathlib import Path
 import pytest
 from cli_runner import invoke
 
-from springmass import batch, inputs
+from springmass.app import batch, inputs
+from springmass.app import check as batch_check
 
 QUICK = """\
 title: quick {name}
@@ -208,10 +209,12 @@ def test_png_comparison_tolerates_tiny_pixel_noise(tmp_path):
     noisy = image.copy()
     noisy[0, 0] = 1 - noisy[0, 0]  # 1 pixel of 4000: 0.025%
     imsave(tmp_path / "b.png", noisy)
-    assert batch.file_difference(tmp_path / "a.png", tmp_path / "b.png") is None
+    assert batch_check.file_difference(tmp_path / "a.png", tmp_path / "b.png") is None
     noisy[:10] = 0  # 20% of the pixels
     imsave(tmp_path / "c.png", noisy)
-    assert "of the pixels differ" in batch.file_difference(tmp_path / "a.png", tmp_path / "c.png")
+    assert "of the pixels differ" in batch_check.file_difference(
+        tmp_path / "a.png", tmp_path / "c.png"
+    )
 
 
 def test_duplicate_names_fail_that_scenario(tmp_path):
@@ -481,8 +484,8 @@ def test_workers_exit_when_the_parent_is_killed(tmp_path, watch):
         prefix = (
             sys.executable,
             "-c",
-            "import sys; from springmass import batch, cli; "
-            "batch._die_with_parent = lambda: False; sys.argv[0] = 'springmass'; cli.main()",
+            "import sys; from springmass import cli; from springmass.app import pool; "
+            "pool._die_with_parent = lambda: False; sys.argv[0] = 'springmass'; cli.main()",
         )
     proc = start_batch(tmp_path, *prefix)
     workers = children(proc.pid)
@@ -614,20 +617,20 @@ def test_a_file_of_the_wrong_kind_where_a_png_belongs_is_a_difference(tmp_path):
     text.write_text("not an image")
     truncated = tmp_path / "truncated.png"
     truncated.write_bytes(good.read_bytes()[:60])
-    assert batch.file_difference(text, good) == "is not a PNG (it starts with b'not an i')"
-    assert batch.file_difference(truncated, good).startswith("is not a whole PNG (")
+    assert batch_check.file_difference(text, good) == "is not a PNG (it starts with b'not an i')"
+    assert batch_check.file_difference(truncated, good).startswith("is not a whole PNG (")
 
 
 def test_png_modes_that_differ_are_named(tmp_path):
     """Regression: RGB vs RGBA was reported as 'image size 1600x1000 vs 1600x1000'."""
     _png(tmp_path / "rgb.png", "RGB")
     _png(tmp_path / "rgba.png", "RGBA")
-    why = batch.file_difference(tmp_path / "rgb.png", tmp_path / "rgba.png")
+    why = batch_check.file_difference(tmp_path / "rgb.png", tmp_path / "rgba.png")
     assert why == "image mode RGB (3 channels) vs RGBA (4 channels) regenerated"
     from PIL import Image
 
     Image.new("RGBA", (40, 21), "white").save(tmp_path / "taller.png")
-    why = batch.file_difference(tmp_path / "taller.png", tmp_path / "rgba.png")
+    why = batch_check.file_difference(tmp_path / "taller.png", tmp_path / "rgba.png")
     assert why == "image size 40x21 vs 40x20 regenerated"
 
 
@@ -650,7 +653,7 @@ def test_json_types_are_compared(tmp_path, old, new, why):
     a, b = tmp_path / "a.json", tmp_path / "b.json"
     a.write_text(old)
     b.write_text(new)
-    assert batch.file_difference(a, b) == (why and f"{why} regenerated")
+    assert batch_check.file_difference(a, b) == (why and f"{why} regenerated")
 
 
 @pytest.mark.parametrize(
@@ -665,7 +668,7 @@ def test_a_json_file_that_cannot_be_read_says_why(tmp_path, old, why):
     a, b = tmp_path / "a.json", tmp_path / "b.json"
     a.write_bytes(old)
     b.write_text('{"x": true}')
-    assert batch.file_difference(a, b).startswith(why)
+    assert batch_check.file_difference(a, b).startswith(why)
 
 
 def test_unreadable_and_wrong_type_files_are_differences(tmp_path):

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from springmass.compare_runner import COMPARE_FOLDER, compare_files, run_compare
+from springmass.app.compare import compare_files, run_compare
 from springmass.comparison import (
     ROUNDING_FLOOR,
     compare,
@@ -23,6 +23,7 @@ from springmass.comparison import (
 )
 from springmass.integrators import INTEGRATORS
 from springmass.output import figures as compare_plots
+from springmass.output.manifest import COMPARE_FOLDER
 from springmass.scenario import load_scenario
 from springmass.system import LinearSystem
 

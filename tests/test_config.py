@@ -544,7 +544,7 @@ def test_a_sweep_grid_of_values_no_double_separates_is_refused(sweep, message):
 @pytest.mark.parametrize("spacing", ["linear", "log"])
 def test_the_most_points_a_crowded_sweep_is_told_to_use_do_fit(spacing):
     """The number the message gives is a grid that loads and sweeps; one more is refused."""
-    from springmass.runner import sweep
+    from springmass.app.sweep import sweep
 
     crowded = {"start": 1, "stop": ONE_PLUS_5_ULP, "points": 50, "spacing": spacing}
     with pytest.raises(ConfigError, match=r"use at most (\d+) points") as info:

@@ -10,7 +10,7 @@ import pytest
 from scipy.optimize import brentq
 
 import springmass
-from springmass import batch
+from springmass.app import batch
 from springmass.scenario import load_scenario
 
 CONFIGS = Path(__file__).parent.parent / "configs"
@@ -50,9 +50,9 @@ def test_shipped_runs_carry_no_warnings(report):
 
 
 def test_every_file_written_is_one_stale_removal_knows(report):
-    """runner.ANALYSIS_FILES lists what may be removed as stale: every file an analysis
+    """manifest.ANALYSIS_FILES lists what may be removed as stale: every file an analysis
     writes must be in it, or an edited scenario would leave that file behind."""
-    from springmass.runner import ANALYSIS_FILES
+    from springmass.output.manifest import ANALYSIS_FILES
 
     known = {name for names in ANALYSIS_FILES.values() for name in names} | {"summary.json"}
     written = {p.name for o in report.outcomes for p in o.files}

@@ -11,10 +11,10 @@ from pathlib import Path
 
 import pytest
 
-from springmass.compare_runner import run_compare
+from springmass.app.compare import run_compare
+from springmass.app.run import run
 from springmass.errors import OutputError
 from springmass.output import files as output_files
-from springmass.runner import run
 from springmass.scenario import scenario_from_data
 
 posix_proc = pytest.mark.skipif(

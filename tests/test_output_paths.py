@@ -9,11 +9,11 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
+from springmass.app.compare import run_compare
+from springmass.app.run import run
 from springmass.cli import app
-from springmass.compare_runner import run_compare
 from springmass.errors import ConfigError, OutputError
 from springmass.output.paths import check_output_folder, result_folder
-from springmass.runner import run
 from springmass.scenario import scenario_from_data
 
 SCENARIO = {
@@ -114,7 +114,7 @@ def test_cleanup_removes_a_stale_link_but_not_its_target(tmp_path):
 
 
 def test_compare_refuses_an_unwritable_out_before_computing(tmp_path, monkeypatch):
-    import springmass.compare_runner as compare_runner
+    import springmass.app.compare as compare_runner
     import springmass.output.paths as paths
 
     out = tmp_path / "out"
@@ -186,8 +186,8 @@ def test_a_file_whose_stem_is_too_long_needs_a_name(tmp_path):
 def test_an_out_below_a_file_is_refused_before_any_work(tmp_path, monkeypatch, command):
     """Regression: `compare -o /etc/passwd/x` computed for seconds, and `batch -o /proc/x`
     ran every scenario, before finding that the folder cannot be made."""
-    import springmass.batch as batch
-    import springmass.compare_runner as compare_runner
+    import springmass.app.batch as batch
+    import springmass.app.compare as compare_runner
 
     monkeypatch.setattr(compare_runner, "compare_files", lambda *a, **k: pytest.fail("ran"))
     if command == "batch":  # batch checks --out before it reads a scenario

@@ -613,7 +613,7 @@ def test_rounding_is_drawn_flat_not_blown_up_to_a_full_panel():
     """Regression: the absorber's main mass moves 4e-15 m (rounding) while its absorber
     swings 10 m; autoscaling drew that rounding as a full-height oscillation under a title
     saying the mass is still. A panel spans at least 1e-9 of the run's largest value."""
-    from springmass.runner import simulate
+    from springmass.app.run import simulate
     from springmass.scenario import load_scenario
 
     ts = simulate(load_scenario(Path(__file__).parent.parent / "configs" / "absorber.yaml"))

@@ -320,8 +320,10 @@ def test_undamped_phase_above_resonance_is_minus_180_in_csv_and_figures():
     """Regression (Issue 9, item 13): an undamped 1-DOF above resonance (X real, negative)
     had phase +180 in the CSVs while the study figure drew -180. The limit of damping
     -> 0+ is -180: in sweep.csv, in study_sweep.csv (wrapped and unwrapped) and drawn."""
+    from springmass.app.run import run_study_members
     from springmass.output import figures as plots
-    from springmass.runner import run_study_members, study_files, sweep_csv
+    from springmass.output.manifest import study_files
+    from springmass.output.tables import sweep_csv
 
     scenario = scenario_from_data({**AMPLIFICATION, "name": "u"})
     table = _csv(sweep_csv(springmass.sweep(scenario)))
@@ -347,7 +349,7 @@ def test_undamped_phase_above_resonance_is_minus_180_in_csv_and_figures():
 def test_sweep_csv_unwrapped_phase_is_continuous():
     """The paper's 2-DOF: DOF 2's wrapped phase jumps from -180 to +180 near ratio 1.89;
     phase_unwrapped_2 is the same angle (mod 360) with no jump over 180 between rows."""
-    from springmass.runner import sweep_csv
+    from springmass.output.tables import sweep_csv
 
     data = copy.deepcopy(TWO_DOF)
     data["system"]["damping"] = [[0.003, -0.001], [-0.001, 0.001]]
@@ -370,7 +372,7 @@ def test_undamped_unwrapped_phase_is_the_limit_of_light_damping():
 
     import yaml
 
-    from springmass.runner import sweep_csv
+    from springmass.output.tables import sweep_csv
 
     path = Path(__file__).resolve().parents[1] / "configs" / "two-dof-undamped.yaml"
     data = yaml.safe_load(path.read_text())
@@ -392,7 +394,7 @@ def test_undamped_unwrapped_phase_is_the_limit_of_light_damping():
 def test_sweep_csv_writes_no_negative_zero_phase():
     """An undamped response above the zero of X_1 is real positive with a -0 imaginary part
     (angle -0.0): its phases are written 0.0, never -0.0."""
-    from springmass.runner import sweep_csv
+    from springmass.output.tables import sweep_csv
 
     path_data = {
         "system": {"mass": [[2, 0], [0, 3]], "stiffness": [[2, -1], [-1, 1]]},

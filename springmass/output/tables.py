@@ -11,10 +11,13 @@ from __future__ import annotations
 
 import json
 import math
+import textwrap
 
 import numpy as np
 
-from ..results import TimeSeries
+from ..comparison import TIMING_BUDGET
+from ..results import Comparison, TimeSeries
+from .summaries import TIMING, _max_energy_error
 
 
 def csv_bytes(header: list[str], columns: list[np.ndarray]) -> bytes:
@@ -82,3 +85,132 @@ def _dumps(value, indent: str) -> str:
         items = [inner + _dumps(v, inner) for v in value]
         return "[\n" + ",\n".join(items) + "\n" + indent + "]"
     return json.dumps(value, allow_nan=False)
+
+
+def modes_csv(modes) -> bytes:
+    """``modes.csv``: one row per mode, lowest first, with its mass-normalised shape."""
+    n = modes.natural_frequencies.size
+    header = [
+        "mode",
+        "natural_frequency",
+        "damping_ratio",
+        "damped_frequency",
+        *(f"phi_{j}" for j in range(1, n + 1)),
+    ]
+    columns = [
+        np.arange(1, n + 1),
+        modes.natural_frequencies,
+        modes.damping_ratios,
+        modes.damped_frequencies,
+        *modes.mode_shapes,
+    ]
+    return csv_bytes(header, columns)
+
+
+def sweep_csv(sw) -> bytes:
+    """``sweep.csv``: ``omega,ratio,amplitude_1..n,phase_1..n,phase_unwrapped_1..n,real_1..n,
+    imag_1..n``.
+
+    omega [rad/s], ratio [-], amplitude [m], phase [deg] in [-180, 180) relative to the
+    force's cosine (-180 for a negative real response), the same phase continuous over
+    frequency [deg] (``nan`` at a pole and at an exact zero), and the complex response's
+    real and imaginary parts [m].
+    """
+    n = sw.n_dof
+    dofs = range(1, n + 1)
+    header = [
+        "omega",
+        "ratio",
+        *(f"amplitude_{j}" for j in dofs),
+        *(f"phase_{j}" for j in dofs),
+        *(f"phase_unwrapped_{j}" for j in dofs),
+        *(f"real_{j}" for j in dofs),
+        *(f"imag_{j}" for j in dofs),
+    ]
+    X = sw.response
+    columns = [sw.omega, sw.ratio, *sw.amplitude.T, *sw.phase.T, *sw.phase_unwrapped.T]
+    columns += [*X.real.T, *X.imag.T]
+    return csv_bytes(header, columns)
+
+
+def _rows(c: Comparison):
+    for m in c.methods:
+        fixed = m.stepping == "fixed"
+        for i, value in enumerate(m.settings):
+            evaluations = int(m.evaluations[i])
+            yield (
+                m.name,
+                float(value) if fixed else np.nan,
+                np.nan if fixed else float(value),
+                float(m.errors[i]),
+                float(m.times[i]),
+                evaluations if evaluations >= 0 else np.nan,
+            )
+
+
+def comparison_csv(c: Comparison) -> bytes:
+    """``compare.csv`` (see the module docstring)."""
+    header = ["method", "step", "rtol", "max_error", "wall_time_s", "evaluations"]
+    rows = list(_rows(c))
+    columns = [np.array([row[j] for row in rows], dtype=object) for j in range(len(header))]
+    # csv_bytes writes repr(): drop the quotes of the method names (registry names hold none)
+    return csv_bytes(header, columns).replace(b"'", b"")
+
+
+def comparison_table(c: Comparison, name: str = "") -> str:
+    """The terminal table: one line per method, at the scenario's step (or ``rtol``)."""
+    header = (
+        "method",
+        "stepping",
+        "order",
+        "fitted",
+        "max error [m]",
+        "energy err",
+        "time [ms]",
+        "evaluations",
+    )
+    rows = []
+    for m in c.methods:
+        fitted = "--" if m.fitted_order is None else f"{m.fitted_order:.2f}"
+        rows.append(
+            (
+                m.name,
+                m.stepping,
+                m.order_label,
+                fitted,
+                f"{m.run.max_error:.3e}",
+                f"{_max_energy_error(m):.2e}",
+                f"{1e3 * m.run_time:.3f}",
+                str(m.run.evaluations),
+            )
+        )
+    widths = [max(len(r[j]) for r in (header, *rows)) for j in range(len(header))]
+
+    def line(cells):
+        return "  ".join(
+            c.ljust(w) if j < 2 else c.rjust(w) for j, (c, w) in enumerate(zip(cells, widths))
+        ).rstrip()
+
+    states = c.methods[0].run.n_initial
+    energy = "(E - E0)/E0" if c.undamped_free else "(E - E_exact)/max E_exact"
+    lines = [
+        f"compare{' ' + name if name else ''}: duration {c.duration:g} s, {states} initial "
+        f"state{'s' if states > 1 else ''}, scenario step {c.step:g} s "
+        f"(adaptive: rtol {c.rtol:g}, atol {c.atol:g})",
+        f"convergence steps {c.steps[0]:g} ... {c.steps[-1]:g} s; adaptive tolerance sweep "
+        f"rtol {c.rtols[0]:g} ... {c.rtols[-1]:g}",
+        "",
+        line(header),
+        line(["-" * w for w in widths]),
+        *(line(r) for r in rows),
+        "",
+        f"max error: max |x - x_exact| at the scenario's step; energy err: max |{energy}|",
+        "fitted: log-log slope of max error against step over the convergence steps",
+        *textwrap.wrap(
+            f"time: {TIMING.format(repeats=c.repeats, budget=TIMING_BUDGET)}",
+            width=100,
+            subsequent_indent="      ",
+        ),
+        *(f"warning: {w}" for w in c.warnings),
+    ]
+    return "\n".join(lines) + "\n"

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .errors import ConfigError, Problem, cut
+from ..errors import ConfigError, Problem, cut
 
 __all__ = ["file_identity", "load_file", "scenario_paths", "unique_files"]
 
@@ -66,7 +66,7 @@ def load_file(path: Path):
     to convert, a link loop, bytes that cannot be read), it is refused in one line naming
     it, and the files beside it are not affected.
     """
-    from .scenario import load_scenario
+    from ..scenario import load_scenario
 
     try:  # the loader explains links, folders, pipes and unreadable files itself
         return load_scenario(path)

@@ -1,0 +1,97 @@
+"""``springmass run``: a scenario's time simulation (and its study's members) to files."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..output.writing import write_results
+from ..results import TimeSeries
+from ..scenario import Scenario, member_label
+from ..simulation import integrate
+from .arguments import DEFAULT_OUT, _require_scenario
+from .sweep import sweep
+
+
+def simulate(scenario: Scenario, integrator: str | None = None) -> TimeSeries:
+    """Run the scenario's ``simulation:`` section (optionally with another integrator).
+
+    Raises
+    ------
+    ValueError
+        When the scenario has no ``simulation:`` section.
+    springmass.simulation.SimulationDiverged
+        When a fixed-step method overflows (an adaptive one that gives up is a warning).
+    """
+    _require_scenario(scenario)
+    system, force, x0, v0 = simulation_inputs(scenario)
+    sim = scenario.simulation
+    return integrate(
+        system,
+        force,
+        x0,
+        v0,
+        sim.duration,
+        sim.step,
+        integrator or sim.integrator,
+        rtol=sim.rtol,
+        atol=sim.atol,
+        max_evaluations=sim.max_evaluations,
+        modes=scenario.case.modes,
+    )
+
+
+def simulation_inputs(scenario: Scenario):
+    """``(system, force, x0, v0)`` of the scenario's ``simulation:`` for the core.
+
+    Raises ``ValueError`` when there is no ``simulation:`` section.
+    """
+    if scenario.simulation is None:
+        raise ValueError(f"{scenario.source}: has no `simulation:` section to run")
+    case = scenario.case
+    return case.system, case.force, case.x0, case.v0
+
+
+def modal_analysis(scenario: Scenario):
+    """Modes of the scenario's system (or of a :class:`springmass.system.LinearSystem`):
+    a :class:`springmass.modal.ModalResult`."""
+    from ..modal import modal_analysis as modes_of
+    from ..system import LinearSystem
+
+    if isinstance(scenario, LinearSystem):
+        return modes_of(scenario)
+    _require_scenario(scenario, " or a LinearSystem")
+    return scenario.case.modes
+
+
+def study_member(member: Scenario):
+    """``(TimeSeries or None, FrequencySweep or None)`` of one study member."""
+    ts = simulate(member) if member.simulation is not None else None
+    sw = sweep(member) if member.sweep is not None else None
+    return ts, sw
+
+
+def run_study_members(scenario: Scenario) -> list[tuple[dict, TimeSeries | None, object]]:
+    """Every member's ``(values, ts, sw)``, computed here in turn (batch uses its pool)."""
+    return [(values, *study_member(member)) for values, member in scenario.study_members()]
+
+
+def run(scenario: Scenario, out: Path = DEFAULT_OUT, integrator: str | None = None, jobs: int = 1):
+    """Simulate ``scenario`` and write its files into ``out / name``; return the paths."""
+    return write_results(out, scenario, ts=simulate(scenario, integrator), jobs=jobs)
+
+
+def run_all(scenario: Scenario, out: Path = DEFAULT_OUT, study=None) -> tuple[list[Path], list]:
+    """Every analysis the scenario declares, in one go; ``(paths, warnings)``.
+
+    ``study`` may carry member results computed elsewhere (batch's process pool); by default
+    a declared study is computed here.
+    """
+    ts = simulate(scenario) if scenario.simulation is not None else None
+    sw = sweep(scenario) if scenario.sweep is not None else None
+    if scenario.study is not None and study is None:
+        study = run_study_members(scenario)
+    warnings = list(ts.warnings) if ts is not None else []
+    for values, member_ts, _ in study or []:
+        if member_ts is not None:
+            warnings += [f"study member {member_label(values)}: {w}" for w in member_ts.warnings]
+    return write_results(out, scenario, ts=ts, sw=sw, study=study), warnings

@@ -1,0 +1,33 @@
+"""``springmass sweep``: a scenario's frequency sweep to files."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..output.writing import write_results
+from ..scenario import Scenario
+from .arguments import DEFAULT_OUT, _require_scenario
+
+
+def sweep(scenario: Scenario, points: int | None = None):
+    """Run the scenario's ``sweep:`` section; a :class:`springmass.frequency.FrequencySweep`.
+
+    The force vector is ``forcing.amplitude`` with its phase left out, so that every phase
+    is that of the response relative to the force's own cosine.
+    """
+    from ..frequency import sweep as frequency_sweep
+
+    _require_scenario(scenario)
+    case = scenario.case
+    if points is None and case.omega is not None:
+        omega, reference = case.omega, case.reference
+    else:  # another grid (or no sweep: the error of one)
+        omega, reference = scenario.sweep_grid(case.system, points, modes=case.modes)
+    return frequency_sweep(case.system, case.force_amplitude, omega, reference, modes=case.modes)
+
+
+def run_sweep(
+    scenario: Scenario, out: Path = DEFAULT_OUT, points: int | None = None, jobs: int = 1
+):
+    """Sweep ``scenario`` and write its files into ``out / name``; return the paths."""
+    return write_results(out, scenario, sw=sweep(scenario, points), jobs=jobs)

@@ -1,0 +1,134 @@
+"""The files each analysis writes into ``OUT/<name>/``, rendered as bytes or deferred figures."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..results import TimeSeries
+from ..scenario import Scenario, member_label
+from .render import Deferred, png
+from .tables import csv_bytes, modes_csv, sweep_csv, timeseries_csv
+
+#: Every file an analysis may write into ``OUT/<name>/`` (``modes`` always runs).
+ANALYSIS_FILES = {
+    "modes": ("modes.csv", "mode_shapes.png"),
+    "simulation": ("timeseries.csv", "displacement.png", "phase_portrait.png", "energy.png"),
+    "sweep": ("sweep.csv", "sweep_amplitude.png", "sweep_phase.png"),
+    "study": (
+        "study_sweep.csv",
+        "study_amplitude.png",
+        "study_phase.png",
+        "study_timeseries.csv",
+        "study_displacement.png",
+    ),
+}
+
+
+def modal_files(scenario: Scenario, modes) -> dict[str, bytes | Deferred]:
+    """``modes.csv``, and ``mode_shapes.png`` when there is more than one DOF to draw."""
+    from . import figures as plots
+
+    files = {"modes.csv": modes_csv(modes)}
+    if modes.natural_frequencies.size > 1:
+        title = scenario.title or scenario.name
+        files["mode_shapes.png"] = png(plots.mode_shapes_figure, modes, title)
+    return files
+
+
+def simulation_files(scenario: Scenario, ts: TimeSeries) -> dict[str, bytes | Deferred]:
+    """The files of ``springmass run`` but ``summary.json`` (see :func:`render_files`)."""
+    from . import figures as plots
+
+    title = scenario.title or scenario.name
+    return {
+        "timeseries.csv": Deferred(timeseries_csv, (ts,)),
+        "displacement.png": png(plots.displacement_figure, ts, title),
+        # energy before phase: render_files deals round-robin, so this process takes the
+        # CSV and the heavier two-panel figure, a child the two one-panel ones (balanced)
+        "energy.png": png(plots.energy_figure, ts, title),
+        "phase_portrait.png": png(plots.phase_figure, ts, title),
+    }
+
+
+def sweep_files(scenario: Scenario, sw, modes) -> dict[str, bytes | Deferred]:
+    """The files of ``springmass sweep`` but ``summary.json`` (see :func:`render_files`)."""
+    from . import figures as plots
+
+    title = scenario.title or scenario.name
+    omega_n = modes.natural_frequencies
+    return {
+        "sweep.csv": sweep_csv(sw),
+        "sweep_amplitude.png": png(plots.amplitude_figure, sw, title, omega_n, sw.reference),
+        "sweep_phase.png": png(plots.phase_response_figure, sw, title, omega_n, sw.reference),
+    }
+
+
+def study_files(scenario: Scenario, members) -> dict[str, bytes | Deferred]:
+    """The family figures and tidy CSVs of a parameter study.
+
+    ``study_sweep.csv``: ``<varied fields>,omega,ratio,amplitude_1..n,phase_1..n,
+    phase_unwrapped_1..n`` (as in ``sweep.csv``), one row per member and frequency;
+    ``study_timeseries.csv``: ``<varied fields>,t,x1..xn,v1..vn,initial``, one row per
+    member, initial state and time.
+    """
+    from . import figures as plots
+
+    title = scenario.title or scenario.name
+    fields = list(scenario.study.vary)
+    varied = ", ".join(fields)
+    files: dict[str, bytes] = {}
+    sweeps = [(values, sw) for values, _, sw in members if sw is not None]
+    if sweeps:
+        n = sweeps[0][1].n_dof
+        dofs = range(1, n + 1)
+        header = [
+            *fields,
+            "omega",
+            "ratio",
+            *(f"amplitude_{j}" for j in dofs),
+            *(f"phase_{j}" for j in dofs),
+            *(f"phase_unwrapped_{j}" for j in dofs),
+        ]
+        columns = [
+            np.concatenate([np.full(sw.omega.size, values[f]) for values, sw in sweeps])
+            for f in fields
+        ]
+        for part in ("omega", "ratio"):
+            columns.append(np.concatenate([getattr(sw, part) for _, sw in sweeps]))
+        for part in ("amplitude", "phase", "phase_unwrapped"):
+            stacked = np.vstack([getattr(sw, part) for _, sw in sweeps])
+            columns += list(stacked.T)
+        files["study_sweep.csv"] = csv_bytes(header, columns)
+        labelled = [(member_label(values), sw) for values, sw in sweeps]
+        files["study_amplitude.png"] = png(plots.amplitude_family_figure, labelled, title, varied)
+        files["study_phase.png"] = png(plots.phase_family_figure, labelled, title, varied)
+    series = [(values, ts) for values, ts, _ in members if ts is not None]
+    if series:
+        n = series[0][1].n_dof
+        header = [
+            *fields,
+            "t",
+            *(f"x{j}" for j in range(1, n + 1)),
+            *(f"v{j}" for j in range(1, n + 1)),
+            "initial",
+        ]
+        columns: list = [[] for _ in header]
+        for values, ts in series:
+            m, k, _ = ts.x.shape
+            parts = [np.full(m * k, values[f]) for f in fields]
+            parts.append(np.tile(ts.t, m))
+            parts += [ts.x[:, :, j].ravel() for j in range(n)]
+            parts += [ts.v[:, :, j].ravel() for j in range(n)]
+            parts.append(np.repeat(np.arange(1, m + 1), k))
+            for column, part in zip(columns, parts):
+                column.append(part)
+        files["study_timeseries.csv"] = csv_bytes(header, [np.concatenate(c) for c in columns])
+        labelled = [(member_label(values), ts) for values, ts in series]
+        files["study_displacement.png"] = png(
+            plots.displacement_family_figure, labelled, title, varied
+        )
+    return files
+
+
+#: Sub-folder of ``OUT/<name>/`` that ``compare`` writes into.
+COMPARE_FOLDER = "compare"

@@ -1,0 +1,203 @@
+"""``summary.json``: the documents each analysis writes, as JSON-ready dicts."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .. import __version__
+from ..comparison import ROUNDING_FLOOR, TIMING_BUDGET, relative_energy_error
+from ..results import Comparison, TimeSeries
+from ..scenario import Scenario
+
+
+def fingerprint(scenario: Scenario) -> str:
+    """sha256 of the validated scenario's content (not of its file path or formatting)."""
+    import hashlib
+    import json
+
+    text = json.dumps([scenario.name, scenario.document], sort_keys=True)
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def scenario_header(scenario: Scenario) -> dict:
+    """The fields every summary starts with."""
+    return {
+        "name": scenario.name,
+        "title": scenario.title or scenario.name,
+        "source": scenario.source,
+        "scenario_sha256": fingerprint(scenario),
+        "springmass_version": __version__,
+    }
+
+
+def modal_summary(modes) -> dict:
+    """Modal results as JSON-ready lists, ordered by mode from the lowest frequency up."""
+    return {
+        "natural_frequencies": modes.natural_frequencies,
+        "damping_ratios": modes.damping_ratios,
+        "damped_frequencies": modes.damped_frequencies,
+        "regime": modes.regime,
+        "regimes": list(modes.regimes),
+        "proportional_damping": modes.proportional,
+        "mode_shapes": modes.mode_shapes.T,  # one row per mode, mass-normalised
+    }
+
+
+def simulation_summary(scenario: Scenario, ts: TimeSeries) -> dict:
+    """The keys of ``summary.json`` that a time simulation owns."""
+    sim = scenario.simulation
+    force = ts.force
+    return {
+        "forcing": None
+        if force is None
+        else {
+            "amplitude": force.amplitude,
+            "omega": force.omega,
+            "phase_rad": force.phase,
+        },
+        "integrator": ts.integrator,
+        "step": ts.step,
+        "steps": ts.steps,
+        "duration": sim.duration,
+        "end_time": float(ts.t[-1]),
+        "initial_states": ts.n_initial,
+        "max_error": ts.max_error,
+        "max_error_per_initial_state": [0.0] * ts.n_initial
+        if ts.integrator == "exact"
+        else [
+            float(np.nanmax(e)) if np.any(np.isfinite(e)) else float("nan")
+            for e in np.abs(ts.error)
+        ],
+        "evaluations": ts.evaluations,
+        "warnings": list(ts.warnings),
+    }
+
+
+def sweep_summary(sw) -> dict:
+    """The keys of ``summary.json`` that a frequency sweep owns."""
+    return {
+        "sweep": {
+            "points": int(sw.omega.size),
+            "omega_start": float(sw.omega[0]),
+            "omega_stop": float(sw.omega[-1]),
+            "reference": sw.reference,
+        },
+        "resonances": [
+            {
+                "dof": r.dof,
+                "omega": r.omega,
+                "ratio": r.ratio,
+                "amplitude": r.amplitude,
+                "bandwidth": r.bandwidth,
+                "q": r.q,
+            }
+            for r in sw.resonances
+        ],
+        "antiresonances": [
+            {"dof": a.dof, "omega": a.omega, "ratio": a.ratio, "amplitude": a.amplitude}
+            for a in sw.antiresonances
+        ],
+    }
+
+
+#: The ``summary.json`` keys each analysis owns; the rest (header, modes) are shared.
+OWNED_KEYS = {
+    "simulation": (
+        "forcing",
+        "integrator",
+        "step",
+        "steps",
+        "duration",
+        "end_time",
+        "initial_states",
+        "max_error",
+        "max_error_per_initial_state",
+        "evaluations",
+        "warnings",
+    ),
+    "sweep": ("sweep", "resonances", "antiresonances"),
+    "study": ("study",),
+}
+
+
+def summary(scenario: Scenario, modes, ts: TimeSeries | None = None, sw=None, study=None) -> dict:
+    """``summary.json``: header, modal results, then what each analysis given produced."""
+    document = {
+        **scenario_header(scenario),
+        "n_dof": int(modes.natural_frequencies.size),
+        **modal_summary(modes),
+    }
+    if ts is not None:
+        document.update(simulation_summary(scenario, ts))
+    if sw is not None:
+        document.update(sweep_summary(sw))
+    if study is not None:
+        document.update(study_summary(scenario, study))
+    return document
+
+
+def study_summary(scenario: Scenario, members) -> dict:
+    """The ``study`` key of ``summary.json``: each member's values and headline results."""
+    rows = []
+    for values, ts, sw in members:
+        row: dict = {"values": values}
+        if ts is not None:
+            row["max_error"] = ts.max_error
+            row["warnings"] = list(ts.warnings)
+        if sw is not None:
+            row["resonances"] = sweep_summary(sw)["resonances"]
+        rows.append(row)
+    return {"study": {"vary": list(scenario.study.vary), "members": rows}}
+
+
+#: How wall times are measured, as ``summary.json`` and the table say it.
+TIMING = (
+    "best of {repeats} runs (fewer once they took {budget:g} s) of the method alone "
+    "(fixed step: one-step map and propagation; adaptive: solve_ivp); the exact "
+    "reference is not timed"
+)
+
+
+def _max_energy_error(m) -> float:
+    return float(np.max(np.abs(relative_energy_error(m.run))))
+
+
+def comparison_summary(scenario: Scenario, c: Comparison) -> dict:
+    """``summary.json`` of a comparison."""
+    methods = {}
+    for m in c.methods:
+        fixed = m.stepping == "fixed"
+        methods[m.name] = {
+            "stepping": m.stepping,
+            "expected_order": m.expected_order,
+            "order_label": m.order_label,
+            "fitted_order": m.fitted_order,
+            "fit_points": list(m.fit.used) if fixed else None,
+            "steps" if fixed else "rtols": m.settings,
+            "max_errors": m.errors,
+            "wall_times_s": [None if not np.isfinite(t) else float(t) for t in m.times],
+            "evaluations": [None if e < 0 else int(e) for e in m.evaluations],
+            "at_scenario_step": {
+                "step": c.step,
+                "rtol": None if fixed else c.rtol,
+                "max_error": m.run.max_error,
+                "wall_time_s": m.run_time,
+                "evaluations": m.run.evaluations,
+                "max_relative_energy_error": _max_energy_error(m),
+            },
+        }
+    return {
+        **scenario_header(scenario),
+        "duration": c.duration,
+        "step": c.step,
+        "rtol": c.rtol,
+        "atol": c.atol,
+        "initial_states": c.methods[0].run.n_initial,
+        "steps": c.steps,
+        "rtols": c.rtols,
+        "timing": TIMING.format(repeats=c.repeats, budget=TIMING_BUDGET),
+        "rounding_floor": ROUNDING_FLOOR * c.scale,
+        "energy_error": "(E - E0) / E0" if c.undamped_free else "(E - E_exact) / max E_exact",
+        "methods": methods,
+        "warnings": list(c.warnings),
+    }
