@@ -11,13 +11,13 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .modal import undamped_modes
-from .system import _as_matrix, _check_definite, real_array, real_number
+from .system import as_matrix, check_definite, real_array, real_number
 
 __all__ = ["modal_damping", "rayleigh_damping"]
 
 
 def _mass_and_stiffness(M, K) -> tuple[np.ndarray, np.ndarray]:
-    M, K = _as_matrix("M", M), _as_matrix("K", K)
+    M, K = as_matrix("M", M), as_matrix("K", K)
     if M.shape != K.shape:
         raise ValueError(f"`M` and `K` must have the same size; got {M.shape} and {K.shape}")
     return M, K
@@ -42,8 +42,8 @@ def modal_damping(M: ArrayLike, K: ArrayLike, ratios: ArrayLike) -> np.ndarray:
     ``Phi`` (lowest frequency first). ``ratios`` is one value for every mode or one per mode.
     """
     M, K = _mass_and_stiffness(M, K)
-    _check_definite("M", M, positive=True)
-    _check_definite("K", K, positive=False)
+    check_definite("M", M, positive=True)
+    check_definite("K", K, positive=False)
     zeta = np.atleast_1d(real_array("ratios", ratios))
     if zeta.ndim != 1 or zeta.size not in (1, M.shape[0]):
         raise ValueError(

@@ -47,7 +47,7 @@ def real_number(name: str, value: ArrayLike) -> float:
     return float(a)
 
 
-def _as_matrix(name: str, value) -> np.ndarray:
+def as_matrix(name: str, value) -> np.ndarray:
     """``value`` as a finite square float matrix; a scalar is a 1 x 1 matrix (one DOF)."""
     a = real_array(name, value)
     if a.ndim == 0:
@@ -61,7 +61,7 @@ def _as_matrix(name: str, value) -> np.ndarray:
     return a
 
 
-def _check_definite(name: str, a: np.ndarray, positive: bool) -> None:
+def check_definite(name: str, a: np.ndarray, positive: bool) -> None:
     scale = max(float(np.max(np.abs(a))), np.finfo(float).tiny)
     asym = float(np.max(np.abs(a - a.T)))
     if asym > SYMMETRY_RTOL * scale:
@@ -97,7 +97,7 @@ def matrix_problems(M: ArrayLike, C: ArrayLike, K: ArrayLike) -> list[str]:
     problems, matrices = [], {}
     for name, a in (("M", M), ("C", C), ("K", K)):
         try:
-            matrices[name] = _as_matrix(name, a)
+            matrices[name] = as_matrix(name, a)
         except ValueError as exc:
             problems.append(str(exc))
     shapes = {a.shape for a in matrices.values()}
@@ -107,7 +107,7 @@ def matrix_problems(M: ArrayLike, C: ArrayLike, K: ArrayLike) -> list[str]:
     for name, positive in (("M", True), ("C", False), ("K", False)):
         if name in matrices:
             try:
-                _check_definite(name, matrices[name], positive=positive)
+                check_definite(name, matrices[name], positive=positive)
             except ValueError as exc:
                 problems.append(str(exc))
     return problems
@@ -156,7 +156,7 @@ class LinearSystem:
         if problems:
             raise ValueError("; ".join(problems))
         for name in ("M", "C", "K"):
-            a = _as_matrix(name, getattr(self, name))
+            a = as_matrix(name, getattr(self, name))
             a = 0.5 * (a + a.T)
             a.setflags(write=False)
             object.__setattr__(self, name, a)

@@ -9,7 +9,7 @@ from ..scenario import Scenario
 DEFAULT_OUT = Path("outputs")
 
 
-def _require_scenario(scenario, alternative: str = "") -> None:
+def require_scenario(scenario, alternative: str = "") -> None:
     """``ValueError`` naming the parameter unless ``scenario`` is a :class:`Scenario`."""
     if not isinstance(scenario, Scenario):
         raise ValueError(

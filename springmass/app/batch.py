@@ -22,7 +22,7 @@ from ..errors import ConfigError
 from ..output.files import atomic_write
 from ..output.render import available_cpus
 from .inputs import load_file, scenario_paths
-from .pool import _pool, _task
+from .pool import make_pool, worker_task
 
 INDEX = "index.json"
 
@@ -58,7 +58,7 @@ class Report:
 def _member_task(member):
     from .run import study_member
 
-    with _task():
+    with worker_task():
         try:
             return study_member(member), None
         except Exception as exc:  # reported per scenario, never lost
@@ -68,7 +68,7 @@ def _member_task(member):
 def _scenario_task(scenario, out: str, study):
     from .run import run_all
 
-    with _task():
+    with worker_task():
         try:
             paths, warnings = run_all(scenario, Path(out), study=study)
             return [str(p) for p in paths], warnings, None
@@ -144,7 +144,7 @@ def run(
         if outcome.error is not None:
             finished(outcome)
 
-    pool = _pool(min(jobs, max(len(scenarios), 1)))
+    pool = make_pool(min(jobs, max(len(scenarios), 1)))
     try:
         # members first, then every scenario that needs nothing else, then the studies
         members = {

@@ -29,7 +29,7 @@ _HELD = {signal.SIGINT, signal.SIGTERM}
 
 
 class _Stopped(BaseException):
-    """Raised in a worker's task by SIGTERM; ends the worker (see :class:`_task`)."""
+    """Raised in a worker's task by SIGTERM; ends the worker (see :class:`worker_task`)."""
 
 
 _busy = False  # this worker is inside a task
@@ -47,7 +47,7 @@ def _worker_stop(signum, frame) -> None:
     raise _Stopped(128 + signum)
 
 
-class _task:
+class worker_task:
     """Around a task in a worker: none starts once stopping; a stopped one ends the process
     (left to the pool, the exception would be sent back and the next task taken)."""
 
@@ -177,5 +177,5 @@ class _Pool:
         self.executor.shutdown()
 
 
-def _pool(jobs: int):
+def make_pool(jobs: int):
     return _InlinePool() if jobs <= 1 else _Pool(jobs)

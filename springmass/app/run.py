@@ -8,7 +8,7 @@ from ..output.writing import write_results
 from ..results import TimeSeries
 from ..scenario import Scenario, member_label
 from ..simulation import integrate
-from .arguments import DEFAULT_OUT, _require_scenario
+from .arguments import DEFAULT_OUT, require_scenario
 from .sweep import sweep
 
 
@@ -22,7 +22,7 @@ def simulate(scenario: Scenario, integrator: str | None = None) -> TimeSeries:
     springmass.simulation.SimulationDiverged
         When a fixed-step method overflows (an adaptive one that gives up is a warning).
     """
-    _require_scenario(scenario)
+    require_scenario(scenario)
     system, force, x0, v0 = simulation_inputs(scenario)
     sim = scenario.simulation
     return integrate(
@@ -59,7 +59,7 @@ def modal_analysis(scenario: Scenario):
 
     if isinstance(scenario, LinearSystem):
         return modes_of(scenario)
-    _require_scenario(scenario, " or a LinearSystem")
+    require_scenario(scenario, " or a LinearSystem")
     return scenario.case.modes
 
 

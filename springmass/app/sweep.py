@@ -6,7 +6,7 @@ from pathlib import Path
 
 from ..output.writing import write_results
 from ..scenario import Scenario
-from .arguments import DEFAULT_OUT, _require_scenario
+from .arguments import DEFAULT_OUT, require_scenario
 
 
 def sweep(scenario: Scenario, points: int | None = None):
@@ -17,7 +17,7 @@ def sweep(scenario: Scenario, points: int | None = None):
     """
     from ..frequency import sweep as frequency_sweep
 
-    _require_scenario(scenario)
+    require_scenario(scenario)
     case = scenario.case
     if points is None and case.omega is not None:
         omega, reference = case.omega, case.reference

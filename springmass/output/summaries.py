@@ -158,7 +158,7 @@ TIMING = (
 )
 
 
-def _max_energy_error(m) -> float:
+def max_energy_error(m) -> float:
     return float(np.max(np.abs(relative_energy_error(m.run))))
 
 
@@ -183,7 +183,7 @@ def comparison_summary(scenario: Scenario, c: Comparison) -> dict:
                 "max_error": m.run.max_error,
                 "wall_time_s": m.run_time,
                 "evaluations": m.run.evaluations,
-                "max_relative_energy_error": _max_energy_error(m),
+                "max_relative_energy_error": max_energy_error(m),
             },
         }
     return {

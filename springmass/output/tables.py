@@ -17,7 +17,7 @@ import numpy as np
 
 from ..comparison import TIMING_BUDGET
 from ..results import Comparison, TimeSeries
-from .summaries import TIMING, _max_energy_error
+from .summaries import TIMING, max_energy_error
 
 
 def csv_bytes(header: list[str], columns: list[np.ndarray]) -> bytes:
@@ -179,7 +179,7 @@ def comparison_table(c: Comparison, name: str = "") -> str:
                 m.order_label,
                 fitted,
                 f"{m.run.max_error:.3e}",
-                f"{_max_energy_error(m):.2e}",
+                f"{max_energy_error(m):.2e}",
                 f"{1e3 * m.run_time:.3f}",
                 str(m.run.evaluations),
             )
