@@ -168,31 +168,22 @@ def load_all(paths: list[Path]):
     bad input, as in ``batch``. A folder is bad input that points to ``batch``, which takes
     folders.
     """
-    import os
     import shlex
 
-    from .app.inputs import load_file, unique_files
-    from .errors import ConfigError
-    from .scenario import name_clash
+    from .app.inputs import Refusal, load_each, unique_files
+
+    def folder(path: Path) -> str:
+        return (
+            f"{path}: is a folder; give its scenario files ({path / '*.yaml'}), "
+            f"or run them all with `springmass batch {shlex.quote(str(path))}`"
+        )
 
     scenarios, problems = [], []
-    for path in unique_files(paths):
-        if os.path.isdir(path):
-            problems.append(
-                f"{path}: is a folder; give its scenario files ({path / '*.yaml'}), "
-                f"or run them all with `springmass batch {shlex.quote(str(path))}`"
-            )
-            continue
-        try:
-            scenario = load_file(path)
-        except ConfigError as exc:
-            problems.extend(p.format(exc.source) for p in exc.problems)
-            continue
-        clash = name_clash(scenario, scenarios)
-        if clash is None:
-            scenarios.append(scenario)
+    for _, loaded in load_each(unique_files(paths), folder):
+        if isinstance(loaded, Refusal):
+            problems.extend(loaded.lines)
         else:
-            problems.append(clash)
+            scenarios.append(loaded)
     if problems:
         _fail(EXIT_BAD_INPUT, problems)
     return scenarios

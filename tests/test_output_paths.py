@@ -186,12 +186,12 @@ def test_a_file_whose_stem_is_too_long_needs_a_name(tmp_path):
 def test_an_out_below_a_file_is_refused_before_any_work(tmp_path, monkeypatch, command):
     """Regression: `compare -o /etc/passwd/x` computed for seconds, and `batch -o /proc/x`
     ran every scenario, before finding that the folder cannot be made."""
-    import springmass.app.batch as batch
     import springmass.app.compare as compare_runner
+    import springmass.app.inputs as inputs
 
     monkeypatch.setattr(compare_runner, "compare_files", lambda *a, **k: pytest.fail("ran"))
     if command == "batch":  # batch checks --out before it reads a scenario
-        monkeypatch.setattr(batch, "load_file", lambda *a, **k: pytest.fail("ran"))
+        monkeypatch.setattr(inputs, "load_file", lambda *a, **k: pytest.fail("ran"))
     blocker = tmp_path / "passwd"
     blocker.write_text("root:x:0:0\n")
     path = tmp_path / "case.yaml"

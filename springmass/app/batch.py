@@ -21,7 +21,7 @@ from .. import __version__
 from ..errors import ConfigError
 from ..output.files import atomic_write
 from ..output.render import available_cpus
-from .inputs import load_file, scenario_paths
+from .inputs import Refusal, load_each, scenario_paths
 from .pool import make_pool, worker_task
 
 INDEX = "index.json"
@@ -112,25 +112,18 @@ def run(
     scenario finishes.
     """
     from ..output.paths import check_output_folder
-    from ..scenario import name_clash
 
     check_output_folder(out)  # a bad --out is refused now, not once per scenario at the end
     jobs = jobs or available_cpus()
     files = scenario_paths(paths)
     outcomes: dict[str, Outcome] = {}
     scenarios = []
-    for path in files:
-        try:
-            scenario = load_file(path)
-        except ConfigError as exc:
-            outcomes[str(path)] = Outcome(path.stem, str(path), error=_message(exc))
+    for path, loaded in load_each(files):
+        if isinstance(loaded, Refusal):
+            outcomes[str(path)] = Outcome(loaded.name, str(path), error="; ".join(loaded.lines))
             continue
-        clash = name_clash(scenario, scenarios)
-        if clash is not None:
-            outcomes[str(path)] = Outcome(scenario.name, str(path), error=clash)
-            continue
-        scenarios.append(scenario)
-        outcomes[str(path)] = Outcome(scenario.name, str(path))
+        scenarios.append(loaded)
+        outcomes[str(path)] = Outcome(loaded.name, str(path))
     total = len(outcomes)
     done = 0
 

@@ -5,11 +5,13 @@ file's one-line :class:`~springmass.errors.ConfigError`, never an internal error
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import ConfigError, Problem, cut
 
-__all__ = ["file_identity", "load_file", "scenario_paths", "unique_files"]
+__all__ = ["Refusal", "file_identity", "load_each", "load_file", "scenario_paths", "unique_files"]
 
 
 def scenario_paths(paths: list[Path]) -> list[Path]:
@@ -80,3 +82,43 @@ def load_file(path: Path):
         text = cut(str(exc).split(";")[0] or type(exc).__name__, _MESSAGE_CHARS)
         problem = f"cannot be read as a scenario ({text})"
     raise ConfigError(str(path), [Problem((), problem)]) from None
+
+
+@dataclass(frozen=True)
+class Refusal:
+    """A file that gives no scenario to run: unreadable or invalid, or of a name (an output
+    folder) that an earlier file took; ``name`` is the scenario's, or the file's stem."""
+
+    path: Path
+    name: str
+    lines: tuple[str, ...]  # one per problem: "file: [field] message"
+
+
+def load_each(
+    paths: list[Path], folder: Callable[[Path], str] | None = None
+) -> list[tuple[Path, object]]:
+    """``(path, Scenario or Refusal)`` for each file, in order: what ``batch`` and the other
+    commands share, each then reporting refusals its own way. With ``folder``, a folder is
+    refused with the message ``folder(path)`` instead of being read."""
+    import os
+
+    from ..scenario import name_clash
+
+    entries, scenarios = [], []
+    for path in paths:
+        if folder is not None and os.path.isdir(path):
+            entries.append((path, Refusal(path, path.stem, (folder(path),))))
+            continue
+        try:
+            scenario = load_file(path)
+        except ConfigError as exc:
+            lines = tuple(p.format(exc.source) for p in exc.problems)
+            entries.append((path, Refusal(path, path.stem, lines)))
+            continue
+        clash = name_clash(scenario, scenarios)
+        if clash is not None:
+            entries.append((path, Refusal(path, scenario.name, (clash,))))
+            continue
+        scenarios.append(scenario)
+        entries.append((path, scenario))
+    return entries
