@@ -29,13 +29,6 @@ def problems(**sections) -> str:
     return str(info.value)
 
 
-@pytest.mark.parametrize("path", CONFIGS, ids=lambda p: p.stem)
-def test_shipped_configs_load(path):
-    scenario = load_scenario(path)
-    assert scenario.name == path.stem
-    assert scenario.title
-
-
 @pytest.mark.parametrize("stem", ["my scenario", "x.", "r\u00e9sum\u00e9"])
 def test_a_file_name_that_cannot_be_a_name_says_so(tmp_path, stem):
     """Regression: the error blamed a ``name:`` key (at line 1) that the file does not have."""

@@ -16,6 +16,13 @@ from springmass.scenario import load_scenario
 CONFIGS = Path(__file__).parent.parent / "configs"
 
 
+@pytest.mark.parametrize("path", sorted(CONFIGS.glob("*.yaml")), ids=lambda p: p.stem)
+def test_shipped_configs_load(path):
+    scenario = load_scenario(path)
+    assert scenario.name == path.stem
+    assert scenario.title
+
+
 @pytest.fixture(scope="module")
 def report(tmp_path_factory):
     return batch.run([CONFIGS], tmp_path_factory.mktemp("configs"), jobs=2)
