@@ -9,14 +9,26 @@ modules are imported inside the commands so that ``springmass --help`` stays fas
 
 from __future__ import annotations
 
-import functools
 import sys
 import time
-from collections.abc import Callable
 from pathlib import Path
 from typing import Annotated
 
 import typer
+
+from .boundary import (
+    EXIT_BAD_INPUT,
+    EXIT_INTERRUPTED,
+    EXIT_NUMERICAL,
+    EXIT_TERMINATED,
+    Terminated,
+    _echo,
+    _fail,
+    _stop_requested,
+    guarded,
+)
+from .progress import _batch_summary, _count, _progress
+from .scenarios import _load_with, _report, _warn, load_all
 
 app = typer.Typer(
     name="springmass",
@@ -26,27 +38,6 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
     rich_markup_mode=None,
 )
-
-EXIT_NUMERICAL = 1
-EXIT_BAD_INPUT = 2
-EXIT_INTERRUPTED = 130  # 128 + SIGINT
-EXIT_TERMINATED = 143  # 128 + SIGTERM
-
-
-class Terminated(KeyboardInterrupt):
-    """SIGTERM, raised where the process is so that it unwinds as from a Ctrl-C: partial
-    temporaries removed, pool workers stopped, a one-line message (``kill``, ``docker stop``
-    and supervisors send it to the main process only)."""
-
-
-def _stop_requested(signum, frame):
-    """SIGINT and SIGTERM in ``main``: the first one stops the command (a second one, while
-    it stops, would interrupt the stopping itself, so it is ignored)."""
-    import signal
-
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    signal.signal(signal.SIGTERM, signal.SIG_IGN)
-    raise Terminated() if signum == signal.SIGTERM else KeyboardInterrupt()
 
 
 Configs = Annotated[list[Path], typer.Argument(help="Scenario files (.yaml).", show_default=False)]
@@ -58,155 +49,9 @@ Jobs = Annotated[
 
 
 def _jobs(jobs: int | None) -> int:
-    from .output.render import available_cpus
+    from ..output.render import available_cpus
 
     return jobs or available_cpus()
-
-
-def _echo(text: str = "", err: bool = False, nl: bool = True) -> None:
-    """``typer.echo``, except that a closed pipe (``springmass batch | head -1``) ends the
-    output only, never the work: the stream is sent to the null device from then on (as the
-    Python documentation of SIGPIPE recommends) and the command goes on."""
-    try:
-        typer.echo(text, err=err, nl=nl)
-    except BrokenPipeError:
-        import os
-
-        stream = sys.stderr if err else sys.stdout
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        try:
-            os.dup2(devnull, stream.fileno())
-        finally:
-            os.close(devnull)
-
-
-def _fail(code: int, lines: list[str]) -> None:
-    for line in lines:
-        _echo(f"error: {line}", err=True)
-    raise typer.Exit(code)
-
-
-def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:
-    """A library's warning as one ``warning:`` line, without its source line."""
-    from .errors import printable
-
-    text = str(message).strip().splitlines()[0] if str(message).strip() else category.__name__
-    _echo(f"warning: {printable(text)}", err=True)
-
-
-def guarded(command: Callable[..., None]) -> Callable[..., None]:
-    """The error boundary: ``command``, with every expected failure turned into a message
-    and an exit code (typer reads the signature through ``functools.wraps``)."""
-
-    @functools.wraps(command)
-    def bounded(*args, **kwargs) -> None:
-        _run_guarded(lambda: command(*args, **kwargs))
-
-    return bounded
-
-
-def _run_guarded(action: Callable[[], None]) -> None:
-    import warnings
-
-    from .errors import ConfigError, OutputError
-    from .simulation import SimulationDiverged
-
-    # numpy's overflow/invalid RuntimeWarnings are not for users: every non-finite result is
-    # detected and reported in words (a divergence, an adaptive failure, an overflow)
-    warnings.filterwarnings("ignore", category=RuntimeWarning)
-    warnings.showwarning = _show_warning  # any other (matplotlib's): one `warning:` line
-    try:
-        action()
-    except ConfigError as exc:
-        _fail(EXIT_BAD_INPUT, [p.format(exc.source) for p in exc.problems])
-    except SimulationDiverged as exc:
-        _fail(EXIT_NUMERICAL, [str(exc)])
-    except OutputError as exc:
-        _fail(EXIT_NUMERICAL, [str(exc)])
-    except KeyboardInterrupt as exc:
-        what = "terminated" if isinstance(exc, Terminated) else "interrupted"
-        _fail(
-            EXIT_TERMINATED if isinstance(exc, Terminated) else EXIT_INTERRUPTED,
-            [f"{what}; files already written are complete, none is partial"],
-        )
-    except typer.Exit:
-        raise
-    except Exception as exc:  # a bug in springmass: one line, unless asked for the traceback
-        import os
-
-        if os.environ.get("SPRINGMASS_TRACEBACK"):
-            raise
-        _fail(
-            EXIT_NUMERICAL,
-            [
-                f"internal error ({type(exc).__name__}: {exc}); this is a bug, "
-                "please report it with the scenario file (set "
-                "SPRINGMASS_TRACEBACK=1 for the traceback)"
-            ],
-        )
-
-
-def _load_with(configs: list[Path], section: str, instead: str) -> list:
-    """Every scenario, each of which must have ``section`` (else bad input that points to
-    the command ``instead``); a note for those that declare a study."""
-    scenarios = load_all(configs)
-    missing = [
-        f"{s.source}: has no `{section}:` section; add one, or use `springmass {instead}`"
-        for s in scenarios
-        if getattr(s, section) is None
-    ]
-    if missing:
-        _fail(EXIT_BAD_INPUT, missing)
-    _note_studies(scenarios)
-    return scenarios
-
-
-def load_all(paths: list[Path]):
-    """Load every scenario, collecting all problems of all files before failing.
-
-    A file given twice is loaded once; two files of one ``name`` (one output folder) are
-    bad input, as in ``batch``. A folder is bad input that points to ``batch``, which takes
-    folders.
-    """
-    import shlex
-
-    from .app.inputs import Refusal, load_each, unique_files
-
-    def folder(path: Path) -> str:
-        return (
-            f"{path}: is a folder; give its scenario files ({path / '*.yaml'}), "
-            f"or run them all with `springmass batch {shlex.quote(str(path))}`"
-        )
-
-    scenarios, problems = [], []
-    for _, loaded in load_each(unique_files(paths), folder):
-        if isinstance(loaded, Refusal):
-            problems.extend(loaded.lines)
-        else:
-            scenarios.append(loaded)
-    if problems:
-        _fail(EXIT_BAD_INPUT, problems)
-    return scenarios
-
-
-def _report(paths) -> None:
-    for path in paths:
-        _echo(f"wrote {path}")
-
-
-def _note_studies(scenarios) -> None:
-    for scenario in scenarios:
-        if scenario.study is not None:
-            _echo(
-                f"note: {scenario.name}: its `study:` runs under `springmass batch`; "
-                "this command writes the base scenario only",
-                err=True,
-            )
-
-
-def _warn(scenario_name: str, warnings) -> None:
-    for warning in warnings:
-        _echo(f"warning: {scenario_name}: {warning}", err=True)
 
 
 @app.command()
@@ -226,9 +71,9 @@ def run(
     validated before anything is run.
     """
 
-    from .app import run as run_app
-    from .integrators import INTEGRATORS
-    from .output.writing import write_results
+    from ..app import run as run_app
+    from ..integrators import INTEGRATORS
+    from ..output.writing import write_results
 
     if integrator is not None and integrator not in INTEGRATORS:
         _fail(
@@ -262,9 +107,9 @@ def sweep(
     modes.csv and mode_shapes.png for each scenario.
     """
 
-    from .app import sweep as sweep_app
-    from .output.writing import write_results
-    from .scenario import MAX_SWEEP_POINTS
+    from ..app import sweep as sweep_app
+    from ..output.writing import write_results
+    from ..scenario import MAX_SWEEP_POINTS
 
     if points is not None and points > MAX_SWEEP_POINTS:
         _fail(
@@ -301,8 +146,8 @@ def batch(
     (numbers within a relative 1e-9), else 1 with the files that differ.
     """
 
-    from .app import batch as batch_module
-    from .app.check import check as check_all
+    from ..app import batch as batch_module
+    from ..app.check import check as check_all
 
     targets = paths or [Path("configs")]
     started = time.monotonic()
@@ -326,52 +171,6 @@ def batch(
         )
     if report.failures or differences:
         raise typer.Exit(EXIT_NUMERICAL)
-
-
-def _count(n: int, noun: str) -> str:
-    return f"{n} {noun}" if n == 1 else f"{n} {noun}s"
-
-
-def _batch_summary(report) -> None:
-    for outcome in report.outcomes:
-        for warning in outcome.warnings:
-            _echo(f"warning: {outcome.name}: {warning}", err=True)
-    if report.failures:
-        width = max(len("scenario"), *(len(o.name) for o in report.failures))
-        _echo(f"\n{len(report.failures)} of {len(report.outcomes)} scenarios failed:", err=True)
-        _echo(f"  {'scenario'.ljust(width)}  message", err=True)
-        for outcome in report.failures:
-            _echo(f"  {outcome.name.ljust(width)}  {outcome.error}", err=True)
-
-
-class _progress:
-    """A rich progress bar on a terminal; one plain line per scenario otherwise."""
-
-    def __enter__(self):
-        from .app.batch import is_terminal
-
-        self.bar = None
-        if is_terminal():
-            from rich.progress import Progress
-
-            self.bar = Progress(transient=True)
-            self.bar.start()
-            self.task = self.bar.add_task("scenarios", total=None)
-        return self
-
-    def __call__(self, outcome, done: int, total: int) -> None:
-        status = "FAILED" if outcome.error else f"{len(outcome.files)} files"
-        if self.bar is not None:
-            self.bar.update(
-                self.task, completed=done, total=total, description=f"{outcome.name}: {status}"
-            )
-        else:
-            _echo(f"[{done}/{total}] {outcome.name}: {status}")
-
-    def __exit__(self, *exc):
-        if self.bar is not None:
-            self.bar.stop()
-        return False
 
 
 @app.command()
@@ -401,8 +200,8 @@ def compare(
     table. Wall times vary from run to run, so compare is not part of batch.
     """
 
-    from .app.compare import run_compare
-    from .comparison import check_integrators, check_steps
+    from ..app.compare import run_compare
+    from ..comparison import check_integrators, check_steps
 
     names = [n.strip() for n in integrators.split(",") if n.strip()] if integrators else None
     try:
@@ -442,7 +241,7 @@ def validate(configs: Configs) -> None:
 @app.command()
 def integrators() -> None:
     """List the integrators and their properties."""
-    from .integrators import INTEGRATORS
+    from ..integrators import INTEGRATORS
 
     rows = [("name", "order", "kind", "symplectic", "stepping", "description")]
     rows += [
@@ -471,7 +270,7 @@ def main() -> None:
     import os
     import signal
 
-    from .output.environment import prepare_matplotlib
+    from ..output.environment import prepare_matplotlib
 
     for variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ.setdefault(variable, "1")
