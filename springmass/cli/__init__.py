@@ -22,13 +22,13 @@ from .boundary import (
     EXIT_NUMERICAL,
     EXIT_TERMINATED,
     Terminated,
-    _echo,
-    _fail,
-    _stop_requested,
+    echo,
+    fail,
     guarded,
+    stop_requested,
 )
-from .progress import _batch_summary, _count, _progress
-from .scenarios import _load_with, _report, _warn, load_all
+from .progress import batch_summary, count_of, progress_bar
+from .scenarios import load_all, load_with, report_written, warn
 
 app = typer.Typer(
     name="springmass",
@@ -76,18 +76,18 @@ def run(
     from ..output.writing import write_results
 
     if integrator is not None and integrator not in INTEGRATORS:
-        _fail(
+        fail(
             EXIT_BAD_INPUT,
             [
                 f"--integrator: unknown integrator {integrator!r}; choose "
                 f"one of: {', '.join(INTEGRATORS)}"
             ],
         )
-    scenarios = _load_with(configs, "simulation", instead="sweep")
+    scenarios = load_with(configs, "simulation", instead="sweep")
     for scenario in scenarios:
         ts = run_app.simulate(scenario, integrator)
-        _warn(scenario.name, ts.warnings)
-        _report(write_results(out, scenario, ts=ts, jobs=_jobs(jobs)))
+        warn(scenario.name, ts.warnings)
+        report_written(write_results(out, scenario, ts=ts, jobs=_jobs(jobs)))
 
 
 @app.command()
@@ -112,14 +112,14 @@ def sweep(
     from ..scenario import MAX_SWEEP_POINTS
 
     if points is not None and points > MAX_SWEEP_POINTS:
-        _fail(
+        fail(
             EXIT_BAD_INPUT,
             [f"--points: {points:,} is over the limit of {MAX_SWEEP_POINTS:,} frequencies"],
         )
-    scenarios = _load_with(configs, "sweep", instead="run")
+    scenarios = load_with(configs, "sweep", instead="run")
     for scenario in scenarios:
         sw = sweep_app.sweep(scenario, points)
-        _report(write_results(out, scenario, sw=sw, jobs=_jobs(jobs)))
+        report_written(write_results(out, scenario, sw=sw, jobs=_jobs(jobs)))
 
 
 @app.command()
@@ -151,21 +151,21 @@ def batch(
 
     targets = paths or [Path("configs")]
     started = time.monotonic()
-    with _progress() as progress:
+    with progress_bar() as progress:
         if check:
             report, differences = check_all(targets, out, _jobs(jobs), progress)
         else:
             report, differences = batch_module.run(targets, out, _jobs(jobs), progress), []
-    _batch_summary(report)
+    batch_summary(report)
     count = sum(len(o.files) for o in report.outcomes)
     if check:
         for line in differences:
-            _echo(f"differs: {line}")
+            echo(f"differs: {line}")
         if not differences and not report.failures:
-            _echo(f"check: all {count} files match {out}")
+            echo(f"check: all {count} files match {out}")
     else:
-        _echo(
-            f"batch: {_count(len(report.outcomes), 'scenario')}, {_count(count, 'file')}, "
+        echo(
+            f"batch: {count_of(len(report.outcomes), 'scenario')}, {count_of(count, 'file')}, "
             f"{len(report.failures)} failed; results in {out} "
             f"({time.monotonic() - started:.1f} s)"
         )
@@ -207,10 +207,10 @@ def compare(
     try:
         values = [float(v) for v in steps.split(",")] if steps else None
     except ValueError:
-        _fail(EXIT_BAD_INPUT, [f"--steps: {steps!r} must be comma-separated numbers in s"])
+        fail(EXIT_BAD_INPUT, [f"--steps: {steps!r} must be comma-separated numbers in s"])
     (scenario,) = load_all([config])
     if scenario.simulation is None:
-        _fail(EXIT_BAD_INPUT, [f"{scenario.source}: compare needs a `simulation:` section"])
+        fail(EXIT_BAD_INPUT, [f"{scenario.source}: compare needs a `simulation:` section"])
     duration = scenario.simulation.duration
     for option, check in (  # each option on its own, so that an error names its option
         ("--integrators", lambda: names is None or check_integrators(names)),
@@ -219,13 +219,13 @@ def compare(
         try:
             check()
         except ValueError as exc:
-            _fail(EXIT_BAD_INPUT, [f"{option}: {exc}"])
+            fail(EXIT_BAD_INPUT, [f"{option}: {exc}"])
     try:
         paths, table = run_compare(scenario, out, names, values, jobs=_jobs(jobs))
     except ValueError as exc:  # the options passed: what is left is the scenario's
-        _fail(EXIT_BAD_INPUT, [f"{scenario.source}: {exc}"])
-    _echo(table, nl=False)
-    _report(paths)
+        fail(EXIT_BAD_INPUT, [f"{scenario.source}: {exc}"])
+    echo(table, nl=False)
+    report_written(paths)
 
 
 @app.command()
@@ -234,8 +234,8 @@ def validate(configs: Configs) -> None:
     """Check scenario files without running them."""
 
     for scenario in load_all(configs):
-        _warn(scenario.name, scenario.run_warnings())  # as `run` warns
-        _echo(f"ok {scenario.source} ({scenario.name})")
+        warn(scenario.name, scenario.run_warnings())  # as `run` warns
+        echo(f"ok {scenario.source} ({scenario.name})")
 
 
 @app.command()
@@ -257,7 +257,7 @@ def integrators() -> None:
     ]
     widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]) - 1)]
     for row in rows:
-        _echo("  ".join(c.ljust(w) for c, w in zip(row, widths)) + "  " + row[-1])
+        echo("  ".join(c.ljust(w) for c, w in zip(row, widths)) + "  " + row[-1])
 
 
 def main() -> None:
@@ -275,8 +275,8 @@ def main() -> None:
     for variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ.setdefault(variable, "1")
     prepare_matplotlib()  # before matplotlib is imported: Agg, a cache folder, its log
-    signal.signal(signal.SIGINT, _stop_requested)
-    signal.signal(signal.SIGTERM, _stop_requested)
+    signal.signal(signal.SIGINT, stop_requested)
+    signal.signal(signal.SIGTERM, stop_requested)
     code = 0
     try:
         app()

@@ -28,7 +28,7 @@ class Terminated(KeyboardInterrupt):
     and supervisors send it to the main process only)."""
 
 
-def _stop_requested(signum, frame):
+def stop_requested(signum, frame):
     """SIGINT and SIGTERM in ``main``: the first one stops the command (a second one, while
     it stops, would interrupt the stopping itself, so it is ignored)."""
     import signal
@@ -38,7 +38,7 @@ def _stop_requested(signum, frame):
     raise Terminated() if signum == signal.SIGTERM else KeyboardInterrupt()
 
 
-def _echo(text: str = "", err: bool = False, nl: bool = True) -> None:
+def echo(text: str = "", err: bool = False, nl: bool = True) -> None:
     """``typer.echo``, except that a closed pipe (``springmass batch | head -1``) ends the
     output only, never the work: the stream is sent to the null device from then on (as the
     Python documentation of SIGPIPE recommends) and the command goes on."""
@@ -55,9 +55,9 @@ def _echo(text: str = "", err: bool = False, nl: bool = True) -> None:
             os.close(devnull)
 
 
-def _fail(code: int, lines: list[str]) -> None:
+def fail(code: int, lines: list[str]) -> None:
     for line in lines:
-        _echo(f"error: {line}", err=True)
+        echo(f"error: {line}", err=True)
     raise typer.Exit(code)
 
 
@@ -66,7 +66,7 @@ def _show_warning(message, category, filename, lineno, file=None, line=None) -> 
     from ..errors import printable
 
     text = str(message).strip().splitlines()[0] if str(message).strip() else category.__name__
-    _echo(f"warning: {printable(text)}", err=True)
+    echo(f"warning: {printable(text)}", err=True)
 
 
 def guarded(command: Callable[..., None]) -> Callable[..., None]:
@@ -93,14 +93,14 @@ def _run_guarded(action: Callable[[], None]) -> None:
     try:
         action()
     except ConfigError as exc:
-        _fail(EXIT_BAD_INPUT, [p.format(exc.source) for p in exc.problems])
+        fail(EXIT_BAD_INPUT, [p.format(exc.source) for p in exc.problems])
     except SimulationDiverged as exc:
-        _fail(EXIT_NUMERICAL, [str(exc)])
+        fail(EXIT_NUMERICAL, [str(exc)])
     except OutputError as exc:
-        _fail(EXIT_NUMERICAL, [str(exc)])
+        fail(EXIT_NUMERICAL, [str(exc)])
     except KeyboardInterrupt as exc:
         what = "terminated" if isinstance(exc, Terminated) else "interrupted"
-        _fail(
+        fail(
             EXIT_TERMINATED if isinstance(exc, Terminated) else EXIT_INTERRUPTED,
             [f"{what}; files already written are complete, none is partial"],
         )
@@ -111,7 +111,7 @@ def _run_guarded(action: Callable[[], None]) -> None:
 
         if os.environ.get("SPRINGMASS_TRACEBACK"):
             raise
-        _fail(
+        fail(
             EXIT_NUMERICAL,
             [
                 f"internal error ({type(exc).__name__}: {exc}); this is a bug, "

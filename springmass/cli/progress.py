@@ -2,26 +2,26 @@
 
 from __future__ import annotations
 
-from .boundary import _echo
+from .boundary import echo
 
 
-def _count(n: int, noun: str) -> str:
+def count_of(n: int, noun: str) -> str:
     return f"{n} {noun}" if n == 1 else f"{n} {noun}s"
 
 
-def _batch_summary(report) -> None:
+def batch_summary(report) -> None:
     for outcome in report.outcomes:
         for warning in outcome.warnings:
-            _echo(f"warning: {outcome.name}: {warning}", err=True)
+            echo(f"warning: {outcome.name}: {warning}", err=True)
     if report.failures:
         width = max(len("scenario"), *(len(o.name) for o in report.failures))
-        _echo(f"\n{len(report.failures)} of {len(report.outcomes)} scenarios failed:", err=True)
-        _echo(f"  {'scenario'.ljust(width)}  message", err=True)
+        echo(f"\n{len(report.failures)} of {len(report.outcomes)} scenarios failed:", err=True)
+        echo(f"  {'scenario'.ljust(width)}  message", err=True)
         for outcome in report.failures:
-            _echo(f"  {outcome.name.ljust(width)}  {outcome.error}", err=True)
+            echo(f"  {outcome.name.ljust(width)}  {outcome.error}", err=True)
 
 
-class _progress:
+class progress_bar:
     """A rich progress bar on a terminal; one plain line per scenario otherwise."""
 
     def __enter__(self):
@@ -43,7 +43,7 @@ class _progress:
                 self.task, completed=done, total=total, description=f"{outcome.name}: {status}"
             )
         else:
-            _echo(f"[{done}/{total}] {outcome.name}: {status}")
+            echo(f"[{done}/{total}] {outcome.name}: {status}")
 
     def __exit__(self, *exc):
         if self.bar is not None:

@@ -6,10 +6,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .boundary import EXIT_BAD_INPUT, _echo, _fail
+from .boundary import EXIT_BAD_INPUT, echo, fail
 
 
-def _load_with(configs: list[Path], section: str, instead: str) -> list:
+def load_with(configs: list[Path], section: str, instead: str) -> list:
     """Every scenario, each of which must have ``section`` (else bad input that points to
     the command ``instead``); a note for those that declare a study."""
     scenarios = load_all(configs)
@@ -19,7 +19,7 @@ def _load_with(configs: list[Path], section: str, instead: str) -> list:
         if getattr(s, section) is None
     ]
     if missing:
-        _fail(EXIT_BAD_INPUT, missing)
+        fail(EXIT_BAD_INPUT, missing)
     _note_studies(scenarios)
     return scenarios
 
@@ -48,25 +48,25 @@ def load_all(paths: list[Path]):
         else:
             scenarios.append(loaded)
     if problems:
-        _fail(EXIT_BAD_INPUT, problems)
+        fail(EXIT_BAD_INPUT, problems)
     return scenarios
 
 
-def _report(paths) -> None:
+def report_written(paths) -> None:
     for path in paths:
-        _echo(f"wrote {path}")
+        echo(f"wrote {path}")
 
 
 def _note_studies(scenarios) -> None:
     for scenario in scenarios:
         if scenario.study is not None:
-            _echo(
+            echo(
                 f"note: {scenario.name}: its `study:` runs under `springmass batch`; "
                 "this command writes the base scenario only",
                 err=True,
             )
 
 
-def _warn(scenario_name: str, warnings) -> None:
+def warn(scenario_name: str, warnings) -> None:
     for warning in warnings:
-        _echo(f"warning: {scenario_name}: {warning}", err=True)
+        echo(f"warning: {scenario_name}: {warning}", err=True)
