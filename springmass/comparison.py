@@ -16,7 +16,8 @@ methods are sampled on the scenario's grid).
 
 Wall time
     Best (smallest) of ``repeats`` runs of the method's own engine, measured with
-    :func:`time.perf_counter` (fewer once the runs took :data:`TIMING_BUDGET` in all): the
+    :func:`time.perf_counter` (fewer once the runs took :data:`TIMING_BUDGET` in all, when
+    the noise that repeating removes is small against the run itself): the
     one-step linear map and its doubling propagation for a fixed-step method (what
     :func:`springmass.simulation.integrate` runs with ``engine="map"``),
     ``scipy.integrate.solve_ivp`` for an adaptive one. The exact
@@ -186,11 +187,8 @@ def check_steps(steps: ArrayLike, duration: float) -> np.ndarray:
 
 
 def _best_time(action, repeats: int) -> float:
-    """Best wall time [s] of up to ``repeats`` calls of ``action``.
-
-    Repeating stops once the calls so far took :data:`TIMING_BUDGET` in all: the noise
-    that repeating removes (caches, a busy core) is then small against the run itself.
-    """
+    """Best wall time [s] of up to ``repeats`` calls of ``action`` (the policy: the module
+    docstring's "Wall time")."""
     best, spent = float("inf"), 0.0
     for _ in range(repeats):
         start = time.perf_counter()
