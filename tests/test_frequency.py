@@ -19,12 +19,12 @@ from springmass.frequency import (
     find_resonances,
     frequency_response,
     ratio_grid,
-    results,
     stiffness,
     sweep,
     tridiagonal,
 )
 from springmass.modal import modal_analysis
+from springmass.results import sweep as results
 from springmass.system import HarmonicForce, LinearSystem, chain_matrix
 
 # The 2-DOF system of the paper.

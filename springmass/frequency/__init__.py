@@ -49,7 +49,8 @@ __all__ = sorted(_API)
 
 def __getattr__(name: str):
     if name in _API:
-        from . import analysis, grid, results, stiffness  # relative: no importlib here
+        from ..results import sweep as results  # relative: no importlib here
+        from . import analysis, grid, stiffness
 
         modules = {"analysis": analysis, "grid": grid, "results": results, "stiffness": stiffness}
         value = getattr(modules[_API[name]], name)

@@ -9,11 +9,11 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..results import ModalResult
+from ..results.sweep import Antiresonance, FrequencySweep, Resonance
 from ..system import HarmonicForce, LinearSystem
 from .checks import as_force, as_omega, as_reference, check_system
 from .modes import SweepModes, sweep_modes
 from .resonances import find_extrema
-from .results import Antiresonance, FrequencySweep, Resonance
 from .stiffness import DynamicStiffness
 
 

@@ -14,10 +14,10 @@ import math
 
 import numpy as np
 
+from ..results.sweep import Antiresonance, Resonance
 from .antiresonances import cancel_poles, notch_brackets, numerator_zeros, zero_brackets
 from .finders import brent_minimum, illinois_root
 from .modes import SweepModes
-from .results import Antiresonance, Resonance
 from .stiffness import POLE_RTOL
 from .tasks import Goal, MinimumTask, Objective, RootTask
 

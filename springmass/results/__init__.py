@@ -6,6 +6,16 @@ time [s], displacement [m], velocity [m/s], energy [J].
 
 from .comparison import Comparison, MethodResult, OrderFit
 from .modes import ModalResult
+from .sweep import Antiresonance, FrequencySweep, Resonance
 from .time_series import TimeSeries
 
-__all__ = ["Comparison", "MethodResult", "ModalResult", "OrderFit", "TimeSeries"]
+__all__ = [
+    "Antiresonance",
+    "Comparison",
+    "FrequencySweep",
+    "MethodResult",
+    "ModalResult",
+    "OrderFit",
+    "Resonance",
+    "TimeSeries",
+]
