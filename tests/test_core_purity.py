@@ -11,6 +11,7 @@ ROOT = Path(__file__).parent.parent
 #: The core: these modules and every module of these packages.
 CORE_MODULES = [
     "springmass.system",
+    "springmass.loads",
     "springmass.modal",
     "springmass.damping",
     "springmass.simulation",

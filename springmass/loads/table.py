@@ -1,0 +1,84 @@
+"""A recorded load: samples linearly interpolated, zero outside their time range.
+
+Pure core: numpy only.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..system import real_array
+from .base import Load, set_fields
+
+#: Most samples a table may hold (a minute at 16 kHz is 960,000).
+MAX_SAMPLES = 1_000_000
+
+
+@dataclass(frozen=True, eq=False)
+class Table(Load):
+    """``f(t)`` interpolated linearly between samples ``(time[i], values[i])``, zero before
+    ``time[0]`` and from ``time[-1]`` on (the right limit at the last sample is 0; its left
+    limit is ``values[-1]``).
+
+    Parameters
+    ----------
+    time : array_like, shape (k,)
+        Sample times [s]: finite, strictly increasing, ``2 <= k <=`` :data:`MAX_SAMPLES`.
+    values : array_like, shape (k, n) or (k,)
+        Forces [N] at the sample times, finite; shape (k,) is one DOF.
+    """
+
+    time: np.ndarray
+    values: np.ndarray
+
+    def __post_init__(self):
+        time = real_array("time", self.time)
+        values = real_array("values", self.values)
+        if time.ndim != 1 or not 2 <= time.size <= MAX_SAMPLES:
+            raise ValueError(
+                f"`time` must be a vector of 2 to {MAX_SAMPLES:,} samples; got shape {time.shape}"
+            )
+        bad = np.flatnonzero(~np.isfinite(time))
+        if bad.size:
+            raise ValueError(f"`time` must be finite; time[{bad[0]}] is {time[bad[0]]}")
+        bad = np.flatnonzero(np.diff(time) <= 0)
+        if bad.size:
+            i = bad[0] + 1
+            raise ValueError(
+                f"`time` must be strictly increasing; time[{i}] = {time[i]:g} follows "
+                f"time[{i - 1}] = {time[i - 1]:g}"
+            )
+        if values.ndim not in (1, 2) or values.shape[0] != time.size or values.size == 0:
+            raise ValueError(
+                f"`values` must have shape ({time.size}, n), one row per time; "
+                f"got shape {values.shape}"
+            )
+        if values.ndim == 1:
+            values = values[:, None]
+        bad = np.argwhere(~np.isfinite(values))
+        if bad.size:
+            i, j = bad[0]
+            raise ValueError(f"`values` must be finite; values[{i}, {j}] is {values[i, j]}")
+        time.setflags(write=False)
+        values.setflags(write=False)
+        set_fields(self, time=time, values=values)
+
+    @property
+    def n_dof(self) -> int:
+        return self.values.shape[1]
+
+    def _evaluate(self, t, right):
+        time, values = self.time, self.values
+        # Sample i and weight w on [time[i], time[i+1]]; at a sample the right limit takes
+        # the interval it starts (w = 0), the left limit the one it ends (w = 1): both exact.
+        i = np.searchsorted(time, t, side="right" if right else "left") - 1
+        inside = (i >= 0) & (i < time.size - 1)
+        i = np.clip(i, 0, time.size - 2)
+        w = np.where(inside, (t - time[i]) / (time[i + 1] - time[i]), 0.0)
+        f = values[i] * (1.0 - w)[..., None] + values[i + 1] * w[..., None]
+        return np.where(inside[..., None], f, 0.0)
+
+    def breakpoints(self) -> np.ndarray:
+        return self.time
