@@ -225,3 +225,24 @@ def test_loads_are_frozen_and_their_arrays_read_only():
         load.time = np.zeros(2)
     with pytest.raises(ValueError):
         load.values[0, 0] = 1.0
+
+
+@pytest.mark.parametrize(
+    "time",
+    [
+        np.linspace(-3.0, 7.0, 777),  # uniform: located by division
+        0.1 * np.arange(50) + 0.003,
+        np.sort(np.random.default_rng(5).uniform(0.0, 10.0, 300)),  # not uniform: searched
+    ],
+)
+def test_table_matches_np_interp_at_and_beside_every_sample(time):
+    values = np.random.default_rng(6).normal(size=time.size)
+    load = Table(time, values)
+    t = np.concatenate(
+        (time, np.nextafter(time, np.inf), np.nextafter(time, -np.inf), [time[0] - 1, 1e9])
+    )
+    inside = np.interp(t, time, values)
+    right = np.where((t >= time[0]) & (t < time[-1]), inside, 0.0)
+    left = np.where((t > time[0]) & (t <= time[-1]), inside, 0.0)
+    np.testing.assert_allclose(load(t)[:, 0], right, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(load.left_limit(t)[:, 0], left, rtol=1e-12, atol=1e-12)

@@ -64,6 +64,10 @@ class Table(Load):
         time.setflags(write=False)
         values.setflags(write=False)
         set_fields(self, time=time, values=values)
+        # A uniformly sampled record (the usual case) is located by division, not search.
+        spacing = (time[-1] - time[0]) / (time.size - 1)
+        uniform = np.all(np.abs(time - (time[0] + spacing * np.arange(time.size))) <= spacing / 8)
+        object.__setattr__(self, "_spacing", spacing if uniform else None)
 
     @property
     def n_dof(self) -> int:
@@ -73,7 +77,7 @@ class Table(Load):
         time, values = self.time, self.values
         # Sample i and weight w on [time[i], time[i+1]]; at a sample the right limit takes
         # the interval it starts (w = 0), the left limit the one it ends (w = 1): both exact.
-        i = np.searchsorted(time, t, side="right" if right else "left") - 1
+        i = self._interval(t, right)
         inside = (i >= 0) & (i < time.size - 1)
         i = np.clip(i, 0, time.size - 2)
         w = np.where(inside, (t - time[i]) / (time[i + 1] - time[i]), 0.0)
@@ -82,3 +86,18 @@ class Table(Load):
 
     def breakpoints(self) -> np.ndarray:
         return self.time
+
+    def _interval(self, t: np.ndarray, right: bool) -> np.ndarray:
+        """``searchsorted(time, t, side) - 1``: the sample starting (right limit) or ending
+        (left limit) the interval of each ``t``; -1 before the record, k - 1 after it."""
+        time, last = self.time, self.time.size - 1
+        if self._spacing is None:
+            return np.searchsorted(time, t, side="right" if right else "left") - 1
+        i = np.floor(np.clip((t - time[0]) / self._spacing, -1, last)).astype(int)
+        below = np.clip(i, 0, last)  # division is within one sample of the truth: correct it
+        above = np.clip(i + 1, 0, last)
+        if right:
+            i = i - ((i >= 0) & (time[below] > t)) + ((i < last) & (time[above] <= t))
+        else:
+            i = i - ((i >= 0) & (time[below] >= t)) + ((i < last) & (time[above] < t))
+        return i
