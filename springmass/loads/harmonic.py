@@ -137,21 +137,21 @@ class Unbalance(Load):
         )
 
     @cached_property
-    def harmonic(self) -> HarmonicForce:
+    def _harmonic(self) -> HarmonicForce:
         return HarmonicForce(
             self.mass_eccentricity * self.omega**2 * self.direction, self.omega, self.phase
         )
 
     def as_harmonic(self) -> HarmonicForce:
         """The equivalent harmonic force, amplitude ``m_e omega^2 direction`` [N]."""
-        return self.harmonic
+        return self._harmonic
 
     @property
     def n_dof(self) -> int:
         return self.direction.size
 
     def _evaluate(self, t, right):
-        return self.harmonic(t)
+        return self._harmonic(t)
 
     def pieces(self, t0: ArrayLike, t1: ArrayLike) -> Pieces:
-        return harmonic_pieces(self.harmonic, np.atleast_1d(np.asarray(t0, float)))
+        return harmonic_pieces(self._harmonic, np.atleast_1d(np.asarray(t0, float)))
