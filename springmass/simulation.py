@@ -9,6 +9,7 @@ from numpy.typing import ArrayLike
 
 from .integrators import get_method
 from .integrators.divergence import representable_until
+from .integrators.general_load import Load, is_load
 from .integrators.methods import InitialValueProblem, StateOverflow
 from .integrators.step_advice import (
     MIN_STEPS_PER_PERIOD,
@@ -182,7 +183,7 @@ def initial_states(x0: ArrayLike, v0: ArrayLike, n: int) -> tuple[np.ndarray, np
 
 def integrate(
     system: LinearSystem,
-    force: HarmonicForce | None,
+    force: HarmonicForce | Load | None,
     x0: np.ndarray,
     v0: np.ndarray,
     duration: float,
@@ -199,8 +200,9 @@ def integrate(
     Parameters
     ----------
     system : LinearSystem
-    force : HarmonicForce or None
-        ``None`` for free vibration.
+    force : HarmonicForce, load or None
+        ``None`` for free vibration; a load of ``springmass.loads`` (issue 11) is met by
+        every method (see :mod:`springmass.integrators.general_load`).
     x0, v0 : array_like, shape (m, n)
         Initial displacements [m] and velocities [m/s] of ``m`` initial states.
     duration, step : float
@@ -251,7 +253,7 @@ def integrate(
 
 def initial_value_problem(
     system: LinearSystem,
-    force: HarmonicForce | None,
+    force: HarmonicForce | Load | None,
     x0: ArrayLike,
     v0: ArrayLike,
     duration: float,
@@ -310,9 +312,9 @@ def solve(
             stability_hint(integrator, system, step),
         ) from None
 
-    warnings = [*warnings, *trajectory.failures]
+    warnings = [*warnings, *trajectory.failures, *trajectory.warnings]
     omega_max = float(modes.natural_frequencies[-1])
-    omega_force = force.omega if force is not None else 0.0
+    omega_force = force.omega if isinstance(force, HarmonicForce) else 0.0
     coarse = coarse_step_warning(omega_max, step, integrator, omega_force)
     if coarse:
         warnings.append(coarse)
@@ -358,7 +360,12 @@ def solve(
 
 
 def _check_force(force, n: int) -> None:
+    if is_load(force) and not isinstance(force, HarmonicForce):
+        if force.n_dof != n:
+            raise ValueError(f"`force` must act on {n} DOF; got a load of {force.n_dof}")
+        return
     if force is not None and not isinstance(force, HarmonicForce):
+        # (a load of springmass.loads is the other accepted kind, taken above)
         raise ValueError(f"`force` must be a HarmonicForce or None; got {type(force).__name__}")
     if force is not None and force.amplitude.size != n:
         raise ValueError(f"force `amplitude` must have {n} entries; got {force.amplitude.size}")

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..system import HarmonicForce, LinearSystem
+from ..system import LinearSystem
 from .fixed_step import StepFunction, integrate_loop
+from .general_load import GridImpulses
 
 
 def representable_until(states: np.ndarray, system: LinearSystem) -> int:
@@ -35,13 +36,15 @@ def representable_until(states: np.ndarray, system: LinearSystem) -> int:
 def step_until_overflow(
     step_function: StepFunction,
     system: LinearSystem,
-    force: HarmonicForce | None,
+    force,
     y: np.ndarray,
     start: int,
     h: float,
+    impulses: GridImpulses | None = None,
 ) -> None:
     """Redo ``y[:, start + 1:]`` (2n, k, m) step by step from ``y[:, start]`` until a state or
-    its energy stops being representable (``nan`` after it).
+    its energy stops being representable (``nan`` after it). ``force`` and ``impulses``
+    are as in :func:`~.fixed_step.integrate_loop`.
 
     A power ``T^p`` of a growing one-step map overflows before the states it gives, so the
     map's first non-representable state may come early: the method's own steps say where
@@ -51,7 +54,9 @@ def step_until_overflow(
     k, chunk = start, 16
     while k < n_steps:
         count = min(chunk, n_steps - k)
-        part = integrate_loop(step_function, system, force, y[:, k], h, count, start=k)[0]
+        part = integrate_loop(
+            step_function, system, force, y[:, k], h, count, start=k, impulses=impulses
+        )[0]
         y[:, k : k + count + 1] = part
         reached = representable_until(part, system)
         if reached <= count:

@@ -17,6 +17,7 @@ from collections.abc import Callable
 import numpy as np
 
 from ..system import HarmonicForce, LinearSystem
+from .general_load import GridImpulses, load_column
 from .problem import LinearProblem, harmonic_force, phasor_force, rotation
 
 StepFunction = Callable[[LinearProblem, float, np.ndarray, float], np.ndarray]
@@ -32,14 +33,20 @@ def augment(y0: np.ndarray, force: HarmonicForce | None) -> np.ndarray:
 def integrate_loop(
     step: StepFunction,
     system: LinearSystem,
-    force: HarmonicForce | None,
+    force,
     y0: np.ndarray,
     h: float,
     n_steps: int,
     start: int = 0,
+    impulses: GridImpulses | None = None,
 ) -> tuple[np.ndarray, int]:
     """Advance ``y0`` (shape (2n, m)) by ``n_steps`` steps of ``h``, one step at a time,
-    from the time ``start * h`` (the state ``y0`` is that of step ``start``).
+    from the time ``start * h`` (the state ``y0`` is that of step ``start``, after any
+    impulse at it).
+
+    ``force`` is a HarmonicForce, a general load (see :mod:`.general_load`) or None;
+    ``impulses`` are a general load's jumps on this grid (indices counted from 0, not
+    from ``start``), added to the state after the step that reaches their grid time.
 
     Returns
     -------
@@ -49,7 +56,13 @@ def integrate_loop(
     completed : int
         Number of steps taken before the state stopped being finite (``n_steps`` on success).
     """
-    forcing = None if force is None else harmonic_force(force.quadrature, force.omega)
+    if force is None:
+        forcing = None
+    elif isinstance(force, HarmonicForce):
+        forcing = harmonic_force(force.quadrature, force.omega)
+    else:
+        forcing = load_column(force)
+    jumps = {} if impulses is None else impulses.by_index()
     p = LinearProblem(system, forcing)
     y = np.full((y0.shape[0], n_steps + 1, y0.shape[1]), np.nan)
     y[:, 0] = y0
@@ -57,6 +70,8 @@ def integrate_loop(
     with np.errstate(over="ignore", invalid="ignore"):
         for k in range(n_steps):
             state = step(p, (start + k) * h, state, h)
+            if start + k + 1 in jumps:
+                state = state + jumps[start + k + 1]
             if not np.all(np.isfinite(state)):
                 return y, k
             y[:, k + 1] = state

@@ -18,10 +18,12 @@ from typing import ClassVar
 import numpy as np
 
 from ..system import HarmonicForce, LinearSystem
-from .adaptive import integrate_adaptive
+from .adaptive import adaptive_reference, integrate_adaptive
+from .affine_map import affine_step_map, input_sequence, scan_inputs
 from .divergence import representable_until, step_until_overflow
 from .exact import exact_trajectory
 from .fixed_step import StepFunction, augment, integrate_loop, one_step_map, propagate
+from .general_load import Load, grid_impulses, has_exact_reference, is_general_load
 
 
 @dataclass(frozen=True, eq=False)
@@ -31,8 +33,8 @@ class InitialValueProblem:
     Attributes
     ----------
     system : LinearSystem
-    force : HarmonicForce or None
-        ``None`` for free vibration.
+    force : HarmonicForce, load or None
+        ``None`` for free vibration; a load follows the protocol of :mod:`.general_load`.
     y0 : ndarray, shape (2n, m)
         ``m`` initial states as columns ``[x0; v0]`` [m, m/s].
     t : ndarray, shape (k,)
@@ -42,17 +44,38 @@ class InitialValueProblem:
     """
 
     system: LinearSystem
-    force: HarmonicForce | None
+    force: HarmonicForce | Load | None
     y0: np.ndarray
     t: np.ndarray
     step: float
 
     @cached_property
     def reference(self) -> np.ndarray:
-        """The exact states at ``t``, shape (2n, k, m): computed once, however often asked."""
-        Y0 = augment(self.y0, self.force)
-        n_steps = self.t.size - 1
-        return exact_trajectory(self.system, self.force, Y0, self.step, n_steps)[: self.y0.shape[0]]
+        """The reference states at ``t``, shape (2n, k, m): computed once, however often asked.
+
+        Exact (the matrix exponential) for no force, a HarmonicForce and every load with an
+        exact solution; a tight adaptive solve for the others (a chirp): see
+        :attr:`reference_kind`.
+        """
+        force = self.force
+        if not is_general_load(force):
+            Y0 = augment(self.y0, force)
+            n_steps = self.t.size - 1
+            return exact_trajectory(self.system, force, Y0, self.step, n_steps)[: self.y0.shape[0]]
+        if self.reference_kind == "exact":
+            # written beside springmass.loads (issue 11): the augmented matrix exponential over
+            # each piece of a piecewise-polynomial load, impulses as exact jumps
+            from .exact_loads import exact_load_trajectory
+
+            return exact_load_trajectory(self.system, force, self.y0, self.t)
+        return adaptive_reference(self.system, force, self.y0, self.t)
+
+    @property
+    def reference_kind(self) -> str:
+        """``"exact"`` or ``"adaptive"``: what :attr:`reference` is (the error of a method
+        is measured against it)."""
+        force = self.force
+        return "exact" if not is_general_load(force) or has_exact_reference(force) else "adaptive"
 
 
 @dataclass(frozen=True, eq=False)
@@ -67,11 +90,15 @@ class Trajectory:
         Right-hand-side evaluations over all initial states.
     failures : tuple of str
         One message per initial state an adaptive solver gave up on.
+    warnings : tuple of str
+        What else the caller should know: an impulse a fixed-step method applied at the
+        next step, off its grid.
     """
 
     states: np.ndarray
     evaluations: int
     failures: tuple[str, ...] = ()
+    warnings: tuple[str, ...] = ()
 
 
 class StateOverflow(ArithmeticError):
@@ -140,7 +167,13 @@ class Method:
 
 @dataclass(frozen=True)
 class FixedStepMethod(Method):
-    """A step function ``step(problem, t, y, h) -> y_next`` and its force evaluations per step."""
+    """A step function ``step(problem, t, y, h) -> y_next`` and its force evaluations per step.
+
+    Under a general load both engines take the load's values where the step asks for them,
+    and meet an ideal impulse on the step grid (:class:`~.general_load.GridImpulses`): at
+    the first grid time at or after it, with a line in :attr:`Trajectory.warnings` when that
+    is late; the ``"map"`` engine solves the method's affine recurrence (:mod:`.affine_map`).
+    """
 
     step: StepFunction = None
     evaluations_per_step: int = 0
@@ -158,6 +191,8 @@ class FixedStepMethod(Method):
     ) -> Trajectory:
         system, force, y0, h = problem.system, problem.force, problem.y0, problem.step
         n_steps = problem.t.size - 1
+        if is_general_load(force):
+            return self._integrate_load(problem, engine)
         if engine == "map":
             T = one_step_map(self.step, system, force, h)
             y = propagate(T, augment(y0, force), n_steps)[: y0.shape[0]]
@@ -171,6 +206,33 @@ class FixedStepMethod(Method):
         if reached < problem.t.size:
             raise StateOverflow(reached)
         return Trajectory(y, self.evaluations_per_step * n_steps * y0.shape[1])
+
+    def _integrate_load(self, problem: InitialValueProblem, engine: str) -> Trajectory:
+        system, load, h = problem.system, problem.force, problem.step
+        n_steps = problem.t.size - 1
+        impulses = grid_impulses(system, load, h, n_steps)
+        y0 = problem.y0
+        if impulses.index.size and impulses.index[0] == 0:  # the state at t_0 is after it
+            y0 = y0 + impulses.jump[:, :1]
+        if engine == "map":
+            T, offsets, G = affine_step_map(self.step, system, h)
+            U = input_sequence(G, offsets, load, h, n_steps)
+            later = impulses.index > 0
+            U[:, impulses.index[later] - 1] += impulses.jump[:, later]
+            with np.errstate(over="ignore", invalid="ignore"):
+                y = propagate(T, y0, n_steps) + scan_inputs(T, U)[:, :, None]
+            reached = representable_until(y, system)
+            if reached < problem.t.size:
+                start = max(reached - 1, 0)
+                step_until_overflow(self.step, system, load, y, start, h, impulses)
+                reached = representable_until(y, system)
+        else:
+            y = integrate_loop(self.step, system, load, y0, h, n_steps, impulses=impulses)[0]
+            reached = representable_until(y, system)
+        if reached < problem.t.size:
+            raise StateOverflow(reached)
+        evaluations = self.evaluations_per_step * n_steps * y0.shape[1]
+        return Trajectory(y, evaluations, warnings=impulses.warnings)
 
 
 @dataclass(frozen=True)
