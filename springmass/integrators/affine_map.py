@@ -5,7 +5,7 @@ it asks for: ``y_{j+1} = T y_j + sum_s G_s f(t_j + c_s h)``, the ``c_s h`` being
 times within a step at which it evaluates the force. :func:`affine_step_map` obtains ``T``
 and the ``G_s`` from the step function itself (the identity's columns with the force off,
 then unit force columns at each time it asks for), so the map is the textbook method, stage
-by stage. :func:`input_sequence` evaluates the load once on every stage time of the run, and
+by stage. :func:`input_sequence` evaluates the load on every stage time of the run at once, and
 :func:`scan_inputs` sums the forced response ``z_{j+1} = T z_j + u_j`` by doubling: ``log2 N``
 vectorised passes, no Python loop over the ``N`` steps.
 """
@@ -58,13 +58,16 @@ def input_sequence(G: np.ndarray, offsets: np.ndarray, load, h: float, n_steps: 
     """``u_j = sum_s G_s f(t_j + c_s h)`` for ``j = 0..n_steps - 1``, shape (2n, n_steps).
 
     The times are formed as the step loop forms them (``j h``, then ``+ c_s h``), so both
-    engines evaluate the load at the same floating-point times, in one call here.
+    engines evaluate the load at the same floating-point times: one vectorised call per
+    offset, which keeps one (N, n) block of force values in memory at a time.
     """
-    S = offsets.size
-    n = G.shape[1] // S
-    times = (np.arange(n_steps) * h)[None, :] + offsets[:, None]  # (S, N)
-    F = np.asarray(load(times.ravel()), dtype=float).reshape(S, n_steps, n)
-    return np.tensordot(G.reshape(-1, S, n), F, axes=([1, 2], [0, 2]))
+    n = G.shape[1] // offsets.size
+    t = np.arange(n_steps) * h
+    U = np.zeros((G.shape[0], n_steps))
+    for s, offset in enumerate(offsets):  # at most 3 offsets (rk4: 0, h/2, h)
+        F = np.asarray(load(t + offset), dtype=float).reshape(n_steps, n)
+        U += G[:, s * n : (s + 1) * n] @ F.T
+    return U
 
 
 def scan_inputs(T: np.ndarray, U: np.ndarray) -> np.ndarray:
