@@ -4,7 +4,6 @@ loop, adaptive solves against closed forms, ideal impulses, the reference's disp
 from __future__ import annotations
 
 import importlib.util
-from dataclasses import dataclass
 
 import numpy as np
 import pytest
@@ -12,6 +11,7 @@ import pytest
 from springmass.integrators import INTEGRATORS, get_method
 from springmass.integrators.adaptive import adaptive_reference
 from springmass.integrators.methods import InitialValueProblem
+from springmass.loads import Chirp, Impulse, LoadSum, Pulse, Ramp, Step, Table, Unbalance
 from springmass.simulation import integrate
 from springmass.system import HarmonicForce, LinearSystem
 
@@ -22,114 +22,6 @@ HAS_EXACT_LOADS = importlib.util.find_spec("springmass.integrators.exact_loads")
 NEEDS_EXACT_LOADS = pytest.mark.skipif(
     not HAS_EXACT_LOADS, reason="springmass.integrators.exact_loads is not written yet"
 )
-
-
-# --- stand-ins of springmass.loads (the load protocol), until that module is merged ---------
-@dataclass(frozen=True, eq=False)
-class Step:
-    amplitude: object
-    start: float = 0.0
-
-    @property
-    def n_dof(self):
-        return np.size(self.amplitude)
-
-    def __call__(self, t):
-        t = np.asarray(t, float)
-        return np.multiply.outer((t >= self.start).astype(float), np.atleast_1d(self.amplitude))
-
-    def breakpoints(self):
-        return np.array([self.start])
-
-    def impulses(self):
-        return ()
-
-
-@dataclass(frozen=True, eq=False)
-class Table:
-    time: object
-    values: object
-
-    @property
-    def n_dof(self):
-        return np.shape(self.values)[1]
-
-    def __call__(self, t):
-        t, v = np.asarray(t, float), np.asarray(self.values, float)
-        return np.stack([np.interp(t, self.time, c, left=0, right=0) for c in v.T], axis=-1)
-
-    def breakpoints(self):
-        return np.asarray(self.time, float)
-
-    def impulses(self):
-        return ()
-
-
-@dataclass(frozen=True, eq=False)
-class Impulse:
-    magnitude: object
-    at: float = 0.0
-
-    @property
-    def n_dof(self):
-        return np.size(self.magnitude)
-
-    def __call__(self, t):
-        return np.zeros(np.shape(t) + (self.n_dof,))
-
-    def breakpoints(self):
-        return np.array([self.at])
-
-    def impulses(self):
-        return ((self.at, np.atleast_1d(np.asarray(self.magnitude, float))),)
-
-
-@dataclass(frozen=True, eq=False)
-class Chirp:
-    amplitude: object
-    start_frequency: float
-    stop_frequency: float
-    sweep_duration: float
-
-    @property
-    def n_dof(self):
-        return np.size(self.amplitude)
-
-    def __call__(self, t):
-        t = np.asarray(t, float)
-        w0, w1, T = self.start_frequency, self.stop_frequency, self.sweep_duration
-        s = np.minimum(t, T)
-        angle = w0 * s + 0.5 * (w1 - w0) / T * s * s + w1 * np.maximum(t - T, 0.0)
-        return np.multiply.outer(np.cos(angle), np.atleast_1d(self.amplitude))
-
-    def breakpoints(self):
-        return np.array([self.sweep_duration])
-
-    def impulses(self):
-        return ()
-
-
-# ---------------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True, eq=False)
-class AsLoad:
-    """A HarmonicForce seen as a general load: the general paths must give its numbers."""
-
-    force: HarmonicForce
-
-    @property
-    def n_dof(self):
-        return self.force.amplitude.size
-
-    def __call__(self, t):
-        return self.force(t)
-
-    def breakpoints(self):
-        return np.empty(0)
-
-    def impulses(self):
-        return ()
 
 
 ONE = LinearSystem.single(2.0, 0.4, 8.0)  # omega_n = 2 rad/s, zeta = 0.05
@@ -150,11 +42,19 @@ def two_dof_loads():
     record_t = np.sort(rng.uniform(0.0, 9.0, 40))
     return {
         "step mid-step": Step([1.5, -0.5], 1.01),  # h = 0.02: between two grid times
+        "ramp": Ramp([1.0, 2.0], start=0.5, rise_time=1.003),
+        "half-sine pulse": Pulse([3.0, 0.0], 0.317, start=1.0, shape="half-sine"),
+        "triangular pulse": Pulse([0.0, 2.0], 0.5, start=2.0, shape="triangular"),
         "table": Table(record_t, rng.normal(size=(40, 2))),
         "impulse on grid": Impulse([0.3, 0.1], 2.0),
         "impulse off grid": Impulse([0.3, 0.1], 2.011),
         "chirp": Chirp([1.0, 0.5], 0.2, 3.0, 8.0),
-        "harmonic as a load": AsLoad(HarmonicForce([2.0, 1.0], 0.5, 0.2)),
+        "log chirp": Chirp([1.0, 0.5], 0.2, 3.0, 8.0, spacing="log"),
+        "unbalance": Unbalance(0.01, 3.0, direction=[1.0, 0.0]),
+        "harmonic as a load": LoadSum((HarmonicForce([2.0, 1.0], 0.5, 0.2),)),
+        "sum": LoadSum(
+            (HarmonicForce([1.0, 0.0], 0.7), Step([0.0, 1.0], 3.005), Impulse([0.2, 0.0], 4.0))
+        ),
     }
 
 
@@ -174,7 +74,7 @@ def test_map_engine_equals_the_loop(name, load_name, paper_two_dof):
 def test_a_harmonic_as_a_general_load_gives_the_harmonic_numbers(name, paper_two_dof):
     force = HarmonicForce([2.0, 1.0], 0.5, 0.2)
     y0 = [[0.1], [0.0], [0.0], [0.2]]
-    general = run(name, problem(paper_two_dof, AsLoad(force), y0, 20.0, 0.05))
+    general = run(name, problem(paper_two_dof, LoadSum((force,)), y0, 20.0, 0.05))
     harmonic = run(name, problem(paper_two_dof, force, y0, 20.0, 0.05))
     scale = np.max(np.abs(harmonic.states))
     np.testing.assert_allclose(general.states, harmonic.states, rtol=0, atol=1e-12 * scale)
@@ -303,10 +203,20 @@ def test_the_adaptive_reference_of_a_chirp_is_tight():
     np.testing.assert_allclose(p.reference, fine, rtol=0, atol=1e-11)
 
 
-def test_the_reference_kind_of_today_s_forces_is_exact():
-    assert problem(ONE, None, [[1.0], [0.0]], 1.0, 0.1).reference_kind == "exact"
-    force = HarmonicForce([1.0], 0.8)
-    assert problem(ONE, force, [[1.0], [0.0]], 1.0, 0.1).reference_kind == "exact"
+@pytest.mark.parametrize(
+    ("force", "kind"),
+    [
+        (None, "exact"),
+        (HarmonicForce([1.0], 0.8), "exact"),
+        (Step([1.0], 0.5), "exact"),
+        (Table([0.0, 1.0], [1.0, 0.0]), "exact"),
+        (LoadSum((HarmonicForce([1.0], 0.8), Impulse([1.0], 0.2))), "exact"),
+        (Chirp([1.0], 0.2, 3.0, 6.0), "adaptive"),
+        (LoadSum((Step([1.0], 0.5), Chirp([1.0], 0.2, 3.0, 6.0))), "adaptive"),
+    ],
+)
+def test_the_reference_kind_says_whether_the_reference_is_exact(force, kind):
+    assert problem(ONE, force, [[1.0], [0.0]], 1.0, 0.1).reference_kind == kind
 
 
 @NEEDS_EXACT_LOADS

@@ -19,6 +19,7 @@ from typing import Protocol
 
 import numpy as np
 
+from ..loads import Chirp, LoadSum
 from ..system import HarmonicForce, LinearSystem
 
 #: An impulse within this many steps of a grid time is taken to be on it (as a duration
@@ -55,15 +56,11 @@ def is_load(force) -> bool:
 
 
 def has_exact_reference(load) -> bool:
-    """Whether the exact reference solves ``load``: a harmonic, a piecewise-smooth load
-    (one with ``pieces``), an unbalance (``as_harmonic``), or a sum of those. A chirp has
-    none: its reference is a tight adaptive solve."""
-    if isinstance(load, HarmonicForce):
-        return True
-    terms = getattr(load, "loads", None)
-    if terms is not None:
-        return all(has_exact_reference(term) for term in terms)
-    return hasattr(load, "pieces") or hasattr(load, "as_harmonic")
+    """Whether the exact reference solves ``load``: every load but a chirp (and a sum
+    holding one), whose reference is a tight adaptive solve."""
+    if isinstance(load, LoadSum):
+        return all(has_exact_reference(term) for term in load.loads)
+    return not isinstance(load, Chirp)
 
 
 def load_column(load) -> Callable[[float], np.ndarray]:
