@@ -225,7 +225,23 @@ def test_integrate_takes_a_load_and_measures_against_the_exact_reference(name):
     ts = integrate(ONE, Step([3.0], 2.345), [[0.1]], [[-0.2]], 10.0, 0.01, name)
     expected = step_response(ts.t, 0.1, -0.2, 3.0, 2.345)
     np.testing.assert_allclose(ts.x_exact[0, :, 0], expected, rtol=0, atol=1e-10)
-    assert ts.max_error < 1e-3
+    # a jump between grid times costs a fixed-step method an O(h) error (rk4: 2e-3 m of
+    # 0.64 m here); euler's own first-order error is 2e-2 m
+    assert ts.max_error < 5e-2 * np.max(np.abs(expected))
+
+
+@NEEDS_EXACT_LOADS
+def test_integrate_warns_of_an_impulse_off_the_step_grid():
+    ts = integrate(ONE, Impulse([1.5], 3.0037), [[0.0]], [[0.0]], 6.0, 0.01, "newmark")
+    assert any("impulse at t = 3.0037 s is not on the step grid" in w for w in ts.warnings)
+    exact = integrate(ONE, Impulse([1.5], 3.0037), [[0.0]], [[0.0]], 6.0, 0.01, "exact")
+    assert not any("impulse" in w for w in exact.warnings)
+
+
+def test_integrate_takes_a_chirp_against_its_adaptive_reference():
+    ts = integrate(ONE, Chirp([1.0], 0.2, 3.0, 6.0), [[0.2]], [[0.0]], 10.0, 0.01, "rk4")
+    assert 0 < ts.max_error < 1e-8  # rk4 at 100 steps per period of the fastest motion
+    assert ts.warnings == ()
 
 
 def test_integrate_refuses_a_load_on_the_wrong_number_of_dof():

@@ -94,8 +94,8 @@ class GridImpulses:
     An impulse at ``at`` is applied at the first grid time ``t_j >= at`` (an ``at`` within
     :data:`GRID_TOLERANCE` steps of a grid time is on it); the state reported at ``t_j`` is
     the state just after it. An impulse off the grid is therefore late by less than a
-    step, and a warning says so; impulses before ``t_0`` or after the last time are not
-    part of the run.
+    step, and a warning says so; impulses before ``t_0 = 0`` or after the last time are
+    not part of the run.
 
     Attributes
     ----------
@@ -124,7 +124,7 @@ def grid_impulses(system: LinearSystem, load, h: float, n_steps: int) -> GridImp
     nearest = np.round(position)
     on_grid = np.abs(position - nearest) <= GRID_TOLERANCE
     index = np.where(on_grid, nearest, np.ceil(position)).astype(np.int64)
-    keep = (index >= 0) & (index <= n_steps) & (times >= -GRID_TOLERANCE * h)
+    keep = (times >= 0.0) & (times <= n_steps * h)  # as the exact reference: t_0 = 0
     warnings = tuple(
         f"the impulse at t = {at:g} s is not on the step grid (step {h:g} s): a fixed-step "
         f"method applies it at the next step, t = {j * h:g} s"
