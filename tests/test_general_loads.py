@@ -10,7 +10,7 @@ import pytest
 
 from springmass.integrators import INTEGRATORS, get_method
 from springmass.integrators.adaptive import adaptive_reference
-from springmass.integrators.methods import InitialValueProblem
+from springmass.integrators.methods import InitialValueProblem, StateOverflow
 from springmass.loads import Chirp, Impulse, LoadSum, Pulse, Ramp, Step, Table, Unbalance
 from springmass.simulation import integrate
 from springmass.system import HarmonicForce, LinearSystem
@@ -180,6 +180,25 @@ def test_fixed_step_impulse_response_converges_at_the_method_order():
         )
     assert np.log2(errors[0] / errors[1]) == pytest.approx(4, abs=0.2)
     assert np.log2(errors[1] / errors[2]) == pytest.approx(4, abs=0.2)
+
+
+def test_both_engines_report_the_same_overflow_under_a_load():
+    stiff = LinearSystem.single(1.0, 0.0, 1e4)  # euler at omega h = 10 grows 100x a step
+    p = problem(stiff, Step([1.0], 0.05), [[1.0], [0.0]], 40.0, 0.1)
+    reached = []
+    for engine in ("map", "loop"):
+        with pytest.raises(StateOverflow) as caught:
+            run("euler", p, engine)
+        reached.append(caught.value.reached)
+    assert reached[0] == reached[1] < p.t.size
+
+
+def test_an_impulse_at_the_last_time_is_in_the_last_state():
+    p = problem(ONE, Impulse([1.5], 2.0), [[0.0], [0.0]], 2.0, 0.01)
+    for name in ("rk4", "dop853"):
+        states = run(name, p).states
+        assert states[1, -1, 0] == pytest.approx(0.75, rel=1e-12)
+        assert np.all(states[:, :-1] == 0.0)
 
 
 def test_an_adaptive_solver_over_budget_under_a_load_stops_with_nan_after_it():

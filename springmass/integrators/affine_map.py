@@ -35,23 +35,27 @@ def affine_step_map(
         ``G[:, s n : (s + 1) n]`` is the state's response to a unit force at ``offsets[s]``.
     """
     n, n2 = system.n_dof, 2 * system.n_dof
-    T = step(LinearProblem(system, None), 0.0, np.eye(n2), h)
     asked: list[float] = []
+    units: list[np.ndarray] = []  # filled after the first pass: the force at offsets[s]
 
-    def record(t: float) -> np.ndarray:
-        asked.append(t)
-        return np.zeros((n, 1))
+    def force(t: float) -> np.ndarray:
+        if not units:  # first pass: only record the times the step asks for
+            asked.append(t)
+            return np.zeros((n, 1))
+        return units[offsets.index(t)]
 
-    step(LinearProblem(system, record), 0.0, np.zeros((n2, 1)), h)
+    p = LinearProblem(system, force)  # one problem: an implicit step factorises once
+    step(p, 0.0, np.zeros((n2, 1)), h)
     offsets = sorted(set(asked))
-    units = np.eye(n * len(offsets))
-
-    def unit(t: float) -> np.ndarray:  # the force at offsets[s] is the s-th block of units
-        s = offsets.index(t)
-        return units[s * n : (s + 1) * n]
-
-    G = step(LinearProblem(system, unit), 0.0, np.zeros((n2, units.shape[0])), h)
-    return T, np.array(offsets), G
+    # second pass on [I, 0]: the identity's columns under no force give T, then the zero
+    # state under a unit force column at each offset gives G
+    columns = n2 + n * len(offsets)
+    for s in range(len(offsets)):
+        block = np.zeros((n, columns))
+        block[:, n2 + s * n : n2 + (s + 1) * n] = np.eye(n)
+        units.append(block)
+    out = step(p, 0.0, np.eye(n2, columns), h)
+    return out[:, :n2], np.array(offsets), out[:, n2:]
 
 
 def input_sequence(G: np.ndarray, offsets: np.ndarray, load, h: float, n_steps: int) -> np.ndarray:

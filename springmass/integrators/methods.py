@@ -63,8 +63,8 @@ class InitialValueProblem:
             n_steps = self.t.size - 1
             return exact_trajectory(self.system, force, Y0, self.step, n_steps)[: self.y0.shape[0]]
         if self.reference_kind == "exact":
-            # written beside springmass.loads (issue 11): the augmented matrix exponential over
-            # each piece of a piecewise-polynomial load, impulses as exact jumps
+            # the augmented matrix exponential over each piece of the load, impulses as
+            # exact jumps: springmass.loads' companion module (issue 11), not merged yet
             from .exact_loads import exact_load_trajectory
 
             return exact_load_trajectory(self.system, force, self.y0, self.t)
