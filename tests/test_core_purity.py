@@ -16,6 +16,8 @@ CORE_MODULES = [
     "springmass.damping",
     "springmass.simulation",
     "springmass.comparison",
+    "springmass.spectrum",
+    "springmass.fft",
 ]
 CORE_PACKAGES = ["springmass.integrators", "springmass.results", "springmass.frequency"]
 
