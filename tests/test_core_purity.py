@@ -18,6 +18,7 @@ CORE_MODULES = [
     "springmass.comparison",
     "springmass.spectrum",
     "springmass.fft",
+    "springmass.records",
 ]
 CORE_PACKAGES = ["springmass.integrators", "springmass.results", "springmass.frequency"]
 
