@@ -47,7 +47,7 @@ def real_number(name: str, value: ArrayLike) -> float:
     return float(a)
 
 
-def as_matrix(name: str, value) -> np.ndarray:
+def as_matrix(name: str, value: ArrayLike) -> np.ndarray:
     """``value`` as a finite square float matrix; a scalar is a 1 x 1 matrix (one DOF)."""
     a = real_array(name, value)
     if a.ndim == 0:

@@ -18,7 +18,11 @@ from .stiffness import DynamicStiffness
 
 
 def find_resonances(
-    system: LinearSystem, force, omega, response=None, reference: float | None = None
+    system: LinearSystem,
+    force: ArrayLike | HarmonicForce,
+    omega: ArrayLike,
+    response: np.ndarray | None = None,
+    reference: float | None = None,
 ) -> tuple[tuple[Resonance, ...], tuple[Antiresonance, ...]]:
     """Every resonance (local maximum) and anti-resonance (notch at a zero) of every DOF.
 

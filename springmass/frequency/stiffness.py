@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import scipy.linalg
+from numpy.typing import ArrayLike
 
-from ..system import LinearSystem
+from ..system import HarmonicForce, LinearSystem
 from .banded import band_storage, matrix_bandwidth, solve_banded
 from .chain import chain_residual, solve_chain
 from .checks import as_force, as_omega, check_system
@@ -282,7 +283,9 @@ class DynamicStiffness:
         return x
 
 
-def frequency_response(system: LinearSystem, force, omega) -> np.ndarray:
+def frequency_response(
+    system: LinearSystem, force: ArrayLike | HarmonicForce, omega: ArrayLike
+) -> np.ndarray:
     """Steady-state complex amplitude ``X(omega) = (K - omega^2 M + i omega C)^-1 F``.
 
     Parameters
