@@ -11,7 +11,6 @@ ROOT = Path(__file__).parent.parent
 #: The core: these modules and every module of these packages.
 CORE_MODULES = [
     "springmass.system",
-    "springmass.loads",
     "springmass.modal",
     "springmass.damping",
     "springmass.simulation",
@@ -20,7 +19,12 @@ CORE_MODULES = [
     "springmass.fft",
     "springmass.records",
 ]
-CORE_PACKAGES = ["springmass.integrators", "springmass.results", "springmass.frequency"]
+CORE_PACKAGES = [
+    "springmass.integrators",
+    "springmass.results",
+    "springmass.frequency",
+    "springmass.loads",
+]
 
 
 def _core() -> list[str]:
