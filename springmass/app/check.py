@@ -13,6 +13,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from ..errors import cut
+from ..scenario.tables import is_number
 from .batch import INDEX, Report, run
 from .inputs import file_identity, scenario_paths
 
@@ -227,19 +228,11 @@ def _numbers(rows: list[list[str]], header: list[str]) -> list[list[float]]:
         try:
             values.append([float(v) for v in fields])
         except ValueError:
-            column, cell = next((i, v) for i, v in enumerate(fields) if not _is_number(v))
+            column, cell = next((i, v) for i, v in enumerate(fields) if not is_number(v))
             raise _Unreadable(
                 f"line {row}, column {header[column]}: {_short(repr(cell), 40)} is not a number"
             ) from None
     return values
-
-
-def _is_number(text: str) -> bool:
-    try:
-        float(text)
-    except ValueError:
-        return False
-    return True
 
 
 def _json_type(value) -> str:

@@ -65,7 +65,7 @@ def read_table(file: str, source: str, where: tuple) -> tuple[np.ndarray, np.nda
     except (OSError, UnicodeDecodeError) as exc:
         raise refuse(f"cannot be read as UTF-8 text ({exc})") from None
     rows = [r for r in csv.reader(text.splitlines()) if r and any(c.strip() for c in r)]
-    if rows and not _numeric(rows[0][0]):
+    if rows and not is_number(rows[0][0]):
         rows = rows[1:]  # a header row
     if len(rows) < 2:
         raise refuse("needs at least 2 rows of numbers (t, f1..fn)")
@@ -99,7 +99,8 @@ def read_table(file: str, source: str, where: tuple) -> tuple[np.ndarray, np.nda
     return time, data[:, 1:]
 
 
-def _numeric(cell: str) -> bool:
+def is_number(cell: str) -> bool:
+    """Whether ``cell`` reads as a float (``nan`` and ``inf`` included)."""
     try:
         float(cell)
     except ValueError:
