@@ -1770,13 +1770,15 @@ def test_raw_text_is_escaped_in_messages(text):
 def test_adaptive_solver_is_bounded():
     # was: rk45/lsoda (and radau at rtol 1e-9) took minutes on a stiff run, with no work
     # limit or hint; now simulation.max_evaluations stops it with a warning
-    # Hang: a 1 rad/ms oscillator over 10 s with rk45 does not finish within the limit
-    end_cleanly(
+    # The bound is the work limit, checked as work: the wall time (3 s of CPU here) is only
+    # a hang guard, loose enough for a loaded machine (it timed out at 5 s under load)
+    result = end_cleanly(
         "system: {mass: 1, stiffness: 1.0e+8}\ninitial: {displacement: 1.0}\n"
         "simulation: {duration: 10.0, step: 0.01, integrator: rk45}\n",
         "run",
-        seconds=5.0,
+        seconds=60.0,
     )
+    assert re.search(r"rk45 stopped at t = \S+ s after 300,0\d\d evaluations", result.stderr)
 
 
 @pytest.mark.parametrize("number", ["1e-3", "1.0e3", "1E-3", "-2.5e+2"])
