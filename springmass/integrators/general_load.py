@@ -19,7 +19,6 @@ from typing import Protocol
 
 import numpy as np
 
-from ..loads import Chirp, LoadSum
 from ..system import HarmonicForce, LinearSystem
 
 #: An impulse within this many steps of a grid time is taken to be on it (as a duration
@@ -53,14 +52,6 @@ def is_load(force) -> bool:
         and callable(getattr(force, "breakpoints", None))
         and callable(getattr(force, "impulses", None))
     )
-
-
-def has_exact_reference(load) -> bool:
-    """Whether the exact reference solves ``load``: every load but a chirp (and a sum
-    holding one), whose reference is a tight adaptive solve."""
-    if isinstance(load, LoadSum):
-        return all(has_exact_reference(term) for term in load.loads)
-    return not isinstance(load, Chirp)
 
 
 def load_column(load) -> Callable[[float], np.ndarray]:

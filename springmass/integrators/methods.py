@@ -22,8 +22,9 @@ from .adaptive import adaptive_reference, integrate_adaptive
 from .affine_map import affine_step_map, input_sequence, scan_inputs
 from .divergence import representable_until, step_until_overflow
 from .exact import exact_trajectory
+from .exact_loads import exact_load_trajectory, reference_kind
 from .fixed_step import StepFunction, augment, integrate_loop, one_step_map, propagate
-from .general_load import Load, grid_impulses, has_exact_reference, is_general_load
+from .general_load import Load, grid_impulses, is_general_load
 
 
 @dataclass(frozen=True, eq=False)
@@ -62,11 +63,7 @@ class InitialValueProblem:
             Y0 = augment(self.y0, force)
             n_steps = self.t.size - 1
             return exact_trajectory(self.system, force, Y0, self.step, n_steps)[: self.y0.shape[0]]
-        if self.reference_kind == "exact":
-            # the augmented matrix exponential over each piece of the load, impulses as
-            # exact jumps: springmass.loads' companion module (issue 11), not merged yet
-            from .exact_loads import exact_load_trajectory
-
+        if self.reference_kind == "exact":  # the matrix exponential piece by piece
             return exact_load_trajectory(self.system, force, self.y0, self.t)
         return adaptive_reference(self.system, force, self.y0, self.t)
 
@@ -74,8 +71,7 @@ class InitialValueProblem:
     def reference_kind(self) -> str:
         """``"exact"`` or ``"adaptive"``: what :attr:`reference` is (the error of a method
         is measured against it)."""
-        force = self.force
-        return "exact" if not is_general_load(force) or has_exact_reference(force) else "adaptive"
+        return reference_kind(self.force)
 
 
 @dataclass(frozen=True, eq=False)
