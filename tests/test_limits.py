@@ -1,4 +1,4 @@
-"""The limits that keep a scenario's work proportional to its file (springmass.config):
+"""The limits that keep a scenario's work proportional to its file (springmass.scenario):
 values written, DOF of the dense engines, title length; and a large chain's cheap check."""
 
 from __future__ import annotations
