@@ -191,3 +191,29 @@ def test_tuned_mass_damper_is_den_hartogs_optimum():
     zeta = np.sqrt(3 * mu / (8 * (1 + mu) ** 3))
     np.testing.assert_allclose(k_a, m_a * (omega_n / (1 + mu)) ** 2, rtol=1e-12)
     np.testing.assert_allclose(c_a, 2 * m_a * omega_n * zeta, rtol=1e-12)
+
+
+def test_footbridge_tmd_cuts_the_walking_resonance_about_tenfold():
+    """A 2 Hz footbridge mode (zeta 0.5%) with a Den Hartog damper of 2% mass: both peaks
+    of the bridge sit at or a little below the fixed points' height sqrt(1 + 2/mu) F/k
+    (the bridge's own damping only lowers them), against F / (2 zeta k) for the bare
+    bridge; at the walker's 2 Hz the steady motion falls from F / (c omega_n) likewise."""
+    scenario = _shipped("footbridge-tmd")
+    system = scenario.system_model()
+    m, m_a = system.M[0, 0], system.M[1, 1]
+    k_a, c_a = -system.K[0, 1], -system.C[0, 1]
+    k, c = system.K[0, 0] - k_a, system.C[0, 0] - c_a
+    mu, omega_n = m_a / m, np.sqrt(k / m)
+    zeta = c / (2 * m * omega_n)
+    F = scenario.force_amplitude(system)[0]
+    peaks = [r.amplitude for r in springmass.sweep(scenario).resonances if r.dof == 1]
+    assert len(peaks) == 2
+    fixed_points = np.sqrt(1 + 2 / mu) * F / k
+    assert all(0.9 * fixed_points < p <= fixed_points for p in peaks), (peaks, fixed_points)
+    assert abs(peaks[0] - peaks[1]) < 0.03 * max(peaks)
+    bare_peak = F / (2 * zeta * k * np.sqrt(1 - zeta**2))  # 1-DOF resonant peak
+    assert 0.08 < max(peaks) / bare_peak < 2 * zeta * np.sqrt(1 + 2 / mu)
+    ts = springmass.simulate(scenario)
+    steady = np.abs(ts.x_exact[0, -2000:, 0]).max()  # the last 10 s of 60
+    assert steady < 0.1 * F / (c * omega_n)  # the bare bridge's amplitude at resonance
+    assert ts.max_error < 1e-3 * steady  # rk4 at 96 steps per period: 6e-9 m
