@@ -18,6 +18,7 @@ from .integrators.step_advice import (
     resolving_step,
     stability_hint,
 )
+from .loads import Chirp, LoadSum, Pulse, Unbalance
 from .modal import modal_analysis
 from .results import ModalResult, TimeSeries
 from .system import HarmonicForce, LinearSystem, real_array, require_system
@@ -115,6 +116,22 @@ def coarse_step_warning(
         f"({omega:.4g} rad/s); use step <= {resolving_step(omega):.3g} s "
         f"{get_method(integrator).step_role}"
     )
+
+
+def load_frequency(force: HarmonicForce | Load | None) -> float:
+    """The fastest angular frequency [rad/s] a load has, for :func:`coarse_step_warning`:
+    a harmonic's or an unbalance's ``omega``, a chirp's highest, ``pi / duration`` for a
+    pulse (a half-sine's own; a rectangular or triangular pulse is at least as fast), the
+    largest of a sum's; 0 for loads without one (step, ramp, impulse, table, none)."""
+    if isinstance(force, (HarmonicForce, Unbalance)):
+        return force.omega
+    if isinstance(force, Chirp):
+        return max(force.start_frequency, force.stop_frequency)
+    if isinstance(force, Pulse):
+        return np.pi / force.duration
+    if isinstance(force, LoadSum):
+        return max(load_frequency(load) for load in force.loads)
+    return 0.0
 
 
 def _number(name: str, value, positive: bool = True) -> float:
@@ -314,7 +331,7 @@ def solve(
 
     warnings = [*warnings, *trajectory.failures, *trajectory.warnings]
     omega_max = float(modes.natural_frequencies[-1])
-    omega_force = force.omega if isinstance(force, HarmonicForce) else 0.0
+    omega_force = load_frequency(force)
     coarse = coarse_step_warning(omega_max, step, integrator, omega_force)
     if coarse:
         warnings.append(coarse)
@@ -337,6 +354,7 @@ def solve(
         v_exact=v_exact,
         evaluations=int(trajectory.evaluations),
         warnings=tuple(warnings),
+        reference_kind=problem.reference_kind,
     )
     scale = float(np.max(np.abs(exact[:n]), initial=0.0))
     if scale > 0 and ts.max_error > scale:
@@ -389,6 +407,7 @@ __all__ = [
     "SimulationDiverged",
     "initial_value_problem",
     "integrate",
+    "load_frequency",
     "output_count",
     "output_grid",
     "solve",

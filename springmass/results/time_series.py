@@ -11,6 +11,7 @@ from functools import cached_property
 
 import numpy as np
 
+from ..loads import Load
 from ..system import HarmonicForce, LinearSystem
 from .modes import ModalResult
 
@@ -22,7 +23,8 @@ class TimeSeries:
     Attributes
     ----------
     system : LinearSystem
-    force : HarmonicForce or None
+    force : HarmonicForce, Load or None
+        The load (:mod:`springmass.loads`); ``None`` for free vibration.
     modes : ModalResult
     integrator : str
         Registry name of the method that produced ``x`` and ``v``.
@@ -33,15 +35,19 @@ class TimeSeries:
     x, v : ndarray, shape (m, k, n)
         Displacement [m] and velocity [m/s] for ``m`` initial states, ``k`` times, ``n`` DOF.
     x_exact, v_exact : ndarray, shape (m, k, n)
-        The exact solution on the same grid (the matrix exponential).
+        The reference solution on the same grid (the matrix exponential; see
+        ``reference_kind``).
     evaluations : int
         Force (right-hand-side) evaluations spent by the method over all initial states.
     warnings : tuple of str
         Things the user should know about this run (a truncated duration, a coarse step).
+    reference_kind : str
+        ``"exact"`` (the matrix exponential, for every load but a chirp) or ``"adaptive"``
+        (a tight adaptive solve): what ``x_exact`` and :attr:`max_error` are measured against.
     """
 
     system: LinearSystem
-    force: HarmonicForce | None
+    force: HarmonicForce | Load | None
     modes: ModalResult
     integrator: str
     step: float
@@ -52,6 +58,7 @@ class TimeSeries:
     v_exact: np.ndarray
     evaluations: int
     warnings: tuple[str, ...] = field(default=())
+    reference_kind: str = "exact"
 
     @property
     def steps(self) -> int:
