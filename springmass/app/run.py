@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 from ..output.writing import write_results
@@ -25,7 +26,7 @@ def simulate(scenario: Scenario, integrator: str | None = None) -> TimeSeries:
     require_scenario(scenario)
     system, force, x0, v0 = simulation_inputs(scenario)
     sim = scenario.simulation
-    return integrate(
+    ts = integrate(
         system,
         force,
         x0,
@@ -38,6 +39,8 @@ def simulate(scenario: Scenario, integrator: str | None = None) -> TimeSeries:
         max_evaluations=sim.max_evaluations,
         modes=scenario.case.modes,
     )
+    notes = scenario.case.load_warnings  # of the loads against the run (a ramp cut short)
+    return dataclasses.replace(ts, warnings=(*notes, *ts.warnings)) if notes else ts
 
 
 def simulation_inputs(scenario: Scenario):

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import difflib
+import math
 from typing import Annotated, Any, Literal
 
 import numpy as np
@@ -28,7 +29,9 @@ from .values import (
 
 
 class Forcing(Model):
-    """``F(t) = amplitude * cos(omega t + phase)``; ``omega`` given directly or as a ratio.
+    """``F(t) = amplitude * cos(omega t + phase)``; ``omega`` given directly (rad/s or Hz)
+    or as a ratio. A ``forcing:`` mapping without ``type``; the typed loads are in
+    :mod:`.loads`.
 
     A scenario with only a ``sweep:`` may leave the frequency out: the sweep supplies it.
     """
@@ -36,6 +39,7 @@ class Forcing(Model):
     amplitude: Vector
     frequency: NonNegative | None = None
     frequency_ratio: Positive | None = None
+    frequency_hz: NonNegative | None = None
     phase: Number = 0.0
 
     @model_validator(mode="after")
@@ -46,11 +50,27 @@ class Forcing(Model):
                 "give exactly one of frequency (rad/s) or frequency_ratio (omega / omega_n); "
                 "both given",
             )
+        if self.frequency_hz is not None and (
+            self.frequency is not None or self.frequency_ratio is not None
+        ):
+            other = "frequency" if self.frequency is not None else "frequency_ratio"
+            raise PydanticCustomError(
+                "frequency_form",
+                f"give exactly one of frequency (rad/s), frequency_ratio (omega / omega_n) or "
+                f"frequency_hz (Hz); frequency_hz and {other} given",
+            )
         return self
+
+    @property
+    def omega(self) -> float | None:
+        """The angular frequency [rad/s] given as ``frequency`` or ``frequency_hz``."""
+        if self.frequency_hz is not None:
+            return 2 * math.pi * self.frequency_hz
+        return self.frequency
 
     def check_frequency(self):
         """The time simulation needs a frequency; a sweep alone does not."""
-        if self.frequency is None and self.frequency_ratio is None:
+        if self.omega is None and self.frequency_ratio is None:
             raise PydanticCustomError(
                 "frequency_form",
                 "needs frequency (rad/s) or frequency_ratio (omega / omega_n) for the time "

@@ -14,9 +14,11 @@ from typing import Any
 import numpy as np
 
 from ..errors import ConfigError, Problem
+from ..loads import Load
 from ..results import ModalResult
 from ..simulation import MAX_PHASE, output_count
 from ..system import HarmonicForce, LinearSystem
+from .analyses import Forcing
 from .case import Case
 from .study import member_label
 from .system import ChainSystem, FieldError
@@ -39,22 +41,45 @@ class CoreObjects:
 
     def force_model(
         self, system: LinearSystem, modes: ModalResult | None = None
-    ) -> HarmonicForce | None:
-        """The :class:`HarmonicForce` of ``forcing:``, or ``None`` for free vibration
-        (``modes``: the system's, when the caller has them)."""
+    ) -> HarmonicForce | Load | None:
+        """The load of ``forcing:``: a :class:`HarmonicForce` for today's mapping without
+        ``type``, a :mod:`springmass.loads` object for a typed one (a LoadSum for a list), or
+        ``None`` for free vibration (``modes``: the system's, when the caller has them)."""
+        return self._force_and_warnings(system, modes)[0]
+
+    def _force_and_warnings(
+        self, system: LinearSystem, modes: ModalResult | None
+    ) -> tuple[HarmonicForce | Load | None, tuple[str, ...]]:
         f = self.forcing
         if f is None:
-            return None
-        omega = f.frequency
+            return None, ()
+        ratio_message = (
+            "needs a natural frequency, but this system has none (zero stiffness: a free "
+            "mass); give frequency in rad/s instead"
+        )
+        if not isinstance(f, Forcing):
+            from .load_build import build_loads
+
+            n = system.n_dof
+            return build_loads(
+                f,
+                n,
+                self.source,
+                vector=lambda values, path: _broadcast(values, n, path, self.source),
+                omega_n=lambda path: self._lowest_frequency(system, path, ratio_message, modes),
+                run_end=self._run_end(),
+            )
+        omega = f.omega
         if omega is None:
             omega = f.frequency_ratio * self._lowest_frequency(
-                system,
-                ("forcing", "frequency_ratio"),
-                "needs a natural frequency, but this system has none (zero stiffness: a free "
-                "mass); give frequency in rad/s instead",
-                modes,
+                system, ("forcing", "frequency_ratio"), ratio_message, modes
             )
-        return HarmonicForce(self.force_amplitude(system), omega, math.radians(f.phase))
+        return HarmonicForce(self.force_amplitude(system), omega, math.radians(f.phase)), ()
+
+    def _run_end(self) -> float:
+        """The last output time [s] of ``simulation:`` (its grid's ``t[-1]``)."""
+        sim = self.simulation
+        return (output_count(sim.duration, sim.step) - 1) * sim.step
 
     def _lowest_frequency(
         self, system: LinearSystem, path: tuple, message: str, modes: ModalResult | None
@@ -71,9 +96,16 @@ class CoreObjects:
         """The force vector [N], shape (n,), that a sweep applies at every frequency."""
         if self.forcing is None:
             raise ConfigError(self.source, [Problem(("forcing",), "is required by `sweep:`")])
-        return _broadcast(
-            self.forcing.amplitude, system.n_dof, ("forcing", "amplitude"), self.source
-        )
+        n = system.n_dof
+        if not isinstance(self.forcing, Forcing):
+            from .load_build import sweep_amplitude
+
+            return sweep_amplitude(
+                self.forcing,
+                lambda values, path: _broadcast(values, n, path, self.source),
+                self.source,
+            )
+        return _broadcast(self.forcing.amplitude, n, ("forcing", "amplitude"), self.source)
 
     def sweep_grid(
         self, system: LinearSystem, points: int | None = None, modes: ModalResult | None = None
@@ -142,7 +174,7 @@ class CoreObjects:
         """The warnings ``run`` gives before simulating (``validate`` prints them too): a
         duration that is not a whole number of steps, a step too coarse for the system or the
         forcing; and each study member's, as ``batch`` gives them."""
-        from ..simulation import coarse_step_warning, output_grid
+        from ..simulation import coarse_step_warning, load_frequency, output_grid
 
         members = [
             f"study member {member_label(values)}: {w}"
@@ -155,10 +187,9 @@ class CoreObjects:
         _, grid = output_grid(sim.duration, sim.step)
         case = self.case
         omega_max = float(case.modes.natural_frequencies[-1])
-        force = case.force
-        omega_force = force.omega if force is not None else 0.0
+        omega_force = load_frequency(case.force)
         coarse = coarse_step_warning(omega_max, sim.step, sim.integrator, omega_force)
-        return [w for w in (grid, coarse) if w] + members
+        return [w for w in (grid, *case.load_warnings, coarse) if w] + members
 
     def _time_scales(self, system: LinearSystem) -> None:
         """Refuse runs whose fastest rate times the duration no double can resolve."""
@@ -254,12 +285,19 @@ class CoreObjects:
         except ConfigError as exc:
             problems, n = list(exc.problems), self.system.dof_count()
             checks = [lambda: self._initial_arrays(n)]
-            if self.forcing is not None:
+            if isinstance(self.forcing, Forcing):
                 checks.append(
                     lambda: _broadcast(
                         self.forcing.amplitude, n, ("forcing", "amplitude"), self.source
                     )
                 )
+            elif self.forcing is not None:
+                from .load_build import load_vectors
+
+                checks += [
+                    lambda v=values, p=path: _broadcast(v, n, p, self.source)
+                    for values, path in load_vectors(self.forcing)
+                ]
         else:
             from ..modal import modal_analysis
 
@@ -272,7 +310,7 @@ class CoreObjects:
             checks = [keep("initial", lambda: self.initial_arrays(system))]
             if self.simulation is not None:
                 checks += [
-                    keep("force", lambda: self.force_model(system, modes)),
+                    keep("force", lambda: self._force_and_warnings(system, modes)),
                     lambda: self._time_scales(system),
                 ]
             if self.sweep is not None:
@@ -290,15 +328,17 @@ class CoreObjects:
         if problems:
             raise ConfigError(self.source, problems)
         omega, reference = built.get("grid", (None, None))
+        force, load_warnings = built.get("force", (None, ()))
         self._case = Case(
             system=system,
             modes=modes,
-            force=built.get("force"),
+            force=force,
             force_amplitude=built.get("amplitude"),
             x0=built["initial"][0],
             v0=built["initial"][1],
             omega=omega,
             reference=reference,
+            load_warnings=load_warnings,
         )
 
     @property

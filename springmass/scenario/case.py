@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..loads import Load
 from ..results import ModalResult
 from ..system import HarmonicForce, LinearSystem
 
@@ -20,8 +21,9 @@ class Case:
         ``system:``, ``n`` DOF.
     modes : ModalResult
         The system's :func:`~springmass.modal.modal_analysis`.
-    force : HarmonicForce or None
-        The time simulation's load; ``None`` without ``forcing:`` or ``simulation:``.
+    force : HarmonicForce, Load or None
+        The time simulation's load (a :mod:`springmass.loads` object for a typed
+        ``forcing:``, a LoadSum for a list); ``None`` without ``forcing:`` or ``simulation:``.
     force_amplitude : ndarray, shape (n,), or None
         The sweep's force vector [N]; ``None`` without ``sweep:``.
     x0, v0 : ndarray, shape (m, n)
@@ -30,13 +32,16 @@ class Case:
         The sweep's angular frequencies [rad/s]; ``None`` without ``sweep:``.
     reference : float or None
         The sweep's reference frequency [rad/s] (of its ratios).
+    load_warnings : tuple of str
+        What a run should say of its loads (a ramp or chirp the run ends before).
     """
 
     system: LinearSystem
     modes: ModalResult
-    force: HarmonicForce | None
+    force: HarmonicForce | Load | None
     force_amplitude: np.ndarray | None
     x0: np.ndarray
     v0: np.ndarray
     omega: np.ndarray | None = None
     reference: float | None = None
+    load_warnings: tuple[str, ...] = ()

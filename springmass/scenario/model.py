@@ -10,6 +10,7 @@ from ..errors import shown
 from ..output.paths import MAX_NAME_LENGTH, NAME_PATTERN, RESERVED_NAMES
 from .analyses import Forcing, InitialSpec, InitialState, Simulation, Sweep
 from .build import CoreObjects
+from .loads import ForcingSpec
 from .study import Study
 from .system import SystemSpec
 from .values import MAX_TITLE_LENGTH, Model, field_error
@@ -21,7 +22,7 @@ class Scenario(Model, CoreObjects):
     name: str | None = None
     title: str | None = None
     system: SystemSpec
-    forcing: Forcing | None = None
+    forcing: ForcingSpec | None = None
     initial: InitialSpec = Field(default_factory=InitialState)
     simulation: Simulation | None = None
     sweep: Sweep | None = None
@@ -100,7 +101,7 @@ class Scenario(Model, CoreObjects):
             raise PydanticCustomError(
                 "analysis", "needs a `simulation:` section, a `sweep:` section, or both"
             )
-        if self.simulation is not None and self.forcing is not None:
+        if self.simulation is not None and isinstance(self.forcing, Forcing):
             try:
                 self.forcing.check_frequency()
             except PydanticCustomError as exc:

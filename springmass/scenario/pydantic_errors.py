@@ -9,6 +9,7 @@ import typing
 from pydantic import BaseModel
 
 from ..errors import Problem, shown
+from .loads import LIST_TAGS, LOAD_TAGS
 from .model import Scenario
 from .values import NOT_NUMBER, describe, number_hint, unit_of
 
@@ -24,6 +25,8 @@ _TAGGED = {
     "initial-list": "InitialState",
     "values-list": None,
     "values-range": "Range",
+    **LOAD_TAGS,
+    **dict.fromkeys(LIST_TAGS),
 }
 
 
@@ -39,6 +42,8 @@ def _keys_at(loc: tuple) -> list[str]:
     models: list[type[BaseModel]] = [Scenario]
     for part in loc:
         if isinstance(part, int):
+            continue
+        if part in LIST_TAGS:  # a list of tagged members: their own tags come next
             continue
         if part in _TAGGED:
             models = [m for m in models if m.__name__ == _TAGGED[part]]
