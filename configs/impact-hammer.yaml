@@ -16,7 +16,7 @@ forcing:
   shape: half-sine
   amplitude: [0, 200]                         # N: on the top floor
   duration: 0.001                             # s
-  start: 0.01                                 # s: 10 ms of rest first
+  start: 0.0                                  # s
 initial:
   displacement: [0, 0]
   velocity: [0, 0]

@@ -15,10 +15,10 @@ from .integrators.step_advice import (
     MIN_STEPS_PER_PERIOD,
     error_hint,
     fastest_motion,
+    load_frequency,
     resolving_step,
     stability_hint,
 )
-from .loads import Chirp, LoadSum, Pulse, Unbalance
 from .modal import modal_analysis
 from .results import ModalResult, TimeSeries
 from .system import HarmonicForce, LinearSystem, real_array, require_system
@@ -116,22 +116,6 @@ def coarse_step_warning(
         f"({omega:.4g} rad/s); use step <= {resolving_step(omega):.3g} s "
         f"{get_method(integrator).step_role}"
     )
-
-
-def load_frequency(force: HarmonicForce | Load | None) -> float:
-    """The fastest angular frequency [rad/s] a load has, for :func:`coarse_step_warning`:
-    a harmonic's or an unbalance's ``omega``, a chirp's highest, ``pi / duration`` for a
-    pulse (a half-sine's own; a rectangular or triangular pulse is at least as fast), the
-    largest of a sum's; 0 for loads without one (step, ramp, impulse, table, none)."""
-    if isinstance(force, (HarmonicForce, Unbalance)):
-        return force.omega
-    if isinstance(force, Chirp):
-        return max(force.start_frequency, force.stop_frequency)
-    if isinstance(force, Pulse):
-        return np.pi / force.duration
-    if isinstance(force, LoadSum):
-        return max(load_frequency(load) for load in force.loads)
-    return 0.0
 
 
 def _number(name: str, value, positive: bool = True) -> float:
@@ -407,7 +391,6 @@ __all__ = [
     "SimulationDiverged",
     "initial_value_problem",
     "integrate",
-    "load_frequency",
     "output_count",
     "output_grid",
     "solve",

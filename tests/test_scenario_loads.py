@@ -397,13 +397,10 @@ def test_impact_hammer_rings_both_modes_against_an_exact_reference():
     )
     ts = simulate(scenario)
     assert ts.reference_kind == "exact" and ts.warnings == ()
-    # before the tap (t < 10 ms) nothing moves; after it the momentum is the pulse's impulse
-    quiet = ts.t < 0.01
-    assert np.all(ts.x_exact[0, quiet] == 0)
     peak = np.max(np.abs(ts.x_exact))
     assert ts.max_error < 1e-4 * peak
     impulse = 2 / math.pi * 200 * 1e-3  # N s of a half-sine of 200 N over 1 ms
-    after = np.searchsorted(ts.t, 0.011 + 1e-12)
-    # just after the tap the springs have barely acted: momentum ~ impulse (within 1 %)
+    after = np.searchsorted(ts.t, 0.001 - 1e-12)  # t = 1 ms, the end of the tap
+    # at the end of the tap the springs have barely acted: momentum ~ impulse (within 1 %)
     momentum = 2.0 * ts.v_exact[0, after].sum()
     assert momentum == pytest.approx(impulse, rel=1e-2)

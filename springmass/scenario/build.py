@@ -174,7 +174,8 @@ class CoreObjects:
         """The warnings ``run`` gives before simulating (``validate`` prints them too): a
         duration that is not a whole number of steps, a step too coarse for the system or the
         forcing; and each study member's, as ``batch`` gives them."""
-        from ..simulation import coarse_step_warning, load_frequency, output_grid
+        from ..integrators.step_advice import load_frequency
+        from ..simulation import coarse_step_warning, output_grid
 
         members = [
             f"study member {member_label(values)}: {w}"
