@@ -266,3 +266,23 @@ def test_integrate_takes_a_chirp_against_its_adaptive_reference():
 def test_integrate_refuses_a_load_on_the_wrong_number_of_dof():
     with pytest.raises(ValueError, match=r"`force` must act on 1 DOF; got a load of 2"):
         integrate(ONE, Step([1.0, 2.0]), [[0.0]], [[0.0]], 1.0, 0.1)
+
+
+@pytest.mark.parametrize("name", ["euler", "euler-cromer", "rk2", "rk4", "verlet", "newmark"])
+@pytest.mark.parametrize("engine", ["map", "loop"])
+def test_a_jump_on_a_grid_time_belongs_to_the_step_it_starts(name, engine):
+    """Regression: a step load starting on an output time (0.5 s, step 0.01 s) cost rk4 an
+    O(h) error, 1.4e-3 m against 3.1e-7 m for the same step at t = 0: the step ending at
+    0.5 s evaluated the load after the jump at its last stage. Shifted in time, the run
+    must be the t = 0 run, shifted, to rounding."""
+    from springmass.loads import Step
+    from springmass.simulation import integrate
+    from springmass.system import LinearSystem
+
+    system = LinearSystem.single(1.0, 2.0, 100.0)
+    at_zero = integrate(system, Step(amplitude=[10.0], start=0.0), [0.0], [0.0], 1.5, 0.01, name)
+    later = integrate(
+        system, Step(amplitude=[10.0], start=0.5), [0.0], [0.0], 2.0, 0.01, name, engine=engine
+    )
+    np.testing.assert_allclose(later.x[0, 50:, 0], at_zero.x[0, :, 0], rtol=0, atol=1e-12)
+    assert np.all(later.x[0, :51, 0] == 0.0)  # at rest until the load starts

@@ -68,8 +68,11 @@ def input_sequence(G: np.ndarray, offsets: np.ndarray, load, h: float, n_steps: 
     n = G.shape[1] // offsets.size
     t = np.arange(n_steps) * h
     U = np.zeros((G.shape[0], n_steps))
+    before = getattr(load, "left_limit", load)
     for s, offset in enumerate(offsets):  # at most 3 offsets (rk4: 0, h/2, h)
-        F = np.asarray(load(t + offset), dtype=float).reshape(n_steps, n)
+        # after a jump at the step's start, before one later (as the loop's StepLoad)
+        values = load(t + offset) if offset <= 0 else before(t + offset)
+        F = np.asarray(values, dtype=float).reshape(n_steps, n)
         U += G[:, s * n : (s + 1) * n] @ F.T
     return U
 

@@ -17,7 +17,7 @@ from collections.abc import Callable
 import numpy as np
 
 from ..system import HarmonicForce, LinearSystem
-from .general_load import GridImpulses, load_column
+from .general_load import GridImpulses, StepLoad, load_column
 from .problem import LinearProblem, harmonic_force, phasor_force, rotation
 
 StepFunction = Callable[[LinearProblem, float, np.ndarray, float], np.ndarray]
@@ -69,6 +69,8 @@ def integrate_loop(
     state = y0
     with np.errstate(over="ignore", invalid="ignore"):
         for k in range(n_steps):
+            if isinstance(forcing, StepLoad):
+                forcing.start = (start + k) * h
             state = step(p, (start + k) * h, state, h)
             if start + k + 1 in jumps:
                 state = state + jumps[start + k + 1]

@@ -13,7 +13,6 @@ the state just after it (the right limit, as for the load's value at a jump).
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -54,13 +53,25 @@ def is_load(force) -> bool:
     )
 
 
-def load_column(load) -> Callable[[float], np.ndarray]:
-    """``load`` as the force callable of a ``LinearProblem``: ``f(t)`` of shape (n, 1) [N]."""
+class StepLoad:
+    """``load`` as the force callable of a ``LinearProblem``, ``f(t)`` of shape (n, 1) [N],
+    inside the step that starts at :attr:`start` [s]: the value after a jump at the step's
+    start, the value before one at any later time, so that a jump on a grid time belongs to
+    the step it starts (the step that ends there sees the load as it was)."""
 
-    def force(t: float) -> np.ndarray:
-        return np.asarray(load(t), dtype=float).reshape(-1, 1)
+    def __init__(self, load):
+        self.load = load
+        self.before = getattr(load, "left_limit", load)
+        self.start = 0.0
 
-    return force
+    def __call__(self, t: float) -> np.ndarray:
+        value = self.load(t) if t <= self.start else self.before(t)
+        return np.asarray(value, dtype=float).reshape(-1, 1)
+
+
+def load_column(load) -> StepLoad:
+    """``load`` as the force callable of a ``LinearProblem`` (see :class:`StepLoad`)."""
+    return StepLoad(load)
 
 
 def state_impulses(system: LinearSystem, load) -> tuple[np.ndarray, np.ndarray]:
