@@ -217,3 +217,46 @@ def test_footbridge_tmd_cuts_the_walking_resonance_about_tenfold():
     steady = np.abs(ts.x_exact[0, -2000:, 0]).max()  # the last 10 s of 60
     assert steady < 0.1 * F / (c * omega_n)  # the bare bridge's amplitude at resonance
     assert ts.max_error < 1e-3 * steady  # rk4 at 96 steps per period: 6e-9 m
+
+
+def _quarter_car(name: str):
+    system = _shipped(name).system_model()
+    m_u, m_s = system.M[0, 0], system.M[1, 1]
+    k_s = -system.K[0, 1]
+    return system, m_u, m_s, k_s, system.K[0, 0] - k_s  # ..., k_t
+
+
+def test_quarter_car_ride_peaks_at_body_bounce_and_wheel_hop():
+    """Body bounce and wheel hop at the undamped frequencies of the 2-DOF quarter car,
+    sqrt of the eigenvalues of M^-1 K (1.23 and 11.26 Hz, Gillespie's ranges 1-1.5 and
+    10-12 Hz); the body's transmissibility |X_s / Y| peaks near the first (damping moves
+    it by a few %) and the wheel's response near both."""
+    system, *_ = _quarter_car("quarter-car-ride")
+    f_n = np.sqrt(np.sort(np.linalg.eigvals(np.linalg.solve(system.M, system.K)).real)) / (
+        2 * np.pi
+    )
+    assert 1.0 < f_n[0] < 1.5 and 10.0 < f_n[1] < 12.0
+    sweep = springmass.sweep(_shipped("quarter-car-ride"))
+    body = [r.omega / (2 * np.pi) for r in sweep.resonances if r.dof == 2]
+    wheel = sorted(r.omega / (2 * np.pi) for r in sweep.resonances if r.dof == 1)
+    np.testing.assert_allclose(body, [f_n[0]], rtol=0.05)
+    np.testing.assert_allclose(wheel, f_n, rtol=0.1)
+    peak = max(r.amplitude for r in sweep.resonances if r.dof == 2)
+    assert 1.5 < peak < 4  # the body moves 2.3 times the road at its bounce
+
+
+def test_quarter_car_bump_lifts_the_wheel_off_the_road():
+    """Over a 50 mm bump at 30 km/h the linear tyre's extension (x1 - y) exceeds its static
+    compression (m_u + m_s) g / k_t = 18.5 mm: the linear model would pull the wheel down
+    onto the road; a real tyre leaves it (a limit of a linear model, stated here). The body's
+    bounce then dies out (below 1% of its peak after 2.5 s); the exact reference holds."""
+    scenario = _shipped("quarter-car-bump")
+    _, m_u, m_s, _, k_t = _quarter_car("quarter-car-bump")
+    ts = springmass.simulate(scenario)
+    t, x = ts.t, ts.x_exact[0]
+    bump = (t >= 0.02) & (t <= 0.08)
+    y = np.where(bump, 0.05 * np.sin(np.pi * (t - 0.02) / 0.06), 0.0)  # road height [m]
+    static = (m_u + m_s) * 9.81 / k_t
+    assert (x[:, 0] - y).max() > static
+    assert np.abs(x[t > 2.5, 1]).max() < 0.01 * np.abs(x[:, 1]).max()
+    assert ts.reference_kind == "exact" and ts.max_error < 1e-6 * np.abs(x).max()
