@@ -18,6 +18,7 @@ CORE_MODULES = [
     "springmass.spectrum",
     "springmass.fft",
     "springmass.records",
+    "springmass.base_excitation",
 ]
 CORE_PACKAGES = [
     "springmass.integrators",

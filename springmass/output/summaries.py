@@ -46,9 +46,11 @@ def modal_summary(modes) -> dict:
 def simulation_summary(scenario: Scenario, ts: TimeSeries) -> dict:
     """The keys of ``summary.json`` that a time simulation owns."""
     sim = scenario.simulation
-    force = ts.force
+    base = scenario.case.base
+    force = ts.force if base is None else None  # a base-excited run's load: under "base"
     return {
         "forcing": load_entry(force),
+        **({} if base is None else {"base": base_summary(scenario)}),
         "integrator": ts.integrator,
         "step": ts.step,
         "steps": ts.steps,
@@ -117,6 +119,28 @@ def load_entry(force, typed: bool = False):
     return {"type": type(force).__name__.lower(), **{k: getattr(force, k) for k in keys}}
 
 
+def base_summary(scenario: Scenario) -> dict:
+    """The ``base`` key: the ground motion, its influence vector and what the states mean."""
+    from ..loads import Table
+
+    base, spec = scenario.case.base, scenario.base
+    ground = base.ground_acceleration
+    document = {
+        "given_as": spec.kind,
+        "form": spec.motion.type,
+        "influence": base.influence,
+        "states": "relative to the ground: z = x - r y; a_abs = -M^-1 (C z' + K z)",
+    }
+    if isinstance(ground, Table):
+        document["file"] = spec.motion.file
+        document["samples"] = int(ground.time.size)
+        document["peak_ground_acceleration"] = float(np.max(np.abs(ground.values)))
+    else:
+        document["omega"] = ground.omega
+        document["acceleration_amplitude"] = float(abs(ground.amplitude[0]))
+    return document
+
+
 def sweep_summary(sw) -> dict:
     """The keys of ``summary.json`` that a frequency sweep owns."""
     return {
@@ -148,6 +172,7 @@ def sweep_summary(sw) -> dict:
 OWNED_KEYS = {
     "simulation": (
         "forcing",
+        "base",
         "integrator",
         "step",
         "steps",

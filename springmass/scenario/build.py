@@ -19,9 +19,10 @@ from ..results import ModalResult
 from ..simulation import MAX_PHASE, output_count
 from ..system import HarmonicForce, LinearSystem
 from .analyses import Forcing
+from .base import base_excitation
 from .case import Case
 from .study import member_label
-from .system import ChainSystem, FieldError
+from .system import ChainSystem, FieldError, MatrixSystem
 from .values import MAX_DOF, MAX_SWEEP_POINTS, MAX_VALUES
 
 
@@ -80,6 +81,11 @@ class CoreObjects:
         """The last output time [s] of ``simulation:`` (its grid's ``t[-1]``)."""
         sim = self.simulation
         return (output_count(sim.duration, sim.step) - 1) * sim.step
+
+    def base_model(self, system: LinearSystem, modes: ModalResult):
+        """The :class:`~springmass.base_excitation.BaseExcitation` of ``base:``."""
+        chain = not isinstance(self.system, MatrixSystem)
+        return base_excitation(self.base, system, modes, chain, self.source)
 
     def _lowest_frequency(
         self, system: LinearSystem, path: tuple, message: str, modes: ModalResult | None
@@ -309,6 +315,8 @@ class CoreObjects:
                 return lambda: built.__setitem__(key, build())
 
             checks = [keep("initial", lambda: self.initial_arrays(system))]
+            if self.base is not None:
+                checks.append(keep("base", lambda: self.base_model(system, modes)))
             if self.simulation is not None:
                 checks += [
                     keep("force", lambda: self._force_and_warnings(system, modes)),
@@ -330,6 +338,9 @@ class CoreObjects:
             raise ConfigError(self.source, problems)
         omega, reference = built.get("grid", (None, None))
         force, load_warnings = built.get("force", (None, ()))
+        base = built.get("base")
+        if base is not None and self.simulation is not None:
+            force = base.load(system)  # the ground's equivalent load (forcing: is refused)
         self._case = Case(
             system=system,
             modes=modes,
@@ -340,6 +351,7 @@ class CoreObjects:
             omega=omega,
             reference=reference,
             load_warnings=load_warnings,
+            base=base,
         )
 
     @property

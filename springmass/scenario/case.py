@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..base_excitation import BaseExcitation
 from ..loads import Load
 from ..results import ModalResult
 from ..system import HarmonicForce, LinearSystem
@@ -23,7 +24,8 @@ class Case:
         The system's :func:`~springmass.modal.modal_analysis`.
     force : HarmonicForce, Load or None
         The time simulation's load (a :mod:`springmass.loads` object for a typed
-        ``forcing:``, a LoadSum for a list); ``None`` without ``forcing:`` or ``simulation:``.
+        ``forcing:``, a LoadSum for a list; with ``base:`` the equivalent load
+        ``-M r a_g(t)``); ``None`` without ``forcing:`` (or ``base:``) or ``simulation:``.
     force_amplitude : ndarray, shape (n,), or None
         The sweep's force vector [N]; ``None`` without ``sweep:``.
     x0, v0 : ndarray, shape (m, n)
@@ -34,6 +36,9 @@ class Case:
         The sweep's reference frequency [rad/s] (of its ratios).
     load_warnings : tuple of str
         What a run should say of its loads (a ramp or chirp the run ends before).
+    base : BaseExcitation or None
+        ``base:``: the influence vector ``r`` and the ground acceleration ``a_g(t)``; the
+        run's states are then relative to the ground.
     """
 
     system: LinearSystem
@@ -45,3 +50,4 @@ class Case:
     omega: np.ndarray | None = None
     reference: float | None = None
     load_warnings: tuple[str, ...] = ()
+    base: BaseExcitation | None = None

@@ -9,6 +9,7 @@ from pydantic_core import PydanticCustomError
 from ..errors import shown
 from ..output.paths import MAX_NAME_LENGTH, NAME_PATTERN, RESERVED_NAMES
 from .analyses import Forcing, InitialSpec, InitialState, Simulation, Sweep
+from .base import Base
 from .build import CoreObjects
 from .loads import ForcingSpec
 from .study import Study
@@ -23,6 +24,7 @@ class Scenario(Model, CoreObjects):
     title: str | None = None
     system: SystemSpec
     forcing: ForcingSpec | None = None
+    base: Base | None = None
     initial: InitialSpec = Field(default_factory=InitialState)
     simulation: Simulation | None = None
     sweep: Sweep | None = None
@@ -106,6 +108,12 @@ class Scenario(Model, CoreObjects):
                 self.forcing.check_frequency()
             except PydanticCustomError as exc:
                 raise field_error("forcing", exc.message()) from None
+        if self.base is not None and self.forcing is not None:
+            raise field_error(
+                "base",
+                "and `forcing:` together are not supported: a base-excited run's load is "
+                "the ground motion's; remove one of them",
+            )
         if self.sweep is not None and self.forcing is None:
             raise field_error(
                 "forcing", "is required by `sweep:`: give forcing.amplitude, the force vector [N]"

@@ -1,0 +1,93 @@
+"""Base excitation: the support of a system moves with a ground acceleration ``a_g(t)``.
+
+With the DOFs moved rigidly by the ground through the influence vector ``r`` (all ones
+for a chain, whose ground is every wall), the response is written relative to the
+ground, ``z = x - r y``, for which (``K r`` and ``C r`` being the forces of a rigid
+motion with the ground, they cancel the support's)
+
+    M z'' + C z' + K z = -M r a_g(t),
+
+an ordinary load: every integrator and the exact reference carry over unchanged. The
+absolute acceleration follows without differentiating anything,
+
+    a_abs = z'' + r a_g = -M^-1 (C z' + K z).
+
+Pure core: numpy only.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .loads import Table
+from .system import HarmonicForce, LinearSystem, real_array
+
+
+@dataclass(frozen=True, eq=False)
+class BaseExcitation:
+    """A ground acceleration applied through an influence vector.
+
+    Parameters
+    ----------
+    influence : array_like, shape (n,)
+        ``r``: the displacement of each DOF when the ground moves rigidly by 1 m [-].
+    ground_acceleration : HarmonicForce or Table
+        ``a_g(t)`` [m/s^2] as a load of one DOF (a harmonic or a recorded table).
+    """
+
+    influence: np.ndarray
+    ground_acceleration: HarmonicForce | Table
+
+    def __post_init__(self):
+        r = np.atleast_1d(real_array("influence", self.influence))
+        if r.ndim != 1 or not np.all(np.isfinite(r)):
+            raise ValueError("`influence` must be a finite vector of shape (n,)")
+        ground = self.ground_acceleration
+        if not isinstance(ground, (HarmonicForce, Table)):
+            raise ValueError(
+                "`ground_acceleration` must be a HarmonicForce or a Table; "
+                f"got {type(ground).__name__}"
+            )
+        size = ground.amplitude.size if isinstance(ground, HarmonicForce) else ground.n_dof
+        if size != 1:
+            raise ValueError(f"`ground_acceleration` must have one component; got {size}")
+        r.setflags(write=False)
+        object.__setattr__(self, "influence", r)
+
+    def load(self, system: LinearSystem) -> HarmonicForce | Table:
+        """The equivalent load ``-M r a_g(t)`` [N] on ``system``, of the ground's kind."""
+        if system.n_dof != self.influence.size:
+            raise ValueError(
+                f"`influence` must have {system.n_dof} entries, one per DOF; "
+                f"got {self.influence.size}"
+            )
+        mass = -(system.M @ self.influence)
+        ground = self.ground_acceleration
+        if isinstance(ground, HarmonicForce):
+            return HarmonicForce(mass * ground.amplitude[0], ground.omega, ground.phase)
+        return Table(ground.time, np.outer(ground.values[:, 0], mass))
+
+    def acceleration(self, t: np.ndarray) -> np.ndarray:
+        """``a_g`` [m/s^2] at times ``t`` of shape (k,): shape (k,)."""
+        return self.ground_acceleration(np.asarray(t, dtype=float))[:, 0]
+
+
+def absolute_acceleration(system: LinearSystem, z: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """``a_abs = -M^-1 (C v + K z)`` [m/s^2] of relative states of a base-excited run.
+
+    Parameters
+    ----------
+    system : LinearSystem
+    z, v : ndarray, shape (..., n)
+        Displacement [m] and velocity [m/s] relative to the ground.
+
+    Returns
+    -------
+    ndarray, shape (..., n)
+    """
+    z, v = np.asarray(z, dtype=float), np.asarray(v, dtype=float)
+    n = system.n_dof
+    rhs = (z @ system.K.T + v @ system.C.T).reshape(-1, n)
+    return -np.linalg.solve(system.M, rhs.T).T.reshape(z.shape)

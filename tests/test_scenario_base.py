@@ -1,0 +1,173 @@
+"""The ``base:`` section (springmass.scenario.base): ground motion as an equivalent load."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from springmass.errors import ConfigError
+from springmass.loads import Table
+from springmass.scenario import load_scenario, scenario_from_data
+from springmass.system import HarmonicForce
+
+SIM = {"duration": 2.0, "step": 0.01, "integrator": "exact"}
+ONE_DOF = {"mass": 2.0, "natural_frequency": 3.0, "damping_ratio": 0.1}
+SHEAR = {  # a 2-storey shear building as matrices
+    "mass": [[2.0, 0.0], [0.0, 1.0]],
+    "stiffness": [[300.0, -100.0], [-100.0, 100.0]],
+    "damping": {"modal": 0.05},
+}
+
+
+def scenario(base, system=ONE_DOF, **sections):
+    return scenario_from_data({"system": system, "base": base, "simulation": SIM, **sections})
+
+
+def test_a_harmonic_ground_acceleration_is_the_load_minus_m_r_a():
+    case = scenario({"acceleration": {"type": "harmonic", "amplitude": 1.5, "frequency": 2.0}}).case
+    assert isinstance(case.force, HarmonicForce)
+    assert case.force.amplitude.tolist() == [-3.0]  # -m r A, m = 2 kg
+    assert case.force.omega == 2.0
+    assert case.base.influence.tolist() == [1.0]
+
+
+def test_frequency_hz_and_a_phase_in_degrees():
+    base = {"type": "harmonic", "amplitude": 1.0, "frequency_hz": 0.5, "phase": 90}
+    force = scenario({"acceleration": base}).case.force
+    assert force.omega == pytest.approx(math.pi, rel=1e-15)
+    assert force.phase == pytest.approx(math.pi / 2, rel=1e-15)
+
+
+def test_a_ground_displacement_and_velocity_give_their_acceleration_exactly():
+    t = np.linspace(0.0, 3.0, 31)
+    for kind, y in (("displacement", np.cos), ("velocity", np.sin)):
+        base = {kind: {"type": "harmonic", "amplitude": 0.2, "frequency": 2.0, "phase": 0}}
+        a_g = scenario(base).case.base.acceleration(t)
+        # y = 0.2 cos 2t: a = -0.8 cos 2t; y' = 0.2 cos 2t: y = 0.1 sin 2t, a = -0.4 sin 2t
+        expected = -0.8 * np.cos(2 * t) if kind == "displacement" else -0.4 * y(2 * t)
+        np.testing.assert_allclose(a_g, expected, rtol=0, atol=1e-15)
+
+
+def test_a_matrix_system_takes_its_influence_vector():
+    base = {"acceleration": {"type": "harmonic", "amplitude": 1.0, "frequency": 1.0}}
+    case = scenario({**base, "influence": [1.0, 0.5]}, SHEAR).case
+    assert case.force.amplitude.tolist() == [-2.0, -0.5]  # -M r
+    assert scenario(base, SHEAR).case.base.influence.tolist() == [1.0, 1.0]
+
+
+def test_a_table_record_beside_the_scenario(tmp_path):
+    (tmp_path / "records").mkdir()
+    (tmp_path / "records" / "g.csv").write_text("t,a_g\n0,0\n0.5,1\n1,-2\n")
+    (tmp_path / "s.yaml").write_text(
+        "system: {chain: {masses: [1, 3], springs: [10, 10]}}\n"
+        "base: {acceleration: {type: table, file: records/g.csv}}\n"
+        "simulation: {duration: 2, step: 0.01}\n"
+    )
+    case = load_scenario(tmp_path / "s.yaml").case
+    assert isinstance(case.force, Table)
+    assert case.force.time.tolist() == [0.0, 0.5, 1.0]
+    np.testing.assert_array_equal(case.force.values, [[0, 0], [-1, -3], [2, 6]])
+    assert case.base.influence.tolist() == [1.0, 1.0]  # a chain's ground: every wall
+
+
+def test_an_inline_table():
+    base = {"acceleration": {"type": "table", "time": [0, 1, 2], "values": [0, 2, 0]}}
+    force = scenario(base).case.force
+    np.testing.assert_array_equal(force(np.array([0.5, 1.5, 3.0])), [[-2.0], [-2.0], [0.0]])
+
+
+FREE = {"mass": [[1.0, 0.0], [0.0, 1.0]], "stiffness": [[10.0, -10.0], [-10.0, 10.0]]}
+HARMONIC = {"type": "harmonic", "amplitude": 1.0, "frequency": 1.0}
+
+
+@pytest.mark.parametrize(
+    ("base", "system", "extra", "message"),
+    [
+        ({"acceleration": HARMONIC}, FREE, {}, r"\[base\] needs every mass held .* free mass"),
+        (
+            {"acceleration": HARMONIC},
+            ONE_DOF,
+            {"forcing": {"amplitude": 1.0, "frequency": 1.0}},
+            r"\[base\] and `forcing:` together are not supported",
+        ),
+        (
+            {"acceleration": HARMONIC, "influence": [1, 1]},
+            {"chain": {"masses": [1, 1], "springs": [1, 1]}},
+            {},
+            r"\[base -> influence\] is for matrix systems",
+        ),
+        (
+            {"acceleration": HARMONIC, "influence": [1, 1, 1]},
+            SHEAR,
+            {},
+            r"\[base -> influence\] must have 2 entries",
+        ),
+        ({}, ONE_DOF, {}, r"give exactly one of acceleration .*; none given"),
+        (
+            {"acceleration": HARMONIC, "velocity": HARMONIC},
+            ONE_DOF,
+            {},
+            r"acceleration and velocity given",
+        ),
+        (
+            {"displacement": {"type": "table", "time": [0, 1], "values": [0, 1]}},
+            ONE_DOF,
+            {},
+            r"a displacement table is not supported",
+        ),
+        (
+            {"acceleration": {"type": "table", "time": [0, 1, 1], "values": [0, 1, 2]}},
+            ONE_DOF,
+            {},
+            r"\[base -> acceleration\] `time` must be strictly increasing",
+        ),
+        (
+            {"acceleration": {"type": "table", "time": [0, 1], "values": [0, 1, 2]}},
+            ONE_DOF,
+            {},
+            r"\[base -> acceleration -> values\] must have one value per time \(2\); got 3",
+        ),
+        (
+            {"acceleration": {"type": "table", "file": "nowhere.csv"}},
+            ONE_DOF,
+            {},
+            r"\[base -> acceleration -> file\] nowhere.csv: cannot be read",
+        ),
+        (
+            {"acceleration": {"type": "harmonic", "amplitude": 1.0}},
+            ONE_DOF,
+            {},
+            r"needs frequency \(rad/s\) or frequency_hz",
+        ),
+        (
+            {
+                "acceleration": {
+                    "type": "harmonic",
+                    "amplitude": 1,
+                    "frequency": 1,
+                    "frequency_hz": 1,
+                }
+            },
+            ONE_DOF,
+            {},
+            r"give exactly one of frequency \(rad/s\) or frequency_hz",
+        ),
+        ({"acceleration": {"type": "step"}}, ONE_DOF, {}, r"must be \{type: table"),
+    ],
+)
+def test_bad_base_sections_are_refused_in_one_line(base, system, extra, message):
+    with pytest.raises(ConfigError, match=message):
+        scenario(base, system, **extra)
+
+
+def test_a_record_with_two_value_columns_is_refused(tmp_path):
+    (tmp_path / "g.csv").write_text("0,0,1\n1,1,2\n")
+    (tmp_path / "s.yaml").write_text(
+        "system: {mass: 1, stiffness: 1}\n"
+        "base: {acceleration: {type: table, file: g.csv}}\n"
+        "simulation: {duration: 1, step: 0.1}\n"
+    )
+    with pytest.raises(ConfigError, match=r"g.csv: needs 2 columns \(t, a_g\); got 3"):
+        load_scenario(tmp_path / "s.yaml")
