@@ -171,3 +171,63 @@ def test_a_record_with_two_value_columns_is_refused(tmp_path):
     )
     with pytest.raises(ConfigError, match=r"g.csv: needs 2 columns \(t, a_g\); got 3"):
         load_scenario(tmp_path / "s.yaml")
+
+
+# -- outputs of a base-excited run -------------------------------------------------------
+
+
+def read_csv(path) -> dict[str, np.ndarray]:
+    header = path.read_text().splitlines()[0].split(",")
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    return dict(zip(header, data.T))
+
+
+def test_a_1dof_under_a_harmonic_ground_acceleration_at_steady_state(tmp_path):
+    """z'' + 2 zeta wn z' + wn^2 z = -A cos(w t): z = -A |H| cos(w t - theta) once the
+    transient (e^(-zeta wn t) = e^(-32) at t = 80 s) is gone; a_abs = -w^2 z + A cos(w t),
+    of amplitude A T(r) with T the transmissibility."""
+    from springmass.app.run import run
+
+    wn, zeta, w, A = 2.0, 0.2, 3.0, 1.5
+    data = {
+        "name": "ground",
+        "system": {"mass": 1.0, "natural_frequency": wn, "damping_ratio": zeta},
+        "base": {"acceleration": {"type": "harmonic", "amplitude": A, "frequency": w}},
+        "simulation": {"duration": 100.0, "step": 0.01, "integrator": "exact"},
+    }
+    run(scenario_from_data(data), tmp_path)
+    columns = read_csv(tmp_path / "ground" / "timeseries.csv")
+    assert list(columns)[-2:] == ["initial", "a1_abs"]  # every other column where it was
+    t = columns["t"]
+    late = t >= 80.0
+    gain = 1.0 / math.hypot(wn**2 - w**2, 2 * zeta * wn * w)
+    theta = math.atan2(2 * zeta * wn * w, wn**2 - w**2)
+    z = -A * gain * np.cos(w * t - theta)
+    np.testing.assert_allclose(columns["x1"][late], z[late], rtol=0, atol=1e-12)
+    a_abs = -(w**2) * z + A * np.cos(w * t)
+    np.testing.assert_allclose(columns["a1_abs"][late], a_abs[late], rtol=0, atol=1e-11)
+    r = w / wn
+    T = math.sqrt(1 + (2 * zeta * r) ** 2) / math.sqrt((1 - r**2) ** 2 + (2 * zeta * r) ** 2)
+    assert np.max(np.abs(a_abs[late])) == pytest.approx(A * T, rel=1e-6)  # sampled peak
+
+
+def test_the_exact_reference_against_a_ground_record_equal_to_a_ramp():
+    """An undamped 1-DOF under a_g = A t / t1, then held (a table of 3 samples):
+    z = -(A / (wn^2 t1)) [s(t) - s(t - t1)], s(u) = u - sin(wn u) / wn for u > 0."""
+    from springmass.app.run import simulate
+
+    wn, A, t1 = 2.0, 0.5, 1.0
+    data = {
+        "system": {"mass": 3.0, "natural_frequency": wn},
+        "base": {"acceleration": {"type": "table", "time": [0, t1, 5], "values": [0, A, A]}},
+        "simulation": {"duration": 5.0, "step": 0.01, "integrator": "rk4"},
+    }
+    ts = simulate(scenario_from_data(data))
+
+    def s(u):
+        u = np.clip(u, 0.0, None)
+        return u - np.sin(wn * u) / wn
+
+    z = -(A / (wn**2 * t1)) * (s(ts.t) - s(ts.t - t1))
+    np.testing.assert_allclose(ts.x_exact[0, :, 0], z, rtol=0, atol=1e-12)
+    assert ts.max_error < 1e-8  # rk4 at 0.01 s beside it

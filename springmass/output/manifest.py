@@ -41,7 +41,7 @@ def simulation_files(scenario: Scenario, ts: TimeSeries) -> dict[str, bytes | De
 
     title = scenario.title or scenario.name
     return {
-        "timeseries.csv": Deferred(timeseries_csv, (ts,)),
+        "timeseries.csv": Deferred(timeseries_csv, (ts, scenario.case.base is not None)),
         "displacement.png": png(plots.displacement_figure, ts, title),
         # energy before phase: render_files deals round-robin, so this process takes the
         # CSV and the heavier two-panel figure, a child the two one-panel ones (balanced)

@@ -4,7 +4,9 @@
     ``t,x1..xn,v1..vn,x1_exact..xn_exact,v1_exact..vn_exact,energy,energy_exact,initial``
     with ``t`` [s], ``x`` [m], ``v`` [m/s], energies [J] and ``initial`` the 1-based index
     of the initial state (the order of the scenario's ``initial:`` list). Numbers are
-    written as shortest round-trip decimals, so they read back bit for bit.
+    written as shortest round-trip decimals, so they read back bit for bit. A base-excited
+    run (``base:``) has ``x``, ``v`` relative to the ground and ends with ``a1_abs..an_abs``,
+    the absolute acceleration ``-M^-1 (C v + K x)`` [m/s^2] of the numerical solution.
 """
 
 from __future__ import annotations
@@ -38,14 +40,22 @@ def timeseries_header(n: int) -> list[str]:
     return ["t", *names, *(f"{c}_exact" for c in names), "energy", "energy_exact", "initial"]
 
 
-def timeseries_csv(ts: TimeSeries) -> bytes:
-    """``timeseries.csv`` for ``ts`` (see the module docstring for the layout)."""
+def timeseries_csv(ts: TimeSeries, base_excited: bool = False) -> bytes:
+    """``timeseries.csv`` for ``ts`` (see the module docstring for the layout);
+    ``base_excited`` adds the absolute accelerations, last so that no column moves."""
     m, k, n = ts.x.shape
     columns = [np.tile(ts.t, m)]
     for array in (ts.x, ts.v, ts.x_exact, ts.v_exact):
         columns += [array[:, :, j].ravel() for j in range(n)]
     columns += [ts.energy.ravel(), ts.energy_exact.ravel(), np.repeat(np.arange(1, m + 1), k)]
-    return csv_bytes(timeseries_header(n), columns)
+    header = timeseries_header(n)
+    if base_excited:
+        from ..base_excitation import absolute_acceleration
+
+        a = absolute_acceleration(ts.system, ts.x, ts.v)
+        columns += [a[:, :, j].ravel() for j in range(n)]
+        header += [f"a{j}_abs" for j in range(1, n + 1)]
+    return csv_bytes(header, columns)
 
 
 def clean(value):
