@@ -170,7 +170,20 @@ SEED_STEPS = 100
 SEED_POINTS = 100
 
 
+def _absolute_files(value) -> None:
+    """A table's ``file`` is relative to its shipped config; a seed runs from elsewhere."""
+    if isinstance(value, dict):
+        if value.get("type") == "table" and isinstance(value.get("file"), str):
+            value["file"] = str(ROOT / "configs" / value["file"])
+        for item in value.values():
+            _absolute_files(item)
+    elif isinstance(value, list):
+        for item in value:
+            _absolute_files(item)
+
+
 def _shortened(doc: dict) -> dict:
+    _absolute_files(doc)
     sim = doc.get("simulation")
     if sim:
         sim["duration"] = min(sim["duration"], SEED_STEPS * sim["step"])

@@ -91,10 +91,15 @@ def run_all(scenario: Scenario, out: Path = DEFAULT_OUT, study=None) -> tuple[li
     """
     ts = simulate(scenario) if scenario.simulation is not None else None
     sw = sweep(scenario) if scenario.sweep is not None else None
+    rs = None
+    if scenario.spectrum is not None:
+        from .spectrum import spectrum
+
+        rs = spectrum(scenario)
     if scenario.study is not None and study is None:
         study = run_study_members(scenario)
     warnings = list(ts.warnings) if ts is not None else []
     for values, member_ts, _ in study or []:
         if member_ts is not None:
             warnings += [f"study member {member_label(values)}: {w}" for w in member_ts.warnings]
-    return write_results(out, scenario, ts=ts, sw=sw, study=study), warnings
+    return write_results(out, scenario, ts=ts, sw=sw, study=study, spectrum=rs), warnings

@@ -124,6 +124,21 @@ def sweep(
 
 @app.command()
 @guarded
+def spectrum(configs: Configs, out: Out = Path("outputs"), jobs: Jobs = None) -> None:
+    """Response spectrum of each scenario's ground-acceleration record (base: + spectrum:).
+
+    Writes OUT/<name>/spectrum.csv, spectrum.png, summary.json, modes.csv and
+    mode_shapes.png for each scenario.
+    """
+
+    from ..app.spectrum import run_spectrum
+
+    for scenario in load_with(configs, "spectrum", instead="run"):
+        report_written(run_spectrum(scenario, out, jobs=_jobs(jobs)))
+
+
+@app.command()
+@guarded
 def batch(
     paths: Annotated[
         list[Path] | None,

@@ -14,6 +14,7 @@ ANALYSIS_FILES = {
     "modes": ("modes.csv", "mode_shapes.png"),
     "simulation": ("timeseries.csv", "displacement.png", "phase_portrait.png", "energy.png"),
     "sweep": ("sweep.csv", "sweep_amplitude.png", "sweep_phase.png"),
+    "spectrum": ("spectrum.csv", "spectrum.png"),
     "study": (
         "study_sweep.csv",
         "study_amplitude.png",
@@ -60,6 +61,27 @@ def sweep_files(scenario: Scenario, sw, modes) -> dict[str, bytes | Deferred]:
         "sweep.csv": sweep_csv(sw),
         "sweep_amplitude.png": png(plots.amplitude_figure, sw, title, omega_n, sw.reference),
         "sweep_phase.png": png(plots.phase_response_figure, sw, title, omega_n, sw.reference),
+    }
+
+
+def spectrum_files(scenario: Scenario, rs) -> dict[str, bytes | Deferred]:
+    """``spectrum.csv`` (``period,damping_ratio,sd,sv,sa,psv,psa``, one row per damping
+    ratio and period) and ``spectrum.png`` of a :class:`~springmass.spectrum.ResponseSpectrum`."""
+    from . import figures as plots
+
+    d, p = rs.sd.shape
+    header = ["period", "damping_ratio", "sd", "sv", "sa", "psv", "psa"]
+    columns = [np.tile(rs.periods, d), np.repeat(rs.damping_ratios, p)]
+    columns += [a.ravel() for a in (rs.sd, rs.sv, rs.sa, rs.psv, rs.psa)]
+    spec = scenario.spectrum
+    record = scenario.case.base.ground_acceleration
+    what = scenario.base.acceleration.file or "inline record"
+    text = f"record: {what}, {record.time.size:,} samples"
+    log = spec.periods.spacing == "log"
+    title = scenario.title or scenario.name
+    return {
+        "spectrum.csv": csv_bytes(header, columns),
+        "spectrum.png": png(plots.spectrum_figure, rs, title, text, log),
     }
 
 

@@ -186,11 +186,34 @@ OWNED_KEYS = {
         "warnings",
     ),
     "sweep": ("sweep", "resonances", "antiresonances"),
+    "spectrum": ("spectrum",),
     "study": ("study",),
 }
 
 
-def summary(scenario: Scenario, modes, ts: TimeSeries | None = None, sw=None, study=None) -> dict:
+def spectrum_summary(scenario: Scenario, rs) -> dict:
+    """The ``spectrum`` key: the grid, and the peak PSA [m/s^2] and its period [s] per
+    damping ratio."""
+    periods = scenario.spectrum.periods
+    return {
+        "spectrum": {
+            "record": scenario.base.acceleration.file,
+            "periods": {
+                "start": periods.start,
+                "stop": periods.stop,
+                "points": periods.points,
+                "spacing": periods.spacing,
+            },
+            "damping_ratios": rs.damping_ratios,
+            "peak_psa": rs.peak_psa,
+            "peak_psa_period": rs.peak_psa_period,
+        }
+    }
+
+
+def summary(
+    scenario: Scenario, modes, ts: TimeSeries | None = None, sw=None, study=None, spectrum=None
+) -> dict:
     """``summary.json``: header, modal results, then what each analysis given produced."""
     document = {
         **scenario_header(scenario),
@@ -203,6 +226,8 @@ def summary(scenario: Scenario, modes, ts: TimeSeries | None = None, sw=None, st
         document.update(sweep_summary(sw))
     if study is not None:
         document.update(study_summary(scenario, study))
+    if spectrum is not None:
+        document.update(spectrum_summary(scenario, spectrum))
     return document
 
 

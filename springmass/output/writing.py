@@ -9,7 +9,14 @@ from pathlib import Path
 from ..results import TimeSeries
 from ..scenario import Scenario
 from .files import write_files
-from .manifest import ANALYSIS_FILES, modal_files, simulation_files, study_files, sweep_files
+from .manifest import (
+    ANALYSIS_FILES,
+    modal_files,
+    simulation_files,
+    spectrum_files,
+    study_files,
+    sweep_files,
+)
 from .paths import result_folder
 from .render import render_files
 from .summaries import OWNED_KEYS, summary
@@ -61,11 +68,18 @@ def stale_files(folder: Path, ran: set[str], written, document: dict) -> list[Pa
 
 
 def write_results(
-    out: Path, scenario: Scenario, ts: TimeSeries | None = None, sw=None, study=None, jobs: int = 1
+    out: Path,
+    scenario: Scenario,
+    ts: TimeSeries | None = None,
+    sw=None,
+    study=None,
+    jobs: int = 1,
+    spectrum=None,
 ) -> list[Path]:
     """Render every file of the analyses given and write them into ``out / name``.
 
-    ``study`` is the list of ``(values, ts, sw)`` of a parameter study's members. Everything
+    ``study`` is the list of ``(values, ts, sw)`` of a parameter study's members, ``spectrum``
+    a :class:`~springmass.spectrum.ResponseSpectrum` of the ground record. Everything
     is rendered before the first file is written (figures and long tables shared between
     ``jobs`` processes, see :func:`springmass.output.render.render_files`); each file is
     written atomically, ``summary.json`` last.
@@ -82,10 +96,15 @@ def write_results(
     if study is not None:
         files.update(study_files(scenario, study))
         ran.add("study")
+    if spectrum is not None:
+        files.update(spectrum_files(scenario, spectrum))
+        ran.add("spectrum")
     owned = tuple(k for a in ran - {"modes"} for k in OWNED_KEYS[a])
     files = render_files(files, jobs)
     folder = result_folder(Path(out), scenario.name)  # after rendering: a failure there
-    document = merge_summary(folder, summary(scenario, modes, ts, sw, study), owned)  # leaves
+    document = merge_summary(
+        folder, summary(scenario, modes, ts, sw, study, spectrum), owned
+    )  # leaves
     files["summary.json"] = json_bytes(document)  # no empty folder behind
     written = write_files(folder, files)
     for path in stale_files(folder, ran, written, document):  # only once the new are in

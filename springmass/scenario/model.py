@@ -9,9 +9,10 @@ from pydantic_core import PydanticCustomError
 from ..errors import shown
 from ..output.paths import MAX_NAME_LENGTH, NAME_PATTERN, RESERVED_NAMES
 from .analyses import Forcing, InitialSpec, InitialState, Simulation, Sweep
-from .base import Base
+from .base import Base, GroundTable
 from .build import CoreObjects
 from .loads import ForcingSpec
+from .spectrum_section import Spectrum
 from .study import Study
 from .system import SystemSpec
 from .values import MAX_TITLE_LENGTH, Model, field_error
@@ -29,6 +30,7 @@ class Scenario(Model, CoreObjects):
     simulation: Simulation | None = None
     sweep: Sweep | None = None
     study: Study | None = None
+    spectrum: Spectrum | None = None
     _source: str = PrivateAttr(default="<memory>")
     _document: dict = PrivateAttr(default_factory=dict)
     _members: list | None = PrivateAttr(default=None)
@@ -99,9 +101,19 @@ class Scenario(Model, CoreObjects):
 
     @model_validator(mode="after")
     def _something_to_do(self):
-        if self.simulation is None and self.sweep is None:
+        if self.simulation is None and self.sweep is None and self.spectrum is None:
             raise PydanticCustomError(
-                "analysis", "needs a `simulation:` section, a `sweep:` section, or both"
+                "analysis",
+                "needs a `simulation:` section, a `sweep:` section, or both (or a `spectrum:` "
+                "of a `base:` record)",
+            )
+        if self.spectrum is not None and not (
+            self.base is not None and isinstance(self.base.acceleration, GroundTable)
+        ):
+            raise field_error(
+                "spectrum",
+                "needs a ground acceleration record: give base.acceleration as a table "
+                "({type: table, file: ..})",
             )
         if self.simulation is not None and isinstance(self.forcing, Forcing):
             try:

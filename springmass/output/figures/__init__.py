@@ -8,12 +8,14 @@ and is itself imported lazily by the runner and the CLI. Every figure is a matpl
 - :mod:`.sweep`: amplitude and phase responses (resonance labels in :mod:`.labels`);
 - :mod:`.modes`: mode shapes;
 - :mod:`.study`: one curve per member of a parameter study;
-- :mod:`.compare`: the figures of ``springmass compare``.
+- :mod:`.compare`: the figures of ``springmass compare``;
+- :mod:`.spectrum`: the response spectrum of a ground record.
 """
 
 from .compare import energy_drift_figure, error_figure, method_color, trajectories_figure
 from .convergence import convergence_figure, work_precision_figure
 from .modes import mode_shapes_figure
+from .spectrum import spectrum_figure
 from .study import amplitude_family_figure, displacement_family_figure, phase_family_figure
 from .style import dof_color, save_figure
 from .sweep import amplitude_figure, phase_response_figure
@@ -35,6 +37,7 @@ __all__ = [
     "phase_figure",
     "phase_response_figure",
     "save_figure",
+    "spectrum_figure",
     "trajectories_figure",
     "work_precision_figure",
 ]

@@ -1,0 +1,33 @@
+"""``springmass spectrum``: the response spectrum of a scenario's ground record to files."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..output.writing import write_results
+from ..scenario import Scenario
+from ..spectrum import ResponseSpectrum, response_spectrum
+from .arguments import DEFAULT_OUT, require_scenario
+
+
+def spectrum(scenario: Scenario) -> ResponseSpectrum:
+    """The ``spectrum:`` of the scenario's ``base:`` acceleration record.
+
+    Raises
+    ------
+    ValueError
+        When the scenario has no ``spectrum:`` section.
+    """
+    require_scenario(scenario)
+    spec = scenario.spectrum
+    if spec is None:
+        raise ValueError(f"{scenario.source}: has no `spectrum:` section")
+    record = scenario.case.base.ground_acceleration  # a Table: the Scenario's rule
+    return response_spectrum(
+        record.time, record.values[:, 0], spec.periods.grid(), spec.damping_ratios
+    )
+
+
+def run_spectrum(scenario: Scenario, out: Path = DEFAULT_OUT, jobs: int = 1) -> list[Path]:
+    """Compute the scenario's response spectrum and write its files into ``out / name``."""
+    return write_results(out, scenario, spectrum=spectrum(scenario), jobs=jobs)
