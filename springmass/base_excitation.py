@@ -74,6 +74,30 @@ class BaseExcitation:
         return self.ground_acceleration(np.asarray(t, dtype=float))[:, 0]
 
 
+def transmissibility(
+    influence: np.ndarray, omega: np.ndarray, response: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """``(|x_abs / y|, |z / y|)`` of a harmonic ground displacement ``y``, per DOF.
+
+    Parameters
+    ----------
+    influence : ndarray, shape (n,)
+        ``r`` [-].
+    omega : ndarray, shape (k,)
+        Angular frequencies [rad/s].
+    response : ndarray, shape (k, n), complex
+        ``Z / a_g``: the steady response [m] to the load ``-M r`` (a unit ground
+        acceleration [m/s^2]), as a sweep computes it.
+
+    Returns
+    -------
+    transmissibility, relative : ndarray, shape (k, n)
+        With ``a_g = -omega^2 y``: ``z / y = -omega^2 Z / a_g`` and ``x_abs / y = r + z / y``.
+    """
+    z_over_y = -(np.asarray(omega, dtype=float)[:, None] ** 2) * response
+    return np.abs(np.asarray(influence)[None, :] + z_over_y), np.abs(z_over_y)
+
+
 def absolute_acceleration(system: LinearSystem, z: np.ndarray, v: np.ndarray) -> np.ndarray:
     """``a_abs = -M^-1 (C v + K z)`` [m/s^2] of relative states of a base-excited run.
 

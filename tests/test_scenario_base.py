@@ -231,3 +231,60 @@ def test_the_exact_reference_against_a_ground_record_equal_to_a_ramp():
     z = -(A / (wn**2 * t1)) * (s(ts.t) - s(ts.t - t1))
     np.testing.assert_allclose(ts.x_exact[0, :, 0], z, rtol=0, atol=1e-12)
     assert ts.max_error < 1e-8  # rk4 at 0.01 s beside it
+
+
+# -- a base-excited sweep: transmissibility ------------------------------------------------
+
+
+def base_sweep(zeta: float, ratio: dict) -> dict:
+    return {
+        "name": "isolation",
+        "system": {"mass": 2.0, "natural_frequency": 3.0, "damping_ratio": zeta},
+        "base": {"displacement": {"type": "harmonic", "amplitude": 0.01}},
+        "sweep": {"ratio": ratio},
+    }
+
+
+@pytest.mark.parametrize("zeta", [0.0, 0.05, 0.2, 0.5, 1.0])
+def test_a_1dof_transmissibility_is_the_closed_form_and_crosses_1_at_sqrt_2(zeta, tmp_path):
+    from springmass.app.sweep import run_sweep
+
+    root2 = math.sqrt(2.0)
+    ratio = {"start": 0.0, "stop": 2 * root2, "points": 401}  # the middle point: sqrt(2)
+    run_sweep(scenario_from_data(base_sweep(zeta, ratio)), tmp_path)
+    c = read_csv(tmp_path / "isolation" / "sweep.csv")
+    r = c["ratio"]
+    two = (2 * zeta * r) ** 2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        T = np.sqrt(1 + two) / np.sqrt((1 - r**2) ** 2 + two)
+        relative = r**2 / np.sqrt((1 - r**2) ** 2 + two)
+    finite = np.isfinite(T)  # undamped: infinite at r = 1
+    np.testing.assert_allclose(c["transmissibility_1"][finite], T[finite], rtol=1e-12, atol=0)
+    np.testing.assert_allclose(c["relative_1"][finite], relative[finite], rtol=1e-12, atol=0)
+    assert abs(r[200] - root2) < 1e-15
+    assert c["transmissibility_1"][200] == pytest.approx(1.0, rel=1e-12)
+    assert np.all(c["transmissibility_1"][1:200] > 1.0)  # amplified below sqrt(2)
+    assert np.all(c["transmissibility_1"][201:] < 1.0)  # isolated above
+    header = (tmp_path / "isolation" / "sweep.csv").read_text().splitlines()[0].split(",")
+    assert header[5:7] == ["transmissibility_1", "relative_1"]  # after the phases
+
+
+def test_a_base_sweep_needs_a_harmonic():
+    data = base_sweep(0.1, {"start": 0.1, "stop": 2.0, "points": 10})
+    data["base"] = {"acceleration": {"type": "table", "time": [0, 1], "values": [0, 1]}}
+    with pytest.raises(ConfigError, match=r"\[base\] with `sweep:` must be a harmonic"):
+        scenario_from_data(data)
+
+
+def test_a_forced_sweep_keeps_its_columns(tmp_path):
+    from springmass.app.sweep import run_sweep
+
+    data = {
+        "name": "forced",
+        "system": {"mass": 1.0, "stiffness": 1.0, "damping": 0.1},
+        "forcing": {"amplitude": 1.0},
+        "sweep": {"ratio": {"start": 0.1, "stop": 2.0, "points": 10}},
+    }
+    run_sweep(scenario_from_data(data), tmp_path)
+    header = (tmp_path / "forced" / "sweep.csv").read_text().splitlines()[0]
+    assert "transmissibility" not in header and "relative" not in header

@@ -57,8 +57,9 @@ def sweep_files(scenario: Scenario, sw, modes) -> dict[str, bytes | Deferred]:
 
     title = scenario.title or scenario.name
     omega_n = modes.natural_frequencies
+    base = scenario.case.base
     return {
-        "sweep.csv": sweep_csv(sw),
+        "sweep.csv": sweep_csv(sw, None if base is None else base.influence),
         "sweep_amplitude.png": png(plots.amplitude_figure, sw, title, omega_n, sw.reference),
         "sweep_phase.png": png(plots.phase_response_figure, sw, title, omega_n, sw.reference),
     }

@@ -117,14 +117,16 @@ def modes_csv(modes) -> bytes:
     return csv_bytes(header, columns)
 
 
-def sweep_csv(sw) -> bytes:
+def sweep_csv(sw, influence: np.ndarray | None = None) -> bytes:
     """``sweep.csv``: ``omega,ratio,amplitude_1..n,phase_1..n,phase_unwrapped_1..n,real_1..n,
     imag_1..n``.
 
     omega [rad/s], ratio [-], amplitude [m], phase [deg] in [-180, 180) relative to the
     force's cosine (-180 for a negative real response), the same phase continuous over
     frequency [deg] (``nan`` at a pole and at an exact zero), and the complex response's
-    real and imaginary parts [m].
+    real and imaginary parts [m]. A base-excited sweep (``influence``: its ``r``) is the
+    response to a unit ground acceleration, and has ``transmissibility_1..n`` (``|x_abs/y|``)
+    and ``relative_1..n`` (``|z/y|``) [-] after the phases.
     """
     n = sw.n_dof
     dofs = range(1, n + 1)
@@ -134,11 +136,16 @@ def sweep_csv(sw) -> bytes:
         *(f"amplitude_{j}" for j in dofs),
         *(f"phase_{j}" for j in dofs),
         *(f"phase_unwrapped_{j}" for j in dofs),
-        *(f"real_{j}" for j in dofs),
-        *(f"imag_{j}" for j in dofs),
     ]
     X = sw.response
     columns = [sw.omega, sw.ratio, *sw.amplitude.T, *sw.phase.T, *sw.phase_unwrapped.T]
+    if influence is not None:
+        from ..base_excitation import transmissibility
+
+        T, R = transmissibility(influence, sw.omega, X)
+        header += [*(f"transmissibility_{j}" for j in dofs), *(f"relative_{j}" for j in dofs)]
+        columns += [*T.T, *R.T]
+    header += [*(f"real_{j}" for j in dofs), *(f"imag_{j}" for j in dofs)]
     columns += [*X.real.T, *X.imag.T]
     return csv_bytes(header, columns)
 

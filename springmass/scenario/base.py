@@ -131,6 +131,10 @@ class Base(Model):
     def motion(self) -> GroundHarmonic | GroundTable:
         return getattr(self, self.kind)
 
+    @property
+    def harmonic(self) -> bool:
+        return isinstance(self.motion, GroundHarmonic)
+
 
 def base_excitation(
     base: Base,

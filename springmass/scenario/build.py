@@ -85,7 +85,9 @@ class CoreObjects:
     def base_model(self, system: LinearSystem, modes: ModalResult):
         """The :class:`~springmass.base_excitation.BaseExcitation` of ``base:``."""
         chain = not isinstance(self.system, MatrixSystem)
-        return base_excitation(self.base, system, modes, chain, self.source)
+        # a sweep alone supplies the frequency: 0 stands in for a harmonic that has none
+        omega = None if self.simulation is not None else 0.0
+        return base_excitation(self.base, system, modes, chain, self.source, omega)
 
     def _lowest_frequency(
         self, system: LinearSystem, path: tuple, message: str, modes: ModalResult | None
@@ -323,8 +325,9 @@ class CoreObjects:
                     lambda: self._time_scales(system),
                 ]
             if self.sweep is not None:
+                if self.forcing is not None:  # with base: instead, -M r (see below)
+                    checks.append(keep("amplitude", lambda: self.force_amplitude(system)))
                 checks += [
-                    keep("amplitude", lambda: self.force_amplitude(system)),
                     keep("grid", lambda: self.sweep_grid(system, modes=modes)),
                 ]
             if self.study is not None and expand_study is not None:
@@ -341,6 +344,8 @@ class CoreObjects:
         base = built.get("base")
         if base is not None and self.simulation is not None:
             force = base.load(system)  # the ground's equivalent load (forcing: is refused)
+        if base is not None and self.sweep is not None:
+            built["amplitude"] = -(system.M @ base.influence)  # per unit ground acceleration
         self._case = Case(
             system=system,
             modes=modes,

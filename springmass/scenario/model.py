@@ -126,7 +126,13 @@ class Scenario(Model, CoreObjects):
                 "and `forcing:` together are not supported: a base-excited run's load is "
                 "the ground motion's; remove one of them",
             )
-        if self.sweep is not None and self.forcing is None:
+        if self.sweep is not None and self.base is not None and not self.base.harmonic:
+            raise field_error(
+                "base",
+                "with `sweep:` must be a harmonic (type: harmonic): a sweep's response is "
+                "to a harmonic ground motion at every frequency",
+            )
+        if self.sweep is not None and self.forcing is None and self.base is None:
             raise field_error(
                 "forcing", "is required by `sweep:`: give forcing.amplitude, the force vector [N]"
             )
