@@ -17,6 +17,7 @@ CORE_MODULES = [
     "springmass.comparison",
     "springmass.spectrum",
     "springmass.fft",
+    "springmass.run_fft",
     "springmass.records",
     "springmass.base_excitation",
 ]
