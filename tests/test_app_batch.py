@@ -546,7 +546,7 @@ def test_batch_ends_with_a_closing_line(tmp_path, monkeypatch, terminal):
     result = invoke("batch", project, "--out", out, "--jobs", "1")
     assert result.exit_code == 1, result.output
     last = result.output.splitlines()[-1]
-    closing = rf"batch: 2 scenarios, 6 files, 1 failed; results in {re.escape(str(out))}"
+    closing = rf"batch: 2 scenarios, 8 files, 1 failed; results in {re.escape(str(out))}"
     assert re.fullmatch(closing + r" \(\d+\.\d s\)", last), last
 
 
@@ -580,7 +580,7 @@ def test_check_verifies_the_index(tmp_path):
         ) in result.output
     for entry in b["files"]:
         assert f"differs: {out / entry['path']}: not listed in index.json" in result.output
-    assert len([line for line in result.output.splitlines() if "differs" in line]) == 12
+    assert len([line for line in result.output.splitlines() if "differs" in line]) == 16
 
     (out / "index.json").unlink()
     result = invoke("batch", project, "--out", out, "--check")

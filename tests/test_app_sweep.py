@@ -182,6 +182,8 @@ def test_files_of_an_earlier_version_of_a_scenario_are_removed(tmp_path):
         "displacement.png",
         "phase_portrait.png",
         "energy.png",
+        "fft.csv",
+        "fft.png",
         "summary.json",
         "notes.txt",
     }

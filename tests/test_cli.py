@@ -39,6 +39,8 @@ def test_run_writes_every_file_and_says_where(tmp_path):
         "displacement.png",
         "phase_portrait.png",
         "energy.png",
+        "fft.csv",
+        "fft.png",
         "modes.csv",
     }
     assert {p.name for p in folder.iterdir()} == names

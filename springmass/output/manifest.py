@@ -5,14 +5,23 @@ from __future__ import annotations
 import numpy as np
 
 from ..results import TimeSeries
+from ..run_fft import run_spectra
 from ..scenario import Scenario, member_label
 from .render import Deferred, png
-from .tables import csv_bytes, modes_csv, sweep_csv, timeseries_csv
+from .tables import csv_bytes, fft_csv, frf_csv, modes_csv, sweep_csv, timeseries_csv
 
 #: Every file an analysis may write into ``OUT/<name>/`` (``modes`` always runs).
 ANALYSIS_FILES = {
     "modes": ("modes.csv", "mode_shapes.png"),
-    "simulation": ("timeseries.csv", "displacement.png", "phase_portrait.png", "energy.png"),
+    "simulation": (
+        "timeseries.csv",
+        "displacement.png",
+        "phase_portrait.png",
+        "energy.png",
+        "fft.csv",
+        "fft.png",
+        "frf_estimate.csv",
+    ),
     "sweep": ("sweep.csv", "sweep_amplitude.png", "sweep_phase.png"),
     "spectrum": ("spectrum.csv", "spectrum.png"),
     "study": (
@@ -37,11 +46,15 @@ def modal_files(scenario: Scenario, modes) -> dict[str, bytes | Deferred]:
 
 
 def simulation_files(scenario: Scenario, ts: TimeSeries) -> dict[str, bytes | Deferred]:
-    """The files of ``springmass run`` but ``summary.json`` (see :func:`render_files`)."""
+    """The files of ``springmass run`` but ``summary.json`` (see :func:`render_files`).
+
+    ``fft.csv`` and ``fft.png`` come with every run whose first initial state was solved
+    (finite), ``frf_estimate.csv`` with an impact test (see :mod:`springmass.run_fft`).
+    """
     from . import figures as plots
 
     title = scenario.title or scenario.name
-    return {
+    files = {
         "timeseries.csv": Deferred(timeseries_csv, (ts, scenario.case.base is not None)),
         "displacement.png": png(plots.displacement_figure, ts, title),
         # energy before phase: render_files deals round-robin, so this process takes the
@@ -49,6 +62,15 @@ def simulation_files(scenario: Scenario, ts: TimeSeries) -> dict[str, bytes | De
         "energy.png": png(plots.energy_figure, ts, title),
         "phase_portrait.png": png(plots.phase_figure, ts, title),
     }
+    case = scenario.case
+    at_rest = not (np.any(case.x0[0]) or np.any(case.v0[0]))
+    spectra = run_spectra(ts, at_rest)  # once, for the table and the figure
+    if spectra is not None:
+        files["fft.csv"] = Deferred(fft_csv, (spectra,))
+        files["fft.png"] = png(plots.fft_figure, spectra, ts, title, ts.modes.natural_frequencies)
+        if spectra.frf is not None:
+            files["frf_estimate.csv"] = Deferred(frf_csv, (spectra,))
+    return files
 
 
 def sweep_files(scenario: Scenario, sw, modes) -> dict[str, bytes | Deferred]:

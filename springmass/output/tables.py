@@ -7,6 +7,18 @@
     written as shortest round-trip decimals, so they read back bit for bit. A base-excited
     run (``base:``) has ``x``, ``v`` relative to the ground and ends with ``a1_abs..an_abs``,
     the absolute acceleration ``-M^-1 (C v + K x)`` [m/s^2] of the numerical solution.
+
+``fft.csv`` (one row per frequency bin, from 0 to the Nyquist frequency)
+    ``omega,frequency_hz,x1_amplitude..xn_amplitude,f<j>_amplitude..`` with ``omega``
+    [rad/s], ``frequency_hz`` [Hz], the one-sided amplitude spectrum (no window) of each
+    DOF's numerical displacement of the FIRST initial state [m per bin] and of the force
+    on each loaded DOF ``j`` [N per bin] (only the DOFs the load acts on, none for free
+    vibration); see :mod:`springmass.run_fft`.
+
+``frf_estimate.csv`` (an impact test only: one broadband load on one DOF ``k``)
+    ``omega,frequency_hz,h1_k_real,h1_k_imag..hn_k_real,hn_k_imag,h1_k_exact_real,
+    h1_k_exact_imag..``: the estimate ``H_jk = X_j / F_k`` [m/N] at the bins where the
+    load's spectrum is not negligible, then the analytic receptance there.
 """
 
 from __future__ import annotations
@@ -14,12 +26,16 @@ from __future__ import annotations
 import json
 import math
 import textwrap
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..comparison import TIMING_BUDGET
 from ..results import Comparison, TimeSeries
 from .summaries import TIMING, max_energy_error
+
+if TYPE_CHECKING:
+    from ..run_fft import RunSpectra
 
 
 def csv_bytes(header: list[str], columns: list[np.ndarray]) -> bytes:
@@ -55,6 +71,32 @@ def timeseries_csv(ts: TimeSeries, base_excited: bool = False) -> bytes:
         a = absolute_acceleration(ts.system, ts.x, ts.v)
         columns += [a[:, :, j].ravel() for j in range(n)]
         header += [f"a{j}_abs" for j in range(1, n + 1)]
+    return csv_bytes(header, columns)
+
+
+def fft_csv(spectra: RunSpectra) -> bytes:
+    """``fft.csv`` for ``spectra`` (see the module docstring for the layout)."""
+    n = spectra.response.shape[1]
+    header = [
+        "omega",
+        "frequency_hz",
+        *(f"x{j}_amplitude" for j in range(1, n + 1)),
+        *(f"f{j + 1}_amplitude" for j in spectra.loaded),
+    ]
+    columns = [spectra.omega, spectra.frequency, *spectra.response.T, *spectra.load.T]
+    return csv_bytes(header, columns)
+
+
+def frf_csv(spectra: RunSpectra) -> bytes:
+    """``frf_estimate.csv`` for ``spectra`` with an FRF (see the module docstring)."""
+    frf = spectra.frf
+    n, k = frf.H.shape[1], frf.dof + 1
+    header = ["omega", "frequency_hz"]
+    columns = [spectra.omega[frf.keep], spectra.frequency[frf.keep]]
+    for suffix, H in (("", frf.H), ("_exact", frf.H_exact[frf.keep])):
+        for j in range(n):
+            header += [f"h{j + 1}_{k}{suffix}_real", f"h{j + 1}_{k}{suffix}_imag"]
+            columns += [H[:, j].real, H[:, j].imag]
     return csv_bytes(header, columns)
 
 

@@ -5,6 +5,7 @@ and is itself imported lazily by the runner and the CLI. Every figure is a matpl
 ``Figure`` on the Agg canvas, drawn in the style of :mod:`.style`; one module per family:
 
 - :mod:`.time`: displacement, phase portrait and energy of a run;
+- :mod:`.fft`: amplitude spectra of a run and its FRF estimate;
 - :mod:`.sweep`: amplitude and phase responses (resonance labels in :mod:`.labels`);
 - :mod:`.modes`: mode shapes;
 - :mod:`.study`: one curve per member of a parameter study;
@@ -14,6 +15,7 @@ and is itself imported lazily by the runner and the CLI. Every figure is a matpl
 
 from .compare import energy_drift_figure, error_figure, method_color, trajectories_figure
 from .convergence import convergence_figure, work_precision_figure
+from .fft import fft_figure
 from .modes import mode_shapes_figure
 from .spectrum import spectrum_figure
 from .study import amplitude_family_figure, displacement_family_figure, phase_family_figure
@@ -31,6 +33,7 @@ __all__ = [
     "energy_drift_figure",
     "energy_figure",
     "error_figure",
+    "fft_figure",
     "method_color",
     "mode_shapes_figure",
     "phase_family_figure",
