@@ -47,7 +47,9 @@ __all__ = ["fft_figure", "frequency_band"]
 #: The axis reaches this factor above the highest frequency of interest.
 BAND_FACTOR = 3.0
 #: Decades of amplitude shown below the highest value drawn in a panel.
-DECADES = 8.0
+DECADES = 6.0
+#: Bins up to which each bin of a curve is marked.
+MAX_MARKED_BINS = 80
 #: Most DOF curves a panel draws (evenly spread).
 MAX_CURVES = 10
 FREQUENCY_LABEL = r"angular frequency $\omega$ [rad/s]"
@@ -71,7 +73,9 @@ def frequency_band(spectra: RunSpectra, natural_frequencies) -> tuple[int, int]:
 
 def _curve(ax, omega, values, **style):
     """``values`` against ``omega`` on a log amplitude axis: zeros as gaps, a long curve
-    min-max thinned."""
+    min-max thinned, the bins of a short one marked (a coarse spectrum is a few points)."""
+    if omega.size <= MAX_MARKED_BINS and "ls" not in style:
+        style = {"marker": "o", "ms": 4.0, **style}
     index = decimate(omega.size, values)
     return ax.plot(omega[index], positive_or_nan(values[index]), **style)[0]
 
