@@ -21,6 +21,6 @@ initial:
   displacement: [0, 0]
   velocity: [0, 0]
 simulation:
-  duration: 2.0                               # s: the lower mode decays by e^-2.5
+  duration: 8.0                               # s: the lower mode decays by e^-10 (no leakage)
   step: 0.0001                                # s
   integrator: rk4

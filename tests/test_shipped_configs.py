@@ -260,3 +260,20 @@ def test_quarter_car_bump_lifts_the_wheel_off_the_road():
     assert (x[:, 0] - y).max() > static
     assert np.abs(x[t > 2.5, 1]).max() < 0.01 * np.abs(x[:, 1]).max()
     assert ts.reference_kind == "exact" and ts.max_error < 1e-6 * np.abs(x).max()
+
+
+def test_impact_hammer_frf_estimate_lies_on_the_analytic_receptance():
+    """The impact test's lesson: X(omega) / F(omega) of one run from rest, struck by a 1 ms
+    half-sine, is the receptance column H_j2: median deviation 0.8% up to 3 omega_2 (23%
+    when the run stopped at 2 s, before the lower mode had decayed, and the cut-off
+    response leaked into every bin)."""
+    from springmass.run_fft import run_spectra
+
+    ts = springmass.simulate(_shipped("impact-hammer"))
+    spectra = run_spectra(ts)
+    frf = spectra.frf
+    assert frf is not None and frf.dof == 1  # the top floor, 0-based
+    # the band of the figure: up to 3 times the highest natural frequency (485 rad/s)
+    band = spectra.omega[frf.keep] <= 3 * ts.modes.natural_frequencies[-1]
+    deviation = np.abs(frf.H[band] / frf.H_exact[frf.keep][band] - 1)
+    assert np.median(deviation) < 0.02
