@@ -5,8 +5,9 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..output.writing import write_results
+from ..results import ResponseSpectrum
 from ..scenario import Scenario
-from ..spectrum import ResponseSpectrum, response_spectrum
+from ..spectrum import response_spectrum
 from .arguments import DEFAULT_OUT, require_scenario
 
 

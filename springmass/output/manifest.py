@@ -89,7 +89,7 @@ def sweep_files(scenario: Scenario, sw, modes) -> dict[str, bytes | Deferred]:
 
 def spectrum_files(scenario: Scenario, rs) -> dict[str, bytes | Deferred]:
     """``spectrum.csv`` (``period,damping_ratio,sd,sv,sa,psv,psa``, one row per damping
-    ratio and period) and ``spectrum.png`` of a :class:`~springmass.spectrum.ResponseSpectrum`."""
+    ratio and period) and ``spectrum.png`` of a :class:`~springmass.results.ResponseSpectrum`."""
     from . import figures as plots
 
     d, p = rs.sd.shape

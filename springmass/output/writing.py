@@ -79,7 +79,7 @@ def write_results(
     """Render every file of the analyses given and write them into ``out / name``.
 
     ``study`` is the list of ``(values, ts, sw)`` of a parameter study's members, ``spectrum``
-    a :class:`~springmass.spectrum.ResponseSpectrum` of the ground record. Everything
+    a :class:`~springmass.results.ResponseSpectrum` of the ground record. Everything
     is rendered before the first file is written (figures and long tables shared between
     ``jobs`` processes, see :func:`springmass.output.render.render_files`); each file is
     written atomically, ``summary.json`` last.

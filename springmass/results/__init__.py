@@ -6,6 +6,7 @@ time [s], displacement [m], velocity [m/s], energy [J].
 
 from .comparison import Comparison, MethodResult, OrderFit
 from .modes import ModalResult
+from .spectrum import OscillatorResponse, ResponseSpectrum
 from .sweep import Antiresonance, FrequencySweep, Resonance
 from .time_series import TimeSeries
 
@@ -16,6 +17,8 @@ __all__ = [
     "MethodResult",
     "ModalResult",
     "OrderFit",
+    "OscillatorResponse",
     "Resonance",
+    "ResponseSpectrum",
     "TimeSeries",
 ]

@@ -21,7 +21,7 @@ from .style import (
 )
 
 if TYPE_CHECKING:
-    from ...spectrum import ResponseSpectrum
+    from ...results import ResponseSpectrum
 
 __all__ = ["spectrum_figure"]
 
