@@ -654,3 +654,45 @@ VALID_TEXT = "system: {mass: 1.0, stiffness: 4.0}\nsimulation: {duration: 1.0, s
 def test_refusals_carry_the_hint_that_fits_on_the_right_line(tmp_path, text, path, line, message):
     problem = refusal_of(tmp_path, text)
     assert (problem.path, problem.line, problem.message) == (path, line, message)
+
+
+def test_a_sweep_may_be_given_in_hz():
+    """frequency_hz and reference_hz are the rad/s sweep times 2 pi: the same grid, the same
+    response (issue 11: every frequency may be given in Hz)."""
+    import springmass
+
+    base = {
+        "system": {"mass": 1.0, "stiffness": 400.0, "damping": 2.0},
+        "forcing": {"amplitude": 1.0},
+    }
+    rad = scenario_from_data(
+        {
+            **base,
+            "sweep": {"frequency": {"start": 2 * math.pi, "stop": 20 * math.pi, "points": 50}},
+        },
+        default_name="rad",
+    )
+    hz = scenario_from_data(
+        {**base, "sweep": {"frequency_hz": {"start": 1.0, "stop": 10.0, "points": 50}}},
+        default_name="hz",
+    )
+    a, b = springmass.sweep(rad), springmass.sweep(hz)
+    np.testing.assert_allclose(b.omega, a.omega, rtol=1e-15)
+    np.testing.assert_allclose(b.response, a.response, rtol=1e-12)
+    ratio = scenario_from_data(
+        {**base, "sweep": {"reference_hz": 2.0, "ratio": {"start": 0.5, "stop": 2, "points": 5}}},
+        default_name="ratio",
+    )
+    assert springmass.sweep(ratio).reference == 4 * math.pi
+    with pytest.raises(ConfigError, match=r"\[sweep -> reference_hz\] give reference .* not both"):
+        scenario_from_data(
+            {
+                **base,
+                "sweep": {
+                    "reference": 1.0,
+                    "reference_hz": 2.0,
+                    "ratio": {"start": 0.5, "stop": 2},
+                },
+            },
+            default_name="both",
+        )

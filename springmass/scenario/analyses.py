@@ -223,15 +223,43 @@ class Range(Model):
 
 
 class Sweep(Model):
+    """One range of ratios ``omega / reference``, of ``frequency`` [rad/s] or of
+    ``frequency_hz`` [Hz]; the reference in rad/s or Hz (default: the lowest mode)."""
+
     ratio: Range | None = None
     frequency: Range | None = None
+    frequency_hz: Range | None = None
     reference: Positive | None = None
+    reference_hz: Positive | None = None
 
     @model_validator(mode="after")
     def _one_range(self):
-        if (self.ratio is None) == (self.frequency is None):
+        given = [r for r in (self.ratio, self.frequency, self.frequency_hz) if r is not None]
+        if len(given) != 1:
             raise PydanticCustomError(
                 "sweep_form",
-                "give exactly one of ratio (omega / reference) or frequency (rad/s) ranges",
+                "give exactly one of ratio (omega / reference), frequency (rad/s) or "
+                "frequency_hz (Hz) ranges",
+            )
+        if self.reference is not None and self.reference_hz is not None:
+            raise field_error(
+                "reference_hz", "give reference (rad/s) or reference_hz (Hz), not both"
             )
         return self
+
+    @property
+    def grid_range(self) -> tuple[str, Range, float]:
+        """``(key, range, scale)`` of the one range given: ``omega = scale x value`` for
+        ``frequency`` (1) and ``frequency_hz`` (2 pi); a ratio's scale is its reference."""
+        if self.ratio is not None:
+            return "ratio", self.ratio, math.nan
+        if self.frequency is not None:
+            return "frequency", self.frequency, 1.0
+        return "frequency_hz", self.frequency_hz, 2 * math.pi
+
+    @property
+    def reference_rad(self) -> float | None:
+        """The reference [rad/s], from ``reference`` or ``reference_hz``; None if neither."""
+        if self.reference_hz is not None:
+            return 2 * math.pi * self.reference_hz
+        return self.reference

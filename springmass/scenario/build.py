@@ -126,7 +126,7 @@ class CoreObjects:
         sweep = self.sweep
         if sweep is None:
             raise ConfigError(self.source, [Problem((), "has no `sweep:` section")])
-        reference = sweep.reference
+        reference = sweep.reference_rad
         if reference is None:
             reference = self._lowest_frequency(
                 system,
@@ -135,9 +135,7 @@ class CoreObjects:
                 "frequency ratios against; give reference in rad/s",
                 modes,
             )
-        grid, kind = (
-            (sweep.ratio, "ratio") if sweep.ratio is not None else (sweep.frequency, "frequency")
-        )
+        kind, grid, scale = sweep.grid_range
         where = ""
         if points is not None:  # an override, from the API or --points: the file's rule
             whole = isinstance(points, (int, np.integer)) and not isinstance(points, bool)
@@ -150,8 +148,8 @@ class CoreObjects:
             problems = self._sweep_values(system.n_dof, points, where)
             if problems:
                 raise ConfigError(self.source, problems)
-        scale = reference if sweep.ratio is not None else 1.0
-        if sweep.ratio is not None:
+        if kind == "ratio":
+            scale = reference
             where += f"with reference {reference!r} rad/s (omega = ratio x reference), "
         message = grid.crowded(points, scale, where)
         if message:
@@ -257,7 +255,7 @@ class CoreObjects:
                     )
                 )
         if self.sweep is not None:
-            problems += self._sweep_values(n, (self.sweep.ratio or self.sweep.frequency).points)
+            problems += self._sweep_values(n, self.sweep.grid_range[1].points)
         return problems
 
     def _sweep_values(self, n: int, points: int, option: str = "") -> list[Problem]:
@@ -270,7 +268,7 @@ class CoreObjects:
         many = f" x {members} study members" if members > 1 else ""
         return [
             Problem(
-                ("sweep", "ratio" if self.sweep.ratio is not None else "frequency", "points"),
+                ("sweep", self.sweep.grid_range[0], "points"),
                 f"{option}gives {n} DOF x {points:,} frequencies{many} = {values:,} values to "
                 f"write, over the limit of {MAX_VALUES:,}; use at most "
                 f"{MAX_VALUES // (n * members):,} points (peaks are refined on the exact "
