@@ -23,6 +23,7 @@ from .values import (
     Vector,
     describe,
     field_error,
+    hertz,
     number_hint,
     tagged,
 )
@@ -64,9 +65,7 @@ class Forcing(Model):
     @property
     def omega(self) -> float | None:
         """The angular frequency [rad/s] given as ``frequency`` or ``frequency_hz``."""
-        if self.frequency_hz is not None:
-            return 2 * math.pi * self.frequency_hz
-        return self.frequency
+        return hertz(self.frequency, self.frequency_hz)
 
     def check_frequency(self):
         """The time simulation needs a frequency; a sweep alone does not."""
@@ -260,6 +259,4 @@ class Sweep(Model):
     @property
     def reference_rad(self) -> float | None:
         """The reference [rad/s], from ``reference`` or ``reference_hz``; None if neither."""
-        if self.reference_hz is not None:
-            return 2 * math.pi * self.reference_hz
-        return self.reference
+        return hertz(self.reference, self.reference_hz)

@@ -22,7 +22,7 @@ from ..loads import Table
 from ..results import ModalResult
 from ..system import HarmonicForce, LinearSystem
 from .tables import read_table
-from .values import Model, NonNegative, Number, Vector, tagged
+from .values import Model, NonNegative, Number, Vector, hertz, tagged
 
 #: The three ways to give the ground's motion, with the unit of each amplitude.
 MOTIONS = {"acceleration": "m/s^2", "displacement": "m", "velocity": "m/s"}
@@ -50,9 +50,7 @@ class GroundHarmonic(Model):
     @property
     def omega(self) -> float | None:
         """The angular frequency [rad/s], ``None`` when not given."""
-        if self.frequency_hz is not None:
-            return 2.0 * math.pi * self.frequency_hz
-        return self.frequency
+        return hertz(self.frequency, self.frequency_hz)
 
 
 class GroundTable(Model):

@@ -31,9 +31,9 @@ from .loads import (
     StepLoad,
     TableLoad,
     UnbalanceLoad,
-    hertz,
 )
 from .tables import read_table
+from .values import hertz
 
 Vector = Callable[[list, tuple], np.ndarray]
 

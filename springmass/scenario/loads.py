@@ -9,7 +9,6 @@ models into :mod:`springmass.loads` objects, checked against the system and the 
 from __future__ import annotations
 
 import difflib
-import math
 from typing import Annotated, Any, Literal
 
 from pydantic import Field, PlainValidator, model_validator
@@ -17,7 +16,17 @@ from pydantic_core import PydanticCustomError
 
 from ..errors import shown
 from .analyses import Forcing
-from .values import Model, NonNegative, Number, Positive, Vector, describe, field_error, tagged
+from .values import (
+    Model,
+    NonNegative,
+    Number,
+    Positive,
+    Vector,
+    describe,
+    field_error,
+    hertz,
+    tagged,
+)
 
 
 def _one_of(model: Model, keys: tuple[str, ...], required: bool, what: str) -> None:
@@ -29,11 +38,6 @@ def _one_of(model: Model, keys: tuple[str, ...], required: bool, what: str) -> N
         raise PydanticCustomError(
             "frequency_form", f"give exactly one of {forms} ({what}); {found}"
         )
-
-
-def hertz(rad: float | None, hz: float | None) -> float | None:
-    """An angular frequency [rad/s] given directly or in Hz (``None`` when neither)."""
-    return rad if rad is not None else (None if hz is None else 2 * math.pi * hz)
 
 
 class HarmonicLoad(Model):

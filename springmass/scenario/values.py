@@ -266,3 +266,8 @@ MAX_VALUES = 1_000_000
 MAX_DOF = 100
 #: Longest title, in characters: it is drawn above every figure.
 MAX_TITLE_LENGTH = 200
+
+
+def hertz(rad: float | None, hz: float | None) -> float | None:
+    """An angular frequency [rad/s] given directly or in Hz (``None`` when neither)."""
+    return rad if rad is not None else (None if hz is None else 2 * math.pi * hz)
