@@ -15,10 +15,10 @@ from .integrators.step_advice import (
     MIN_STEPS_PER_PERIOD,
     error_hint,
     fastest_motion,
-    load_frequency,
     resolving_step,
     stability_hint,
 )
+from .loads import load_frequency
 from .modal import modal_analysis
 from .results import ModalResult, TimeSeries
 from .system import HarmonicForce, LinearSystem, real_array, require_system

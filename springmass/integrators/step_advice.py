@@ -8,9 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..loads import Chirp, Load, LoadSum, Pulse, Unbalance
 from ..modal import damping_free, modal_analysis, modes_without_damping
-from ..system import HarmonicForce, LinearSystem
+from ..system import LinearSystem
 from . import get_method
 from .fixed_step import one_step_map
 
@@ -25,22 +24,6 @@ def fastest_motion(omega_max: float, forcing_frequency: float = 0.0) -> tuple[fl
     if forcing_frequency > omega_max:
         return forcing_frequency, "forcing frequency"
     return omega_max, "highest natural frequency"
-
-
-def load_frequency(force: HarmonicForce | Load | None) -> float:
-    """The fastest angular frequency [rad/s] a load has, for :func:`coarse_step_warning`:
-    a harmonic's or an unbalance's ``omega``, a chirp's highest, ``pi / duration`` for a
-    pulse (a half-sine's own; a rectangular or triangular pulse is at least as fast), the
-    largest of a sum's; 0 for loads without one (step, ramp, impulse, table, none)."""
-    if isinstance(force, (HarmonicForce, Unbalance)):
-        return force.omega
-    if isinstance(force, Chirp):
-        return max(force.start_frequency, force.stop_frequency)
-    if isinstance(force, Pulse):
-        return np.pi / force.duration
-    if isinstance(force, LoadSum):
-        return max(load_frequency(load) for load in force.loads)
-    return 0.0
 
 
 def resolving_step(omega: float) -> float:

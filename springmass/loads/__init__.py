@@ -13,6 +13,7 @@ Pure core: numpy only.
 from __future__ import annotations
 
 from .base import HarmonicTerm, Load, Pieces
+from .frequency import load_frequency
 from .harmonic import Chirp, Unbalance
 from .shapes import Impulse, Pulse, Ramp, Step
 from .sum import LoadSum
@@ -30,4 +31,5 @@ __all__ = [
     "Step",
     "Table",
     "Unbalance",
+    "load_frequency",
 ]

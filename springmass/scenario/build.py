@@ -180,7 +180,7 @@ class CoreObjects:
         """The warnings ``run`` gives before simulating (``validate`` prints them too): a
         duration that is not a whole number of steps, a step too coarse for the system or the
         forcing; and each study member's, as ``batch`` gives them."""
-        from ..integrators.step_advice import load_frequency
+        from ..loads import load_frequency
         from ..simulation import coarse_step_warning, output_grid
 
         members = [
