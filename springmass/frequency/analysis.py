@@ -92,6 +92,7 @@ def _dimensionless_sweep(
     ref: float,
     modes: SweepModes,
     response: np.ndarray | None = None,
+    force_power: int = 0,
 ):
     """``(response, resonances, antiresonances)``, computed on the dimensionless system.
 
@@ -112,6 +113,7 @@ def _dimensionless_sweep(
     e_f = _exponent(F)
     f0 = math.ldexp(1.0, e_f)
     w0, gain = math.ldexp(1.0, (e_k - e_m) // 2), math.ldexp(1.0, e_f - e_k)
+    gain *= w0**force_power  # F omega^p = (F / f0) (omega / w0)^p f0 w0^p: exact
     e_c = (e_k + e_m) // 2
     chain = system.elements
     if chain is None:
@@ -128,7 +130,7 @@ def _dimensionless_sweep(
     unit_modes = dataclasses.replace(
         modes, omega=modes.omega / w0, lowest=modes.lowest / w0, highest=modes.highest / w0
     )
-    engine = DynamicStiffness(unit, Fu, unit_modes)
+    engine = DynamicStiffness(unit, Fu, unit_modes, force_power)
     unit_response = engine.solve(w / w0) if response is None else _scaled(response, 1 / gain)
     resonances, antiresonances = find_extrema(engine, w / w0, unit_response, unit_modes, ref / w0)
 
@@ -161,6 +163,7 @@ def sweep(
     omega: ArrayLike,
     reference: float | None = None,
     modes: ModalResult | None = None,
+    force_power: int = 0,
 ) -> FrequencySweep:
     """Frequency response over ``omega`` with every resonance and anti-resonance.
 
@@ -178,18 +181,26 @@ def sweep(
         undamped natural frequency.
     modes : ModalResult, optional
         The system's :func:`~springmass.modal.modal_analysis`, when the caller has it.
+    force_power : int, optional
+        ``p`` of a force that grows as ``F omega^p`` (``force`` then in N s^p): 2 for a
+        rotating unbalance, ``F = m_e`` [kg m] in the direction it acts. Default 0.
 
     Returns
     -------
     FrequencySweep
-        ``response`` of shape (k, n) [m], peaks and notches from :func:`find_resonances`.
+        ``response`` of shape (k, n) [m], peaks and notches from :func:`find_resonances`
+        (of the response to ``F omega^p``).
     """
+    if force_power not in (0, 2):
+        raise ValueError(f"`force_power` must be 0 or 2; got {force_power!r}")
     system = check_system(system)
     F = as_force(force, system.n_dof)
     w = as_omega(omega, increasing=True)
     modes = sweep_modes(system, F, modes)
     ref = as_reference(reference, modes)
-    response, resonances, antiresonances = _dimensionless_sweep(system, F, w, ref, modes)
+    response, resonances, antiresonances = _dimensionless_sweep(
+        system, F, w, ref, modes, force_power=force_power
+    )
     return FrequencySweep(
         omega=w,
         ratio=w / ref,
@@ -197,4 +208,6 @@ def sweep(
         response=response,
         resonances=resonances,
         antiresonances=antiresonances,
+        force=F,
+        force_power=force_power,
     )

@@ -65,10 +65,20 @@ class DynamicStiffness:
     solution of the system's own numbers. For a chain (``system.elements``) those numbers
     are its masses, springs and dampers, not ``K[i, i] = k_i + k_{i+1}`` rounded: it is
     solved and its residual computed from them (:mod:`springmass.frequency.chain`).
+
+    A force that grows with the frequency, ``F omega^p`` (``force_power`` p = 2: a rotating
+    unbalance's ``m_e omega^2``), scales every response by ``omega^p`` after the solve.
     """
 
-    def __init__(self, system: LinearSystem, force: np.ndarray, modes: SweepModes | None = None):
+    def __init__(
+        self,
+        system: LinearSystem,
+        force: np.ndarray,
+        modes: SweepModes | None = None,
+        force_power: int = 0,
+    ):
         self.system = system
+        self.force_power = int(force_power)
         self._modes = modes  # computed when first needed, when not given
         self._refines = None  # see refines
         self._diagonal_list = None  # see _offsets
@@ -117,6 +127,9 @@ class DynamicStiffness:
                 out[sl] = self._solve(omega[sl])
                 if self.refines:
                     out[sl] = self._refined(omega[sl], out[sl])
+            if self.force_power:  # part by part: inf + 0j stays inf + 0j
+                gain = omega[:, None] ** self.force_power
+                out.real, out.imag = out.real * gain, out.imag * gain
             biggest = _row_max_abs(out)
             singular = ~np.isfinite(biggest)
             suspect = ~singular & self.suspect(omega, biggest)
@@ -126,12 +139,14 @@ class DynamicStiffness:
         return out
 
     def suspect(self, omega: np.ndarray, amplitude: np.ndarray) -> np.ndarray:
-        """Whether a response of size ``amplitude`` [m] at ``omega`` passes the normwise
-        bound of :data:`SINGULAR_RTOL` (it may then carry no significant digit)."""
+        """Whether a response of size ``amplitude`` [m] at ``omega`` (of the force
+        ``F omega^p``) passes the normwise bound of :data:`SINGULAR_RTOL` (it may then carry
+        no significant digit)."""
         norm_k, norm_m, norm_c = self.norms
         terms = norm_k + omega * omega * norm_m + omega * norm_c
         with np.errstate(all="ignore"):
-            return amplitude * terms * SINGULAR_RTOL > self.force_norm
+            force = self.force_norm * omega**self.force_power
+            return amplitude * terms * SINGULAR_RTOL > force
 
     def _at_pole(self, omega: np.ndarray, rtol: float = POLE_RTOL) -> np.ndarray:
         """Whether each ``omega`` is within :data:`POLE_RTOL` of a pole of ``A(omega)^-1``."""

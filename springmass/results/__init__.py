@@ -7,7 +7,7 @@ time [s], displacement [m], velocity [m/s], energy [J].
 from .comparison import Comparison, MethodResult, OrderFit
 from .modes import ModalResult
 from .spectrum import OscillatorResponse, ResponseSpectrum
-from .sweep import Antiresonance, FrequencySweep, Resonance
+from .sweep import Antiresonance, FrequencySweep, Resonance, SupportForce
 from .time_series import TimeSeries
 
 __all__ = [
@@ -20,5 +20,6 @@ __all__ = [
     "OscillatorResponse",
     "Resonance",
     "ResponseSpectrum",
+    "SupportForce",
     "TimeSeries",
 ]

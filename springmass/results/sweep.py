@@ -62,6 +62,30 @@ class Antiresonance:
     amplitude: float
 
 
+@dataclass(frozen=True)
+class SupportForce:
+    """The force the supports carry over a sweep, and where the mounts isolate.
+
+    Attributes
+    ----------
+    force : ndarray, shape (k,)
+        ``|F_T|`` [N] at each frequency.
+    transmissibility : ndarray, shape (k,)
+        ``|F_T| / |sum F|`` [-] (of the load at that frequency).
+    crossings : ndarray, shape (c,)
+        Frequencies [rad/s] where the transmissibility crosses 1, refined on the exact
+        response, increasing.
+    isolation_from : float or None
+        The frequency [rad/s] above which the transmissibility stays below 1 to the end of
+        the sweep; ``None`` when it ends at or above 1.
+    """
+
+    force: np.ndarray
+    transmissibility: np.ndarray
+    crossings: np.ndarray
+    isolation_from: float | None
+
+
 @dataclass(frozen=True, eq=False)
 class FrequencySweep:
     """Steady-state response over a grid of frequencies, with its peaks and notches.
@@ -81,6 +105,13 @@ class FrequencySweep:
     antiresonances : tuple of Antiresonance
         Every notch (zero of the undamped response) of every DOF, sorted by DOF then
         frequency.
+    force : ndarray, shape (n,), complex, or None
+        The force phasor ``F`` [N s^p] the response answers, when known.
+    force_power : int
+        ``p`` of a force ``F omega^p`` that grows with the frequency (2: a rotating
+        unbalance, ``F = m_e`` [kg m]); 0 for a fixed force.
+    supports : SupportForce or None
+        The force the walls carry (one DOF or a chain under a load), when computed.
     """
 
     omega: np.ndarray
@@ -89,6 +120,9 @@ class FrequencySweep:
     response: np.ndarray
     resonances: tuple[Resonance, ...] = ()
     antiresonances: tuple[Antiresonance, ...] = ()
+    force: np.ndarray | None = None
+    force_power: int = 0
+    supports: SupportForce | None = None
 
     def __post_init__(self):
         omega = np.array(self.omega, dtype=float)
