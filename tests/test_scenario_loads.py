@@ -251,20 +251,48 @@ def test_a_sweep_takes_the_amplitude_of_the_one_harmonic_load():
     np.testing.assert_array_equal(sweep(typed).amplitude, sweep(plain).amplitude)
 
 
+def test_an_unbalance_sweep_grows_its_force_as_omega_squared():
+    # X = m_e omega^2 / (k - m omega^2 + i c omega): 1 kg, 1 N/m here (build's system)
+    grid = {"ratio": {"start": 0.0, "stop": 3.0, "points": 61}}
+    forcing = {"type": "unbalance", "mass_eccentricity": 0.01, "frequency": 1}
+    scenario = build(forcing, simulation=None, sweep=grid)
+    sw = sweep(scenario)
+    system = scenario.case.system
+    m, c, k = (float(a[0, 0]) for a in (system.M, system.C, system.K))
+    w = sw.omega
+    exact = 0.01 * w**2 / np.abs(k - m * w**2 + 1j * c * w)
+    np.testing.assert_allclose(sw.amplitude[:, 0], exact, rtol=1e-13, atol=0)
+    assert sw.force_power == 2
+    (peak,) = sw.resonances  # the unbalance's peak: above omega_n, at omega_n / sqrt(1 - 2 zeta^2)
+    zeta = c / (2 * np.sqrt(k * m))
+    np.testing.assert_allclose(peak.omega, np.sqrt(k / m) / np.sqrt(1 - 2 * zeta**2), rtol=1e-7)
+    np.testing.assert_allclose(
+        peak.amplitude, 0.01 / m / (2 * zeta * np.sqrt(1 - zeta**2)), rtol=1e-12
+    )
+
+
 @pytest.mark.parametrize(
     "forcing, message",
     [
         (
             {"type": "step", "amplitude": 1},
-            r"\[forcing -> type\] step: `sweep:` needs one harmonic load; it has no single",
-        ),
-        (
-            {"type": "unbalance", "mass_eccentricity": 0.1, "frequency": 1},
-            r"unbalance: `sweep:` needs one harmonic load; its force m_e omega\^2 grows",
+            r"\[forcing -> type\] step: `sweep:` needs one harmonic \(or unbalance\) load; "
+            "it has no single",
         ),
         (
             [{"type": "harmonic", "amplitude": 1}, {"type": "harmonic", "amplitude": 2}],
-            r"\[forcing\] holds 2 harmonic loads: `sweep:` needs one",
+            r"\[forcing\] holds 2 loads: `sweep:` needs one harmonic \(or unbalance\)",
+        ),
+        (
+            [
+                {"type": "harmonic", "amplitude": 1},
+                {"type": "unbalance", "mass_eccentricity": 0.1, "frequency": 1},
+            ],
+            r"\[forcing\] holds 2 loads: `sweep:` needs one",
+        ),
+        (
+            {"type": "unbalance", "mass_eccentricity": 0.1, "frequency": 1, "dof": 2},
+            r"\[forcing -> dof\] \(2\) must be a DOF of the system, 1 to 1",
         ),
     ],
 )

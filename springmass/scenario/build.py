@@ -112,8 +112,16 @@ class CoreObjects:
                 self.forcing,
                 lambda values, path: _broadcast(values, n, path, self.source),
                 self.source,
+                n,
             )
         return _broadcast(self.forcing.amplitude, n, ("forcing", "amplitude"), self.source)
+
+    @property
+    def force_power(self) -> int:
+        """``p`` of the sweep's force ``F omega^p``: 2 for a rotating unbalance, else 0."""
+        from .load_build import sweep_force_power
+
+        return sweep_force_power(self.forcing)
 
     def sweep_grid(
         self, system: LinearSystem, points: int | None = None, modes: ModalResult | None = None
@@ -349,6 +357,7 @@ class CoreObjects:
             modes=modes,
             force=force,
             force_amplitude=built.get("amplitude"),
+            force_power=self.force_power if base is None else 0,
             x0=built["initial"][0],
             v0=built["initial"][1],
             omega=omega,

@@ -27,7 +27,8 @@ class Case:
         ``forcing:``, a LoadSum for a list; with ``base:`` the equivalent load
         ``-M r a_g(t)``); ``None`` without ``forcing:`` (or ``base:``) or ``simulation:``.
     force_amplitude : ndarray, shape (n,), or None
-        The sweep's force vector [N]; ``None`` without ``sweep:``.
+        The sweep's force vector [N] (of an unbalance: ``m_e`` [kg m] on its DOF);
+        ``None`` without ``sweep:``.
     x0, v0 : ndarray, shape (m, n)
         The ``m`` initial displacements [m] and velocities [m/s].
     omega : ndarray, shape (k,), or None
@@ -39,6 +40,8 @@ class Case:
     base : BaseExcitation or None
         ``base:``: the influence vector ``r`` and the ground acceleration ``a_g(t)``; the
         run's states are then relative to the ground.
+    force_power : int
+        ``p`` of the sweep's force ``force_amplitude omega^p``: 2 for a rotating unbalance.
     """
 
     system: LinearSystem
@@ -51,3 +54,4 @@ class Case:
     reference: float | None = None
     load_warnings: tuple[str, ...] = ()
     base: BaseExcitation | None = None
+    force_power: int = 0

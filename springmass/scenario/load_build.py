@@ -197,39 +197,57 @@ def _table(spec: TableLoad, n, source, path, refuse, starts):
     return Table(time, values)
 
 
-def sweep_amplitude(forcing, vector: Vector, source: str) -> np.ndarray:
-    """The force vector [N], shape (n,), of a sweep from a typed ``forcing:``: the amplitude
-    of its one harmonic load. Every other load is refused: a step, pulse, impulse, chirp or
-    table has no single frequency, and an unbalance's force ``m_e omega^2`` grows with the
-    speed, which a sweep at one force vector does not model."""
+def sweep_amplitude(forcing, vector: Vector, source: str, n: int) -> np.ndarray:
+    """The force vector of a sweep from a typed ``forcing:``, shape (n,): the amplitude [N]
+    of its one harmonic load, or ``m_e`` [kg m] on the DOF of its one unbalance (whose force
+    ``m_e omega^2`` the sweep grows with the frequency: :func:`sweep_force_power`). Every
+    other load is refused: a step, pulse, impulse, chirp or table has no single frequency."""
     many = isinstance(forcing, list)
     specs = forcing if many else [forcing]
     for i, spec in enumerate(specs):
         path = ("forcing", i) if many else ("forcing",)
         if isinstance(spec, HarmonicLoad) and len(specs) == 1:
             return vector(spec.amplitude, path + ("amplitude",))
-        if isinstance(spec, HarmonicLoad):
+        if isinstance(spec, UnbalanceLoad) and len(specs) == 1:
+            if spec.dof > n:
+                raise ConfigError(
+                    source,
+                    [
+                        Problem(
+                            path + ("dof",), f"({spec.dof}) must be a DOF of the system, 1 to {n}"
+                        )
+                    ],
+                )
+            direction = np.zeros(n)
+            direction[spec.dof - 1] = spec.mass_eccentricity
+            return direction
+        if isinstance(spec, (HarmonicLoad, UnbalanceLoad)):
             continue
-        why = (
-            "its force m_e omega^2 grows with the speed, and a sweep applies one force vector "
-            "at every frequency; sweep a harmonic load of amplitude m_e omega^2 instead"
-            if isinstance(spec, UnbalanceLoad)
-            else "it has no single frequency; run it in time (simulation:) instead"
-        )
         raise ConfigError(
             source,
-            [Problem(path + ("type",), f"{spec.type}: `sweep:` needs one harmonic load; {why}")],
+            [
+                Problem(
+                    path + ("type",),
+                    f"{spec.type}: `sweep:` needs one harmonic (or unbalance) load; it has no "
+                    "single frequency; run it in time (simulation:) instead",
+                )
+            ],
         )
     raise ConfigError(
         source,
         [
             Problem(
                 ("forcing",),
-                f"holds {len(specs)} harmonic loads: `sweep:` needs one (its amplitude is the "
-                "force vector at every frequency)",
+                f"holds {len(specs)} loads: `sweep:` needs one harmonic (or unbalance) load "
+                "(its amplitude is the force vector at every frequency)",
             )
         ],
     )
+
+
+def sweep_force_power(forcing) -> int:
+    """``p`` of the sweep's force ``F omega^p``: 2 for an unbalance, else 0."""
+    return 2 if isinstance(forcing, UnbalanceLoad) else 0
 
 
 def load_vectors(forcing) -> list[tuple[list, tuple]]:
