@@ -22,12 +22,13 @@ ANALYSIS_FILES = {
         "fft.png",
         "frf_estimate.csv",
     ),
-    "sweep": ("sweep.csv", "sweep_amplitude.png", "sweep_phase.png"),
+    "sweep": ("sweep.csv", "sweep_amplitude.png", "sweep_phase.png", "sweep_supports.png"),
     "spectrum": ("spectrum.csv", "spectrum.png"),
     "study": (
         "study_sweep.csv",
         "study_amplitude.png",
         "study_phase.png",
+        "study_transmissibility.png",
         "study_timeseries.csv",
         "study_displacement.png",
     ),
@@ -80,11 +81,14 @@ def sweep_files(scenario: Scenario, sw, modes) -> dict[str, bytes | Deferred]:
     title = scenario.title or scenario.name
     omega_n = modes.natural_frequencies
     base = scenario.case.base
-    return {
+    files = {
         "sweep.csv": sweep_csv(sw, None if base is None else base.influence),
         "sweep_amplitude.png": png(plots.amplitude_figure, sw, title, omega_n, sw.reference),
         "sweep_phase.png": png(plots.phase_response_figure, sw, title, omega_n, sw.reference),
     }
+    if sw.supports is not None:
+        files["sweep_supports.png"] = png(plots.transmitted_force_figure, sw, title)
+    return files
 
 
 def spectrum_files(scenario: Scenario, rs) -> dict[str, bytes | Deferred]:
@@ -112,7 +116,9 @@ def study_files(scenario: Scenario, members) -> dict[str, bytes | Deferred]:
     """The family figures and tidy CSVs of a parameter study.
 
     ``study_sweep.csv``: ``<varied fields>,omega,ratio,amplitude_1..n,phase_1..n,
-    phase_unwrapped_1..n`` (as in ``sweep.csv``), one row per member and frequency;
+    phase_unwrapped_1..n`` (as in ``sweep.csv``; then ``transmitted_force,
+    force_transmissibility`` when every member's walls carry a load), one row per member and
+    frequency;
     ``study_timeseries.csv``: ``<varied fields>,t,x1..xn,v1..vn,initial``, one row per
     member, initial state and time.
     """
@@ -143,10 +149,19 @@ def study_files(scenario: Scenario, members) -> dict[str, bytes | Deferred]:
         for part in ("amplitude", "phase", "phase_unwrapped"):
             stacked = np.vstack([getattr(sw, part) for _, sw in sweeps])
             columns += list(stacked.T)
+        supported = all(sw.supports is not None for _, sw in sweeps)
+        if supported:
+            header += ["transmitted_force", "force_transmissibility"]
+            for part in ("force", "transmissibility"):
+                columns.append(np.concatenate([getattr(sw.supports, part) for _, sw in sweeps]))
         files["study_sweep.csv"] = csv_bytes(header, columns)
         labelled = [(member_label(values), sw) for values, sw in sweeps]
         files["study_amplitude.png"] = png(plots.amplitude_family_figure, labelled, title, varied)
         files["study_phase.png"] = png(plots.phase_family_figure, labelled, title, varied)
+        if supported:
+            files["study_transmissibility.png"] = png(
+                plots.transmissibility_family_figure, labelled, title, varied
+            )
     series = [(values, ts) for values, ts, _ in members if ts is not None]
     if series:
         n = series[0][1].n_dof

@@ -165,6 +165,24 @@ def sweep_summary(sw) -> dict:
             {"dof": a.dof, "omega": a.omega, "ratio": a.ratio, "amplitude": a.amplitude}
             for a in sw.antiresonances
         ],
+        **({} if sw.supports is None else {"supports": supports_summary(sw)}),
+    }
+
+
+def supports_summary(sw) -> dict:
+    """The ``supports`` key: the largest force the walls carry [N] on the sweep's grid and
+    where [rad/s] (``inf`` at an undamped natural frequency), the frequencies where the force
+    transmissibility crosses 1, and where isolation begins."""
+    s = sw.supports
+    i = int(np.argmax(s.force))
+    isolation = s.isolation_from
+    return {
+        "force_grows_as_omega_power": sw.force_power,
+        "peak_transmitted_force_on_grid": float(s.force[i]),
+        "peak_omega": float(sw.omega[i]),
+        "transmissibility_crossings": [float(w) for w in s.crossings],
+        "isolation_from_omega": isolation,
+        "isolation_from_ratio": None if isolation is None else isolation / sw.reference,
     }
 
 
@@ -185,7 +203,7 @@ OWNED_KEYS = {
         "evaluations",
         "warnings",
     ),
-    "sweep": ("sweep", "resonances", "antiresonances"),
+    "sweep": ("sweep", "resonances", "antiresonances", "supports"),
     "spectrum": ("spectrum",),
     "study": ("study",),
 }

@@ -168,7 +168,9 @@ def sweep_csv(sw, influence: np.ndarray | None = None) -> bytes:
     frequency [deg] (``nan`` at a pole and at an exact zero), and the complex response's
     real and imaginary parts [m]. A base-excited sweep (``influence``: its ``r``) is the
     response to a unit ground acceleration, and has ``transmissibility_1..n`` (``|x_abs/y|``)
-    and ``relative_1..n`` (``|z/y|``) [-] after the phases.
+    and ``relative_1..n`` (``|z/y|``) [-] after the phases. A forced sweep of one DOF or a
+    chain has there ``transmitted_force`` [N], the force amplitude its walls carry, and
+    ``force_transmissibility`` [-], that over the load's.
     """
     n = sw.n_dof
     dofs = range(1, n + 1)
@@ -187,6 +189,9 @@ def sweep_csv(sw, influence: np.ndarray | None = None) -> bytes:
         T, R = transmissibility(influence, sw.omega, X)
         header += [*(f"transmissibility_{j}" for j in dofs), *(f"relative_{j}" for j in dofs)]
         columns += [*T.T, *R.T]
+    if sw.supports is not None:
+        header += ["transmitted_force", "force_transmissibility"]
+        columns += [sw.supports.force, sw.supports.transmissibility]
     header += [*(f"real_{j}" for j in dofs), *(f"imag_{j}" for j in dofs)]
     columns += [*X.real.T, *X.imag.T]
     return csv_bytes(header, columns)

@@ -10,7 +10,8 @@ and is itself imported lazily by the runner and the CLI. Every figure is a matpl
 - :mod:`.modes`: mode shapes;
 - :mod:`.study`: one curve per member of a parameter study;
 - :mod:`.compare`: the figures of ``springmass compare``;
-- :mod:`.spectrum`: the response spectrum of a ground record.
+- :mod:`.spectrum`: the response spectrum of a ground record;
+- :mod:`.supports`: the force the walls carry, and its transmissibility.
 """
 
 from .compare import energy_drift_figure, error_figure, method_color, trajectories_figure
@@ -20,6 +21,7 @@ from .modes import mode_shapes_figure
 from .spectrum import spectrum_figure
 from .study import amplitude_family_figure, displacement_family_figure, phase_family_figure
 from .style import dof_color, save_figure
+from .supports import transmissibility_family_figure, transmitted_force_figure
 from .sweep import amplitude_figure, phase_response_figure
 from .time import displacement_figure, energy_figure, phase_figure
 
@@ -42,5 +44,7 @@ __all__ = [
     "save_figure",
     "spectrum_figure",
     "trajectories_figure",
+    "transmissibility_family_figure",
+    "transmitted_force_figure",
     "work_precision_figure",
 ]
