@@ -277,3 +277,35 @@ def test_impact_hammer_frf_estimate_lies_on_the_analytic_receptance():
     band = spectra.omega[frf.keep] <= 3 * ts.modes.natural_frequencies[-1]
     deviation = np.abs(frf.H[band] / frf.H_exact[frf.keep][band] - 1)
     assert np.median(deviation) < 0.02
+
+
+def test_machine_isolation_isolates_only_above_sqrt2_and_damping_hurts_there():
+    """The force the floor carries is m_e omega^2 T(r, zeta) with the textbook T; T crosses 1
+    at r = sqrt(2) for every damping ratio; above it more damping transmits more, below it
+    less; at the pump's 1,480 rpm the lightest damping isolates about 95%."""
+    scenario = _shipped("machine-isolation")
+    members = scenario.study_members()
+    assert [values["system.damping_ratio"] for values, _ in members] == [0.05, 0.1, 0.2, 0.5]
+    m_e = scenario.forcing.mass_eccentricity
+    curves = []
+    for values, member in members:
+        zeta = values["system.damping_ratio"]
+        sw = springmass.sweep(member)
+        s = sw.supports
+        r = sw.ratio
+        T = np.sqrt(1 + (2 * zeta * r) ** 2) / np.sqrt((1 - r**2) ** 2 + (2 * zeta * r) ** 2)
+        np.testing.assert_allclose(s.transmissibility, T, rtol=1e-12, atol=0)
+        np.testing.assert_allclose(s.force, m_e * sw.omega**2 * T, rtol=1e-12, atol=0)
+        np.testing.assert_allclose(s.crossings, [np.sqrt(2) * sw.reference], rtol=1e-12)
+        assert s.isolation_from == s.crossings[-1]
+        curves.append(s.transmissibility)
+    curves = np.array(curves)  # (member, frequency), damping increasing
+    above, below = r > np.sqrt(2) + 1e-9, (r > 0) & (r < np.sqrt(2) - 1e-9)
+    assert np.all(np.diff(curves[:, above], axis=0) > 0)  # more damping, more force
+    assert np.all(np.diff(curves[:, below], axis=0) < 0)  # more damping, less force
+    speed = (
+        scenario.forcing.frequency_hz * 2 * np.pi / members[0][1].case.modes.natural_frequencies[0]
+    )
+    zeta = 0.05
+    at_speed = np.sqrt(1 + (2 * zeta * speed) ** 2) / abs(1 - speed**2 + 2j * zeta * speed)
+    assert 0.04 < at_speed < 0.05  # 95% isolation at 1,480 rpm
