@@ -10,7 +10,7 @@ motion with the ground, they cancel the support's)
 an ordinary load: every integrator and the exact reference carry over unchanged. The
 absolute acceleration follows without differentiating anything,
 
-    a_abs = z'' + r a_g = -M^-1 (C z' + K z).
+    a_abs = z'' + r a_g = -M^-1 (C z' + K z)     (+ M^-1 f with a load f applied too).
 
 Pure core: numpy only.
 """
@@ -98,14 +98,19 @@ def transmissibility(
     return np.abs(np.asarray(influence)[None, :] + z_over_y), np.abs(z_over_y)
 
 
-def absolute_acceleration(system: LinearSystem, z: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """``a_abs = -M^-1 (C v + K z)`` [m/s^2] of relative states of a base-excited run.
+def absolute_acceleration(
+    system: LinearSystem, z: np.ndarray, v: np.ndarray, applied: np.ndarray | None = None
+) -> np.ndarray:
+    """``a_abs = M^-1 (f - C v - K z)`` [m/s^2] of relative states of a base-excited run.
 
     Parameters
     ----------
     system : LinearSystem
     z, v : ndarray, shape (..., n)
         Displacement [m] and velocity [m/s] relative to the ground.
+    applied : ndarray, shape (..., n), optional
+        The forces ``f`` [N] applied beside the ground's motion (``forcing:``), at the same
+        times; default none.
 
     Returns
     -------
@@ -113,5 +118,7 @@ def absolute_acceleration(system: LinearSystem, z: np.ndarray, v: np.ndarray) ->
     """
     z, v = np.asarray(z, dtype=float), np.asarray(v, dtype=float)
     n = system.n_dof
-    rhs = (z @ system.K.T + v @ system.C.T).reshape(-1, n)
-    return -np.linalg.solve(system.M, rhs.T).T.reshape(z.shape)
+    rhs = z @ system.K.T + v @ system.C.T
+    if applied is not None:
+        rhs = rhs - np.broadcast_to(applied, rhs.shape)
+    return -np.linalg.solve(system.M, rhs.reshape(-1, n).T).T.reshape(z.shape)

@@ -89,8 +89,11 @@ HARMONIC = {"type": "harmonic", "amplitude": 1.0, "frequency": 1.0}
         (
             {"acceleration": HARMONIC},
             ONE_DOF,
-            {"forcing": {"amplitude": 1.0, "frequency": 1.0}},
-            r"\[base\] and `forcing:` together are not supported",
+            {
+                "forcing": {"amplitude": 1.0, "frequency": 1.0},
+                "sweep": {"ratio": {"start": 0.1, "stop": 2.0, "points": 20}},
+            },
+            r"\[base\] and `forcing:` together are for a time simulation: a sweep answers one",
         ),
         (
             {"acceleration": HARMONIC, "influence": [1, 1]},
@@ -211,6 +214,39 @@ def test_a_1dof_under_a_harmonic_ground_acceleration_at_steady_state(tmp_path):
     assert np.max(np.abs(a_abs[late])) == pytest.approx(A * T, rel=1e-6)  # sampled peak
 
 
+def test_a_load_applied_beside_the_ground_adds_to_its_response(tmp_path):
+    """Linearity: with forcing f(t) and ground acceleration a_g(t) together the relative
+    response is the sum of the two alone, and a_abs = (f - c z' - k z) / m (the applied
+    load pushes the mass too); summary.json lists the forcing beside the base."""
+    from springmass.app.run import run
+
+    ground = {"acceleration": {"type": "harmonic", "amplitude": 1.5, "frequency": 2.0}}
+    forcing = {"type": "pulse", "shape": "half-sine", "amplitude": 4.0, "duration": 0.3}
+    both = scenario(ground, name="both", forcing=forcing)
+    run(both, tmp_path)
+    run(scenario(ground, name="ground"), tmp_path)
+    run(
+        scenario_from_data(
+            {"name": "load", "system": ONE_DOF, "forcing": forcing, "simulation": SIM}
+        ),
+        tmp_path,
+    )
+    c = {name: read_csv(tmp_path / name / "timeseries.csv") for name in ("both", "ground", "load")}
+    np.testing.assert_allclose(
+        c["both"]["x1"], c["ground"]["x1"] + c["load"]["x1"], rtol=0, atol=1e-14
+    )
+    system = both.case.system
+    m, cc, k = (float(a[0, 0]) for a in (system.M, system.C, system.K))
+    f = both.case.applied(c["both"]["t"])[:, 0]
+    a_abs = (f - cc * c["both"]["v1"] - k * c["both"]["x1"]) / m
+    np.testing.assert_allclose(c["both"]["a1_abs"], a_abs, rtol=1e-13, atol=1e-13)
+    assert not np.allclose(c["both"]["a1_abs"], c["ground"]["a1_abs"] + 0.0)
+    import json
+
+    summary = json.loads((tmp_path / "both" / "summary.json").read_text())
+    assert summary["forcing"]["type"] == "pulse" and "base" in summary
+
+
 def test_the_exact_reference_against_a_ground_record_equal_to_a_ramp():
     """An undamped 1-DOF under a_g = A t / t1, then held (a table of 3 samples):
     z = -(A / (wn^2 t1)) [s(t) - s(t - t1)], s(u) = u - sin(wn u) / wn for u > 0."""
@@ -286,5 +322,7 @@ def test_a_forced_sweep_keeps_its_columns(tmp_path):
         "sweep": {"ratio": {"start": 0.1, "stop": 2.0, "points": 10}},
     }
     run_sweep(scenario_from_data(data), tmp_path)
-    header = (tmp_path / "forced" / "sweep.csv").read_text().splitlines()[0]
-    assert "transmissibility" not in header and "relative" not in header
+    header = (tmp_path / "forced" / "sweep.csv").read_text().splitlines()[0].split(",")
+    assert not any(h.startswith(("transmissibility_", "relative_")) for h in header)
+    # a forced one DOF has its wall's force instead (tests/test_support_force.py)
+    assert header[5:7] == ["transmitted_force", "force_transmissibility"]

@@ -55,13 +55,14 @@ def simulation_files(scenario: Scenario, ts: TimeSeries) -> dict[str, bytes | De
     from . import figures as plots
 
     title = scenario.title or scenario.name
+    relative = scenario.case.base is not None  # states relative to a moving ground
     files = {
-        "timeseries.csv": Deferred(timeseries_csv, (ts, scenario.case.base is not None)),
-        "displacement.png": png(plots.displacement_figure, ts, title),
+        "timeseries.csv": Deferred(timeseries_csv, (ts, relative, scenario.case.applied)),
+        "displacement.png": png(plots.displacement_figure, ts, title, relative),
         # energy before phase: render_files deals round-robin, so this process takes the
         # CSV and the heavier two-panel figure, a child the two one-panel ones (balanced)
         "energy.png": png(plots.energy_figure, ts, title),
-        "phase_portrait.png": png(plots.phase_figure, ts, title),
+        "phase_portrait.png": png(plots.phase_figure, ts, title, relative),
     }
     case = scenario.case
     at_rest = not (np.any(case.x0[0]) or np.any(case.v0[0]))

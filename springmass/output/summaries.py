@@ -47,7 +47,8 @@ def simulation_summary(scenario: Scenario, ts: TimeSeries) -> dict:
     """The keys of ``summary.json`` that a time simulation owns."""
     sim = scenario.simulation
     base = scenario.case.base
-    force = ts.force if base is None else None  # a base-excited run's load: under "base"
+    # a base-excited run's load is under "base"; "forcing" is what is applied beside it
+    force = ts.force if base is None else scenario.case.applied
     return {
         "forcing": load_entry(force),
         **({} if base is None else {"base": base_summary(scenario)}),

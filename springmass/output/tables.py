@@ -56,9 +56,10 @@ def timeseries_header(n: int) -> list[str]:
     return ["t", *names, *(f"{c}_exact" for c in names), "energy", "energy_exact", "initial"]
 
 
-def timeseries_csv(ts: TimeSeries, base_excited: bool = False) -> bytes:
+def timeseries_csv(ts: TimeSeries, base_excited: bool = False, applied=None) -> bytes:
     """``timeseries.csv`` for ``ts`` (see the module docstring for the layout);
-    ``base_excited`` adds the absolute accelerations, last so that no column moves."""
+    ``base_excited`` adds the absolute accelerations, last so that no column moves
+    (``applied``: the load applied beside the ground's motion, if any)."""
     m, k, n = ts.x.shape
     columns = [np.tile(ts.t, m)]
     for array in (ts.x, ts.v, ts.x_exact, ts.v_exact):
@@ -68,7 +69,8 @@ def timeseries_csv(ts: TimeSeries, base_excited: bool = False) -> bytes:
     if base_excited:
         from ..base_excitation import absolute_acceleration
 
-        a = absolute_acceleration(ts.system, ts.x, ts.v)
+        f = None if applied is None else applied(ts.t)  # (k, n): the same at every state
+        a = absolute_acceleration(ts.system, ts.x, ts.v, f)
         columns += [a[:, :, j].ravel() for j in range(n)]
         header += [f"a{j}_abs" for j in range(1, n + 1)]
     return csv_bytes(header, columns)

@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import ConfigError, Problem
-from ..loads import Load
+from ..loads import Load, LoadSum
 from ..results import ModalResult
 from ..simulation import MAX_PHASE, output_count
 from ..system import HarmonicForce, LinearSystem
@@ -348,8 +348,10 @@ class CoreObjects:
         omega, reference = built.get("grid", (None, None))
         force, load_warnings = built.get("force", (None, ()))
         base = built.get("base")
+        applied = force  # forcing: alone, without the ground's equivalent load
         if base is not None and self.simulation is not None:
-            force = base.load(system)  # the ground's equivalent load (forcing: is refused)
+            ground = base.load(system)  # the ground's equivalent load -M r a_g
+            force = ground if force is None else LoadSum((force, ground))
         if base is not None and self.sweep is not None:
             built["amplitude"] = -(system.M @ base.influence)  # per unit ground acceleration
         self._case = Case(
@@ -364,6 +366,7 @@ class CoreObjects:
             reference=reference,
             load_warnings=load_warnings,
             base=base,
+            applied=applied,
         )
 
     @property

@@ -25,7 +25,8 @@ class Case:
     force : HarmonicForce, Load or None
         The time simulation's load (a :mod:`springmass.loads` object for a typed
         ``forcing:``, a LoadSum for a list; with ``base:`` the equivalent load
-        ``-M r a_g(t)``); ``None`` without ``forcing:`` (or ``base:``) or ``simulation:``.
+        ``-M r a_g(t)``, summed with ``forcing:``'s); ``None`` without ``forcing:`` (or
+        ``base:``) or ``simulation:``.
     force_amplitude : ndarray, shape (n,), or None
         The sweep's force vector [N] (of an unbalance: ``m_e`` [kg m] on its DOF);
         ``None`` without ``sweep:``.
@@ -42,6 +43,8 @@ class Case:
         run's states are then relative to the ground.
     force_power : int
         ``p`` of the sweep's force ``force_amplitude omega^p``: 2 for a rotating unbalance.
+    applied : HarmonicForce, Load or None
+        ``forcing:``'s load alone: ``force`` without the ground's equivalent load.
     """
 
     system: LinearSystem
@@ -55,3 +58,4 @@ class Case:
     load_warnings: tuple[str, ...] = ()
     base: BaseExcitation | None = None
     force_power: int = 0
+    applied: HarmonicForce | Load | None = None

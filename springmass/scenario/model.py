@@ -120,11 +120,11 @@ class Scenario(Model, CoreObjects):
                 self.forcing.check_frequency()
             except PydanticCustomError as exc:
                 raise field_error("forcing", exc.message()) from None
-        if self.base is not None and self.forcing is not None:
+        if self.base is not None and self.forcing is not None and self.sweep is not None:
             raise field_error(
                 "base",
-                "and `forcing:` together are not supported: a base-excited run's load is "
-                "the ground motion's; remove one of them",
+                "and `forcing:` together are for a time simulation: a sweep answers one "
+                "input at every frequency; sweep them in two scenarios",
             )
         if self.sweep is not None and self.base is not None and not self.base.harmonic:
             raise field_error(

@@ -235,7 +235,7 @@ def _floor_span(axes, which: str, values) -> None:
             ax.set_ylim(*limits) if which == "y" else ax.set_xlim(*limits)
 
 
-def displacement_figure(ts: TimeSeries, title: str) -> Figure:
+def displacement_figure(ts: TimeSeries, title: str, relative: bool = False) -> Figure:
     """Displacement against time: numerical solid, exact dashed, decay envelope dotted.
 
     Parameters
@@ -245,6 +245,8 @@ def displacement_figure(ts: TimeSeries, title: str) -> Figure:
         per initial state (at most :data:`MAX_STATES`) or, for one state, per DOF.
     title : str
         Scenario title; the subtitle gives the method, step and largest error [m].
+    relative : bool
+        Whether the states are relative to a moving ground (``base:``): the axes say so.
 
     Returns
     -------
@@ -261,7 +263,8 @@ def displacement_figure(ts: TimeSeries, title: str) -> Figure:
 
     def labels(j, bottom):
         name = "x" if ts.n_dof == 1 else f"x{subscript(j + 1)}"
-        return ("time t [s]" if bottom else None), f"displacement {name} [m]"
+        quantity = f"{name} − y" if relative else name  # y: the ground's displacement
+        return ("time t [s]" if bottom else None), f"displacement {quantity} [m]"
 
     fig, axes, legend_ax, states, color = _dof_figure(ts, title, labels, draw, share_time=True)
     axes[0].set_xlim(ts.t[0], ts.t[-1])
@@ -273,7 +276,7 @@ def displacement_figure(ts: TimeSeries, title: str) -> Figure:
     return fig
 
 
-def phase_figure(ts: TimeSeries, title: str) -> Figure:
+def phase_figure(ts: TimeSeries, title: str, relative: bool = False) -> Figure:
     """Phase portrait: velocity against displacement, exact dashed, start point marked.
 
     Parameters
@@ -282,6 +285,8 @@ def phase_figure(ts: TimeSeries, title: str) -> Figure:
         The run: one panel per DOF, colours as in :func:`displacement_figure`.
     title : str
         Scenario title.
+    relative : bool
+        Whether the states are relative to a moving ground (``base:``): the axes say so.
 
     Returns
     -------
@@ -297,6 +302,8 @@ def phase_figure(ts: TimeSeries, title: str) -> Figure:
 
     def labels(j, bottom):
         x, v = ("x", "v") if ts.n_dof == 1 else (f"x{subscript(j + 1)}", f"v{subscript(j + 1)}")
+        if relative:
+            return f"displacement {x} − y [m]", f"velocity {v} − y′ [m/s]"
         return f"displacement {x} [m]", f"velocity {v} [m/s]"
 
     fig, axes, legend_ax, states, color = _dof_figure(ts, title, labels, draw, share_time=False)
