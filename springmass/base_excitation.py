@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .loads import Table
+from .loads import Table, TableRate
 from .system import HarmonicForce, LinearSystem, real_array
 
 
@@ -33,21 +33,22 @@ class BaseExcitation:
     ----------
     influence : array_like, shape (n,)
         ``r``: the displacement of each DOF when the ground moves rigidly by 1 m [-].
-    ground_acceleration : HarmonicForce or Table
-        ``a_g(t)`` [m/s^2] as a load of one DOF (a harmonic or a recorded table).
+    ground_acceleration : HarmonicForce, Table or TableRate
+        ``a_g(t)`` [m/s^2] as a load of one DOF: a harmonic, a recorded table, or the
+        exact derivative of a recorded velocity (or second derivative of a displacement).
     """
 
     influence: np.ndarray
-    ground_acceleration: HarmonicForce | Table
+    ground_acceleration: HarmonicForce | Table | TableRate
 
     def __post_init__(self):
         r = np.atleast_1d(real_array("influence", self.influence))
         if r.ndim != 1 or not np.all(np.isfinite(r)):
             raise ValueError("`influence` must be a finite vector of shape (n,)")
         ground = self.ground_acceleration
-        if not isinstance(ground, (HarmonicForce, Table)):
+        if not isinstance(ground, (HarmonicForce, Table, TableRate)):
             raise ValueError(
-                "`ground_acceleration` must be a HarmonicForce or a Table; "
+                "`ground_acceleration` must be a HarmonicForce, a Table or a TableRate; "
                 f"got {type(ground).__name__}"
             )
         size = ground.amplitude.size if isinstance(ground, HarmonicForce) else ground.n_dof
@@ -56,7 +57,7 @@ class BaseExcitation:
         r.setflags(write=False)
         object.__setattr__(self, "influence", r)
 
-    def load(self, system: LinearSystem) -> HarmonicForce | Table:
+    def load(self, system: LinearSystem) -> HarmonicForce | Table | TableRate:
         """The equivalent load ``-M r a_g(t)`` [N] on ``system``, of the ground's kind."""
         if system.n_dof != self.influence.size:
             raise ValueError(
@@ -67,6 +68,10 @@ class BaseExcitation:
         ground = self.ground_acceleration
         if isinstance(ground, HarmonicForce):
             return HarmonicForce(mass * ground.amplitude[0], ground.omega, ground.phase)
+        if isinstance(ground, TableRate):
+            record = ground.table
+            scaled = Table(record.time, np.outer(record.values[:, 0], mass))
+            return TableRate(scaled, ground.order, ground.held)
         return Table(ground.time, np.outer(ground.values[:, 0], mass))
 
     def acceleration(self, t: np.ndarray) -> np.ndarray:

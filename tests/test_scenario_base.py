@@ -115,10 +115,11 @@ HARMONIC = {"type": "harmonic", "amplitude": 1.0, "frequency": 1.0}
             r"acceleration and velocity given",
         ),
         (
-            {"displacement": {"type": "table", "time": [0, 1], "values": [0, 1]}},
+            {"displacement": {"type": "table", "time": [0, 1], "values": [0.01, 0.0]}},
             ONE_DOF,
             {},
-            r"a displacement table is not supported",
+            r"\[base -> displacement\] `table` must be 0 at its first sample to be "
+            r"differentiated twice \(a jump there has no acceleration\); got \[0.01\]",
         ),
         (
             {"acceleration": {"type": "table", "time": [0, 1, 1], "values": [0, 1, 2]}},
@@ -247,6 +248,46 @@ def test_a_load_applied_beside_the_ground_adds_to_its_response(tmp_path):
     assert summary["forcing"]["type"] == "pulse" and "base" in summary
 
 
+def test_a_ground_displacement_record_moves_the_ground_and_holds_it():
+    """y = V t on [0, T], then held at V T: for an undamped 1-DOF, z'' + w^2 z = -y'' =
+    -V delta(t) + V delta(t - T), so z = -(V/w) sin(w t), and from T on
+    z = (V/w) (sin(w (t - T)) - sin(w t)): exact to 1e-12."""
+    w, V, T = 3.0, 0.2, 0.5
+    ground = {"displacement": {"type": "table", "time": [0.0, T], "values": [0.0, V * T]}}
+    system = {"mass": 2.0, "natural_frequency": w}
+    sim = {"duration": 4.0, "step": 0.01, "integrator": "exact"}
+    s = scenario_from_data({"system": system, "base": ground, "simulation": sim})
+    from springmass.app.run import simulate
+
+    ts = simulate(s)
+    t = ts.t
+    z = -(V / w) * np.sin(w * t) + np.where(t >= T, (V / w) * np.sin(w * (t - T)), 0.0)
+    np.testing.assert_allclose(ts.x_exact[0, :, 0], z, rtol=0, atol=1e-12)
+    for method in ("newmark", "rk4"):  # the record's samples on the grid: jumps on time
+        sim_m = {**sim, "integrator": method, "step": 0.001}
+        m = simulate(scenario_from_data({"system": system, "base": ground, "simulation": sim_m}))
+        assert m.max_error < 1e-4 * V / w, (method, m.max_error)
+
+
+def test_a_ground_velocity_record_gives_its_slopes_and_its_jumps():
+    """v_g = A t on [0, T], then 0 (the record ends): a_g = A on (0, T) and an impulse
+    -A T at T. Undamped: z = -(A/w^2)(1 - cos w t) until T, then free from z(T) with
+    z'(T+) = z'(T-) + A T."""
+    w, A, T = 2.0, 0.3, 1.0
+    ground = {"velocity": {"type": "table", "time": [0.0, T], "values": [0.0, A * T]}}
+    system = {"mass": 1.0, "natural_frequency": w}
+    sim = {"duration": 5.0, "step": 0.01, "integrator": "exact"}
+    from springmass.app.run import simulate
+
+    ts = simulate(scenario_from_data({"system": system, "base": ground, "simulation": sim}))
+    t = ts.t
+    z_T = -(A / w**2) * (1 - np.cos(w * T))
+    v_T = -(A / w) * np.sin(w * T) + A * T
+    after = z_T * np.cos(w * (t - T)) + (v_T / w) * np.sin(w * (t - T))
+    z = np.where(t < T, -(A / w**2) * (1 - np.cos(w * t)), after)
+    np.testing.assert_allclose(ts.x_exact[0, :, 0], z, rtol=0, atol=1e-12)
+
+
 def test_the_exact_reference_against_a_ground_record_equal_to_a_ramp():
     """An undamped 1-DOF under a_g = A t / t1, then held (a table of 3 samples):
     z = -(A / (wn^2 t1)) [s(t) - s(t - t1)], s(u) = u - sin(wn u) / wn for u > 0."""
@@ -326,3 +367,23 @@ def test_a_forced_sweep_keeps_its_columns(tmp_path):
     assert not any(h.startswith(("transmissibility_", "relative_")) for h in header)
     # a forced one DOF has its wall's force instead (tests/test_support_force.py)
     assert header[5:7] == ["transmitted_force", "force_transmissibility"]
+
+
+def test_a_displacement_record_off_the_step_grid_is_warned_of_in_one_line():
+    from springmass.app.run import simulate
+
+    t = np.arange(0.0, 1.0, 0.0137)  # 73 samples, none on the 0.01 s grid but the first
+    ground = {
+        "displacement": {
+            "type": "table",
+            "time": t.tolist(),
+            "values": (0.01 * np.sin(3 * t)).tolist(),
+        }
+    }
+    sim = {"duration": 2.0, "step": 0.01, "integrator": "rk4"}
+    ts = simulate(scenario_from_data({"system": ONE_DOF, "base": ground, "simulation": sim}))
+    assert ts.warnings == (
+        "72 impulses are not on the step grid (step 0.01 s; the first at t = 0.0137 s): a "
+        "fixed-step method applies each at the next step; give the record at the step's times "
+        "to apply them on time",
+    )

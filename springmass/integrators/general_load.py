@@ -89,6 +89,10 @@ def state_impulses(system: LinearSystem, load) -> tuple[np.ndarray, np.ndarray]:
     return unique, B @ summed
 
 
+#: Most impulses off the step grid warned of one by one; more are told in one line.
+MAX_IMPULSE_LINES = 3
+
+
 @dataclass(frozen=True)
 class GridImpulses:
     """A load's impulses as a fixed-step method meets them: on the step grid.
@@ -127,12 +131,19 @@ def grid_impulses(system: LinearSystem, load, h: float, n_steps: int) -> GridImp
     on_grid = np.abs(position - nearest) <= GRID_TOLERANCE
     index = np.where(on_grid, nearest, np.ceil(position)).astype(np.int64)
     keep = (times >= 0.0) & (times <= n_steps * h)  # as the exact reference: t_0 = 0
-    warnings = tuple(
-        f"the impulse at t = {at:g} s is not on the step grid (step {h:g} s): a fixed-step "
-        f"method applies it at the next step, t = {j * h:g} s"
-        for at, j, exact in zip(times[keep], index[keep], on_grid[keep])
-        if not exact
-    )
+    late = [(at, j) for at, j, exact in zip(times[keep], index[keep], on_grid[keep]) if not exact]
+    if len(late) > MAX_IMPULSE_LINES:  # a train of them (a ground displacement record): one line
+        warnings = (
+            f"{len(late)} impulses are not on the step grid (step {h:g} s; the first at "
+            f"t = {late[0][0]:g} s): a fixed-step method applies each at the next step; "
+            "give the record at the step's times to apply them on time",
+        )
+    else:
+        warnings = tuple(
+            f"the impulse at t = {at:g} s is not on the step grid (step {h:g} s): a fixed-step "
+            f"method applies it at the next step, t = {j * h:g} s"
+            for at, j in late
+        )
     index, jumps = index[keep], jumps[:, keep]
     unique, which = np.unique(index, return_inverse=True)
     summed = np.zeros((jumps.shape[0], unique.size))

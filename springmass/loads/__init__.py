@@ -17,7 +17,7 @@ from .frequency import load_frequency
 from .harmonic import Chirp, Unbalance
 from .shapes import Impulse, Pulse, Ramp, Step
 from .sum import LoadSum
-from .table import Table
+from .table import Table, TableRate
 
 __all__ = [
     "Chirp",
@@ -30,6 +30,7 @@ __all__ = [
     "Ramp",
     "Step",
     "Table",
+    "TableRate",
     "Unbalance",
     "load_frequency",
 ]

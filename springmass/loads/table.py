@@ -101,3 +101,78 @@ class Table(Load):
         else:
             i = i - ((i >= 0) & (time[below] >= t)) + ((i < last) & (time[above] < t))
         return i
+
+
+@dataclass(frozen=True, eq=False)
+class TableRate(Load):
+    """The rate of a recorded history as a load: the first or second time derivative of a
+    :class:`Table`'s piecewise-linear ``g(t)``, exactly.
+
+    The first derivative is the slope of each interval (piecewise constant) with an ideal
+    impulse wherever ``g`` jumps: at the first sample (from 0) and at the last (back to 0,
+    unless ``held``). The second derivative is a train of impulses at the samples, each the
+    change of slope there; it exists only where ``g`` does not jump, so the record must start
+    at 0 and, unless ``held``, end at 0. A ground velocity record gives its acceleration as
+    ``TableRate(v, 1)``; a ground displacement record, which the ground holds after it ends,
+    as ``TableRate(y, 2, held=True)``.
+
+    Parameters
+    ----------
+    table : Table
+        ``g(t)``, zero before its first sample.
+    order : int
+        1 or 2.
+    held : bool
+        Whether ``g`` keeps its last value after the record, instead of dropping to 0.
+    """
+
+    table: Table
+    order: int = 1
+    held: bool = False
+
+    def __post_init__(self):
+        if not isinstance(self.table, Table):
+            raise ValueError(f"`table` must be a Table; got {type(self.table).__name__}")
+        if self.order not in (1, 2):
+            raise ValueError(f"`order` must be 1 or 2; got {self.order!r}")
+        values = self.table.values
+        if self.order == 2:
+            ends = [("first", 0)] + ([] if self.held else [("last", -1)])
+            for which, row in ends:
+                if np.any(values[row] != 0.0):
+                    raise ValueError(
+                        f"`table` must be 0 at its {which} sample to be differentiated twice "
+                        f"(a jump there has no acceleration); got {values[row].tolist()}"
+                    )
+        slopes = np.diff(values, axis=0) / np.diff(self.table.time)[:, None]
+        slopes.setflags(write=False)
+        object.__setattr__(self, "_slopes", slopes)
+
+    @property
+    def n_dof(self) -> int:
+        return self.table.n_dof
+
+    def _evaluate(self, t, right):
+        if self.order == 2:
+            return np.zeros(t.shape + (self.n_dof,))
+        i = self.table._interval(t, right)
+        inside = (i >= 0) & (i < self.table.time.size - 1)
+        rate = self._slopes[np.clip(i, 0, self._slopes.shape[0] - 1)]
+        return np.where(inside[..., None], rate, 0.0)
+
+    def breakpoints(self) -> np.ndarray:
+        return self.table.time
+
+    def impulses(self) -> tuple[tuple[float, np.ndarray], ...]:
+        time, values = self.table.time, self.table.values
+        zero = np.zeros((1, self.n_dof))
+        if self.order == 1:  # g jumps from 0 at the start, and back to 0 at the end
+            jumps = {0: values[0]}
+            if not self.held:
+                jumps[time.size - 1] = -values[-1]
+            return tuple((float(time[i]), j) for i, j in jumps.items() if np.any(j != 0.0))
+        after = np.vstack((self._slopes, zero))  # held (or back at 0): no slope after
+        before = np.vstack((zero, self._slopes))
+        change = after - before
+        keep = np.flatnonzero(np.any(change != 0.0, axis=1))
+        return tuple((float(time[i]), change[i]) for i in keep)

@@ -122,7 +122,7 @@ def load_entry(force, typed: bool = False):
 
 def base_summary(scenario: Scenario) -> dict:
     """The ``base`` key: the ground motion, its influence vector and what the states mean."""
-    from ..loads import Table
+    from ..loads import Table, TableRate
 
     base, spec = scenario.case.base, scenario.base
     ground = base.ground_acceleration
@@ -132,7 +132,12 @@ def base_summary(scenario: Scenario) -> dict:
         "influence": base.influence,
         "states": "relative to the ground: z = x - r y; a_abs = -M^-1 (C z' + K z)",
     }
-    if isinstance(ground, Table):
+    if isinstance(ground, TableRate):  # a velocity or displacement record
+        document["file"] = spec.motion.file
+        document["samples"] = int(ground.table.time.size)
+        peak = {"velocity": "peak_ground_velocity", "displacement": "peak_ground_displacement"}
+        document[peak[spec.kind]] = float(np.max(np.abs(ground.table.values)))
+    elif isinstance(ground, Table):
         document["file"] = spec.motion.file
         document["samples"] = int(ground.time.size)
         document["peak_ground_acceleration"] = float(np.max(np.abs(ground.values)))

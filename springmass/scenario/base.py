@@ -1,8 +1,11 @@
 """The ``base:`` section: the ground under the system moves (an earthquake, a road).
 
-``acceleration:`` is a recorded table (``{type: table, file: ..}`` or inline ``time:`` /
-``values:``) or a harmonic; ``displacement:`` and ``velocity:`` are harmonics (their
-acceleration follows exactly; a table of either would need its derivatives). The section
+``acceleration:``, ``velocity:`` or ``displacement:`` is a recorded table (``{type: table,
+file: ..}`` or inline ``time:`` / ``values:``) or a harmonic. The acceleration of each
+follows exactly: a harmonic's by its factor ``-omega^2`` or ``i omega``; a velocity
+record's is the slope of each interval, with an impulse where the record jumps (from 0 at
+its start, back to 0 after it); a displacement record, which must start at 0 and which the
+ground holds after it ends, is an impulse of velocity change at each sample. The section
 builds the core's :class:`~springmass.base_excitation.BaseExcitation`; the run solves
 ``M z'' + C z' + K z = -M r a_g(t)`` for ``z = x - r y``.
 """
@@ -18,7 +21,7 @@ from pydantic_core import PydanticCustomError
 
 from ..base_excitation import BaseExcitation
 from ..errors import ConfigError, Problem
-from ..loads import Table
+from ..loads import Table, TableRate
 from ..results import ModalResult
 from ..system import HarmonicForce, LinearSystem
 from .tables import read_table
@@ -26,6 +29,8 @@ from .values import Model, NonNegative, Number, Vector, hertz, tagged
 
 #: The three ways to give the ground's motion, with the unit of each amplitude.
 MOTIONS = {"acceleration": "m/s^2", "displacement": "m", "velocity": "m/s"}
+#: The symbol of each in a record's header.
+SYMBOLS = {"acceleration": "a_g", "displacement": "y", "velocity": "v_g"}
 
 
 class GroundHarmonic(Model):
@@ -111,13 +116,6 @@ class Base(Model):
                 "{got}",
                 {"got": "none given" if not given else " and ".join(given) + " given"},
             )
-        if given[0] != "acceleration" and isinstance(getattr(self, given[0]), GroundTable):
-            raise PydanticCustomError(
-                "base_form",
-                "a {kind} table is not supported (its acceleration would need its "
-                "derivatives); give the record as acceleration",
-                {"kind": given[0]},
-            )
         return self
 
     @property
@@ -186,7 +184,8 @@ def base_excitation(
             if values.shape[1] != 1:
                 raise refuse(
                     (kind, "file"),
-                    f"{motion.file}: needs 2 columns (t, a_g); got {values.shape[1] + 1}",
+                    f"{motion.file}: needs 2 columns (t, {SYMBOLS[kind]}); "
+                    f"got {values.shape[1] + 1}",
                 )
             values = values[:, 0]
         else:
@@ -198,6 +197,10 @@ def base_excitation(
                 )
         try:
             ground = Table(time, values)
+            if kind == "velocity":
+                ground = TableRate(ground, 1)
+            elif kind == "displacement":
+                ground = TableRate(ground, 2, held=True)
         except ValueError as exc:
             raise refuse(where, str(exc)) from None
     else:
