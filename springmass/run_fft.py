@@ -53,6 +53,15 @@ class FrfEstimate:
     H: np.ndarray
     H_exact: np.ndarray
 
+    def relative_deviation(self) -> np.ndarray:
+        """``|H - H_exact| / |H_exact|`` at the kept bins, shape (q, n) [-] (``nan`` where
+        the receptance is 0 or infinite)."""
+        exact = self.H_exact[self.keep]
+        size = np.abs(exact)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            out = np.abs(self.H - exact) / size
+        return np.where(np.isfinite(size) & (size > 0), out, np.nan)
+
 
 @dataclass(frozen=True, eq=False)
 class RunSpectra:

@@ -277,6 +277,18 @@ def test_impact_hammer_frf_estimate_lies_on_the_analytic_receptance():
     band = spectra.omega[frf.keep] <= 3 * ts.modes.natural_frequencies[-1]
     deviation = np.abs(frf.H[band] / frf.H_exact[frf.keep][band] - 1)
     assert np.median(deviation) < 0.02
+    # summary.json says the same, per responding DOF (the deviation of |H - H_exact|)
+    from springmass.output.summaries import frf_summary
+
+    entry = frf_summary(spectra, ts.modes.natural_frequencies)
+    assert (
+        entry["loaded_dof"] == 2 and entry["band_omega_max"] == 3 * ts.modes.natural_frequencies[-1]
+    )
+    own = np.abs(frf.H[band] - frf.H_exact[frf.keep][band]) / np.abs(frf.H_exact[frf.keep][band])
+    np.testing.assert_allclose(
+        entry["median_relative_deviation"], np.median(own, axis=0), rtol=1e-12
+    )
+    assert max(entry["max_relative_deviation"]) < 0.02
 
 
 def test_machine_isolation_isolates_only_above_sqrt2_and_damping_hurts_there():

@@ -46,14 +46,27 @@ def modal_files(scenario: Scenario, modes) -> dict[str, bytes | Deferred]:
     return files
 
 
-def simulation_files(scenario: Scenario, ts: TimeSeries) -> dict[str, bytes | Deferred]:
+def scenario_spectra(scenario: Scenario, ts: TimeSeries):
+    """The run's :class:`~springmass.run_fft.RunSpectra` (or ``None``), computed once for
+    ``fft.csv``, ``fft.png``, ``frf_estimate.csv`` and ``summary.json``."""
+    case = scenario.case
+    at_rest = not (np.any(case.x0[0]) or np.any(case.v0[0]))
+    return run_spectra(ts, at_rest)
+
+
+def simulation_files(
+    scenario: Scenario, ts: TimeSeries, spectra=None
+) -> dict[str, bytes | Deferred]:
     """The files of ``springmass run`` but ``summary.json`` (see :func:`render_files`).
 
     ``fft.csv`` and ``fft.png`` come with every run whose first initial state was solved
-    (finite), ``frf_estimate.csv`` with an impact test (see :mod:`springmass.run_fft`).
+    (finite), ``frf_estimate.csv`` with an impact test (see :mod:`springmass.run_fft`):
+    ``spectra`` is :func:`scenario_spectra`, computed here when not given.
     """
     from . import figures as plots
 
+    if spectra is None:
+        spectra = scenario_spectra(scenario, ts)
     title = scenario.title or scenario.name
     relative = scenario.case.base is not None  # states relative to a moving ground
     files = {
@@ -64,9 +77,6 @@ def simulation_files(scenario: Scenario, ts: TimeSeries) -> dict[str, bytes | De
         "energy.png": png(plots.energy_figure, ts, title),
         "phase_portrait.png": png(plots.phase_figure, ts, title, relative),
     }
-    case = scenario.case
-    at_rest = not (np.any(case.x0[0]) or np.any(case.v0[0]))
-    spectra = run_spectra(ts, at_rest)  # once, for the table and the figure
     if spectra is not None:
         files["fft.csv"] = Deferred(fft_csv, (spectra,))
         files["fft.png"] = png(plots.fft_figure, spectra, ts, title, ts.modes.natural_frequencies)

@@ -43,8 +43,39 @@ def modal_summary(modes) -> dict:
     }
 
 
-def simulation_summary(scenario: Scenario, ts: TimeSeries) -> dict:
-    """The keys of ``summary.json`` that a time simulation owns."""
+#: The FRF estimate of an impact test is summed up up to this multiple of the highest
+#: natural frequency: beyond it the hammer's spectrum has little left to divide by.
+FRF_BAND = 3.0
+
+
+def frf_summary(spectra, natural_frequencies) -> dict:
+    """The ``frf_estimate`` key: the loaded DOF, the bins, and the median and largest
+    relative deviation of the estimate from the analytic receptance, per responding DOF,
+    over the bins up to :data:`FRF_BAND` times the highest natural frequency."""
+    frf = spectra.frf
+    omega = spectra.omega[frf.keep]
+    top = FRF_BAND * float(np.max(natural_frequencies))
+    deviation = frf.relative_deviation()[omega <= top]
+
+    def per_dof(reduce):
+        return [
+            float(reduce(d[np.isfinite(d)])) if np.isfinite(d).any() else None for d in deviation.T
+        ]
+
+    return {
+        "loaded_dof": frf.dof + 1,
+        "bins": int(omega.size),
+        "omega_min": float(omega[0]) if omega.size else None,
+        "omega_max": float(omega[-1]) if omega.size else None,
+        "band_omega_max": top,
+        "median_relative_deviation": per_dof(np.median),
+        "max_relative_deviation": per_dof(np.max),
+    }
+
+
+def simulation_summary(scenario: Scenario, ts: TimeSeries, spectra=None) -> dict:
+    """The keys of ``summary.json`` that a time simulation owns (``spectra``: its
+    :class:`~springmass.run_fft.RunSpectra`, whose FRF estimate is summed up)."""
     sim = scenario.simulation
     base = scenario.case.base
     # a base-excited run's load is under "base"; "forcing" is what is applied beside it
@@ -68,6 +99,11 @@ def simulation_summary(scenario: Scenario, ts: TimeSeries) -> dict:
         ],
         "evaluations": ts.evaluations,
         "warnings": list(ts.warnings),
+        **(
+            {"frf_estimate": frf_summary(spectra, ts.modes.natural_frequencies)}
+            if spectra is not None and spectra.frf is not None
+            else {}
+        ),
     }
 
 
@@ -208,6 +244,7 @@ OWNED_KEYS = {
         "max_error_per_initial_state",
         "evaluations",
         "warnings",
+        "frf_estimate",
     ),
     "sweep": ("sweep", "resonances", "antiresonances", "supports"),
     "spectrum": ("spectrum",),
@@ -236,16 +273,23 @@ def spectrum_summary(scenario: Scenario, rs) -> dict:
 
 
 def summary(
-    scenario: Scenario, modes, ts: TimeSeries | None = None, sw=None, study=None, spectrum=None
+    scenario: Scenario,
+    modes,
+    ts: TimeSeries | None = None,
+    sw=None,
+    study=None,
+    spectrum=None,
+    spectra=None,
 ) -> dict:
-    """``summary.json``: header, modal results, then what each analysis given produced."""
+    """``summary.json``: header, modal results, then what each analysis given produced
+    (``spectra``: the run's FFT, see :func:`simulation_summary`)."""
     document = {
         **scenario_header(scenario),
         "n_dof": int(modes.natural_frequencies.size),
         **modal_summary(modes),
     }
     if ts is not None:
-        document.update(simulation_summary(scenario, ts))
+        document.update(simulation_summary(scenario, ts, spectra))
     if sw is not None:
         document.update(sweep_summary(sw))
     if study is not None:

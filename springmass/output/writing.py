@@ -12,6 +12,7 @@ from .files import write_files
 from .manifest import (
     ANALYSIS_FILES,
     modal_files,
+    scenario_spectra,
     simulation_files,
     spectrum_files,
     study_files,
@@ -87,8 +88,9 @@ def write_results(
     modes = ts.modes if ts is not None else scenario.case.modes
     files = modal_files(scenario, modes)
     ran = {"modes"}
+    spectra = None if ts is None else scenario_spectra(scenario, ts)
     if ts is not None:
-        files.update(simulation_files(scenario, ts))
+        files.update(simulation_files(scenario, ts, spectra))
         ran.add("simulation")
     if sw is not None:
         files.update(sweep_files(scenario, sw, modes))
@@ -103,7 +105,7 @@ def write_results(
     files = render_files(files, jobs)
     folder = result_folder(Path(out), scenario.name)  # after rendering: a failure there
     document = merge_summary(
-        folder, summary(scenario, modes, ts, sw, study, spectrum), owned
+        folder, summary(scenario, modes, ts, sw, study, spectrum, spectra), owned
     )  # leaves
     files["summary.json"] = json_bytes(document)  # no empty folder behind
     written = write_files(folder, files)
