@@ -29,13 +29,10 @@ from .values import (
 )
 
 
-class Forcing(Model):
+class HarmonicFields(Model):
     """``F(t) = amplitude * cos(omega t + phase)``; ``omega`` given directly (rad/s or Hz)
-    or as a ratio. A ``forcing:`` mapping without ``type``; the typed loads are in
-    :mod:`.loads`.
-
-    A scenario with only a ``sweep:`` may leave the frequency out: the sweep supplies it.
-    """
+    or as a ratio: the fields of today's ``forcing:`` mapping (:class:`Forcing`) and of the
+    typed ``{type: harmonic}`` load (:class:`~.loads.HarmonicLoad`), checked alike."""
 
     amplitude: Vector
     frequency: NonNegative | None = None
@@ -66,6 +63,12 @@ class Forcing(Model):
     def omega(self) -> float | None:
         """The angular frequency [rad/s] given as ``frequency`` or ``frequency_hz``."""
         return hertz(self.frequency, self.frequency_hz)
+
+
+class Forcing(HarmonicFields):
+    """A ``forcing:`` mapping without ``type``: one harmonic force (the typed loads are in
+    :mod:`.loads`). A scenario with only a ``sweep:`` may leave the frequency out: the sweep
+    supplies it."""
 
     def check_frequency(self):
         """The time simulation needs a frequency; a sweep alone does not."""

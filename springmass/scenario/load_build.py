@@ -95,7 +95,7 @@ def _build(spec, n, source, path, vector, omega_n, run_end):
 
     notes = []
     if isinstance(spec, HarmonicLoad):
-        omega = hertz(spec.frequency, spec.frequency_hz)
+        omega = spec.omega
         if spec.frequency_ratio is not None:
             omega = spec.frequency_ratio * omega_n(path + ("frequency_ratio",))
         if omega is None:

@@ -15,7 +15,7 @@ from pydantic import Field, PlainValidator, model_validator
 from pydantic_core import PydanticCustomError
 
 from ..errors import shown
-from .analyses import Forcing
+from .analyses import Forcing, HarmonicFields
 from .values import (
     Model,
     NonNegative,
@@ -40,21 +40,10 @@ def _one_of(model: Model, keys: tuple[str, ...], required: bool, what: str) -> N
         )
 
 
-class HarmonicLoad(Model):
+class HarmonicLoad(HarmonicFields):
     """``amplitude cos(omega t + phase)``; ``omega`` in rad/s, Hz, or as a ratio to omega_n."""
 
     type: Literal["harmonic"]
-    amplitude: Vector
-    frequency: NonNegative | None = None
-    frequency_ratio: Positive | None = None
-    frequency_hz: NonNegative | None = None
-    phase: Number = 0.0
-
-    @model_validator(mode="after")
-    def _one_frequency(self):
-        keys = ("frequency", "frequency_ratio", "frequency_hz")
-        _one_of(self, keys, False, "rad/s, omega / omega_n, Hz")
-        return self
 
 
 class StepLoad(Model):
