@@ -80,7 +80,8 @@ class ShearModel:
     ``i`` to the one below, the ground for ``i = 0``); ``damping`` is ``("rayleigh", alpha,
     beta)`` (C = alpha M + beta K) or ``("modal", zeta)``; ``series`` the ``Path`` samples
     ``(t [s], values)``: a ground acceleration [m/s^2] (``base``) or the force [N] on the
-    top floor (a ``Plain`` pattern).
+    top floor (a ``Plain`` pattern). ``system`` and ``do_rayleigh`` are there to show two
+    pitfalls (see :func:`building_under_record`); the defaults are the right ones.
     """
 
     masses: tuple[float, ...]
@@ -88,6 +89,8 @@ class ShearModel:
     damping: tuple
     series: tuple[np.ndarray, np.ndarray]
     base: bool
+    system: str = "FullGeneral"
+    do_rayleigh: bool = True
 
     def build(self, ops) -> None:
         ops.wipe()
@@ -99,7 +102,8 @@ class ShearModel:
             ops.mass(i, m)
             ops.uniaxialMaterial("Elastic", i, k)
             # zeroLength leaves out Rayleigh damping unless asked (-doRayleigh 1)
-            ops.element("zeroLength", i, i - 1, i, "-mat", i, "-dir", 1, "-doRayleigh", 1)
+            rayleigh = int(self.do_rayleigh)
+            ops.element("zeroLength", i, i - 1, i, "-mat", i, "-dir", 1, "-doRayleigh", rayleigh)
         t, values = self.series
         ops.timeSeries("Path", 1, "-time", *t, "-values", *values)
         if self.base:
@@ -111,7 +115,7 @@ class ShearModel:
         ops.numberer("Plain")
         # FullGeneral: modal damping couples every DOF; in a band or sparse system the
         # couplings outside the pattern are lost (a wrong answer, or a divergent one)
-        ops.system("FullGeneral")
+        ops.system(self.system)
         if self.damping[0] == "modal":
             ops.eigen("-fullGenLapack", len(self.masses))  # ARPACK wants fewer modes than DOF
             ops.modalDamping(self.damping[1])
@@ -233,11 +237,16 @@ def building_under_record() -> BenchProblem:
     alpha, beta = rayleigh_two_modes(omega, 0.05)
     zeta3 = alpha / (2 * omega[2]) + beta * omega[2] / 2
     rayleigh = ShearModel(masses, springs, ("rayleigh", alpha, beta), (t, a_g), base=True)
+    pitfalls = (  # the same models, set up as one easily might
+        ("modalDamping, BandGeneral", replace(modal, system="BandGeneral")),
+        ("modalDamping, UmfPack", replace(modal, system="UmfPack")),
+        ("Rayleigh, zeroLength without -doRayleigh", replace(rayleigh, do_rayleigh=False)),
+    )
     return BenchProblem(
         f"(b) 3-storey building, record, {problem.t.size - 1:,} steps of {sim.step} s",
         problem,
         modal,
-        ((f"Rayleigh 5 % modes 1-2 ({100 * zeta3:.1f} % in 3)", rayleigh),),
+        ((f"Rayleigh 5 % modes 1-2 ({100 * zeta3:.1f} % in 3)", rayleigh),) + pitfalls,
     )
 
 
@@ -332,10 +341,10 @@ def run_problem(bench: BenchProblem, ops, repeats: int, folder: Path) -> None:
     print()
     print(bench.label)
     header = ("solver", "solve", "/newmark", "peak |z_n| [m]", "vs newmark", "vs exact")
-    print("{:44} {:>11} {:>8} {:>15} {:>10} {:>10}".format(*header))
+    print("{:50} {:>11} {:>8} {:>15} {:>10} {:>10}".format(*header))
     for solver, seconds, z in rows:
         print(
-            f"{solver:44} {fmt_time(seconds):>11} {seconds / newmark_time:8.2f} "
+            f"{solver:50} {fmt_time(seconds):>11} {seconds / newmark_time:8.2f} "
             f"{np.max(np.abs(z[:, -1])):15.6e} {np.max(np.abs(z - newmark)) / scale:10.1e} "
             f"{np.max(np.abs(z - reference)) / scale:10.1e}"
         )
