@@ -3,7 +3,7 @@
 Run by hand from the repository root (it is not part of CI)::
 
     pip install -e .[bench]                 # openseespy, bench-only
-    python bench/bench_opensees.py          # about a minute
+    python bench/bench_opensees.py          # about fifteen seconds
     python bench/bench_opensees.py --quick  # fewer repeats
 
 Three problems, each solved by springmass's ``newmark`` (average acceleration) and
@@ -16,13 +16,17 @@ Three problems, each solved by springmass's ``newmark`` (average acceleration) a
     ``zeroLength`` spring and ``rayleigh(2 zeta omega, 0, 0, 0)`` (for one DOF that is
     exactly ``c``);
 (b) the 3-storey shear building of ``configs/shear-building-earthquake.yaml`` under that
-    record, 8,001 steps of 0.005 s as the config runs it: three floor nodes on ``zeroLength``
+    record, 8,000 steps of 0.005 s as the config runs it: three floor nodes on ``zeroLength``
     storey springs, and 5 % damping in every mode as the config asks. springmass builds it
     as ``C = M Phi diag(2 zeta omega) Phi^T M`` (:func:`springmass.damping.modal_damping`);
     OpenSees as ``eigen('-fullGenLapack', 3)`` then ``modalDamping(0.05)``, which is the
     same matrix. For information the common OpenSees alternative, Rayleigh damping with
     5 % in modes 1 and 2, is run too: it gives mode 3 more than 5 % (printed), so its peaks
-    differ from the config's problem by that much;
+    differ from the config's problem by that much. Three pitfalls follow, each a wrong
+    answer that OpenSees gives without an error: ``modalDamping`` in a ``BandGeneral``
+    system (the coupling outside the band is lost) or an ``UmfPack`` one (outside the
+    elements' sparsity pattern: it diverges), and Rayleigh damping on ``zeroLength``
+    elements without ``-doRayleigh 1`` (their stiffness-proportional part is left out);
 (c) a 1-DOF oscillator (m = 1 kg, f_n = 1 Hz, 2 % damping) under a half-sine pulse of
     100 N and 0.5 s from t = 0.1 s, 2,001 steps of 0.01 s: OpenSees a ``Plain`` pattern
     with a ``Path`` series of the pulse sampled on the grid (what Newmark reads of any load),
@@ -36,12 +40,22 @@ differ from ``exact`` by Newmark's period error.
 Timing: the solve only, best of N after a warm-up, garbage collection off. springmass:
 ``method.integrate(problem)`` on a built problem (no YAML, reference or files). OpenSees:
 the model is rebuilt before each timed call (not timed) and the timed part is either
-``analyze(n, dt)`` once with a ``Node`` recorder writing the displacements to a file
-(``-precision 17``; OpenSees's fastest way to keep a history) or, as most openseespy
+``analyze(n, dt)`` once with a binary ``Node`` recorder writing the displacements to a
+file (whole doubles; OpenSees's fastest way to keep a history) or, as most openseespy
 scripts do, ``analyze(1, dt)`` in a Python loop reading ``nodeDisp`` after each step. Both
 OpenSees variants use ``algorithm('Linear', '-factorOnce')`` (a linear model: one
 factorisation for the whole run) and ``system('FullGeneral')`` (modal damping couples every
 DOF). Import times are measured once, in fresh processes.
+
+On a busy machine numpy's multi-threaded OpenBLAS can slow springmass's ``newmark`` ten
+times: the two ``scipy.linalg.lu_solve`` calls that build its one-step map (on an n x n
+matrix) each waited ~9 ms for OpenBLAS's threads in a profile at load 9 on 2 cores. Run
+with ``OPENBLAS_NUM_THREADS=1`` for figures that hold (the bench prints the setting).
+
+openseespy 3.7.1.2's Linux wheel ships ``libblas.so.3`` in ``openseespylinux/lib`` but its
+bundled ``liblapack.so.3`` does not find it there: without a system BLAS (``apt-get install
+libblas3``), run with that folder on ``LD_LIBRARY_PATH``. Without a usable openseespy the
+bench says why and runs the springmass side alone.
 """
 
 from __future__ import annotations
@@ -357,6 +371,8 @@ def main() -> None:
     ops = import_opensees()
     print(f"load average {os.getloadavg()[0]:.2f}; springmass best of {repeats}, OpenSees of")
     print(f"{max(repeats // 6, 1)} (recorder) and {max(repeats // 12, 1)} (loop) fresh models")
+    threads = os.environ.get("OPENBLAS_NUM_THREADS", "not set")
+    print(f"OPENBLAS_NUM_THREADS {threads} (numpy's BLAS; OpenSees's wheel brings its own)")
     if ops is not None:
         from importlib.metadata import version
 
