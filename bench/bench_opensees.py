@@ -186,6 +186,8 @@ def opensees_recorder(ops, model: ShearModel, t: np.ndarray, folder: Path):
         raise RuntimeError(f"OpenSees analyze returned {status}")
     n = len(model.nodes)  # each row: n doubles, then a newline byte
     rows = np.fromfile(out, dtype=np.dtype([("x", "<f8", (n,)), ("eol", "u1")]))["x"]
+    if rows.shape[0] != t.size - 1 or out.stat().st_size != rows.shape[0] * (8 * n + 1):
+        raise RuntimeError(f"{out}: not {t.size - 1} rows of {n} doubles and a newline")
     return seconds, np.vstack((np.zeros((1, n)), rows))
 
 
