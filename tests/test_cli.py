@@ -246,7 +246,7 @@ def test_a_bug_in_figure_code_is_one_line_and_leaves_no_folder(tmp_path, monkeyp
     empty output folder had been created."""
     from springmass.output import figures as plots
 
-    def broken(ts, title):
+    def broken(ts, title, *options):
         raise ValueError("figure code broke")
 
     monkeypatch.setattr(plots, "displacement_figure", broken)

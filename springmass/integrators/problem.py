@@ -57,8 +57,21 @@ class LinearProblem:
 
         key = (alpha, beta)
         if key not in self._factors:
-            self._factors[key] = scipy.linalg.lu_factor(self.M + alpha * self.C + beta * self.K)
-        return scipy.linalg.lu_solve(self._factors[key], rhs, check_finite=False)
+            A = self.M + alpha * self.C + beta * self.K
+            # A small matrix keeps its inverse: LAPACK's getrs on a 3 x 3 can wait
+            # milliseconds for BLAS threads on a busy machine, a product takes microseconds.
+            small = A.shape[0] <= SMALL_SOLVE
+            self._factors[key] = np.linalg.inv(A) if small else scipy.linalg.lu_factor(A)
+        factor = self._factors[key]
+        if isinstance(factor, np.ndarray):
+            return factor @ rhs
+        return scipy.linalg.lu_solve(factor, rhs, check_finite=False)
+
+
+#: Largest matrix ``M + alpha C + beta K`` an implicit step solves with its inverse (see
+#: :meth:`LinearProblem.solve_shifted`): its error, like the LU solve's, is bounded by the
+#: condition number of that symmetric positive definite matrix times the rounding unit.
+SMALL_SOLVE = 32
 
 
 def _no_force(t: float) -> float:
