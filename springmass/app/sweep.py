@@ -23,7 +23,10 @@ def sweep(scenario: Scenario, points: int | None = None):
         omega, reference = case.omega, case.reference
     else:  # another grid (or no sweep: the error of one)
         omega, reference = scenario.sweep_grid(case.system, points, modes=case.modes)
-    return frequency_sweep(case.system, case.force_amplitude, omega, reference, modes=case.modes)
+    dofs = None if scenario.sweep is None else scenario.sweep.dofs
+    return frequency_sweep(
+        case.system, case.force_amplitude, omega, reference, modes=case.modes, dofs=dofs
+    )
 
 
 def run_sweep(

@@ -11,7 +11,8 @@ from numpy.typing import ArrayLike
 from ..results import ModalResult
 from ..results.sweep import Antiresonance, FrequencySweep, Resonance
 from ..system import HarmonicForce, LinearSystem
-from .checks import as_force, as_omega, as_reference, check_system
+from .checks import as_dofs, as_force, as_omega, as_reference, check_system
+from .mode_peaks import mode_resonances
 from .modes import SweepModes, sweep_modes
 from .resonances import find_extrema
 from .stiffness import DynamicStiffness
@@ -23,8 +24,9 @@ def find_resonances(
     omega: ArrayLike,
     response: np.ndarray | None = None,
     reference: float | None = None,
+    dofs: ArrayLike | str | None = None,
 ) -> tuple[tuple[Resonance, ...], tuple[Antiresonance, ...]]:
-    """Every resonance (local maximum) and anti-resonance (notch at a zero) of every DOF.
+    """Every resonance (local maximum) and anti-resonance (notch at a zero) of some DOFs.
 
     Parameters
     ----------
@@ -40,6 +42,10 @@ def find_resonances(
     reference : float, optional
         Reference frequency [rad/s] for the ratios; default the lowest non-zero natural
         frequency.
+    dofs : sequence of int, or "all", optional
+        DOF numbers (from 1) to search; default every DOF up to
+        :data:`~springmass.frequency.checks.DEFAULT_DOF_LIMIT` DOF, else the DOFs where the
+        force acts.
 
     Returns
     -------
@@ -56,10 +62,11 @@ def find_resonances(
     Anti-resonances are the zeros of the undamped ``X_j``, reported at the damped notch
     beside each (none where damping has filled it). A peak too narrow to touch a sample, even
     with the points added around each natural frequency, is missed. The cost grows as
-    ``n^4 + n * n_extrema``.
+    ``n^3 (1 + c) + n * n_extrema`` for ``c`` DOFs searched.
     """
     system = check_system(system)
     F = as_force(force, system.n_dof)
+    columns = as_dofs(dofs, F)
     w = as_omega(omega, increasing=True)
     modes = sweep_modes(system, F)
     ref = as_reference(reference, modes)
@@ -69,7 +76,9 @@ def find_resonances(
             raise ValueError(
                 f"`response` must have shape ({w.size}, {system.n_dof}); got {response.shape}"
             )
-    _, resonances, antiresonances = _dimensionless_sweep(system, F, w, ref, modes, response)
+    _, resonances, antiresonances = _dimensionless_sweep(
+        system, F, w, ref, modes, columns, response
+    )
     return resonances, antiresonances
 
 
@@ -91,6 +100,7 @@ def _dimensionless_sweep(
     w: np.ndarray,
     ref: float,
     modes: SweepModes,
+    columns: np.ndarray,
     response: np.ndarray | None = None,
 ):
     """``(response, resonances, antiresonances)``, computed on the dimensionless system.
@@ -130,7 +140,9 @@ def _dimensionless_sweep(
     )
     engine = DynamicStiffness(unit, Fu, unit_modes)
     unit_response = engine.solve(w / w0) if response is None else _scaled(response, 1 / gain)
-    resonances, antiresonances = find_extrema(engine, w / w0, unit_response, unit_modes, ref / w0)
+    resonances, antiresonances = find_extrema(
+        engine, w / w0, unit_response, unit_modes, ref / w0, columns
+    )
 
     def in_si(r: Resonance) -> Resonance:
         omega = r.omega * w0
@@ -161,8 +173,10 @@ def sweep(
     omega: ArrayLike,
     reference: float | None = None,
     modes: ModalResult | None = None,
+    dofs: ArrayLike | str | None = None,
 ) -> FrequencySweep:
-    """Frequency response over ``omega`` with every resonance and anti-resonance.
+    """Frequency response over ``omega`` with the resonances and anti-resonances of
+    ``dofs``, and one resonance per mode.
 
     Parameters
     ----------
@@ -178,18 +192,24 @@ def sweep(
         undamped natural frequency.
     modes : ModalResult, optional
         The system's :func:`~springmass.modal.modal_analysis`, when the caller has it.
+    dofs : sequence of int, or "all", optional
+        DOF numbers (from 1) whose peaks and notches are searched (see
+        :func:`find_resonances`; default every DOF up to 20 DOF, else the loaded ones).
 
     Returns
     -------
     FrequencySweep
-        ``response`` of shape (k, n) [m], peaks and notches from :func:`find_resonances`.
+        ``response`` of shape (k, n) [m], peaks and notches from :func:`find_resonances`,
+        ``mode_resonances`` from the modal terms
+        (:func:`~springmass.frequency.mode_peaks.mode_resonances`).
     """
     system = check_system(system)
     F = as_force(force, system.n_dof)
+    columns = as_dofs(dofs, F)
     w = as_omega(omega, increasing=True)
     modes = sweep_modes(system, F, modes)
     ref = as_reference(reference, modes)
-    response, resonances, antiresonances = _dimensionless_sweep(system, F, w, ref, modes)
+    response, resonances, antiresonances = _dimensionless_sweep(system, F, w, ref, modes, columns)
     return FrequencySweep(
         omega=w,
         ratio=w / ref,
@@ -197,4 +217,6 @@ def sweep(
         response=response,
         resonances=resonances,
         antiresonances=antiresonances,
+        dofs=tuple(int(j) + 1 for j in columns),
+        mode_resonances=mode_resonances(modes, ref),
     )

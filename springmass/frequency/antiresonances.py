@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg
 
+from .chain_modes import chain_zeros
 from .modes import SweepModes
 from .tasks import Goal, MinimumTask, RootTask
 
@@ -20,6 +21,10 @@ def numerator_zeros(engine, j: int, rot: complex, lo: float, hi: float) -> list[
     [[M, 0], [0, 0]])`` (QZ). Roots that are natural frequencies (a mode the DOF or the load
     misses: the pole cancels) are left to the callers, which check every root on the curve.
     """
+    if engine.chain_like:  # the sub-chains' natural frequencies, without QZ
+        zeros = chain_zeros(engine.M, engine.K, engine.force, j)
+        if zeros is not None:
+            return [w for w in zeros if lo * (1.0 - 1e-9) <= w <= hi * (1.0 + 1e-9)]
     n = engine.n
     f = engine.force * rot
     a = np.zeros((n + 1, n + 1), dtype=float if np.all(f.imag == 0) else complex)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import operator
+
 import numpy as np
 
 from ..system import HarmonicForce, LinearSystem
@@ -61,3 +63,37 @@ def as_reference(reference, modes: SweepModes | None) -> float:
     if not (np.isfinite(ref) and ref > 0):
         raise ValueError(f"`reference` must be finite and > 0 [rad/s]; got {reference}")
     return ref
+
+
+#: Up to this many DOF every DOF's peaks and notches are searched by default; above it,
+#: those of the DOFs where the load acts (a reader of a large model wants a few).
+DEFAULT_DOF_LIMIT = 20
+
+
+def as_dofs(dofs, force: np.ndarray) -> np.ndarray:
+    """The DOFs to search, as ascending 0-based columns, shape (c,).
+
+    ``dofs`` is a sequence of DOF numbers from 1, ``"all"``, or None: every DOF up to
+    :data:`DEFAULT_DOF_LIMIT` DOF, else the DOFs where ``force`` (n,) is non-zero (every
+    DOF when it is zero everywhere).
+    """
+    n = force.size
+    if dofs is None:
+        loaded = np.flatnonzero(force != 0)
+        if n <= DEFAULT_DOF_LIMIT or loaded.size == 0:
+            return np.arange(n)
+        return loaded
+    if isinstance(dofs, str):
+        if dofs != "all":
+            raise ValueError(f"`dofs` must be 'all' or a list of DOF numbers; got {dofs!r}")
+        return np.arange(n)
+    try:
+        numbers = [int(operator.index(d)) for d in dofs]
+    except TypeError:
+        raise ValueError("`dofs` must be a list of whole DOF numbers from 1") from None
+    if not numbers:
+        raise ValueError("`dofs` must name at least one DOF")
+    bad = [d for d in numbers if not 1 <= d <= n]
+    if bad:
+        raise ValueError(f"`dofs` must be DOF numbers from 1 to {n}; got {bad[0]}")
+    return np.unique(np.asarray(numbers, dtype=int)) - 1

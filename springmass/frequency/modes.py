@@ -6,9 +6,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..modal import damping_free, modes_without_damping
+from ..modal import DAMPING_FREE_RTOL, RIGID_RTOL, SOFT_RTOL, modes_without_damping
 from ..results import ModalResult
 from ..system import LinearSystem
+from .chain_modes import chain_eigenpairs, is_chain_like
 
 #: Relative size below which a modal residue ``phi_j (phi^T F)`` counts as zero (the DOF does
 #: not take part in the mode); whether ``C phi`` is zero is :func:`springmass.modal.damping_free`.
@@ -31,6 +32,31 @@ def _chain_floats(chain) -> bool:
     return not (left or right) if gaps == 0 else gaps > 1 or not (left and right)
 
 
+def _chain_modes(system: LinearSystem) -> tuple[np.ndarray, np.ndarray] | None:
+    """``(omega_n, Phi)`` of a chain-like system by :func:`chain_eigenpairs`, or None when a
+    soft mode under stiff links needs the inverse problem of
+    :func:`~springmass.modal.undamped_modes` for its digits."""
+    lam, phi = chain_eigenpairs(system.M, system.K)
+    rigid = np.abs(lam) <= RIGID_RTOL * float(np.max(np.abs(lam)))
+    if lam[-1] <= 0 or np.any(~rigid & (lam < SOFT_RTOL * lam[-1])):
+        return None
+    return np.sqrt(np.where(rigid, 0.0, lam)), phi
+
+
+def _tridiagonal_product(C: np.ndarray, phi: np.ndarray) -> np.ndarray:
+    """``C @ phi`` for a tridiagonal ``C`` (n, n), in ``O(n)`` per column."""
+    out = np.diagonal(C)[:, None] * phi
+    out[:-1] += np.diagonal(C, 1)[:, None] * phi[1:]
+    out[1:] += np.diagonal(C, -1)[:, None] * phi[:-1]
+    return out
+
+
+def _damping_free(c_max: float, shapes: np.ndarray, c_shapes: np.ndarray) -> bool:
+    """:func:`~springmass.modal.damping_free` with ``max|C|`` and ``C @ shapes`` known."""
+    scale = c_max * float(np.max(np.abs(shapes), initial=0.0))
+    return bool(np.max(np.abs(c_shapes), initial=0.0) <= DAMPING_FREE_RTOL * scale)
+
+
 @dataclass(frozen=True, eq=False)
 class SweepModes:
     """Undamped natural frequencies grouped by multiplicity, with per-DOF participation."""
@@ -40,6 +66,8 @@ class SweepModes:
     zeta: np.ndarray  # (g,) modal damping ratio estimate phi^T C phi / (2 omega)
     participates: np.ndarray  # (g, n) bool: residue phi_j (phi^T F) non-zero
     multiplicity: np.ndarray  # (g,) int: number of modes in the group
+    first: np.ndarray  # (g,) int: index of the group's first mode in the modal analysis
+    peak_dof: np.ndarray  # (g,) int: column where the mode's term phi_j (phi^T F) is largest
     lowest: float  # lowest non-zero natural frequency [rad/s]
     highest: float  # highest natural frequency [rad/s]
     rigid: bool  # a rigid-body mode (omega_n = 0): A(0) = K is singular
@@ -53,9 +81,16 @@ def sweep_modes(
     shapes (which do not depend on ``C``)."""
     # Without them, the undamped copy keeps to the symmetric eigenproblem (no 2n x 2n
     # state-space eigenvalues for non-proportional C).
-    modal = modes_without_damping(system) if modes is None else modes
-    w, phi = modal.natural_frequencies, modal.mode_shapes
-    c_phi = system.C @ phi
+    chain = is_chain_like(system.M, system.K, system.C)
+    pairs = _chain_modes(system) if modes is None and chain else None
+    if pairs is not None:
+        w, phi = pairs
+        lowest = float(w[w > 0][0]) if np.any(w > 0) else 0.0
+    else:
+        modal = modes_without_damping(system) if modes is None else modes
+        w, phi, lowest = modal.natural_frequencies, modal.mode_shapes, modal.lowest_frequency
+    c_phi = _tridiagonal_product(system.C, phi) if chain else system.C @ phi
+    c_max = float(np.max(np.abs(system.C)))
     modal_c = np.einsum("ij,ij->j", phi, c_phi)  # phi_i^T C phi_i = 2 zeta_i omega_i
     groups, start = [], 0
     for i in range(1, w.size + 1):
@@ -63,6 +98,7 @@ def sweep_modes(
             groups.append(np.arange(start, i))
             start = i
     omega, undamped, zeta, participates, multiplicity = [], [], [], [], []
+    first, peak_dof = [], []
     for idx in groups:
         w_g = float(np.mean(w[idx]))
         if w_g <= 0:
@@ -74,18 +110,24 @@ def sweep_modes(
         zeta_g = float(np.max(modal_c[idx])) / (2.0 * w_g)
         omega.append(w_g)
         undamped.append(  # a peak no double resolves is a pole too
-            damping_free(system.C, shapes) or zeta_g < UNRESOLVED_ZETA
+            _damping_free(c_max, shapes, c_phi[:, idx]) or zeta_g < UNRESOLVED_ZETA
         )
         zeta.append(zeta_g)
         participates.append(np.abs(residue) > PARTICIPATION_RTOL * scale)
         multiplicity.append(idx.size)
+        first.append(int(idx[0]))
+        # a mode the load misses: where its shape is largest
+        weight = np.abs(residue) if participates[-1].any() else np.max(np.abs(shapes), axis=1)
+        peak_dof.append(int(np.argmax(weight)))
     return SweepModes(
         omega=np.array(omega, dtype=float),
         undamped=np.array(undamped, dtype=bool),
         zeta=np.array(zeta, dtype=float),
         participates=np.array(participates, dtype=bool).reshape(len(omega), system.n_dof),
         multiplicity=np.array(multiplicity, dtype=int),
-        lowest=modal.lowest_frequency,
+        first=np.array(first, dtype=int),
+        peak_dof=np.array(peak_dof, dtype=int),
+        lowest=lowest,
         highest=float(w[-1]),
         # a chain's own springs say whether a stretch floats: K's rounding can hide a soft
         # mount under stiff links (w[0] == 0) or make one up

@@ -78,14 +78,17 @@ def _half_power_bracket(g, a, seg, omega_p, amp_p, side):
     return None
 
 
-def find_extrema(engine, omega, response, modes, ref):
-    n, F = engine.n, engine.force
+def find_extrema(engine, omega, response, modes, ref, dofs):
+    """Resonances and antiresonances of the DOFs ``dofs`` (0-based columns, ascending) of
+    the response ``(k, n)`` on ``omega``; sorted by DOF, then frequency."""
+    F = engine.force
     resonances, antiresonances = [], []
     if engine.force_norm == 0.0:
         return (), ()
     seeds = _seed_frequencies(omega, modes)
     grid = np.concatenate([omega, seeds])
-    values = np.concatenate([response, engine.solve(seeds)])
+    seed_values, seed_biggest = engine.solve_columns(seeds, dofs)
+    values = np.concatenate([response[:, dofs], seed_values])
     order = np.argsort(grid, kind="stable")
     grid, values = grid[order], values[order]
 
@@ -101,7 +104,9 @@ def find_extrema(engine, omega, response, modes, ref):
     )
     with np.errstate(invalid="ignore"):
         amplitude = np.abs(values)
-    finite_max = float(np.max(amplitude, where=np.isfinite(amplitude), initial=0.0))
+        everywhere = np.concatenate([np.abs(response).ravel(), seed_biggest])
+    # over every DOF, asked for or not: a DOF is noise against the largest response
+    finite_max = float(np.max(everywhere, where=np.isfinite(everywhere), initial=0.0))
 
     samples = {}
     minimise: list[MinimumTask] = []
@@ -109,11 +114,12 @@ def find_extrema(engine, omega, response, modes, ref):
     candidates = []  # (dof, omega): the real zeros of the undamped response, off the poles
     at_poles = []  # (dof, omega): zeros that outnumber the poles they meet (exact omega_p)
     barriers = {}  # dof: the natural frequencies a notch search may not cross
-    for j in range(n):
+    for column, j in enumerate(dofs):
+        j = int(j)
         poles = modes.omega[inside & modes.participates[:, j]]
         resonances.extend(Resonance(j + 1, float(p), float(p / ref), math.inf) for p in poles)
-        ok = np.isfinite(values[:, j])
-        g, a = grid[ok], amplitude[ok, j]
+        ok = np.isfinite(values[:, column])
+        g, a = grid[ok], amplitude[ok, column]
         if a.size == 0 or a.max() <= NOISE_RTOL * finite_max:
             continue
         samples[j] = (g, a, np.searchsorted(poles, g))

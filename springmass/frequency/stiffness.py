@@ -9,6 +9,7 @@ from numpy.typing import ArrayLike
 from ..system import HarmonicForce, LinearSystem
 from .banded import band_storage, matrix_bandwidth, solve_banded
 from .chain import chain_residual, solve_chain
+from .chain_modes import is_chain_like
 from .checks import as_force, as_omega, check_system
 from .double_double import complex_array, two_product, two_sum
 from .modes import SweepModes, sweep_modes
@@ -82,6 +83,7 @@ class DynamicStiffness:
             float(np.max(np.sum(np.abs(a), axis=1))) for a in (self.K, self.M, self.C)
         )
         p = matrix_bandwidth(self.M, self.C, self.K)
+        self.chain_like = is_chain_like(self.M, self.K, self.C)
         if n == 1:
             self.kind = "scalar"
         elif p == 0:
@@ -105,25 +107,38 @@ class DynamicStiffness:
     # -- batches ---------------------------------------------------------------------------
     def solve(self, omega: np.ndarray) -> np.ndarray:
         """Response ``X``, shape (k, n) [m], at ``omega`` of shape (k,) [rad/s]."""
+        return self.solve_columns(omega)[0]
+
+    def solve_columns(
+        self, omega: np.ndarray, columns: np.ndarray | None = None
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """``(X[:, columns], max_j |X[:, j]|)``, shapes (k, c) [m] and (k,) [m], at
+        ``omega`` of shape (k,) [rad/s]; ``columns`` (0-based, default all) are the DOFs
+        kept, the largest amplitude is over every DOF (``inf`` at a singular frequency).
+        Frequencies are solved in batches, so memory grows as ``k c``, not ``k n``."""
         omega = np.asarray(omega, dtype=float).ravel()
         k, n = omega.size, self.n
-        out = np.zeros((k, n), dtype=complex)
+        width = n if columns is None else len(columns)
+        out = np.zeros((k, width), dtype=complex)
+        biggest = np.zeros(k)
         if k == 0 or self.force_norm == 0.0:
-            return out
+            return out, biggest
         chunk = max(1, _CHUNK_ENTRIES // (n * n if self.kind == "dense" else n))
         with np.errstate(all="ignore"):
             for start in range(0, k, chunk):
                 sl = slice(start, start + chunk)
-                out[sl] = self._solve(omega[sl])
+                x = self._solve(omega[sl])
                 if self.refines:
-                    out[sl] = self._refined(omega[sl], out[sl])
-            biggest = _row_max_abs(out)
+                    x = self._refined(omega[sl], x)
+                biggest[sl] = _row_max_abs(x)
+                out[sl] = x if columns is None else x[:, columns]
             singular = ~np.isfinite(biggest)
             suspect = ~singular & self.suspect(omega, biggest)
         if suspect.any():
             singular |= suspect & self._at_pole(omega)
         out[singular] = complex(np.inf, 0.0)
-        return out
+        biggest[singular] = np.inf
+        return out, biggest
 
     def suspect(self, omega: np.ndarray, amplitude: np.ndarray) -> np.ndarray:
         """Whether a response of size ``amplitude`` [m] at ``omega`` passes the normwise

@@ -149,6 +149,7 @@ def sweep_summary(sw) -> dict:
             "omega_start": float(sw.omega[0]),
             "omega_stop": float(sw.omega[-1]),
             "reference": sw.reference,
+            "dofs": list(sw.dofs),
         },
         "resonances": [
             {
@@ -164,6 +165,20 @@ def sweep_summary(sw) -> dict:
         "antiresonances": [
             {"dof": a.dof, "omega": a.omega, "ratio": a.ratio, "amplitude": a.amplitude}
             for a in sw.antiresonances
+        ],
+        "mode_resonances": [
+            {
+                "mode": r.mode,
+                "dof": r.dof,
+                "omega_n": r.omega_n,
+                "zeta": r.zeta,
+                "omega": r.omega,
+                "ratio": r.ratio,
+                "q": r.q,
+                "multiplicity": r.multiplicity,
+                "excited": r.excited,
+            }
+            for r in sw.mode_resonances
         ],
     }
 
@@ -185,7 +200,7 @@ OWNED_KEYS = {
         "evaluations",
         "warnings",
     ),
-    "sweep": ("sweep", "resonances", "antiresonances"),
+    "sweep": ("sweep", "resonances", "antiresonances", "mode_resonances"),
     "spectrum": ("spectrum",),
     "study": ("study",),
 }

@@ -168,10 +168,11 @@ def sweep_csv(sw, influence: np.ndarray | None = None) -> bytes:
     frequency [deg] (``nan`` at a pole and at an exact zero), and the complex response's
     real and imaginary parts [m]. A base-excited sweep (``influence``: its ``r``) is the
     response to a unit ground acceleration, and has ``transmissibility_1..n`` (``|x_abs/y|``)
-    and ``relative_1..n`` (``|z/y|``) [-] after the phases.
+    and ``relative_1..n`` (``|z/y|``) [-] after the phases. Only the sweep's ``dofs`` (every
+    DOF unless ``sweep.dofs:`` says otherwise) have columns, numbered as in the model.
     """
-    n = sw.n_dof
-    dofs = range(1, n + 1)
+    dofs = sw.dofs
+    cols = np.asarray(dofs) - 1
     header = [
         "omega",
         "ratio",
@@ -180,13 +181,20 @@ def sweep_csv(sw, influence: np.ndarray | None = None) -> bytes:
         *(f"phase_unwrapped_{j}" for j in dofs),
     ]
     X = sw.response
-    columns = [sw.omega, sw.ratio, *sw.amplitude.T, *sw.phase.T, *sw.phase_unwrapped.T]
+    columns = [
+        sw.omega,
+        sw.ratio,
+        *sw.amplitude[:, cols].T,
+        *sw.phase[:, cols].T,
+        *sw.phase_unwrapped[:, cols].T,
+    ]
     if influence is not None:
         from ..base_excitation import transmissibility
 
         T, R = transmissibility(influence, sw.omega, X)
         header += [*(f"transmissibility_{j}" for j in dofs), *(f"relative_{j}" for j in dofs)]
-        columns += [*T.T, *R.T]
+        columns += [*T[:, cols].T, *R[:, cols].T]
+    X = X[:, cols]
     header += [*(f"real_{j}" for j in dofs), *(f"imag_{j}" for j in dofs)]
     columns += [*X.real.T, *X.imag.T]
     return csv_bytes(header, columns)

@@ -7,7 +7,7 @@ time [s], displacement [m], velocity [m/s], energy [J].
 from .comparison import Comparison, MethodResult, OrderFit
 from .modes import ModalResult
 from .spectrum import OscillatorResponse, ResponseSpectrum
-from .sweep import Antiresonance, FrequencySweep, Resonance
+from .sweep import Antiresonance, FrequencySweep, ModeResonance, Resonance
 from .time_series import TimeSeries
 
 __all__ = [
@@ -16,6 +16,7 @@ __all__ = [
     "FrequencySweep",
     "MethodResult",
     "ModalResult",
+    "ModeResonance",
     "OrderFit",
     "OscillatorResponse",
     "Resonance",

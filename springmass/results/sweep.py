@@ -62,6 +62,49 @@ class Antiresonance:
     amplitude: float
 
 
+@dataclass(frozen=True)
+class ModeResonance:
+    """The resonance of one mode (a group of equal natural frequencies), from its modal
+    term ``phi_j (phi^T F) / (omega_n^2 - omega^2 + 2 i zeta omega_n omega)``.
+
+    Attributes
+    ----------
+    mode : int
+        Mode number, from 1 (the first of the group, as in the modal analysis).
+    dof : int
+        DOF number, from 1, where the mode's term of the response is largest (where its
+        shape is largest, when the load misses the mode).
+    omega_n : float
+        Undamped natural frequency [rad/s].
+    zeta : float
+        Modal damping ratio ``phi^T C phi / (2 omega_n)`` [-] (mass-normalised ``phi``;
+        exact for proportional damping).
+    omega : float or None
+        Damped peak frequency ``omega_n sqrt(1 - 2 zeta^2)`` [rad/s]; ``omega_n`` for an
+        undamped mode; ``None`` when ``zeta >= 1 / sqrt(2)`` (no peak above 0).
+    ratio : float or None
+        ``omega / reference`` [-].
+    q : float or None
+        Quality factor ``omega / bandwidth`` [-] of the half-power points of the modal
+        term, ``~ 1 / (2 zeta)``; ``inf`` for an undamped mode; ``None`` when the term
+        does not fall to half power below the peak (``zeta > sin(pi / 8)``) or has no peak.
+    multiplicity : int
+        Number of modes at this frequency.
+    excited : bool
+        Whether the load excites the mode at any DOF.
+    """
+
+    mode: int
+    dof: int
+    omega_n: float
+    zeta: float
+    omega: float | None
+    ratio: float | None
+    q: float | None
+    multiplicity: int = 1
+    excited: bool = True
+
+
 @dataclass(frozen=True, eq=False)
 class FrequencySweep:
     """Steady-state response over a grid of frequencies, with its peaks and notches.
@@ -81,6 +124,11 @@ class FrequencySweep:
     antiresonances : tuple of Antiresonance
         Every notch (zero of the undamped response) of every DOF, sorted by DOF then
         frequency.
+    dofs : tuple of int
+        The DOF numbers (from 1, ascending) whose resonances and antiresonances were
+        searched, and which a table of the sweep holds; default every DOF.
+    mode_resonances : tuple of ModeResonance
+        One resonance per mode with a non-zero natural frequency, ascending.
     """
 
     omega: np.ndarray
@@ -89,6 +137,8 @@ class FrequencySweep:
     response: np.ndarray
     resonances: tuple[Resonance, ...] = ()
     antiresonances: tuple[Antiresonance, ...] = ()
+    dofs: tuple[int, ...] | None = None
+    mode_resonances: tuple[ModeResonance, ...] = ()
 
     def __post_init__(self):
         omega = np.array(self.omega, dtype=float)
@@ -109,6 +159,12 @@ class FrequencySweep:
         object.__setattr__(self, "reference", float(self.reference))
         object.__setattr__(self, "resonances", tuple(self.resonances))
         object.__setattr__(self, "antiresonances", tuple(self.antiresonances))
+        object.__setattr__(self, "mode_resonances", tuple(self.mode_resonances))
+        n = response.shape[1]
+        dofs = tuple(range(1, n + 1)) if self.dofs is None else tuple(int(d) for d in self.dofs)
+        if not dofs or list(dofs) != sorted(set(dofs)) or not 1 <= dofs[0] <= dofs[-1] <= n:
+            raise ValueError(f"`dofs` must be ascending distinct DOF numbers from 1 to {n}")
+        object.__setattr__(self, "dofs", dofs)
 
     @property
     def n_dof(self) -> int:

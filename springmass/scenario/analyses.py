@@ -221,15 +221,57 @@ class Range(Model):
         )
 
 
+def _sweep_dofs(value: Any) -> str | list[int]:
+    """``sweep.dofs``: ``all`` or a non-empty list of distinct DOF numbers from 1."""
+    if value == "all":
+        return value
+    if not isinstance(value, list) or not value:
+        raise PydanticCustomError(
+            "dofs",
+            "must be 'all' or a list of DOF numbers from 1, not {got}",
+            {"got": describe(value)},
+        )
+    for d in value:
+        if isinstance(d, bool) or not isinstance(d, int) or d < 1:
+            raise PydanticCustomError(
+                "dofs",
+                "must list DOF numbers (whole numbers from 1), not {got}",
+                {"got": describe(d) if not isinstance(d, int) or isinstance(d, bool) else d},
+            )
+    twice = sorted({d for d in value if value.count(d) > 1})
+    if twice:
+        raise PydanticCustomError("dofs", "lists DOF {dof} twice", {"dof": twice[0]})
+    return value
+
+
+SweepDofs = Annotated[Any, PlainValidator(_sweep_dofs)]
+
+
 class Sweep(Model):
     """One range of ratios ``omega / reference``, of ``frequency`` [rad/s] or of
-    ``frequency_hz`` [Hz]; the reference in rad/s or Hz (default: the lowest mode)."""
+    ``frequency_hz`` [Hz]; the reference in rad/s or Hz (default: the lowest mode).
+
+    ``dofs``: the DOFs whose resonances and antiresonances are searched and which
+    ``sweep.csv`` holds: a list of DOF numbers from 1, or ``all``; default every DOF up to
+    20 DOF, above that the DOFs where the load acts."""
 
     ratio: Range | None = None
     frequency: Range | None = None
     frequency_hz: Range | None = None
     reference: Positive | None = None
     reference_hz: Positive | None = None
+    dofs: SweepDofs | None = None
+
+    def dof_problem(self, n: int) -> str:
+        """Why ``dofs`` does not fit a system of ``n`` DOF; ``""`` when it does."""
+        if isinstance(self.dofs, list):
+            missing = [d for d in self.dofs if d > n]
+            if missing:
+                return (
+                    f"names DOF {missing[0]}, but the system has {n} DOF "
+                    f"(DOFs are numbered 1 to {n})"
+                )
+        return ""
 
     @model_validator(mode="after")
     def _one_range(self):

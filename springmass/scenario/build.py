@@ -258,6 +258,12 @@ class CoreObjects:
             problems += self._sweep_values(n, self.sweep.grid_range[1].points)
         return problems
 
+    def _check_dofs(self, n: int) -> None:
+        """``sweep.dofs`` against the system's ``n`` DOF."""
+        message = self.sweep.dof_problem(n)
+        if message:
+            raise ConfigError(self.source, [Problem(("sweep", "dofs"), message)])
+
     def _sweep_values(self, n: int, points: int, option: str = "") -> list[Problem]:
         """The values limit of a sweep of ``points`` frequencies (``option``: where the
         number came from, when not from the file)."""
@@ -327,6 +333,7 @@ class CoreObjects:
                     checks.append(keep("amplitude", lambda: self.force_amplitude(system)))
                 checks += [
                     keep("grid", lambda: self.sweep_grid(system, modes=modes)),
+                    lambda: self._check_dofs(system.n_dof),
                 ]
             if self.study is not None and expand_study is not None:
                 checks.append(lambda: expand_study(self))

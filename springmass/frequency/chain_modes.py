@@ -1,0 +1,64 @@
+"""Modes and response zeros of a system with diagonal ``M`` and tridiagonal ``K`` (a chain),
+from symmetric tridiagonal eigenproblems: ``O(n^2)`` work, never an ``n x n`` dense
+factorisation.
+
+With ``D = M^-1/2`` (diagonal), ``K phi = lambda M phi`` is the symmetric tridiagonal
+problem ``(D K D) y = lambda y``, ``phi = D y`` (``scipy.linalg.eigh_tridiagonal``).
+For a load on one DOF ``l``, the response of DOF ``j`` of the undamped chain is
+``X_j = F_l (K - lambda M)^-1_{jl}``, and the inverse of a tridiagonal matrix has
+``(A^-1)_{jl} = (-1)^{j+l} a_{l,l+1} ... a_{j-1,j} det A[:lo, :lo] det A[hi+1:, hi+1:]
+/ det A`` (``lo = min(j, l)``, ``hi = max(j, l)``, 0-based): its zeros are the natural
+frequencies of the two sub-chains left of ``lo`` and right of ``hi``, when every link
+between them is a spring (else ``X_j`` is zero undamped, and the general method is used).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.linalg
+
+from .banded import matrix_bandwidth
+
+
+def is_chain_like(M: np.ndarray, K: np.ndarray, C: np.ndarray) -> bool:
+    """Whether ``M`` is diagonal and ``K``, ``C`` tridiagonal (with ``n >= 2``)."""
+    return M.shape[0] >= 2 and matrix_bandwidth(M) == 0 and matrix_bandwidth(K, C) <= 1
+
+
+def _scaled(M: np.ndarray, K: np.ndarray, start: int, stop: int):
+    """Diagonal and off-diagonal of ``D K D`` on rows ``start:stop``."""
+    s = 1.0 / np.sqrt(np.diagonal(M)[start:stop])
+    d = np.diagonal(K)[start:stop] * s * s
+    e = np.diagonal(K, 1)[start : stop - 1] * s[:-1] * s[1:]
+    return d, e
+
+
+def chain_eigenpairs(M: np.ndarray, K: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``(lambda, Phi)``: ``omega_n^2`` [rad^2/s^2] ascending, shape (n,), and mass-normalised
+    mode shapes as columns [kg^-1/2], shape (n, n)."""
+    d, e = _scaled(M, K, 0, M.shape[0])
+    lam, y = scipy.linalg.eigh_tridiagonal(d, e, check_finite=False)
+    return lam, y / np.sqrt(np.diagonal(M))[:, None]
+
+
+def chain_zeros(M: np.ndarray, K: np.ndarray, force: np.ndarray, j: int) -> list[float] | None:
+    """The real ``omega >= 0`` [rad/s] (ascending, with repetitions) where the undamped
+    ``X_j`` of a load on one DOF is zero, or None when the sub-chain rule does not apply
+    (a load on several DOFs, or a link without a spring between the load and ``j``)."""
+    loaded = np.flatnonzero(force)
+    if loaded.size != 1:
+        return None
+    lo, hi = sorted((int(loaded[0]), j))
+    if np.any(np.diagonal(K, 1)[lo:hi] == 0):
+        return None
+    lam = []
+    for start, stop in ((0, lo), (hi + 1, M.shape[0])):
+        if stop - start == 1:
+            d, _ = _scaled(M, K, start, stop)
+            lam.append(d)
+        elif stop - start > 1:
+            lam.append(scipy.linalg.eigvalsh_tridiagonal(*_scaled(M, K, start, stop)))
+    if not lam:
+        return []
+    values = np.sort(np.concatenate(lam))
+    return [float(w) for w in np.sqrt(np.maximum(values, 0.0))]
