@@ -409,3 +409,54 @@ def test_sweep_csv_writes_no_negative_zero_phase():
     phases = [i for i, name in enumerate(header) if name.startswith("phase")]
     cells = {line.split(",")[i] for line in lines[1:] for i in phases}
     assert "0.0" in cells and not [c for c in cells if float(c) == 0 and c != "0.0"]
+
+
+def _chain_data(n, **sweep):
+    return {
+        "system": {
+            "chain": {
+                "masses": [1.0] * n,
+                "springs": [100.0] * (n + 1),
+                "dampers": [0.05] * (n + 1),
+            }
+        },
+        "forcing": {"amplitude": [1.0] + [0.0] * (n - 1)},
+        "sweep": {"ratio": {"start": 0.5, "stop": 4.0, "points": 50}, **sweep},
+    }
+
+
+@pytest.mark.parametrize(
+    ("n", "dofs", "written"),
+    [(3, None, [1, 2, 3]), (25, None, [1]), (25, "all", list(range(1, 26))), (3, [3, 1], [1, 3])],
+)
+def test_sweep_dofs_choose_the_csv_columns_and_the_peaks(n, dofs, written):
+    from springmass.output.tables import sweep_csv
+
+    data = _chain_data(n) if dofs is None else _chain_data(n, dofs=dofs)
+    sw = springmass.sweep(scenario_from_data(data))
+    assert list(sw.dofs) == written
+    header = sweep_csv(sw).split(b"\n", 1)[0].decode().split(",")
+    assert header[2 : 2 + len(written)] == [f"amplitude_{j}" for j in written]
+    assert len(header) == 2 + 5 * len(written)
+    assert {r.dof for r in sw.resonances} <= set(written)
+    assert len(sw.mode_resonances) == n
+
+
+@pytest.mark.parametrize(
+    ("dofs", "message"),
+    [
+        ([4], "names DOF 4, but the system has 3 DOF (DOFs are numbered 1 to 3)"),
+        ([0], "must list DOF numbers (whole numbers from 1), not 0"),
+        ([1, 1], "lists DOF 1 twice"),
+        ("every", "must be 'all' or a list of DOF numbers from 1, not the string 'every'"),
+        ([], "must be 'all' or a list of DOF numbers from 1, not"),
+    ],
+)
+def test_bad_sweep_dofs_are_one_line_naming_the_field(dofs, message):
+    from springmass.errors import ConfigError
+
+    with pytest.raises(ConfigError) as info:
+        scenario_from_data(_chain_data(3, dofs=dofs), "dofs.yaml")
+    (problem,) = info.value.problems
+    assert problem.path == ("sweep", "dofs")
+    assert message in problem.message

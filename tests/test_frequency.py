@@ -5,6 +5,7 @@ from __future__ import annotations
 import ast
 import dataclasses
 import math
+import re
 import warnings
 from fractions import Fraction
 from pathlib import Path
@@ -804,3 +805,58 @@ def test_undamped_phase_rises_across_a_zero_left_on_a_pole():
         [w2 < 2 - math.sqrt(2), w2 < 2, w2 < 2 + math.sqrt(2)], [0.0, -180.0, 0.0], -180.0
     )
     np.testing.assert_array_equal(sw.phase_unwrapped[:, 1], expected)
+
+
+# -- sweep.dofs: the DOFs searched ----------------------------------------------------------
+
+
+def _long_chain(n=25):
+    return LinearSystem.chain(np.ones(n), np.full(n + 1, 100.0), np.full(n + 1, 0.05))
+
+
+def test_default_dofs_are_every_dof_up_to_20_then_the_loaded_ones():
+    omega = np.linspace(0.5, 21.0, 300)
+    small = sweep(_long_chain(20), np.r_[1.0, np.zeros(19)], omega)
+    assert small.dofs == tuple(range(1, 21))
+    force = np.zeros(25)
+    force[[4, 9]] = 1.0
+    big = sweep(_long_chain(), force, omega)
+    assert big.dofs == (5, 10)
+    assert {r.dof for r in big.resonances} == {5, 10}
+    assert {a.dof for a in big.antiresonances} <= {5, 10}
+    assert big.response.shape == (300, 25)  # the response itself is whole
+
+
+def test_searched_dofs_get_the_peaks_of_a_search_of_every_dof():
+    system, force = _long_chain(), np.r_[1.0, np.zeros(24)]
+    omega = np.linspace(0.5, 21.0, 300)
+    every = sweep(system, force, omega, dofs="all")
+    some = sweep(system, force, omega, dofs=[7, 1])
+    assert every.dofs == tuple(range(1, 26)) and some.dofs == (1, 7)
+    for dof in (1, 7):
+        mine = [r for r in some.resonances if r.dof == dof]
+        theirs = [r for r in every.resonances if r.dof == dof]
+        assert len(mine) == len(theirs) > 0
+        for a, b in zip(mine, theirs):
+            assert a.omega == pytest.approx(b.omega, rel=1e-9)
+            assert a.amplitude == pytest.approx(b.amplitude, rel=1e-9)
+        notches = [a.omega for a in some.antiresonances if a.dof == dof]
+        expected = [a.omega for a in every.antiresonances if a.dof == dof]
+        np.testing.assert_allclose(notches, expected, rtol=1e-9)
+    assert len(some.mode_resonances) == len(every.mode_resonances) == 25
+
+
+@pytest.mark.parametrize(
+    ("dofs", "message"),
+    [
+        ([0], "`dofs` must be DOF numbers from 1 to 3; got 0"),
+        ([4], "`dofs` must be DOF numbers from 1 to 3; got 4"),
+        ([], "`dofs` must name at least one DOF"),
+        ("some", "`dofs` must be 'all' or a list of DOF numbers"),
+        ([1.5], "`dofs` must be a list of whole DOF numbers from 1"),
+    ],
+)
+def test_bad_dofs_are_refused(dofs, message):
+    system = _long_chain(3)
+    with pytest.raises(ValueError, match=re.escape(message)):
+        sweep(system, [1.0, 0.0, 0.0], np.linspace(0.5, 20.0, 10), dofs=dofs)

@@ -1,0 +1,60 @@
+"""Chain-like systems (springmass.frequency.chain_modes): modes and zeros without dense
+eigensolvers, against the dense ones."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from springmass.frequency.antiresonances import numerator_zeros
+from springmass.frequency.chain_modes import chain_eigenpairs, chain_zeros, is_chain_like
+from springmass.frequency.stiffness import DynamicStiffness
+from springmass.modal import modal_analysis
+from springmass.system import LinearSystem
+
+
+def _chain(n, seed=1, walls=2):
+    rng = np.random.default_rng(seed)
+    springs = rng.uniform(50.0, 150.0, n + walls - 1)
+    return LinearSystem.chain(rng.uniform(0.5, 2.0, n), springs, 1e-3 * springs)
+
+
+def test_eigenpairs_are_the_dense_ones():
+    system = _chain(30)
+    lam, phi = chain_eigenpairs(system.M, system.K)
+    dense = modal_analysis(system)
+    np.testing.assert_allclose(np.sqrt(lam), dense.natural_frequencies, rtol=1e-12)
+    np.testing.assert_allclose(phi.T @ system.M @ phi, np.eye(30), atol=1e-12)
+    np.testing.assert_allclose(system.K @ phi, system.M @ phi * lam, atol=1e-9 * lam[-1])
+
+
+@pytest.mark.parametrize(("load", "dof"), [(0, 0), (0, 7), (5, 5), (12, 3), (29, 0)])
+def test_zeros_are_those_of_the_bordered_pencil(load, dof):
+    """The sub-chains' natural frequencies are the zeros QZ finds of the bordered pencil."""
+    system = _chain(30, seed=load + 7 * dof)
+    force = np.zeros(30, dtype=complex)
+    force[load] = 2.0
+    engine = DynamicStiffness(system, force)
+    assert engine.chain_like
+    fast = numerator_zeros(engine, dof, 1.0, 0.0, 1e3)
+    engine.chain_like = False  # the dense QZ
+    dense = numerator_zeros(engine, dof, 1.0, 0.0, 1e3)
+    assert len(fast) == len(dense) == 29 - abs(load - dof)
+    np.testing.assert_allclose(fast, dense, rtol=1e-9)
+
+
+def test_rule_does_not_apply_to_a_spread_load_or_a_cut_link():
+    system = _chain(6)
+    assert chain_zeros(system.M, system.K, np.array([1.0, 1.0, 0, 0, 0, 0]), 3) is None
+    cut = LinearSystem.chain(np.ones(4), [1.0, 1.0, 0.0, 1.0, 1.0])
+    assert chain_zeros(cut.M, cut.K, np.array([1.0, 0, 0, 0]), 3) is None
+    assert chain_zeros(cut.M, cut.K, np.array([1.0, 0, 0, 0]), 1) is not None
+
+
+def test_only_diagonal_mass_and_tridiagonal_stiffness_count():
+    system = _chain(5)
+    assert is_chain_like(system.M, system.K, system.C)
+    full = np.ones((5, 5)) + 5 * np.eye(5)
+    assert not is_chain_like(full, system.K, system.C)
+    assert not is_chain_like(system.M, full, system.C)
+    assert not is_chain_like(np.eye(1), np.eye(1), np.eye(1))
