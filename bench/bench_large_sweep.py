@@ -15,9 +15,10 @@ to 20 DOF, the loaded one above) and one resonance per mode.
 Each size runs in a fresh process (so that its peak RSS is its own): the wall time of
 ``LinearSystem.chain`` (which still assembles dense ``n x n`` matrices and checks them)
 and of one ``sweep`` call, then the peak of Python allocations during a second, traced
-sweep (tracemalloc, which sees numpy's buffers) and the process's peak resident set size. Targets: 1,000 DOF
-<= 0.5 s, 10,000 DOF <= 5 s, memory linear in DOF x points. The machine is shared: the
-load average is printed with the table, and numbers are one run, not a best-of.
+sweep (tracemalloc, which sees numpy's buffers) and the process's peak resident set
+size. Targets: 1,000 DOF <= 0.5 s, 10,000 DOF <= 5 s, memory linear in DOF x points.
+The machine is shared: the load average is printed with the table, and numbers are one
+run, not a best-of.
 """
 
 from __future__ import annotations
