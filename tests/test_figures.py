@@ -685,3 +685,13 @@ def test_a_long_chains_sweep_legend_lists_a_spread_of_dofs_and_fits():
             assert dofs[0] == "DOF 1" and dofs[-1] == f"DOF {n}"
             assert len(dofs) == sweep_plots.MAX_LEGEND_DOFS
             assert f"… {n - sweep_plots.MAX_LEGEND_DOFS} more DOFs drawn" in texts
+
+
+def test_sweep_figures_draw_only_the_sweeps_dofs_in_their_own_colours():
+    system = LinearSystem.chain(np.ones(4), np.full(5, 100.0), np.full(5, 0.05))
+    sw = frequency.sweep(system, [1.0, 0, 0, 0], np.linspace(1.0, 25.0, 200), dofs=[3, 1])
+    for figure in (sweep_plots.amplitude_figure, sweep_plots.phase_response_figure):
+        ax = figure(sw, "four masses").axes[0]
+        curves = {line.get_label(): line for line in ax.lines if line.get_label().startswith("DOF")}
+        assert sorted(curves) == ["DOF 1", "DOF 3"]
+        assert to_rgb(curves["DOF 3"].get_color()) == to_rgb(style_plots.dof_color(2))

@@ -52,6 +52,10 @@ def _gtsv_batched(dl: np.ndarray, d: np.ndarray, du: np.ndarray, b: np.ndarray) 
     return b
 
 
+#: Entries of the diagonals built at once for the per-frequency LAPACK loop.
+_BLOCK_ENTRIES = 1 << 14
+
+
 def _batched_thomas_is_cheaper(n: int, k: int) -> bool:
     """Cost model [us] measured on numpy 2 / LAPACK: vectorised loop over the DOFs versus one
     LAPACK ``zgtsv`` call per frequency."""
@@ -69,13 +73,16 @@ def solve_tridiagonal(diagonals, omega: np.ndarray, w2: np.ndarray, rhs) -> np.n
         d = complex_array(kd[:, None] - col_w2 * md[:, None], col_w * cd[:, None])
         du = complex_array(ku[:, None] - col_w2 * mu[:, None], col_w * cu[:, None])
         return _gtsv_batched(dl, d, du, np.array(rhs.T, dtype=complex)).T
-    row_w, row_w2 = omega[:, None], w2[:, None]
-    dl = complex_array(kl - row_w2 * ml, row_w * cl)
-    d = complex_array(kd - row_w2 * md, row_w * cd)
-    du = complex_array(ku - row_w2 * mu, row_w * cu)
     out = np.empty((k, n), dtype=complex)
     gtsv = lapack.zgtsv
-    for i in range(k):
-        *_, x, info = gtsv(dl[i], d[i], du[i], rhs[i], 1, 1, 1, 0)
-        out[i] = x if info == 0 else np.inf
+    block = max(1, _BLOCK_ENTRIES // n)  # the diagonals of a few frequencies at a time
+    for start in range(0, k, block):  # stay in cache: (k, n) arrays cost more than the solves
+        sl = slice(start, start + block)
+        row_w, row_w2 = omega[sl, None], w2[sl, None]
+        dl = complex_array(kl - row_w2 * ml, row_w * cl)
+        d = complex_array(kd - row_w2 * md, row_w * cd)
+        du = complex_array(ku - row_w2 * mu, row_w * cu)
+        for i in range(dl.shape[0]):
+            *_, x, info = gtsv(dl[i], d[i], du[i], rhs[start + i], 1, 1, 1, 0)
+            out[start + i] = x if info == 0 else np.inf
     return out

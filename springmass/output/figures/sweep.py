@@ -121,6 +121,12 @@ def _dof_curve(ax, j: int, n: int, ratio: np.ndarray, values: np.ndarray):
     return ax.plot(ratio, values, color=dof_color(j), lw=width, label=f"DOF {j + 1}")[0]
 
 
+def _drawn(sweep, n: int) -> list[int]:
+    """The columns (0-based) drawn: the sweep's ``dofs`` (1-based), when it has them."""
+    dofs = getattr(sweep, "dofs", None)
+    return list(range(n)) if dofs is None else [int(d) - 1 for d in dofs]
+
+
 def _dof_entries(handles: list) -> list:
     """The legend's DOF entries: all of them, or :data:`MAX_LEGEND_DOFS` evenly spread and
     one line naming how many more are drawn, so that a long chain's legend fits."""
@@ -202,7 +208,8 @@ def amplitude_limits(amplitude: np.ndarray, notches=()) -> tuple[float, float]:
 def amplitude_figure(
     sweep, title: str, natural_frequencies=None, reference: float | None = None
 ) -> Figure:
-    """Amplitude ``|X|`` [m] of each DOF against the frequency ratio, on a log axis.
+    """Amplitude ``|X|`` [m] of each DOF (of ``sweep.dofs``, if any) against the frequency
+    ratio, on a log axis.
 
     Parameters
     ----------
@@ -226,14 +233,15 @@ def amplitude_figure(
     fig, ax, reference, ratio = _sweep_axes(sweep, title, reference)
     amplitude = np.asarray(sweep.amplitude, dtype=float)
     n = amplitude.shape[1]
+    drawn = _drawn(sweep, n)
     points = [*sweep.resonances, *sweep.antiresonances]
-    curves = [through_extrema(ratio, amplitude[:, j], points, j + 1) for j in range(n)]
+    curves = [through_extrema(ratio, amplitude[:, j], points, j + 1) for j in drawn]
     notches = [p.amplitude for p in sweep.antiresonances]
     lims = amplitude_limits(np.concatenate([y for _, y in curves]), notches)
-    curves = [through_extrema(ratio, amplitude[:, j], points, j + 1, lims) for j in range(n)]
+    curves = [through_extrema(ratio, amplitude[:, j], points, j + 1, lims) for j in drawn]
     ax.set_yscale("log")
     ax.set_ylim(*lims)
-    handles = _dof_entries([_dof_curve(ax, j, n, x, y) for j, (x, y) in enumerate(curves)])
+    handles = _dof_entries([_dof_curve(ax, j, n, x, y) for j, (x, y) in zip(drawn, curves)])
     handles += _natural_frequency_lines(ax, natural_frequencies, reference)
     width = 0.05 * (ratio[-1] - ratio[0])
     omitted = []
@@ -282,7 +290,8 @@ def phase_axis(ax, step: int, phases) -> None:
 def phase_response_figure(
     sweep, title: str, natural_frequencies=None, reference: float | None = None
 ) -> Figure:
-    """Phase [deg] of each DOF's response against the frequency ratio.
+    """Phase [deg] of each DOF's response (of ``sweep.dofs``, if any) against the frequency
+    ratio.
 
     Parameters
     ----------
@@ -308,7 +317,7 @@ def phase_response_figure(
     phase = np.asarray(sweep.phase_unwrapped, dtype=float)
     n = phase.shape[1]
     handles = _dof_entries(
-        [_dof_curve(ax, j, n, *break_jumps(ratio, phase[:, j])) for j in range(n)]
+        [_dof_curve(ax, j, n, *break_jumps(ratio, phase[:, j])) for j in _drawn(sweep, n)]
     )
     handles += _natural_frequency_lines(ax, natural_frequencies, reference)
     phase_axis(ax, 90, [phase])
