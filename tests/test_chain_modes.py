@@ -6,14 +6,19 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from springmass.frequency.antiresonances import QZ_MAX_DOF, numerator_zeros
-from springmass.frequency.chain_modes import chain_eigenpairs, chain_zeros, is_chain_like
+from springmass.frequency.antiresonances import numerator_zeros
+from springmass.frequency.chain_modes import (
+    LARGE_CHAIN_DOF,
+    chain_eigenpairs,
+    chain_zeros,
+    is_chain_like,
+)
 from springmass.frequency.stiffness import DynamicStiffness
 from springmass.modal import modal_analysis
 from springmass.system import LinearSystem
 
 
-def _chain(n, seed=1, walls=2):  # n > QZ_MAX_DOF: the sub-chain rule applies
+def _chain(n, seed=1, walls=2):  # n > LARGE_CHAIN_DOF: the sub-chain rule applies
     rng = np.random.default_rng(seed)
     springs = rng.uniform(50.0, 150.0, n + walls - 1)
     return LinearSystem.chain(rng.uniform(0.5, 2.0, n), springs, 1e-3 * springs)
@@ -36,7 +41,7 @@ def test_zeros_are_those_of_the_bordered_pencil(load, dof):
     force[load] = 2.0
     engine = DynamicStiffness(system, force)
     assert engine.chain_like
-    assert engine.n > QZ_MAX_DOF
+    assert engine.n > LARGE_CHAIN_DOF
     fast = numerator_zeros(engine, dof, 1.0, 0.0, 1e3)
     engine.chain_like = False  # the dense QZ
     dense = numerator_zeros(engine, dof, 1.0, 0.0, 1e3)

@@ -5,17 +5,11 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg
 
-from .chain_modes import chain_zeros
+from .chain_modes import LARGE_CHAIN_DOF, chain_zeros
 from .modes import SweepModes
 from .tasks import Goal, MinimumTask, RootTask
 
 _EPS = np.finfo(float).eps
-#: Up to this many DOF every system's zeros come from the QZ of the bordered pencil (cheap
-#: there, and the notches of earlier versions kept to the bit: a chain's sub-chain zeros
-#: start the same notch searches ~1e-16 apart, which ends them ~1e-10 apart); above it a
-#: chain-like system's from :func:`~springmass.frequency.chain_modes.chain_zeros`
-#: (``O(n^2)`` instead of ``O(n^3)`` per DOF).
-QZ_MAX_DOF = 20
 
 
 def numerator_zeros(engine, j: int, rot: complex, lo: float, hi: float) -> list[float]:
@@ -27,7 +21,7 @@ def numerator_zeros(engine, j: int, rot: complex, lo: float, hi: float) -> list[
     [[M, 0], [0, 0]])`` (QZ). Roots that are natural frequencies (a mode the DOF or the load
     misses: the pole cancels) are left to the callers, which check every root on the curve.
     """
-    if engine.chain_like and engine.n > QZ_MAX_DOF:  # the sub-chains' natural frequencies
+    if engine.chain_like and engine.n > LARGE_CHAIN_DOF:  # the sub-chains' natural frequencies
         zeros = chain_zeros(engine.M, engine.K, engine.force, j)
         if zeros is not None:
             return [w for w in zeros if lo * (1.0 - 1e-9) <= w <= hi * (1.0 + 1e-9)]

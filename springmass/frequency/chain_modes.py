@@ -19,6 +19,12 @@ import scipy.linalg
 
 from .banded import matrix_bandwidth
 
+#: Chain-like systems of more DOF than this take their response zeros from their sub-chains
+#: (:func:`chain_zeros`, ``O(n^2)``) instead of the ``O(n^3)`` QZ of the bordered pencil;
+#: smaller ones keep QZ, and so the notches of earlier versions to the bit (the two agree
+#: to rounding, which moves a refined notch by ~1e-10 relative).
+LARGE_CHAIN_DOF = 20
+
 
 def is_chain_like(M: np.ndarray, K: np.ndarray, C: np.ndarray) -> bool:
     """Whether ``M`` is diagonal and ``K``, ``C`` tridiagonal (with ``n >= 2``)."""
