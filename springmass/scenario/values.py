@@ -259,10 +259,11 @@ MAX_STUDY_MEMBERS = 200
 #: four numbers per value: a 1-DOF run of 10^6 points writes 143 MB and peaks at 0.9 GB).
 MAX_VALUES = 1_000_000
 #: Most degrees of freedom of any system. A time simulation forms dense functions of the
-#: 2n x 2n state matrix, and a sweep refines every mode's peak in every DOF (n^2
-#: refinements of O(n) each, and as many marks in its figures): on the 2-core machine,
-#: busy, a 100-mass chain's sweep of 10,000 points takes 23 s, a 200-mass one of 400
-#: points 55 s, and a 2,000-mass one would take hours.
+#: 2n x 2n state matrix, and every scenario's check builds dense n x n matrices and their
+#: modal analysis (``O(n^3)``; non-proportional damping: 2n x 2n eigenvalues). A sweep now
+#: refines the peaks of its ``sweep.dofs`` only (above 20 DOF, the loaded ones), so the
+#: frequency core takes a 1,000-mass chain (``bench/bench_large_sweep.py``), but these
+#: dense steps keep the scenario limit where it was.
 MAX_DOF = 100
 #: Longest title, in characters: it is drawn above every figure.
 MAX_TITLE_LENGTH = 200
