@@ -668,7 +668,8 @@ def test_a_long_chains_sweep_legend_lists_a_spread_of_dofs_and_fits():
 
     n = 30
     system = LinearSystem.chain([1.0] * n, [1.0] * n, [0.01] * n)
-    sw = frequency.sweep(system, [1.0] + [0.0] * (n - 1), np.linspace(0.01, 0.2, 200))
+    omega = np.linspace(0.01, 0.2, 200)  # every DOF drawn (above 20 DOF, not the default)
+    sw = frequency.sweep(system, [1.0] + [0.0] * (n - 1), omega, dofs="all")
     modes = modal_analysis(system)
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # constrained layout's warning fails the test
