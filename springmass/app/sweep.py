@@ -24,6 +24,7 @@ def sweep(scenario: Scenario, points: int | None = None):
         omega, reference = case.omega, case.reference
     else:  # another grid (or no sweep: the error of one)
         omega, reference = scenario.sweep_grid(case.system, points, modes=case.modes)
+    dofs = None if scenario.sweep is None else scenario.sweep.dofs
     sw = frequency_sweep(
         case.system,
         case.force_amplitude,
@@ -31,6 +32,7 @@ def sweep(scenario: Scenario, points: int | None = None):
         reference,
         modes=case.modes,
         force_power=case.force_power,
+        dofs=dofs,
     )
     return _with_supports(case, sw)
 

@@ -172,10 +172,11 @@ def sweep_csv(sw, influence: np.ndarray | None = None) -> bytes:
     response to a unit ground acceleration, and has ``transmissibility_1..n`` (``|x_abs/y|``)
     and ``relative_1..n`` (``|z/y|``) [-] after the phases. A forced sweep of one DOF or a
     chain has there ``transmitted_force`` [N], the force amplitude its walls carry, and
-    ``force_transmissibility`` [-], that over the load's.
+    ``force_transmissibility`` [-], that over the load's. Only the sweep's ``dofs`` (every
+    DOF unless ``sweep.dofs:`` says otherwise) have columns, numbered as in the model.
     """
-    n = sw.n_dof
-    dofs = range(1, n + 1)
+    dofs = sw.dofs
+    cols = np.asarray(dofs) - 1
     header = [
         "omega",
         "ratio",
@@ -184,16 +185,23 @@ def sweep_csv(sw, influence: np.ndarray | None = None) -> bytes:
         *(f"phase_unwrapped_{j}" for j in dofs),
     ]
     X = sw.response
-    columns = [sw.omega, sw.ratio, *sw.amplitude.T, *sw.phase.T, *sw.phase_unwrapped.T]
+    columns = [
+        sw.omega,
+        sw.ratio,
+        *sw.amplitude[:, cols].T,
+        *sw.phase[:, cols].T,
+        *sw.phase_unwrapped[:, cols].T,
+    ]
     if influence is not None:
         from ..base_excitation import transmissibility
 
         T, R = transmissibility(influence, sw.omega, X)
         header += [*(f"transmissibility_{j}" for j in dofs), *(f"relative_{j}" for j in dofs)]
-        columns += [*T.T, *R.T]
+        columns += [*T[:, cols].T, *R[:, cols].T]
     if sw.supports is not None:
         header += ["transmitted_force", "force_transmissibility"]
         columns += [sw.supports.force, sw.supports.transmissibility]
+    X = X[:, cols]
     header += [*(f"real_{j}" for j in dofs), *(f"imag_{j}" for j in dofs)]
     columns += [*X.real.T, *X.imag.T]
     return csv_bytes(header, columns)
