@@ -79,3 +79,7 @@ class ConfigError(ValueError):
 
 class OutputError(OSError):
     """An output folder or file that cannot be written."""
+
+
+class SchedulerError(RuntimeError):
+    """A Dask scheduler that cannot be used (not installed, not reachable)."""

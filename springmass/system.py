@@ -258,19 +258,21 @@ def _as_vector(name: str, value) -> np.ndarray:
 def chain_matrix(values: np.ndarray, n: int) -> np.ndarray:
     """Assemble the tridiagonal matrix of springs (or dampers) of a chain of ``n`` masses.
 
-    ``values[i]`` connects mass ``i - 1`` (the left wall for ``i = 0``) to mass ``i``;
-    an ``(n + 1)``-th value connects the last mass to the right wall.
+    ``values[..., i]`` connects mass ``i - 1`` (the left wall for ``i = 0``) to mass ``i``;
+    an ``(n + 1)``-th value connects the last mass to the right wall. Leading axes are a
+    stack of chains: ``values`` of shape (B, n) give matrices of shape (B, n, n).
     """
     values = np.asarray(values, dtype=float)
-    out = np.zeros((n, n))
+    lead = values.shape[:-1]
+    out = np.zeros((*lead, n, n))
     idx = np.arange(n)
-    right = np.zeros(n)
-    right[: n - 1] = values[1:n]
-    if values.size == n + 1:
-        right[n - 1] = values[n]
-    out[idx, idx] = values[:n] + right
-    out[idx[:-1], idx[1:]] = -values[1:n]
-    out[idx[1:], idx[:-1]] = -values[1:n]
+    right = np.zeros((*lead, n))
+    right[..., : n - 1] = values[..., 1:n]
+    if values.shape[-1] == n + 1:
+        right[..., n - 1] = values[..., n]
+    out[..., idx, idx] = values[..., :n] + right
+    out[..., idx[:-1], idx[1:]] = -values[..., 1:n]
+    out[..., idx[1:], idx[:-1]] = -values[..., 1:n]
     return out
 
 

@@ -65,6 +65,16 @@ def _member_task(member):
             return None, _message(exc)
 
 
+def _sample_task(batch):
+    from .sample import run_batch
+
+    with worker_task():
+        try:
+            return run_batch(batch), None
+        except Exception as exc:  # reported per scenario, never lost
+            return None, _message(exc)
+
+
 def _scenario_task(scenario, out: str, study):
     from .run import run_all
 
@@ -104,16 +114,24 @@ def run(
     out: Path,
     jobs: int | None = None,
     progress: Callable[[Outcome, int, int], None] | None = None,
+    scheduler: str | None = None,
 ) -> Report:
     """Run every analysis of every scenario under ``paths`` into ``out``; write ``index.json``.
 
     A scenario that fails (bad file, diverging method, unwritable folder) is recorded in the
     report and the others go on. ``progress(outcome, done, total)`` is called as each
-    scenario finishes.
+    scenario finishes. ``scheduler`` (a Dask address, ``tcp://HOST:8786``) sends the member
+    batches of sampled studies to that cluster (see :mod:`.cluster`); the rest runs here.
     """
     from ..output.paths import check_output_folder
+    from .sample import batches, gather
 
     check_output_folder(out)  # a bad --out is refused now, not once per scenario at the end
+    cluster = None
+    if scheduler:
+        from .cluster import DaskPool
+
+        cluster = DaskPool(scheduler)  # an unreachable one is refused before any work
     jobs = jobs or available_cpus()
     files = scenario_paths(paths)
     outcomes: dict[str, Outcome] = {}
@@ -137,22 +155,44 @@ def run(
         if outcome.error is not None:
             finished(outcome)
 
-    pool = make_pool(min(jobs, max(len(scenarios), 1)))
+    sampled = [s for s in scenarios if s.study is not None and s.study.sample is not None]
+    work = {s.source: batches(s) for s in sampled}
+    tasks = len(scenarios) + (0 if cluster else sum(len(w) for w in work.values()))
+    pool = make_pool(min(jobs, max(tasks, 1)))
     try:
+        # a sample's batches first, on the cluster when there is one, in batch order
+        submit = (cluster or pool).submit
+        samples = {source: [submit(_sample_task, b) for b in w] for source, w in work.items()}
         # members first, then every scenario that needs nothing else, then the studies
         members = {
             s.source: [
                 (values, pool.submit(_member_task, member)) for values, member in s.study_members()
             ]
             for s in scenarios
-            if s.study is not None
+            if s.study is not None and s.study.sample is None
         }
         pending = {
             pool.submit(_scenario_task, s, str(out), None): outcomes[s.source]
             for s in scenarios
             if s.study is None
         }
-        for scenario in (s for s in scenarios if s.study is not None):
+        for scenario in sampled:
+            outcome = outcomes[scenario.source]
+            results = []
+            for batch, future in zip(work[scenario.source], samples[scenario.source]):
+                result, error = future.result()
+                if error is not None:
+                    first = batch.start + 1
+                    outcome.error = (
+                        f"study members {first:,} to {first + len(batch.M) - 1:,}: {error}"
+                    )
+                    finished(outcome)
+                    break
+                results.append(result)
+            else:
+                study = gather(scenario, results)
+                pending[pool.submit(_scenario_task, scenario, str(out), study)] = outcome
+        for scenario in (s for s in scenarios if s.study is not None and s.study.sample is None):
             outcome = outcomes[scenario.source]
             study = []
             for values, future in members[scenario.source]:
@@ -174,6 +214,9 @@ def run(
     except BaseException:  # Ctrl-C, SIGTERM: stop the workers now, not after their tasks
         pool.stop()
         raise
+    finally:
+        if cluster is not None:
+            cluster.close()
     pool.shutdown()
 
     report = Report(out, list(outcomes.values()))

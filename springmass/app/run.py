@@ -97,9 +97,14 @@ def run_all(scenario: Scenario, out: Path = DEFAULT_OUT, study=None) -> tuple[li
 
         rs = spectrum(scenario)
     if scenario.study is not None and study is None:
-        study = run_study_members(scenario)
+        if scenario.study.sample is not None:
+            from .sample import run_sample
+
+            study = run_sample(scenario)
+        else:
+            study = run_study_members(scenario)
     warnings = list(ts.warnings) if ts is not None else []
-    for values, member_ts, _ in study or []:
+    for values, member_ts, _ in study if isinstance(study, list) else []:
         if member_ts is not None:
             warnings += [f"study member {member_label(values)}: {w}" for w in member_ts.warnings]
     return write_results(out, scenario, ts=ts, sw=sw, study=study, spectrum=rs), warnings

@@ -83,7 +83,7 @@ def guarded(command: Callable[..., None]) -> Callable[..., None]:
 def _run_guarded(action: Callable[[], None]) -> None:
     import warnings
 
-    from ..errors import ConfigError, OutputError
+    from ..errors import ConfigError, OutputError, SchedulerError
     from ..simulation import SimulationDiverged
 
     # numpy's overflow/invalid RuntimeWarnings are not for users: every non-finite result is
@@ -98,6 +98,8 @@ def _run_guarded(action: Callable[[], None]) -> None:
         fail(EXIT_NUMERICAL, [str(exc)])
     except OutputError as exc:
         fail(EXIT_NUMERICAL, [str(exc)])
+    except SchedulerError as exc:
+        fail(EXIT_BAD_INPUT, [str(exc)])
     except KeyboardInterrupt as exc:
         what = "terminated" if isinstance(exc, Terminated) else "interrupted"
         fail(

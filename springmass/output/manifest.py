@@ -30,6 +30,10 @@ ANALYSIS_FILES = {
         "study_phase.png",
         "study_timeseries.csv",
         "study_displacement.png",
+        "study_samples.csv",  # a sampled study's (see .samples)
+        "study_summary.json",
+        "study_histograms.png",
+        "study_scatter.png",
     ),
 }
 

@@ -232,7 +232,17 @@ def summary(
 
 
 def study_summary(scenario: Scenario, members) -> dict:
-    """The ``study`` key of ``summary.json``: each member's values and headline results."""
+    """The ``study`` key of ``summary.json``: each member's values and headline results
+    (of a sampled study, what was drawn: its statistics are in ``study_summary.json``)."""
+    if scenario.study.sample is not None:
+        sample = scenario.study.sample
+        return {
+            "study": {
+                "sample": {"count": sample.count, "seed": sample.seed, "vary": list(sample.vary)},
+                "metrics": list(scenario.study.metrics),
+                "statistics": "study_summary.json",
+            }
+        }
     rows = []
     for values, ts, sw in members:
         row: dict = {"values": values}

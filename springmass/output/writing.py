@@ -6,7 +6,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from ..results import TimeSeries
+from ..results import SampleStudy, TimeSeries
 from ..scenario import Scenario
 from .files import write_files
 from .manifest import (
@@ -78,7 +78,8 @@ def write_results(
 ) -> list[Path]:
     """Render every file of the analyses given and write them into ``out / name``.
 
-    ``study`` is the list of ``(values, ts, sw)`` of a parameter study's members, ``spectrum``
+    ``study`` is the list of ``(values, ts, sw)`` of a parameter study's members (a
+    :class:`~springmass.results.SampleStudy` for a sampled one), ``spectrum``
     a :class:`~springmass.results.ResponseSpectrum` of the ground record. Everything
     is rendered before the first file is written (figures and long tables shared between
     ``jobs`` processes, see :func:`springmass.output.render.render_files`); each file is
@@ -93,7 +94,12 @@ def write_results(
     if sw is not None:
         files.update(sweep_files(scenario, sw, modes))
         ran.add("sweep")
-    if study is not None:
+    if isinstance(study, SampleStudy):
+        from .samples import sample_files
+
+        files.update(sample_files(scenario, study))
+        ran.add("study")
+    elif study is not None:
         files.update(study_files(scenario, study))
         ran.add("study")
     if spectrum is not None:

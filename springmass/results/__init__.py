@@ -6,6 +6,7 @@ time [s], displacement [m], velocity [m/s], energy [J].
 
 from .comparison import Comparison, MethodResult, OrderFit
 from .modes import ModalResult
+from .sample import SampleStudy
 from .spectrum import OscillatorResponse, ResponseSpectrum
 from .sweep import Antiresonance, FrequencySweep, Resonance
 from .time_series import TimeSeries
@@ -20,5 +21,6 @@ __all__ = [
     "OscillatorResponse",
     "Resonance",
     "ResponseSpectrum",
+    "SampleStudy",
     "TimeSeries",
 ]

@@ -220,7 +220,7 @@ class CoreObjects:
     def _limits(self) -> list[Problem]:
         """Refusals of work out of proportion to the file (see :data:`MAX_VALUES`)."""
         n, states = self.system.dof_count(), len(self.initial_states)
-        members = self.study.member_count() if self.study is not None else 1
+        members = self.study.written_members() if self.study is not None else 1
         if n > MAX_DOF:  # the matrices are not built: 20,000 masses are 3 GB of them
             chain = isinstance(self.system, ChainSystem)
             return [
@@ -261,7 +261,7 @@ class CoreObjects:
     def _sweep_values(self, n: int, points: int, option: str = "") -> list[Problem]:
         """The values limit of a sweep of ``points`` frequencies (``option``: where the
         number came from, when not from the file)."""
-        members = self.study.member_count() if self.study is not None else 1
+        members = self.study.written_members() if self.study is not None else 1
         values = n * points * members
         if values <= MAX_VALUES:
             return []

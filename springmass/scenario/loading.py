@@ -106,13 +106,21 @@ def expand_study(scenario: Scenario) -> list[tuple[dict[str, float], Scenario]]:
     :class:`ConfigError` at ``study -> vary -> <field>``. :meth:`Scenario.check` calls this
     once the system is known to build, so that one round reports every problem.
     """
+    if scenario.study.sample is not None:
+        from .sample_build import expand_sample
+
+        scenario._sample = expand_sample(
+            scenario,
+            lambda data: scenario_from_data(data, scenario.source, default_name=scenario.name),
+        )
+        return []
     base = scenario.document
     base.pop("study", None)
     members, problems = [], []
     for values in scenario.study.grid():
         data = copy.deepcopy(base)
         for path, value in values.items():
-            message = _set_path(data, path, value)
+            message = set_path(data, path, value)
             if message:
                 problems.append(Problem(("study", "vary", path), message))
         if problems:
@@ -150,7 +158,7 @@ def _varied_field(values: dict, path: tuple) -> str:
     return next(iter(values))
 
 
-def _set_path(data: dict, path: str, value: float) -> str | None:
+def set_path(data: dict, path: str, value: float) -> str | None:
     """Set ``data[a][b]... = value`` for ``path = "a.b..."``; a message when it cannot be."""
     parts = [int(p) if p.isdigit() else p for p in path.split(".")]
     node = data

@@ -34,6 +34,7 @@ class Scenario(Model, CoreObjects):
     _source: str = PrivateAttr(default="<memory>")
     _document: dict = PrivateAttr(default_factory=dict)
     _members: list | None = PrivateAttr(default=None)
+    _sample: object = PrivateAttr(default=None)  # a sampled study's SampledMembers
     _case: object = PrivateAttr(default=None)  # the Case its check built
 
     @property
@@ -142,10 +143,23 @@ class Scenario(Model, CoreObjects):
     def initial_states(self) -> list[InitialState]:
         return self.initial if isinstance(self.initial, list) else [self.initial]
 
+    @property
+    def sampled_members(self):
+        """A ``sample:`` study's :class:`~.sample_build.SampledMembers`, as the loader drew
+        and checked them (None without one)."""
+        if self.study is None or self.study.sample is None:
+            return None
+        if self._sample is None:
+            raise RuntimeError(
+                "a study's members are built when the scenario is loaded; "
+                "use load_scenario or scenario_from_data"
+            )
+        return self._sample
+
     def study_members(self) -> list[tuple[dict[str, float], Scenario]]:
         """``(values, scenario)`` for every member of ``study:`` (``[]`` without one), as
         the loader built them (:func:`~springmass.scenario.loading.expand_study`)."""
-        if self.study is None:
+        if self.study is None or self.study.sample is not None:
             return []
         if self._members is None:
             raise RuntimeError(

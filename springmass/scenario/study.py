@@ -1,15 +1,17 @@
-"""The ``study:`` section: one or two scalar fields varied over lists or ranges."""
+"""The ``study:`` section: one or two scalar fields varied over lists or ranges (``vary:``),
+or a Monte Carlo sample of many members (``sample:``, see :mod:`.sample`)."""
 
 from __future__ import annotations
 
 import math
 from typing import Any
 
-from pydantic import field_validator
+from pydantic import field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
 from ..errors import shown
 from .analyses import Range
+from .sample import METRICS, Metric, Sample
 from .values import MAX_STUDY_MEMBERS, Model, Number, field_error, tagged
 
 
@@ -37,15 +39,40 @@ def _member_count(vary: dict) -> int:
 
 
 class Study(Model):
-    """Vary one or two scalar fields of the scenario; two fields vary over their grid."""
+    """Vary one or two scalar fields of the scenario (two fields vary over their grid), or
+    draw a ``sample:`` and record its ``metrics:``."""
 
-    vary: dict[str, StudyValues]
+    vary: dict[str, StudyValues] | None = None
+    sample: Sample | None = None
+    metrics: list[Metric] | None = None
+
+    @model_validator(mode="after")
+    def _one_kind(self):
+        if (self.vary is None) == (self.sample is None):
+            raise PydanticCustomError(
+                "study_kind",
+                "give either vary: (a grid of members) or sample: (a Monte Carlo study), "
+                "exactly one",
+            )
+        if self.sample is not None and not self.metrics:
+            raise field_error(
+                "metrics",
+                "is required by sample: name what to record of each member, from "
+                + ", ".join(METRICS),
+            )
+        if self.sample is None and self.metrics is not None:
+            raise field_error("metrics", "belongs to a sample: study (vary: writes every curve)")
+        if self.metrics is not None and len(set(self.metrics)) != len(self.metrics):
+            raise field_error("metrics", "names a metric twice")
+        return self
 
     @field_validator("vary")
     @classmethod
     def _fields(cls, value):
         import re
 
+        if value is None:
+            return value
         if not 1 <= len(value) <= 2:
             raise PydanticCustomError(
                 "study_fields",
@@ -71,7 +98,12 @@ class Study(Model):
         return value
 
     def member_count(self) -> int:
-        return _member_count(self.vary)
+        """How many members the study has (drawn or on the grid)."""
+        return self.sample.count if self.sample is not None else _member_count(self.vary)
+
+    def written_members(self) -> int:
+        """How many members write their curves (a sample writes metrics only)."""
+        return 1 if self.sample is not None else _member_count(self.vary)
 
     def grid(self) -> list[dict[str, float]]:
         """Every member's values, the last field varying fastest."""
