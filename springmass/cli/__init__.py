@@ -153,6 +153,16 @@ def batch(
             help="Regenerate into a temporary folder and compare with OUT; change nothing.",
         ),
     ] = False,
+    scheduler: Annotated[
+        str | None,
+        typer.Option(
+            "--scheduler",
+            envvar="SPRINGMASS_SCHEDULER",
+            help="A Dask scheduler (tcp://HOST:8786) for the member batches of sampled "
+            "studies [default: this machine's processes].",
+            show_default=False,
+        ),
+    ] = None,
 ) -> None:
     """Run every analysis of every scenario, in parallel; write OUT/index.json.
 
@@ -168,9 +178,10 @@ def batch(
     started = time.monotonic()
     with progress_bar() as progress:
         if check:
-            report, differences = check_all(targets, out, _jobs(jobs), progress)
+            report, differences = check_all(targets, out, _jobs(jobs), progress, scheduler)
         else:
-            report, differences = batch_module.run(targets, out, _jobs(jobs), progress), []
+            report = batch_module.run(targets, out, _jobs(jobs), progress, scheduler)
+            differences = []
     batch_summary(report)
     count = sum(len(o.files) for o in report.outcomes)
     if check:
