@@ -103,6 +103,8 @@ MAX_SWEEP_VALUES = 40_000
 MAX_RUN_DOF = 60
 #: Largest study run by the fuzz test.
 MAX_MEMBERS = 8
+#: Largest ``members x DOF`` of a sampled study of sweep metrics run by the fuzz test.
+MAX_SAMPLED = 20_000
 #: About one example in this many rasterises its PNGs for real (and every one whose title
 #: is long or not plain ASCII: text layout and mathtext fail only when drawn).
 RENDER_ONE_IN = 8
@@ -1323,6 +1325,13 @@ def costs(path: Path) -> dict[str, str | None]:
         run = sweep = f"{n} DOF"
     if members > MAX_MEMBERS:
         reasons["study"] = f"{members} members"
+    sample = scenario.study.sample if scenario.study is not None else None
+    if sample is not None:  # vectorised sweep metrics, or one simulation per member
+        simulated = any(
+            m in ("max_displacement", "rms_displacement") for m in scenario.study.metrics
+        )
+        if sample.count * n > MAX_SAMPLED or (simulated and sample.count > MAX_MEMBERS):
+            reasons["study"] = f"{sample.count} sampled members"
     sim = scenario.simulation
     if sim is None:
         run = "no simulation"
