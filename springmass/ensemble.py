@@ -51,7 +51,9 @@ def stacked_response(M, C, K, F, omega) -> np.ndarray:
         if n == 1:
             return (F[0] / entry(0, 0))[..., None]
         if n == 2:
-            a, b, c, d = entry(0, 0), entry(0, 1), entry(1, 0), entry(1, 1)
+            a, b, d = entry(0, 0), entry(0, 1), entry(1, 1)
+            symmetric = all(np.array_equal(X[:, 0, 1], X[:, 1, 0]) for X in (M, C, K))
+            c = b if symmetric else entry(1, 0)  # a system's matrices are: one entry less
             det = a * d - b * c
             return np.stack(((d * F[0] - b * F[1]) / det, (a * F[1] - c * F[0]) / det), axis=-1)
     D = K[:, None] - w2[..., None, None] * M[:, None] + 1j * w[..., None, None] * C[:, None]
