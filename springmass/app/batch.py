@@ -180,7 +180,10 @@ def run(
             outcome = outcomes[scenario.source]
             results = []
             for batch, future in zip(work[scenario.source], samples[scenario.source]):
-                result, error = future.result()
+                try:
+                    result, error = future.result()
+                except Exception as exc:  # a batch the cluster gave up on (KilledWorker)
+                    result, error = None, f"the batch was lost ({type(exc).__name__}: {exc})"
                 if error is not None:
                     first = batch.start + 1
                     outcome.error = (
