@@ -1,27 +1,22 @@
 """A sampled study on a real Dask cluster: a ``distributed.LocalCluster`` of two worker
-processes, the same bytes as the local pool, a worker killed mid-study, an unreachable
-scheduler."""
+processes (run by :mod:`cluster_driver` in a child process), the same bytes as the local
+pool, a worker killed mid-study, an unreachable scheduler."""
 
 from __future__ import annotations
 
-import logging
+import json
 import os
-import signal
-import threading
-import time
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
 
-distributed = pytest.importorskip(
+pytest.importorskip(
     "distributed", reason='dask.distributed is not installed (pip install "springmass[dask]")'
 )
 
-from cli_runner import invoke  # noqa: E402
-
-from springmass.app import batch  # noqa: E402
-from springmass.app.cluster import DaskPool  # noqa: E402
-from springmass.errors import SchedulerError  # noqa: E402
+from springmass.app import batch
 
 CONFIG = Path(__file__).parent.parent / "configs" / "monte-carlo-isolator.yaml"
 
@@ -58,15 +53,24 @@ study:
 
 
 @pytest.fixture(scope="module")
-def cluster():
-    with distributed.LocalCluster(
-        n_workers=2,
-        threads_per_worker=1,
-        processes=True,
-        dashboard_address=None,
-        silence_logs=logging.CRITICAL,
-    ) as local:
-        yield local
+def on_the_cluster(tmp_path_factory):
+    """Both studies run here on the local pool, and on a LocalCluster in a child process
+    (:mod:`cluster_driver`), the second with a worker killed mid-study."""
+    work = tmp_path_factory.mktemp("cluster")
+    studies = [work / "swept.yaml", work / "simulated.yaml"]
+    for path, text in zip(studies, (SWEPT, SIMULATED)):
+        path.write_text(text)
+    local = batch.run(studies, work / "local", jobs=2)
+    assert not local.failures
+    driver = Path(__file__).with_name("cluster_driver.py")
+    done = subprocess.run(
+        [sys.executable, str(driver), str(work / "dask"), *map(str, studies)],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert done.returncode == 0, done.stderr[-2000:]
+    return work, json.loads(done.stdout.strip().splitlines()[-1])
 
 
 def _files(folder: Path) -> dict[str, bytes]:
@@ -77,59 +81,38 @@ def _files(folder: Path) -> dict[str, bytes]:
     }
 
 
-@pytest.mark.slow  # two batches of a study and a cluster's start: ~10 s on a quiet machine
-def test_a_study_on_the_cluster_is_byte_identical_to_the_local_run(cluster, tmp_path):
-    config = tmp_path / "swept.yaml"
-    config.write_text(SWEPT)
-    local = batch.run([config], tmp_path / "local", jobs=2)
-    remote = batch.run([config], tmp_path / "dask", jobs=1, scheduler=cluster.scheduler_address)
-    assert not local.failures and not remote.failures
-    assert _files(tmp_path / "dask") == _files(tmp_path / "local")
+@pytest.mark.slow  # a cluster's start and two studies: ~20 s on a quiet machine
+def test_a_study_on_the_cluster_is_byte_identical_to_the_local_run(on_the_cluster):
+    work, result = on_the_cluster
+    assert result["failures"] == []
+    assert _files(work / "dask" / "swept") == _files(work / "local" / "swept")
 
 
 @pytest.mark.slow
-def test_a_worker_killed_mid_study_loses_no_row(cluster, tmp_path):
-    config = tmp_path / "simulated.yaml"
-    config.write_text(SIMULATED)
-    local = batch.run([config], tmp_path / "local", jobs=2)
-    assert not local.failures
-    client = distributed.Client(cluster.scheduler_address, set_as_default=False)
-    killed = []
-
-    def kill_a_busy_worker():  # as soon as a worker holds a batch, SIGKILL its process
-        deadline = time.monotonic() + 60
-        while time.monotonic() < deadline and not killed:
-            busy = [address for address, keys in client.processing().items() if keys]
-            if busy:
-                pids = client.run(os.getpid, workers=[busy[0]])
-                os.kill(pids[busy[0]], signal.SIGKILL)
-                killed.append(pids[busy[0]])
-            time.sleep(0.05)
-
-    killer = threading.Thread(target=kill_a_busy_worker)
-    killer.start()
-    try:
-        remote = batch.run([config], tmp_path / "dask", jobs=1, scheduler=cluster.scheduler_address)
-    finally:
-        killer.join()
-        client.close()
-    assert killed, "no worker was busy to be killed"
-    assert not remote.failures
-    rows = (tmp_path / "dask" / "simulated" / "study_samples.csv").read_text().splitlines()
+def test_a_worker_killed_mid_study_loses_no_row(on_the_cluster):
+    work, result = on_the_cluster
+    assert result["killed"], "no worker was busy to be killed"
+    assert result["failures"] == []
+    rows = (work / "dask" / "simulated" / "study_samples.csv").read_text().splitlines()
     assert [r.split(",")[0] for r in rows[1:]] == [str(i) for i in range(1, 257)]
-    assert _files(tmp_path / "dask") == _files(tmp_path / "local")
+    assert _files(work / "dask" / "simulated") == _files(work / "local" / "simulated")
 
 
-def test_an_unreachable_scheduler_is_a_one_line_error(tmp_path, monkeypatch):
-    with pytest.raises(
-        SchedulerError,
-        match=r"cannot reach the Dask scheduler at tcp://127\.0\.0\.1:9 within 0\.5 s",
-    ):
-        DaskPool("tcp://127.0.0.1:9", timeout=0.5)
-    monkeypatch.setattr(DaskPool.__init__, "__defaults__", (0.5,))
-    monkeypatch.setenv("SPRINGMASS_SCHEDULER", "tcp://127.0.0.1:9")
-    result = invoke("batch", CONFIG, "--out", tmp_path)
-    assert result.exit_code == 2
-    lines = result.output.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("error: cannot reach the Dask scheduler")
+def test_an_unreachable_scheduler_is_a_one_line_error(tmp_path):
+    # in a child process: a failed Client leaves Dask's event-loop thread behind, and this
+    # process must stay single-threaded for the forking tests that follow
+    code = (
+        "import sys; from springmass.app import cluster; "
+        "cluster.DaskPool.__init__.__defaults__ = (0.5,); "
+        "from springmass.cli import main; "
+        f"sys.argv = ['springmass', 'batch', {str(CONFIG)!r}, '--out', {str(tmp_path)!r}]; main()"
+    )
+    env = {**os.environ, "SPRINGMASS_SCHEDULER": "tcp://127.0.0.1:9"}
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
+    assert done.returncode == 2
+    lines = (done.stdout + done.stderr).strip().splitlines()
+    assert len(lines) == 1, lines
+    assert lines[0].startswith(
+        "error: cannot reach the Dask scheduler at tcp://127.0.0.1:9 within 0.5 s"
+    )
     assert not (tmp_path / "monte-carlo-isolator").exists()
