@@ -239,3 +239,13 @@ def test_time_metrics_are_limited():
         },
     }
     assert "more than the limit of 5,000 (each member is a time simulation)" in _refusal(data)
+
+
+def test_a_sampled_unbalance_sweep_is_refused_not_solved_with_a_constant_force():
+    """Regression (found at merge): the members' closed form applies a constant force, so an
+    unbalance's peaks would have been those of F, not of m_e omega^2."""
+    data = _isolator(
+        {"system.natural_frequency": {"lognormal": {"median": 60.0, "sigma": 0.1}}}, count=10
+    )
+    data["forcing"] = {"type": "unbalance", "mass_eccentricity": 0.01, "frequency": 50.0}
+    assert "of an unbalance's sweep is not supported" in _refusal(data)

@@ -82,6 +82,15 @@ def expand_sample(scenario, validate: Callable[[dict], object]) -> SampledMember
                 "of a base-excited scenario (base:) is not supported; give the load as forcing:",
             )
         )
+    if scenario.force_power and any(m in SWEEP_METRICS for m in study.metrics):
+        problems.append(
+            Problem(
+                ("study", "sample"),
+                "of an unbalance's sweep is not supported: its force m_e omega^2 grows with "
+                "the speed, which the sampled members' response does not carry; sample a "
+                "harmonic load of amplitude m_e omega^2 instead",
+            )
+        )
     simulated = any(m not in SWEEP_METRICS for m in study.metrics)
     size = sample_size_problem(sample.count, scenario.system.dof_count(), simulated)
     if size:
