@@ -20,6 +20,7 @@ from .integrators.step_advice import (
 )
 from .loads import load_frequency
 from .modal import modal_analysis
+from .nonlinear.time_response import Escaped
 from .results import ModalResult, TimeSeries
 from .system import HarmonicForce, LinearSystem, real_array, require_system
 
@@ -37,6 +38,11 @@ DEFAULT_ATOL = 1e-12
 DEFAULT_MAX_EVALUATIONS = 300_000
 #: The engines of the fixed-step methods (see :func:`integrate`).
 ENGINES = ("map", "loop")
+#: What to do when a motion escapes a softening spring's well.
+ESCAPE_HINT = (
+    "its energy exceeds the top of the well, k^2/(4|k3|): lower the initial state or the "
+    "forcing, or stiffen the spring"
+)
 #: Largest ``(fastest rate) x duration`` [rad] a run may span: beyond it, ``omega t`` has
 #: no significant digit left in double precision.
 MAX_PHASE = 1e9
@@ -195,6 +201,7 @@ def integrate(
     engine: str = "map",
     max_evaluations: int = DEFAULT_MAX_EVALUATIONS,
     modes: ModalResult | None = None,
+    nonlinear=None,
 ) -> TimeSeries:
     """Simulate ``system`` from each initial state and compare with the exact solution.
 
@@ -221,6 +228,9 @@ def integrate(
         once per step. Both give the same numbers to rounding.
     modes : ModalResult, optional
         The system's :func:`~springmass.modal.modal_analysis`, when the caller has it.
+    nonlinear : springmass.nonlinear.NonlinearForces, optional
+        Forces added to the left side, ``M a + C v + K x + f_nl(x, v) = f(t)``; the
+        reference is then a closed form where one exists, else a tight adaptive solve.
 
     Raises
     ------
@@ -239,7 +249,7 @@ def integrate(
     """
     require_system(system)
     rtol, atol, max_evaluations = check_settings(integrator, rtol, atol, engine, max_evaluations)
-    problem, grid_warning = initial_value_problem(system, force, x0, v0, duration, step)
+    problem, grid_warning = initial_value_problem(system, force, x0, v0, duration, step, nonlinear)
     return solve(
         problem,
         integrator,
@@ -259,6 +269,7 @@ def initial_value_problem(
     v0: ArrayLike,
     duration: float,
     step: float,
+    nonlinear=None,
 ) -> tuple[InitialValueProblem, str | None]:
     """The checked problem of :func:`integrate` and the output grid's warning (or None).
 
@@ -275,7 +286,10 @@ def initial_value_problem(
     _check_force(force, n)
     t, grid_warning = output_grid(duration, step)
     y0 = np.concatenate((x0, v0), axis=1).T  # (2n, m)
-    return InitialValueProblem(system, force, y0, t, float(step)), grid_warning
+    if nonlinear is not None and getattr(nonlinear, "n_dof", None) != n:
+        raise ValueError(f"`nonlinear` must be a NonlinearForces on {n} DOF; got {nonlinear!r}")
+    problem = InitialValueProblem(system, force, y0, t, float(step), nonlinear)
+    return problem, grid_warning
 
 
 def solve(
@@ -300,12 +314,21 @@ def solve(
     system, force, t, step = problem.system, problem.force, problem.t, problem.step
     n = system.n_dof
     modes = modal_analysis(system) if modes is None else modes
-    exact = problem.reference
+    try:
+        exact = problem.reference
+    except Escaped as exc:
+        raise SimulationDiverged(
+            f"the reference solution diverged: {exc.what}", exc.time, ESCAPE_HINT
+        ) from None
     _check_finite(exact, t, system)
     try:
         trajectory = method.integrate(
             problem, rtol=rtol, atol=atol, max_evaluations=max_evaluations, engine=engine
         )
+    except Escaped as exc:
+        raise SimulationDiverged(
+            f"{integrator} diverged: {exc.what}", exc.time, ESCAPE_HINT
+        ) from None
     except StateOverflow as exc:
         raise SimulationDiverged(
             f"{integrator} diverged: the state overflowed",
@@ -339,6 +362,7 @@ def solve(
         evaluations=int(trajectory.evaluations),
         warnings=tuple(warnings),
         reference_kind=problem.reference_kind,
+        nonlinear=problem.nonlinear,
     )
     scale = float(np.max(np.abs(exact[:n]), initial=0.0))
     if scale > 0 and ts.max_error > scale:

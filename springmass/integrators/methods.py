@@ -42,6 +42,9 @@ class InitialValueProblem:
         Output times ``t_k = k * step`` [s].
     step : float
         The output step [s] (a fixed-step method's step).
+    nonlinear : NonlinearForces or None
+        Forces added to the left side (:mod:`springmass.nonlinear`); ``None`` for a linear
+        system. Every method then runs :func:`springmass.nonlinear.time_response.integrate`.
     """
 
     system: LinearSystem
@@ -49,6 +52,7 @@ class InitialValueProblem:
     y0: np.ndarray
     t: np.ndarray
     step: float
+    nonlinear: object = None
 
     @cached_property
     def reference(self) -> np.ndarray:
@@ -59,6 +63,10 @@ class InitialValueProblem:
         :attr:`reference_kind`.
         """
         force = self.force
+        if self.nonlinear is not None:
+            from ..nonlinear.time_response import reference
+
+            return reference(self)
         if not is_general_load(force):
             Y0 = augment(self.y0, force)
             n_steps = self.t.size - 1
@@ -71,6 +79,10 @@ class InitialValueProblem:
     def reference_kind(self) -> str:
         """``"exact"`` or ``"adaptive"``: what :attr:`reference` is (the error of a method
         is measured against it)."""
+        if self.nonlinear is not None:
+            from ..nonlinear import time_response
+
+            return time_response.reference_kind(self)
         return reference_kind(self.force)
 
 
@@ -185,6 +197,8 @@ class FixedStepMethod(Method):
         max_evaluations: int,
         engine: str,
     ) -> Trajectory:
+        if problem.nonlinear is not None:
+            return _nonlinear(self, problem, rtol, atol, max_evaluations)
         system, force, y0, h = problem.system, problem.force, problem.y0, problem.step
         n_steps = problem.t.size - 1
         if is_general_load(force):
@@ -247,6 +261,8 @@ class AdaptiveMethod(Method):
         max_evaluations: int,
         engine: str,
     ) -> Trajectory:
+        if problem.nonlinear is not None:
+            return _nonlinear(self, problem, rtol, atol, max_evaluations)
         states, evaluations, failures = integrate_adaptive(
             self.scipy_name,
             problem.system,
@@ -276,4 +292,14 @@ class ExactMethod(Method):
         max_evaluations: int,
         engine: str,
     ) -> Trajectory:
+        if problem.nonlinear is not None:
+            return _nonlinear(self, problem, rtol, atol, max_evaluations)
         return Trajectory(problem.reference, 0)
+
+
+def _nonlinear(method: Method, problem, rtol, atol, max_evaluations) -> Trajectory:
+    from ..nonlinear import time_response
+
+    return time_response.integrate(
+        method, problem, rtol=rtol, atol=atol, max_evaluations=max_evaluations
+    )

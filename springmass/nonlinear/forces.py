@@ -68,7 +68,13 @@ class _Element:
 
     @property
     def b(self) -> np.ndarray:
-        return direction(self.n_dof, self.dofs)
+        """The element's direction, shape (n_dof,) (built once: a step asks for it often)."""
+        b = self.__dict__.get("_b")
+        if b is None:
+            b = direction(self.n_dof, self.dofs)
+            b.setflags(write=False)
+            object.__setattr__(self, "_b", b)
+        return b
 
     def _relative(self, x, v):
         b = self.b
@@ -226,6 +232,11 @@ class NonlinearForces:
     def of_type(self, kind: type) -> tuple:
         """The elements that are instances of ``kind``."""
         return tuple(e for e in self.elements if isinstance(e, kind))
+
+    @property
+    def velocity_free(self) -> bool:
+        """Whether no element depends on velocity (no damping, no friction)."""
+        return not self.of_type(QuadraticDamping) and not self.of_type(CoulombFriction)
 
     @property
     def smooth(self) -> bool:

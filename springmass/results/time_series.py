@@ -44,6 +44,8 @@ class TimeSeries:
     reference_kind : str
         ``"exact"`` (the matrix exponential, for every load but a chirp) or ``"adaptive"``
         (a tight adaptive solve): what ``x_exact`` and :attr:`max_error` are measured against.
+    nonlinear : springmass.nonlinear.NonlinearForces or None
+        The run's nonlinear forces; their stored energy is part of :attr:`energy`.
     """
 
     system: LinearSystem
@@ -59,6 +61,7 @@ class TimeSeries:
     evaluations: int
     warnings: tuple[str, ...] = field(default=())
     reference_kind: str = "exact"
+    nonlinear: object = None
 
     @property
     def steps(self) -> int:
@@ -96,10 +99,15 @@ class TimeSeries:
 
     @property
     def energy(self) -> np.ndarray:
-        """Mechanical energy ``(v'Mv + x'Kx)/2`` [J] of the numerical solution, shape (m, k)."""
-        return self.system.energy(self.x, self.v)
+        """Mechanical energy ``(v'Mv + x'Kx)/2`` (plus the nonlinear springs' and stops'
+        stored energy) [J] of the numerical solution, shape (m, k)."""
+        return self._energy(self.x, self.v)
+
+    def _energy(self, x: np.ndarray, v: np.ndarray) -> np.ndarray:
+        energy = self.system.energy(x, v)
+        return energy if self.nonlinear is None else energy + self.nonlinear.potential(x)
 
     @property
     def energy_exact(self) -> np.ndarray:
         """Mechanical energy [J] of the exact solution, shape (m, k)."""
-        return self.system.energy(self.x_exact, self.v_exact)
+        return self._energy(self.x_exact, self.v_exact)
