@@ -38,8 +38,10 @@ def simulate(scenario: Scenario, integrator: str | None = None) -> TimeSeries:
         atol=sim.atol,
         max_evaluations=sim.max_evaluations,
         modes=scenario.case.modes,
+        nonlinear=scenario.case.nonlinear,
     )
-    notes = scenario.case.load_warnings  # of the loads against the run (a ramp cut short)
+    # of the loads against the run (a ramp cut short), of a softening spring's well
+    notes = (*scenario.case.load_warnings, *scenario.case.nonlinear_warnings)
     return dataclasses.replace(ts, warnings=(*notes, *ts.warnings)) if notes else ts
 
 

@@ -15,6 +15,7 @@ import numpy as np
 from ..integrators.adaptive import segment_bounds
 from ..integrators.general_load import is_general_load, state_impulses
 from ..system import LinearSystem
+from . import scalar
 from .events import Switching
 from .forces import NonlinearForces
 
@@ -64,7 +65,7 @@ def integrate_events(
     for i in range(y0.shape[1]):
         which = f" from initial state {i + 1}" if y0.shape[1] > 1 else ""
         sw = Switching(system, nonlinear)
-        run = _Run(solver_class, system, nonlinear, sw, f_of, rtol, atol)
+        run = _Run(solver_class, system, nonlinear, sw, f_of, rtol, atol, force)
         used, message, done, escape = run.solve(
             y0[:, i], t, out[:, :, i], bounds, jump_times, jumps, max_evaluations
         )
@@ -93,13 +94,17 @@ def integrate_events(
 class _Run:
     """One trajectory's pieces between events (see the module's notes)."""
 
-    def __init__(self, solver_class, system, nonlinear, sw, f_of, rtol, atol):
+    def __init__(self, solver_class, system, nonlinear, sw, f_of, rtol, atol, force):
         n = system.n_dof
         self.n, self.sw, self.f_of = n, sw, f_of
         self.solver_class, self.rtol, self.atol = solver_class, rtol, atol
         self.system, self.nonlinear = system, nonlinear
         name = solver_class.__name__
         self.options = {"jac": self.jac} if name in ("Radau", "BDF", "LSODA") else {}
+        self.silent = not (sw.friction or sw.contacts or sw.escapes)  # no events to find
+        if not sw.friction and scalar.applies(system, force, nonlinear):
+            accel = scalar.acceleration(system, force, nonlinear)  # 1 DOF: floats, 20x faster
+            self.fun = lambda s, y: np.array((y[1], accel(s, y[0], y[1])))
 
     def fun(self, s, y):
         n = self.n
@@ -150,10 +155,10 @@ class _Run:
                     break
                 if solver.status == "failed":
                     break
-                sol = solver.dense_output()
-                new = np.sign(g(solver.t, solver.y))
+                new = signs if self.silent else np.sign(g(solver.t, solver.y))
                 crossed = np.flatnonzero((signs != 0) & (new != 0) & (new != signs))
                 t_stop = solver.t
+                sol = _Lazy(solver)
                 if crossed.size:
                     roots = [self.root(sol, j, solver.t_old, solver.t) for j in crossed]
                     first = int(np.argmin(roots))
@@ -208,3 +213,16 @@ class _Run:
             if hit.size:
                 out[:, -1] += jumps[:, hit[0]]
         return used, message, done, None
+
+
+class _Lazy:
+    """A step's dense output, interpolated only if asked for (most steps cover no output
+    time and no event)."""
+
+    def __init__(self, solver):
+        self.solver, self.sol = solver, None
+
+    def __call__(self, s):
+        if self.sol is None:
+            self.sol = self.solver.dense_output()
+        return self.sol(s)

@@ -208,8 +208,10 @@ class NonlinearForces:
                 raise ValueError(f"every element must act on {self.n_dof} DOF; got {e!r}")
 
     def force(self, x: np.ndarray, v: np.ndarray) -> np.ndarray:
-        out = np.zeros(np.broadcast_shapes(np.shape(x), np.shape(v)))
-        for e in self.elements:
+        if not self.elements:
+            return np.zeros(np.broadcast_shapes(np.shape(x), np.shape(v)))
+        out = self.elements[0].force(x, v)
+        for e in self.elements[1:]:
             out = out + e.force(x, v)
         return out
 

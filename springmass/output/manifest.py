@@ -21,6 +21,8 @@ ANALYSIS_FILES = {
         "fft.csv",
         "fft.png",
         "frf_estimate.csv",
+        "poincare.csv",
+        "poincare.png",
     ),
     "sweep": ("sweep.csv", "sweep_amplitude.png", "sweep_phase.png"),
     "spectrum": ("spectrum.csv", "spectrum.png"),
@@ -70,6 +72,9 @@ def simulation_files(scenario: Scenario, ts: TimeSeries) -> dict[str, bytes | De
         files["fft.png"] = png(plots.fft_figure, spectra, ts, title, ts.modes.natural_frequencies)
         if spectra.frf is not None:
             files["frf_estimate.csv"] = Deferred(frf_csv, (spectra,))
+    from .nonlinear import poincare_files
+
+    files.update(poincare_files(scenario, ts))
     return files
 
 

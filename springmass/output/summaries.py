@@ -8,6 +8,7 @@ from .. import __version__
 from ..comparison import ROUNDING_FLOOR, TIMING_BUDGET, relative_energy_error
 from ..results import Comparison, TimeSeries
 from ..scenario import Scenario
+from .nonlinear import nonlinear_summary
 
 
 def fingerprint(scenario: Scenario) -> str:
@@ -66,6 +67,7 @@ def simulation_summary(scenario: Scenario, ts: TimeSeries) -> dict:
             for e in np.abs(ts.error)
         ],
         "evaluations": ts.evaluations,
+        **nonlinear_summary(scenario, ts),
         "warnings": list(ts.warnings),
     }
 
@@ -183,6 +185,9 @@ OWNED_KEYS = {
         "max_error",
         "max_error_per_initial_state",
         "evaluations",
+        "nonlinear",
+        "free_periods",
+        "poincare",
         "warnings",
     ),
     "sweep": ("sweep", "resonances", "antiresonances"),

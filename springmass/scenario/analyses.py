@@ -14,6 +14,7 @@ from ..errors import shown
 from ..frequency.grid import spaced_grid
 from ..integrators import INTEGRATORS
 from ..simulation import DEFAULT_MAX_EVALUATIONS, MAX_POINTS, output_count
+from .nonlinear import Poincare
 from .values import (
     MAX_SWEEP_POINTS,
     Model,
@@ -125,6 +126,7 @@ class Simulation(Model):
     rtol: Positive = 1e-9
     atol: Positive = 1e-12
     max_evaluations: int = Field(default=DEFAULT_MAX_EVALUATIONS, gt=0)
+    poincare: Poincare | None = None
 
     @model_validator(mode="after")
     def _grid(self):

@@ -21,6 +21,7 @@ from ..system import HarmonicForce, LinearSystem
 from .analyses import Forcing
 from .base import base_excitation
 from .case import Case
+from .nonlinear import nonlinear_model, poincare_period
 from .study import member_label
 from .system import ChainSystem, FieldError, MatrixSystem
 from .values import MAX_DOF, MAX_SWEEP_POINTS, MAX_VALUES
@@ -196,7 +197,9 @@ class CoreObjects:
         omega_max = float(case.modes.natural_frequencies[-1])
         omega_force = load_frequency(case.force)
         coarse = coarse_step_warning(omega_max, sim.step, sim.integrator, omega_force)
-        return [w for w in (grid, *case.load_warnings, coarse) if w] + members
+        return [
+            w for w in (grid, *case.load_warnings, *case.nonlinear_warnings, coarse) if w
+        ] + members
 
     def _time_scales(self, system: LinearSystem) -> None:
         """Refuse runs whose fastest rate times the duration no double can resolve."""
@@ -328,6 +331,8 @@ class CoreObjects:
                 checks += [
                     keep("grid", lambda: self.sweep_grid(system, modes=modes)),
                 ]
+            if self.nonlinear is not None:
+                checks.append(keep("nonlinear", lambda: nonlinear_model(self, system)))
             if self.study is not None and expand_study is not None:
                 checks.append(lambda: expand_study(self))
         for build in checks:
@@ -339,6 +344,10 @@ class CoreObjects:
             raise ConfigError(self.source, problems)
         omega, reference = built.get("grid", (None, None))
         force, load_warnings = built.get("force", (None, ()))
+        nonlinear, nonlinear_warnings = built.get("nonlinear", (None, ()))
+        period = None
+        if self.simulation is not None and self.simulation.poincare is not None:
+            period = poincare_period(self, force)
         base = built.get("base")
         if base is not None and self.simulation is not None:
             force = base.load(system)  # the ground's equivalent load (forcing: is refused)
@@ -355,6 +364,9 @@ class CoreObjects:
             reference=reference,
             load_warnings=load_warnings,
             base=base,
+            nonlinear=nonlinear,
+            nonlinear_warnings=nonlinear_warnings,
+            poincare_period=period,
         )
 
     @property

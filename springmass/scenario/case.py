@@ -8,6 +8,7 @@ import numpy as np
 
 from ..base_excitation import BaseExcitation
 from ..loads import Load
+from ..nonlinear import NonlinearForces
 from ..results import ModalResult
 from ..system import HarmonicForce, LinearSystem
 
@@ -39,6 +40,12 @@ class Case:
     base : BaseExcitation or None
         ``base:``: the influence vector ``r`` and the ground acceleration ``a_g(t)``; the
         run's states are then relative to the ground.
+    nonlinear : NonlinearForces or None
+        ``nonlinear:``, the forces added to the left side; ``None`` without it.
+    nonlinear_warnings : tuple of str
+        What a run should say of them (a softening spring's well).
+    poincare_period : float or None
+        The forcing period [s] of ``simulation.poincare`` (one section point per period).
     """
 
     system: LinearSystem
@@ -51,3 +58,6 @@ class Case:
     reference: float | None = None
     load_warnings: tuple[str, ...] = ()
     base: BaseExcitation | None = None
+    nonlinear: NonlinearForces | None = None
+    nonlinear_warnings: tuple[str, ...] = ()
+    poincare_period: float | None = None

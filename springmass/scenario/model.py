@@ -12,6 +12,7 @@ from .analyses import Forcing, InitialSpec, InitialState, Simulation, Sweep
 from .base import Base, GroundTable
 from .build import CoreObjects
 from .loads import ForcingSpec
+from .nonlinear import NonlinearElement
 from .spectrum_section import Spectrum
 from .study import Study
 from .system import SystemSpec
@@ -31,6 +32,7 @@ class Scenario(Model, CoreObjects):
     sweep: Sweep | None = None
     study: Study | None = None
     spectrum: Spectrum | None = None
+    nonlinear: list[NonlinearElement] | None = Field(default=None, min_length=1)
     _source: str = PrivateAttr(default="<memory>")
     _document: dict = PrivateAttr(default_factory=dict)
     _members: list | None = PrivateAttr(default=None)

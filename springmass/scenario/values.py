@@ -124,6 +124,8 @@ _UNITS = {
     "phase": (("deg", "degree", "degrees", "\u00b0"), "degrees"),
     "displacement": (("m",), "m"),
     "velocity": (("m/s",), "m/s"),
+    "gap": (("m",), "m"),
+    "force": (("n",), "N"),
 }
 _NUMBER_WORDS = dict(
     zip(

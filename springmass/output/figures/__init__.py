@@ -10,13 +10,15 @@ and is itself imported lazily by the runner and the CLI. Every figure is a matpl
 - :mod:`.modes`: mode shapes;
 - :mod:`.study`: one curve per member of a parameter study;
 - :mod:`.compare`: the figures of ``springmass compare``;
-- :mod:`.spectrum`: the response spectrum of a ground record.
+- :mod:`.spectrum`: the response spectrum of a ground record;
+- :mod:`.poincare`: the Poincaré section of a periodically forced run.
 """
 
 from .compare import energy_drift_figure, error_figure, method_color, trajectories_figure
 from .convergence import convergence_figure, work_precision_figure
 from .fft import fft_figure
 from .modes import mode_shapes_figure
+from .poincare import poincare_figure
 from .spectrum import spectrum_figure
 from .study import amplitude_family_figure, displacement_family_figure, phase_family_figure
 from .style import dof_color, save_figure
@@ -39,6 +41,7 @@ __all__ = [
     "phase_family_figure",
     "phase_figure",
     "phase_response_figure",
+    "poincare_figure",
     "save_figure",
     "spectrum_figure",
     "trajectories_figure",

@@ -186,7 +186,8 @@ def _envelope(ts: TimeSeries, i: int) -> np.ndarray | None:
     ``A = sqrt(x0^2 + ((v0 + zeta omega_n x0) / omega_d)^2)`` is the amplitude of the free
     response ``x = A exp(-zeta omega_n t) cos(omega_d t - psi)`` from ``(x0, v0)``.
     """
-    if ts.force is not None or ts.n_dof != 1 or ts.modes.regimes[0] != "underdamped":
+    linear = ts.nonlinear is None  # a nonlinear run's decay is not the modal envelope
+    if ts.force is not None or ts.n_dof != 1 or ts.modes.regimes[0] != "underdamped" or not linear:
         return None
     zeta = float(ts.modes.damping_ratios[0])
     omega_n = float(ts.modes.natural_frequencies[0])
