@@ -67,7 +67,7 @@ def test_adaptive_friction_locates_stick_slip_as_the_closed_form(name):
     # free Coulomb friction: the event-located adaptive solve against the exact piecewise
     nl = NonlinearForces(1, (CoulombFriction(1, (0,), 0.1),))
     ts = integrate(ONE, None, [1.0], [0.0], 40.0, 0.01, name, rtol=1e-10, atol=1e-12, nonlinear=nl)
-    x, v = coulomb_free(1.0, 1.0, 0.1, 1.0, 0.0, ts.t)
+    x, _ = coulomb_free(1.0, 1.0, 0.1, 1.0, 0.0, ts.t)
     np.testing.assert_allclose(ts.x[0, :, 0], x, atol=1e-7)
     assert np.all(ts.v[0, ts.t > 16.0, 0] == 0.0)  # stuck, exactly, after 5 half swings
     assert ts.x[0, -1, 0] == pytest.approx(0.0, abs=1e-8)
