@@ -2,7 +2,7 @@ title: "Coulomb friction (DOF 1) loses 4F/k per cycle, a straight-line envelope;
 system:              # two uncoupled 1 Hz oscillators with the same first-cycle loss
   mass: [[1, 0], [0, 1]]               # kg
   stiffness: [[39.47842, 0], [0, 39.47842]]   # N/m: (2 pi)^2, 1 Hz
-  damping: [[0, 0], [0, 0.1341]]       # N s/m: viscous on DOF 2 only, 10 % per cycle
+  damping: [[0, 0], [0, 0.2107]]       # N s/m: viscous on DOF 2 only, 10 % per cycle
 nonlinear:
   - {type: coulomb_friction, dof: 1, force: 1.0}   # N: F/k = 25.3 mm, 4F/k = 0.1 m per cycle
 initial:

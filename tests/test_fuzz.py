@@ -187,6 +187,8 @@ def _shortened(doc: dict) -> dict:
     sim = doc.get("simulation")
     if sim:
         sim["duration"] = min(sim["duration"], SEED_STEPS * sim["step"])
+        if "poincare" in sim:  # the section's transient must fit the shortened run
+            sim["poincare"]["transient_periods"] = 0
     grid = doc.get("sweep", {}).get("ratio") or doc.get("sweep", {}).get("frequency")
     if grid:
         grid["points"] = min(grid.get("points", SEED_POINTS), SEED_POINTS)

@@ -56,6 +56,15 @@ def test_shipped_runs_carry_no_warnings(report):
     assert {o.name: o.warnings for o in report.outcomes if o.warnings} == {}
 
 
+def test_ueda_chaos_section_is_a_cloud(report):
+    # Ueda's x'' + 0.05 x' + x^3 = 7.5 cos t: no two of its 150 section points alike
+    summary = json.loads((report.out / "ueda-chaos" / "summary.json").read_text())
+    section = summary["poincare"]
+    assert section["points"] == 150 and section["distinct_points_reference"] == [150]
+    rows = (report.out / "ueda-chaos" / "poincare.csv").read_text().splitlines()
+    assert len(rows) == 151 and rows[1].startswith("51,")
+
+
 def test_every_file_written_is_one_stale_removal_knows(report):
     """manifest.ANALYSIS_FILES lists what may be removed as stale: every file an analysis
     writes must be in it, or an edited scenario would leave that file behind."""
