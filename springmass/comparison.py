@@ -215,6 +215,7 @@ def compare(
     rtol: float = DEFAULT_RTOL,
     atol: float = DEFAULT_ATOL,
     modes: ModalResult | None = None,
+    nonlinear=None,
 ) -> Comparison:
     """Run every method of ``integrators`` against the exact solution.
 
@@ -235,6 +236,8 @@ def compare(
         The scenario's tolerances, for the adaptive methods' trajectory.
     modes : ModalResult, optional
         The system's :func:`~springmass.modal.modal_analysis`, when the caller has it.
+    nonlinear : springmass.nonlinear.NonlinearForces, optional
+        Forces added to the left side, as for :func:`springmass.simulation.integrate`.
 
     Raises
     ------
@@ -272,7 +275,7 @@ def compare(
             name, tol, atol, "map", DEFAULT_MAX_EVALUATIONS
         )
         if s not in problems:
-            problems[s] = initial_value_problem(system, force, x0, v0, duration, s)
+            problems[s] = initial_value_problem(system, force, x0, v0, duration, s, nonlinear)
         problem, grid_warning = problems[s]
         ts = solve(
             problem,

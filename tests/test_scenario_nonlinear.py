@@ -172,3 +172,21 @@ def test_run_writes_the_section_and_the_summary(tmp_path):
     rows = (tmp_path / scenario.name / "poincare.csv").read_text().splitlines()
     assert rows[0] == "period,t,x1,v1,x1_exact,v1_exact,initial"
     assert len(rows) == 11 and rows[1].startswith("21,")
+
+
+def test_compare_runs_the_nonlinear_system():
+    from springmass.app.compare import compare_scenario
+    from springmass.nonlinear.exact import duffing_free
+
+    scenario = build(
+        [{"type": "cubic_spring", "dof": 1, "coefficient": 2.0}],
+        system={"mass": 1.0, "stiffness": 1.0},
+        initial={"displacement": 1.0},
+        simulation={"duration": 5.0, "step": 0.01},
+    )
+    c = compare_scenario(scenario, ["rk4", "dop853"], steps=[0.02, 0.01], repeats=1)
+    x, _ = duffing_free(1.0, 1.0, 2.0, 1.0, 0.0, np.arange(501) * 0.01)
+    for method in c.methods:
+        assert method.run.reference_kind == "exact"
+        np.testing.assert_allclose(method.run.x_exact[0, :, 0], x, atol=1e-13)
+        np.testing.assert_allclose(method.run.x[0, :, 0], x, atol=1e-6)

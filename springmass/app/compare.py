@@ -63,6 +63,7 @@ def compare_scenario(
         rtol=sim.rtol,
         atol=sim.atol,
         modes=scenario.case.modes,
+        nonlinear=scenario.case.nonlinear,
     )
 
 
