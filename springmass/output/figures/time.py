@@ -343,7 +343,8 @@ def energy_figure(ts: TimeSeries, title: str) -> Figure:
     ax.set_ylim(0.0, 1.08 * top if top > 0 else 1.0)
     ax.ticklabel_format(axis="y", useOffset=False)
     style_axes(ax, None if numeric else "time t [s]", "mechanical energy E [J]")
-    add_note(ax, "E = (vᵀMv + xᵀKx) / 2")
+    stored = "" if ts.nonlinear is None else " + energy of the nonlinear springs and stops"
+    add_note(ax, "E = (vᵀMv + xᵀKx) / 2" + stored)
     if numeric:
         _energy_error_panel(axes[1], ts.t, energy, exact, colors)
     _time_legend(ax, ts, states, colors[0] if ts.n_initial == 1 else NEUTRAL)
