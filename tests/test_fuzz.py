@@ -1332,7 +1332,8 @@ def costs(path: Path) -> dict[str, str | None]:
         states = len(scenario.initial_states)
         if (sim.duration / sim.step + 1) * states * n * max(members, 1) > MAX_RUN_VALUES:
             run = "long run"
-        elif sim.integrator in ADAPTIVE:
+        elif sim.integrator in ADAPTIVE or scenario.nonlinear is not None:
+            # a nonlinear run's reference is an adaptive solve, whatever its integrator
             omega = float(modal_analysis(system).natural_frequencies[-1])
             force = scenario.force_model(system)
             omega = max(omega, force.omega if force is not None else 0.0)
