@@ -189,6 +189,8 @@ def _shortened(doc: dict) -> dict:
     sim = doc.get("simulation")
     if sim:
         sim["duration"] = min(sim["duration"], SEED_STEPS * sim["step"])
+        if "poincare" in sim:  # the section's transient must fit the shortened run
+            sim["poincare"]["transient_periods"] = 0
     grid = doc.get("sweep", {}).get("ratio") or doc.get("sweep", {}).get("frequency")
     if grid:
         grid["points"] = min(grid.get("points", SEED_POINTS), SEED_POINTS)
@@ -1339,7 +1341,8 @@ def costs(path: Path) -> dict[str, str | None]:
         states = len(scenario.initial_states)
         if (sim.duration / sim.step + 1) * states * n * max(members, 1) > MAX_RUN_VALUES:
             run = "long run"
-        elif sim.integrator in ADAPTIVE:
+        elif sim.integrator in ADAPTIVE or scenario.nonlinear is not None:
+            # a nonlinear run's reference is an adaptive solve, whatever its integrator
             omega = float(modal_analysis(system).natural_frequencies[-1])
             force = scenario.force_model(system)
             omega = max(omega, force.omega if force is not None else 0.0)

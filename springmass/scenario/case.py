@@ -8,6 +8,7 @@ import numpy as np
 
 from ..base_excitation import BaseExcitation
 from ..loads import Load
+from ..nonlinear import NonlinearForces
 from ..results import ModalResult
 from ..system import HarmonicForce, LinearSystem
 
@@ -45,6 +46,12 @@ class Case:
         ``p`` of the sweep's force ``force_amplitude omega^p``: 2 for a rotating unbalance.
     applied : HarmonicForce, Load or None
         ``forcing:``'s load alone: ``force`` without the ground's equivalent load.
+    nonlinear : NonlinearForces or None
+        ``nonlinear:``, the forces added to the left side; ``None`` without it.
+    nonlinear_warnings : tuple of str
+        What a run should say of them (a softening spring's well).
+    poincare_period : float or None
+        The forcing period [s] of ``simulation.poincare`` (one section point per period).
     """
 
     system: LinearSystem
@@ -59,3 +66,6 @@ class Case:
     base: BaseExcitation | None = None
     force_power: int = 0
     applied: HarmonicForce | Load | None = None
+    nonlinear: NonlinearForces | None = None
+    nonlinear_warnings: tuple[str, ...] = ()
+    poincare_period: float | None = None

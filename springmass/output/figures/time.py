@@ -186,7 +186,8 @@ def _envelope(ts: TimeSeries, i: int) -> np.ndarray | None:
     ``A = sqrt(x0^2 + ((v0 + zeta omega_n x0) / omega_d)^2)`` is the amplitude of the free
     response ``x = A exp(-zeta omega_n t) cos(omega_d t - psi)`` from ``(x0, v0)``.
     """
-    if ts.force is not None or ts.n_dof != 1 or ts.modes.regimes[0] != "underdamped":
+    linear = ts.nonlinear is None  # a nonlinear run's decay is not the modal envelope
+    if ts.force is not None or ts.n_dof != 1 or ts.modes.regimes[0] != "underdamped" or not linear:
         return None
     zeta = float(ts.modes.damping_ratios[0])
     omega_n = float(ts.modes.natural_frequencies[0])
@@ -349,7 +350,8 @@ def energy_figure(ts: TimeSeries, title: str) -> Figure:
     ax.set_ylim(0.0, 1.08 * top if top > 0 else 1.0)
     ax.ticklabel_format(axis="y", useOffset=False)
     style_axes(ax, None if numeric else "time t [s]", "mechanical energy E [J]")
-    add_note(ax, "E = (vᵀMv + xᵀKx) / 2")
+    stored = "" if ts.nonlinear is None else " + energy of the nonlinear springs and stops"
+    add_note(ax, "E = (vᵀMv + xᵀKx) / 2" + stored)
     if numeric:
         _energy_error_panel(axes[1], ts.t, energy, exact, colors)
     _time_legend(ax, ts, states, colors[0] if ts.n_initial == 1 else NEUTRAL)
