@@ -190,3 +190,26 @@ def test_compare_runs_the_nonlinear_system():
         assert method.run.reference_kind == "exact"
         np.testing.assert_allclose(method.run.x_exact[0, :, 0], x, atol=1e-13)
         np.testing.assert_allclose(method.run.x[0, :, 0], x, atol=1e-6)
+
+
+def test_a_base_excited_run_with_nonlinear_springs_writes_the_true_absolute_acceleration(
+    tmp_path,
+):
+    """a_abs = M^-1 (f - C z' - K z - f_nl(z, z')): the cubic spring pushes the mass too
+    (found at merge: the linear formula left it out); friction under base: is refused."""
+    from springmass.app.run import run
+
+    one = {"mass": 1.0, "stiffness": 4.0, "damping": 0.1}
+    cubic = [{"type": "cubic_spring", "dof": 1, "coefficient": 50.0}]
+    ground = {"acceleration": {"type": "harmonic", "amplitude": 2.0, "frequency": 3.0}}
+    s = build(cubic, system=one, base=ground, initial={"displacement": 0.0})
+    run(s, tmp_path)
+    data = np.loadtxt(tmp_path / s.name / "timeseries.csv", delimiter=",", skiprows=1)
+    header = (tmp_path / s.name / "timeseries.csv").read_text().splitlines()[0].split(",")
+    col = {h: data[:, i] for i, h in enumerate(header)}
+    z, v = col["x1"], col["v1"]
+    expected = -(0.1 * v + 4.0 * z + 50.0 * z**3)
+    np.testing.assert_allclose(col["a1_abs"], expected, rtol=1e-12, atol=1e-12)
+    friction = [{"type": "coulomb_friction", "dof": 1, "force": 0.2}]
+    with pytest.raises(ConfigError, match=r"coulomb_friction under `base:` is not supported"):
+        build(friction, system=one, base=ground, initial={"displacement": 0.0})

@@ -76,7 +76,9 @@ def simulation_files(
     title = scenario.title or scenario.name
     relative = scenario.case.base is not None  # states relative to a moving ground
     files = {
-        "timeseries.csv": Deferred(timeseries_csv, (ts, relative, scenario.case.applied)),
+        "timeseries.csv": Deferred(
+            timeseries_csv, (ts, relative, scenario.case.applied, scenario.case.nonlinear)
+        ),
         "displacement.png": png(plots.displacement_figure, ts, title, relative),
         # energy before phase: render_files deals round-robin, so this process takes the
         # CSV and the heavier two-panel figure, a child the two one-panel ones (balanced)

@@ -56,10 +56,13 @@ def timeseries_header(n: int) -> list[str]:
     return ["t", *names, *(f"{c}_exact" for c in names), "energy", "energy_exact", "initial"]
 
 
-def timeseries_csv(ts: TimeSeries, base_excited: bool = False, applied=None) -> bytes:
+def timeseries_csv(
+    ts: TimeSeries, base_excited: bool = False, applied=None, nonlinear=None
+) -> bytes:
     """``timeseries.csv`` for ``ts`` (see the module docstring for the layout);
     ``base_excited`` adds the absolute accelerations, last so that no column moves
-    (``applied``: the load applied beside the ground's motion, if any)."""
+    (``applied``: the load applied beside the ground's motion, if any; ``nonlinear``: the
+    system's nonlinear forces, which push the masses too)."""
     m, k, n = ts.x.shape
     columns = [np.tile(ts.t, m)]
     for array in (ts.x, ts.v, ts.x_exact, ts.v_exact):
@@ -70,6 +73,8 @@ def timeseries_csv(ts: TimeSeries, base_excited: bool = False, applied=None) -> 
         from ..base_excitation import absolute_acceleration
 
         f = None if applied is None else applied(ts.t)  # (k, n): the same at every state
+        if nonlinear is not None:  # on the left side: f - f_nl(z, z')
+            f = (0.0 if f is None else f) - nonlinear.force(ts.x, ts.v)
         a = absolute_acceleration(ts.system, ts.x, ts.v, f)
         columns += [a[:, :, j].ravel() for j in range(n)]
         header += [f"a{j}_abs" for j in range(1, n + 1)]

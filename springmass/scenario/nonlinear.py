@@ -126,6 +126,16 @@ def nonlinear_model(scenario, system: LinearSystem):
                 )
             )
             continue
+        if spec.type == "coulomb_friction" and scenario.base is not None:
+            problems.append(
+                Problem(
+                    ("nonlinear", i, "type"),
+                    "coulomb_friction under `base:` is not supported: while it sticks its "
+                    "force is not a function of the state, so the absolute acceleration "
+                    "written beside the relative motion would be wrong",
+                )
+            )
+            continue
         element = spec.build(n)
         elements.append(element)
         if spec.type == "cubic_spring" and spec.coefficient < 0:
