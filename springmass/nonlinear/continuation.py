@@ -156,7 +156,7 @@ def follow(
     problem: HarmonicBalance,
     omega_start: float,
     omega_end: float,
-    settings: Settings = Settings(),
+    settings: Settings | None = None,
 ) -> Path:
     """Continue the periodic steady state from ``omega_start`` to ``omega_end`` [rad/s].
 
@@ -174,7 +174,7 @@ def follow(
             raise ValueError(f"`{name}` must be a finite number > 0; got {w}")
     if omega_start == omega_end:
         raise ValueError("`omega_end` must differ from `omega_start`")
-    s = settings
+    s = Settings() if settings is None else settings
     direction = float(np.sign(omega_end - omega_start))
     scaled = _Scaled(
         problem,

@@ -1,0 +1,103 @@
+"""Stability of a harmonic-balance solution: Floquet exponents by Hill's method.
+
+A perturbation ``y(t) = exp(lambda t) p(t)`` of the periodic orbit, ``p`` periodic and
+expanded in the same harmonics, satisfies the quadratic eigenproblem
+
+    (Delta0 + lambda Delta1 + lambda^2 Delta2) q = 0,
+    Delta0 = dR/dz,  Delta1 = 2 omega D (x) M + I (x) C + P_v,  Delta2 = I (x) M,
+
+with ``P_v`` the Galerkin matrix of ``dF/dv`` along the orbit. It is solved as a linear
+eigenproblem of twice the size. Of its ``2 n (2H + 1)`` eigenvalues, copies ``lambda + i k
+omega`` of the same exponent, the ``2 n`` with the smallest ``|Im lambda|`` are the Floquet
+exponents (the fundamental strip ``|Im| <= omega / 2``); the orbit is stable when every real
+part is negative. Multipliers are ``exp(lambda T)``, ``T = 2 pi / omega``.
+
+Why Hill and not the monodromy matrix: Hill's method costs one dense eigenproblem built from
+the Jacobian that harmonic balance already has (about 0.1 ms for one DOF at ``H = 7``), where
+integrating the variational equation over a period costs an ODE solve per point; and at a
+turning point ``dR/dz`` is singular, so ``lambda = 0`` is an exact Hill eigenvalue there: the
+stability changes exactly at the continuation's turning points. :func:`monodromy_multipliers`
+integrates the variational equation along the harmonic-balance orbit; the tests use it to
+check Hill's exponents.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from .harmonic_balance import HarmonicBalance, time_response
+
+#: Real parts above ``STABILITY_TOL * omega`` count as growing (unstable).
+STABILITY_TOL = 1e-9
+
+
+def floquet_exponents(problem: HarmonicBalance, z: np.ndarray, omega: float) -> np.ndarray:
+    """The ``2 n`` Floquet exponents [1/s] of the solution ``z`` at ``omega`` [rad/s].
+
+    Returns
+    -------
+    ndarray, shape (2n,), complex
+        Sorted by decreasing real part (the first decides the stability).
+    """
+    S, basis = problem.system, problem.basis
+    n, m = problem.n_dof, basis.size
+    lin = problem.linearize(z, omega)
+    M_inv = np.kron(np.eye(m), np.linalg.inv(S.M))
+    delta1 = 2 * omega * np.kron(basis.derivative, S.M) + np.kron(np.eye(m), S.C)
+    delta1 = delta1 + lin.velocity_operator
+    size = m * n
+    companion = np.zeros((2 * size, 2 * size))
+    companion[:size, size:] = np.eye(size)
+    companion[size:, :size] = -M_inv @ lin.jacobian
+    companion[size:, size:] = -M_inv @ delta1
+    eigenvalues = np.linalg.eigvals(companion)
+    chosen = eigenvalues[np.argsort(np.abs(eigenvalues.imag), kind="stable")[: 2 * n]]
+    return chosen[np.argsort(-chosen.real, kind="stable")]
+
+
+def is_stable(exponents: np.ndarray, omega: float) -> bool:
+    """Whether every exponent's real part is ``<= STABILITY_TOL * omega``."""
+    return bool(np.max(exponents.real) <= STABILITY_TOL * omega)
+
+
+def multipliers(exponents: np.ndarray, omega: float) -> np.ndarray:
+    """Floquet multipliers ``exp(lambda T)`` of exponents ``lambda`` [1/s], ``T = 2 pi / omega``."""
+    return np.exp(exponents * (2 * np.pi / omega))
+
+
+def monodromy_multipliers(
+    problem: HarmonicBalance, z: np.ndarray, omega: float, rtol: float = 1e-10
+) -> np.ndarray:
+    """Floquet multipliers [-] by integrating the variational equation over one period.
+
+    ``Phi' = A(t) Phi``, ``A = [[0, I], [-M^-1 (K + dF/dx), -M^-1 (C + dF/dv)]]`` along the
+    harmonic-balance orbit ``x(t)`` (so it checks Hill's method, not the truncation), from
+    ``Phi(0) = I`` to ``t = 2 pi / omega`` by DOP853.
+
+    Returns
+    -------
+    ndarray, shape (2n,), complex
+        Eigenvalues of ``Phi(T)``, by decreasing modulus.
+    """
+    S = problem.system
+    n = problem.n_dof
+    Z = problem.shape(z)
+    dZ = omega * (problem.basis.derivative @ Z)
+    M_inv = np.linalg.inv(S.M)
+
+    def rhs(t, phi):
+        theta = np.array([omega * t])
+        x, v = time_response(Z, theta)[0], time_response(dZ, theta)[0]
+        jx, jv = problem.force.jacobian(x, v)
+        P = phi.reshape(2 * n, 2 * n)
+        top = P[n:]
+        bottom = -M_inv @ ((S.K + jx) @ P[:n] + (S.C + jv) @ P[n:])
+        return np.concatenate((top, bottom)).ravel()
+
+    T = 2 * np.pi / omega
+    sol = solve_ivp(
+        rhs, (0.0, T), np.eye(2 * n).ravel(), method="DOP853", rtol=rtol, atol=rtol * 1e-2
+    )
+    mu = np.linalg.eigvals(sol.y[:, -1].reshape(2 * n, 2 * n))
+    return mu[np.argsort(-np.abs(mu), kind="stable")]

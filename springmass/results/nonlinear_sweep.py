@@ -1,0 +1,199 @@
+"""Results of nonlinear frequency responses: the harmonic-balance curve, the backbone, and
+the time-domain stepped-sine experiment.
+
+Axis order, once for all: ``[point, harmonic row, dof]`` for coefficients, where the ``2H + 1``
+rows are the mean, then ``cos(k omega t)`` and ``sin(k omega t)`` for ``k = 1..H``
+(``x(t) = Z[0] + sum_k Z[2k-1] cos k omega t + Z[2k] sin k omega t``, [m]); amplitudes per
+harmonic ``[point, k, dof]`` with ``k = 0..H`` (``|mean|``, then ``sqrt(a_k^2 + b_k^2)``) [m];
+``peak`` is ``max_t |x_j(t)|`` over the period [m]. Frequencies are angular [rad/s]. DOF
+columns are numbered from 0.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True, eq=False)
+class TurningPoint:
+    """A fold of the frequency response: where ``omega`` reverses along the curve.
+
+    Attributes
+    ----------
+    omega : float
+        Jump frequency [rad/s].
+    index : int
+        The fold lies between points ``index`` and ``index + 1`` of the curve.
+    coefficients : ndarray, shape (2H + 1, n)
+        The periodic solution there [m].
+    amplitude : ndarray, shape (H + 1, n)
+        Its amplitude per harmonic [m].
+    peak : ndarray, shape (n,)
+        ``max_t |x_j(t)|`` [m].
+    sweep : int
+        ``+1`` when a sweep up in frequency, following the stable branch, ends (jumps) here;
+        ``-1`` for a sweep down; ``0`` when neither side of the fold is stable.
+    """
+
+    omega: float
+    index: int
+    coefficients: np.ndarray
+    amplitude: np.ndarray
+    peak: np.ndarray
+    sweep: int
+
+
+@dataclass(frozen=True, eq=False)
+class NonlinearSweep:
+    """The periodic steady states of a forced nonlinear system along a continuation in
+    frequency, load ``F cos(omega t)``.
+
+    Attributes
+    ----------
+    omega : ndarray, shape (k,)
+        [rad/s], in order along the curve: not monotonic through turning points.
+    coefficients : ndarray, shape (k, 2H + 1, n)
+        Harmonic-balance coefficients [m].
+    amplitude : ndarray, shape (k, H + 1, n)
+        Amplitude per harmonic [m]; ``amplitude[:, 1]`` is the fundamental.
+    peak : ndarray, shape (k, n)
+        ``max_t |x_j(t)|`` [m] (on 512 phases of the period).
+    exponents : ndarray, shape (k, 2n), complex
+        Floquet exponents [1/s] (Hill's method), by decreasing real part.
+    stable : ndarray, shape (k,), bool
+        Whether every exponent has a real part ``<= 0`` (to ``1e-9 omega``).
+    turning_points : tuple of TurningPoint
+        In order along the curve.
+    force : ndarray, shape (n,)
+        ``F`` [N].
+    harmonics : int
+        ``H``.
+    samples : int
+        AFT time samples per period.
+    complete : bool
+        Whether the continuation reached the end of the frequency range.
+    reason : str
+        Why it stopped (``"end of range"`` when complete).
+    """
+
+    omega: np.ndarray
+    coefficients: np.ndarray
+    amplitude: np.ndarray
+    peak: np.ndarray
+    exponents: np.ndarray
+    stable: np.ndarray
+    turning_points: tuple
+    force: np.ndarray
+    harmonics: int
+    samples: int
+    complete: bool
+    reason: str
+
+    @property
+    def multipliers(self) -> np.ndarray:
+        """Floquet multipliers ``exp(lambda 2 pi / omega)``, shape (k, 2n) [-]."""
+        return np.exp(self.exponents * (2 * np.pi / self.omega[:, None]))
+
+    @property
+    def jump_frequencies(self) -> tuple[float, ...]:
+        """The turning points' frequencies [rad/s], in order along the curve."""
+        return tuple(p.omega for p in self.turning_points)
+
+    def segments(self) -> list[tuple[int, int, bool]]:
+        """Runs of equal stability as ``(start, stop, stable)``, ``stop`` exclusive; adjacent
+        runs share their boundary point (so each run is drawn as one unbroken line)."""
+        runs, start = [], 0
+        for i in range(1, len(self.stable)):
+            if self.stable[i] != self.stable[start]:
+                runs.append((start, i + 1, bool(self.stable[start])))
+                start = i
+        runs.append((start, len(self.stable), bool(self.stable[start])))
+        return runs
+
+
+@dataclass(frozen=True, eq=False)
+class Backbone:
+    """The free, undamped periodic response's frequency against its amplitude.
+
+    Attributes
+    ----------
+    amplitude : ndarray, shape (k,)
+        ``x_dof(0)`` [m], the displacement of the reference DOF at the turning point
+        ``t = 0`` of its motion (the peak for a single cubic spring).
+    omega : ndarray, shape (k,)
+        Frequency of the free oscillation [rad/s].
+    coefficients : ndarray, shape (k, 2H + 1, n)
+        The periodic solutions [m] (phase: ``x'_dof(0) = 0``, no ``sin`` term at the fundamental).
+    peak : ndarray, shape (k, n)
+        ``max_t |x_j(t)|`` [m].
+    dof : int
+        The reference DOF (column, from 0).
+    harmonics : int
+        ``H``.
+    """
+
+    amplitude: np.ndarray
+    omega: np.ndarray
+    coefficients: np.ndarray
+    peak: np.ndarray
+    dof: int
+    harmonics: int
+
+
+@dataclass(frozen=True, eq=False)
+class Jump:
+    """A jump seen in a stepped-sine experiment, located between two steady states.
+
+    Attributes
+    ----------
+    omega_before, omega_after : float
+        The last frequency on the branch and the first after the jump [rad/s].
+    amplitude_before, amplitude_after : float
+        The fundamental amplitude of the watched DOF there [m].
+    """
+
+    omega_before: float
+    omega_after: float
+    amplitude_before: float
+    amplitude_after: float
+
+    @property
+    def omega(self) -> float:
+        """The jump frequency [rad/s]: the middle of the bracket."""
+        return 0.5 * (self.omega_before + self.omega_after)
+
+
+@dataclass(frozen=True, eq=False)
+class SteppedSine:
+    """One pass of a time-domain stepped-sine experiment (steady state at each frequency).
+
+    Attributes
+    ----------
+    omega : ndarray, shape (k,)
+        The steps [rad/s], in the order run.
+    coefficients : ndarray, shape (k, 2H + 1, n)
+        Fourier coefficients of one steady period [m] (``t`` from the start of a period).
+    amplitude : ndarray, shape (k, H + 1, n)
+        Amplitude per harmonic [m].
+    peak : ndarray, shape (k, n)
+        ``max |x_j|`` on the sampled steady period [m].
+    periods : ndarray, shape (k,), int
+        Forcing periods integrated at each step.
+    converged : ndarray, shape (k,), bool
+        Whether the period-to-period change met the tolerance within the period budget.
+    jumps : tuple of Jump
+        Jumps of the watched DOF's fundamental amplitude, refined by bisection.
+    final_state : ndarray, shape (2n,)
+        ``[x, v]`` at the end of the last step (the start of a following pass).
+    """
+
+    omega: np.ndarray
+    coefficients: np.ndarray
+    amplitude: np.ndarray
+    peak: np.ndarray
+    periods: np.ndarray
+    converged: np.ndarray
+    jumps: tuple
+    final_state: np.ndarray
