@@ -160,7 +160,8 @@ def follow(
 ) -> Path:
     """Continue the periodic steady state from ``omega_start`` to ``omega_end`` [rad/s].
 
-    The first point is Newton's solution at ``omega_start`` from the linear response; the last
+    The first point is Newton's solution at ``omega_start`` (from the linear response, else
+    by a load ramp: :meth:`HarmonicBalance.solve_ramped`); the last
     is solved at exactly ``omega_end`` when the curve reaches it. ``omega_end`` may be below
     ``omega_start`` (a downward continuation).
 
@@ -182,7 +183,7 @@ def follow(
         abs(omega_end - omega_start),
         s.tol,
     )
-    z0, _ = problem.solve(omega_start, tol=s.tol)
+    z0 = problem.solve_ramped(omega_start, tol=s.tol)
     y = np.append(z0 / scaled.scale[:-1], omega_start / scaled.scale[-1])
     e_omega = np.zeros(len(y))
     e_omega[-1] = direction

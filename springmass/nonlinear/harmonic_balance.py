@@ -176,6 +176,7 @@ class HarmonicBalance:
         *,
         tol: float = 1e-11,
         max_iter: int = 40,
+        load_factor: float = 1.0,
     ) -> tuple[np.ndarray, int]:
         """Periodic steady state at ``omega`` [rad/s] by Newton's method.
 
@@ -189,6 +190,8 @@ class HarmonicBalance:
             Converged when ``|R| <= tol * |F|`` (Euclidean norms).
         max_iter : int
             Newton iterations at most.
+        load_factor : float
+            Solve for the load ``load_factor * F`` instead (a homotopy's intermediate steps).
 
         Returns
         -------
@@ -205,18 +208,45 @@ class HarmonicBalance:
             raise ValueError(f"`omega` must be a finite number > 0; got {omega}")
         z = self.linear_guess(omega) if z0 is None else np.array(z0, dtype=float)
         scale = self.residual_scale
+        shift = (1.0 - load_factor) * self.load
         for it in range(max_iter + 1):
             lin = self.linearize(z, omega)
-            error = np.linalg.norm(lin.residual)
+            residual = lin.residual + shift
+            error = np.linalg.norm(residual)
             if not np.isfinite(error):
                 break
             if error <= tol * scale:
                 return z, it
             if it < max_iter:
-                z = z - np.linalg.solve(lin.jacobian, lin.residual)
+                z = z - np.linalg.solve(lin.jacobian, residual)
         raise NotConverged(
             f"harmonic balance at omega = {omega:.6g} rad/s: |R| = {error:.3g} N after "
             f"{max_iter} Newton iterations (tolerance {tol * scale:.3g} N)"
+        )
+
+    def solve_ramped(self, omega: float, *, tol: float = 1e-11, max_steps: int = 64) -> np.ndarray:
+        """:meth:`solve` from the linear guess, else by raising the load from 0 to ``F``.
+
+        The load factor grows by steps that double after a success and halve after a failure
+        (at most ``max_steps`` solves), each starting from the last solution.
+        """
+        try:
+            return self.solve(omega, tol=tol)[0]
+        except NotConverged:
+            pass
+        z, done, step = np.zeros(self.size), 0.0, 0.125
+        for _ in range(max_steps):
+            target = min(1.0, done + step)
+            try:
+                z = self.solve(omega, z, tol=tol, max_iter=12, load_factor=target)[0]
+                done, step = target, 2 * step
+                if done == 1.0:
+                    return z
+            except NotConverged:
+                step /= 2
+        raise NotConverged(
+            f"harmonic balance at omega = {omega:.6g} rad/s: the load ramp stalled at "
+            f"{done:.3g} F after {max_steps} solves"
         )
 
     @property
