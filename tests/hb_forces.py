@@ -7,7 +7,8 @@ import numpy as np
 
 
 class Cubic:
-    """``k3 (b . x)^3 b``: a cubic spring along ``b`` (``e_i`` to the ground, ``e_i - e_j`` a link)."""
+    """``k3 (b . x)^3 b``: a cubic spring along ``b`` (``e_i``: to the ground; ``e_i - e_j``: a
+    link)."""
 
     def __init__(self, k3: float, b):
         self.k3, self.b = k3, np.asarray(b, dtype=float)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 from hb_forces import Cubic, duffing
@@ -22,7 +24,9 @@ def test_result_shapes_and_units(s_curve):
     assert r.coefficients.shape == (k, 15, 1) and r.amplitude.shape == (k, 8, 1)
     assert r.peak.shape == (k, 1) and r.exponents.shape == (k, 2) and r.stable.shape == (k,)
     assert r.harmonics == 7 and r.samples == 64 and r.complete
-    np.testing.assert_allclose(r.amplitude[:, 1, 0], np.hypot(r.coefficients[:, 1, 0], r.coefficients[:, 2, 0]))
+    np.testing.assert_allclose(
+        r.amplitude[:, 1, 0], np.hypot(r.coefficients[:, 1, 0], r.coefficients[:, 2, 0])
+    )
     assert np.all(r.peak[:, 0] >= r.amplitude[:, 1, 0] * (1 - 1e-3))
 
 
@@ -45,7 +49,7 @@ def test_segments_split_the_curve_at_stability_changes(s_curve):
     runs = s_curve.segments()
     assert [r[2] for r in runs] == [True, False, True]
     assert runs[0][0] == 0 and runs[-1][1] == len(s_curve.omega)
-    assert all(a[1] - 1 == b[0] for a, b in zip(runs, runs[1:]))
+    assert all(a[1] - 1 == b[0] for a, b in itertools.pairwise(runs))
 
 
 def test_multipliers_inside_the_unit_circle_on_stable_points(s_curve):
@@ -56,7 +60,14 @@ def test_multipliers_inside_the_unit_circle_on_stable_points(s_curve):
 
 def test_two_dof_response_is_complete():
     S = LinearSystem([[1.0, 0], [0, 1.0]], [[0.06, -0.02], [-0.02, 0.04]], [[2.0, -1.0], [-1, 1]])
-    r = frequency_response(S, Cubic(0.5, [1.0, 0.0]), [0.08, 0.0], 0.3, 2.5, harmonics=5,
-                           settings=Settings(max_points=1000))
+    r = frequency_response(
+        S,
+        Cubic(0.5, [1.0, 0.0]),
+        [0.08, 0.0],
+        0.3,
+        2.5,
+        harmonics=5,
+        settings=Settings(max_points=1000),
+    )
     assert r.complete and r.amplitude.shape[1:] == (6, 2)
     assert all(p.sweep in (-1, 0, 1) for p in r.turning_points)

@@ -95,7 +95,10 @@ def test_jacobian_is_exact_against_finite_differences():
     omega, h = 1.3, 1e-6
     lin = hb.linearize(z, omega)
     fd = np.column_stack(
-        [(hb.residual(z + h * e, omega) - hb.residual(z - h * e, omega)) / (2 * h) for e in np.eye(hb.size)]
+        [
+            (hb.residual(z + h * e, omega) - hb.residual(z - h * e, omega)) / (2 * h)
+            for e in np.eye(hb.size)
+        ]
     )
     np.testing.assert_allclose(lin.jacobian, fd, atol=1e-7)
     fd_omega = (hb.residual(z, omega + h) - hb.residual(z, omega - h)) / (2 * h)

@@ -56,7 +56,9 @@ def test_two_dof_with_quadratic_damping_hill_matches_monodromy():
 def test_stability_changes_exactly_across_each_turning_point():
     hb = HarmonicBalance(LinearSystem.single(1.0, 0.1, 1.0), duffing(0.5), [0.3], harmonics=7)
     path = follow(hb, 0.5, 2.5)
-    stable = np.array([is_stable(floquet_exponents(hb, z, w), w) for z, w in zip(path.z, path.omega)])
+    stable = np.array(
+        [is_stable(floquet_exponents(hb, z, w), w) for z, w in zip(path.z, path.omega)]
+    )
     flips = list(np.flatnonzero(stable[1:] != stable[:-1]))
     assert flips == [i for i, _, _ in path.folds]
     assert stable[0] and stable[-1] and not stable[flips[0] + 1]

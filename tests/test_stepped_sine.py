@@ -53,7 +53,9 @@ def _nearest_on_curve(curve, omega, Z):
 
 
 def test_hysteresis_small(curve):
-    up, down = hysteresis(SYSTEM, FORCE, F, [1.4, 1.55, 1.7, 2.0], refine=4, tolerance=1e-4, rtol=1e-7)
+    up, down = hysteresis(
+        SYSTEM, FORCE, F, [1.4, 1.55, 1.7, 2.0], refine=4, tolerance=1e-4, rtol=1e-7
+    )
     _check(curve, up, down)
 
 
@@ -76,7 +78,10 @@ def test_linear_steady_state_is_the_frequency_response():
 @pytest.mark.parametrize(
     ("kwargs", "match"),
     [
-        ({"omegas": [1.0, 0.5, 2.0]}, "`omegas` must be strictly increasing or strictly decreasing"),
+        (
+            {"omegas": [1.0, 0.5, 2.0]},
+            "`omegas` must be strictly increasing or strictly decreasing",
+        ),
         ({"omegas": [0.0, 1.0]}, "`omegas` must be finite and > 0"),
         ({"omegas": [1.0], "max_periods": 1}, r"`max_periods` must be a whole number in 3..100000"),
         ({"omegas": [1.0], "dof": 1}, r"`dof` must be a DOF column in 0..0"),
