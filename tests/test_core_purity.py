@@ -26,6 +26,7 @@ CORE_PACKAGES = [
     "springmass.results",
     "springmass.frequency",
     "springmass.loads",
+    "springmass.nonlinear",
 ]
 
 

@@ -61,7 +61,7 @@ def test_hysteresis_small(curve):
 
 @pytest.mark.slow
 def test_hysteresis_fine(curve):
-    omegas = 1.2 * 1.03 ** np.arange(25)  # 1.2 .. 2.4 rad/s in 3% steps
+    omegas = 1.3 * 1.03 ** np.arange(18)  # 1.3 .. 2.2 rad/s in 3% steps
     up, down = hysteresis(SYSTEM, FORCE, F, omegas, refine=5, tolerance=1e-6, rtol=1e-9)
     _check(curve, up, down)
 

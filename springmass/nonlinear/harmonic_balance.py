@@ -109,6 +109,10 @@ class HarmonicBalance:
         object.__setattr__(self, "_C", np.kron(D, S.C))
         object.__setattr__(self, "_M", np.kron(D @ D, S.M))
         object.__setattr__(self, "_Dn", np.kron(D, np.eye(n)))
+        # Hill's method: I (x) M^-1, and Delta1 = omega * _DM2 + _Cb + P_v
+        object.__setattr__(self, "_Minv", np.kron(eye, np.linalg.inv(S.M)))
+        object.__setattr__(self, "_DM2", 2 * np.kron(D, S.M))
+        object.__setattr__(self, "_Cb", np.kron(eye, S.C))
         load = np.zeros((basis.size, n))
         load[1] = F
         object.__setattr__(self, "load", load.ravel())

@@ -40,17 +40,13 @@ def floquet_exponents(problem: HarmonicBalance, z: np.ndarray, omega: float) -> 
     ndarray, shape (2n,), complex
         Sorted by decreasing real part (the first decides the stability).
     """
-    S, basis = problem.system, problem.basis
-    n, m = problem.n_dof, basis.size
+    n, size = problem.n_dof, problem.size
     lin = problem.linearize(z, omega)
-    M_inv = np.kron(np.eye(m), np.linalg.inv(S.M))
-    delta1 = 2 * omega * np.kron(basis.derivative, S.M) + np.kron(np.eye(m), S.C)
-    delta1 = delta1 + lin.velocity_operator
-    size = m * n
+    delta1 = omega * problem._DM2 + problem._Cb + lin.velocity_operator
     companion = np.zeros((2 * size, 2 * size))
     companion[:size, size:] = np.eye(size)
-    companion[size:, :size] = -M_inv @ lin.jacobian
-    companion[size:, size:] = -M_inv @ delta1
+    companion[size:, :size] = -problem._Minv @ lin.jacobian
+    companion[size:, size:] = -problem._Minv @ delta1
     eigenvalues = np.linalg.eigvals(companion)
     chosen = eigenvalues[np.argsort(np.abs(eigenvalues.imag), kind="stable")[: 2 * n]]
     return chosen[np.argsort(-chosen.real, kind="stable")]
