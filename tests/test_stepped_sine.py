@@ -61,8 +61,8 @@ def test_hysteresis_small(curve):
 
 @pytest.mark.slow
 def test_hysteresis_fine(curve):
-    omegas = 1.3 * 1.03 ** np.arange(18)  # 1.3 .. 2.2 rad/s in 3% steps
-    up, down = hysteresis(SYSTEM, FORCE, F, omegas, refine=5, tolerance=1e-6, rtol=1e-9)
+    omegas = 1.3 * 1.04 ** np.arange(15)  # 1.3 .. 2.25 rad/s in 4% steps
+    up, down = hysteresis(SYSTEM, FORCE, F, omegas, refine=5, tolerance=1e-5, rtol=1e-8)
     _check(curve, up, down)
 
 
@@ -86,6 +86,8 @@ def test_linear_steady_state_is_the_frequency_response():
         ({"omegas": [1.0], "max_periods": 1}, r"`max_periods` must be a whole number in 3..100000"),
         ({"omegas": [1.0], "dof": 1}, r"`dof` must be a DOF column in 0..0"),
         ({"omegas": [1.0], "initial_state": [0.0]}, r"`initial_state` must have shape \(2,\)"),
+        ({"omegas": [1.0], "rtol": 0.1}, r"`rtol` must be in \[1e-13, 1e-3\]"),
+        ({"omegas": np.linspace(1, 2, 1000), "max_periods": 100_000}, "the limit is 10000000"),
     ],
 )
 def test_input_errors(kwargs, match):

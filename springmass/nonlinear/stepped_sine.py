@@ -33,6 +33,8 @@ from .harmonic_balance import harmonic_amplitudes
 #: Bounds checked before any work: steps per pass and periods per step.
 MAX_STEPS = 10_000
 MAX_PERIODS = 100_000
+#: Bound on the whole experiment: steps x (1 + refine per possible jump) x max_periods.
+MAX_TOTAL_PERIODS = 10_000_000
 #: Phases sampled on the steady period (for its Fourier coefficients and peak).
 PERIOD_SAMPLES = 256
 
@@ -168,6 +170,17 @@ def stepped_sine(
         raise ValueError(f"`dof` must be a DOF column in 0..{n - 1}; got {dof!r}")
     if not 0 < jump_threshold < 1 or not 0 < tolerance < 1:
         raise ValueError("`jump_threshold` and `tolerance` must be in (0, 1)")
+    if not 1e-13 <= rtol <= 1e-3:
+        raise ValueError(f"`rtol` must be in [1e-13, 1e-3]; got {rtol:g}")
+    if not isinstance(refine, (int, np.integer)) or not 0 <= refine <= 40:
+        raise ValueError(f"`refine` must be a whole number in 0..40; got {refine!r}")
+    # each step may be followed by a bracketed jump: the worst case the period budget allows
+    worst = len(w) * (1 + refine) * max_periods
+    if worst > MAX_TOTAL_PERIODS:
+        raise ValueError(
+            f"{len(w)} steps x (1 + `refine` {refine}) x `max_periods` {max_periods} = {worst} "
+            f"periods at most; the limit is {MAX_TOTAL_PERIODS}: fewer steps or periods"
+        )
     y = np.zeros(2 * n) if initial_state is None else np.array(initial_state, dtype=float)
     if y.shape != (2 * n,):
         raise ValueError(f"`initial_state` must have shape ({2 * n},); got {y.shape}")
