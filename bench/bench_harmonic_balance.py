@@ -21,8 +21,10 @@ Best of N wall times with ``time.perf_counter`` after a warm-up, garbage collect
 
 pyHarm (``pip install pyharm-os``, a bench-only dependency of the ``bench`` extra) solves the
 same 1-DOF S-curve (``nh = 7``, ``nti = 64``, arc-length corrector, tangent predictor, its
-Newton-Raphson solver, ``ds_max = 0.05``); its own log is silenced, and it is timed warm
-(its first run in a fresh environment also compiles, about a minute). Agreement: the
+Newton-Raphson solver, ``ds_max = 0.05``); its own log is silenced, it is imported and run in
+a temporary directory (it writes ``.pyHarm/context.json`` into the working directory), and
+it is timed warm (its first run in a fresh environment also compiles, about a minute).
+Agreement: the
 residual of each pyHarm point in springmass' harmonic-balance equations, ``|R| / |F|``
 (both truncate to the same harmonics and samples, so the two solve the same equations);
 springmass' refined turning points beside pyHarm's points at each reversal of its omega
@@ -34,6 +36,8 @@ from __future__ import annotations
 import argparse
 import gc
 import logging
+import os
+import tempfile
 import time
 from collections.abc import Callable
 
@@ -129,6 +133,24 @@ def bench_springmass(name: str, case, repeats: int) -> dict:
     return {"settings": s, "result": r, "problem": problem}
 
 
+def _run_pyharm(case, repeats: int):
+    """``(points, best time [s], ds_max)`` of pyHarm's continuation, or ``None`` without it."""
+    try:
+        import pyHarm
+    except ImportError as exc:
+        print(f"pyHarm  not installed ({exc}); pip install pyharm-os")
+        return None
+    logging.disable(logging.CRITICAL)  # pyHarm logs every fold and step
+
+    def run(ds_max):
+        maestro = pyHarm.Maestro(pyharm_input(case, ds_max))
+        maestro.operate()
+        return np.array([s.x for s in maestro.nls["FRF"].SolList if s.flag_accepted])
+
+    ds_max = 0.05
+    return run(ds_max), best_of(lambda: run(ds_max), repeats), ds_max
+
+
 def pyharm_input(case, ds_max: float) -> dict:
     S = case["system"]
     linsys = {"M": S.M.copy(), "C": S.C.copy(), "K": S.K.copy(), "G": 0 * S.M}
@@ -172,21 +194,17 @@ def pyharm_input(case, ds_max: float) -> dict:
 
 
 def bench_pyharm(case, ours: dict, repeats: int) -> None:
-    try:
-        import pyHarm
-    except ImportError as exc:
-        print(f"pyHarm  not installed ({exc}); pip install pyharm-os")
+    # pyHarm writes its state (.pyHarm/context.json) into the working directory, from import on
+    here = os.getcwd()
+    with tempfile.TemporaryDirectory() as scratch:
+        os.chdir(scratch)
+        try:
+            timed = _run_pyharm(case, repeats)
+        finally:
+            os.chdir(here)
+    if timed is None:
         return
-    logging.disable(logging.CRITICAL)  # pyHarm logs every fold and step
-
-    def run(ds_max):
-        maestro = pyHarm.Maestro(pyharm_input(case, ds_max))
-        maestro.operate()
-        return np.array([s.x for s in maestro.nls["FRF"].SolList if s.flag_accepted])
-
-    ds_max = 0.05
-    X = run(ds_max)
-    t = best_of(lambda: run(ds_max), repeats)
+    X, t, ds_max = timed
     omega = X[:, -1]
     problem = ours["problem"]
     residual = (
