@@ -184,7 +184,13 @@ def _state_space_modes(A: np.ndarray, n: int):
     zeta : ndarray, shape (n,)
     damped : ndarray of bool, shape (n,)
     """
-    s = np.linalg.eigvals(A)
+    return pair_eigenvalues(np.linalg.eigvals(A), n)
+
+
+def pair_eigenvalues(s: np.ndarray, n: int, scale: float | None = None):
+    """Pair state-space eigenvalues ``s`` (shape (2n,), or the ``2n`` of the lowest ``n``
+    modes) into ``n`` modes as :func:`_state_space_modes` describes; ``scale`` is the
+    largest ``|s|`` of the whole system (default ``max|s|``), for the damped test."""
     # LAPACK returns the eigenvalues of a real matrix as exactly real values and exact
     # conjugate pairs, so the sign of the imaginary part splits them with no tolerance (a
     # tolerance relative to the largest |s| once took a slow oscillating mode of a stiff
@@ -199,7 +205,8 @@ def _state_space_modes(A: np.ndarray, n: int):
     omega_n = np.sqrt(np.clip(prod, 0.0, None))
     # a mode is damped when s1 + s2 = -2 zeta omega_n stands out of the eigenvalues'
     # absolute rounding error, about eps times the largest |s|
-    damped = np.abs(total) > DAMPED_RTOL * float(np.max(np.abs(s)))
+    scale = float(np.max(np.abs(s))) if scale is None else scale
+    damped = np.abs(total) > DAMPED_RTOL * scale
     with np.errstate(divide="ignore", invalid="ignore"):
         zeta = np.where(omega_n > 0, -total / (2 * np.where(omega_n > 0, omega_n, 1.0)), np.nan)
     zeta = np.where(damped | np.isnan(zeta), zeta, 0.0)
