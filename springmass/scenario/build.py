@@ -22,7 +22,7 @@ from .analyses import Forcing
 from .base import base_excitation
 from .case import Case
 from .study import member_label
-from .system import ChainSystem, FieldError, MatrixSystem
+from .system import ChainSystem, FieldError, FileSystem, MatrixSystem
 from .values import MAX_DOF, MAX_SWEEP_POINTS, MAX_VALUES
 
 
@@ -34,6 +34,8 @@ class CoreObjects:
     def system_model(self) -> LinearSystem:
         """The :class:`LinearSystem` described by ``system:``."""
         try:
+            if isinstance(self.system, FileSystem):
+                return self.system.build(self.source)
             return self.system.build()
         except FieldError as exc:
             raise ConfigError(
@@ -84,7 +86,7 @@ class CoreObjects:
 
     def base_model(self, system: LinearSystem, modes: ModalResult):
         """The :class:`~springmass.base_excitation.BaseExcitation` of ``base:``."""
-        chain = not isinstance(self.system, MatrixSystem)
+        chain = not isinstance(self.system, (MatrixSystem, FileSystem))
         # a sweep alone supplies the frequency: 0 stands in for a harmonic that has none
         omega = None if self.simulation is not None else 0.0
         return base_excitation(self.base, system, modes, chain, self.source, omega)
@@ -217,9 +219,15 @@ class CoreObjects:
                 ],
             )
 
+    def _dof_count(self) -> int:
+        """The DOF ``system:`` gives (of a file model, from its file's header)."""
+        if isinstance(self.system, FileSystem):
+            return self.system.dof_count(self.source)
+        return self.system.dof_count()
+
     def _limits(self) -> list[Problem]:
         """Refusals of work out of proportion to the file (see :data:`MAX_VALUES`)."""
-        n, states = self.system.dof_count(), len(self.initial_states)
+        n, states = self._dof_count(), len(self.initial_states)
         members = self.study.member_count() if self.study is not None else 1
         if n > MAX_DOF:  # the matrices are not built: 20,000 masses are 3 GB of them
             chain = isinstance(self.system, ChainSystem)
@@ -228,7 +236,13 @@ class CoreObjects:
                     ("system", "chain", "masses") if chain else ("system", "mass"),
                     (f"has {n:,} masses" if chain else f"is {n:,}x{n:,}")
                     + f", more than the limit of {MAX_DOF} DOF (the work grows as n^3); "
-                    + ("model fewer, heavier masses" if chain else "model fewer DOF"),
+                    + ("model fewer, heavier masses" if chain else "model fewer DOF")
+                    + (
+                        "; a larger FE model's modes and sweeps are the Python API's "
+                        "(springmass.modal_basis, springmass.frequency.modal_superposition)"
+                        if isinstance(self.system, FileSystem)
+                        else ""
+                    ),
                 )
             ]
         problems = []
@@ -290,7 +304,7 @@ class CoreObjects:
         try:
             system = self.system_model()
         except ConfigError as exc:
-            problems, n = list(exc.problems), self.system.dof_count()
+            problems, n = list(exc.problems), self._dof_count()
             checks = [lambda: self._initial_arrays(n)]
             if isinstance(self.forcing, Forcing):
                 checks.append(

@@ -18,6 +18,8 @@ _TAGGED = {
     "system-one-dof": "OneDofSystem",
     "system-matrices": "MatrixSystem",
     "system-chain": "ChainSystem",
+    "system-files": "FileSystem",
+    "damping-file": "MatrixFile",
     "damping-matrix": None,
     "damping-rayleigh": "RayleighDamping",
     "damping-modal": "ModalDamping",

@@ -10,6 +10,7 @@ import math
 from typing import Any
 
 import numpy as np
+import scipy.sparse as sp
 from pydantic import BaseModel, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
@@ -153,6 +154,94 @@ class MatrixSystem(Model):
 
 
 _MATRIX_FIELDS = {"`M`": "mass", "`C`": "damping", "`K`": "stiffness"}
+
+
+class MatrixFile(Model):
+    """A matrix in a file beside the scenario (``.mtx`` or ``.npz``; see
+    :mod:`.matrix_files`)."""
+
+    file: str
+
+
+def _file_damping_kind(value: Any) -> str | None:
+    if isinstance(value, MatrixFile) or (isinstance(value, dict) and "file" in value):
+        return "damping-file"
+    kind = _damping_kind(value)
+    return None if kind == "damping-matrix" else kind
+
+
+FileDampingSpec = tagged(
+    _file_damping_kind,
+    "damping_form",
+    "must be {file: ..}, {rayleigh: {alpha: .., beta: ..}} or {modal: ratio or [ratios]}",
+    damping_file=MatrixFile,
+    damping_rayleigh=RayleighDamping,
+    damping_modal=ModalDamping,
+)
+
+
+class FileSystem(Model):
+    """N degrees of freedom by matrices in files (an FE model's ``M``, ``K`` and ``C``)."""
+
+    mass: MatrixFile
+    stiffness: MatrixFile
+    damping: FileDampingSpec | None = None
+
+    def files(self) -> list[tuple[str, MatrixFile]]:
+        named = [("mass", self.mass), ("stiffness", self.stiffness), ("damping", self.damping)]
+        return [(name, f) for name, f in named if isinstance(f, MatrixFile)]
+
+    def dof_count(self, source: str) -> int:
+        """The size of ``mass``, from its file's header (nothing else is read)."""
+        from .matrix_files import matrix_size
+
+        return matrix_size(self.mass.file, source, ("system", "mass"))
+
+    def build(self, source: str) -> LinearSystem:
+        """The system; ``ConfigError`` naming the file and field of the first unreadable
+        file, a :class:`FieldError` with every rule the matrices break."""
+        from ..sparse_system import sparse_problems
+        from .matrix_files import read_matrix
+
+        read = {name: read_matrix(f.file, source, ("system", name)) for name, f in self.files()}
+        M, K = read["mass"], read["stiffness"]
+        n, damping = M.shape[0], self.damping
+        sizes = [(name, a.shape[0]) for name, a in read.items() if a.shape[0] != n]
+        if sizes:
+            raise FieldError(
+                items=[
+                    ((name,), f"{getattr(self, name).file}: is {m}x{m}, but mass is {n}x{n}")
+                    for name, m in sizes
+                ]
+            )
+        C = read.get("damping", sp.csc_matrix((n, n)))
+        if isinstance(damping, RayleighDamping):
+            C = damping.rayleigh.alpha * M + damping.rayleigh.beta * K
+        names = {
+            f"`{k}`": field for k, field in (("M", "mass"), ("C", "damping"), ("K", "stiffness"))
+        }
+        errors = []
+        for message in sparse_problems(M, C, K):
+            path, text = _located((), message, names)
+            f = getattr(self, path[0]) if path else None
+            errors.append((path, f"{f.file}: {text}" if isinstance(f, MatrixFile) else text))
+        if isinstance(damping, ModalDamping) and len(damping.modal) not in (1, n):
+            errors.append(
+                (
+                    ("damping", "modal"),
+                    f"must be one ratio or {n} (one per mode); got {len(damping.modal)}",
+                )
+            )
+        if errors:
+            raise FieldError(items=errors)
+        Md, Kd = M.toarray(), K.toarray()  # within the dense limit (checked from the header)
+        if isinstance(damping, ModalDamping):
+            Cd = _core(("damping", "modal"), lambda: modal_damping(Md, Kd, damping.modal))
+        else:
+            Cd = C.toarray()
+        return _core((), lambda: LinearSystem(Md, Cd, Kd), names=_MATRIX_FIELDS)
+
+
 _CHAIN_FIELDS = {
     "`M`": ("chain", "masses"),
     "`C`": ("chain", "dampers"),
@@ -216,11 +305,14 @@ def _system_kind(value: Any) -> str | None:
             OneDofSystem: "system-one-dof",
             MatrixSystem: "system-matrices",
             ChainSystem: "system-chain",
+            FileSystem: "system-files",
         }.get(type(value))
     if not isinstance(value, dict):
         return None
     if "chain" in value:
         return "system-chain"
+    if isinstance(value.get("mass"), dict) or isinstance(value.get("stiffness"), dict):
+        return "system-files"
     if isinstance(value.get("mass"), list) or isinstance(value.get("stiffness"), list):
         return "system-matrices"
     return "system-one-dof"
@@ -230,10 +322,11 @@ SystemSpec = tagged(
     _system_kind,
     "system_form",
     "must be a mapping: mass/damping/stiffness, natural_frequency/damping_ratio, matrices, "
-    "or chain",
+    "matrix files ({file: ..}), or chain",
     system_one_dof=OneDofSystem,
     system_matrices=MatrixSystem,
     system_chain=ChainSystem,
+    system_files=FileSystem,
 )
 
 

@@ -1,0 +1,88 @@
+"""Time and peak memory of the sparse path on a generated 100,000-DOF model (issue 12).
+
+Run by hand from the repository root::
+
+    python bench/bench_fe_model.py                 # 1600 x 8 x 8 lattice beam, 102,400 DOF
+    python bench/bench_fe_model.py --shape 400 16 16 --modes 20 --points 1000
+
+Steps, each timed: generate the lattice (:func:`springmass.lattice.lattice_beam`), check it
+(:class:`~springmass.sparse_system.SparseSystem`: symmetry and definiteness without
+densifying), the lowest ``--modes`` modes (:func:`~springmass.modal_basis.modal_basis`,
+shift-invert eigsh), a ``--points``-point modal sweep at 5 output DOFs with its truncation
+error; then a 1,000-DOF dense chain with non-proportional damping, its lowest 20 modes by
+:func:`~springmass.sparse_modal.lowest_modes` (target <= 5 s). Peak memory is the process's
+``ru_maxrss``. Target: modes + sweep <= 30 s, <= 4 GB.
+"""
+
+from __future__ import annotations
+
+import argparse
+import resource
+import time
+
+import numpy as np
+
+from springmass.frequency.modal_superposition import modal_sweep
+from springmass.lattice import lattice_beam
+from springmass.modal_basis import modal_basis
+from springmass.sparse_modal import lowest_modes
+from springmass.sparse_system import SparseSystem
+from springmass.system import LinearSystem
+
+
+def peak_mb() -> float:
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--shape", type=int, nargs=3, default=(1600, 8, 8))
+    p.add_argument("--modes", type=int, default=20)
+    p.add_argument("--points", type=int, default=1000)
+    a = p.parse_args()
+    t0 = time.perf_counter()
+    M, K = lattice_beam(*a.shape)
+    C = 1e-4 * K + 0.01 * M  # Rayleigh damping, still sparse
+    t1 = time.perf_counter()
+    system = SparseSystem(M, C, K)
+    t2 = time.perf_counter()
+    basis = modal_basis(system, a.modes)
+    t3 = time.perf_counter()
+    n = system.n_dof
+    F = np.zeros(n)
+    F[-1] = 1.0  # a unit force at the free end's corner
+    w_top = 1.2 * float(basis.modes.natural_frequencies[-1])
+    omega = np.linspace(0.0, w_top, a.points)
+    dofs = np.linspace(0, n - 1, 5).astype(int)
+    sw = modal_sweep(basis, F, omega, dofs)
+    t4 = time.perf_counter()
+    print(f"model: lattice beam {a.shape}, {n:,} DOF, nnz(K) = {K.nnz:,}")
+    print(f"generate        {t1 - t0:7.2f} s")
+    print(f"check (no dense){t2 - t1:7.2f} s")
+    print(
+        f"lowest {a.modes} modes {t3 - t2:7.2f} s  (omega {basis.modes.natural_frequencies[0]:.4g}"
+        f" .. {basis.modes.natural_frequencies[-1]:.4g} rad/s)"
+    )
+    print(f"modal sweep     {t4 - t3:7.2f} s  ({a.points} points x 5 DOF)")
+    print(f"modes + sweep   {t4 - t2:7.2f} s   (with the check: {t4 - t1:.2f} s)")
+    print(f"truncation      {sw.truncation()}")
+    print(f"peak memory     {peak_mb():7.0f} MB")
+
+    rng = np.random.default_rng(0)
+    nd = 1000
+    d = LinearSystem.chain(rng.uniform(1, 2, nd), rng.uniform(1e3, 2e3, nd + 1))
+    Cd = 1e-4 * d.K + 0.01 * d.M
+    Cd[0, 0] += 5.0  # a discrete damper: non-proportional
+    dense = LinearSystem(d.M, Cd, d.K)
+    t5 = time.perf_counter()
+    m = lowest_modes(dense, 20)
+    t6 = time.perf_counter()
+    print(
+        f"1,000-DOF chain, non-proportional damping, lowest 20 modes {t6 - t5:.2f} s "
+        f"(proportional: {m.proportional}; zeta_1 = {m.damping_ratios[0]:.4g})"
+    )
+    print(f"peak memory     {peak_mb():7.0f} MB")
+
+
+if __name__ == "__main__":
+    main()
