@@ -188,6 +188,5 @@ class SparseSystem:
         return bool(np.any(self.C.data != 0))
 
     def dense(self) -> LinearSystem:
-        """The same system as a dense :class:`LinearSystem` (small models only: ``n^2``
-        memory, so at most :data:`springmass.simulation.MAX_SIMULATION_DOF`-sized ones)."""
+        """The same system as a dense :class:`LinearSystem` (``n^2`` memory: small models)."""
         return LinearSystem(self.M.toarray(), self.C.toarray(), self.K.toarray())

@@ -20,6 +20,11 @@ CORE_MODULES = [
     "springmass.run_fft",
     "springmass.records",
     "springmass.base_excitation",
+    "springmass.sparse_system",
+    "springmass.sparse_modal",
+    "springmass.modal_basis",
+    "springmass.modal_simulation",
+    "springmass.lattice",
 ]
 CORE_PACKAGES = [
     "springmass.integrators",

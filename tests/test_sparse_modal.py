@@ -48,6 +48,18 @@ def test_lowest_modes_equal_dense_eigh(extra, free):
     assert got.regimes == want.regimes[:k]
 
 
+def test_consistent_mass_matrix():
+    """A non-diagonal (consistent) mass matrix takes the generalized shift-invert path."""
+    dense = model(80)
+    n = 80
+    M = dense.M + 0.1 * (np.eye(n, k=1) + np.eye(n, k=-1))
+    d = LinearSystem(M, dense.C, dense.K)
+    got, want = lowest_modes(as_sparse(d), 8), modal_analysis(d)
+    w = want.natural_frequencies[:8]
+    np.testing.assert_allclose(got.natural_frequencies, w, rtol=1e-10)
+    np.testing.assert_allclose(got.mode_shapes, want.mode_shapes[:, :8], atol=1e-8)
+
+
 def test_a_dense_system_is_accepted_and_all_modes_fall_back_to_dense():
     dense = model(6, 5.0)
     got, want = lowest_modes(dense, 6), modal_analysis(dense)

@@ -10,7 +10,6 @@ import math
 from typing import Any
 
 import numpy as np
-import scipy.sparse as sp
 from pydantic import BaseModel, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
@@ -200,6 +199,8 @@ class FileSystem(Model):
     def build(self, source: str) -> LinearSystem:
         """The system; ``ConfigError`` naming the file and field of the first unreadable
         file, a :class:`FieldError` with every rule the matrices break."""
+        import scipy.sparse as sp  # here: a plain run must not import scipy
+
         from ..sparse_system import sparse_problems
         from .matrix_files import read_matrix
 
