@@ -28,6 +28,8 @@ from .system import HarmonicForce, LinearSystem
 
 #: Most values (output times x output DOFs x initial states) one modal run returns.
 MAX_MODAL_RUN_VALUES = 50_000_000
+#: Most full-size (n-DOF) load values formed at once when projecting a load on the modes.
+PIECE_VALUES = 4_000_000
 
 
 @dataclass(frozen=True, eq=False)
@@ -53,7 +55,29 @@ class ModalLoad(Load):
         return tuple((at, self.shapes.T @ j) for at, j in self.load.impulses())
 
     def pieces(self, t0: ArrayLike, t1: ArrayLike) -> Pieces:
+        """The load's pieces projected on the modes, :data:`PIECE_VALUES` full-size values
+        at a time (a 100,000-DOF load over 1,000 steps would be 800 MB at once)."""
         t0, t1 = np.atleast_1d(np.asarray(t0, float)), np.atleast_1d(np.asarray(t1, float))
+        chunk = max(1, PIECE_VALUES // self.shapes.shape[0])
+        parts = [
+            self._pieces(t0[i : i + chunk], t1[i : i + chunk]) for i in range(0, t0.size, chunk)
+        ]
+        if len(parts) <= 1:
+            return parts[0] if parts else self._pieces(t0, t1)
+        terms = tuple(
+            HarmonicTerm(
+                h.omega,
+                h.quadrature,
+                h.origin,
+                np.concatenate([p.harmonics[j].active for p in parts]),
+            )
+            for j, h in enumerate(parts[0].harmonics)
+        )
+        return Pieces(
+            np.concatenate([p.start for p in parts]), np.concatenate([p.end for p in parts]), terms
+        )
+
+    def _pieces(self, t0: np.ndarray, t1: np.ndarray) -> Pieces:
         if isinstance(self.load, HarmonicForce):
             p = harmonic_pieces(self.load, t0)
         else:

@@ -57,3 +57,18 @@ def test_output_dofs_and_refusals():
         )
     with pytest.raises(ValueError, match=r"`x0` must be a finite array of shape \(m, 10\)"):
         modal_simulation(basis, None, np.zeros((1, 3)), np.zeros((1, 3)), t)
+
+
+def test_a_load_projected_in_chunks_is_the_same(monkeypatch):
+    """The load's pieces are projected a few intervals at a time: same numbers."""
+    import springmass.modal_simulation as ms
+    from springmass.loads import LoadSum
+
+    _, sparse = systems(0.0)
+    basis = modal_basis(sparse, 6)
+    load = LoadSum((LOADS[1], LOADS[2]))
+    x0 = np.zeros((1, N))
+    t = np.arange(50) * 0.02
+    whole = modal_simulation(basis, load, x0, x0, t)
+    monkeypatch.setattr(ms, "PIECE_VALUES", 3 * N)  # 3 intervals per chunk
+    np.testing.assert_array_equal(modal_simulation(basis, load, x0, x0, t)[0], whole[0])

@@ -70,3 +70,11 @@ def test_a_dense_system_is_accepted_and_all_modes_fall_back_to_dense():
 def test_mode_count_is_checked(k, match):
     with pytest.raises(ValueError, match=match):
         lowest_modes(model(6), k)
+
+
+def test_mode_limit(monkeypatch):
+    import springmass.sparse_modal as sm
+
+    monkeypatch.setattr(sm, "MAX_SPARSE_MODES", 3)
+    with pytest.raises(ValueError, match=r"at most 3 \(the system's 6 DOF and the limit of 3"):
+        lowest_modes(model(6), 4)

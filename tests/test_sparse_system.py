@@ -56,3 +56,14 @@ def test_diag_wide_range_is_positive_definite():
 def test_refuses_what_the_dense_system_refuses(M, C, K, match):
     with pytest.raises(ValueError, match=match):
         SparseSystem(M, C, K)
+
+
+def test_size_limits_come_before_any_check(monkeypatch):
+    import springmass.sparse_system as ss
+
+    monkeypatch.setattr(ss, "MAX_SPARSE_DOF", 4)
+    with pytest.raises(ValueError, match=r"`M` is 5x5, more than the limit of 4 DOF"):
+        SparseSystem(sp.identity(5), None, sp.identity(5))
+    monkeypatch.setattr(ss, "MAX_SPARSE_NNZ", 2)
+    with pytest.raises(ValueError, match=r"`M` has 3 stored entries, more than the limit of 2"):
+        SparseSystem(sp.identity(3, format="csc"), None, sp.identity(3, format="csc"))
