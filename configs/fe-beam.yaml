@@ -14,8 +14,9 @@ initial:
   displacement: [0]
   velocity: [0]
 simulation:
-  duration: 5.0
+  duration: 4.5
   step: 0.0015
-  integrator: rk4
+  modes: 12        # mode superposition of the lowest 12 of 48 modes, each solved exactly;
+                   # max_error in summary.json is their truncation error
 sweep:
   frequency_hz: {start: 0.5, stop: 25.0, points: 300}

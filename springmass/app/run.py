@@ -26,6 +26,10 @@ def simulate(scenario: Scenario, integrator: str | None = None) -> TimeSeries:
     require_scenario(scenario)
     system, force, x0, v0 = simulation_inputs(scenario)
     sim = scenario.simulation
+    if sim.modes is not None and integrator is None:
+        from .modal_run import modal_run
+
+        return modal_run(scenario)
     ts = integrate(
         system,
         force,

@@ -13,7 +13,7 @@ from pydantic_core import PydanticCustomError
 from ..errors import shown
 from ..frequency.grid import spaced_grid
 from ..integrators import INTEGRATORS
-from ..simulation import DEFAULT_MAX_EVALUATIONS, MAX_POINTS, output_count
+from ..simulation import DEFAULT_MAX_EVALUATIONS, MAX_POINTS, MAX_SIMULATION_DOF, output_count
 from .values import (
     MAX_SWEEP_POINTS,
     Model,
@@ -125,6 +125,10 @@ class Simulation(Model):
     rtol: Positive = 1e-9
     atol: Positive = 1e-12
     max_evaluations: int = Field(default=DEFAULT_MAX_EVALUATIONS, gt=0)
+    #: Mode superposition over the lowest ``modes`` modes, each solved exactly
+    #: (:mod:`springmass.modal_simulation`), instead of ``integrator`` (an integrator asked
+    #: for by name, as ``run --integrator`` and ``compare`` do, overrides it).
+    modes: int | None = Field(default=None, ge=1, le=MAX_SIMULATION_DOF)
 
     @model_validator(mode="after")
     def _grid(self):

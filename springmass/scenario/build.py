@@ -197,7 +197,9 @@ class CoreObjects:
         case = self.case
         omega_max = float(case.modes.natural_frequencies[-1])
         omega_force = load_frequency(case.force)
-        coarse = coarse_step_warning(omega_max, sim.step, sim.integrator, omega_force)
+        coarse = None  # mode superposition solves each mode exactly: no step is coarse
+        if sim.modes is None:
+            coarse = coarse_step_warning(omega_max, sim.step, sim.integrator, omega_force)
         return [w for w in (grid, *case.load_warnings, coarse) if w] + members
 
     def _time_scales(self, system: LinearSystem) -> None:
@@ -224,6 +226,24 @@ class CoreObjects:
         if isinstance(self.system, FileSystem):
             return self.system.dof_count(self.source)
         return self.system.dof_count()
+
+    def _modal_run(self, system: LinearSystem, built: dict) -> None:
+        """``simulation.modes`` must be a count of the system's modes, and the load one
+        with an exact modal solution (not a chirp)."""
+        from ..integrators.exact_loads import reference_kind
+
+        k, n = self.simulation.modes, system.n_dof
+        problems = []
+        if k > n:
+            problems.append(f"({k}) must be at most the system's {n} modes")
+        force = built.get("force", (None,))[0]
+        if force is not None and reference_kind(force) != "exact":
+            problems.append(
+                "needs a load with an exact solution per mode; a chirp has none (leave "
+                "`modes` out to integrate it)"
+            )
+        if problems:
+            raise ConfigError(self.source, [Problem(("simulation", "modes"), p) for p in problems])
 
     def _limits(self) -> list[Problem]:
         """Refusals of work out of proportion to the file (see :data:`MAX_VALUES`)."""
@@ -336,6 +356,8 @@ class CoreObjects:
                     keep("force", lambda: self._force_and_warnings(system, modes)),
                     lambda: self._time_scales(system),
                 ]
+                if self.simulation.modes is not None:
+                    checks.append(lambda: self._modal_run(system, built))
             if self.sweep is not None:
                 if self.forcing is not None:  # with base: instead, -M r (see below)
                     checks.append(keep("amplitude", lambda: self.force_amplitude(system)))
