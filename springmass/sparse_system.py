@@ -156,8 +156,11 @@ class SparseSystem:
 
     def __post_init__(self):
         C = self.C
-        if C is None:
-            n = self.M.shape[0] if hasattr(self.M, "shape") and len(self.M.shape) == 2 else 1
+        if C is None:  # no damping: a zero matrix of M's size (M's own errors come below)
+            try:
+                n = as_sparse("M", self.M).shape[0]
+            except ValueError:
+                n = 1
             C = sp.csc_matrix((n, n))
         for name, a in (("M", self.M), ("K", self.K), ("C", C)):
             if sp.issparse(a) and a.nnz > MAX_SPARSE_NNZ:
