@@ -171,9 +171,11 @@ SEED_POINTS = 100
 
 
 def _absolute_files(value) -> None:
-    """A table's ``file`` is relative to its shipped config; a seed runs from elsewhere."""
+    """A table's (or a matrix's, ``{file: ..}``) ``file`` is relative to its shipped config;
+    a seed runs from elsewhere."""
     if isinstance(value, dict):
-        if value.get("type") == "table" and isinstance(value.get("file"), str):
+        table = value.get("type") == "table" or set(value) == {"file"}
+        if table and isinstance(value.get("file"), str):
             value["file"] = str(ROOT / "configs" / value["file"])
         for item in value.values():
             _absolute_files(item)
@@ -187,7 +189,8 @@ def _shortened(doc: dict) -> dict:
     sim = doc.get("simulation")
     if sim:
         sim["duration"] = min(sim["duration"], SEED_STEPS * sim["step"])
-    grid = doc.get("sweep", {}).get("ratio") or doc.get("sweep", {}).get("frequency")
+    sweep = doc.get("sweep", {})
+    grid = sweep.get("ratio") or sweep.get("frequency") or sweep.get("frequency_hz")
     if grid:
         grid["points"] = min(grid.get("points", SEED_POINTS), SEED_POINTS)
     return doc
