@@ -1342,7 +1342,7 @@ def costs(path: Path) -> dict[str, str | None]:
     if scenario.sweep is None:
         sweep = "no sweep"
     elif sweep is None:
-        grid = scenario.sweep.ratio or scenario.sweep.frequency
+        grid = scenario.sweep.grid_range[1]  # ratio, frequency or frequency_hz
         if grid.points * n * max(members, 1) > MAX_SWEEP_VALUES:
             sweep = "long sweep"
     reasons.update(run=run, sweep=sweep, compare=run)
