@@ -173,9 +173,11 @@ SEED_POINTS = 100
 
 
 def _absolute_files(value) -> None:
-    """A table's ``file`` is relative to its shipped config; a seed runs from elsewhere."""
+    """A table's (or a matrix's, ``{file: ..}``) ``file`` is relative to its shipped config;
+    a seed runs from elsewhere."""
     if isinstance(value, dict):
-        if value.get("type") == "table" and isinstance(value.get("file"), str):
+        table = value.get("type") == "table" or set(value) == {"file"}
+        if table and isinstance(value.get("file"), str):
             value["file"] = str(ROOT / "configs" / value["file"])
         for item in value.values():
             _absolute_files(item)
@@ -191,7 +193,8 @@ def _shortened(doc: dict) -> dict:
         sim["duration"] = min(sim["duration"], SEED_STEPS * sim["step"])
         if "poincare" in sim:  # the section's transient must fit the shortened run
             sim["poincare"]["transient_periods"] = 0
-    grid = doc.get("sweep", {}).get("ratio") or doc.get("sweep", {}).get("frequency")
+    sweep = doc.get("sweep", {})
+    grid = sweep.get("ratio") or sweep.get("frequency") or sweep.get("frequency_hz")
     if grid:
         grid["points"] = min(grid.get("points", SEED_POINTS), SEED_POINTS)
     return doc
@@ -1351,7 +1354,7 @@ def costs(path: Path) -> dict[str, str | None]:
     if scenario.sweep is None:
         sweep = "no sweep"
     elif sweep is None:
-        grid = scenario.sweep.ratio or scenario.sweep.frequency
+        grid = scenario.sweep.grid_range[1]  # ratio, frequency or frequency_hz
         if grid.points * n * max(members, 1) > MAX_SWEEP_VALUES:
             sweep = "long sweep"
     reasons.update(run=run, sweep=sweep, compare=run)

@@ -23,7 +23,7 @@ from .base import base_excitation
 from .case import Case
 from .nonlinear import nonlinear_model, poincare_period
 from .study import member_label
-from .system import ChainSystem, FieldError, MatrixSystem
+from .system import ChainSystem, FieldError, FileSystem, MatrixSystem
 from .values import MAX_DOF, MAX_SWEEP_POINTS, MAX_VALUES
 
 
@@ -35,6 +35,8 @@ class CoreObjects:
     def system_model(self) -> LinearSystem:
         """The :class:`LinearSystem` described by ``system:``."""
         try:
+            if isinstance(self.system, FileSystem):
+                return self.system.build(self.source)
             return self.system.build()
         except FieldError as exc:
             raise ConfigError(
@@ -85,7 +87,7 @@ class CoreObjects:
 
     def base_model(self, system: LinearSystem, modes: ModalResult):
         """The :class:`~springmass.base_excitation.BaseExcitation` of ``base:``."""
-        chain = not isinstance(self.system, MatrixSystem)
+        chain = not isinstance(self.system, (MatrixSystem, FileSystem))
         # a sweep alone supplies the frequency: 0 stands in for a harmonic that has none
         omega = None if self.simulation is not None else 0.0
         return base_excitation(self.base, system, modes, chain, self.source, omega)
@@ -204,7 +206,9 @@ class CoreObjects:
         case = self.case
         omega_max = float(case.modes.natural_frequencies[-1])
         omega_force = load_frequency(case.force)
-        coarse = coarse_step_warning(omega_max, sim.step, sim.integrator, omega_force)
+        coarse = None  # mode superposition solves each mode exactly: no step is coarse
+        if sim.modes is None:
+            coarse = coarse_step_warning(omega_max, sim.step, sim.integrator, omega_force)
         return [
             w for w in (grid, *case.load_warnings, *case.nonlinear_warnings, coarse) if w
         ] + members
@@ -228,9 +232,33 @@ class CoreObjects:
                 ],
             )
 
+    def _dof_count(self) -> int:
+        """The DOF ``system:`` gives (of a file model, from its file's header)."""
+        if isinstance(self.system, FileSystem):
+            return self.system.dof_count(self.source)
+        return self.system.dof_count()
+
+    def _modal_run(self, system: LinearSystem, built: dict) -> None:
+        """``simulation.modes`` must be a count of the system's modes, and the load one
+        with an exact modal solution (not a chirp)."""
+        from ..integrators.exact_loads import reference_kind
+
+        k, n = self.simulation.modes, system.n_dof
+        problems = []
+        if k > n:
+            problems.append(f"({k}) must be at most the system's {n} modes")
+        force = built.get("force", (None,))[0]
+        if force is not None and reference_kind(force) != "exact":
+            problems.append(
+                "needs a load with an exact solution per mode; a chirp has none (leave "
+                "`modes` out to integrate it)"
+            )
+        if problems:
+            raise ConfigError(self.source, [Problem(("simulation", "modes"), p) for p in problems])
+
     def _limits(self) -> list[Problem]:
         """Refusals of work out of proportion to the file (see :data:`MAX_VALUES`)."""
-        n, states = self.system.dof_count(), len(self.initial_states)
+        n, states = self._dof_count(), len(self.initial_states)
         members = self.study.written_members() if self.study is not None else 1
         if n > MAX_DOF:  # the matrices are not built: 20,000 masses are 3 GB of them
             chain = isinstance(self.system, ChainSystem)
@@ -239,7 +267,13 @@ class CoreObjects:
                     ("system", "chain", "masses") if chain else ("system", "mass"),
                     (f"has {n:,} masses" if chain else f"is {n:,}x{n:,}")
                     + f", more than the limit of {MAX_DOF} DOF (the work grows as n^3); "
-                    + ("model fewer, heavier masses" if chain else "model fewer DOF"),
+                    + ("model fewer, heavier masses" if chain else "model fewer DOF")
+                    + (
+                        "; a larger FE model's modes and sweeps are the Python API's "
+                        "(springmass.modal_basis, springmass.frequency.modal_superposition)"
+                        if isinstance(self.system, FileSystem)
+                        else ""
+                    ),
                 )
             ]
         problems = []
@@ -307,7 +341,7 @@ class CoreObjects:
         try:
             system = self.system_model()
         except ConfigError as exc:
-            problems, n = list(exc.problems), self.system.dof_count()
+            problems, n = list(exc.problems), self._dof_count()
             checks = [lambda: self._initial_arrays(n)]
             if isinstance(self.forcing, Forcing):
                 checks.append(
@@ -339,6 +373,8 @@ class CoreObjects:
                     keep("force", lambda: self._force_and_warnings(system, modes)),
                     lambda: self._time_scales(system),
                 ]
+                if self.simulation.modes is not None:
+                    checks.append(lambda: self._modal_run(system, built))
             if self.sweep is not None:
                 if self.forcing is not None:  # with base: instead, -M r (see below)
                     checks.append(keep("amplitude", lambda: self.force_amplitude(system)))
