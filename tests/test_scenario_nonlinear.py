@@ -213,3 +213,15 @@ def test_a_base_excited_run_with_nonlinear_springs_writes_the_true_absolute_acce
     friction = [{"type": "coulomb_friction", "dof": 1, "force": 0.2}]
     with pytest.raises(ConfigError, match=r"coulomb_friction under `base:` is not supported"):
         build(friction, system=one, base=ground, initial={"displacement": 0.0})
+
+
+def test_mode_superposition_of_a_nonlinear_system_is_refused():
+    """Regression (found at merge): simulation.modes ran the linear modes and called the
+    linear exact run its reference, silently dropping the cubic spring."""
+    with pytest.raises(
+        ConfigError, match=r"\[simulation -> modes\] superposes the modes of a linear"
+    ):
+        build(
+            [{"type": "cubic_spring", "dof": 1, "coefficient": 1.0}],
+            simulation={**SIM, "modes": 1},
+        )

@@ -248,6 +248,11 @@ class CoreObjects:
         if k > n:
             problems.append(f"({k}) must be at most the system's {n} modes")
         force = built.get("force", (None,))[0]
+        if self.nonlinear is not None:
+            problems.append(
+                "superposes the modes of a linear system; with `nonlinear:` forces the modes "
+                "do not separate (leave `modes` out to integrate the whole system)"
+            )
         if force is not None and reference_kind(force) != "exact":
             problems.append(
                 "needs a load with an exact solution per mode; a chirp has none (leave "
