@@ -249,3 +249,11 @@ def test_a_sampled_unbalance_sweep_is_refused_not_solved_with_a_constant_force()
     )
     data["forcing"] = {"type": "unbalance", "mass_eccentricity": 0.01, "frequency": 50.0}
     assert "of an unbalance's sweep is not supported" in _refusal(data)
+
+
+def test_sampled_sweep_metrics_of_a_nonlinear_system_are_refused():
+    data = _isolator(
+        {"system.natural_frequency": {"lognormal": {"median": 60.0, "sigma": 0.1}}}, count=10
+    )
+    data["nonlinear"] = [{"type": "cubic_spring", "dof": 1, "coefficient": 1.0e6}]
+    assert "sweep metrics of a system with `nonlinear:` forces are not supported" in _refusal(data)

@@ -82,6 +82,14 @@ def expand_sample(scenario, validate: Callable[[dict], object]) -> SampledMember
                 "of a base-excited scenario (base:) is not supported; give the load as forcing:",
             )
         )
+    if scenario.nonlinear is not None and any(m in SWEEP_METRICS for m in study.metrics):
+        problems.append(
+            Problem(
+                ("study", "metrics"),
+                "sweep metrics of a system with `nonlinear:` forces are not supported: the "
+                "sampled members' response is the linear one; use the time metrics",
+            )
+        )
     if scenario.force_power and any(m in SWEEP_METRICS for m in study.metrics):
         problems.append(
             Problem(
