@@ -99,7 +99,7 @@ RK4 = np.polynomial.Polynomial([1.0, 1.0, 1 / 2, 1 / 6, 1 / 24])  # R(z) of clas
 
 @pytest.mark.parametrize("step", [0.1, 0.2])
 def test_a_stable_step_too_coarse_for_the_forcing_says_so(step):
-    from springmass.simulation import coarse_step_warning
+    from springmass.integrators.step_advice import coarse_step_warning
 
     system = LinearSystem.single(1.0, 0.0, 1.0)  # s = +-i rad/s
     assert abs(RK4(1j * step)) <= 1.0  # the step is stable: |R(h s)| <= 1
@@ -130,7 +130,7 @@ def test_the_step_the_hint_gives_resolves_the_forcing():
 
 
 def test_the_coarse_step_warning_names_the_faster_of_mode_and_forcing():
-    from springmass.simulation import coarse_step_warning
+    from springmass.integrators.step_advice import coarse_step_warning
 
     natural = (
         "step 0.5 s gives only 6.3 steps per period of the highest natural frequency "

@@ -144,3 +144,28 @@ def error_hint(
         f"{integrator} is stable at this step; the error is its truncation error "
         "accumulated over the run: use a smaller step, or exact"
     )
+
+
+def fastest_rate(system: LinearSystem) -> float:
+    """Largest ``|s|`` [1/s] over the eigenvalues of the state matrix (0 for a free mass)."""
+    A, _ = system.state_matrices()
+    return float(np.max(np.abs(np.linalg.eigvals(A)))) if A.size else 0.0
+
+
+def coarse_step_warning(
+    omega_max: float, step: float, integrator: str, forcing_frequency: float = 0.0
+) -> str | None:
+    """The warning of a ``step`` [s] too coarse for the fastest motion of a run (fewer than
+    :data:`MIN_STEPS_PER_PERIOD` steps per period), or None: the highest natural frequency
+    ``omega_max`` [rad/s] or, when it is higher, the ``forcing_frequency`` [rad/s]."""
+    omega, what = fastest_motion(omega_max, forcing_frequency)
+    if omega <= 0:
+        return None
+    per_period = 2 * np.pi / (omega * step)
+    if per_period >= MIN_STEPS_PER_PERIOD:
+        return None
+    return (
+        f"step {step:g} s gives only {per_period:.1f} steps per period of the {what} "
+        f"({omega:.4g} rad/s); use step <= {resolving_step(omega):.3g} s "
+        f"{get_method(integrator).step_role}"
+    )
