@@ -73,6 +73,42 @@ class BaseExcitation:
         """``a_g`` [m/s^2] at times ``t`` of shape (k,): shape (k,)."""
         return self.ground_acceleration(np.asarray(t, dtype=float))[:, 0]
 
+    def displacement(self, t: np.ndarray) -> np.ndarray:
+        """The ground's displacement ``y`` [m] at times ``t`` >= 0 of shape (k,): shape (k,).
+
+        A harmonic ``a_g = A cos(omega t + phase)`` moves the ground by ``-a_g / omega^2``
+        (about its mean; ``A t^2 cos(phase) / 2`` from rest when ``omega = 0``); a table,
+        zero outside its samples, is integrated twice exactly (a cubic between samples)
+        from rest at ``t = 0``, so a record that ends with a velocity drifts on.
+        """
+        t = np.asarray(t, dtype=float)
+        ground = self.ground_acceleration
+        if isinstance(ground, HarmonicForce):
+            if ground.omega > 0:
+                return -self.acceleration(t) / ground.omega**2
+            return 0.5 * ground.amplitude[0] * np.cos(ground.phase) * t**2
+        y, _ = _integrated_twice(ground.time, ground.values[:, 0], t)
+        y0, v0 = _integrated_twice(ground.time, ground.values[:, 0], np.zeros(1))
+        return y - y0[0] - v0[0] * t
+
+
+def _integrated_twice(time: np.ndarray, a: np.ndarray, t: np.ndarray):
+    """``(y, v)`` at ``t``: the exact integrals of the piecewise-linear ``a`` (zero before
+    ``time[0]`` and from ``time[-1]`` on), from rest before ``time[0]``."""
+    h = np.diff(time)
+    v = np.concatenate([[0.0], np.cumsum(h * (a[:-1] + a[1:]) / 2)])
+    y = np.concatenate([[0.0], np.cumsum(h * v[:-1] + h**2 * (2 * a[:-1] + a[1:]) / 6)])
+    i = np.clip(np.searchsorted(time, t, side="right") - 1, 0, time.size - 2)
+    tau = t - time[i]
+    slope = (a[i + 1] - a[i]) / h[i]
+    y_in = y[i] + v[i] * tau + a[i] * tau**2 / 2 + slope * tau**3 / 6
+    v_in = v[i] + a[i] * tau + slope * tau**2 / 2
+    after = t >= time[-1]
+    before = t < time[0]
+    y_t = np.where(after, y[-1] + v[-1] * (t - time[-1]), np.where(before, 0.0, y_in))
+    v_t = np.where(after, v[-1], np.where(before, 0.0, v_in))
+    return y_t, v_t
+
 
 def transmissibility(
     influence: np.ndarray, omega: np.ndarray, response: np.ndarray

@@ -275,6 +275,14 @@ def integrators() -> None:
         echo("  ".join(c.ljust(w) for c, w in zip(row, widths)) + "  " + row[-1])
 
 
+# the two picture commands live in their own module; registered here, in the help's order
+from .pictures import animate as _animate  # noqa: E402
+from .pictures import report as _report  # noqa: E402
+
+app.command(name="animate")(_animate)
+app.command(name="report")(_report)
+
+
 def main() -> None:
     """Entry point of the ``springmass`` console script.
 
