@@ -46,6 +46,8 @@ class Motion:
         Displacements drawn: ``x + r y`` [m].
     ground : ndarray, shape (f,)
         The ground's displacement ``y`` [m] (zeros without ``base:``).
+    influence : ndarray, shape (n,)
+        ``r``: how the ground moves each DOF [-] (ones without ``base:``).
     run_t : ndarray, shape (k,)
         The run's output times [s]; ``run_x`` its displacements, shape (k, n) [m].
     interval : float
@@ -58,6 +60,7 @@ class Motion:
     x: np.ndarray
     absolute: np.ndarray
     ground: np.ndarray
+    influence: np.ndarray
     run_t: np.ndarray
     run_x: np.ndarray
     interval: float
@@ -99,13 +102,10 @@ def motion(scenario: Scenario, ts, fps: int, speed: float) -> Motion:
     run_x = ts.x[0]
     x = np.column_stack([np.interp(t, ts.t, run_x[:, j]) for j in range(ts.n_dof)])
     base = scenario.case.base
-    if base is None:
-        ground = np.zeros(count)
-        absolute = x
-    else:
-        ground = base.displacement(t)
-        absolute = x + np.outer(ground, base.influence)
-    return Motion(t, x, absolute, ground, ts.t, run_x, interval, base is not None)
+    r = np.ones(ts.n_dof) if base is None else base.influence
+    ground = np.zeros(count) if base is None else base.displacement(t)
+    absolute = x + np.outer(ground, r)
+    return Motion(t, x, absolute, ground, r, ts.t, run_x, interval, base is not None)
 
 
 def animate(

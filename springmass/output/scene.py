@@ -13,7 +13,8 @@ of springs that do not exist would mislead.
 
 Displacements ``x`` [m] are drawn as ``scale * x`` drawing units, with one ``scale`` for
 the whole animation (:func:`drawing_scale`); under base excitation the walls and the
-ground move by ``scale * y(t)`` and the blocks by ``scale * (z + r y)``.
+ground move by ``ground_scale * y(t)`` and the blocks by ``scale * z + ground_scale * r y``,
+with one scale for both unless the ground moves far more (:func:`drawing_scales`).
 """
 
 from __future__ import annotations
@@ -121,9 +122,26 @@ def drawing_scale(*displacements: np.ndarray) -> float:
     return TRAVEL * PITCH / peak if peak > 0 and np.isfinite(peak) else 1.0
 
 
+#: Above this ratio of the ground's largest displacement to the largest relative one, the
+#: two are drawn to separate scales (a record's metres of drift would hide millimetres).
+GROUND_RATIO = 10.0
+
+
+def drawing_scales(relative: np.ndarray, ground: np.ndarray, absolute: np.ndarray):
+    """``(scale of the motion relative to the ground, scale of the ground)`` [drawing units
+    per metre]: one scale (the true picture) while the ground's peak is at most
+    :data:`GROUND_RATIO` times the relative one, else each drawn to :data:`TRAVEL`."""
+    peak_z = float(np.max(np.abs(relative))) if np.size(relative) else 0.0
+    peak_y = float(np.max(np.abs(ground))) if np.size(ground) else 0.0
+    if peak_y <= GROUND_RATIO * peak_z:
+        common = drawing_scale(absolute, ground)
+        return common, common
+    return drawing_scale(relative), drawing_scale(ground)
+
+
 def block_centres(lay: Layout, shift: np.ndarray) -> np.ndarray:
     """Block centres, shape (n, 2), for drawn displacements ``shift`` [drawing units],
-    shape (n,) (``scale * x``, absolute: ``scale * (z + r y)`` under base excitation)."""
+    shape (n,) (``scale * x``; under base excitation ``scale * z + ground_scale * r y``)."""
     centres = lay.rest.copy()
     centres[:, 0] += shift
     return centres
@@ -141,7 +159,7 @@ def link_ends(lay: Layout, link: Link, centres: np.ndarray, ground: float) -> tu
 def zigzag(x0: float, x1: float, y: float, coils: int = 5, width: float = 0.06):
     """A spring from ``x0`` to ``x1`` at height ``y``: straight leads of 15 % at each end,
     ``coils`` zig-zags between that stretch with the ends; ``(xs, ys)`` of shape
-    (2 coils + 4,)."""
+    (2 coils + 3,)."""
     lead = 0.15 * (x1 - x0)
     inner = np.linspace(x0 + lead, x1 - lead, 2 * coils + 1)
     xs = np.concatenate([[x0], inner, [x1]])

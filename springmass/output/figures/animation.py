@@ -26,7 +26,7 @@ from .style import darker, dof_color, fmt_number
 #: Frame size [in] and resolution [dots per inch]: 800 x 450 px.
 FIGSIZE, DPI = (8.0, 4.5), 100
 #: Longest line of the title [characters] (two lines at the most).
-TITLE_WIDTH = 100
+TITLE_WIDTH = 85
 #: Spacing of the ground's hatch marks [drawing units].
 HATCH = 0.12
 INK = "0.15"
@@ -48,6 +48,14 @@ def _hatch(x0: float, x1: float, y: float, shift: float, down: bool = True) -> n
         ],
         axis=1,
     )
+
+
+def _length(metres: float) -> str:
+    """``metres`` in m, mm or um, to 3 significant figures."""
+    for unit, factor in (("m", 1.0), ("mm", 1e-3), ("um", 1e-6)):
+        if abs(metres) >= factor or unit == "um":
+            return f"{fmt_number(metres / factor, 3)} {unit}"
+    raise AssertionError
 
 
 def _strokes(segments) -> tuple[np.ndarray, np.ndarray]:
@@ -84,7 +92,9 @@ class AnimationFigure:
 
     def __init__(self, lay: scene.Layout, motion, title: str, subtitle: str):
         self.lay, self.motion = lay, motion
-        self.scale = scene.drawing_scale(motion.absolute, motion.ground)
+        self.scale, self.ground_scale = scene.drawing_scales(
+            motion.x, motion.ground, motion.absolute
+        )
         self.fig = fig = Figure(figsize=FIGSIZE, dpi=DPI)
         self.canvas = FigureCanvasAgg(fig)
         lines = textwrap.wrap(title, TITLE_WIDTH, max_lines=2, placeholder=" ...") or [""]
@@ -109,7 +119,9 @@ class AnimationFigure:
             color="0.3",
             parse_math=False,
         )
-        self.ax = ax = fig.add_axes((0.03, 0.45, 0.94, 0.39))
+        # the clock and the notes on a band of their own above the scene, never over it
+        self.band = 0.98 - 0.047 * len(lines) - 0.05
+        self.ax = ax = fig.add_axes((0.03, 0.45, 0.94, self.band - 0.46))
         self.trace = tr = fig.add_axes((0.1, 0.1, 0.86, 0.3))
         self.animated: list = []
         # the clock shows as many decimals as one frame's step of simulated time needs
@@ -132,6 +144,8 @@ class AnimationFigure:
         travel = scene.TRAVEL * scene.PITCH
         half_h = 0.5 * scene.BLOCK_HEIGHT
         self.floor = -half_h - 0.02
+        if moving_ground:
+            travel *= 2  # the ground's own travel on top of the masses'
         if lay.chain:
             right = lay.wall_x[1] if lay.right_wall else lay.rest[-1, 0] + 0.6
             x0, x1 = -0.25 - travel, right + 0.25 + travel
@@ -139,7 +153,7 @@ class AnimationFigure:
             ax.set_ylim(self.floor - 0.15, half_h + 0.2)
         else:
             bottom = float(lay.rest[-1, 1])
-            x0, x1 = 0.0, 2.0 * scene.PITCH
+            x0, x1 = scene.PITCH - 0.5 - travel, scene.PITCH + 0.5 + travel
             ax.set_xlim(x0, x1)
             ax.set_ylim(bottom + self.floor - 0.15, half_h + 0.2)
         self.ground_span = (x0, x1)
@@ -192,22 +206,13 @@ class AnimationFigure:
                 fontweight="bold",
             )
         self.clock = self._add(
-            ax.text(
-                0.0,
-                1.0,
-                "",
-                transform=ax.transAxes,
-                ha="left",
-                va="top",
-                fontsize=11,
-            ),
+            self.fig.text(0.03, self.band, "", ha="left", va="top", fontsize=11),
             True,
         )
-        ax.text(
-            1.0,
-            1.0,
+        self.fig.text(
+            0.97,
+            self.band,
             self._note(),
-            transform=ax.transAxes,
             ha="right",
             va="top",
             fontsize=7.5,
@@ -217,11 +222,16 @@ class AnimationFigure:
 
     def _note(self) -> str:
         lay, motion = self.lay, self.motion
-        peak = scene.TRAVEL * scene.PITCH / self.scale
-        lines = [
-            f"largest displacement {fmt_number(peak * 1e3, 3)} mm drawn as "
-            f"{scene.TRAVEL:g} of the spacing"
-        ]
+        share = f"{scene.TRAVEL:g} of the spacing"
+        if self.scale == self.ground_scale:
+            peak = scene.TRAVEL * scene.PITCH / self.scale
+            lines = [f"largest displacement {_length(peak)} drawn as {share}"]
+        else:
+            peaks = [scene.TRAVEL * scene.PITCH / s for s in (self.scale, self.ground_scale)]
+            lines = [
+                f"relative motion: {_length(peaks[0])} drawn as {share}",
+                f"ground, to its own scale: {_length(peaks[1])} drawn as {share}",
+            ]
         if not lay.chain:
             lines.append("not a chain: one track per mass, springs not drawn")
         elif not lay.damping_drawn:
@@ -273,8 +283,10 @@ class AnimationFigure:
         frame ``i``."""
         m = self.motion
         return (
-            scene.block_centres(self.lay, self.scale * m.absolute[i]),
-            self.scale * float(m.ground[i]),
+            scene.block_centres(
+                self.lay, self.scale * m.x[i] + self.ground_scale * m.ground[i] * m.influence
+            ),
+            self.ground_scale * float(m.ground[i]),
         )
 
     def _frame_paths(self, shift: float) -> list[tuple[np.ndarray, np.ndarray]]:
