@@ -153,17 +153,29 @@ def batch(
             help="Regenerate into a temporary folder and compare with OUT; change nothing.",
         ),
     ] = False,
+    report_page: Annotated[
+        bool, typer.Option("--report", help="Then write OUT/report.html (see `report`).")
+    ] = False,
 ) -> None:
     """Run every analysis of every scenario, in parallel; write OUT/index.json.
 
     One failing scenario does not stop the others: they finish, the failures are listed
-    and the exit code is 1. With --check, exit 0 when every regenerated file matches OUT
-    (numbers within a relative 1e-9), else 1 with the files that differ.
+    and the exit code is 1; --report then writes OUT/report.html. With --check, exit 0
+    when every regenerated file matches OUT (numbers within a relative 1e-9), else 1 with
+    the files that differ.
     """
 
     from ..app import batch as batch_module
     from ..app.check import check as check_all
 
+    if check and report_page:
+        fail(
+            EXIT_BAD_INPUT,
+            [
+                "--report: --check changes nothing in OUT; run `springmass "
+                "report OUT` once the check passes"
+            ],
+        )
     targets = paths or [Path("configs")]
     started = time.monotonic()
     with progress_bar() as progress:
@@ -184,6 +196,10 @@ def batch(
             f"{len(report.failures)} failed; results in {out} "
             f"({time.monotonic() - started:.1f} s)"
         )
+    if report_page and not check:  # of what is in OUT now, failures included
+        from ..app.report import write_report
+
+        report_written([write_report(out)])
     if report.failures or differences:
         raise typer.Exit(EXIT_NUMERICAL)
 

@@ -71,4 +71,8 @@ def report(
     """
     from ..app.report import write_report
 
-    report_written([write_report(out)])
+    try:
+        path = write_report(out)
+    except ValueError as exc:  # not a batch folder, an unreadable index
+        fail(EXIT_BAD_INPUT, [str(exc)])
+    report_written([path])

@@ -218,6 +218,7 @@ def summary(
     document = {
         **scenario_header(scenario),
         "n_dof": int(modes.natural_frequencies.size),
+        "system": scenario.document.get("system"),  # as written: what the report shows
         **modal_summary(modes),
     }
     if ts is not None:
