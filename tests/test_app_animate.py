@@ -13,8 +13,7 @@ from PIL import Image
 from springmass import load_scenario
 from springmass.app import animate as anim
 from springmass.app.run import simulate
-from springmass.output import movie, scene
-from springmass.output.figures.animation import AnimationFigure
+from springmass.output import movie
 from springmass.output.figures.style import dof_color
 
 CHAIN = """\
@@ -117,9 +116,8 @@ def test_the_same_run_gives_the_same_bytes(chain, tmp_path):
 
 def _figure(scenario, fps=10, speed=1.0):
     ts = simulate(scenario)
-    move = anim.motion(scenario, ts, fps, speed)
-    lay = scene.layout(ts.system.M, ts.system.C, ts.system.K)
-    return AnimationFigure(lay, move, "title", "subtitle"), move, ts
+    figure = anim.animation_figure(scenario, ts, fps, speed)
+    return figure, figure.motion, ts
 
 
 def test_blocks_are_drawn_where_the_simulated_displacement_puts_them(chain):
@@ -219,3 +217,17 @@ def test_cli_writes_the_gif(tmp_path):
     result = invoke("animate", path, "--out", tmp_path, "--fps", "5")
     assert result.exit_code == 0, result.output
     assert f"wrote {tmp_path / 'chain' / 'animation.gif'}" in result.output
+
+
+def test_each_gif_frame_is_the_drawn_frame_in_the_gif_palette(chain, tmp_path):
+    anim.animate(chain, tmp_path, fps=10, speed=1.0)
+    figure, move, _ = _figure(chain, fps=10, speed=1.0)
+    palette = movie.palette_of(figure.frame(move.t.size - 1))
+    with Image.open(tmp_path / "chain" / "animation.gif") as gif:
+        for k in (0, 9, 19):  # later frames are deltas over earlier ones: all must add up
+            gif.seek(k)
+            shown = np.array(gif.convert("RGB"))
+            rgba = figure.frame(k)
+            rgb = Image.frombuffer("RGBA", (800, 450), rgba, "raw", "RGBA", 0, 1).convert("RGB")
+            drawn = np.array(rgb.quantize(palette=palette, dither=Image.Dither.NONE).convert("RGB"))
+            np.testing.assert_array_equal(shown, drawn)

@@ -108,6 +108,23 @@ def motion(scenario: Scenario, ts, fps: int, speed: float) -> Motion:
     return Motion(t, x, absolute, ground, r, ts.t, run_x, interval, base is not None)
 
 
+def animation_figure(scenario: Scenario, ts, fps: int, speed: float):
+    """The :class:`~springmass.output.figures.animation.AnimationFigure` of ``ts`` (a run
+    of ``scenario``) at ``fps`` and ``speed``."""
+    from ..output import scene
+    from ..output.figures.animation import AnimationFigure
+
+    move = motion(scenario, ts, fps, speed)
+    system = ts.system
+    lay = scene.layout(system.M, system.C, system.K)
+    title = scenario.title or scenario.name
+    subtitle = (
+        f"{speed:g} s of simulation per second{'' if speed == 1 else ' of animation'}"
+        f"   |   {fps} fps   |   {ts.integrator}, step {ts.step:g} s"
+    )
+    return AnimationFigure(lay, move, title, subtitle)
+
+
 def animate(
     scenario: Scenario, out: Path = DEFAULT_OUT, fps: int = 30, speed: float = 1.0
 ) -> tuple[list[Path], list[str], list[str]]:
@@ -120,8 +137,6 @@ def animate(
     ValueError
         No ``simulation:`` section, options out of range, too many frames: before any work.
     """
-    from ..output import scene
-    from ..output.figures.animation import AnimationFigure
     from ..output.files import write_files
     from ..output.movie import encode, find_ffmpeg, palette_of
     from ..output.paths import result_folder
@@ -138,15 +153,7 @@ def animate(
     notes = []
     if ts.n_initial > 1:
         notes.append(f"{ts.n_initial} initial states: the first one is animated")
-    move = motion(scenario, ts, fps, speed)
-    system = ts.system
-    lay = scene.layout(system.M, system.C, system.K)
-    title = scenario.title or scenario.name
-    subtitle = (
-        f"{speed:g} s of simulation per second{'' if speed == 1 else ' of animation'}"
-        f"   |   {fps} fps   |   {ts.integrator}, step {ts.step:g} s"
-    )
-    figure = AnimationFigure(lay, move, title, subtitle)
+    figure = animation_figure(scenario, ts, fps, speed)
     palette = palette_of(figure.frame(count - 1))  # the last frame shows every colour
     ffmpeg = find_ffmpeg()
     files, encode_notes = encode(figure.frame, count, fps, palette, ffmpeg)
