@@ -8,7 +8,8 @@ It writes a 3-DOF chain scenario (forced, damped, walls at both ends) into a tem
 folder, runs the command line on it ``--repeat`` times and prints each wall time (the whole
 command: start-up, simulation, 300 frames, GIF and, where ffmpeg is on PATH, mp4), the CPU
 time it and ffmpeg spent (what a quiet machine would take, about, with ffmpeg on the
-second core), the load average and the files' sizes; and checks that every run wrote the
+second core), the load average, the peak memory of the largest process and the files'
+sizes; and checks that every run wrote the
 same bytes.
 """
 
@@ -71,7 +72,8 @@ def main() -> None:
             digests.add(tuple(hashlib.sha256(p.read_bytes()).hexdigest() for p in files))
             print(
                 f"run {run + 1}: {elapsed:.2f} s wall, {cpu:.2f} s CPU (springmass and "
-                f"ffmpeg), load {os.getloadavg()[0]:.1f} ({sizes})"
+                f"ffmpeg), load {os.getloadavg()[0]:.1f}, largest process "
+                f"{after.ru_maxrss / 1024:.0f} MB ({sizes})"
             )
         print("same bytes every run:", len(digests) == 1)
 
