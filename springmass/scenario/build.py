@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import ConfigError, Problem
-from ..loads import Load
+from ..loads import Load, LoadSum
 from ..results import ModalResult
 from ..simulation import MAX_PHASE, output_count
 from ..system import HarmonicForce, LinearSystem
@@ -112,8 +112,16 @@ class CoreObjects:
                 self.forcing,
                 lambda values, path: _broadcast(values, n, path, self.source),
                 self.source,
+                n,
             )
         return _broadcast(self.forcing.amplitude, n, ("forcing", "amplitude"), self.source)
+
+    @property
+    def force_power(self) -> int:
+        """``p`` of the sweep's force ``F omega^p``: 2 for a rotating unbalance, else 0."""
+        from .load_build import sweep_force_power
+
+        return sweep_force_power(self.forcing)
 
     def sweep_grid(
         self, system: LinearSystem, points: int | None = None, modes: ModalResult | None = None
@@ -340,8 +348,10 @@ class CoreObjects:
         omega, reference = built.get("grid", (None, None))
         force, load_warnings = built.get("force", (None, ()))
         base = built.get("base")
+        applied = force  # forcing: alone, without the ground's equivalent load
         if base is not None and self.simulation is not None:
-            force = base.load(system)  # the ground's equivalent load (forcing: is refused)
+            ground = base.load(system)  # the ground's equivalent load -M r a_g
+            force = ground if force is None else LoadSum((force, ground))
         if base is not None and self.sweep is not None:
             built["amplitude"] = -(system.M @ base.influence)  # per unit ground acceleration
         self._case = Case(
@@ -349,12 +359,14 @@ class CoreObjects:
             modes=modes,
             force=force,
             force_amplitude=built.get("amplitude"),
+            force_power=self.force_power if base is None else 0,
             x0=built["initial"][0],
             v0=built["initial"][1],
             omega=omega,
             reference=reference,
             load_warnings=load_warnings,
             base=base,
+            applied=applied,
         )
 
     @property
