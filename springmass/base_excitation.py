@@ -82,9 +82,11 @@ class BaseExcitation:
         """The ground's displacement ``y`` [m] at times ``t`` >= 0 of shape (k,): shape (k,).
 
         A harmonic ``a_g = A cos(omega t + phase)`` moves the ground by ``-a_g / omega^2``
-        (about its mean; ``A t^2 cos(phase) / 2`` from rest when ``omega = 0``); a table,
-        zero outside its samples, is integrated twice exactly (a cubic between samples)
-        from rest at ``t = 0``, so a record that ends with a velocity drifts on.
+        (about its mean; ``A t^2 cos(phase) / 2`` from rest when ``omega = 0``). A
+        displacement record is ``y`` itself; a velocity record is integrated once and an
+        acceleration table twice, exactly (a record is piecewise linear, zero outside its
+        samples unless held), from ``y = 0`` at ``t = 0``: a record that ends with a
+        velocity drifts on.
         """
         t = np.asarray(t, dtype=float)
         ground = self.ground_acceleration
@@ -92,27 +94,34 @@ class BaseExcitation:
             if ground.omega > 0:
                 return -self.acceleration(t) / ground.omega**2
             return 0.5 * ground.amplitude[0] * np.cos(ground.phase) * t**2
-        y, _ = _integrated_twice(ground.time, ground.values[:, 0], t)
-        y0, v0 = _integrated_twice(ground.time, ground.values[:, 0], np.zeros(1))
-        return y - y0[0] - v0[0] * t
+        if isinstance(ground, TableRate):
+            time, g, held = ground.table.time, ground.table.values[:, 0], ground.held
+            if ground.order == 2:  # a displacement record: the ground's own motion
+                return np.interp(t, time, g, left=0.0, right=g[-1] if held else 0.0)
+            return _integral(time, g, t, held) - _integral(time, g, np.zeros(1), held)
+        time, a = ground.time, ground.values[:, 0]
+        y = _integral(time, a, t, twice=True)
+        return y - _integral(time, a, np.zeros(1), twice=True) - _integral(time, a, 0.0) * t
 
 
-def _integrated_twice(time: np.ndarray, a: np.ndarray, t: np.ndarray):
-    """``(y, v)`` at ``t``: the exact integrals of the piecewise-linear ``a`` (zero before
-    ``time[0]`` and from ``time[-1]`` on), from rest before ``time[0]``."""
+def _integral(time: np.ndarray, g: np.ndarray, t, held: bool = False, twice: bool = False):
+    """The exact integral (``twice``: double integral) from before ``time[0]`` to ``t`` of
+    the piecewise-linear ``g``: zero before ``time[0]``, after ``time[-1]`` zero, or
+    ``g[-1]`` when ``held`` (not with ``twice``)."""
+    t = np.asarray(t, dtype=float)
     h = np.diff(time)
-    v = np.concatenate([[0.0], np.cumsum(h * (a[:-1] + a[1:]) / 2)])
-    y = np.concatenate([[0.0], np.cumsum(h * v[:-1] + h**2 * (2 * a[:-1] + a[1:]) / 6)])
+    v = np.concatenate([[0.0], np.cumsum(h * (g[:-1] + g[1:]) / 2)])
     i = np.clip(np.searchsorted(time, t, side="right") - 1, 0, time.size - 2)
     tau = t - time[i]
-    slope = (a[i + 1] - a[i]) / h[i]
-    y_in = y[i] + v[i] * tau + a[i] * tau**2 / 2 + slope * tau**3 / 6
-    v_in = v[i] + a[i] * tau + slope * tau**2 / 2
-    after = t >= time[-1]
-    before = t < time[0]
-    y_t = np.where(after, y[-1] + v[-1] * (t - time[-1]), np.where(before, 0.0, y_in))
-    v_t = np.where(after, v[-1], np.where(before, 0.0, v_in))
-    return y_t, v_t
+    slope = (g[i + 1] - g[i]) / h[i]
+    if twice:
+        y = np.concatenate([[0.0], np.cumsum(h * v[:-1] + h**2 * (2 * g[:-1] + g[1:]) / 6)])
+        inside = y[i] + v[i] * tau + g[i] * tau**2 / 2 + slope * tau**3 / 6
+        after = y[-1] + v[-1] * (t - time[-1])
+    else:
+        inside = v[i] + g[i] * tau + slope * tau**2 / 2
+        after = v[-1] + (g[-1] * (t - time[-1]) if held else 0.0)
+    return np.where(t >= time[-1], after, np.where(t < time[0], 0.0, inside))
 
 
 def transmissibility(

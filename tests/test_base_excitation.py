@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from springmass.base_excitation import BaseExcitation
-from springmass.loads import Table
+from springmass.loads import Table, TableRate
 from springmass.system import HarmonicForce
 
 
@@ -41,3 +41,20 @@ def test_a_table_that_starts_later_leaves_the_ground_at_rest_until_then():
     t = np.array([0.0, 0.5, 1.0, 1.5, 2.0])
     expected = np.where(t < 1.0, 0.0, 2.0 * (t - 1.0) ** 2)
     np.testing.assert_allclose(base.displacement(t), expected, rtol=1e-12, atol=1e-15)
+
+
+def test_a_displacement_record_is_the_ground_motion_itself():
+    record = Table([0.5, 1.0, 1.5], [0.0, 0.02, 0.01])
+    base = BaseExcitation(np.ones(1), TableRate(record, 2, held=True))
+    t = np.array([0.0, 0.5, 0.75, 1.25, 2.0])
+    np.testing.assert_allclose(base.displacement(t), [0, 0, 0.01, 0.015, 0.01], rtol=1e-12)
+
+
+def test_a_velocity_record_is_integrated_once_exactly():
+    # v = 2 m/s on [1, 3), 0 outside: y = 2 (t - 1) there, 4 m after
+    base = BaseExcitation(np.ones(1), TableRate(Table([1.0, 3.0], [2.0, 2.0]), 1))
+    t = np.array([0.0, 1.0, 2.5, 3.0, 5.0])
+    np.testing.assert_allclose(base.displacement(t), [0, 0, 3, 4, 4], rtol=1e-12, atol=1e-15)
+    held = BaseExcitation(np.ones(1), TableRate(Table([0.0, 1.0], [0.0, 1.0]), 1, held=True))
+    t = np.array([0.5, 1.0, 2.0])  # v = t on [0, 1], then held at 1 m/s
+    np.testing.assert_allclose(held.displacement(t), [0.125, 0.5, 1.5], rtol=1e-12)
