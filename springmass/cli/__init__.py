@@ -163,17 +163,29 @@ def batch(
             show_default=False,
         ),
     ] = None,
+    report_page: Annotated[
+        bool, typer.Option("--report", help="Then write OUT/report.html (see `report`).")
+    ] = False,
 ) -> None:
     """Run every analysis of every scenario, in parallel; write OUT/index.json.
 
     One failing scenario does not stop the others: they finish, the failures are listed
-    and the exit code is 1. With --check, exit 0 when every regenerated file matches OUT
-    (numbers within a relative 1e-9), else 1 with the files that differ.
+    and the exit code is 1; --report then writes OUT/report.html. With --check, exit 0
+    when every regenerated file matches OUT (numbers within a relative 1e-9), else 1 with
+    the files that differ.
     """
 
     from ..app import batch as batch_module
     from ..app.check import check as check_all
 
+    if check and report_page:
+        fail(
+            EXIT_BAD_INPUT,
+            [
+                "--report: --check changes nothing in OUT; run `springmass "
+                "report OUT` once the check passes"
+            ],
+        )
     targets = paths or [Path("configs")]
     started = time.monotonic()
     with progress_bar() as progress:
@@ -195,6 +207,10 @@ def batch(
             f"{len(report.failures)} failed; results in {out} "
             f"({time.monotonic() - started:.1f} s)"
         )
+    if report_page and not check:  # of what is in OUT now, failures included
+        from ..app.report import write_report
+
+        report_written([write_report(out)])
     if report.failures or differences:
         raise typer.Exit(EXIT_NUMERICAL)
 
@@ -284,6 +300,14 @@ def integrators() -> None:
     widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]) - 1)]
     for row in rows:
         echo("  ".join(c.ljust(w) for c, w in zip(row, widths)) + "  " + row[-1])
+
+
+# the two picture commands live in their own module; registered here, in the help's order
+from .pictures import animate as _animate  # noqa: E402
+from .pictures import report as _report  # noqa: E402
+
+app.command(name="animate")(_animate)
+app.command(name="report")(_report)
 
 
 def main() -> None:
