@@ -28,7 +28,7 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.linalg import splu
 
-from .system import SYMMETRY_RTOL, LinearSystem
+from .system import SYMMETRY_RTOL, LinearSystem, collect_problems
 
 #: Most DOF of a sparse model (a 3-D lattice of 10^6 DOF factors in minutes and GB).
 MAX_SPARSE_DOF = 1_000_000
@@ -115,23 +115,7 @@ def check_sparse_definite(name: str, a: sp.csc_matrix, positive: bool) -> None:
 def sparse_problems(M, C, K) -> list[str]:
     """Every rule ``M``, ``C``, ``K`` break, one message each beginning with the matrix's name
     (as :func:`springmass.system.matrix_problems`, for sparse matrices)."""
-    problems, matrices = [], {}
-    for name, a in (("M", M), ("C", C), ("K", K)):
-        try:
-            matrices[name] = as_sparse(name, a)
-        except ValueError as exc:
-            problems.append(str(exc))
-    shapes = {a.shape for a in matrices.values()}
-    if len(shapes) > 1:
-        got = ", ".join(f"{matrices[k].shape}" for k in matrices)
-        return [*problems, f"`M`, `C` and `K` must have the same size; got {got}"]
-    for name, positive in (("M", True), ("C", False), ("K", False)):
-        if name in matrices:
-            try:
-                check_sparse_definite(name, matrices[name], positive=positive)
-            except ValueError as exc:
-                problems.append(str(exc))
-    return problems
+    return collect_problems(M, C, K, as_sparse, check_sparse_definite)
 
 
 @dataclass(frozen=True, eq=False)

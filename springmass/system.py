@@ -94,10 +94,17 @@ def matrix_problems(M: ArrayLike, C: ArrayLike, K: ArrayLike) -> list[str]:
     ``M`` must be symmetric positive definite, ``C`` and ``K`` symmetric positive
     semi-definite, all square, finite and of one size.
     """
+    return collect_problems(M, C, K, as_matrix, check_definite)
+
+
+def collect_problems(M, C, K, convert, definite) -> list[str]:
+    """The problems of ``M``, ``C``, ``K``: each converted by ``convert(name, a)`` (which
+    raises ``ValueError`` for a bad matrix), then, when they are of one size, checked by
+    ``definite(name, a, positive=...)`` (``M`` positive definite, ``C`` and ``K`` semi-)."""
     problems, matrices = [], {}
     for name, a in (("M", M), ("C", C), ("K", K)):
         try:
-            matrices[name] = as_matrix(name, a)
+            matrices[name] = convert(name, a)
         except ValueError as exc:
             problems.append(str(exc))
     shapes = {a.shape for a in matrices.values()}
@@ -107,7 +114,7 @@ def matrix_problems(M: ArrayLike, C: ArrayLike, K: ArrayLike) -> list[str]:
     for name, positive in (("M", True), ("C", False), ("K", False)):
         if name in matrices:
             try:
-                check_definite(name, matrices[name], positive=positive)
+                definite(name, matrices[name], positive=positive)
             except ValueError as exc:
                 problems.append(str(exc))
     return problems
