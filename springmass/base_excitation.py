@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .loads import Table, TableRate
+from .loads import Load, Table, TableRate
 from .system import HarmonicForce, LinearSystem, real_array
 
 
@@ -33,22 +33,23 @@ class BaseExcitation:
     ----------
     influence : array_like, shape (n,)
         ``r``: the displacement of each DOF when the ground moves rigidly by 1 m [-].
-    ground_acceleration : HarmonicForce, Table or TableRate
-        ``a_g(t)`` [m/s^2] as a load of one DOF: a harmonic, a recorded table, or the
-        exact derivative of a recorded velocity (or second derivative of a displacement).
+    ground_acceleration : HarmonicForce or Load
+        ``a_g(t)`` [m/s^2] as a load of one DOF: a harmonic, a recorded table, the exact
+        derivative of a recorded velocity (or second derivative of a displacement), or any
+        load shape of :mod:`springmass.loads` (a step, ramp, pulse, impulse, chirp).
     """
 
     influence: np.ndarray
-    ground_acceleration: HarmonicForce | Table | TableRate
+    ground_acceleration: HarmonicForce | Load
 
     def __post_init__(self):
         r = np.atleast_1d(real_array("influence", self.influence))
         if r.ndim != 1 or not np.all(np.isfinite(r)):
             raise ValueError("`influence` must be a finite vector of shape (n,)")
         ground = self.ground_acceleration
-        if not isinstance(ground, (HarmonicForce, Table, TableRate)):
+        if not isinstance(ground, (HarmonicForce, Load)):
             raise ValueError(
-                "`ground_acceleration` must be a HarmonicForce, a Table or a TableRate; "
+                "`ground_acceleration` must be a HarmonicForce or a Load; "
                 f"got {type(ground).__name__}"
             )
         size = ground.amplitude.size if isinstance(ground, HarmonicForce) else ground.n_dof
@@ -57,7 +58,7 @@ class BaseExcitation:
         r.setflags(write=False)
         object.__setattr__(self, "influence", r)
 
-    def load(self, system: LinearSystem) -> HarmonicForce | Table | TableRate:
+    def load(self, system: LinearSystem) -> HarmonicForce | Load:
         """The equivalent load ``-M r a_g(t)`` [N] on ``system``, of the ground's kind."""
         if system.n_dof != self.influence.size:
             raise ValueError(
@@ -68,11 +69,7 @@ class BaseExcitation:
         ground = self.ground_acceleration
         if isinstance(ground, HarmonicForce):
             return HarmonicForce(mass * ground.amplitude[0], ground.omega, ground.phase)
-        if isinstance(ground, TableRate):
-            record = ground.table
-            scaled = Table(record.time, np.outer(record.values[:, 0], mass))
-            return TableRate(scaled, ground.order, ground.held)
-        return Table(ground.time, np.outer(ground.values[:, 0], mass))
+        return ground.along(mass)
 
     def acceleration(self, t: np.ndarray) -> np.ndarray:
         """``a_g`` [m/s^2] at times ``t`` of shape (k,): shape (k,)."""
@@ -99,6 +96,8 @@ class BaseExcitation:
             if ground.order == 2:  # a displacement record: the ground's own motion
                 return np.interp(t, time, g, left=0.0, right=g[-1] if held else 0.0)
             return _integral(time, g, t, held) - _integral(time, g, np.zeros(1), held)
+        if not isinstance(ground, Table):  # a load shape: integrated on samples, to draw
+            return _sampled_displacement(ground, t)
         time, a = ground.time, ground.values[:, 0]
         y = _integral(time, a, t, twice=True)
         return y - _integral(time, a, np.zeros(1), twice=True) - _integral(time, a, 0.0) * t
@@ -172,3 +171,31 @@ def absolute_acceleration(
     if applied is not None:
         rhs = rhs - np.broadcast_to(applied, rhs.shape)
     return -np.linalg.solve(system.M, rhs.reshape(-1, n).T).T.reshape(z.shape)
+
+
+#: Samples of a shaped ground acceleration integrated for its displacement (a drawing's).
+DISPLACEMENT_SAMPLES = 20_001
+
+
+def _sampled_displacement(ground: Load, t: np.ndarray) -> np.ndarray:
+    """``y`` [m] at ``t`` of a ground acceleration load with no closed integral here (a step,
+    ramp, pulse, impulse, chirp): its samples and breakpoints integrated twice by the
+    trapezoid rule from rest at ``t = 0``, impulses as velocity jumps. Accurate to the
+    drawing (``animate``), not a result: the run itself solves the load exactly."""
+    from scipy.integrate import cumulative_trapezoid
+
+    end = float(np.max(t)) if np.size(t) else 0.0
+    if end <= 0.0:
+        return np.zeros(np.shape(t))
+    points = ground.breakpoints()
+    grid = np.unique(
+        np.concatenate(
+            [np.linspace(0.0, end, DISPLACEMENT_SAMPLES), points[(points > 0) & (points < end)]]
+        )
+    )
+    v = cumulative_trapezoid(ground(grid)[:, 0], grid, initial=0.0)
+    for at, magnitude in ground.impulses():
+        if 0.0 <= at <= end:
+            v = v + float(magnitude[0]) * (grid >= at)
+    y = cumulative_trapezoid(v, grid, initial=0.0)
+    return np.interp(t, grid, y)

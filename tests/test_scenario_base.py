@@ -158,7 +158,13 @@ HARMONIC = {"type": "harmonic", "amplitude": 1.0, "frequency": 1.0}
             {},
             r"give exactly one of frequency \(rad/s\) or frequency_hz",
         ),
-        ({"acceleration": {"type": "step"}}, ONE_DOF, {}, r"must be \{type: table"),
+        (
+            {"acceleration": {"type": "step"}},
+            ONE_DOF,
+            {},
+            r"\[base -> acceleration -> amplitude\] is required",
+        ),
+        ({"acceleration": {"type": "unbalance"}}, ONE_DOF, {}, r"must be \{type: table"),
     ],
 )
 def test_bad_base_sections_are_refused_in_one_line(base, system, extra, message):
@@ -387,3 +393,54 @@ def test_a_displacement_record_off_the_step_grid_is_warned_of_in_one_line():
         "fixed-step method applies each at the next step; give the record at the step's times "
         "to apply them on time",
     )
+
+
+def test_a_ground_acceleration_may_be_any_load_shape():
+    """A step of ground acceleration A at t0 on an undamped 1-DOF: z'' + w^2 z = -A, so
+    z = -(A / w^2)(1 - cos w (t - t0)) after t0, exactly; a half-sine ground pulse is the
+    forcing pulse -m A on the same system (the equivalent load), to rounding."""
+    from springmass.app.run import simulate
+
+    w, A, t0 = 3.0, 2.0, 0.25
+    system = {"mass": 2.0, "natural_frequency": w}
+    step = {"acceleration": {"type": "step", "amplitude": A, "start": t0}}
+    ts = simulate(scenario_from_data({"system": system, "base": step, "simulation": SIM}))
+    t = ts.t
+    z = np.where(t >= t0, -(A / w**2) * (1 - np.cos(w * (t - t0))), 0.0)
+    np.testing.assert_allclose(ts.x_exact[0, :, 0], z, rtol=0, atol=1e-12)
+    pulse = {"type": "pulse", "shape": "half-sine", "amplitude": A, "duration": 0.3, "start": 0.1}
+    ground = simulate(
+        scenario_from_data({"system": system, "base": {"acceleration": pulse}, "simulation": SIM})
+    )
+    forced = {**pulse, "amplitude": -2.0 * A}  # -m A
+    load = simulate(scenario_from_data({"system": system, "forcing": forced, "simulation": SIM}))
+    np.testing.assert_allclose(ground.x_exact, load.x_exact, rtol=0, atol=1e-15)
+
+
+@pytest.mark.parametrize(
+    ("base", "message"),
+    [
+        (
+            {"displacement": {"type": "step", "amplitude": 0.01}},
+            r"\[base\] a displacement given as a step is not supported",
+        ),
+        (
+            {"acceleration": {"type": "step", "amplitude": [1.0, 2.0]}},
+            r"\[base -> acceleration -> amplitude\] must be one number \[m/s\^2\]; got 2",
+        ),
+        (
+            {
+                "acceleration": {
+                    "type": "pulse",
+                    "shape": "half-sine",
+                    "amplitude": 1,
+                    "duration": 5,
+                }
+            },
+            r"\[base -> acceleration",
+        ),
+    ],
+)
+def test_a_shaped_ground_motion_is_refused_where_it_cannot_be_one(base, message):
+    with pytest.raises(ConfigError, match=message):
+        scenario(base)

@@ -9,6 +9,7 @@ Pure core: numpy only.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -125,6 +126,17 @@ class Load:
     def impulses(self) -> tuple[tuple[float, np.ndarray], ...]:
         """Ideal impulses ``(time [s], vector (n,) [N s])``; empty except for ``Impulse``."""
         return ()
+
+    def along(self, direction: ArrayLike) -> Load:
+        """This one-DOF load's history times ``direction`` (n,) [-]: the same load on n DOF
+        (a ground acceleration as the equivalent load ``-M r a_g(t)``)."""
+        if self.n_dof != 1:
+            raise ValueError(f"`along` needs a load of one DOF; this one has {self.n_dof}")
+        d = vector("direction", direction)
+        for name in ("amplitude", "magnitude"):
+            if hasattr(self, name):
+                return dataclasses.replace(self, **{name: d * getattr(self, name)[0]})
+        raise NotImplementedError(f"{type(self).__name__} has no `along`")
 
     def pieces(self, t0: ArrayLike, t1: ArrayLike) -> Pieces:
         """The load on the intervals ``[t0_i, t1_i]`` (each shape (p,)), which the caller

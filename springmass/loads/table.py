@@ -87,6 +87,11 @@ class Table(Load):
     def breakpoints(self) -> np.ndarray:
         return self.time
 
+    def along(self, direction) -> Table:
+        if self.n_dof != 1:
+            raise ValueError(f"`along` needs a load of one DOF; this one has {self.n_dof}")
+        return Table(self.time, np.outer(self.values[:, 0], direction))
+
     def _interval(self, t: np.ndarray, right: bool) -> np.ndarray:
         """``searchsorted(time, t, side) - 1``: the sample starting (right limit) or ending
         (left limit) the interval of each ``t``; -1 before the record, k - 1 after it."""
@@ -162,6 +167,9 @@ class TableRate(Load):
 
     def breakpoints(self) -> np.ndarray:
         return self.table.time
+
+    def along(self, direction) -> TableRate:
+        return TableRate(self.table.along(direction), self.order, self.held)
 
     def impulses(self) -> tuple[tuple[float, np.ndarray], ...]:
         time, values = self.table.time, self.table.values

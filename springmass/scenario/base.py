@@ -24,6 +24,7 @@ from ..errors import ConfigError, Problem
 from ..loads import Table, TableRate
 from ..results import ModalResult
 from ..system import HarmonicForce, LinearSystem
+from .loads import ChirpLoad, ImpulseLoad, PulseLoad, RampLoad, StepLoad
 from .tables import read_table
 from .values import Model, NonNegative, Number, Vector, hertz, tagged
 
@@ -79,21 +80,32 @@ class GroundTable(Model):
         return self
 
 
+#: The load shapes a ground acceleration may also take (m/s^2 for their amplitudes).
+SHAPES = {"step": StepLoad, "ramp": RampLoad, "pulse": PulseLoad, "impulse": ImpulseLoad}
+SHAPES["chirp"] = ChirpLoad
+
+
 def _motion_kind(value: Any) -> str | None:
     if isinstance(value, (GroundHarmonic, GroundTable)):
         return "ground-" + value.type
+    if isinstance(value, tuple(SHAPES.values())):
+        return "load-" + value.type
     if isinstance(value, dict) and value.get("type") in ("harmonic", "table"):
         return "ground-" + value["type"]
+    if isinstance(value, dict) and value.get("type") in SHAPES:
+        return "load-" + value["type"]
     return None
 
 
 GroundMotion = tagged(
     _motion_kind,
     "ground_form",
-    "must be {type: table, file: ..}, {type: table, time: [..], values: [..]} or "
-    "{type: harmonic, amplitude: .., frequency: ..}",
+    "must be {type: table, file: ..}, {type: table, time: [..], values: [..]}, "
+    "{type: harmonic, amplitude: .., frequency: ..} or (an acceleration) a step, ramp, "
+    "pulse, impulse or chirp as in forcing:",
     ground_harmonic=GroundHarmonic,
     ground_table=GroundTable,
+    **{f"load_{name}": model for name, model in SHAPES.items()},
 )
 
 
@@ -116,6 +128,16 @@ class Base(Model):
                 "{got}",
                 {"got": "none given" if not given else " and ".join(given) + " given"},
             )
+        if given[0] != "acceleration" and isinstance(
+            getattr(self, given[0]), tuple(SHAPES.values())
+        ):
+            raise PydanticCustomError(
+                "base_form",
+                "a {kind} given as a {shape} is not supported: its acceleration would hold "
+                "impulses of impulses; give the ground's acceleration as the {shape}, or the "
+                "{kind} as a table or harmonic",
+                {"kind": given[0], "shape": getattr(self, given[0]).type},
+            )
         return self
 
     @property
@@ -131,6 +153,11 @@ class Base(Model):
     def harmonic(self) -> bool:
         return isinstance(self.motion, GroundHarmonic)
 
+    @property
+    def shaped(self) -> bool:
+        """Whether the motion is one of the load shapes (:data:`SHAPES`)."""
+        return isinstance(self.motion, tuple(SHAPES.values()))
+
 
 def base_excitation(
     base: Base,
@@ -139,10 +166,12 @@ def base_excitation(
     chain: bool,
     source: str,
     omega: float | None = None,
+    run_end: float = math.inf,
 ) -> BaseExcitation:
     """The core's :class:`BaseExcitation` of ``base:`` on ``system`` (``chain``: whether
     ``system:`` is a chain or one DOF, whose ground is every wall). ``omega`` [rad/s]
-    stands in for a harmonic's missing frequency (a sweep's).
+    stands in for a harmonic's missing frequency (a sweep's); ``run_end`` [s] is the last
+    output time of the run (a shape must act within it).
 
     Raises
     ------
@@ -178,6 +207,8 @@ def base_excitation(
         r = np.array(base.influence)
     kind, motion = base.kind, base.motion
     where = (kind,)
+    if base.shaped:
+        return BaseExcitation(r, _shaped(motion, source, run_end))
     if isinstance(motion, GroundTable):
         if motion.file is not None:
             time, values = read_table(motion.file, source, ("base", kind, "file"))
@@ -219,3 +250,30 @@ def base_excitation(
         else:
             ground = HarmonicForce([A], w, phase)
     return BaseExcitation(r, ground)
+
+
+def _shaped(motion, source: str, run_end: float):
+    """A ground acceleration given as a load shape: the same load, of one DOF [m/s^2]."""
+    from .load_build import build_loads
+
+    def one(values: list, path: tuple) -> np.ndarray:
+        if len(values) != 1:
+            raise ConfigError(
+                source, [Problem(path, f"must be one number [m/s^2]; got {len(values)}")]
+            )
+        return np.array(values, dtype=float)
+
+    def no_ratio(path: tuple) -> float:
+        raise ConfigError(source, [Problem(path, "is not for a ground motion: give rad/s or Hz")])
+
+    try:
+        load, _ = build_loads(motion, 1, source, one, no_ratio, run_end)
+    except ConfigError as exc:  # its problems at base -> acceleration, not forcing
+        raise ConfigError(
+            source,
+            [
+                Problem(("base", "acceleration") + p.path[1:], p.message, p.line)
+                for p in exc.problems
+            ],
+        ) from None
+    return load

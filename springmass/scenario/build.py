@@ -91,7 +91,8 @@ class CoreObjects(Refusals):
         chain = not isinstance(self.system, (MatrixSystem, FileSystem))
         # a sweep alone supplies the frequency: 0 stands in for a harmonic that has none
         omega = None if self.simulation is not None else 0.0
-        return base_excitation(self.base, system, modes, chain, self.source, omega)
+        end = self._run_end() if self.simulation is not None else math.inf
+        return base_excitation(self.base, system, modes, chain, self.source, omega, end)
 
     def _lowest_frequency(
         self, system: LinearSystem, path: tuple, message: str, modes: ModalResult | None
