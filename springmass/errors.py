@@ -22,15 +22,20 @@ class Problem:
         What is wrong and how to fix it, starting with the rule ("must be > 0 ...").
     line : int or None
         1-based line in the file, where known.
+    option : str or None
+        The command-line option that gave the value (``--set system.mass=-1``), if one did.
     """
 
     path: tuple
     message: str
     line: int | None = None
+    option: str | None = None
 
     def format(self, source: str) -> str:
-        """One line: ``FILE:LINE: [a -> b] message``, with anything unprintable escaped."""
+        """One line: ``FILE:LINE: [a -> b] message`` (``FILE: OPTION: [a -> b] message`` for
+        a value given on the command line), with anything unprintable escaped."""
         where = f"{source}:{self.line}" if self.line else source
+        where = f"{where}: {self.option}" if self.option else where
         field = " -> ".join(
             str(p) if isinstance(p, int) else shown(str(p), quote=False) for p in self.path
         )

@@ -292,10 +292,30 @@ def test_sweep_points_option_has_the_files_limit(tmp_path):
     assert not any(tmp_path.iterdir())
 
 
-def test_a_study_outside_batch_says_so(tmp_path):
-    result = invoke("sweep", ROOT / "configs" / "amplification-family.yaml", "--out", tmp_path)
-    assert result.exit_code == 0
-    assert "its `study:` runs under `springmass batch`" in result.output
+@pytest.mark.parametrize(
+    ("command", "config", "family"),
+    [
+        ("sweep", "amplification-family.yaml", {"study_sweep.csv", "study_amplitude.png"}),
+        ("run", "forcing-ratio-family.yaml", {"study_timeseries.csv"}),
+    ],
+)
+def test_a_study_runs_under_run_and_sweep_as_under_batch(tmp_path, command, config, family):
+    """Regression: ``run`` and ``sweep`` wrote the base scenario of a ``study:`` only (with
+    a note that batch runs it); they write the family too, byte for byte as batch does."""
+    path = ROOT / "configs" / config
+    result = invoke(command, path, "--out", tmp_path / "one")
+    assert result.exit_code == 0, result.output
+    assert "note:" not in result.output
+    assert invoke("batch", path, "--out", tmp_path / "all", "-j", 1).exit_code == 0
+    name = path.stem
+    written = {p.name for p in (tmp_path / "one" / name).iterdir()}
+    assert family <= written
+    for file in (f for f in written if f.startswith("study_")):
+        one = (tmp_path / "one" / name / file).read_bytes()
+        assert one == (tmp_path / "all" / name / file).read_bytes(), file
+    summary = json.loads((tmp_path / "one" / name / "summary.json").read_text())
+    batch_summary = json.loads((tmp_path / "all" / name / "summary.json").read_text())
+    assert summary["study"] == batch_summary["study"]
 
 
 @pytest.mark.parametrize("command", ["run", "sweep", "validate", "compare"])

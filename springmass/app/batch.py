@@ -104,8 +104,12 @@ def run(
     out: Path,
     jobs: int | None = None,
     progress: Callable[[Outcome, int, int], None] | None = None,
+    overrides=(),
 ) -> Report:
     """Run every analysis of every scenario under ``paths`` into ``out``; write ``index.json``.
+
+    ``overrides`` (``--set KEY=VALUE``) are set in every file; a file they do not fit is
+    that scenario's failure, as a bad file is.
 
     A scenario that fails (bad file, diverging method, unwritable folder) is recorded in the
     report and the others go on. ``progress(outcome, done, total)`` is called as each
@@ -118,7 +122,7 @@ def run(
     files = scenario_paths(paths)
     outcomes: dict[str, Outcome] = {}
     scenarios = []
-    for path, loaded in load_each(files):
+    for path, loaded in load_each(files, overrides=overrides):
         if isinstance(loaded, Refusal):
             outcomes[str(path)] = Outcome(loaded.name, str(path), error="; ".join(loaded.lines))
             continue

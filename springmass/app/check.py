@@ -35,7 +35,7 @@ PNG_PIXEL_SHARE = 1e-3
 
 
 def check(
-    paths: list[Path], out: Path, jobs: int | None = None, progress=None
+    paths: list[Path], out: Path, jobs: int | None = None, progress=None, overrides=()
 ) -> tuple[Report, list[str]]:
     """Regenerate into a temporary folder and compare with ``out``; ``out`` is not touched.
 
@@ -45,7 +45,7 @@ def check(
     """
     with tempfile.TemporaryDirectory(prefix="springmass-check-") as tmp:
         fresh = Path(tmp)
-        report = run(paths, fresh, jobs, progress)
+        report = run(paths, fresh, jobs, progress, overrides)
         differences = []
         produced = set()
         for outcome in report.outcomes:

@@ -60,8 +60,9 @@ def unique_files(paths) -> list[Path]:
 _MESSAGE_CHARS = 200
 
 
-def load_file(path: Path):
-    """One scenario file; every way of failing to read it is that file's :class:`ConfigError`.
+def load_file(path: Path, overrides=()):
+    """One scenario file (with ``overrides``, ``--set KEY=VALUE``); every way of failing to
+    read it is that file's :class:`ConfigError`.
 
     This is the per-file boundary of ``batch``, ``validate`` and ``run``: whatever a file
     holds (nesting deep enough to exhaust the parser's recursion, a literal Python refuses
@@ -71,7 +72,7 @@ def load_file(path: Path):
     from ..scenario import load_scenario
 
     try:  # the loader explains links, folders, pipes and unreadable files itself
-        return load_scenario(path)
+        return load_scenario(path, overrides)
     except ConfigError:
         raise
     except RecursionError:
@@ -95,11 +96,12 @@ class Refusal:
 
 
 def load_each(
-    paths: list[Path], folder: Callable[[Path], str] | None = None
+    paths: list[Path], folder: Callable[[Path], str] | None = None, overrides=()
 ) -> list[tuple[Path, object]]:
     """``(path, Scenario or Refusal)`` for each file, in order: what ``batch`` and the other
     commands share, each then reporting refusals its own way. With ``folder``, a folder is
-    refused with the message ``folder(path)`` instead of being read."""
+    refused with the message ``folder(path)`` instead of being read; ``overrides`` are set
+    in every file."""
     import os
 
     from ..scenario import name_clash
@@ -110,7 +112,7 @@ def load_each(
             entries.append((path, Refusal(path, path.stem, (folder(path),))))
             continue
         try:
-            scenario = load_file(path)
+            scenario = load_file(path, overrides)
         except ConfigError as exc:
             lines = tuple(p.format(exc.source) for p in exc.problems)
             entries.append((path, Refusal(path, path.stem, lines)))

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..output.writing import write_results
 from ..results import ResponseSpectrum
 from ..scenario import Scenario
 from ..spectrum import response_spectrum
@@ -30,5 +29,8 @@ def spectrum(scenario: Scenario) -> ResponseSpectrum:
 
 
 def run_spectrum(scenario: Scenario, out: Path = DEFAULT_OUT, jobs: int = 1) -> list[Path]:
-    """Compute the scenario's response spectrum and write its files into ``out / name``."""
-    return write_results(out, scenario, spectrum=spectrum(scenario), jobs=jobs)
+    """Compute the scenario's response spectrum (and its study's members) and write its
+    files into ``out / name``."""
+    from .run import run_analyses
+
+    return run_analyses(scenario, out, ("spectrum",), jobs=jobs)[0]

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..output.writing import write_results
 from ..scenario import Scenario
 from .arguments import DEFAULT_OUT, require_scenario
 
@@ -29,5 +28,8 @@ def sweep(scenario: Scenario, points: int | None = None):
 def run_sweep(
     scenario: Scenario, out: Path = DEFAULT_OUT, points: int | None = None, jobs: int = 1
 ):
-    """Sweep ``scenario`` and write its files into ``out / name``; return the paths."""
-    return write_results(out, scenario, sw=sweep(scenario, points), jobs=jobs)
+    """Sweep ``scenario`` (and its study's members) and write its files into
+    ``out / name``; return the paths."""
+    from .run import run_analyses
+
+    return run_analyses(scenario, out, ("sweep",), points=points, jobs=jobs)[0]

@@ -3,16 +3,17 @@
 from __future__ import annotations
 
 from .boundary import echo
+from .voice import Voice
 
 
 def count_of(n: int, noun: str) -> str:
     return f"{n} {noun}" if n == 1 else f"{n} {noun}s"
 
 
-def batch_summary(report) -> None:
+def batch_summary(report, say: Voice) -> None:
+    """Every warning, and the table of the scenarios that failed (stderr, always)."""
     for outcome in report.outcomes:
-        for warning in outcome.warnings:
-            echo(f"warning: {outcome.name}: {warning}", err=True)
+        say.warn(outcome.name, outcome.warnings)
     if report.failures:
         width = max(len("scenario"), *(len(o.name) for o in report.failures))
         echo(f"\n{len(report.failures)} of {len(report.outcomes)} scenarios failed:", err=True)
@@ -22,13 +23,17 @@ def batch_summary(report) -> None:
 
 
 class progress_bar:
-    """A rich progress bar on a terminal; one plain line per scenario otherwise."""
+    """A rich progress bar on a terminal; one plain line per scenario otherwise (none
+    under ``--quiet``; each file written too under ``--verbose``)."""
+
+    def __init__(self, say: Voice):
+        self.say = say
 
     def __enter__(self):
         from ..app.batch import is_terminal
 
         self.bar = None
-        if is_terminal():
+        if is_terminal() and self.say.level >= 1:
             from rich.progress import Progress
 
             self.bar = Progress(transient=True)
@@ -43,7 +48,9 @@ class progress_bar:
                 self.task, completed=done, total=total, description=f"{outcome.name}: {status}"
             )
         else:
-            echo(f"[{done}/{total}] {outcome.name}: {status}")
+            self.say.say(f"[{done}/{total}] {outcome.name}: {status}")
+        for path in sorted(outcome.files):
+            self.say.detail(f"wrote {path}")
 
     def __exit__(self, *exc):
         if self.bar is not None:

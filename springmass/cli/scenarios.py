@@ -1,18 +1,17 @@
-"""The scenarios a command runs: every file loaded and checked before anything runs, and
-what the command tells about them (notes, warnings, files written).
-"""
+"""The scenarios a command runs: every file loaded (with the ``--set`` overrides) and
+checked before anything runs."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from .boundary import EXIT_BAD_INPUT, echo, fail
+from .boundary import EXIT_BAD_INPUT, fail
 
 
-def load_with(configs: list[Path], section: str, instead: str) -> list:
+def load_with(configs: list[Path], section: str, instead: str, overrides=()) -> list:
     """Every scenario, each of which must have ``section`` (else bad input that points to
-    the command ``instead``); a note for those that declare a study."""
-    scenarios = load_all(configs)
+    the command ``instead``)."""
+    scenarios = load_all(configs, overrides)
     missing = [
         f"{s.source}: has no `{section}:` section; add one, or use `springmass {instead}`"
         for s in scenarios
@@ -20,12 +19,12 @@ def load_with(configs: list[Path], section: str, instead: str) -> list:
     ]
     if missing:
         fail(EXIT_BAD_INPUT, missing)
-    _note_studies(scenarios)
     return scenarios
 
 
-def load_all(paths: list[Path]):
-    """Load every scenario, collecting all problems of all files before failing.
+def load_all(paths: list[Path], overrides=()):
+    """Load every scenario (each with ``overrides``), collecting all problems of all files
+    before failing.
 
     A file given twice is loaded once; two files of one ``name`` (one output folder) are
     bad input, as in ``batch``. A folder is bad input that points to ``batch``, which takes
@@ -42,7 +41,7 @@ def load_all(paths: list[Path]):
         )
 
     scenarios, problems = [], []
-    for _, loaded in load_each(unique_files(paths), folder):
+    for _, loaded in load_each(unique_files(paths), folder, overrides):
         if isinstance(loaded, Refusal):
             problems.extend(loaded.lines)
         else:
@@ -50,23 +49,3 @@ def load_all(paths: list[Path]):
     if problems:
         fail(EXIT_BAD_INPUT, problems)
     return scenarios
-
-
-def report_written(paths) -> None:
-    for path in paths:
-        echo(f"wrote {path}")
-
-
-def _note_studies(scenarios) -> None:
-    for scenario in scenarios:
-        if scenario.study is not None:
-            echo(
-                f"note: {scenario.name}: its `study:` runs under `springmass batch`; "
-                "this command writes the base scenario only",
-                err=True,
-            )
-
-
-def warn(scenario_name: str, warnings) -> None:
-    for warning in warnings:
-        echo(f"warning: {scenario_name}: {warning}", err=True)

@@ -20,14 +20,18 @@ def fingerprint(scenario: Scenario) -> str:
 
 
 def scenario_header(scenario: Scenario) -> dict:
-    """The fields every summary starts with."""
-    return {
+    """The fields every summary starts with; ``overrides`` (the ``--set KEY=VALUE`` the
+    scenario was run with) only when there are some."""
+    header = {
         "name": scenario.name,
         "title": scenario.title or scenario.name,
         "source": scenario.source,
         "scenario_sha256": fingerprint(scenario),
         "springmass_version": __version__,
     }
+    if scenario.overrides:
+        header["overrides"] = [o.text for o in scenario.overrides]
+    return header
 
 
 def modal_summary(modes) -> dict:

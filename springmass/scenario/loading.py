@@ -11,15 +11,24 @@ from pydantic import ValidationError
 from ..errors import ConfigError, Problem, shown
 from ..output.paths import MAX_NAME_LENGTH, is_safe_name
 from .model import Scenario
+from .overrides import apply_overrides, attributed, set_field
 from .pydantic_errors import line_of, problem_from_error
 from .values import describe
 from .yaml_reader import parse, read_text
 
 
 def scenario_from_data(
-    data: Any, source: str = "<memory>", lines=None, default_name: str = "scenario"
+    data: Any,
+    source: str = "<memory>",
+    lines=None,
+    default_name: str = "scenario",
+    overrides=(),
 ) -> Scenario:
-    """Validate already-parsed data (a dict) into a checked :class:`Scenario`."""
+    """Validate already-parsed data (a dict) into a checked :class:`Scenario`.
+
+    ``overrides`` are the :class:`~.overrides.Override` already set in ``data``: its
+    problems name them (see :func:`~.overrides.attributed`) and the scenario keeps them.
+    """
     lines = lines or {}
     if not isinstance(data, dict):
         raise ConfigError(
@@ -37,21 +46,24 @@ def scenario_from_data(
         scenario = Scenario.model_validate({"name": default_name, **data})
     except ValidationError as exc:
         problems = [problem_from_error(e, lines) for e in exc.errors(include_url=False)]
-        raise ConfigError(source, problems) from None
+        raise ConfigError(source, [attributed(p, overrides) for p in problems]) from None
     scenario._source = source
     scenario._document = data
+    scenario._overrides = tuple(overrides)
     try:
         scenario.check(expand_study)
     except ConfigError as exc:
         problems = [
-            Problem(p.path, p.message, p.line or line_of(p.path, lines)) for p in exc.problems
+            attributed(Problem(p.path, p.message, p.line or line_of(p.path, lines)), overrides)
+            for p in exc.problems
         ]
         raise ConfigError(source, problems) from None
     return scenario
 
 
-def load_scenario(path: str | Path) -> Scenario:
-    """Read, parse and validate one scenario file.
+def load_scenario(path: str | Path, overrides=()) -> Scenario:
+    """Read, parse and validate one scenario file, with ``overrides`` (each an
+    :class:`~.overrides.Override`, ``--set KEY=VALUE``) set in it first.
 
     Raises
     ------
@@ -63,6 +75,8 @@ def load_scenario(path: str | Path) -> Scenario:
     path = Path(path)
     source = str(path)
     data, lines = parse(read_text(path), source)
+    if overrides and isinstance(data, dict):
+        apply_overrides(data, overrides, source)
     stem = _stem_name(path)
     if isinstance(data, dict) and "name" not in data and not is_safe_name(stem):
         raise ConfigError(
@@ -78,7 +92,7 @@ def load_scenario(path: str | Path) -> Scenario:
                 )
             ],
         )
-    return scenario_from_data(data, source, lines, default_name=stem)
+    return scenario_from_data(data, source, lines, default_name=stem, overrides=overrides)
 
 
 def _stem_name(path: Path) -> str:
@@ -112,7 +126,7 @@ def expand_study(scenario: Scenario) -> list[tuple[dict[str, float], Scenario]]:
     for values in scenario.study.grid():
         data = copy.deepcopy(base)
         for path, value in values.items():
-            message = _set_path(data, path, value)
+            message = set_field(data, path, value)
             if message:
                 problems.append(Problem(("study", "vary", path), message))
         if problems:
@@ -148,27 +162,3 @@ def _varied_field(values: dict, path: tuple) -> str:
         if at[: len(parts)] == parts:
             return field
     return next(iter(values))
-
-
-def _set_path(data: dict, path: str, value: float) -> str | None:
-    """Set ``data[a][b]... = value`` for ``path = "a.b..."``; a message when it cannot be."""
-    parts = [int(p) if p.isdigit() else p for p in path.split(".")]
-    node = data
-    for depth, part in enumerate(parts):
-        last = depth == len(parts) - 1
-        where = shown(".".join(str(p) for p in parts[: depth + 1]), quote=False)
-        if isinstance(part, int):
-            if not isinstance(node, list) or not 0 <= part < len(node):
-                return f"{where}: there is no list entry {part} to vary"
-            if last:
-                node[part] = value
-            else:
-                node = node[part]
-        else:
-            if not isinstance(node, dict):
-                return f"{where}: the scenario has no mapping here to vary a key in"
-            if last:
-                node[part] = value
-            else:
-                node = node.setdefault(part, {})
-    return None

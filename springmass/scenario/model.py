@@ -35,6 +35,12 @@ class Scenario(Model, CoreObjects):
     _document: dict = PrivateAttr(default_factory=dict)
     _members: list | None = PrivateAttr(default=None)
     _case: object = PrivateAttr(default=None)  # the Case its check built
+    _overrides: tuple = PrivateAttr(default=())
+
+    @property
+    def overrides(self) -> tuple:
+        """The ``--set KEY=VALUE`` (:class:`~.overrides.Override`) set in its document."""
+        return self._overrides
 
     @property
     def source(self) -> str:

@@ -10,6 +10,7 @@ from pydantic_core import PydanticCustomError
 
 from ..errors import shown
 from .analyses import Range
+from .overrides import FIELD_PATH
 from .values import MAX_STUDY_MEMBERS, Model, Number, field_error, tagged
 
 
@@ -28,8 +29,6 @@ StudyValues = tagged(
     values_list=list[Number],
     values_range=Range,
 )
-
-_FIELD_PATH = r"^[A-Za-z_][A-Za-z0-9_]*(\.([A-Za-z_][A-Za-z0-9_]*|[0-9]+))*$"
 
 
 def _member_count(vary: dict) -> int:
@@ -53,7 +52,7 @@ class Study(Model):
                 {"count": len(value)},
             )
         for path, values in value.items():
-            if not re.fullmatch(_FIELD_PATH, path) or path.split(".")[0] in ("study", "name"):
+            if not re.fullmatch(FIELD_PATH, path) or path.split(".")[0] in ("study", "name"):
                 raise PydanticCustomError(
                     "study_fields",
                     "{path} is not a field path like system.damping_ratio or forcing.amplitude.0",
