@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Vibration absorber started in its steady state: an undamped mass tuned to the forcing holds the main mass still"
 # Main mass m = 1 kg on k = 1 N/m would resonate at 1 rad/s. The absorber m_a = 0.1 kg on
 # k_a = m_a w^2 = 0.1 N/m is tuned to w = 1 rad/s: at that frequency the main mass's

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Dynamic amplification |X| k / F against frequency ratio, for seven damping ratios"
 # The textbook family: with m = 1 kg, k = 1 N/m and F = 1 N the amplitude in metres is the
 # amplification factor 1 / sqrt((1 - r^2)^2 + (2 zeta r)^2), and the phase is

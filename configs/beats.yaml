@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 name: beats
 title: "Beats: undamped oscillator forced at 0.9 of its natural frequency"
 system:

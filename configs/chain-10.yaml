@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Ten equal masses fixed at both ends: ten modes, w_j = 2 sqrt(k/m) sin(j pi / 22)"
 system:
   chain:

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Critically damped: x'' + 2x' + x = 0 returns to rest as (1 + t) e^(-t), fastest and without overshoot"
 # The same mass, stiffness (omega_n = 1 rad/s) and start as overdamped.yaml and, within
 # 0.5% in omega_n, underdamped.yaml: x stays below 1% of its start after t = 6.64 s (the

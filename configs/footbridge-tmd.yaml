@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Footbridge with a tuned mass damper: a 2 Hz mode under a walker, peak cut about tenfold"
 # One vertical bending mode of a footbridge, as a single modal mass (parameters chosen for
 # this example, typical of light steel footbridges; not a particular bridge):

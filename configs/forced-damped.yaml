@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Forced and damped: x'' + 3x' + 2x = cos t forgets its start and settles on 0.3 sin t + 0.1 cos t"
 system:
   mass: 1.0

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Undamped, forced from rest: beats that slow and swell as the forcing ratio nears 1, then resonance"
 # x'' + x = cos(r t), x(0) = x'(0) = 0: x = (cos rt - cos t) / (1 - r^2) for r != 1, whose
 # envelope 2 / |1 - r^2| |sin((1 - r) t / 2)| beats with period 2 pi / |1 - r|; r = 1 gives

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Impact hammer: a 1 ms half-sine tap on the top of a 2-storey frame rings both modes (9.8 and 25.8 Hz)"
 # A 2-DOF shear frame, parameters derived here (no published source): two 2 kg floors on
 # storey springs of 20 kN/m, so omega = sqrt(k/m) (3 -+ sqrt 5)^(1/2) / sqrt 2 =

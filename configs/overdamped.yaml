@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Overdamped: x'' + 2.5x' + x = 0 creeps back as (4e^(-t/2) - e^(-2t)) / 3, roots -1/2 and -2"
 # The same mass (1 kg), stiffness (1 N/m, omega_n = 1 rad/s) and start (x = 1 m at rest) as
 # critically-damped.yaml, with 1.25 times its damping (zeta = 1.25): s^2 + 2.5 s + 1 has the

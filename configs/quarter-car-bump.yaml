@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Quarter car over a speed bump at 30 km/h: body, suspension travel and tyre"
 # A quarter car, parameters derived here within the ranges of Gillespie, "Fundamentals of
 # Vehicle Dynamics" (SAE, 1992, ch. 5: ride frequency 1-1.5 Hz, wheel hop 10-12 Hz):

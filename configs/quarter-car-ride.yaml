@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Quarter car ride: body transmissibility from road to body, body bounce and wheel hop"
 # The quarter car of quarter-car-bump.yaml (see there for the parameters and their source).
 # A road of height Y cos(omega t) acts on the wheel as the force k_t Y cos(omega t); with

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Forced at sqrt(2) times the natural frequency: quasi-periodic, the motion never repeats"
 system:
   natural_frequency: 1.0

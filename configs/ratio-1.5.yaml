@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Forced at 1.5 times the natural frequency: periodic (period 4 pi), not a pure sine"
 system:
   natural_frequency: 1.0   # rad/s (mass 1 kg)

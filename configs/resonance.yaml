@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Resonance: undamped, forced at its natural frequency, the amplitude grows as t sin(t) / 2"
 system:
   mass: 1.0

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 # A 3-storey shear building under a ground-acceleration record, and the record's spectrum.
 #
 # Parameters, derived (not taken from one source): storey height 3.5 m (10.5 m in all);

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Step response: 10 N on x'' + 2x' + 100x overshoots the static 0.1 m by e^(-pi zeta / sqrt(1 - zeta^2)) = 73 %"
 # A 1-DOF oscillator (omega_n = 10 rad/s, zeta = 0.1) loaded at t = 0 by a constant force
 # F0 = 10 N: x(t) = F0/k [1 - e^(-zeta omega_n t) (cos omega_d t + zeta/sqrt(1 - zeta^2)

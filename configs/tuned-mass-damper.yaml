@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Tuned mass damper (Den Hartog): optimal tuning and damping give two equal, low peaks"
 # Main system m = 1 kg, k = 1 N/m: Omega_n = sqrt(k / m) = 1 rad/s. Mass ratio mu = m_a / m = 0.05.
 # Den Hartog's optimum for a harmonic force on the main mass (his damping ratio is relative to

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Two masses, three springs, three dampers between two walls: wall - k1/c1 - m1 - k2/c2 - m2 - k3/c3 - wall"
 system:
   chain:

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Two-DOF without damping: infinite peaks at the natural frequencies, exact zeros at the anti-resonances"
 system:
   mass: [[2, 0], [0, 3]]           # kg

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Two-DOF (the paper's system): two resonances, a notch where each mass stands still, 180-degree phase flips"
 system:
   mass: [[2, 0], [0, 3]]                          # kg

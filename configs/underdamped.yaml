@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Underdamped: x'' + 0.2x' + 1.01x = 0 decays as e^(-0.1t) while oscillating at 1 rad/s"
 system:
   mass: 1.0          # kg

@@ -7,7 +7,7 @@ import math
 from typing import Annotated, Any, Literal
 
 import numpy as np
-from pydantic import Field, PlainValidator, field_validator, model_validator
+from pydantic import Field, PlainValidator, WithJsonSchema, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
 from ..errors import shown
@@ -115,7 +115,9 @@ def _integrator(value: Any) -> str:
     return value
 
 
-IntegratorName = Annotated[str, PlainValidator(_integrator)]
+IntegratorName = Annotated[
+    str, PlainValidator(_integrator), WithJsonSchema({"enum": list(INTEGRATORS)})
+]
 
 
 class Simulation(Model):
@@ -147,7 +149,7 @@ class Range(Model):
 
     start: NonNegative
     stop: Positive
-    points: int = Field(default=1000)
+    points: int = Field(default=1000, json_schema_extra={"minimum": 3, "maximum": MAX_SWEEP_POINTS})
     spacing: Literal["linear", "log"] = "linear"
 
     @field_validator("points", mode="before")

@@ -11,7 +11,7 @@ from __future__ import annotations
 import difflib
 from typing import Annotated, Any, Literal
 
-from pydantic import Field, PlainValidator, model_validator
+from pydantic import Field, PlainValidator, WithJsonSchema, model_validator
 from pydantic_core import PydanticCustomError
 
 from ..errors import shown
@@ -214,7 +214,8 @@ def _bad_type(value: Any) -> None:
     raise field_error("type", f"unknown load type {shown(kind)}; {hint}choose one of: {known}")
 
 
-BadLoad = Annotated[Any, PlainValidator(_bad_type)]
+#: Always an error (a mapping of no known load type): none in the JSON Schema.
+BadLoad = Annotated[Any, PlainValidator(_bad_type), WithJsonSchema(None)]
 
 
 def _load_kind(value: Any) -> str | None:

@@ -3,7 +3,9 @@ needs more than one section (something to do, a frequency for the forcing)."""
 
 from __future__ import annotations
 
-from pydantic import Field, PrivateAttr, field_validator, model_validator
+from typing import Annotated
+
+from pydantic import Field, PrivateAttr, WithJsonSchema, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
 from ..errors import shown
@@ -21,8 +23,14 @@ from .values import MAX_TITLE_LENGTH, Model, field_error
 class Scenario(Model, CoreObjects):
     """A whole scenario file. See the README for every key and its unit."""
 
-    name: str | None = None
-    title: str | None = None
+    name: Annotated[
+        str | None,
+        WithJsonSchema({"type": "string", "pattern": NAME_PATTERN, "maxLength": MAX_NAME_LENGTH}),
+    ] = None
+    title: Annotated[
+        str | None,
+        WithJsonSchema({"type": ["string", "null"], "maxLength": MAX_TITLE_LENGTH}),
+    ] = None
     system: SystemSpec
     forcing: ForcingSpec | None = None
     base: Base | None = None

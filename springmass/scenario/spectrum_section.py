@@ -22,7 +22,7 @@ class PeriodRange(Model):
 
     start: Positive
     stop: Positive
-    points: int = 200
+    points: int = Field(default=200, json_schema_extra={"minimum": 2, "maximum": MAX_PERIODS})
     spacing: Literal["linear", "log"] = "log"
 
     @field_validator("points", mode="before")

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from pydantic import field_validator
+from pydantic import Field, field_validator
 from pydantic_core import PydanticCustomError
 
 from ..errors import shown
@@ -38,7 +38,13 @@ def _member_count(vary: dict) -> int:
 class Study(Model):
     """Vary one or two scalar fields of the scenario; two fields vary over their grid."""
 
-    vary: dict[str, StudyValues]
+    vary: dict[str, StudyValues] = Field(
+        json_schema_extra={
+            "minProperties": 1,
+            "maxProperties": 2,
+            "propertyNames": {"pattern": FIELD_PATH, "not": {"pattern": r"^(study|name)(\.|$)"}},
+        }
+    )
 
     @field_validator("vary")
     @classmethod

@@ -10,7 +10,7 @@ import math
 from typing import Any
 
 import numpy as np
-from pydantic import BaseModel, field_validator, model_validator
+from pydantic import BaseModel, ConfigDict, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
 from ..damping import modal_damping, rayleigh_damping
@@ -113,6 +113,16 @@ DampingSpec = tagged(
 
 class MatrixSystem(Model):
     """N degrees of freedom by matrices (lists of rows, SI units)."""
+
+    # chosen (see _system_kind) when mass or stiffness is a list: so in the JSON Schema too
+    model_config = ConfigDict(
+        json_schema_extra={
+            "anyOf": [
+                {"properties": {"mass": {"type": "array"}}},
+                {"properties": {"stiffness": {"type": "array"}}},
+            ]
+        }
+    )
 
     mass: Matrix
     stiffness: Matrix

@@ -19,6 +19,7 @@ from pydantic import (
     Discriminator,
     PlainValidator,
     Tag,
+    WithJsonSchema,
 )
 from pydantic_core import PydanticCustomError
 
@@ -217,11 +218,38 @@ def _matrix(value: Any) -> list[list[float]]:
     return rows
 
 
-Number = Annotated[float, PlainValidator(_number)]
-Positive = Annotated[float, PlainValidator(_number), AfterValidator(_positive)]
-NonNegative = Annotated[float, PlainValidator(_number), AfterValidator(_non_negative)]
-Vector = Annotated[list[float], PlainValidator(_vector)]
-Matrix = Annotated[list[list[float]], PlainValidator(_matrix)]
+# The JSON Schema of each (for editors, see :mod:`.json_schema`): a validator of its own has
+# none that pydantic could derive. It holds what a schema can say (a number, its bounds,
+# lists of numbers); the rest (a square matrix, magnitudes below 1e-100) is the loader's.
+_NUMBER_SCHEMA = {"type": "number", "minimum": -MAX_MAGNITUDE, "maximum": MAX_MAGNITUDE}
+_POSITIVE_SCHEMA = {"type": "number", "exclusiveMinimum": 0, "maximum": MAX_MAGNITUDE}
+_NON_NEGATIVE_SCHEMA = {"type": "number", "minimum": 0, "maximum": MAX_MAGNITUDE}
+_VECTOR_SCHEMA = {
+    "anyOf": [_NUMBER_SCHEMA, {"type": "array", "items": _NUMBER_SCHEMA, "minItems": 1}]
+}
+_MATRIX_SCHEMA = {
+    "anyOf": [
+        _NUMBER_SCHEMA,
+        {
+            "type": "array",
+            "items": {"type": "array", "items": _NUMBER_SCHEMA, "minItems": 1},
+            "minItems": 1,
+        },
+    ]
+}
+
+Number = Annotated[float, PlainValidator(_number), WithJsonSchema(_NUMBER_SCHEMA)]
+Positive = Annotated[
+    float, PlainValidator(_number), AfterValidator(_positive), WithJsonSchema(_POSITIVE_SCHEMA)
+]
+NonNegative = Annotated[
+    float,
+    PlainValidator(_number),
+    AfterValidator(_non_negative),
+    WithJsonSchema(_NON_NEGATIVE_SCHEMA),
+]
+Vector = Annotated[list[float], PlainValidator(_vector), WithJsonSchema(_VECTOR_SCHEMA)]
+Matrix = Annotated[list[list[float]], PlainValidator(_matrix), WithJsonSchema(_MATRIX_SCHEMA)]
 
 
 def field_error(field: str, message: str) -> PydanticCustomError:
