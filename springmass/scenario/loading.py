@@ -76,7 +76,7 @@ def load_scenario(path: str | Path, overrides=()) -> Scenario:
     source = str(path)
     data, lines = parse(read_text(path), source)
     if overrides and isinstance(data, dict):
-        apply_overrides(data, overrides, source)
+        overrides = apply_overrides(data, overrides, source)
     stem = _stem_name(path)
     if isinstance(data, dict) and "name" not in data and not is_safe_name(stem):
         raise ConfigError(

@@ -51,6 +51,10 @@ class Override:
     path: str
     value: object
     text: str
+    #: Where it changed a document: the path, or the first mapping it had to create on the
+    #: way (``forcing`` for ``forcing.phase`` in a file without ``forcing:``); set by
+    #: :func:`apply_overrides`.
+    root: tuple | None = None
 
     @property
     def option(self) -> str:
@@ -86,8 +90,24 @@ def parse_override(text: str) -> Override:
     return Override(key, data, text)
 
 
-def apply_overrides(data: dict, overrides, source: str) -> None:
-    """Set every override in ``data`` (a parsed document), in order.
+def _changed(data: dict, parts: tuple) -> tuple:
+    """The first of ``parts``' prefixes that is not in ``data`` yet, else ``parts``."""
+    node = data
+    for depth, part in enumerate(parts):
+        if isinstance(node, dict):
+            if part not in node:
+                return parts[: depth + 1]
+            node = node[part]
+        elif isinstance(node, list) and isinstance(part, int) and 0 <= part < len(node):
+            node = node[part]
+        else:
+            break
+    return parts
+
+
+def apply_overrides(data: dict, overrides, source: str) -> tuple:
+    """Set every override in ``data`` (a parsed document), in order; the overrides, each
+    with the ``root`` of what it changed.
 
     Raises
     ------
@@ -95,8 +115,12 @@ def apply_overrides(data: dict, overrides, source: str) -> None:
         One problem per override that cannot be set: through a value that is no mapping or
         list, or into a field that the document's ``study:`` varies.
     """
-    problems = []
+    import dataclasses
+
+    problems, applied = [], []
     for override in overrides:
+        root = _changed(data, path_parts(override.path))
+        applied.append(dataclasses.replace(override, root=root))
         message = set_field(data, override.path, override.value, verb="set")
         if message:
             problems.append(Problem((), message, option=override.option))
@@ -116,13 +140,14 @@ def apply_overrides(data: dict, overrides, source: str) -> None:
                 )
     if problems:
         raise ConfigError(source, problems)
+    return tuple(applied)
 
 
 def attributed(problem: Problem, overrides) -> Problem:
     """``problem``, naming the last override it lies at or under (then without the file's
     line, which no longer holds the value) or at a mapping above; else as it is."""
     for override in reversed(tuple(overrides)):
-        parts = path_parts(override.path)
+        parts = override.root or path_parts(override.path)
         if problem.path[: len(parts)] == parts:
             return Problem(problem.path, problem.message, None, option=override.option)
         if problem.path and parts[: len(problem.path)] == problem.path:
