@@ -336,7 +336,7 @@ def test_any_failure_to_load_a_file_is_that_files_problem(tmp_path, monkeypatch,
     from springmass import scenario as config
     from springmass.errors import ConfigError
 
-    def failing(path):
+    def failing(path, overrides=()):
         raise raised
 
     monkeypatch.setattr(config, "load_scenario", failing)

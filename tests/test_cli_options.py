@@ -53,7 +53,7 @@ def test_dash_h_is_help_everywhere(command):
 def test_metavars_read_well(command):
     text = invoke(command, "--help").stdout
     for typer_style in ("<list", "<path>", "<int", "<str>", "{"):
-        assert typer_style not in text.split("Options:")[0].replace("{rayleigh", "")
+        assert typer_style not in text.split("Options:")[0]  # the usage and the arguments
     for option in ("--out DIR", "--jobs N", "--set KEY=VALUE"):
         if option.split()[0] in text:
             assert option in text
@@ -157,7 +157,7 @@ def test_set_overrides_fields_before_validation(tmp_path):
         ("title=[1,", "--set title=[1,: the value is not valid YAML"),
     ],
 )
-@pytest.mark.parametrize("command", ["run", "validate"])
+@pytest.mark.parametrize("command", ["run", "sweep", "spectrum", "compare", "validate"])
 def test_set_errors_name_the_option(tmp_path, command, option, message):
     path = write(tmp_path)
     out = ["--out", tmp_path / "out"] if command != "validate" else []

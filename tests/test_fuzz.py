@@ -1342,12 +1342,16 @@ def costs(path: Path) -> dict[str, str | None]:
         grid = scenario.sweep.ratio or scenario.sweep.frequency
         if grid.points * n * max(members, 1) > MAX_SWEEP_VALUES:
             sweep = "long sweep"
-    reasons.update(run=run, sweep=sweep, compare=run)
-    reasons["batch"] = (
+    family = (  # what batch runs; run and sweep of a study run every member's analyses too
         reasons.get("study")
         or (run if sim is not None else None)
         or (sweep if scenario.sweep is not None else None)
     )
+    reasons.update(compare=run, batch=family)
+    if scenario.study is not None:
+        run = run if sim is None else family
+        sweep = sweep if scenario.sweep is None else family
+    reasons.update(run=run, sweep=sweep)
     return reasons
 
 

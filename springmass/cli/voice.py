@@ -27,11 +27,6 @@ class Voice:
         if self.level >= 2:
             echo(text, err=True)
 
-    def note(self, text: str) -> None:
-        """A remark about the run (stderr), not under ``--quiet``."""
-        if self.level >= 1:
-            echo(f"note: {text}", err=True)
-
     def warn(self, scenario_name: str, warnings) -> None:
         """Warnings are always said (stderr): a result may not be what it seems."""
         for warning in warnings:
