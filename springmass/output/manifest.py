@@ -22,12 +22,13 @@ ANALYSIS_FILES = {
         "fft.png",
         "frf_estimate.csv",
     ),
-    "sweep": ("sweep.csv", "sweep_amplitude.png", "sweep_phase.png"),
+    "sweep": ("sweep.csv", "sweep_amplitude.png", "sweep_phase.png", "sweep_supports.png"),
     "spectrum": ("spectrum.csv", "spectrum.png"),
     "study": (
         "study_sweep.csv",
         "study_amplitude.png",
         "study_phase.png",
+        "study_transmissibility.png",
         "study_timeseries.csv",
         "study_displacement.png",
     ),
@@ -45,26 +46,37 @@ def modal_files(scenario: Scenario, modes) -> dict[str, bytes | Deferred]:
     return files
 
 
-def simulation_files(scenario: Scenario, ts: TimeSeries) -> dict[str, bytes | Deferred]:
+def scenario_spectra(scenario: Scenario, ts: TimeSeries):
+    """The run's :class:`~springmass.run_fft.RunSpectra` (or ``None``), computed once for
+    ``fft.csv``, ``fft.png``, ``frf_estimate.csv`` and ``summary.json``."""
+    case = scenario.case
+    at_rest = not (np.any(case.x0[0]) or np.any(case.v0[0]))
+    return run_spectra(ts, at_rest)
+
+
+def simulation_files(
+    scenario: Scenario, ts: TimeSeries, spectra=None
+) -> dict[str, bytes | Deferred]:
     """The files of ``springmass run`` but ``summary.json`` (see :func:`render_files`).
 
     ``fft.csv`` and ``fft.png`` come with every run whose first initial state was solved
-    (finite), ``frf_estimate.csv`` with an impact test (see :mod:`springmass.run_fft`).
+    (finite), ``frf_estimate.csv`` with an impact test (see :mod:`springmass.run_fft`):
+    ``spectra`` is :func:`scenario_spectra`, computed here when not given.
     """
     from . import figures as plots
 
+    if spectra is None:
+        spectra = scenario_spectra(scenario, ts)
     title = scenario.title or scenario.name
+    relative = scenario.case.base is not None  # states relative to a moving ground
     files = {
-        "timeseries.csv": Deferred(timeseries_csv, (ts, scenario.case.base is not None)),
-        "displacement.png": png(plots.displacement_figure, ts, title),
+        "timeseries.csv": Deferred(timeseries_csv, (ts, relative, scenario.case.applied)),
+        "displacement.png": png(plots.displacement_figure, ts, title, relative),
         # energy before phase: render_files deals round-robin, so this process takes the
         # CSV and the heavier two-panel figure, a child the two one-panel ones (balanced)
         "energy.png": png(plots.energy_figure, ts, title),
-        "phase_portrait.png": png(plots.phase_figure, ts, title),
+        "phase_portrait.png": png(plots.phase_figure, ts, title, relative),
     }
-    case = scenario.case
-    at_rest = not (np.any(case.x0[0]) or np.any(case.v0[0]))
-    spectra = run_spectra(ts, at_rest)  # once, for the table and the figure
     if spectra is not None:
         files["fft.csv"] = Deferred(fft_csv, (spectra,))
         files["fft.png"] = png(plots.fft_figure, spectra, ts, title, ts.modes.natural_frequencies)
@@ -80,11 +92,14 @@ def sweep_files(scenario: Scenario, sw, modes) -> dict[str, bytes | Deferred]:
     title = scenario.title or scenario.name
     omega_n = modes.natural_frequencies
     base = scenario.case.base
-    return {
+    files = {
         "sweep.csv": sweep_csv(sw, None if base is None else base.influence),
         "sweep_amplitude.png": png(plots.amplitude_figure, sw, title, omega_n, sw.reference),
         "sweep_phase.png": png(plots.phase_response_figure, sw, title, omega_n, sw.reference),
     }
+    if sw.supports is not None:
+        files["sweep_supports.png"] = png(plots.transmitted_force_figure, sw, title)
+    return files
 
 
 def spectrum_files(scenario: Scenario, rs) -> dict[str, bytes | Deferred]:
@@ -112,7 +127,9 @@ def study_files(scenario: Scenario, members) -> dict[str, bytes | Deferred]:
     """The family figures and tidy CSVs of a parameter study.
 
     ``study_sweep.csv``: ``<varied fields>,omega,ratio,amplitude_1..n,phase_1..n,
-    phase_unwrapped_1..n`` (as in ``sweep.csv``), one row per member and frequency;
+    phase_unwrapped_1..n`` (as in ``sweep.csv``; then ``transmitted_force,
+    force_transmissibility`` when every member's walls carry a load), one row per member and
+    frequency;
     ``study_timeseries.csv``: ``<varied fields>,t,x1..xn,v1..vn,initial``, one row per
     member, initial state and time.
     """
@@ -143,10 +160,19 @@ def study_files(scenario: Scenario, members) -> dict[str, bytes | Deferred]:
         for part in ("amplitude", "phase", "phase_unwrapped"):
             stacked = np.vstack([getattr(sw, part) for _, sw in sweeps])
             columns += list(stacked.T)
+        supported = all(sw.supports is not None for _, sw in sweeps)
+        if supported:
+            header += ["transmitted_force", "force_transmissibility"]
+            for part in ("force", "transmissibility"):
+                columns.append(np.concatenate([getattr(sw.supports, part) for _, sw in sweeps]))
         files["study_sweep.csv"] = csv_bytes(header, columns)
         labelled = [(member_label(values), sw) for values, sw in sweeps]
         files["study_amplitude.png"] = png(plots.amplitude_family_figure, labelled, title, varied)
         files["study_phase.png"] = png(plots.phase_family_figure, labelled, title, varied)
+        if supported:
+            files["study_transmissibility.png"] = png(
+                plots.transmissibility_family_figure, labelled, title, varied
+            )
     series = [(values, ts) for values, ts, _ in members if ts is not None]
     if series:
         n = series[0][1].n_dof

@@ -47,11 +47,43 @@ def modal_summary(modes) -> dict:
     }
 
 
-def simulation_summary(scenario: Scenario, ts: TimeSeries) -> dict:
-    """The keys of ``summary.json`` that a time simulation owns."""
+#: The FRF estimate of an impact test is summed up up to this multiple of the highest
+#: natural frequency: beyond it the hammer's spectrum has little left to divide by.
+FRF_BAND = 3.0
+
+
+def frf_summary(spectra, natural_frequencies) -> dict:
+    """The ``frf_estimate`` key: the loaded DOF, the bins, and the median and largest
+    relative deviation of the estimate from the analytic receptance, per responding DOF,
+    over the bins up to :data:`FRF_BAND` times the highest natural frequency."""
+    frf = spectra.frf
+    omega = spectra.omega[frf.keep]
+    top = FRF_BAND * float(np.max(natural_frequencies))
+    deviation = frf.relative_deviation()[omega <= top]
+
+    def per_dof(reduce):
+        return [
+            float(reduce(d[np.isfinite(d)])) if np.isfinite(d).any() else None for d in deviation.T
+        ]
+
+    return {
+        "loaded_dof": frf.dof + 1,
+        "bins": int(omega.size),
+        "omega_min": float(omega[0]) if omega.size else None,
+        "omega_max": float(omega[-1]) if omega.size else None,
+        "band_omega_max": top,
+        "median_relative_deviation": per_dof(np.median),
+        "max_relative_deviation": per_dof(np.max),
+    }
+
+
+def simulation_summary(scenario: Scenario, ts: TimeSeries, spectra=None) -> dict:
+    """The keys of ``summary.json`` that a time simulation owns (``spectra``: its
+    :class:`~springmass.run_fft.RunSpectra`, whose FRF estimate is summed up)."""
     sim = scenario.simulation
     base = scenario.case.base
-    force = ts.force if base is None else None  # a base-excited run's load: under "base"
+    # a base-excited run's load is under "base"; "forcing" is what is applied beside it
+    force = ts.force if base is None else scenario.case.applied
     return {
         "forcing": load_entry(force),
         **({} if base is None else {"base": base_summary(scenario)}),
@@ -71,6 +103,11 @@ def simulation_summary(scenario: Scenario, ts: TimeSeries) -> dict:
         ],
         "evaluations": ts.evaluations,
         "warnings": list(ts.warnings),
+        **(
+            {"frf_estimate": frf_summary(spectra, ts.modes.natural_frequencies)}
+            if spectra is not None and spectra.frf is not None
+            else {}
+        ),
     }
 
 
@@ -125,7 +162,7 @@ def load_entry(force, typed: bool = False):
 
 def base_summary(scenario: Scenario) -> dict:
     """The ``base`` key: the ground motion, its influence vector and what the states mean."""
-    from ..loads import Table
+    from ..loads import Table, TableRate
 
     base, spec = scenario.case.base, scenario.base
     ground = base.ground_acceleration
@@ -135,7 +172,12 @@ def base_summary(scenario: Scenario) -> dict:
         "influence": base.influence,
         "states": "relative to the ground: z = x - r y; a_abs = -M^-1 (C z' + K z)",
     }
-    if isinstance(ground, Table):
+    if isinstance(ground, TableRate):  # a velocity or displacement record
+        document["file"] = spec.motion.file
+        document["samples"] = int(ground.table.time.size)
+        peak = {"velocity": "peak_ground_velocity", "displacement": "peak_ground_displacement"}
+        document[peak[spec.kind]] = float(np.max(np.abs(ground.table.values)))
+    elif isinstance(ground, Table):
         document["file"] = spec.motion.file
         document["samples"] = int(ground.time.size)
         document["peak_ground_acceleration"] = float(np.max(np.abs(ground.values)))
@@ -169,6 +211,24 @@ def sweep_summary(sw) -> dict:
             {"dof": a.dof, "omega": a.omega, "ratio": a.ratio, "amplitude": a.amplitude}
             for a in sw.antiresonances
         ],
+        **({} if sw.supports is None else {"supports": supports_summary(sw)}),
+    }
+
+
+def supports_summary(sw) -> dict:
+    """The ``supports`` key: the largest force the walls carry [N] on the sweep's grid and
+    where [rad/s] (``inf`` at an undamped natural frequency), the frequencies where the force
+    transmissibility crosses 1, and where isolation begins."""
+    s = sw.supports
+    i = int(np.argmax(s.force))
+    isolation = s.isolation_from
+    return {
+        "force_grows_as_omega_power": sw.force_power,
+        "peak_transmitted_force_on_grid": float(s.force[i]),
+        "peak_omega": float(sw.omega[i]),
+        "transmissibility_crossings": [float(w) for w in s.crossings],
+        "isolation_from_omega": isolation,
+        "isolation_from_ratio": None if isolation is None else isolation / sw.reference,
     }
 
 
@@ -188,8 +248,9 @@ OWNED_KEYS = {
         "max_error_per_initial_state",
         "evaluations",
         "warnings",
+        "frf_estimate",
     ),
-    "sweep": ("sweep", "resonances", "antiresonances"),
+    "sweep": ("sweep", "resonances", "antiresonances", "supports"),
     "spectrum": ("spectrum",),
     "study": ("study",),
 }
@@ -216,16 +277,23 @@ def spectrum_summary(scenario: Scenario, rs) -> dict:
 
 
 def summary(
-    scenario: Scenario, modes, ts: TimeSeries | None = None, sw=None, study=None, spectrum=None
+    scenario: Scenario,
+    modes,
+    ts: TimeSeries | None = None,
+    sw=None,
+    study=None,
+    spectrum=None,
+    spectra=None,
 ) -> dict:
-    """``summary.json``: header, modal results, then what each analysis given produced."""
+    """``summary.json``: header, modal results, then what each analysis given produced
+    (``spectra``: the run's FFT, see :func:`simulation_summary`)."""
     document = {
         **scenario_header(scenario),
         "n_dof": int(modes.natural_frequencies.size),
         **modal_summary(modes),
     }
     if ts is not None:
-        document.update(simulation_summary(scenario, ts))
+        document.update(simulation_summary(scenario, ts, spectra))
     if sw is not None:
         document.update(sweep_summary(sw))
     if study is not None:

@@ -56,9 +56,10 @@ def timeseries_header(n: int) -> list[str]:
     return ["t", *names, *(f"{c}_exact" for c in names), "energy", "energy_exact", "initial"]
 
 
-def timeseries_csv(ts: TimeSeries, base_excited: bool = False) -> bytes:
+def timeseries_csv(ts: TimeSeries, base_excited: bool = False, applied=None) -> bytes:
     """``timeseries.csv`` for ``ts`` (see the module docstring for the layout);
-    ``base_excited`` adds the absolute accelerations, last so that no column moves."""
+    ``base_excited`` adds the absolute accelerations, last so that no column moves
+    (``applied``: the load applied beside the ground's motion, if any)."""
     m, k, n = ts.x.shape
     columns = [np.tile(ts.t, m)]
     for array in (ts.x, ts.v, ts.x_exact, ts.v_exact):
@@ -68,7 +69,8 @@ def timeseries_csv(ts: TimeSeries, base_excited: bool = False) -> bytes:
     if base_excited:
         from ..base_excitation import absolute_acceleration
 
-        a = absolute_acceleration(ts.system, ts.x, ts.v)
+        f = None if applied is None else applied(ts.t)  # (k, n): the same at every state
+        a = absolute_acceleration(ts.system, ts.x, ts.v, f)
         columns += [a[:, :, j].ravel() for j in range(n)]
         header += [f"a{j}_abs" for j in range(1, n + 1)]
     return csv_bytes(header, columns)
@@ -168,7 +170,9 @@ def sweep_csv(sw, influence: np.ndarray | None = None) -> bytes:
     frequency [deg] (``nan`` at a pole and at an exact zero), and the complex response's
     real and imaginary parts [m]. A base-excited sweep (``influence``: its ``r``) is the
     response to a unit ground acceleration, and has ``transmissibility_1..n`` (``|x_abs/y|``)
-    and ``relative_1..n`` (``|z/y|``) [-] after the phases.
+    and ``relative_1..n`` (``|z/y|``) [-] after the phases. A forced sweep of one DOF or a
+    chain has there ``transmitted_force`` [N], the force amplitude its walls carry, and
+    ``force_transmissibility`` [-], that over the load's.
     """
     n = sw.n_dof
     dofs = range(1, n + 1)
@@ -187,6 +191,9 @@ def sweep_csv(sw, influence: np.ndarray | None = None) -> bytes:
         T, R = transmissibility(influence, sw.omega, X)
         header += [*(f"transmissibility_{j}" for j in dofs), *(f"relative_{j}" for j in dofs)]
         columns += [*T.T, *R.T]
+    if sw.supports is not None:
+        header += ["transmitted_force", "force_transmissibility"]
+        columns += [sw.supports.force, sw.supports.transmissibility]
     header += [*(f"real_{j}" for j in dofs), *(f"imag_{j}" for j in dofs)]
     columns += [*X.real.T, *X.imag.T]
     return csv_bytes(header, columns)
