@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Machine isolation: the force an unbalanced pump puts into the floor, against speed"
 # A motor-pump set on an inertia block, 250 kg in all, on elastomer mounts tuned to 5 Hz
 # (omega_n = 10 pi = 31.416 rad/s: k = m omega_n^2 = 246,740.11 N/m); parameters chosen for
