@@ -255,3 +255,14 @@ def test_quiet_and_verbose(tmp_path):
     assert both.exit_code == 2
     assert both.stderr == "error: --quiet and --verbose exclude each other; give one\n"
     assert invoke("batch", path, "-o", tmp_path / "b", "-q", "-j", 1).output == ""
+
+
+def test_json_stays_alone_on_stdout_beside_the_progress_bar(tmp_path, monkeypatch):
+    """On a terminal batch draws a progress bar: on stderr, so that stdout is the JSON."""
+    from springmass.app import batch
+
+    monkeypatch.setattr(batch, "is_terminal", lambda: True)
+    result = invoke("batch", write(tmp_path), "-o", tmp_path / "out", "--json", "-j", 1)
+    assert result.exit_code == 0, result.output
+    assert result.stdout.startswith("{")  # not even a blank line of the bar before it
+    assert json.loads(result.stdout)["scenarios"][0]["name"] == "good"

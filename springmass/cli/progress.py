@@ -34,9 +34,11 @@ class progress_bar:
 
         self.bar = None
         if is_terminal() and self.say.level >= 1:
+            from rich.console import Console
             from rich.progress import Progress
 
-            self.bar = Progress(transient=True)
+            # on stderr, beside the other messages: stdout may be --json's alone
+            self.bar = Progress(transient=True, console=Console(stderr=True))
             self.bar.start()
             self.task = self.bar.add_task("scenarios", total=None)
         return self
