@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Free Duffing oscillator x'' + x + x^3 = 0: the larger the swing, the shorter the period (exact: 4 K(p) / omega)"
 system:
   mass: 1.0          # kg

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "A lattice beam from an FE export: 48 DOF, M and K read from Matrix Market files"
 # configs/model/*.mtx are written by bench/make_fe_model.py (12 x 2 x 2 masses of 0.5 kg,
 # 2,000 N/m springs, one face on the wall); paths are relative to this file.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Coulomb friction (DOF 1) loses 4F/k per cycle, a straight-line envelope; viscous damping (DOF 2) a fixed fraction, an exponential"
 system:              # two uncoupled 1 Hz oscillators with the same first-cycle loss
   mass: [[1, 0], [0, 1]]               # kg

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Impact oscillator: forced at resonance, a stiff stop 0.5 m away caps the swing that would grow to 5 m"
 system:
   mass: 1.0          # kg

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Monte Carlo: a vibration isolator of uncertain stiffness and damping, 2,000 members"
 # A 10 kg machine on an isolator whose stiffness is lognormal about 40 kN/m (sigma 0.1,
 # about 10 % scatter) and whose damping is normal about 50 N s/m (std 5), driven by a 100 N

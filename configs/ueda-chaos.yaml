@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schema/springmass.schema.json
 title: "Ueda's oscillator x'' + 0.05 x' + x^3 = 7.5 cos t: chaos, its Poincaré section a cloud on a strange attractor"
 system:
   mass: 1.0          # kg

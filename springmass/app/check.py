@@ -35,7 +35,12 @@ PNG_PIXEL_SHARE = 1e-3
 
 
 def check(
-    paths: list[Path], out: Path, jobs: int | None = None, progress=None, scheduler=None
+    paths: list[Path],
+    out: Path,
+    jobs: int | None = None,
+    progress=None,
+    overrides=(),
+    scheduler=None,
 ) -> tuple[Report, list[str]]:
     """Regenerate into a temporary folder and compare with ``out``; ``out`` is not touched.
 
@@ -45,7 +50,7 @@ def check(
     """
     with tempfile.TemporaryDirectory(prefix="springmass-check-") as tmp:
         fresh = Path(tmp)
-        report = run(paths, fresh, jobs, progress, scheduler)
+        report = run(paths, fresh, jobs, progress, overrides, scheduler)
         differences = []
         produced = set()
         for outcome in report.outcomes:

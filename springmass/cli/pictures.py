@@ -9,9 +9,21 @@ from typing import Annotated
 import typer
 
 from .boundary import EXIT_BAD_INPUT, echo, fail, guarded
-from .scenarios import load_all, report_written, warn
+from .options import command
+from .scenarios import load_all
 
 
+def warn(scenario_name: str, warnings) -> None:
+    for warning in warnings:
+        echo(f"warning: {scenario_name}: {warning}", err=True)
+
+
+def report_written(paths) -> None:
+    for path in paths:
+        echo(f"wrote {path}")
+
+
+@command()
 @guarded
 def animate(
     config: Annotated[Path, typer.Argument(help="One scenario file.", show_default=False)],
@@ -58,6 +70,7 @@ def animate(
     report_written(paths)
 
 
+@command()
 @guarded
 def report(
     out: Annotated[

@@ -7,7 +7,7 @@ import math
 from typing import Annotated, Any, Literal
 
 import numpy as np
-from pydantic import Field, PlainValidator, field_validator, model_validator
+from pydantic import Field, PlainValidator, WithJsonSchema, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
 from ..errors import shown
@@ -119,7 +119,9 @@ def _integrator(value: Any) -> str:
     return value
 
 
-IntegratorName = Annotated[str, PlainValidator(_integrator)]
+IntegratorName = Annotated[
+    str, PlainValidator(_integrator), WithJsonSchema({"enum": list(INTEGRATORS)})
+]
 
 
 class Simulation(Model):
@@ -156,7 +158,7 @@ class Range(Model):
 
     start: NonNegative
     stop: Positive
-    points: int = Field(default=1000)
+    points: int = Field(default=1000, json_schema_extra={"minimum": 3, "maximum": MAX_SWEEP_POINTS})
     spacing: Literal["linear", "log"] = "linear"
 
     @field_validator("points", mode="before")
@@ -253,7 +255,14 @@ def _sweep_dofs(value: Any) -> str | list[int]:
     return value
 
 
-SweepDofs = Annotated[Any, PlainValidator(_sweep_dofs)]
+#: ``all``, or DOF numbers from 1 (distinct: the loader says so; a schema cannot).
+_DOFS_SCHEMA = {
+    "anyOf": [
+        {"const": "all"},
+        {"type": "array", "items": {"type": "integer", "minimum": 1}, "minItems": 1},
+    ]
+}
+SweepDofs = Annotated[Any, PlainValidator(_sweep_dofs), WithJsonSchema(_DOFS_SCHEMA)]
 
 
 class Sweep(Model):

@@ -3,7 +3,9 @@ needs more than one section (something to do, a frequency for the forcing)."""
 
 from __future__ import annotations
 
-from pydantic import Field, PrivateAttr, field_validator, model_validator
+from typing import Annotated
+
+from pydantic import Field, PrivateAttr, WithJsonSchema, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
 from ..errors import shown
@@ -22,8 +24,14 @@ from .values import MAX_TITLE_LENGTH, Model, field_error
 class Scenario(Model, CoreObjects):
     """A whole scenario file. See the README for every key and its unit."""
 
-    name: str | None = None
-    title: str | None = None
+    name: Annotated[
+        str | None,
+        WithJsonSchema({"type": "string", "pattern": NAME_PATTERN, "maxLength": MAX_NAME_LENGTH}),
+    ] = None
+    title: Annotated[
+        str | None,
+        WithJsonSchema({"type": ["string", "null"], "maxLength": MAX_TITLE_LENGTH}),
+    ] = None
     system: SystemSpec
     forcing: ForcingSpec | None = None
     base: Base | None = None
@@ -38,6 +46,12 @@ class Scenario(Model, CoreObjects):
     _members: list | None = PrivateAttr(default=None)
     _sample: object = PrivateAttr(default=None)  # a sampled study's SampledMembers
     _case: object = PrivateAttr(default=None)  # the Case its check built
+    _overrides: tuple = PrivateAttr(default=())
+
+    @property
+    def overrides(self) -> tuple:
+        """The ``--set KEY=VALUE`` (:class:`~.overrides.Override`) set in its document."""
+        return self._overrides
 
     @property
     def source(self) -> str:

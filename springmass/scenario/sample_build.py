@@ -50,11 +50,11 @@ class SampledMembers:
 
     def member_document(self, index: int) -> dict:
         """The document of member ``index`` (0-based): a scenario file of its own."""
-        from .loading import set_path
+        from .overrides import set_field
 
         data = copy.deepcopy(self.document)
         for path, value in zip(self.fields, self.values[index].tolist()):
-            message = set_path(data, path, value)
+            message = set_field(data, path, value)
             if message:
                 raise ValueError(message)
         return data

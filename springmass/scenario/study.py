@@ -6,11 +6,12 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from pydantic import field_validator, model_validator
+from pydantic import Field, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
 from ..errors import shown
 from .analyses import Range
+from .overrides import FIELD_PATH
 from .sample import METRICS, Metric, Sample
 from .values import MAX_STUDY_MEMBERS, Model, Number, field_error, tagged
 
@@ -31,8 +32,6 @@ StudyValues = tagged(
     values_range=Range,
 )
 
-_FIELD_PATH = r"^[A-Za-z_][A-Za-z0-9_]*(\.([A-Za-z_][A-Za-z0-9_]*|[0-9]+))*$"
-
 
 def _member_count(vary: dict) -> int:
     return math.prod(len(v) if isinstance(v, list) else v.points for v in vary.values())
@@ -42,7 +41,14 @@ class Study(Model):
     """Vary one or two scalar fields of the scenario (two fields vary over their grid), or
     draw a ``sample:`` and record its ``metrics:``."""
 
-    vary: dict[str, StudyValues] | None = None
+    vary: dict[str, StudyValues] | None = Field(
+        default=None,
+        json_schema_extra={
+            "minProperties": 1,
+            "maxProperties": 2,
+            "propertyNames": {"pattern": FIELD_PATH, "not": {"pattern": r"^(study|name)(\.|$)"}},
+        },
+    )
     sample: Sample | None = None
     metrics: list[Metric] | None = None
 
@@ -80,7 +86,7 @@ class Study(Model):
                 {"count": len(value)},
             )
         for path, values in value.items():
-            if not re.fullmatch(_FIELD_PATH, path) or path.split(".")[0] in ("study", "name"):
+            if not re.fullmatch(FIELD_PATH, path) or path.split(".")[0] in ("study", "name"):
                 raise PydanticCustomError(
                     "study_fields",
                     "{path} is not a field path like system.damping_ratio or forcing.amplitude.0",
