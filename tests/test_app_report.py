@@ -142,7 +142,7 @@ def test_a_folder_without_an_index_is_refused_in_one_line(tmp_path):
 def test_check_and_report_together_are_refused(tmp_path):
     result = invoke("batch", tmp_path, "--out", tmp_path / "out", "--check", "--report")
     assert result.exit_code == 2
-    assert "error: --report: --check changes nothing in OUT" in result.output
+    assert "error: --report: --check changes nothing in DIR" in result.output
 
 
 # --------------------------------------------------------------------------- in a browser
