@@ -10,7 +10,9 @@ from .arguments import DEFAULT_OUT, require_scenario
 
 
 def sweep(scenario: Scenario, points: int | None = None):
-    """Run the scenario's ``sweep:`` section; a :class:`springmass.frequency.FrequencySweep`.
+    """Run the scenario's ``sweep:`` section; a :class:`springmass.frequency.FrequencySweep`
+    (with ``nonlinear:`` forces a :class:`~springmass.results.nonlinear_sweep.
+    NonlinearFrequencySweep`, see :mod:`.nonlinear_sweep`).
 
     The force vector is ``forcing.amplitude`` with its phase left out, so that every phase
     is that of the response relative to the force's own cosine (an unbalance's ``m_e``
@@ -20,6 +22,10 @@ def sweep(scenario: Scenario, points: int | None = None):
 
     require_scenario(scenario)
     case = scenario.case
+    if case.nonlinear is not None:  # harmonic balance or stepped sine
+        from .nonlinear_sweep import nonlinear_sweep
+
+        return nonlinear_sweep(scenario, points)
     if points is None and case.omega is not None:
         omega, reference = case.omega, case.reference
     else:  # another grid (or no sweep: the error of one)

@@ -100,6 +100,10 @@ def sweep_files(scenario: Scenario, sw, modes) -> dict[str, bytes | Deferred]:
     """The files of ``springmass sweep`` but ``summary.json`` (see :func:`render_files`)."""
     from . import figures as plots
 
+    if scenario.case.nonlinear is not None:
+        from .nonlinear_sweep import nonlinear_sweep_files
+
+        return nonlinear_sweep_files(scenario, sw)
     title = scenario.title or scenario.name
     omega_n = modes.natural_frequencies
     base = scenario.case.base

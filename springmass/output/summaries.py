@@ -8,6 +8,7 @@ from .. import __version__
 from ..comparison import ROUNDING_FLOOR, TIMING_BUDGET, relative_energy_error
 from ..results import Comparison, TimeSeries
 from ..scenario import Scenario
+from .base_summary import base_summary
 from .nonlinear import nonlinear_summary
 
 
@@ -158,35 +159,12 @@ def load_entry(force, typed: bool = False):
     return {"type": type(force).__name__.lower(), **{k: getattr(force, k) for k in keys}}
 
 
-def base_summary(scenario: Scenario) -> dict:
-    """The ``base`` key: the ground motion, its influence vector and what the states mean."""
-    from ..loads import Table, TableRate
-
-    base, spec = scenario.case.base, scenario.base
-    ground = base.ground_acceleration
-    document = {
-        "given_as": spec.kind,
-        "form": spec.motion.type,
-        "influence": base.influence,
-        "states": "relative to the ground: z = x - r y; a_abs = -M^-1 (C z' + K z)",
-    }
-    if isinstance(ground, TableRate):  # a velocity or displacement record
-        document["file"] = spec.motion.file
-        document["samples"] = int(ground.table.time.size)
-        peak = {"velocity": "peak_ground_velocity", "displacement": "peak_ground_displacement"}
-        document[peak[spec.kind]] = float(np.max(np.abs(ground.table.values)))
-    elif isinstance(ground, Table):
-        document["file"] = spec.motion.file
-        document["samples"] = int(ground.time.size)
-        document["peak_ground_acceleration"] = float(np.max(np.abs(ground.values)))
-    else:
-        document["omega"] = ground.omega
-        document["acceleration_amplitude"] = float(abs(ground.amplitude[0]))
-    return document
-
-
 def sweep_summary(sw) -> dict:
     """The keys of ``summary.json`` that a frequency sweep owns."""
+    if hasattr(sw, "backbone"):  # of nonlinear forces
+        from .nonlinear_sweep import nonlinear_sweep_summary
+
+        return nonlinear_sweep_summary(sw)
     return {
         "sweep": {
             "points": int(sw.omega.size),
@@ -266,7 +244,14 @@ OWNED_KEYS = {
         "warnings",
         "frf_estimate",
     ),
-    "sweep": ("sweep", "resonances", "antiresonances", "mode_resonances", "supports"),
+    "sweep": (
+        "sweep",
+        "resonances",
+        "antiresonances",
+        "mode_resonances",
+        "supports",
+        "nonlinear_sweep",
+    ),
     "spectrum": ("spectrum",),
     "study": ("study",),
 }

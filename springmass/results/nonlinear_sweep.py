@@ -197,3 +197,34 @@ class SteppedSine:
     converged: np.ndarray
     jumps: tuple
     final_state: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class NonlinearFrequencySweep:
+    """A scenario's ``sweep:`` of a system with ``nonlinear:`` forces: the harmonic-balance
+    curve or the stepped-sine experiment up and down, with the backbone beside it.
+
+    Attributes
+    ----------
+    method : str
+        ``"harmonic-balance"`` or ``"stepped-sine"``.
+    reference : float
+        The frequency ratios' reference [rad/s].
+    curve : NonlinearSweep or None
+        The harmonic-balance continuation (of ``harmonic-balance``).
+    up, down : SteppedSine or None
+        The experiment's two passes (of ``stepped-sine``).
+    backbone : Backbone or None
+        The undamped conservative system's backbone of the lowest mode, up to the largest
+        response (``None`` when it cannot be followed, e.g. without a conservative force).
+    harmonics : int
+        ``H``.
+    """
+
+    method: str
+    reference: float
+    curve: NonlinearSweep | None
+    up: SteppedSine | None
+    down: SteppedSine | None
+    backbone: Backbone | None
+    harmonics: int

@@ -16,6 +16,7 @@ from ..integrators import INTEGRATORS
 from ..simulation import DEFAULT_MAX_EVALUATIONS, MAX_POINTS, output_count
 from .nonlinear import Poincare
 from .values import (
+    MAX_SWEEP_HARMONICS,
     MAX_SWEEP_POINTS,
     Model,
     NonNegative,
@@ -258,7 +259,11 @@ class Sweep(Model):
 
     ``dofs``: the DOFs whose resonances and antiresonances are searched and which
     ``sweep.csv`` holds: a list of DOF numbers from 1, or ``all``; default every DOF up to
-    20 DOF, above that the DOFs where the load acts."""
+    20 DOF, above that the DOFs where the load acts.
+
+    ``harmonics`` and ``method`` are of a sweep with ``nonlinear:`` forces (see
+    :mod:`.nonlinear_sweep`): harmonics kept (default 7) and harmonic-balance continuation
+    or the time-domain stepped-sine experiment (default harmonic-balance)."""
 
     ratio: Range | None = None
     frequency: Range | None = None
@@ -266,6 +271,8 @@ class Sweep(Model):
     reference: Positive | None = None
     reference_hz: Positive | None = None
     dofs: SweepDofs | None = None
+    harmonics: int | None = Field(default=None, ge=1, le=MAX_SWEEP_HARMONICS)
+    method: Literal["harmonic-balance", "stepped-sine"] | None = None
 
     def dof_problem(self, n: int) -> str:
         """Why ``dofs`` does not fit a system of ``n`` DOF; ``""`` when it does."""

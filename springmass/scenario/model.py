@@ -139,6 +139,12 @@ class Scenario(Model, CoreObjects):
             raise field_error(
                 "forcing", "is required by `sweep:`: give forcing.amplitude, the force vector [N]"
             )
+        if self.sweep is not None and self.nonlinear is None:
+            for key in ("harmonics", "method"):
+                if getattr(self.sweep, key) is not None:
+                    raise field_error(
+                        "sweep", f"{key} is of a sweep with `nonlinear:` forces; remove it"
+                    )
         return self
 
     @property

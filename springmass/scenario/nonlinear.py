@@ -111,7 +111,7 @@ class Poincare(Model):
 def nonlinear_model(scenario, system: LinearSystem):
     """``(NonlinearForces, warnings)`` of ``scenario.nonlinear``: each element on the
     system's DOFs; a softening spring's warning gives the edge of its well. A ``sweep:``
-    beside it is refused (harmonic balance is not part of this version)."""
+    beside it is checked by :func:`.nonlinear_sweep.sweep_problems`."""
     from ..nonlinear import NonlinearForces
     from ..nonlinear.events import well_edge
 
@@ -145,14 +145,9 @@ def nonlinear_model(scenario, system: LinearSystem):
                 f"N/m^3): motion beyond sqrt(k/|k3|) = {edge:.4g} m escapes its well"
             )
     if scenario.sweep is not None:
-        problems.append(
-            Problem(
-                ("sweep",),
-                "of a system with `nonlinear:` forces needs harmonic balance, which is "
-                "built by the harmonic-balance work and not in this version yet; remove "
-                "`sweep:` (or `nonlinear:`)",
-            )
-        )
+        from .nonlinear_sweep import sweep_problems
+
+        problems += sweep_problems(scenario, system)
     if problems:
         raise ConfigError(scenario.source, problems)
     return NonlinearForces(n, tuple(elements)), tuple(warnings)

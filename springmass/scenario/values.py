@@ -252,6 +252,8 @@ class Model(BaseModel):
 
 #: Most frequencies (or study values) of one range.
 MAX_SWEEP_POINTS = 100_000
+#: Most harmonics ``sweep.harmonics`` keeps in a nonlinear sweep.
+MAX_SWEEP_HARMONICS = 25
 #: Most members a study may have (the product of the lengths of its value lists).
 MAX_STUDY_MEMBERS = 200
 

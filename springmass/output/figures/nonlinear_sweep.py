@@ -1,0 +1,161 @@
+"""The figure of a nonlinear sweep: peak amplitude per DOF against the frequency ratio,
+stable branches solid and unstable dashed, the turning points (where a sweep jumps)
+marked, the backbone dotted; of a stepped-sine experiment the passes up and down as
+markers, each jump as a vertical arrow.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+
+from .style import (
+    NEUTRAL,
+    RATIO_LABEL,
+    SEPARATOR,
+    add_legend,
+    add_note,
+    dof_color,
+    fmt_number,
+    new_figure,
+    style_axes,
+)
+
+
+def nonlinear_sweep_figure(nsw, title: str) -> Figure:
+    """``sweep_amplitude.png`` of a :class:`~springmass.results.nonlinear_sweep.
+    NonlinearFrequencySweep`."""
+    ref = nsw.reference
+    parts = [
+        "harmonic balance" if nsw.curve is not None else "stepped sine (time domain), up then down",
+        f"H = {nsw.harmonics} harmonics",
+        f"reference {fmt_number(ref)} rad/s",
+    ]
+    fig = new_figure(title, SEPARATOR.join(parts))
+    ax = fig.add_subplot(1, 1, 1)
+    handles = []
+    if nsw.curve is not None:
+        handles += _curve(ax, nsw.curve, ref)
+    else:
+        handles += _passes(ax, nsw, ref)
+    b = nsw.backbone
+    if b is not None:
+        ax.plot(b.omega / ref, b.peak[:, b.dof], color=NEUTRAL, lw=1.5, ls=":")
+        handles.append(
+            Line2D(
+                [], [], color=NEUTRAL, lw=1.5, ls=":", label=f"backbone (undamped), DOF {b.dof + 1}"
+            )
+        )
+    style_axes(ax, RATIO_LABEL, r"peak amplitude $\max_t |x_j(t)|$ [m]")
+    ax.set_ylim(bottom=0.0)
+    add_legend(ax, handles)
+    if nsw.curve is not None and not nsw.curve.complete:
+        add_note(ax, f"continuation stopped early: {nsw.curve.reason}")
+    return fig
+
+
+def _curve(ax, c, ref: float) -> list:
+    """The continuation's branches and turning points; the legend entries."""
+    ratio = c.omega / ref
+    n = c.peak.shape[1]
+    for j in range(n):
+        for start, stop, stable in c.segments():
+            ax.plot(
+                ratio[start:stop],
+                c.peak[start:stop, j],
+                color=dof_color(j),
+                lw=2.2,
+                ls="-" if stable else "--",
+            )
+    handles = [Line2D([], [], color=dof_color(j), lw=2.2, label=f"DOF {j + 1}") for j in range(n)]
+    handles += [
+        Line2D([], [], color=NEUTRAL, lw=2.2, ls="-", label="stable"),
+        Line2D([], [], color=NEUTRAL, lw=2.2, ls="--", label="unstable (Hill)"),
+    ]
+    if c.turning_points:
+        for p in c.turning_points:
+            for j in range(n):
+                ax.plot(p.omega / ref, p.peak[j], "o", ms=9, mfc="white", mec=dof_color(j), mew=2)
+                landing = _landing(c, p, j)
+                if landing is not None:  # the jump a sweep makes, onto the far stable branch
+                    ax.annotate(
+                        "",
+                        xy=(p.omega / ref, landing),
+                        xytext=(p.omega / ref, p.peak[j]),
+                        arrowprops=dict(arrowstyle="->", color="0.2", lw=1.5, ls=":"),
+                    )
+            side = {1: "sweep up jumps", -1: "sweep down jumps", 0: "fold"}[p.sweep]
+            ax.annotate(
+                f"{side}\n{fmt_number(p.omega / ref)}",
+                (p.omega / ref, float(p.peak.max())),
+                xytext=(8, 8),
+                textcoords="offset points",
+                fontsize=11,
+                color="0.25",
+            )
+        handles.append(
+            Line2D(
+                [],
+                [],
+                ls="",
+                marker="o",
+                ms=9,
+                mfc="white",
+                mec=NEUTRAL,
+                mew=2,
+                label="turning point (jump)",
+            )
+        )
+        handles.append(Line2D([], [], color="0.2", lw=1.5, ls=":", label="jump of a sweep"))
+    return handles
+
+
+def _landing(c, p, j: int) -> float | None:
+    """The peak of DOF ``j`` [m] where a sweep leaving turning point ``p`` lands: on a
+    stable stretch of the curve away from the fold at the same frequency, the farthest in
+    amplitude; ``None`` when there is none (or neither side of the fold is stable)."""
+    if p.sweep == 0:
+        return None
+    w, best = c.omega - p.omega, None
+    for i in range(len(w) - 1):
+        if abs(i - p.index) <= 1 or not (c.stable[i] and c.stable[i + 1]):
+            continue
+        if w[i] * w[i + 1] <= 0 and w[i] != w[i + 1]:
+            s = w[i] / (w[i] - w[i + 1])
+            peak = (1 - s) * c.peak[i, j] + s * c.peak[i + 1, j]
+            if best is None or abs(peak - p.peak[j]) > abs(best - p.peak[j]):
+                best = peak
+    return None if best is None else float(best)
+
+
+def _passes(ax, nsw, ref: float) -> list:
+    """The experiment's two passes and their jumps; the legend entries."""
+    n = nsw.up.peak.shape[1]
+    handles = []
+    for p, marker, name in ((nsw.up, "^", "sweep up"), (nsw.down, "v", "sweep down")):
+        for j in range(n):
+            ax.plot(
+                p.omega / ref,
+                p.peak[:, j],
+                marker=marker,
+                ms=7,
+                lw=1.0,
+                color=dof_color(j),
+                alpha=0.85,
+            )
+        for jump in p.jumps:
+            x = jump.omega / ref
+            ax.annotate(
+                "",
+                xy=(x, jump.amplitude_after),
+                xytext=(x, jump.amplitude_before),
+                arrowprops=dict(arrowstyle="->", color="0.2", lw=1.5),
+            )
+        handles.append(Line2D([], [], marker=marker, ms=7, lw=1.0, color=NEUTRAL, label=name))
+    handles += [Line2D([], [], color=dof_color(j), lw=2.0, label=f"DOF {j + 1}") for j in range(n)]
+    handles.append(Line2D([], [], color="0.2", lw=1.5, label="jump (fundamental amplitude)"))
+    unconverged = int(np.count_nonzero(~nsw.up.converged) + np.count_nonzero(~nsw.down.converged))
+    if unconverged:
+        add_note(ax, f"{unconverged} steps did not reach their steady state in the period budget")
+    return handles
