@@ -111,14 +111,15 @@ def test_a_run_that_escapes_is_reported_like_a_divergence():
         simulate(scenario)
 
 
-def test_a_nonlinear_sweep_is_refused_in_one_line():
+def test_a_nonlinear_sweep_of_chosen_dofs_is_refused_in_one_line():
+    """A nonlinear sweep runs (tests/test_app_nonlinear_sweep.py) but solves every DOF."""
     text = problems(
         [{"type": "cubic_spring", "dof": 1, "coefficient": 1.0}],
         forcing={"amplitude": [1.0, 0.0], "frequency": 1.0},
-        sweep={"ratio": {"start": 0.5, "stop": 2.0, "points": 50}},
+        sweep={"ratio": {"start": 0.5, "stop": 2.0, "points": 50}, "dofs": [1]},
     )
     (line,) = [x for x in text.splitlines() if "sweep" in x]
-    assert "harmonic-balance work" in line
+    assert "sweep -> dofs" in line and "solves and writes every DOF" in line
 
 
 @pytest.mark.parametrize(

@@ -37,8 +37,9 @@ def test_shipped_scenario_writes_its_files(report, path):
     assert {"summary.json", "modes.csv"} <= names
     if scenario.simulation is not None:
         assert {"timeseries.csv", "displacement.png", "phase_portrait.png", "energy.png"} <= names
-    if scenario.sweep is not None:
-        assert {"sweep.csv", "sweep_amplitude.png", "sweep_phase.png"} <= names
+    if scenario.sweep is not None:  # a nonlinear sweep has no phase figure
+        phase = set() if scenario.nonlinear is not None else {"sweep_phase.png"}
+        assert {"sweep.csv", "sweep_amplitude.png", *phase} <= names
     if scenario.study is not None:
         assert any(n.startswith("study_") and n.endswith(".png") for n in names)
     for file in outcome.files:
@@ -330,3 +331,48 @@ def test_machine_isolation_isolates_only_above_sqrt2_and_damping_hurts_there():
     zeta = 0.05
     at_speed = np.sqrt(1 + (2 * zeta * speed) ** 2) / abs(1 - speed**2 + 2j * zeta * speed)
     assert 0.04 < at_speed < 0.05  # 95% isolation at 1,480 rpm
+
+
+def _duffing_fold(m, k, c, k3, F, omega, amplitude):
+    """The one-harmonic fold near ``(omega, amplitude)``, in closed form: with ``P = A^2``,
+    ``u = omega^2``, ``b = k - m u``, ``kappa = 3/4 k3``, the curve is
+    ``R = (b + kappa P)^2 P + c^2 u P - F^2 = 0`` and ``omega`` turns where also
+    ``dR/dP = 3 kappa^2 P^2 + 4 kappa b P + b^2 + c^2 u = 0`` (a quadratic in ``P``):
+    ``R(P(u), u) = 0`` is solved for ``u``."""
+    kappa = 0.75 * k3
+
+    def residual(u):
+        b = k - m * u
+        roots = np.roots([3 * kappa**2, 4 * kappa * b, b**2 + c**2 * u])
+        P = roots[np.argmin(abs(roots - amplitude**2))].real
+        return (b + kappa * P) ** 2 * P + c**2 * u * P - F**2
+
+    u = brentq(residual, (omega * 0.99) ** 2, (omega * 1.01) ** 2, xtol=1e-15, rtol=1e-15)
+    return np.sqrt(u)
+
+
+def test_duffing_hardening_one_harmonic_curve_and_folds_are_the_closed_form():
+    """At H = 1 every point of the S-curve solves ((k - m w^2) A + 3/4 k3 A^3)^2 +
+    (c w A)^2 = F^2, and its two turning points (the jumps of a sweep up and of a sweep
+    down) are the closed-form folds; at the shipped H = 7 they move by under 1%."""
+
+    from springmass.scenario import scenario_from_data
+
+    scenario = _shipped("duffing-hardening")
+    doc = scenario.document
+    one = scenario_from_data({**doc, "sweep": {**doc["sweep"], "harmonics": 1}}, "h1.yaml")
+    m, c, k = 1.0, 0.05, 1.0
+    k3, F = scenario.nonlinear[0].coefficient, scenario.forcing.amplitude[0]
+    assert (m, k, c) == (scenario.system.mass, scenario.system.stiffness, scenario.system.damping)
+    curve = springmass.sweep(one).curve
+    w, A = curve.omega, curve.amplitude[:, 1, 0]
+    lhs = ((k - m * w**2) * A + 0.75 * k3 * A**3) ** 2 + (c * w * A) ** 2
+    np.testing.assert_allclose(lhs, F**2, rtol=1e-9, atol=0)
+    folds = curve.turning_points
+    assert [p.sweep for p in folds] == [1, -1]  # up: falls at the top; down: leaps up
+    for p in folds:
+        exact = _duffing_fold(m, k, c, k3, F, p.omega, p.amplitude[1, 0])
+        assert p.omega == pytest.approx(exact, rel=1e-8)
+    seven = springmass.sweep(scenario).curve.turning_points
+    for p, q in zip(folds, seven):
+        assert q.omega == pytest.approx(p.omega, rel=1e-2)
