@@ -1354,6 +1354,8 @@ def costs(path: Path) -> dict[str, str | None]:
         grid = scenario.sweep.ratio or scenario.sweep.frequency
         if grid.points * n * max(members, 1) > MAX_SWEEP_VALUES:
             sweep = "long sweep"
+        elif scenario.sweep.method == "stepped-sine":  # minutes: tests/test_app_nonlinear_sweep
+            sweep = "stepped-sine sweep"
     reasons.update(run=run, sweep=sweep, compare=run)
     reasons["batch"] = (
         reasons.get("study")

@@ -139,8 +139,8 @@ def _passes(ax, nsw, ref: float) -> list:
                 p.omega / ref,
                 p.peak[:, j],
                 marker=marker,
-                ms=7,
-                lw=1.0,
+                ms=8,
+                ls="",  # steady states only: no line across a jump
                 color=dof_color(j),
                 alpha=0.85,
             )
@@ -152,9 +152,17 @@ def _passes(ax, nsw, ref: float) -> list:
                 xytext=(x, jump.amplitude_before),
                 arrowprops=dict(arrowstyle="->", color="0.2", lw=1.5),
             )
-        handles.append(Line2D([], [], marker=marker, ms=7, lw=1.0, color=NEUTRAL, label=name))
+        handles.append(Line2D([], [], marker=marker, ms=8, ls="", color=NEUTRAL, label=name))
     handles += [Line2D([], [], color=dof_color(j), lw=2.0, label=f"DOF {j + 1}") for j in range(n)]
-    handles.append(Line2D([], [], color="0.2", lw=1.5, label="jump (fundamental amplitude)"))
+    handles.append(
+        Line2D(
+            [],
+            [],
+            color="0.2",
+            lw=1.5,
+            label="jump, bracketed (fundamental amplitude of the watched DOF)",
+        )
+    )
     unconverged = int(np.count_nonzero(~nsw.up.converged) + np.count_nonzero(~nsw.down.converged))
     if unconverged:
         add_note(ax, f"{unconverged} steps did not reach their steady state in the period budget")
