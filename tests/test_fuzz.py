@@ -1357,6 +1357,8 @@ def costs(path: Path) -> dict[str, str | None]:
         grid = scenario.sweep.grid_range[1]  # ratio, frequency or frequency_hz
         if grid.points * n * max(members, 1) > MAX_SWEEP_VALUES:
             sweep = "long sweep"
+        elif scenario.sweep.method == "stepped-sine":  # minutes: tests/test_app_nonlinear_sweep
+            sweep = "stepped-sine sweep"
     family = (  # what batch runs; run and sweep of a study run every member's analyses too
         reasons.get("study")
         or (run if sim is not None else None)

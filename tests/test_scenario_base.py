@@ -444,3 +444,20 @@ def test_a_ground_acceleration_may_be_any_load_shape():
 def test_a_shaped_ground_motion_is_refused_where_it_cannot_be_one(base, message):
     with pytest.raises(ConfigError, match=message):
         scenario(base)
+
+
+def test_a_shaped_ground_motion_is_summed_up_in_summary_json(tmp_path):
+    """Regression (found at merge): summary.json's base key read a harmonic's omega from
+    every ground motion that was not a table, so a pulse of ground acceleration crashed."""
+    import json
+
+    from springmass.app.run import run
+
+    pulse = {"type": "pulse", "shape": "half-sine", "amplitude": 9.81, "duration": 0.05}
+    s = scenario_from_data(
+        {"name": "shock", "system": ONE_DOF, "base": {"acceleration": pulse}, "simulation": SIM}
+    )
+    run(s, tmp_path)
+    base = json.loads((tmp_path / "shock" / "summary.json").read_text())["base"]
+    assert base["form"] == "pulse" and base["acceleration"]["type"] == "pulse"
+    assert base["acceleration"]["duration"] == 0.05
