@@ -696,3 +696,34 @@ def test_sweep_figures_draw_only_the_sweeps_dofs_in_their_own_colours():
         curves = {line.get_label(): line for line in ax.lines if line.get_label().startswith("DOF")}
         assert sorted(curves) == ["DOF 1", "DOF 3"]
         assert to_rgb(curves["DOF 3"].get_color()) == to_rgb(style_plots.dof_color(2))
+
+
+def test_the_dashed_curve_says_what_reference_it_is():
+    """Regression (issue 14 report): a chirp's and a nonlinear run's dashed curve were
+    labelled "exact" though their reference is a tight adaptive solve."""
+    from springmass.app.run import simulate
+    from springmass.output.figures.run_text import method_text, reference_label
+    from springmass.scenario import scenario_from_data
+
+    system = {"mass": 1.0, "natural_frequency": 2.0, "damping_ratio": 0.05}
+    sim = {"duration": 2.0, "step": 0.01, "integrator": "rk4"}
+    chirp = {
+        "type": "chirp",
+        "amplitude": 1.0,
+        "start_frequency": 0.5,
+        "stop_frequency": 3.0,
+        "sweep_duration": 2.0,
+    }
+    ts = simulate(scenario_from_data({"system": system, "forcing": chirp, "simulation": sim}))
+    assert reference_label(ts) == "reference (DOP853, rtol 1e-12)"
+    free = simulate(
+        scenario_from_data(
+            {
+                "system": system,
+                "initial": {"displacement": 0.1},
+                "simulation": {**sim, "integrator": "exact"},
+            }
+        )
+    )
+    assert reference_label(free) == "exact"
+    assert method_text(free).startswith("exact solution (matrix exponential)")

@@ -16,6 +16,7 @@ from matplotlib.lines import Line2D
 from ...comparison import DEFAULT_INTEGRATORS, error_history, relative_energy_error
 from ...integrators import INTEGRATORS
 from ...results import Comparison, MethodResult
+from .run_text import forcing_and_regime
 from .style import (
     DOF_PALETTE,
     EXACT,
@@ -31,7 +32,6 @@ from .style import (
     positive_or_nan,
     style_axes,
 )
-from .time import forcing_and_regime
 
 __all__ = [
     "comparison_subtitle",

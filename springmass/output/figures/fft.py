@@ -17,6 +17,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from ..decimate import decimate
+from .run_text import method_text
 from .style import (
     EXACT,
     NEUTRAL,
@@ -36,7 +37,6 @@ from .style import (
     style_axes,
     subscript,
 )
-from .time import method_text
 
 if TYPE_CHECKING:
     from ...results import TimeSeries

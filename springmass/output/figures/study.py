@@ -14,6 +14,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from .labels import infinite_entry, mark_point, marker_entry
+from .run_text import error_text, method_text
 from .style import (
     EXACT,
     NEUTRAL,
@@ -39,7 +40,7 @@ from .sweep import (
     reference_text,
     through_extrema,
 )
-from .time import error_text, method_text, thin_curve
+from .time import thin_curve
 
 if TYPE_CHECKING:
     from ...results import TimeSeries

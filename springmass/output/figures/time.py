@@ -13,9 +13,8 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from ... import loads
-from ...system import HarmonicForce
 from ..decimate import decimate
+from .run_text import error_text, forcing_and_regime, method_text, reference_label
 from .style import (
     DOTTED,
     EXACT,
@@ -26,7 +25,6 @@ from .style import (
     add_note,
     darker,
     dof_color,
-    fmt_number,
     fmt_vector,
     new_figure,
     panels,
@@ -42,9 +40,6 @@ if TYPE_CHECKING:
 __all__ = [
     "displacement_figure",
     "energy_figure",
-    "error_text",
-    "forcing_and_regime",
-    "method_text",
     "phase_figure",
     "thin_curve",
 ]
@@ -57,72 +52,6 @@ MAX_DRAWN_POINTS = 50_000
 #: A time panel spans at least this share of the run's largest value on each side of its
 #: middle, so that rounding (1e-15 of the motion) is drawn as the flat line it is.
 MIN_RELATIVE_SPAN = 1e-9
-
-
-def method_text(ts: TimeSeries) -> str:
-    """``rk4, step 0.05 s``: the method and the step of a run."""
-    name = "exact solution (matrix exponential)" if ts.integrator == "exact" else ts.integrator
-    return f"{name}, step {fmt_number(ts.step)} s"
-
-
-def error_text(error: float) -> str:
-    """The largest displacement error [m] against the exact solution."""
-    return f"max |x − x_exact| = {error:.2e} m"
-
-
-def forcing_and_regime(ts: TimeSeries) -> list[str]:
-    """``["forced: F = .. at ω = ..", "underdamped (ωₙ = .., ζ = ..)"]`` of a run."""
-    if ts.force is None:
-        forcing = "free vibration"
-    elif isinstance(ts.force, HarmonicForce):
-        forcing = (
-            f"forced: F = {fmt_vector(ts.force.amplitude, 'N')} "
-            f"at ω = {fmt_number(ts.force.omega)} rad/s"
-        )
-    else:
-        forcing = f"forced: {load_label(ts.force)}"
-    regime = ts.modes.regime
-    if ts.n_dof == 1 and ts.modes.natural_frequencies[0] > 0:
-        regime += (
-            f" (ωₙ = {fmt_number(ts.modes.natural_frequencies[0])} rad/s, "
-            f"ζ = {fmt_number(ts.modes.damping_ratios[0], 3)})"
-        )
-    return [forcing, regime]
-
-
-def load_label(load) -> str:
-    """A short description of a load of :mod:`springmass.loads` (a sum: its terms)."""
-    if isinstance(load, HarmonicForce):
-        return f"F = {fmt_vector(load.amplitude, 'N')} at ω = {fmt_number(load.omega)} rad/s"
-    if isinstance(load, loads.LoadSum):
-        return " + ".join(load_label(term) for term in load.loads)
-    if isinstance(load, loads.Step):
-        return f"step F = {fmt_vector(load.amplitude, 'N')} at t = {fmt_number(load.start)} s"
-    if isinstance(load, loads.Ramp):
-        return (
-            f"ramp to F = {fmt_vector(load.amplitude, 'N')} over "
-            f"{fmt_number(load.rise_time)} s from t = {fmt_number(load.start)} s"
-        )
-    if isinstance(load, loads.Pulse):
-        return (
-            f"{load.shape} pulse F = {fmt_vector(load.amplitude, 'N')} for "
-            f"{fmt_number(load.duration)} s at t = {fmt_number(load.start)} s"
-        )
-    if isinstance(load, loads.Impulse):
-        return f"impulse {fmt_vector(load.magnitude, 'N s')} at t = {fmt_number(load.at)} s"
-    if isinstance(load, loads.Chirp):
-        return (
-            f"chirp F = {fmt_vector(load.amplitude, 'N')}, ω {fmt_number(load.start_frequency)}"
-            f" → {fmt_number(load.stop_frequency)} rad/s over {fmt_number(load.sweep_duration)} s"
-        )
-    if isinstance(load, loads.Table):
-        return (
-            f"recorded load ({load.time.size:,} samples, t = {fmt_number(load.time[0])} to "
-            f"{fmt_number(load.time[-1])} s)"
-        )
-    if isinstance(load, loads.Unbalance):
-        return f"unbalance mₑω² {load_label(load.as_harmonic())}"
-    return type(load).__name__
 
 
 def _run_subtitle(ts: TimeSeries, extra: tuple[str, ...] = ()) -> str:
@@ -170,7 +99,7 @@ def _time_legend(ax, ts: TimeSeries, states: np.ndarray, color, extra: tuple = (
     handles = []
     if ts.integrator != "exact":
         handles.append(Line2D([], [], color=color, label=ts.integrator, **NUMERIC))
-    handles.append(Line2D([], [], color=darker(color), label="exact", **EXACT))
+    handles.append(Line2D([], [], color=darker(color), label=reference_label(ts), **EXACT))
     handles += list(extra)
     if ts.n_initial > 1:
         for i, c in zip(states, sequence_colors(states.size)):
