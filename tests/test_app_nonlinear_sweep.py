@@ -10,7 +10,8 @@ import json
 import numpy as np
 import pytest
 
-from springmass.app.sweep import run_sweep, sweep
+from springmass.app.run import run_sweep
+from springmass.app.sweep import sweep
 from springmass.errors import ConfigError
 from springmass.scenario import scenario_from_data
 

@@ -330,7 +330,7 @@ def base_sweep(zeta: float, ratio: dict) -> dict:
 
 @pytest.mark.parametrize("zeta", [0.0, 0.05, 0.2, 0.5, 1.0])
 def test_a_1dof_transmissibility_is_the_closed_form_and_crosses_1_at_sqrt_2(zeta, tmp_path):
-    from springmass.app.sweep import run_sweep
+    from springmass.app.run import run_sweep
 
     root2 = math.sqrt(2.0)
     ratio = {"start": 0.0, "stop": 2 * root2, "points": 401}  # the middle point: sqrt(2)
@@ -360,7 +360,7 @@ def test_a_base_sweep_needs_a_harmonic():
 
 
 def test_a_forced_sweep_keeps_its_columns(tmp_path):
-    from springmass.app.sweep import run_sweep
+    from springmass.app.run import run_sweep
 
     data = {
         "name": "forced",

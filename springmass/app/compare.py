@@ -34,7 +34,7 @@ from ..output.tables import comparison_csv, comparison_table, json_bytes
 from ..results import Comparison
 from ..scenario import Scenario
 from .arguments import DEFAULT_OUT
-from .run import simulation_inputs
+from .simulate import simulation_inputs
 
 
 def compare_scenario(

@@ -1,75 +1,16 @@
-"""``springmass run``: a scenario's time simulation (and its study's members) to files."""
+"""``springmass run``, ``sweep`` and ``spectrum``: the analyses a scenario declares (and its
+study's family) to files."""
 
 from __future__ import annotations
 
-import dataclasses
 from pathlib import Path
 
 from ..output.writing import write_results
 from ..results import TimeSeries
 from ..scenario import Scenario, member_label
-from ..simulation import integrate
-from .arguments import DEFAULT_OUT, require_scenario
+from .arguments import DEFAULT_OUT
+from .simulate import simulate
 from .sweep import sweep
-
-
-def simulate(scenario: Scenario, integrator: str | None = None) -> TimeSeries:
-    """Run the scenario's ``simulation:`` section (optionally with another integrator).
-
-    Raises
-    ------
-    ValueError
-        When the scenario has no ``simulation:`` section.
-    springmass.simulation.SimulationDiverged
-        When a fixed-step method overflows (an adaptive one that gives up is a warning).
-    """
-    require_scenario(scenario)
-    system, force, x0, v0 = simulation_inputs(scenario)
-    sim = scenario.simulation
-    if sim.modes is not None and integrator is None:
-        from .modal_run import modal_run
-
-        return modal_run(scenario)
-    ts = integrate(
-        system,
-        force,
-        x0,
-        v0,
-        sim.duration,
-        sim.step,
-        integrator or sim.integrator,
-        rtol=sim.rtol,
-        atol=sim.atol,
-        max_evaluations=sim.max_evaluations,
-        modes=scenario.case.modes,
-        nonlinear=scenario.case.nonlinear,
-    )
-    # of the loads against the run (a ramp cut short), of a softening spring's well
-    notes = (*scenario.case.load_warnings, *scenario.case.nonlinear_warnings)
-    return dataclasses.replace(ts, warnings=(*notes, *ts.warnings)) if notes else ts
-
-
-def simulation_inputs(scenario: Scenario):
-    """``(system, force, x0, v0)`` of the scenario's ``simulation:`` for the core.
-
-    Raises ``ValueError`` when there is no ``simulation:`` section.
-    """
-    if scenario.simulation is None:
-        raise ValueError(f"{scenario.source}: has no `simulation:` section to run")
-    case = scenario.case
-    return case.system, case.force, case.x0, case.v0
-
-
-def modal_analysis(scenario: Scenario):
-    """Modes of the scenario's system (or of a :class:`springmass.system.LinearSystem`):
-    a :class:`springmass.modal.ModalResult`."""
-    from ..modal import modal_analysis as modes_of
-    from ..system import LinearSystem
-
-    if isinstance(scenario, LinearSystem):
-        return modes_of(scenario)
-    require_scenario(scenario, " or a LinearSystem")
-    return scenario.case.modes
 
 
 def study_member(member: Scenario, integrator: str | None = None, points: int | None = None):
@@ -130,7 +71,7 @@ def run_analyses(
     sw = sweep(scenario, points) if "sweep" in analyses else None
     rs = None
     if "spectrum" in analyses:
-        from .spectrum import spectrum
+        from .spectrum import spectrum  # scipy's: a plain run does not import it
 
         rs = spectrum(scenario)
     if scenario.study is not None and study is None:
@@ -146,3 +87,17 @@ def run_analyses(
             warnings += [f"study member {member_label(values)}: {w}" for w in member_ts.warnings]
     paths = write_results(out, scenario, ts=ts, sw=sw, study=study, spectrum=rs, jobs=jobs)
     return paths, warnings
+
+
+def run_sweep(
+    scenario: Scenario, out: Path = DEFAULT_OUT, points: int | None = None, jobs: int = 1
+):
+    """Sweep ``scenario`` (and its study's members) and write its files into
+    ``out / name``; return the paths."""
+    return run_analyses(scenario, out, ("sweep",), points=points, jobs=jobs)[0]
+
+
+def run_spectrum(scenario: Scenario, out: Path = DEFAULT_OUT, jobs: int = 1) -> list[Path]:
+    """Compute the scenario's response spectrum (and its study's members) and write its
+    files into ``out / name``."""
+    return run_analyses(scenario, out, ("spectrum",), jobs=jobs)[0]

@@ -112,7 +112,7 @@ def run_batch(batch: SampleBatch) -> dict[str, np.ndarray]:
         out["peak_amplitude"], out["resonance_frequency"] = peak, omega_peak
     if batch.members:
         from ..scenario import scenario_from_data
-        from .run import simulate
+        from .simulate import simulate
 
         rows = [
             displacement_metrics(simulate(scenario_from_data(doc, source, default_name=name)).x[0])

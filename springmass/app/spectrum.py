@@ -2,12 +2,10 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 from ..results import ResponseSpectrum
 from ..scenario import Scenario
 from ..spectrum import response_spectrum
-from .arguments import DEFAULT_OUT, require_scenario
+from .arguments import require_scenario
 
 
 def spectrum(scenario: Scenario) -> ResponseSpectrum:
@@ -26,11 +24,3 @@ def spectrum(scenario: Scenario) -> ResponseSpectrum:
     return response_spectrum(
         record.time, record.values[:, 0], spec.periods.grid(), spec.damping_ratios
     )
-
-
-def run_spectrum(scenario: Scenario, out: Path = DEFAULT_OUT, jobs: int = 1) -> list[Path]:
-    """Compute the scenario's response spectrum (and its study's members) and write its
-    files into ``out / name``."""
-    from .run import run_analyses
-
-    return run_analyses(scenario, out, ("spectrum",), jobs=jobs)[0]

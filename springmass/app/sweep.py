@@ -2,10 +2,8 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 from ..scenario import Scenario
-from .arguments import DEFAULT_OUT, require_scenario
+from .arguments import require_scenario
 
 
 def sweep(scenario: Scenario, points: int | None = None):
@@ -54,13 +52,3 @@ def _with_supports(case, sw):
         return sw
     supports = support_force(case.system, F, sw.omega, case.force_power)
     return dataclasses.replace(sw, supports=supports)
-
-
-def run_sweep(
-    scenario: Scenario, out: Path = DEFAULT_OUT, points: int | None = None, jobs: int = 1
-):
-    """Sweep ``scenario`` (and its study's members) and write its files into
-    ``out / name``; return the paths."""
-    from .run import run_analyses
-
-    return run_analyses(scenario, out, ("sweep",), points=points, jobs=jobs)[0]

@@ -52,12 +52,12 @@ def direct_sweep(
 ):
     """The response to ``force`` (n,) [N] over ``omega`` (p,) [rad/s] at ``dofs`` (default
     every DOF) by one sparse LU per frequency: a
-    :class:`~springmass.frequency.modal_superposition.ModalSweep` with ``method="direct"``.
+    :class:`~springmass.results.modal_sweep.ModalSweep` with ``method="direct"``.
 
     ``ValueError`` naming the parameter as :func:`sweep_inputs` and :func:`output_dofs`, and
     when ``n x p`` exceeds :data:`MAX_DIRECT_WORK`.
     """
-    from .modal_superposition import ModalSweep
+    from ..results.modal_sweep import ModalSweep
 
     n = system.n_dof
     F, w = sweep_inputs(force, omega, n)

@@ -25,6 +25,7 @@ from .exact import exact_trajectory
 from .exact_loads import exact_load_trajectory, reference_kind
 from .fixed_step import StepFunction, augment, integrate_loop, one_step_map, propagate
 from .general_load import Load, grid_impulses, is_general_load
+from .trajectory import StateOverflow, Trajectory
 
 
 @dataclass(frozen=True, eq=False)
@@ -84,37 +85,6 @@ class InitialValueProblem:
 
             return time_response.reference_kind(self)
         return reference_kind(self.force)
-
-
-@dataclass(frozen=True, eq=False)
-class Trajectory:
-    """A method's answer to an :class:`InitialValueProblem`.
-
-    Attributes
-    ----------
-    states : ndarray, shape (2n, k, m)
-        (state, time, initial state); ``nan`` after the time an adaptive solver reached.
-    evaluations : int
-        Right-hand-side evaluations over all initial states.
-    failures : tuple of str
-        One message per initial state an adaptive solver gave up on.
-    warnings : tuple of str
-        What else the caller should know: an impulse a fixed-step method applied at the
-        next step, off its grid.
-    """
-
-    states: np.ndarray
-    evaluations: int
-    failures: tuple[str, ...] = ()
-    warnings: tuple[str, ...] = ()
-
-
-class StateOverflow(ArithmeticError):
-    """A fixed-step method's state (or its energy) overflowed after ``reached`` output times."""
-
-    def __init__(self, reached: int):
-        super().__init__(f"the state overflowed after {reached} output times")
-        self.reached = reached
 
 
 @dataclass(frozen=True)

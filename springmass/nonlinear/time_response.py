@@ -20,9 +20,9 @@ import numpy as np
 from ..integrators.adaptive import REFERENCE_ATOL, REFERENCE_MAX_EVALUATIONS, REFERENCE_RTOL
 from ..integrators.divergence import representable_until
 from ..integrators.general_load import StepLoad, grid_impulses, load_column
-from ..integrators.methods import StateOverflow, Trajectory
 from ..integrators.problem import harmonic_force
 from ..integrators.tableaux import rk_step
+from ..integrators.trajectory import StateOverflow, Trajectory
 from ..system import HarmonicForce
 from . import scalar
 from .adaptive import integrate_events

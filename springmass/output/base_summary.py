@@ -33,7 +33,7 @@ def base_summary(scenario: Scenario) -> dict:
         document["omega"] = ground.omega
         document["acceleration_amplitude"] = float(abs(ground.amplitude[0]))
     else:  # a load shape of acceleration [m/s^2]: its parameters, as forcing: lists them
-        from .summaries import load_entry
+        from .load_entry import load_entry
 
         document["acceleration"] = load_entry(ground)
     if scenario.case.applied is not None:  # forcing: beside the ground pushes the masses too

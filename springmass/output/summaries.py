@@ -5,11 +5,13 @@ from __future__ import annotations
 import numpy as np
 
 from .. import __version__
-from ..comparison import ROUNDING_FLOOR, TIMING_BUDGET, relative_energy_error
+from ..comparison import ROUNDING_FLOOR, TIMING_BUDGET
 from ..results import Comparison, TimeSeries
 from ..scenario import Scenario
 from .base_summary import base_summary
+from .load_entry import load_entry
 from .nonlinear import nonlinear_summary
+from .tables import TIMING, max_energy_error
 
 
 def fingerprint(scenario: Scenario) -> str:
@@ -112,55 +114,6 @@ def simulation_summary(scenario: Scenario, ts: TimeSeries, spectra=None) -> dict
             else {}
         ),
     }
-
-
-def load_entry(force, typed: bool = False):
-    """The ``forcing`` entry of ``summary.json``: a HarmonicForce as today (``amplitude``
-    [N], ``omega`` [rad/s], ``phase_rad``; with ``type`` when ``typed``), a load of
-    :mod:`springmass.loads` as its ``type`` and parameters (SI: N, s, rad/s, N s; a table
-    by its samples, time range and peak per DOF), a sum as the list of its loads; ``None``
-    for free vibration."""
-    from .. import loads
-    from ..system import HarmonicForce
-
-    if force is None:
-        return None
-    if isinstance(force, HarmonicForce):
-        entry = {"amplitude": force.amplitude, "omega": force.omega, "phase_rad": force.phase}
-        return {"type": "harmonic", **entry} if typed else entry
-    if isinstance(force, loads.LoadSum):
-        return [load_entry(load, typed=True) for load in force.loads]
-    if isinstance(force, loads.Table):
-        return {
-            "type": "table",
-            "samples": int(force.time.size),
-            "start": float(force.time[0]),
-            "stop": float(force.time[-1]),
-            "peak": np.max(np.abs(force.values), axis=0),
-        }
-    if isinstance(force, loads.Unbalance):
-        return {
-            "type": "unbalance",
-            "mass_eccentricity": force.mass_eccentricity,
-            "omega": force.omega,
-            "phase_rad": force.phase,
-            "direction": force.direction,
-            "amplitude": force.as_harmonic().amplitude,
-        }
-    keys = {
-        loads.Step: ("amplitude", "start"),
-        loads.Ramp: ("amplitude", "start", "rise_time"),
-        loads.Pulse: ("shape", "amplitude", "duration", "start"),
-        loads.Impulse: ("magnitude", "at"),
-        loads.Chirp: (
-            "amplitude",
-            "start_frequency",
-            "stop_frequency",
-            "sweep_duration",
-            "spacing",
-        ),
-    }[type(force)]
-    return {"type": type(force).__name__.lower(), **{k: getattr(force, k) for k in keys}}
 
 
 def sweep_summary(sw) -> dict:
@@ -331,18 +284,6 @@ def study_summary(scenario: Scenario, members) -> dict:
             row["resonances"] = sweep_summary(sw)["resonances"]
         rows.append(row)
     return {"study": {"vary": list(scenario.study.vary), "members": rows}}
-
-
-#: How wall times are measured, as ``summary.json`` and the table say it.
-TIMING = (
-    "best of {repeats} runs (fewer once they took {budget:g} s) of the method alone "
-    "(fixed step: one-step map and propagation; adaptive: solve_ivp); the exact "
-    "reference is not timed"
-)
-
-
-def max_energy_error(m) -> float:
-    return float(np.max(np.abs(relative_energy_error(m.run))))
 
 
 def comparison_summary(scenario: Scenario, c: Comparison) -> dict:

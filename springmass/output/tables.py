@@ -30,9 +30,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..comparison import TIMING_BUDGET
+from ..comparison import TIMING_BUDGET, relative_energy_error
 from ..results import Comparison, TimeSeries
-from .summaries import TIMING, max_energy_error
 
 if TYPE_CHECKING:
     from ..run_fft import RunSpectra
@@ -293,3 +292,15 @@ def comparison_table(c: Comparison, name: str = "") -> str:
         *(f"warning: {w}" for w in c.warnings),
     ]
     return "\n".join(lines) + "\n"
+
+
+#: How wall times are measured, as ``summary.json`` and the table say it.
+TIMING = (
+    "best of {repeats} runs (fewer once they took {budget:g} s) of the method alone "
+    "(fixed step: one-step map and propagation; adaptive: solve_ivp); the exact "
+    "reference is not timed"
+)
+
+
+def max_energy_error(m) -> float:
+    return float(np.max(np.abs(relative_energy_error(m.run))))
