@@ -14,17 +14,7 @@ from dataclasses import dataclass, field
 from html import escape
 from urllib.parse import quote
 
-#: Units of the keys of a ``system:`` section, for the system table.
-UNITS = {
-    "mass": "kg",
-    "masses": "kg",
-    "stiffness": "N/m",
-    "springs": "N/m",
-    "damping": "N s/m",
-    "dampers": "N s/m",
-    "natural_frequency": "rad/s",
-    "damping_ratio": "-",
-}
+from ..scenario.values import unit_name
 
 STYLE = """
 body { font-family: system-ui, sans-serif; margin: 0 auto; max-width: 1100px;
@@ -129,7 +119,7 @@ def _system(summary: dict) -> str:
         kind = "one degree of freedom"
     rows = "".join(
         f'<tr><th class="text">{escape(str(key))}</th><td class="text">{_value(value)}</td>'
-        f'<td class="text">{escape(UNITS.get(str(key), ""))}</td></tr>'
+        f'<td class="text">{escape(unit_name(str(key)) or "")}</td></tr>'
         for key, value in system.items()
     )
     return (

@@ -19,7 +19,7 @@ from pydantic import Field, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
 from ..errors import shown
-from .values import MAX_MAGNITUDE, Model, Number, Positive, field_error, tagged
+from .values import MAX_MAGNITUDE, Model, Number, Positive, field_error, tagged, unit_name
 
 #: Most members of a sampled study (its CSV holds one row per member).
 MAX_SAMPLE_COUNT = 1_000_000
@@ -121,22 +121,10 @@ _SAMPLED = {
 _RULES = {"positive": "must be > 0", "non_negative": "must be >= 0"}
 
 
-_FIELD_UNITS = {
-    "mass": "kg",
-    "masses": "kg",
-    "stiffness": "N/m",
-    "springs": "N/m",
-    "damping": "N s/m",
-    "dampers": "N s/m",
-    "natural_frequency": "rad/s",
-    "damping_ratio": "-",
-}
-
-
 def field_unit(path: str) -> str:
     """The unit of a field a sample may vary (``"N/m"`` for ``system.chain.springs.0``)."""
     parts = [p for p in path.split(".") if not p.isdigit()]
-    return _FIELD_UNITS.get(parts[-1], "-")
+    return unit_name(parts[-1]) or "-"
 
 
 def field_rule(path: str) -> str | None:

@@ -128,6 +128,18 @@ _UNITS = {
     "gap": (("m",), "m"),
     "force": (("n",), "N"),
 }
+
+
+def unit_name(key: str) -> str | None:
+    """The unit of a number field by its key, from the table that :func:`unit_of` hints
+    with (``"N s/m"`` for ``damping`` or ``dampers``, ``"-"`` for a ratio); ``None`` for a
+    key of no known unit."""
+    if key.endswith("_ratio"):
+        return "-"
+    entry = _UNITS.get(key)
+    return None if entry is None else entry[1]
+
+
 _NUMBER_WORDS = dict(
     zip(
         "zero one two three four five six seven eight nine ten eleven twelve".split(),
