@@ -76,6 +76,7 @@ def compare_files(
     drawn by ``jobs`` processes (:func:`springmass.output.render.render_files`).
     """
     from ..output import figures as plots
+    from ..output.figure_files import figure_files
 
     c = compare_scenario(scenario, integrators, steps, repeats)
     title = scenario.title or scenario.name
@@ -88,6 +89,7 @@ def compare_files(
         "compare_work_precision.png": png(plots.work_precision_figure, c, title),
         "summary.json": json_bytes(comparison_summary(scenario, c)),
     }
+    files = figure_files(files, scenario.case.plots)
     return render_files(files, jobs), comparison_table(c, scenario.name)
 
 

@@ -12,6 +12,8 @@ import typer
 from .boundary import EXIT_BAD_INPUT, fail, guarded
 from .options import (
     Configs,
+    Dpi,
+    Formats,
     Jobs,
     Json,
     Out,
@@ -57,6 +59,8 @@ def run(
     ] = None,
     jobs: Jobs = None,
     sets: Sets = None,
+    formats: Formats = None,
+    dpi: Dpi = None,
     as_json: Json = False,
     quiet: Quiet = False,
     verbose: Verbose = False,
@@ -78,7 +82,7 @@ def run(
                 f"one of: {', '.join(INTEGRATORS)}"
             ],
         )
-    scenarios = load_with(configs, "simulation", "sweep", overrides(sets))
+    scenarios = load_with(configs, "simulation", "sweep", overrides(sets, formats, dpi))
     _write_each(
         "run",
         scenarios,
@@ -101,6 +105,8 @@ def sweep(
     ] = None,
     jobs: Jobs = None,
     sets: Sets = None,
+    formats: Formats = None,
+    dpi: Dpi = None,
     as_json: Json = False,
     quiet: Quiet = False,
     verbose: Verbose = False,
@@ -119,7 +125,7 @@ def sweep(
             EXIT_BAD_INPUT,
             [f"--points: {points:,} is over the limit of {MAX_SWEEP_POINTS:,} frequencies"],
         )
-    scenarios = load_with(configs, "sweep", "run", overrides(sets))
+    scenarios = load_with(configs, "sweep", "run", overrides(sets, formats, dpi))
     _write_each(
         "sweep", scenarios, out, say, analyses=("sweep",), points=points, jobs=jobs_or_cores(jobs)
     )
@@ -132,6 +138,8 @@ def spectrum(
     out: Out = Path("outputs"),
     jobs: Jobs = None,
     sets: Sets = None,
+    formats: Formats = None,
+    dpi: Dpi = None,
     as_json: Json = False,
     quiet: Quiet = False,
     verbose: Verbose = False,
@@ -142,5 +150,5 @@ def spectrum(
     mode_shapes.png for each scenario, and the family's files of a scenario with a study:.
     """
     say = voice(quiet, verbose, as_json)
-    scenarios = load_with(configs, "spectrum", "run", overrides(sets))
+    scenarios = load_with(configs, "spectrum", "run", overrides(sets, formats, dpi))
     _write_each("spectrum", scenarios, out, say, analyses=("spectrum",), jobs=jobs_or_cores(jobs))

@@ -9,7 +9,20 @@ from typing import Annotated
 import typer
 
 from .boundary import EXIT_BAD_INPUT, EXIT_NUMERICAL, echo, fail, guarded
-from .options import Jobs, Json, Out, Quiet, Sets, Verbose, command, jobs_or_cores, overrides, voice
+from .options import (
+    Dpi,
+    Formats,
+    Jobs,
+    Json,
+    Out,
+    Quiet,
+    Sets,
+    Verbose,
+    command,
+    jobs_or_cores,
+    overrides,
+    voice,
+)
 from .progress import batch_summary, count_of, progress_bar
 from .voice import print_json, scenario_entry
 
@@ -49,6 +62,8 @@ def batch(
         bool, typer.Option("--report", help="Then write DIR/report.html (see `report`).")
     ] = False,
     sets: Sets = None,
+    formats: Formats = None,
+    dpi: Dpi = None,
     as_json: Json = False,
     quiet: Quiet = False,
     verbose: Verbose = False,
@@ -73,7 +88,7 @@ def batch(
             ],
         )
     targets = paths or [Path("configs")]
-    changes = overrides(sets)
+    changes = overrides(sets, formats, dpi)
     started = time.monotonic()
     with progress_bar(say) as progress:
         if check:

@@ -9,7 +9,20 @@ from typing import Annotated
 import typer
 
 from .boundary import EXIT_BAD_INPUT, fail, guarded
-from .options import Jobs, Json, Out, Quiet, Sets, Verbose, command, jobs_or_cores, overrides, voice
+from .options import (
+    Dpi,
+    Formats,
+    Jobs,
+    Json,
+    Out,
+    Quiet,
+    Sets,
+    Verbose,
+    command,
+    jobs_or_cores,
+    overrides,
+    voice,
+)
 from .scenarios import load_all
 from .voice import print_json, scenario_entry
 
@@ -39,6 +52,8 @@ def compare(
     out: Out = Path("outputs"),
     jobs: Jobs = None,
     sets: Sets = None,
+    formats: Formats = None,
+    dpi: Dpi = None,
     as_json: Json = False,
     quiet: Quiet = False,
     verbose: Verbose = False,
@@ -57,7 +72,7 @@ def compare(
         values = [float(v) for v in steps.split(",")] if steps else None
     except ValueError:
         fail(EXIT_BAD_INPUT, [f"--steps: {steps!r} must be comma-separated numbers in s"])
-    (scenario,) = load_all([config], overrides(sets))
+    (scenario,) = load_all([config], overrides(sets, formats, dpi))
     if scenario.simulation is None:
         fail(EXIT_BAD_INPUT, [f"{scenario.source}: compare needs a `simulation:` section"])
     duration = scenario.simulation.duration

@@ -12,7 +12,19 @@ from typer.core import TyperArgument, TyperCommand
 from .boundary import EXIT_BAD_INPUT, fail
 from .voice import Voice
 
-__all__ = ["Configs", "Jobs", "Json", "Out", "Quiet", "Sets", "Verbose", "app", "command"]
+__all__ = [
+    "Configs",
+    "Dpi",
+    "Formats",
+    "Jobs",
+    "Json",
+    "Out",
+    "Quiet",
+    "Sets",
+    "Verbose",
+    "app",
+    "command",
+]
 
 
 def _version(value: bool) -> None:
@@ -95,6 +107,25 @@ Sets = Annotated[
         "to every scenario before it is validated.",
     ),
 ]
+Formats = Annotated[
+    list[str] | None,
+    typer.Option(
+        "--format",
+        metavar="FORMAT",
+        show_default=False,
+        help="Figure formats: png, svg, pdf; repeatable or a comma list (--format png,svg); "
+        "replaces plots.format [default: png].",
+    ),
+]
+Dpi = Annotated[
+    int | None,
+    typer.Option(
+        "--dpi",
+        metavar="N",
+        show_default=False,
+        help="Resolution of the PNG figures [dots per inch]; replaces plots.dpi [default: 100].",
+    ),
+]
 Json = Annotated[
     bool,
     typer.Option(
@@ -115,10 +146,14 @@ def jobs_or_cores(jobs: int | None) -> int:
     return jobs or available_cpus()
 
 
-def overrides(sets: list[str] | None) -> tuple:
+def overrides(
+    sets: list[str] | None, formats: list[str] | None = None, dpi: int | None = None
+) -> tuple:
     """The ``--set`` options as :class:`~springmass.scenario.overrides.Override`; bad input
-    naming the option for one that is no ``KEY=VALUE`` of a readable value."""
-    from ..scenario.overrides import parse_override
+    naming the option for one that is no ``KEY=VALUE`` of a readable value. ``--format``
+    and ``--dpi`` follow as ``plots.format`` and ``plots.dpi``, so that they win over the
+    file and ``--set`` and are checked by the same rules, the error naming the option."""
+    from ..scenario.overrides import Override, parse_override
 
     parsed, problems = [], []
     for text in sets or ():
@@ -128,6 +163,12 @@ def overrides(sets: list[str] | None) -> tuple:
             problems.append(f"--set {text}: {exc}")
     if problems:
         fail(EXIT_BAD_INPUT, problems)
+    if formats:
+        chosen = [f.strip() for text in formats for f in text.split(",")]
+        flag = "--format " + ",".join(chosen)
+        parsed.append(Override("plots.format", chosen, f"plots.format={chosen}", flag=flag))
+    if dpi is not None:
+        parsed.append(Override("plots.dpi", dpi, f"plots.dpi={dpi}", flag=f"--dpi {dpi}"))
     return tuple(parsed)
 
 

@@ -75,15 +75,16 @@ def simulation_files(
         spectra = scenario_spectra(scenario, ts)
     title = scenario.title or scenario.name
     relative = scenario.case.base is not None  # states relative to a moving ground
+    dofs = scenario.case.plots.dofs
     files = {
         "timeseries.csv": Deferred(
             timeseries_csv, (ts, relative, scenario.case.applied, scenario.case.nonlinear)
         ),
-        "displacement.png": png(plots.displacement_figure, ts, title, relative),
+        "displacement.png": png(plots.displacement_figure, ts, title, relative, dofs),
         # energy before phase: render_files deals round-robin, so this process takes the
         # CSV and the heavier two-panel figure, a child the two one-panel ones (balanced)
         "energy.png": png(plots.energy_figure, ts, title),
-        "phase_portrait.png": png(plots.phase_figure, ts, title, relative),
+        "phase_portrait.png": png(plots.phase_figure, ts, title, relative, dofs),
     }
     if spectra is not None:
         files["fft.csv"] = Deferred(fft_csv, (spectra,))
@@ -107,14 +108,35 @@ def sweep_files(scenario: Scenario, sw, modes) -> dict[str, bytes | Deferred]:
     title = scenario.title or scenario.name
     omega_n = modes.natural_frequencies
     base = scenario.case.base
+    view = scenario.case.plots
+    drawn = drawn_dofs(sw, view.dofs)
+    wrapped = view.phase == "wrapped"
     files = {
         "sweep.csv": sweep_csv(sw, None if base is None else base.influence),
-        "sweep_amplitude.png": png(plots.amplitude_figure, sw, title, omega_n, sw.reference),
-        "sweep_phase.png": png(plots.phase_response_figure, sw, title, omega_n, sw.reference),
+        "sweep_amplitude.png": png(plots.amplitude_figure, drawn, title, omega_n, sw.reference),
+        "sweep_phase.png": png(
+            plots.phase_response_figure, drawn, title, omega_n, sw.reference, wrapped
+        ),
     }
     if sw.supports is not None:
         files["sweep_supports.png"] = png(plots.transmitted_force_figure, sw, title)
     return files
+
+
+def drawn_dofs(sw, dofs: tuple[int, ...] | None):
+    """The sweep ``sw`` as its figures draw it: of the DOFs ``dofs`` (1-based, of the
+    sweep's own ``dofs``; ``plots.dofs``) and their resonances only (``None``: all)."""
+    import dataclasses
+
+    kept = None if dofs is None else tuple(d for d in sw.dofs if d in dofs)
+    if not kept or kept == sw.dofs:
+        return sw
+    return dataclasses.replace(
+        sw,
+        dofs=kept,
+        resonances=tuple(p for p in sw.resonances if p.dof in kept),
+        antiresonances=tuple(p for p in sw.antiresonances if p.dof in kept),
+    )
 
 
 def spectrum_files(scenario: Scenario, rs) -> dict[str, bytes | Deferred]:
@@ -183,7 +205,8 @@ def study_files(scenario: Scenario, members) -> dict[str, bytes | Deferred]:
         files["study_sweep.csv"] = csv_bytes(header, columns)
         labelled = [(member_label(values), sw) for values, sw in sweeps]
         files["study_amplitude.png"] = png(plots.amplitude_family_figure, labelled, title, varied)
-        files["study_phase.png"] = png(plots.phase_family_figure, labelled, title, varied)
+        wrapped = scenario.case.plots.phase == "wrapped"
+        files["study_phase.png"] = png(plots.phase_family_figure, labelled, title, varied, wrapped)
         if supported:
             files["study_transmissibility.png"] = png(
                 plots.transmissibility_family_figure, labelled, title, varied

@@ -8,6 +8,7 @@ from pathlib import Path
 
 from ..results import SampleStudy, TimeSeries
 from ..scenario import Scenario
+from .figure_files import figure_files
 from .files import write_files
 from .manifest import (
     ANALYSIS_FILES,
@@ -55,17 +56,25 @@ def stale_files(folder: Path, ran: set[str], written, document: dict) -> list[Pa
     scenario edited down to 1 DOF has no ``mode_shapes.png``), or of an analysis that the
     final ``summary.json`` (``document``) no longer carries (another command's, dropped
     because the scenario changed, see :func:`merge_summary`). Only the names in
-    :data:`ANALYSIS_FILES` are ever considered: no other file is touched.
+    :data:`ANALYSIS_FILES` (a figure in each format) are ever considered: no other file is touched.
     """
     described = {a for a, keys in OWNED_KEYS.items() if any(k in document for k in keys)}
     keep = {Path(p).name for p in written}
-    keep |= {name for a in described - ran for name in ANALYSIS_FILES[a]}
+    keep |= {name for a in described - ran for name in _formats(ANALYSIS_FILES[a])}
     return [
         folder / name
         for names in ANALYSIS_FILES.values()
-        for name in names
+        for name in _formats(names)
         if name not in keep and os.path.lexists(folder / name)
     ]
+
+
+def _formats(names) -> list[str]:
+    """``names`` with each figure (``*.png``) in every format ``plots.format`` may write."""
+    from .plot_options import FORMATS
+
+    stems = [n[: -len(".png")] for n in names if n.endswith(".png")]
+    return [*names, *(f"{s}.{f}" for s in stems for f in FORMATS if f != "png")]
 
 
 def write_results(
@@ -108,7 +117,7 @@ def write_results(
         files.update(spectrum_files(scenario, spectrum))
         ran.add("spectrum")
     owned = tuple(k for a in ran - {"modes"} for k in OWNED_KEYS[a])
-    files = render_files(files, jobs)
+    files = render_files(figure_files(files, scenario.case.plots), jobs)
     folder = result_folder(Path(out), scenario.name)  # after rendering: a failure there
     document = merge_summary(
         folder, summary(scenario, modes, ts, sw, study, spectrum, spectra), owned

@@ -22,6 +22,7 @@ from .analyses import Forcing
 from .base import base_excitation
 from .case import Case
 from .nonlinear import nonlinear_model, poincare_period
+from .plots import plot_options, plot_problems
 from .refusals import Refusals
 from .study import member_label
 from .system import FieldError, FileSystem, MatrixSystem
@@ -273,6 +274,7 @@ class CoreObjects(Refusals):
                 ]
             if self.nonlinear is not None:
                 checks.append(keep("nonlinear", lambda: nonlinear_model(self, system)))
+            checks.append(lambda: self._check_plots(system.n_dof, built))
             if self.study is not None and expand_study is not None:
                 checks.append(lambda: expand_study(self))
         for build in checks:
@@ -311,7 +313,18 @@ class CoreObjects(Refusals):
             nonlinear=nonlinear,
             nonlinear_warnings=nonlinear_warnings,
             poincare_period=period,
+            plots=plot_options(self.plots, reference, self._end_or_none()),
         )
+
+    def _end_or_none(self) -> float | None:
+        return self._run_end() if self.simulation is not None else None
+
+    def _check_plots(self, n: int, built: dict) -> None:
+        """``plots:`` against the system and the ranges computed (after the sweep grid)."""
+        omega = built.get("grid", (None, None))[0]
+        problems = plot_problems(self, n, self._end_or_none(), omega)
+        if problems:
+            raise ConfigError(self.source, problems)
 
     @property
     def case(self) -> Case:

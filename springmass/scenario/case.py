@@ -9,6 +9,7 @@ import numpy as np
 from ..base_excitation import BaseExcitation
 from ..loads import Load
 from ..nonlinear import NonlinearForces
+from ..output.plot_options import DEFAULT_PLOTS, PlotOptions
 from ..results import ModalResult
 from ..system import HarmonicForce, LinearSystem
 
@@ -52,6 +53,8 @@ class Case:
         What a run should say of them (a softening spring's well).
     poincare_period : float or None
         The forcing period [s] of ``simulation.poincare`` (one section point per period).
+    plots : PlotOptions
+        ``plots:`` (and the command line's ``--format``, ``--dpi``): the figures drawn, how.
     """
 
     system: LinearSystem
@@ -69,3 +72,4 @@ class Case:
     nonlinear: NonlinearForces | None = None
     nonlinear_warnings: tuple[str, ...] = ()
     poincare_period: float | None = None
+    plots: PlotOptions = DEFAULT_PLOTS

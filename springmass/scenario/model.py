@@ -15,6 +15,7 @@ from .base import Base, GroundTable
 from .build import CoreObjects
 from .loads import ForcingSpec
 from .nonlinear import NonlinearElement
+from .plots import Plots
 from .spectrum_section import Spectrum
 from .study import Study
 from .system import SystemSpec
@@ -41,6 +42,7 @@ class Scenario(Model, CoreObjects):
     study: Study | None = None
     spectrum: Spectrum | None = None
     nonlinear: list[NonlinearElement] | None = Field(default=None, min_length=1)
+    plots: Plots | None = None
     _source: str = PrivateAttr(default="<memory>")
     _document: dict = PrivateAttr(default_factory=dict)
     _members: list | None = PrivateAttr(default=None)

@@ -55,10 +55,12 @@ class Override:
     #: way (``forcing`` for ``forcing.phase`` in a file without ``forcing:``); set by
     #: :func:`apply_overrides`.
     root: tuple | None = None
+    #: The command-line option it came from when not ``--set`` (``--format svg``).
+    flag: str | None = None
 
     @property
     def option(self) -> str:
-        return f"--set {self.text}"
+        return self.flag or f"--set {self.text}"
 
 
 def parse_override(text: str) -> Override:

@@ -189,7 +189,7 @@ def amplitude_family_figure(members, title: str, varied: str) -> Figure:
     return _sweep_family(members, title, varied, "amplitude $|X{}|$ [m]", draw, extra)
 
 
-def phase_family_figure(members, title: str, varied: str) -> Figure:
+def phase_family_figure(members, title: str, varied: str, wrapped: bool = False) -> Figure:
     """Phase [deg] of the response against the frequency ratio of every member of a study.
 
     Parameters
@@ -200,6 +200,8 @@ def phase_family_figure(members, title: str, varied: str) -> Figure:
         Study title.
     varied : str
         The varied fields: the legend's title.
+    wrapped : bool
+        Draw the phase in [-180, 180) deg (``plots.phase: wrapped``), not unwrapped.
 
     Returns
     -------
@@ -209,7 +211,8 @@ def phase_family_figure(members, title: str, varied: str) -> Figure:
         out where the amplitude is infinite or zero (it is undefined there).
     """
 
-    phases = [np.asarray(s.phase_unwrapped, dtype=float) for _, s in members]  # once, not per DOF
+    key = "phase" if wrapped else "phase_unwrapped"
+    phases = [np.asarray(getattr(s, key), dtype=float) for _, s in members]  # once, not per DOF
 
     def draw(ax, j, colors):
         drawn = []

@@ -32,6 +32,7 @@ __all__ = [
     "new_figure",
     "panels",
     "positive_or_nan",
+    "resize_figure",
     "save_figure",
     "sequence_colors",
     "spread_indices",
@@ -138,24 +139,39 @@ def new_figure(title: str, subtitle: str) -> Figure:
     band grows by :data:`LINE_BAND` per extra line, so that nothing is ever cut off.
     """
     fig = Figure(figsize=FIGSIZE, dpi=DPI, layout="constrained")
-    renderer = FigureCanvasAgg(fig).get_renderer()
-    top = 0.985
     head = fig.suptitle(
-        title,
-        y=top,
-        va="top",
-        fontsize=TITLE_SIZE,
-        fontweight="bold",
-        in_layout=False,
-        parse_math=False,
+        title, va="top", fontsize=TITLE_SIZE, fontweight="bold", in_layout=False, parse_math=False
     )
-    title_lines = _fit(head, renderer, title.split(" "), " ")
-    below = top - 0.5 * TITLE_BAND - (title_lines - 1) * LINE_BAND
-    sub = fig.text(0.5, below, subtitle, ha="center", va="top", fontsize=SUBTITLE_SIZE, color="0.3")
-    sub_lines = _fit(sub, renderer, subtitle.split(SEPARATOR), SEPARATOR)
-    band = TITLE_BAND + (title_lines + sub_lines - 2) * LINE_BAND
-    fig.get_layout_engine().set(rect=(0.0, 0.0, 1.0, 1.0 - band), h_pad=0.06, w_pad=0.08)
+    sub = fig.text(0.5, 0.0, subtitle, ha="center", va="top", fontsize=SUBTITLE_SIZE, color="0.3")
+    fig._springmass_heading = (head, title, sub, subtitle)  # for resize_figure
+    _place_heading(fig)
     return fig
+
+
+def _place_heading(fig: Figure) -> None:
+    """Wrap and place the title and subtitle of a :func:`new_figure` for its size: the band
+    keeps its height in inches (the fractions of :data:`FIGSIZE`'s height)."""
+    head, title, sub, subtitle = fig._springmass_heading
+    head.set_text(title)
+    sub.set_text(subtitle)
+    scale = FIGSIZE[1] / fig.get_figheight()  # 1.0 at the default size: the same numbers
+    renderer = FigureCanvasAgg(fig).get_renderer()
+    top = 1.0 - 0.015 * scale if scale != 1.0 else 0.985
+    head.set_y(top)
+    title_lines = _fit(head, renderer, title.split(" "), " ")
+    below = top - 0.5 * TITLE_BAND * scale - (title_lines - 1) * LINE_BAND * scale
+    sub.set_y(below)
+    sub_lines = _fit(sub, renderer, subtitle.split(SEPARATOR), SEPARATOR)
+    band = (TITLE_BAND + (title_lines + sub_lines - 2) * LINE_BAND) * scale
+    fig.get_layout_engine().set(rect=(0.0, 0.0, 1.0, 1.0 - band), h_pad=0.06, w_pad=0.08)
+
+
+def resize_figure(fig: Figure, size: tuple[float, float]) -> None:
+    """Give ``fig`` (of :func:`new_figure`) the ``size`` (width, height) [in], its title band
+    wrapped and placed again for the new width and height."""
+    fig.set_size_inches(*size)
+    if hasattr(fig, "_springmass_heading"):
+        _place_heading(fig)
 
 
 def _fit(text, renderer, pieces: list[str], joiner: str) -> int:

@@ -288,7 +288,11 @@ def phase_axis(ax, step: int, phases) -> None:
 
 
 def phase_response_figure(
-    sweep, title: str, natural_frequencies=None, reference: float | None = None
+    sweep,
+    title: str,
+    natural_frequencies=None,
+    reference: float | None = None,
+    wrapped: bool = False,
 ) -> Figure:
     """Phase [deg] of each DOF's response (of ``sweep.dofs``, if any) against the frequency
     ratio.
@@ -305,6 +309,8 @@ def phase_response_figure(
         Undamped natural frequencies [rad/s], drawn dotted at ``omega_i / reference``.
     reference : float, optional
         Reference frequency [rad/s] of the ratio; default ``sweep.reference``.
+    wrapped : bool
+        Draw ``sweep.phase``, in [-180, 180) deg (``plots.phase: wrapped``), instead.
 
     Returns
     -------
@@ -314,7 +320,7 @@ def phase_response_figure(
         than :data:`PHASE_JUMP`) break the line rather than draw a vertical stroke.
     """
     fig, ax, reference, ratio = _sweep_axes(sweep, title, reference)
-    phase = np.asarray(sweep.phase_unwrapped, dtype=float)
+    phase = np.asarray(sweep.phase if wrapped else sweep.phase_unwrapped, dtype=float)
     n = phase.shape[1]
     handles = _dof_entries(
         [_dof_curve(ax, j, n, *break_jumps(ratio, phase[:, j])) for j in _drawn(sweep, n)]

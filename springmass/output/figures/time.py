@@ -62,9 +62,12 @@ def _run_subtitle(ts: TimeSeries, extra: tuple[str, ...] = ()) -> str:
     return SEPARATOR.join(parts + forcing_and_regime(ts) + list(extra))
 
 
-def _time_layout(ts: TimeSeries) -> tuple[np.ndarray, np.ndarray, tuple[str, ...]]:
-    """The initial states and DOFs a time figure shows, and a note when some are left out."""
+def _time_layout(ts: TimeSeries, chosen=None) -> tuple[np.ndarray, np.ndarray, tuple[str, ...]]:
+    """The initial states and DOFs a time figure shows (the ``chosen`` DOFs, 1-based, when
+    given: ``plots.dofs``), and a note when some are left out."""
     states, dofs = spread_indices(ts.n_initial, MAX_STATES), spread_indices(ts.n_dof, MAX_PANELS)
+    if chosen is not None:
+        dofs = np.asarray(chosen, dtype=int)[spread_indices(len(chosen), MAX_PANELS)] - 1
     notes = []
     if dofs.size < ts.n_dof:
         notes.append(f"DOF {', '.join(str(j + 1) for j in dofs)} of {ts.n_dof}")
@@ -126,7 +129,7 @@ def _envelope(ts: TimeSeries, i: int) -> np.ndarray | None:
     return amplitude * np.exp(-zeta * omega_n * ts.t)
 
 
-def _dof_figure(ts: TimeSeries, title: str, labels, draw, share_time: bool):
+def _dof_figure(ts: TimeSeries, title: str, labels, draw, share_time: bool, chosen=None):
     """One panel per shown DOF, one colour per shown initial state.
 
     ``draw(ax, i, j, color)`` adds initial state ``i`` to the panel of DOF ``j``;
@@ -134,7 +137,7 @@ def _dof_figure(ts: TimeSeries, title: str, labels, draw, share_time: bool):
     Returns the figure, its axes, the legend's axes, the shown states and the colour of the
     legend's style entries.
     """
-    states, dofs, notes = _time_layout(ts)
+    states, dofs, notes = _time_layout(ts, chosen)
     fig = new_figure(title, _run_subtitle(ts, notes))
     axes, bottom, legend_ax = panels(fig, dofs.size, sharex=share_time)
     for ax, j, is_bottom in zip(axes, dofs, bottom):
@@ -165,7 +168,9 @@ def _floor_span(axes, which: str, values) -> None:
             ax.set_ylim(*limits) if which == "y" else ax.set_xlim(*limits)
 
 
-def displacement_figure(ts: TimeSeries, title: str, relative: bool = False) -> Figure:
+def displacement_figure(
+    ts: TimeSeries, title: str, relative: bool = False, dofs: tuple[int, ...] | None = None
+) -> Figure:
     """Displacement against time: numerical solid, exact dashed, decay envelope dotted.
 
     Parameters
@@ -177,6 +182,8 @@ def displacement_figure(ts: TimeSeries, title: str, relative: bool = False) -> F
         Scenario title; the subtitle gives the method, step and largest error [m].
     relative : bool
         Whether the states are relative to a moving ground (``base:``): the axes say so.
+    dofs : tuple of int, optional
+        The DOFs (1-based) to draw (``plots.dofs``); default an even spread of all.
 
     Returns
     -------
@@ -196,7 +203,7 @@ def displacement_figure(ts: TimeSeries, title: str, relative: bool = False) -> F
         quantity = f"{name} − y" if relative else name  # y: the ground's displacement
         return ("time t [s]" if bottom else None), f"displacement {quantity} [m]"
 
-    fig, axes, legend_ax, states, color = _dof_figure(ts, title, labels, draw, share_time=True)
+    fig, axes, legend_ax, states, color = _dof_figure(ts, title, labels, draw, True, dofs)
     axes[0].set_xlim(ts.t[0], ts.t[-1])
     _floor_span(axes, "y", (ts.x, ts.x_exact))
     extra = ()
@@ -206,7 +213,9 @@ def displacement_figure(ts: TimeSeries, title: str, relative: bool = False) -> F
     return fig
 
 
-def phase_figure(ts: TimeSeries, title: str, relative: bool = False) -> Figure:
+def phase_figure(
+    ts: TimeSeries, title: str, relative: bool = False, dofs: tuple[int, ...] | None = None
+) -> Figure:
     """Phase portrait: velocity against displacement, exact dashed, start point marked.
 
     Parameters
@@ -217,6 +226,8 @@ def phase_figure(ts: TimeSeries, title: str, relative: bool = False) -> Figure:
         Scenario title.
     relative : bool
         Whether the states are relative to a moving ground (``base:``): the axes say so.
+    dofs : tuple of int, optional
+        The DOFs (1-based) to draw (``plots.dofs``); default an even spread of all.
 
     Returns
     -------
@@ -236,7 +247,7 @@ def phase_figure(ts: TimeSeries, title: str, relative: bool = False) -> Figure:
             return f"displacement {x} − y [m]", f"velocity {v} − y′ [m/s]"
         return f"displacement {x} [m]", f"velocity {v} [m/s]"
 
-    fig, axes, legend_ax, states, color = _dof_figure(ts, title, labels, draw, share_time=False)
+    fig, axes, legend_ax, states, color = _dof_figure(ts, title, labels, draw, False, dofs)
     for ax in axes:
         ax.axvline(0.0, color="0.5", lw=0.8, zorder=1)
     _floor_span(axes, "x", (ts.x, ts.x_exact))
