@@ -176,6 +176,8 @@ def file_difference(old: Path, new: Path) -> str | None:
             return _compare_json(_json(a), json.loads(b), "")
         if suffix == ".png":
             return _compare_png(a, b)
+        if suffix in (".svg", ".pdf"):
+            return _vector_difference(a, suffix)
     except _Unreadable as exc:
         return str(exc)
     return "bytes differ"
@@ -324,3 +326,20 @@ def _compare_png(a: bytes, b: bytes) -> str | None:
     if share > PNG_PIXEL_SHARE:
         return f"{share:.2%} of the pixels differ"
     return None
+
+
+def _vector_difference(data: bytes, suffix: str) -> str:
+    """Why an SVG or PDF figure differs: its bytes (both are written deterministically, so
+    the same figure gives the same bytes), or that the old file is not of its type."""
+    if suffix == ".pdf" and not data.startswith(b"%PDF-"):
+        raise _Unreadable(f"is not a PDF (it starts with {data[:8]!r})")
+    if suffix == ".svg":
+        import xml.etree.ElementTree as ElementTree
+
+        try:
+            root = ElementTree.fromstring(data)
+        except ElementTree.ParseError as exc:
+            raise _Unreadable(f"is not an SVG ({_short(exc)})") from None
+        if not root.tag.endswith("svg"):
+            raise _Unreadable(f"is not an SVG (its root is {root.tag!r})")
+    return "bytes differ (a vector figure is compared to the byte)"

@@ -48,7 +48,10 @@ def _formats(value: Any) -> list[str]:
             raise PydanticCustomError(
                 "format",
                 "{got} is no figure format; choose from {valid}",
-                {"got": describe(item), "valid": ", ".join(FORMATS)},
+                {
+                    "got": repr(item) if isinstance(item, str) else describe(item),
+                    "valid": ", ".join(FORMATS),
+                },
             )
     if len(set(items)) < len(items):
         raise PydanticCustomError("format", "lists a format twice")
