@@ -230,3 +230,10 @@ def test_in_headless_chromium_every_image_loads_and_nothing_errs(batch_out, tmp_
         assert im.size == (1280, 2400)
         lo, hi = im.convert("L").getextrema()
         assert lo < 100 and hi > 200  # text and images on a light page, not a blank
+
+
+def test_each_figure_is_shown_once_its_svg_where_there_is_no_png():
+    from springmass.app.report import shown_figures
+
+    listed = ["a/x.png", "a/x.svg", "a/x.pdf", "a/y.svg", "a/y.pdf", "a/t.csv"]
+    assert shown_figures(listed) == ["a/x.png", "a/y.svg"]

@@ -146,3 +146,18 @@ def test_check_compares_vector_figures(tmp_path):
     fresh = tmp_path / "e.pdf"
     fresh.write_bytes(b"%PDF-1.4 ...")
     assert "is not a PDF" in file_difference(pdf, fresh)
+
+
+def test_format_and_dpi_options_reach_every_command(tmp_path):
+    from cli_runner import invoke
+
+    config = CONFIGS / "underdamped.yaml"
+    result = invoke("run", config, "--out", tmp_path, "--format", "svg", "--format", "pdf,png")
+    assert result.exit_code == 0, result.output
+    names = sorted(p.name for p in (tmp_path / "underdamped").iterdir())
+    assert {"displacement.svg", "displacement.pdf", "displacement.png"} <= set(names)
+    result = invoke("run", config, "--out", tmp_path, "--dpi", "5")
+    assert result.exit_code != 0
+    assert "--dpi 5: [plots -> dpi] must be" in result.output
+    result = invoke("sweep", CONFIGS / "two-dof.yaml", "--out", tmp_path, "--format", "tiff")
+    assert "--format tiff: [plots -> format] 'tiff' is no figure format" in result.output

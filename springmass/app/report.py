@@ -22,7 +22,7 @@ REPORT = "report.html"
 #: Largest ``index.json`` or ``summary.json`` read [bytes].
 MAX_JSON_BYTES = 64 * 2**20
 FIGURES = (".png", ".gif", ".svg")
-TABLES = (".csv", ".json", ".mp4")
+TABLES = (".csv", ".json", ".mp4", ".pdf")
 #: Files of ``animate`` (not listed in the index: batch does not write them).
 ANIMATION_FILES = ("animation.gif", "animation.mp4")
 
@@ -90,7 +90,7 @@ def entries(out: Path) -> tuple[list[Entry], str]:
             for f in ANIMATION_FILES
             if f"{name}/{f}" not in listed and _regular(out, [name, f])
         ]
-        entry.figures = [p for p in listed if p.endswith(FIGURES)]
+        entry.figures = shown_figures(listed)
         entry.tables = [p for p in listed if p.endswith(TABLES)]
         if entry.error is not None and not isinstance(entry.error, str):
             entry.error = str(entry.error)
@@ -105,6 +105,17 @@ def entries(out: Path) -> tuple[list[Entry], str]:
                 entry.problems.append(str(exc))
         found.append(entry)
     return found, str(index.get("springmass_version", "?"))
+
+
+def shown_figures(listed: list[str]) -> list[str]:
+    """The figures of ``listed`` the page shows: each once, its PNG (or GIF), else its SVG
+    (``plots.format: svg``); a PDF is not drawn by a browser's ``<img>``."""
+    raster = {p.rsplit(".", 1)[0] for p in listed if p.endswith((".png", ".gif"))}
+    return [
+        p
+        for p in listed
+        if p.endswith(FIGURES) and not (p.endswith(".svg") and p[: -len(".svg")] in raster)
+    ]
 
 
 def write_report(out: Path) -> Path:
