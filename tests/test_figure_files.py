@@ -151,13 +151,20 @@ def test_check_compares_vector_figures(tmp_path):
 def test_format_and_dpi_options_reach_every_command(tmp_path):
     from cli_runner import invoke
 
-    config = CONFIGS / "underdamped.yaml"
+    config = tmp_path / "underdamped.yaml"
+    config.write_text(
+        "system: {mass: 1, stiffness: 4, damping: 0.2}\ninitial: {displacement: 1}\n"
+        "simulation: {duration: 5, step: 0.05}\n"
+    )
     result = invoke("run", config, "--out", tmp_path, "--format", "svg", "--format", "pdf,png")
     assert result.exit_code == 0, result.output
     names = sorted(p.name for p in (tmp_path / "underdamped").iterdir())
     assert {"displacement.svg", "displacement.pdf", "displacement.png"} <= set(names)
+    assert invoke("run", config, "--out", tmp_path).exit_code == 0  # back to the default
+    names = {p.name for p in (tmp_path / "underdamped").iterdir()}
+    assert "displacement.png" in names and not names & {"displacement.svg", "fft.pdf"}
     result = invoke("run", config, "--out", tmp_path, "--dpi", "5")
     assert result.exit_code != 0
     assert "--dpi 5: [plots -> dpi] must be" in result.output
-    result = invoke("sweep", CONFIGS / "two-dof.yaml", "--out", tmp_path, "--format", "tiff")
+    result = invoke("run", config, "--out", tmp_path, "--format", "tiff")
     assert "--format tiff: [plots -> format] 'tiff' is no figure format" in result.output

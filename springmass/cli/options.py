@@ -166,7 +166,8 @@ def overrides(
     if formats:
         chosen = [f.strip() for text in formats for f in text.split(",")]
         flag = "--format " + ",".join(chosen)
-        parsed.append(Override("plots.format", chosen, f"plots.format={chosen}", flag=flag))
+        text = f"plots.format=[{', '.join(chosen)}]"
+        parsed.append(Override("plots.format", chosen, text, flag=flag))
     if dpi is not None:
         parsed.append(Override("plots.dpi", dpi, f"plots.dpi={dpi}", flag=f"--dpi {dpi}"))
     return tuple(parsed)
