@@ -89,6 +89,7 @@ def test_log_scales_are_honest_about_signs(run):
     ax = fig.axes[0]
     assert ax.get_xscale() == "log" and ax.get_xlim()[0] == pytest.approx(ts.t[1])
     assert ax.get_yscale() == "symlog"  # a displacement takes both signs
+    assert "symmetric log axis: linear within ±" in ax.get_title(loc="left")
     assert ax.get_ylabel() == "displacement x₁ [m]"
 
 
@@ -168,3 +169,19 @@ def test_format_and_dpi_options_reach_every_command(tmp_path):
     assert "--dpi 5: [plots -> dpi] must be" in result.output
     result = invoke("run", config, "--out", tmp_path, "--format", "tiff")
     assert "--format tiff: [plots -> format] 'tiff' is no figure format" in result.output
+
+
+def test_a_resized_figure_keeps_its_title_band_in_inches():
+    from springmass.output.figures.style import new_figure, resize_figure
+
+    def band(fig):  # the height [in] above the panels
+        return (1.0 - fig.get_layout_engine().get()["rect"][3]) * fig.get_figheight()
+
+    fig = new_figure("A title", "a subtitle")
+    default = band(fig)
+    resize_figure(fig, (12.0, 5.0))
+    assert fig.get_size_inches() == pytest.approx((12.0, 5.0))
+    assert band(fig) == pytest.approx(default, rel=1e-12)
+    head, _, sub, _ = fig._springmass_heading
+    assert (1.0 - head.get_position()[1]) * 5.0 == pytest.approx(0.15)  # 0.15 in from the top
+    assert (1.0 - sub.get_position()[1]) * 5.0 == pytest.approx(0.15 + 0.475)

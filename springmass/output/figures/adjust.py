@@ -25,10 +25,10 @@ from matplotlib import rc_context
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.text import Annotation
-from matplotlib.ticker import LogFormatter, NullFormatter
+from matplotlib.ticker import LogFormatter, NullFormatter, NullLocator
 
 from ..plot_options import FREQUENCY_X, TIME_X, PlotOptions
-from .style import resize_figure, save_figure
+from .style import add_note, resize_figure, save_figure
 
 __all__ = ["SVG_SALT", "adjust", "save_as"]
 
@@ -90,13 +90,14 @@ def _x_axis(ax, scale: str | None, x_range) -> None:
             lo, hi = own
     if scale is not None and scale != ax.get_xscale():
         named = [  # the named ticks of a secondary axis (omega_i), set again after
-            (c, list(c.get_xticks()), [t.get_text() for t in c.get_xticklabels()])
-            for c in ax.child_axes
+            (c, c.xaxis.get_major_locator(), c.xaxis.get_major_formatter()) for c in ax.child_axes
         ]
         ax.set_xscale(scale)
-        for child, ticks, labels in named:
+        for child, locator, formatter in named:
             child._set_scale()
-            child.set_xticks(ticks, labels=labels)
+            child.xaxis.set_major_locator(locator)
+            child.xaxis.set_major_formatter(formatter)
+            child.xaxis.set_minor_locator(NullLocator())
             child.xaxis.set_minor_formatter(NullFormatter())
     if ax.get_xscale() == "log" and lo <= 0:
         positive = x[(x > 0) & (x <= hi)]
@@ -122,7 +123,11 @@ def _x_axis(ax, scale: str | None, x_range) -> None:
 def _y_scale(ax, scale: str) -> None:
     _, y = _points(ax)
     if scale == "log" and y.size and y.min() < 0:
-        ax.set_yscale("symlog", linthresh=SYMLOG_SHARE * float(np.abs(y).max()))
+        linear = SYMLOG_SHARE * float(np.abs(y).max())
+        ax.set_yscale("symlog", linthresh=linear)
+        note = ax.get_title(loc="left")  # the reader is told where the axis is linear
+        join = "   " if note else ""
+        add_note(ax, f"{note}{join}(symmetric log axis: linear within ±{linear:.2g})")
     else:
         ax.set_yscale(scale)
 
