@@ -111,8 +111,12 @@ def test_sweep_range_scale_dofs_and_wrapped_phase(sw):
     ]
     from springmass.output.figures import amplitude_figure
 
-    fig = _drawn(amplitude_figure(result, "t"), options, "sweep_amplitude")
+    omega_n = scenario.case.modes.natural_frequencies
+    fig = _drawn(amplitude_figure(result, "t", omega_n), options, "sweep_amplitude")
     ax = fig.axes[0]
+    top = ax.child_axes[0]  # the natural frequencies keep their names on the log axis
+    inside = [t.get_text() for t in top.get_xticklabels() if lo_hi(ax, t.get_position()[0])]
+    assert inside and all(name.startswith("ω") for name in inside)
     lo, hi = ax.get_xlim()
     assert (lo, hi) == pytest.approx((0.5 / result.reference, 1.0 / result.reference))
     assert (ax.get_xscale(), ax.get_yscale()) == ("log", "linear")
@@ -126,6 +130,11 @@ def test_sweep_range_scale_dofs_and_wrapped_phase(sw):
 
     assert drawn_dofs(result, (2,)).dofs == (2,)
     assert all(p.dof == 2 for p in drawn_dofs(result, (2,)).resonances)
+
+
+def lo_hi(ax, x) -> bool:
+    lo, hi = ax.get_xlim()
+    return lo <= x <= hi
 
 
 def result_modes(scenario):
