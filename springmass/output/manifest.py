@@ -12,7 +12,13 @@ from .tables import csv_bytes, fft_csv, frf_csv, modes_csv, sweep_csv, timeserie
 
 #: Every file an analysis may write into ``OUT/<name>/`` (``modes`` always runs).
 ANALYSIS_FILES = {
-    "modes": ("modes.csv", "mode_shapes.png"),
+    "modes": (
+        "modes.csv",
+        "mode_shapes.png",
+        # the further pages of many modes (figures.modes.MAX_MODE_PAGES, not imported
+        # here: matplotlib stays off the CLI's start-up path)
+        *(f"mode_shapes_{p}.png" for p in range(2, 5)),
+    ),
     "simulation": (
         "timeseries.csv",
         "displacement.png",
@@ -42,13 +48,18 @@ ANALYSIS_FILES = {
 
 
 def modal_files(scenario: Scenario, modes) -> dict[str, bytes | Deferred]:
-    """``modes.csv``, and ``mode_shapes.png`` when there is more than one DOF to draw."""
+    """``modes.csv``, and ``mode_shapes.png`` when there is more than one DOF to draw
+    (``mode_shapes_2.png`` ... for more modes than one page holds)."""
     from . import figures as plots
+    from .figures.modes import mode_pages, walls_of
 
     files = {"modes.csv": modes_csv(modes)}
     if modes.natural_frequencies.size > 1:
         title = scenario.title or scenario.name
-        files["mode_shapes.png"] = png(plots.mode_shapes_figure, modes, title)
+        walls = walls_of(scenario.case.system)
+        for page in range(1, mode_pages(modes.natural_frequencies.size) + 1):
+            name = "mode_shapes.png" if page == 1 else f"mode_shapes_{page}.png"
+            files[name] = png(plots.mode_shapes_figure, modes, title, walls, page)
     return files
 
 
