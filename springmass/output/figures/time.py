@@ -14,6 +14,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from ..decimate import decimate
+from .envelopes import envelope
 from .run_text import error_text, forcing_and_regime, method_text, reference_label
 from .style import (
     DOTTED,
@@ -39,6 +40,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "displacement_figure",
+    "draw_envelope",
     "energy_figure",
     "phase_figure",
     "thin_curve",
@@ -109,21 +111,14 @@ def _time_legend(ax, ts: TimeSeries, states: np.ndarray, color, extra: tuple = (
     add_legend(ax, handles)
 
 
-def _envelope(ts: TimeSeries, i: int) -> np.ndarray | None:
-    """``A exp(-zeta omega_n t)`` [m] of free underdamped 1-DOF motion, else ``None``.
-
-    ``A = sqrt(x0^2 + ((v0 + zeta omega_n x0) / omega_d)^2)`` is the amplitude of the free
-    response ``x = A exp(-zeta omega_n t) cos(omega_d t - psi)`` from ``(x0, v0)``.
-    """
-    linear = ts.nonlinear is None  # a nonlinear run's decay is not the modal envelope
-    if ts.force is not None or ts.n_dof != 1 or ts.modes.regimes[0] != "underdamped" or not linear:
-        return None
-    zeta = float(ts.modes.damping_ratios[0])
-    omega_n = float(ts.modes.natural_frequencies[0])
-    omega_d = float(ts.modes.damped_frequencies[0])
-    x0, v0 = float(ts.x_exact[i, 0, 0]), float(ts.v_exact[i, 0, 0])
-    amplitude = np.hypot(x0, (v0 + zeta * omega_n * x0) / omega_d)
-    return amplitude * np.exp(-zeta * omega_n * ts.t)
+def draw_envelope(ax, ts: TimeSeries, i: int, color) -> bool:
+    """``+/- A(t)`` dotted in ``color``, the exact envelope of initial state ``i`` of a 1-DOF
+    run where one is known (:func:`~.envelopes.envelope`); whether there was one."""
+    found = envelope(ts, i)
+    if found is not None:
+        ax.plot(*thin_curve(ts.t, found[0]), color=color, zorder=1, **DOTTED)
+        ax.plot(*thin_curve(ts.t, -found[0]), color=color, zorder=1, **DOTTED)
+    return found is not None
 
 
 def _dof_figure(ts: TimeSeries, title: str, labels, draw, share_time: bool):
@@ -166,7 +161,7 @@ def _floor_span(axes, which: str, values) -> None:
 
 
 def displacement_figure(ts: TimeSeries, title: str, relative: bool = False) -> Figure:
-    """Displacement against time: numerical solid, exact dashed, decay envelope dotted.
+    """Displacement against time: numerical solid, exact dashed, exact envelope dotted.
 
     Parameters
     ----------
@@ -181,15 +176,13 @@ def displacement_figure(ts: TimeSeries, title: str, relative: bool = False) -> F
     Returns
     -------
     matplotlib.figure.Figure
-        Free underdamped 1-DOF motion also shows ``+/- A exp(-zeta omega_n t)``, dotted.
+        A 1-DOF run with an exact envelope (free underdamped decay, undamped beats or
+        resonance from rest: :mod:`.envelopes`) also shows ``+/- A(t)``, dotted.
     """
 
     def draw(ax, i, j, color):
         _numeric_and_exact(ax, ts, ts.t, ts.x[i, :, j], ts.t, ts.x_exact[i, :, j], color)
-        envelope = _envelope(ts, i)
-        if envelope is not None:
-            ax.plot(*thin_curve(ts.t, envelope), color=color, zorder=1, **DOTTED)
-            ax.plot(*thin_curve(ts.t, -envelope), color=color, zorder=1, **DOTTED)
+        draw_envelope(ax, ts, i, color)
 
     def labels(j, bottom):
         name = "x" if ts.n_dof == 1 else f"x{subscript(j + 1)}"
@@ -200,8 +193,9 @@ def displacement_figure(ts: TimeSeries, title: str, relative: bool = False) -> F
     axes[0].set_xlim(ts.t[0], ts.t[-1])
     _floor_span(axes, "y", (ts.x, ts.x_exact))
     extra = ()
-    if _envelope(ts, 0) is not None:
-        extra = (Line2D([], [], color=color, label="envelope ±A·exp(−ζωₙt)", **DOTTED),)
+    first = envelope(ts, 0)
+    if first is not None:
+        extra = (Line2D([], [], color=color, label=first[1], **DOTTED),)
     _time_legend(legend_ax, ts, states, color, extra)
     return fig
 
