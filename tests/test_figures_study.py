@@ -277,6 +277,8 @@ def test_phase_family_axis_and_breaks(damping_sweeps):
 
 
 def test_displacement_family_frame_and_subtitle(damping_runs):
+    damping_runs = damping_runs[1:]  # damped: amplitudes 0.57 to 4.05 m, within 10x
+    assert not study_plots.small_multiples([ts for _, ts in damping_runs], 1)
     fig = build(plots.displacement_family_figure, damping_runs)
     check_frame(fig, damping_runs, "[s]", "[m]")
     (ax,) = fig.axes
@@ -291,6 +293,53 @@ def test_displacement_family_frame_and_subtitle(damping_runs):
     for line, (_, ts) in zip(curves, damping_runs):
         np.testing.assert_array_equal(line.get_ydata(), ts.x[0, :, 0])
     assert not [line for line in ax.get_lines() if line.get_linestyle() == "--"]
+
+
+def test_amplitudes_more_than_10x_apart_give_one_panel_per_member(damping_runs):
+    """The undamped member swells to 10.4 m, the critically damped one stays at 0.57 m: on
+    one axis the latter is flat, so each member gets its own panel and scale."""
+    runs = [ts for _, ts in damping_runs]
+    assert study_plots.small_multiples(runs, 1)
+    fig = build(plots.displacement_family_figure, damping_runs)
+    check_frame(fig, damping_runs, "[s]", "[m]")
+    assert len(fig.axes) == len(damping_runs)  # every panel holds a member, none empty
+    for ax, (label, ts) in zip(fig.axes, damping_runs):
+        assert ax.get_title(loc="left") == label
+        (curve,) = member_curves(ax)
+        np.testing.assert_array_equal(curve.get_ydata(), ts.x[0, :, 0])
+        top = float(np.max(np.abs(ts.x[0])))
+        assert ax.get_ylim()[1] < 1.3 * top  # its own scale
+    # undamped, forced by a cosine from rest: its beat envelope is exact and drawn
+    dotted = [line for line in fig.axes[0].get_lines() if line.get_linestyle() == ":"]
+    assert len(dotted) == 2
+    r = 0.9
+    closed = 2 / abs(1 - r**2) * np.abs(np.sin((1 - r) * runs[0].t / 2))
+    np.testing.assert_allclose(dotted[0].get_ydata(), closed, rtol=1e-12)
+    assert not [ln for ax in fig.axes[1:] for ln in ax.get_lines() if ln.get_linestyle() == ":"]
+    assert "differ by more than 10x" in subtitle(fig)
+
+
+def test_the_spread_rule_at_its_bound():
+    system = sdof(0.2)
+    runs = [integrate(system, None, [[a]], [[0.0]], 5.0, 0.05, "exact") for a in (1.0, 10.0)]
+    assert not study_plots.small_multiples(runs, 1)  # exactly 10x: one axis
+    runs.append(integrate(system, None, [[10.001]], [[0.0]], 5.0, 0.05, "exact"))
+    assert study_plots.small_multiples(runs, 1)  # more than 10x: panels
+    rest = integrate(system, None, [[0.0]], [[0.0]], 5.0, 0.05, "exact")
+    assert study_plots.small_multiples([runs[0], rest], 1)  # one member at rest
+
+
+def test_many_members_in_small_multiples_are_spread_and_named():
+    system = sdof(0.2)
+    members = [
+        (f"x0 = {a:g}", integrate(system, None, [[a]], [[0.0]], 5.0, 0.05, "exact"))
+        for a in np.geomspace(1.0, 100.0, 11)
+    ]
+    fig = build(plots.displacement_family_figure, members)
+    assert len(fig.axes) == study_plots.MAX_MEMBER_PANELS
+    assert f"{study_plots.MAX_MEMBER_PANELS} of 11 members shown" in subtitle(fig)
+    assert fig.axes[0].get_title(loc="left") == "x0 = 1"
+    assert fig.axes[-1].get_title(loc="left") == "x0 = 100"
 
 
 def test_exact_dashed_only_where_visibly_different():

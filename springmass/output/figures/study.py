@@ -16,6 +16,7 @@ from matplotlib.lines import Line2D
 from .labels import infinite_entry, mark_point, marker_entry
 from .run_text import error_text, method_text
 from .style import (
+    DOTTED,
     EXACT,
     NEUTRAL,
     RATIO_LABEL,
@@ -23,10 +24,13 @@ from .style import (
     add_legend,
     add_note,
     darker,
+    dof_color,
     fmt_count,
+    fmt_number,
     new_figure,
     panels,
     sequence_colors,
+    spread_indices,
     style_axes,
 )
 from .sweep import (
@@ -40,7 +44,7 @@ from .sweep import (
     reference_text,
     through_extrema,
 )
-from .time import thin_curve
+from .time import draw_envelope, thin_curve
 
 if TYPE_CHECKING:
     from ...results import TimeSeries
@@ -49,6 +53,7 @@ __all__ = [
     "amplitude_family_figure",
     "displacement_family_figure",
     "phase_family_figure",
+    "small_multiples",
 ]
 
 #: Most DOF panels of a family figure: the first ones.
@@ -62,6 +67,10 @@ UNIT_RATIO = dict(color="0.25", lw=1.4, ls="-.")
 #: A member's exact solution is drawn (dashed) only when its error is bigger than this
 #: fraction of its largest exact displacement: otherwise the curves coincide on the page.
 VISIBLE_ERROR = 0.005
+#: A time-domain family whose members' amplitudes differ by more than this factor is drawn
+#: one panel per member (at most MAX_MEMBER_PANELS): on one axis the small ones are flat.
+AMPLITUDE_SPREAD = 10.0
+MAX_MEMBER_PANELS = 8
 
 
 def _check_members(members, n_dof) -> int:
@@ -231,6 +240,21 @@ def _visibly_wrong(ts: TimeSeries) -> bool:
     return ts.integrator != "exact" and error > VISIBLE_ERROR * float(np.max(np.abs(ts.x_exact[0])))
 
 
+def _amplitude_spread(runs, shown: int) -> tuple[float, float]:
+    """The smallest and largest member amplitude [m]: ``max |x|`` of the first initial state
+    over time and the first ``shown`` DOFs."""
+    peaks = [float(np.max(np.abs(ts.x[0, :, :shown]), initial=0.0)) for ts in runs]
+    return min(peaks), max(peaks)
+
+
+def small_multiples(runs, shown: int) -> bool:
+    """Whether a time-domain family is drawn one panel per member: when the members'
+    amplitudes differ by more than :data:`AMPLITUDE_SPREAD` (a shared axis would flatten the
+    smaller ones), or one member stays at rest while another moves."""
+    lo, hi = _amplitude_spread(runs, shown)
+    return len(runs) > 1 and hi > AMPLITUDE_SPREAD * lo
+
+
 def displacement_family_figure(members, title: str, varied: str) -> Figure:
     """Displacement against time of every member of a parameter study (first initial state).
 
@@ -247,9 +271,13 @@ def displacement_family_figure(members, title: str, varied: str) -> Figure:
     Returns
     -------
     matplotlib.figure.Figure
-        One panel per DOF (the first :data:`MAX_FAMILY_PANELS`); each member's numerical
-        solution is solid, its exact solution dashed on top only where the two differ by more
-        than :data:`VISIBLE_ERROR` of its amplitude.
+        One panel per DOF (the first :data:`MAX_FAMILY_PANELS`), each member's curve in its
+        colour; or, when the members' amplitudes differ by more than
+        :data:`AMPLITUDE_SPREAD` (:func:`small_multiples`), one panel per member (at most
+        :data:`MAX_MEMBER_PANELS`, evenly spread), each on its own scale with the exact
+        envelope where one is known (:mod:`.envelopes`). Each member's numerical solution
+        is solid, its exact solution dashed on top only where the two differ by more than
+        :data:`VISIBLE_ERROR` of its amplitude.
     """
     n = _check_members(members, lambda ts: ts.n_dof)
     runs = [ts for _, ts in members]
@@ -259,6 +287,9 @@ def displacement_family_figure(members, title: str, varied: str) -> Figure:
     if any(ts.n_initial > 1 for ts in runs):
         parts.append("first initial state of each member")
     dashed = [_visibly_wrong(ts) for ts in runs]
+    shown = min(n, MAX_FAMILY_PANELS)
+    if small_multiples(runs, shown):
+        return _member_panels(members, title, varied, parts, dashed, n)
 
     def draw(ax, j, colors):
         for ts, wrong, color in zip(runs, dashed, colors):
@@ -278,6 +309,56 @@ def displacement_family_figure(members, title: str, varied: str) -> Figure:
         draw,
     )
     axes[0].set_xlim(min(ts.t[0] for ts in runs), max(ts.t[-1] for ts in runs))
+    if any(dashed):
+        entries.append(
+            Line2D([], [], color=NEUTRAL, label="exact (where visibly different)", **EXACT)
+        )
+    add_legend(legend_ax, entries, title=varied)
+    return fig
+
+
+def _member_panels(members, title: str, varied: str, parts, dashed, n: int) -> Figure:
+    """One panel per member (the small multiples of :func:`displacement_family_figure`)."""
+    runs = [ts for _, ts in members]
+    shown = min(n, MAX_FAMILY_PANELS)
+    lo, hi = _amplitude_spread(runs, shown)
+    picked = spread_indices(len(members), MAX_MEMBER_PANELS)
+    parts = [
+        *parts,
+        f"one panel per member, each on its own scale: amplitudes {fmt_number(lo, 3)} to "
+        f"{fmt_number(hi, 3)} m differ by more than {AMPLITUDE_SPREAD:g}x",
+    ]
+    if picked.size < len(members):
+        parts.append(f"{picked.size} of {len(members)} members shown")
+    if shown < n:
+        parts.append(f"DOF 1 to {shown} of {n} shown")
+    fig = new_figure(title, SEPARATOR.join(parts))
+    axes, bottom, legend_ax = panels(fig, picked.size, sharex=True)
+    colors = sequence_colors(len(members))
+    enveloped = False
+    for ax, is_bottom, m in zip(axes, bottom, picked):
+        (label, ts), wrong = members[m], dashed[m]
+        for j in range(shown):
+            color = colors[m] if n == 1 else dof_color(j)
+            ax.plot(*thin_curve(ts.t, ts.x[0, :, j]), color=color, lw=FAMILY_LW, zorder=3)
+            if wrong:
+                ax.plot(
+                    *thin_curve(ts.t, ts.x_exact[0, :, j]), color=darker(color), zorder=4, **EXACT
+                )
+        enveloped |= draw_envelope(ax, ts, 0, darker(colors[m]))
+        ax.axhline(0.0, color="0.5", lw=0.8, zorder=1)
+        quantity = "x" if n == 1 else "x_j"
+        style_axes(ax, "time t [s]" if is_bottom else None, f"displacement {quantity} [m]")
+        add_note(ax, label)
+    axes[0].set_xlim(min(ts.t[0] for ts in runs), max(ts.t[-1] for ts in runs))
+    if n == 1:
+        entries = [Line2D([], [], color=colors[m], lw=3.0, label=members[m][0]) for m in picked]
+    else:
+        entries = [
+            Line2D([], [], color=dof_color(j), lw=3.0, label=f"DOF {j + 1}") for j in range(shown)
+        ]
+    if enveloped:
+        entries.append(Line2D([], [], color=NEUTRAL, label="exact envelope ±A(t)", **DOTTED))
     if any(dashed):
         entries.append(
             Line2D([], [], color=NEUTRAL, label="exact (where visibly different)", **EXACT)
