@@ -58,11 +58,13 @@ __all__ = [
     "DEFAULT_INTEGRATORS",
     "DEFAULT_RTOLS",
     "DEFAULT_STEP_FACTORS",
+    "FAR_ORDER",
     "ROUNDING_FLOOR",
     "TIMING_BUDGET",
     "compare",
     "default_steps",
     "error_history",
+    "far_order_warning",
     "fit_order",
     "fitted_order",
     "relative_energy_error",
@@ -82,6 +84,11 @@ DEFAULT_RTOLS = tuple(float(f"1e-{k}") for k in range(3, 11))
 ROUNDING_FLOOR = 1e-12
 #: Timed repeats stop once they took this long in all [s] (a long run is timed once).
 TIMING_BUDGET = 0.2
+#: A fitted order is far from the method's order ``p`` when ``|fitted - p| > FAR_ORDER * p``
+#: (relative: a quarter of an order for Euler, one order for rk4): the steps are then not
+#: in the method's asymptotic range, or something else than its truncation error
+#: dominates; ``compare`` warns. The paper's underdamped case fits within 0.06 of each.
+FAR_ORDER = 0.25
 
 
 def fit_order(
@@ -112,6 +119,21 @@ def fit_order(
         return OrderFit(None, float("nan"), tuple(bool(u) for u in used))
     slope, intercept = np.polyfit(np.log(h[used]), np.log(e[used]), 1)
     return OrderFit(float(slope), float(np.exp(intercept)), tuple(bool(u) for u in used))
+
+
+def far_order_warning(m: MethodResult) -> str | None:
+    """The warning for a fixed-step method whose fitted order is far from its own
+    (:data:`FAR_ORDER`), else ``None`` (no fit, no order, or close enough)."""
+    fitted, nominal = m.fitted_order, m.expected_order
+    if fitted is None or not nominal or abs(fitted - nominal) <= FAR_ORDER * nominal:
+        return None
+    used = m.steps[np.array(m.fit.used)]
+    return (
+        f"{m.name}: fitted order {fitted:.2f} is far from its order {nominal} (off by more "
+        f"than {FAR_ORDER:.0%}) over steps {used.max():g} ... {used.min():g} s: they are not "
+        "in its asymptotic range, or another error dominates, so the fit does not measure "
+        "the method (try other --steps)"
+    )
 
 
 def fitted_order(steps: ArrayLike, errors: ArrayLike, scale: float = 1.0) -> float | None:
@@ -348,6 +370,7 @@ def compare(
                 run_time=run_time,
             )
         )
+    warnings += [w for w in map(far_order_warning, results) if w]
     return Comparison(
         system=system,
         force=force,

@@ -254,7 +254,7 @@ def rendered(tmp_path_factory):
 
 
 def test_compare_files_produces_every_file(rendered):
-    files, _ = rendered
+    files, _, _ = rendered
     assert set(files) == FILES
     for name, data in files.items():
         if name.endswith(".png"):
@@ -309,7 +309,9 @@ def test_table_lists_every_method(rendered):
 
 def test_run_compare_writes_into_the_compare_folder(tmp_path):
     scenario = load_scenario(scenario_file(tmp_path, duration=2.0, step=0.1))
-    paths, table = run_compare(scenario, tmp_path / "out", ["verlet"], steps=[0.2, 0.1], repeats=1)
+    paths, table, _ = run_compare(
+        scenario, tmp_path / "out", ["verlet"], steps=[0.2, 0.1], repeats=1
+    )
     folder = tmp_path / "out" / "short" / COMPARE_FOLDER
     assert {p.name for p in paths} == FILES
     assert all(p.parent == folder and p.stat().st_size > 0 for p in paths)
@@ -339,7 +341,7 @@ def test_figures_label_every_axis_with_units(paper_comparison):
 def test_edge_cases_still_render(tmp_path, integrators, steps):
     """Only adaptive methods (an empty convergence plot), or one step (no order to fit)."""
     scenario = load_scenario(scenario_file(tmp_path, duration=2.0, step=0.1))
-    files, table = compare_files(scenario, integrators, steps, repeats=1)
+    files, table, _ = compare_files(scenario, integrators, steps, repeats=1)
     assert set(files) == FILES
     summary = json.loads(files["summary.json"])
     assert all(m["fitted_order"] is None for m in summary["methods"].values())

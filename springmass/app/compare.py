@@ -69,8 +69,8 @@ def compare_scenario(
 
 def compare_files(
     scenario: Scenario, integrators=None, steps=None, repeats: int = 3, jobs: int = 1
-) -> tuple[dict[str, bytes], str]:
-    """Compare, and render every file in memory: ``({name: bytes}, table)``.
+) -> tuple[dict[str, bytes], str, tuple[str, ...]]:
+    """Compare, and render every file in memory: ``({name: bytes}, table, warnings)``.
 
     Names are relative to ``OUT/<name>/compare/`` (:data:`COMPARE_FOLDER`); the figures are
     drawn by ``jobs`` processes (:func:`springmass.output.render.render_files`).
@@ -88,7 +88,7 @@ def compare_files(
         "compare_work_precision.png": png(plots.work_precision_figure, c, title),
         "summary.json": json_bytes(comparison_summary(scenario, c)),
     }
-    return render_files(files, jobs), comparison_table(c, scenario.name)
+    return render_files(files, jobs), comparison_table(c, scenario.name), c.warnings
 
 
 def run_compare(
@@ -98,11 +98,13 @@ def run_compare(
     steps=None,
     repeats: int = 3,
     jobs: int = 1,
-) -> tuple[list[Path], str]:
-    """Compare and write the files into ``out / name / compare``: ``(paths, table)``.
+) -> tuple[list[Path], str, tuple[str, ...]]:
+    """Compare and write the files into ``out / name / compare``: ``(paths, table,
+    warnings)``.
 
     Everything is rendered before the first file is written; each file atomically.
     """
     result_folder(Path(out), scenario.name, COMPARE_FOLDER, create=False)  # before computing
-    files, table = compare_files(scenario, integrators, steps, repeats, jobs)
-    return write_files(result_folder(Path(out), scenario.name, COMPARE_FOLDER), files), table
+    files, table, warnings = compare_files(scenario, integrators, steps, repeats, jobs)
+    paths = write_files(result_folder(Path(out), scenario.name, COMPARE_FOLDER), files)
+    return paths, table, warnings

@@ -71,11 +71,15 @@ def compare(
             fail(EXIT_BAD_INPUT, [f"{option}: {exc}"])
     started = time.monotonic()
     try:
-        paths, table = run_compare(scenario, out, names, values, jobs=jobs_or_cores(jobs))
+        paths, table, warnings = run_compare(
+            scenario, out, names, values, jobs=jobs_or_cores(jobs)
+        )
     except ValueError as exc:  # the options passed: what is left is the scenario's
         fail(EXIT_BAD_INPUT, [f"{scenario.source}: {exc}"])
     say.say(table, nl=False)
+    say.warn(scenario.name, warnings)
     say.written(paths)
     say.detail(f"{scenario.name}: {len(paths)} files in {time.monotonic() - started:.2f} s")
     if as_json:
-        print_json("compare", [scenario_entry(scenario.name, scenario.source, paths)], out=str(out))
+        entry = scenario_entry(scenario.name, scenario.source, paths, warnings)
+        print_json("compare", [entry], out=str(out))

@@ -289,8 +289,7 @@ def comparison_table(c: Comparison, name: str = "") -> str:
             width=100,
             subsequent_indent="      ",
         ),
-        *(f"warning: {w}" for w in c.warnings),
-    ]
+    ]  # the warnings go to stderr (the CLI's voice), like every command's
     return "\n".join(lines) + "\n"
 
 
