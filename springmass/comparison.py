@@ -23,7 +23,10 @@ Wall time
     ``scipy.integrate.solve_ivp`` for an adaptive one. The exact
     reference, the error computation and result packaging are *not* timed. With the map
     engine a fixed-step run costs about ``log2(N)`` matrix products whatever the method, so
-    the right-hand-side evaluations, not the wall time, show a method's textbook cost.
+    it is not a like-for-like cost against ``solve_ivp``'s step loop: each fixed-step point
+    is also timed stepping one step at a time (``engine="loop"`` over at most
+    :data:`LOOP_TIMING_STEPS` steps, scaled to the run: ``MethodResult.loop_times``), and the
+    right-hand-side evaluations show a method's textbook cost exactly.
     Times vary from run to run (sub-millisecond ones with machine load and BLAS threads;
     the evaluation counts are exact); nothing here is meant to be byte-reproducible.
 
@@ -32,6 +35,7 @@ Pure numerical core: numpy and scipy only; it never prints, exits or touches fil
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from collections.abc import Sequence
 
@@ -59,6 +63,7 @@ __all__ = [
     "DEFAULT_RTOLS",
     "DEFAULT_STEP_FACTORS",
     "FAR_ORDER",
+    "LOOP_TIMING_STEPS",
     "ROUNDING_FLOOR",
     "TIMING_BUDGET",
     "compare",
@@ -84,6 +89,9 @@ DEFAULT_RTOLS = tuple(float(f"1e-{k}") for k in range(3, 11))
 ROUNDING_FLOOR = 1e-12
 #: Timed repeats stop once they took this long in all [s] (a long run is timed once).
 TIMING_BUDGET = 0.2
+#: The step-by-step loop of a fixed-step method is timed over at most this many steps and
+#: scaled to the whole run (its cost is the same every step): bounded, whatever the run.
+LOOP_TIMING_STEPS = 1000
 #: A fitted order is far from the method's order ``p`` when ``|fitted - p| > FAR_ORDER * p``
 #: (relative: a quarter of an order for Euler, one order for rk4): the steps are then not
 #: in the method's asymptotic range, or something else than its truncation error
@@ -222,6 +230,23 @@ def _best_time(action, repeats: int) -> float:
     return best
 
 
+def _loop_time(method, problem, seconds: float, repeats: int) -> float:
+    """Wall time [s] of a fixed-step method stepping through ``problem`` one step at a time
+    (what scipy's solvers do): the best of ``repeats`` loops over the first
+    :data:`LOOP_TIMING_STEPS` steps, scaled to the whole run. An adaptive method is a step
+    loop already, and a nonlinear run has no fast path: both are their own ``seconds``."""
+    if method.stepping != "fixed" or problem.nonlinear is not None:
+        return seconds
+    n_steps = problem.t.size - 1
+    timed = min(n_steps, LOOP_TIMING_STEPS)
+    prefix = dataclasses.replace(problem, t=problem.t[: timed + 1])
+
+    def loop():
+        method.integrate(prefix, rtol=0.0, atol=0.0, max_evaluations=0, engine="loop")
+
+    return _best_time(loop, repeats) * n_steps / max(timed, 1)
+
+
 def compare(
     system: LinearSystem,
     force: HarmonicForce | None,
@@ -313,7 +338,8 @@ def compare(
         def work():  # the method's own work, without the reference: what is timed
             method.integrate(problem, rtol=tol, atol=atol, max_evaluations=budget, engine="map")
 
-        return ts, _best_time(work, repeats)
+        seconds = _best_time(work, repeats)
+        return ts, seconds, _loop_time(method, problem, seconds, repeats)
 
     def failed(ts) -> bool:  # an adaptive solver that gave up leaves nan states behind
         return not np.all(np.isfinite(ts.x))
@@ -323,7 +349,7 @@ def compare(
     for name in names:
         method = get_method(name)
         fixed = method.stepping == "fixed"
-        run, run_time = measure(name, step, rtol)
+        run, run_time, run_loop = measure(name, step, rtol)
         if failed(run):
             warnings += list(run.warnings)
         if scale is None:
@@ -334,25 +360,27 @@ def compare(
                     "forcing): give it an initial state or a forcing to compare integrators"
                 )
         settings = h if fixed else tolerances
-        errors, times, evaluations = [], [], []
+        errors, times, loop_times, evaluations = [], [], [], []
         for value in settings:
             what = f"{name} at step {value:g} s" if fixed else f"{name} at rtol {value:g}"
             same = (value == step) if fixed else (value == rtol)
             try:
-                ts, seconds = (
-                    (run, run_time)
+                ts, seconds, loop_seconds = (
+                    (run, run_time, run_loop)
                     if same
                     else measure(name, value if fixed else step, rtol if fixed else value)
                 )
             except SimulationDiverged as exc:
-                ts, seconds = None, np.nan
+                ts, seconds, loop_seconds = None, np.nan, np.nan
                 warnings.append(f"{what}: {exc}")
             if ts is None or failed(ts):
                 if ts is not None:
                     warnings += [f"{what}: {w}" for w in ts.warnings]
                 errors.append(np.inf), times.append(np.nan), evaluations.append(-1)
+                loop_times.append(np.nan)
                 continue
             errors.append(ts.max_error), times.append(seconds), evaluations.append(ts.evaluations)
+            loop_times.append(loop_seconds)
         errors = np.array(errors)
         results.append(
             MethodResult(
@@ -368,6 +396,7 @@ def compare(
                 fit=fit_order(h, errors, scale) if fixed else None,
                 run=run,
                 run_time=run_time,
+                loop_times=np.array(loop_times),
             )
         )
     warnings += [w for w in map(far_order_warning, results) if w]

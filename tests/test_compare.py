@@ -263,7 +263,7 @@ def test_compare_files_produces_every_file(rendered):
 
 def test_compare_csv_is_tidy(rendered):
     lines = rendered[0]["compare.csv"].decode().splitlines()
-    assert lines[0] == "method,step,rtol,max_error,wall_time_s,evaluations"
+    assert lines[0] == "method,step,rtol,max_error,wall_time_s,evaluations,loop_wall_time_s"
     rows = [line.split(",") for line in lines[1:]]
     assert len(rows) == 6 + 6 + 8  # two fixed methods at 6 steps, rk45 at 8 tolerances
     assert rows[0][:3] == ["euler", "0.4", "nan"]
@@ -293,6 +293,7 @@ def test_summary_has_orders_errors_times_per_method(rendered):
             "max_errors",
             "wall_times_s",
             "evaluations",
+            "loop_wall_times_s",
             "at_scenario_step",
         } <= set(entry)
     assert methods["rk4"]["fitted_order"] == pytest.approx(4, abs=0.3)

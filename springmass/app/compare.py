@@ -4,11 +4,13 @@ Files go to ``OUT/<name>/compare/`` (:data:`COMPARE_FOLDER`), so that they never
 the ``summary.json`` of ``springmass run``:
 
 ``compare.csv`` (tidy: one row per method and step or tolerance)
-    ``method,step,rtol,max_error,wall_time_s,evaluations``: step [s] (``nan`` for an
-    adaptive method), rtol [-] (``nan`` for a fixed-step one), max error
+    ``method,step,rtol,max_error,wall_time_s,evaluations,loop_wall_time_s``: step [s]
+    (``nan`` for an adaptive method), rtol [-] (``nan`` for a fixed-step one), max error
     ``max |x - x_exact|`` [m] over every time, DOF and initial state, best wall time [s] of
-    the method alone, right-hand-side evaluations (all initial states). A diverged run has
-    ``inf`` error and ``nan`` time and evaluations.
+    the method alone (a fixed-step method's fast path), right-hand-side evaluations (all
+    initial states), and the wall time [s] of stepping one step at a time (see
+    :class:`~springmass.results.MethodResult`'s ``loop_times``). A diverged run has ``inf``
+    error and ``nan`` times and evaluations.
 ``summary.json``
     The scenario header, the settings, and per method its expected and fitted order
     (``null`` for adaptive methods), errors, times and evaluations of the sweep and of the

@@ -71,9 +71,7 @@ def compare(
             fail(EXIT_BAD_INPUT, [f"{option}: {exc}"])
     started = time.monotonic()
     try:
-        paths, table, warnings = run_compare(
-            scenario, out, names, values, jobs=jobs_or_cores(jobs)
-        )
+        paths, table, warnings = run_compare(scenario, out, names, values, jobs=jobs_or_cores(jobs))
     except ValueError as exc:  # the options passed: what is left is the scenario's
         fail(EXIT_BAD_INPUT, [f"{scenario.source}: {exc}"])
     say.say(table, nl=False)

@@ -5,13 +5,13 @@ from __future__ import annotations
 import numpy as np
 
 from .. import __version__
-from ..comparison import ROUNDING_FLOOR, TIMING_BUDGET
+from ..comparison import ROUNDING_FLOOR
 from ..results import Comparison, TimeSeries
 from ..scenario import Scenario
 from .base_summary import base_summary
 from .load_entry import load_entry
 from .nonlinear import nonlinear_summary
-from .tables import TIMING, max_energy_error
+from .tables import max_energy_error, timing_text
 
 
 def fingerprint(scenario: Scenario) -> str:
@@ -301,6 +301,7 @@ def comparison_summary(scenario: Scenario, c: Comparison) -> dict:
             "max_errors": m.errors,
             "wall_times_s": [None if not np.isfinite(t) else float(t) for t in m.times],
             "evaluations": [None if e < 0 else int(e) for e in m.evaluations],
+            "loop_wall_times_s": [None if not np.isfinite(t) else float(t) for t in m.loop_times],
             "at_scenario_step": {
                 "step": c.step,
                 "rtol": None if fixed else c.rtol,
@@ -319,7 +320,7 @@ def comparison_summary(scenario: Scenario, c: Comparison) -> dict:
         "initial_states": c.methods[0].run.n_initial,
         "steps": c.steps,
         "rtols": c.rtols,
-        "timing": TIMING.format(repeats=c.repeats, budget=TIMING_BUDGET),
+        "timing": timing_text(c.repeats),
         "rounding_floor": ROUNDING_FLOOR * c.scale,
         "energy_error": "(E - E0) / E0" if c.undamped_free else "(E - E_exact) / max E_exact",
         "methods": methods,

@@ -30,7 +30,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..comparison import TIMING_BUDGET, relative_energy_error
+from ..comparison import LOOP_TIMING_STEPS, TIMING_BUDGET, relative_energy_error
 from ..results import Comparison, TimeSeries
 
 if TYPE_CHECKING:
@@ -223,12 +223,21 @@ def _rows(c: Comparison):
                 float(m.errors[i]),
                 float(m.times[i]),
                 evaluations if evaluations >= 0 else np.nan,
+                float(m.loop_times[i]),
             )
 
 
 def comparison_csv(c: Comparison) -> bytes:
     """``compare.csv`` (see the module docstring)."""
-    header = ["method", "step", "rtol", "max_error", "wall_time_s", "evaluations"]
+    header = [
+        "method",
+        "step",
+        "rtol",
+        "max_error",
+        "wall_time_s",
+        "evaluations",
+        "loop_wall_time_s",
+    ]
     rows = list(_rows(c))
     columns = [np.array([row[j] for row in rows], dtype=object) for j in range(len(header))]
     # csv_bytes writes repr(): drop the quotes of the method names (registry names hold none)
@@ -285,7 +294,7 @@ def comparison_table(c: Comparison, name: str = "") -> str:
         f"max error: max |x - x_exact| at the scenario's step; energy err: max |{energy}|",
         "fitted: log-log slope of max error against step over the convergence steps",
         *textwrap.wrap(
-            f"time: {TIMING.format(repeats=c.repeats, budget=TIMING_BUDGET)}",
+            f"time: {timing_text(c.repeats)}",
             width=100,
             subsequent_indent="      ",
         ),
@@ -297,8 +306,14 @@ def comparison_table(c: Comparison, name: str = "") -> str:
 TIMING = (
     "best of {repeats} runs (fewer once they took {budget:g} s) of the method alone "
     "(fixed step: one-step map and propagation; adaptive: solve_ivp); the exact "
-    "reference is not timed"
+    "reference is not timed; loop wall times: a fixed-step method stepping one step at a "
+    "time as solve_ivp does, timed over at most {loop_steps} steps and scaled to the run"
 )
+
+
+def timing_text(repeats: int) -> str:
+    """:data:`TIMING` for ``repeats`` timed runs."""
+    return TIMING.format(repeats=repeats, budget=TIMING_BUDGET, loop_steps=LOOP_TIMING_STEPS)
 
 
 def max_energy_error(m) -> float:

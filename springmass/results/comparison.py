@@ -59,6 +59,12 @@ class MethodResult:
         The run at the scenario's step (adaptive: at the scenario's ``rtol``).
     run_time : float
         Best wall time [s] of ``run``.
+    loop_times : ndarray, shape (k,)
+        Wall time [s] per step (or tolerance) of the method stepping one step at a time, as
+        scipy's solvers do: a fixed-step method's ``engine="loop"`` (timed over at most
+        ``LOOP_TIMING_STEPS`` steps and scaled to the run), an adaptive method's (or a
+        nonlinear run's) own ``times``; ``nan`` where the run diverged. ``times`` of a
+        fixed-step method are its fast path, ``log2(N)`` products of the one-step map.
     """
 
     name: str
@@ -73,6 +79,7 @@ class MethodResult:
     fit: OrderFit | None
     run: TimeSeries
     run_time: float
+    loop_times: np.ndarray
 
     @property
     def fitted_order(self) -> float | None:

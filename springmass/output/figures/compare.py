@@ -38,6 +38,7 @@ __all__ = [
     "energy_drift_figure",
     "error_figure",
     "method_color",
+    "method_panels",
     "trajectories_figure",
 ]
 
@@ -71,6 +72,23 @@ def _setting(c: Comparison, m: MethodResult) -> str:
     return f"step {fmt_number(c.step)} s" if m.stepping == "fixed" else f"rtol {c.rtol:.0e}"
 
 
+def method_panels(fig: Figure, count: int) -> tuple[list, list, object]:
+    """``count`` panels with no empty cell: one column up to three, else two columns filled
+    row by row, an odd last panel spanning both. Returns the axes, whether each is in the
+    bottom row (carries the time axis), and the top-right axes (which carries the legend).
+    """
+    if count <= 3:
+        return panels(fig, count, sharex=True)
+    rows = -(-count // 2)
+    grid = fig.add_gridspec(rows, 2)
+    axes = []
+    for p in range(count):
+        cell = grid[rows - 1, :] if p == count - 1 and count % 2 else grid[p // 2, p % 2]
+        axes.append(fig.add_subplot(cell, sharex=axes[0] if axes else None))
+    bottom = [p // 2 == rows - 1 for p in range(count)]
+    return axes, bottom, axes[1]
+
+
 def trajectories_figure(c: Comparison, title: str) -> Figure:
     """Each method's displacement (one panel each) over the exact solution, dashed.
 
@@ -85,7 +103,7 @@ def trajectories_figure(c: Comparison, title: str) -> Figure:
             c, "Trajectories against the exact solution" + (f" ({shown})" if shown else "")
         ),
     )
-    axes, bottom, legend_ax = panels(fig, len(c.methods), sharex=True)
+    axes, bottom, legend_ax = method_panels(fig, len(c.methods))
     limit = 1.1 * max(float(np.max(np.abs(m.run.x_exact[0, :, 0]))) for m in c.methods)
     handles = []
     for ax, is_bottom, m in zip(axes, bottom, c.methods):

@@ -11,7 +11,7 @@ from matplotlib.lines import Line2D
 from matplotlib.ticker import NullFormatter
 from matplotlib.transforms import blended_transform_factory
 
-from ...comparison import ROUNDING_FLOOR
+from ...comparison import LOOP_TIMING_STEPS, ROUNDING_FLOOR
 from ...results import Comparison
 from .compare import ADAPTIVE, FIXED, MARKER, OFF_SCALE_FACTOR, comparison_subtitle, method_color
 from .style import (
@@ -196,11 +196,19 @@ def convergence_figure(c: Comparison, title: str) -> Figure:
     return fig
 
 
+#: The fixed-step fast path's points on the wall-time panel: hollow, on a thin dotted line.
+FAST_PATH = dict(mfc="white", ls=":", lw=1.4, ms=8, mew=1.8)
+
+
 def work_precision_figure(c: Comparison, title: str) -> Figure:
     """Max error [m] against wall time [s] (left) and right-hand-side evaluations (right).
 
     Fixed-step methods: one point per step (circles, solid); adaptive methods: one point
-    per relative tolerance (squares, dashed).
+    per relative tolerance (squares, dashed). The wall time compared like for like is that
+    of stepping one step at a time (``loop_times``: scipy's solvers do, and so does a
+    fixed-step method's ``engine="loop"``), filled; a fixed-step method's fast path
+    (``log2(N)`` products of its one-step map, what ``run`` does) is drawn too, hollow on a
+    dotted line, and the axis label says which is which.
     """
     fig = new_figure(title, comparison_subtitle(c, "Work-precision"))
     time_ax, eval_ax = fig.subplots(1, 2, sharey=True)
@@ -210,7 +218,11 @@ def work_precision_figure(c: Comparison, title: str) -> Figure:
         style = {**(FIXED if m.stepping == "fixed" else ADAPTIVE), **MARKER}
         ok = np.isfinite(m.errors) & (m.evaluations >= 0)
         errors = positive_or_nan(m.errors[ok])
-        time_ax.plot(m.times[ok], errors, color=color, mec=darker(color), **style)
+        time_ax.plot(m.loop_times[ok], errors, color=color, mec=darker(color), **style)
+        if m.stepping == "fixed" and m.run.nonlinear is None:
+            time_ax.plot(
+                m.times[ok], errors, color=color, mec=color, marker=style["marker"], **FAST_PATH
+            )
         eval_ax.plot(
             np.maximum(m.evaluations[ok], 1), errors, color=color, mec=darker(color), **style
         )
@@ -228,20 +240,26 @@ def work_precision_figure(c: Comparison, title: str) -> Figure:
     log_limits(time_ax, [m.errors for m in c.methods], top=OFF_SCALE_FACTOR * c.scale)
     pinned = False
     for m in c.methods:
-        ok = np.isfinite(m.times) & (m.evaluations >= 0)
-        for ax, x in ((time_ax, m.times[ok]), (eval_ax, m.evaluations[ok])):
+        ok = np.isfinite(m.loop_times) & (m.evaluations >= 0)
+        for ax, x in ((time_ax, m.loop_times[ok]), (eval_ax, m.evaluations[ok])):
             pinned |= _off_scale(ax, x, m.errors[ok], method_color(m.name))
     if pinned:
         handles.append(_off_scale_entry())
-    style_axes(time_ax, "wall time [s]", r"max error $\max\,|x - x_{exact}|$ [m]")
+    style_axes(
+        time_ax,
+        "wall time [s]  (filled: step by step; hollow: fast path)",
+        r"max error $\max\,|x - x_{exact}|$ [m]",
+    )
     style_axes(eval_ax, "right-hand-side (force) evaluations [-]", "")
     for ax in (time_ax, eval_ax):
         ax.grid(True, which="minor", axis="x", color="0.94", linewidth=0.5)
     eval_ax.tick_params(labelleft=True)
     add_note(
         time_ax,
-        f"best of {c.repeats}, the method alone (exact reference not timed);\n"
-        "fixed-step runs are log2(N) products of the one-step map",
+        "filled: every method stepping one step at a time, like for like (a fixed-step loop\n"
+        f"timed over at most {LOOP_TIMING_STEPS} steps, scaled to the run); hollow: a fixed-step "
+        "method's\nfast path, log2(N) products of its one-step map; best of "
+        f"{c.repeats}, reference not timed",
     )
     add_note(eval_ax, f"all initial states; adaptive: tolerance sweep at atol {c.atol:.0e}")
     handles += [
@@ -250,5 +268,17 @@ def work_precision_figure(c: Comparison, title: str) -> Figure:
             [], [], color="0.35", label="adaptive: one point per rtol", **{**ADAPTIVE, **MARKER}
         ),
     ]
+    if any(m.stepping == "fixed" and m.run.nonlinear is None for m in c.methods):
+        handles.append(
+            Line2D(
+                [],
+                [],
+                color="0.35",
+                mec="0.35",
+                marker="o",
+                label="fixed step, fast path",
+                **FAST_PATH,
+            )
+        )
     add_legend(eval_ax, handles)
     return fig
