@@ -11,12 +11,13 @@ from __future__ import annotations
 
 import numpy as np
 from matplotlib.lines import Line2D
-from matplotlib.transforms import blended_transform_factory
+from matplotlib.transforms import Bbox, blended_transform_factory
 
 from .style import ANTIRESONANCE, NEUTRAL, NOTE_SIZE, RESONANCE, darker, dof_color, subscript
 
 __all__ = [
     "choose_labelled",
+    "drop_colliding",
     "group_points",
     "infinite_entry",
     "mark_group",
@@ -29,6 +30,9 @@ __all__ = [
 MAX_LABELLED_GROUPS, MAX_LABEL_LINES, MAX_LABEL_RATIOS = 8, 3, 3
 #: Least distance between two labels of one kind, as a fraction of the axes width.
 LABEL_SPACING = 0.1
+#: Least gap [px] between two label boxes on the drawn figure, and most layout passes spent
+#: removing the labels that would collide (:func:`drop_colliding`).
+LABEL_GAP, LAYOUT_PASSES = 2.0, 4
 
 
 def group_points(points, width: float) -> list[list]:
@@ -148,9 +152,9 @@ def choose_labelled(ax, groups: list, resonance: bool) -> set[int]:
     return chosen
 
 
-def mark_group(ax, group: list, lims, resonance: bool, label: bool = True) -> None:
+def mark_group(ax, group: list, lims, resonance: bool, label: bool = True):
     """A marker per point of ``group`` and, with ``label``, one label by its highest
-    (resonances) or lowest (antiresonances) point."""
+    (resonances) or lowest (antiresonances) point: the label's Annotation (else ``None``)."""
     anchors = []
     for p in group:
         color = dof_color(p.dof - 1)
@@ -163,10 +167,10 @@ def mark_group(ax, group: list, lims, resonance: bool, label: bool = True) -> No
         height = pinned * np.inf if pinned else np.log10(p.amplitude)
         anchors.append((height, xy, transform, pinned))
     if not label:
-        return
+        return None
     _, xy, transform, pinned = (max if resonance else min)(anchors, key=lambda a: a[0])
     color = darker(dof_color(group[0].dof - 1)) if len(group) == 1 else "0.15"
-    ax.annotate(
+    return ax.annotate(
         _group_label(group, highest=resonance),
         xy,
         xycoords=transform,
@@ -178,3 +182,39 @@ def mark_group(ax, group: list, lims, resonance: bool, label: bool = True) -> No
         annotation_clip=False,
         **_placement(ax, xy[0], pinned, above=resonance),
     )
+
+
+def _box(label, renderer):
+    """The window extent [px] of a label with its rounded box."""
+    patch = label.get_bbox_patch()
+    text = label.get_window_extent(renderer)
+    return text if patch is None else Bbox.union([text, patch.get_window_extent(renderer)])
+
+
+def drop_colliding(fig, labels: list) -> list:
+    """Remove every label of ``labels`` (Annotations, most important first) whose box
+    overlaps (within :data:`LABEL_GAP` px) that of a label kept before it, measured on the
+    laid-out figure; the labels kept, in order.
+
+    Removing a label can only give the axes more room (the layout is redone and checked
+    again, at most :data:`LAYOUT_PASSES` times), so that the labels of the saved figure
+    never collide, however dense the sweep.
+    """
+    kept = list(labels)
+    for _ in range(LAYOUT_PASSES):
+        if len(kept) < 2:
+            break
+        fig.draw_without_rendering()
+        renderer = fig.canvas.get_renderer()
+        boxes, survivors = [], []
+        for label in kept:
+            box = _box(label, renderer).padded(LABEL_GAP / 2)
+            if any(box.overlaps(b) for b in boxes):
+                label.remove()
+            else:
+                boxes.append(box)
+                survivors.append(label)
+        if len(survivors) == len(kept):
+            break
+        kept = survivors
+    return kept

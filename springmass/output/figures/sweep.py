@@ -9,9 +9,17 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from .labels import choose_labelled, group_points, infinite_entry, mark_group, marker_entry
+from .labels import (
+    choose_labelled,
+    drop_colliding,
+    group_points,
+    infinite_entry,
+    mark_group,
+    marker_entry,
+)
 from .style import (
     ANTIRESONANCE,
+    DOF_PALETTE,
     RATIO_LABEL,
     RESONANCE,
     SEPARATOR,
@@ -55,6 +63,8 @@ MAX_DECADES = 9.0
 PHASE_JUMP = 175.0
 #: Most ticks on a phase axis.
 MAX_PHASE_TICKS = 13
+#: Line styles of DOF 1-10, 11-20, ... (each ten share the palette's colours), then again.
+DOF_LINESTYLES = ("-", "--", "-.", ":")
 
 
 def _sweep_axes(sweep, title: str, reference: float | None):
@@ -115,10 +125,13 @@ def ratio_axis(ax, grids) -> None:
 def _dof_curve(ax, j: int, n: int, ratio: np.ndarray, values: np.ndarray):
     """The line of DOF ``j`` (0-based) of ``n`` in its colour; ``nan`` values leave gaps.
 
-    Lower DOFs are drawn wider, so that a line that coincides with a later one still shows.
+    Lower DOFs are drawn wider, so that a line that coincides with a later one still shows;
+    past the ten colours of the palette, the next ten repeat them with another line style
+    (:data:`DOF_LINESTYLES`), so that no two of 40 DOFs look alike.
     """
     width = 2.0 + 1.6 * (n - 1 - j) / max(n - 1, 1)
-    return ax.plot(ratio, values, color=dof_color(j), lw=width, label=f"DOF {j + 1}")[0]
+    style = DOF_LINESTYLES[(j // len(DOF_PALETTE)) % len(DOF_LINESTYLES)]
+    return ax.plot(ratio, values, color=dof_color(j), lw=width, ls=style, label=f"DOF {j + 1}")[0]
 
 
 def _drawn(sweep, n: int) -> list[int]:
@@ -205,6 +218,20 @@ def amplitude_limits(amplitude: np.ndarray, notches=()) -> tuple[float, float]:
     return lo * 10.0 ** (-0.12 * span), hi * 10.0 ** (0.2 * span)
 
 
+def _omitted_note(kinds, kept: set) -> str:
+    """``labels on 6 of 8 peak groups (the highest that fit) ...`` when some go unlabelled."""
+    omitted = []
+    for resonance, labels, groups in kinds:
+        count = sum(id(label) in kept for label in labels)
+        if count < len(groups):
+            what = "peak" if resonance else "notch"
+            omitted.append(
+                f"{count} of {len(groups)} {what} groups "
+                f"(the {'highest' if resonance else 'deepest'} that fit)"
+            )
+    return f"labels on {' and '.join(omitted)}; summary.json lists every one" if omitted else ""
+
+
 def amplitude_figure(
     sweep, title: str, natural_frequencies=None, reference: float | None = None
 ) -> Figure:
@@ -244,25 +271,28 @@ def amplitude_figure(
     handles = _dof_entries([_dof_curve(ax, j, n, x, y) for j, (x, y) in zip(drawn, curves)])
     handles += _natural_frequency_lines(ax, natural_frequencies, reference)
     width = 0.05 * (ratio[-1] - ratio[0])
-    omitted = []
+    kinds = []  # (resonance, labels most important first, groups)
     for points, resonance in ((sweep.resonances, True), (sweep.antiresonances, False)):
         groups = group_points(points, width)
         labelled = choose_labelled(ax, groups, resonance)
-        for group in groups:
-            mark_group(ax, group, lims, resonance, label=id(group) in labelled)
-        if len(labelled) < len(groups):
-            what = "peak" if resonance else "notch"
-            omitted.append(
-                f"{len(labelled)} of {len(groups)} {what} groups "
-                f"(the {'highest' if resonance else 'deepest'} that fit)"
-            )
-    if omitted:
-        add_note(ax, f"labels on {' and '.join(omitted)}; summary.json lists every one")
+        labels = [mark_group(ax, g, lims, resonance, label=id(g) in labelled) for g in groups]
+        extreme = [(max if resonance else min)(p.amplitude for p in g) for g in groups]
+        ranked = sorted(zip(extreme, labels), key=lambda e: -e[0] if resonance else e[0])
+        kinds.append((resonance, [label for _, label in ranked if label is not None], groups))
     handles.append(marker_entry("resonance (ratio, |X|)", RESONANCE))
     handles.append(marker_entry("antiresonance (ratio, |X|)", ANTIRESONANCE, mfc="white"))
     handles += infinite_entry(sweep.resonances, RESONANCE)
     style_axes(ax, RATIO_LABEL, "amplitude |X| [m]")
     add_legend(ax, handles)
+    # on the laid-out figure: labels that collide go; the note that says so takes room
+    # above the axes, so the rest are checked once more after it (its text then changes
+    # only in width)
+    labels = [label for _, ranked, _ in kinds for label in ranked]
+    for _ in range(2):
+        labels = drop_colliding(fig, labels)
+        note = _omitted_note(kinds, set(map(id, labels)))
+        if note:
+            add_note(ax, note)
     return fig
 
 
