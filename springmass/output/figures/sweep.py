@@ -287,12 +287,12 @@ def amplitude_figure(
     # on the laid-out figure: labels that collide go; the note that says so takes room
     # above the axes, so the rest are checked once more after it (its text then changes
     # only in width)
-    labels = [label for _, ranked, _ in kinds for label in ranked]
-    for _ in range(2):
+    labels = drop_colliding(fig, [label for _, ranked, _ in kinds for label in ranked])
+    note = _omitted_note(kinds, set(map(id, labels)))
+    if note:
+        add_note(ax, note)
         labels = drop_colliding(fig, labels)
-        note = _omitted_note(kinds, set(map(id, labels)))
-        if note:
-            add_note(ax, note)
+        add_note(ax, _omitted_note(kinds, set(map(id, labels))))
     return fig
 
 
