@@ -91,7 +91,7 @@ ROUNDING_FLOOR = 1e-12
 TIMING_BUDGET = 0.2
 #: The step-by-step loop of a fixed-step method is timed over at most this many steps and
 #: scaled to the whole run (its cost is the same every step): bounded, whatever the run.
-LOOP_TIMING_STEPS = 1000
+LOOP_TIMING_STEPS = 200
 #: A fitted order is far from the method's order ``p`` when ``|fitted - p| > FAR_ORDER * p``
 #: (relative: a quarter of an order for Euler, one order for rk4): the steps are then not
 #: in the method's asymptotic range, or something else than its truncation error
@@ -396,6 +396,7 @@ def compare(
                 fit=fit_order(h, errors, scale) if fixed else None,
                 run=run,
                 run_time=run_time,
+                run_loop_time=run_loop,
                 loop_times=np.array(loop_times),
             )
         )

@@ -50,6 +50,14 @@ def test_a_chain_with_one_wall_draws_the_left_end_only():
     assert fig.axes[0].get_xlim()[1] < 3
 
 
+def test_one_dof_is_held_by_its_wall():
+    assert mode_plots.walls_of(LinearSystem.single(1.0, 0.0, 4.0)) == (True, False)
+    assert mode_plots.walls_of(LinearSystem.single(1.0, 0.0, 0.0)) == (False, False)
+    system = LinearSystem.single(1.0, 0.1, 4.0)
+    fig = plots.mode_shapes_figure(modal_analysis(system), "one", mode_plots.walls_of(system))
+    assert len(_walls(fig.axes[0])) == 1
+
+
 def test_a_matrix_system_has_no_walls_and_says_so():
     system = LinearSystem([[2, 0], [0, 3]], np.zeros((2, 2)), [[2, -1], [-1, 1]])
     assert mode_plots.walls_of(system) is None

@@ -307,6 +307,7 @@ def comparison_summary(scenario: Scenario, c: Comparison) -> dict:
                 "rtol": None if fixed else c.rtol,
                 "max_error": m.run.max_error,
                 "wall_time_s": m.run_time,
+                "loop_wall_time_s": m.run_loop_time,
                 "evaluations": m.run.evaluations,
                 "max_relative_energy_error": max_energy_error(m),
             },

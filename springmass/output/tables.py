@@ -254,6 +254,7 @@ def comparison_table(c: Comparison, name: str = "") -> str:
         "max error [m]",
         "energy err",
         "time [ms]",
+        "loop [ms]",
         "evaluations",
     )
     rows = []
@@ -268,6 +269,7 @@ def comparison_table(c: Comparison, name: str = "") -> str:
                 f"{m.run.max_error:.3e}",
                 f"{max_energy_error(m):.2e}",
                 f"{1e3 * m.run_time:.3f}",
+                f"{1e3 * m.run_loop_time:.3f}",
                 str(m.run.evaluations),
             )
         )
@@ -294,7 +296,7 @@ def comparison_table(c: Comparison, name: str = "") -> str:
         f"max error: max |x - x_exact| at the scenario's step; energy err: max |{energy}|",
         "fitted: log-log slope of max error against step over the convergence steps",
         *textwrap.wrap(
-            f"time: {timing_text(c.repeats)}",
+            f"time, loop: {timing_text(c.repeats)}",
             width=100,
             subsequent_indent="      ",
         ),

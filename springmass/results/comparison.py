@@ -59,6 +59,8 @@ class MethodResult:
         The run at the scenario's step (adaptive: at the scenario's ``rtol``).
     run_time : float
         Best wall time [s] of ``run``.
+    run_loop_time : float
+        Wall time [s] of ``run`` stepping one step at a time (see ``loop_times``).
     loop_times : ndarray, shape (k,)
         Wall time [s] per step (or tolerance) of the method stepping one step at a time, as
         scipy's solvers do: a fixed-step method's ``engine="loop"`` (timed over at most
@@ -79,6 +81,7 @@ class MethodResult:
     fit: OrderFit | None
     run: TimeSeries
     run_time: float
+    run_loop_time: float
     loop_times: np.ndarray
 
     @property

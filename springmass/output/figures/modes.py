@@ -48,11 +48,12 @@ LEGEND_MODES = 6
 
 def walls_of(system: LinearSystem) -> tuple[bool, bool] | None:
     """``(left, right)``: whether a wall holds each end of a chain (a spring or dashpot joins
-    it to the end mass); ``None`` for a matrix system, whose supports are not known."""
+    it to the end mass) or of one DOF (its spring and dashpot, on the left); ``None`` for a
+    matrix system of several DOF, whose supports are not known."""
     chain = system.elements
-    if chain is None:
-        return None
     n = system.n_dof
+    if chain is None:
+        return (bool(system.K[0, 0] > 0 or system.C[0, 0] > 0), False) if n == 1 else None
 
     def joined(i: int) -> bool:
         return bool(chain.springs[i] > 0 or chain.dampers[i] > 0)
