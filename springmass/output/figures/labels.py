@@ -204,17 +204,37 @@ def drop_colliding(fig, labels: list) -> list:
     for _ in range(LAYOUT_PASSES):
         if len(kept) < 2:
             break
-        fig.draw_without_rendering()
-        renderer = fig.canvas.get_renderer()
-        boxes, survivors = [], []
-        for label in kept:
-            box = _box(label, renderer).padded(LABEL_GAP / 2)
-            if any(box.overlaps(b) for b in boxes):
+        boxes = _measure(fig, kept)
+        survivors, taken = [], []
+        for label, box in zip(kept, boxes):
+            if any(box.overlaps(b) for b in taken):
                 label.remove()
             else:
-                boxes.append(box)
+                taken.append(box)
                 survivors.append(label)
         if len(survivors) == len(kept):
             break
         kept = survivors
     return kept
+
+
+def _measure(fig, labels: list) -> list:
+    """The boxes [px] of ``labels`` on ``fig`` laid out as it will be saved, each padded by
+    half of :data:`LABEL_GAP`.
+
+    Constrained layout starts from the axes' current positions, so a figure laid out twice
+    is not the figure laid out once: every axes (and child axes: the natural frequencies'
+    top axis) gets its position back after the measure, and the saved figure is the one
+    measured (and, where no label collides, the bytes of a figure never measured).
+    """
+    every = [a for ax in fig.axes for a in (ax, *ax.child_axes)]
+    positions = [
+        (a, a.get_position(original=True).frozen(), a.get_position().frozen()) for a in every
+    ]
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    boxes = [_box(label, renderer).padded(LABEL_GAP / 2) for label in labels]
+    for a, original, active in positions:  # the public set_position would fix them in place
+        a._set_position(original, which="original")
+        a._set_position(active, which="active")
+    return boxes
