@@ -47,6 +47,7 @@ def test_a_chain_with_one_wall_draws_the_left_end_only():
     assert mode_plots.walls_of(system) == (True, False)
     fig = plots.mode_shapes_figure(modal_analysis(system), "c", mode_plots.walls_of(system))
     assert [len(_walls(ax)) for ax in fig.axes] == [1, 1]
+    assert "a wall at the left end, the right end free" in " ".join(t.get_text() for t in fig.texts)
     assert fig.axes[0].get_xlim()[1] < 3
 
 

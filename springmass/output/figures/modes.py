@@ -146,8 +146,12 @@ def mode_shapes_figure(
     parts = [f"{n} DOF, mass-normalised ($\\Phi^T M \\Phi = I$)", damping, modes.regime]
     if walls is None:
         parts.append("matrix system: its supports are not known, no walls drawn")
-    elif not any(walls):
-        parts.append("no wall: both ends free")
+    elif walls != (True, True):
+        held = {
+            (True, False): "a wall at the left end, the right end free",
+            (False, True): "a wall at the right end, the left end free",
+        }
+        parts.append(held.get(tuple(walls), "no wall: both ends free"))
     if pages > 1 or n_modes > MODES_PER_PAGE:
         last = min(n_modes, pages * MODES_PER_PAGE)
         parts.append(
