@@ -15,6 +15,7 @@ CORE_MODULES = [
     "springmass.damping",
     "springmass.simulation",
     "springmass.comparison",
+    "springmass.order_fit",
     "springmass.spectrum",
     "springmass.fft",
     "springmass.run_fft",
