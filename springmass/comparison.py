@@ -23,7 +23,10 @@ Wall time
     ``scipy.integrate.solve_ivp`` for an adaptive one. The exact
     reference, the error computation and result packaging are *not* timed. With the map
     engine a fixed-step run costs about ``log2(N)`` matrix products whatever the method, so
-    the right-hand-side evaluations, not the wall time, show a method's textbook cost.
+    it is not a like-for-like cost against ``solve_ivp``'s step loop: each fixed-step point
+    is also timed stepping one step at a time (``engine="loop"`` over at most
+    :data:`LOOP_TIMING_STEPS` steps, scaled to the run: ``MethodResult.loop_times``), and the
+    right-hand-side evaluations show a method's textbook cost exactly.
     Times vary from run to run (sub-millisecond ones with machine load and BLAS threads;
     the evaluation counts are exact); nothing here is meant to be byte-reproducible.
 
@@ -32,6 +35,7 @@ Pure numerical core: numpy and scipy only; it never prints, exits or touches fil
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from collections.abc import Sequence
 
@@ -39,7 +43,8 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .integrators import INTEGRATORS, get_method
-from .results import Comparison, MethodResult, ModalResult, OrderFit, TimeSeries
+from .order_fit import FAR_ORDER, ROUNDING_FLOOR, far_order_warning, fit_order, fitted_order
+from .results import Comparison, MethodResult, ModalResult, TimeSeries
 from .simulation import (
     DEFAULT_ATOL,
     DEFAULT_MAX_EVALUATIONS,
@@ -58,11 +63,14 @@ __all__ = [
     "DEFAULT_INTEGRATORS",
     "DEFAULT_RTOLS",
     "DEFAULT_STEP_FACTORS",
+    "FAR_ORDER",
+    "LOOP_TIMING_STEPS",
     "ROUNDING_FLOOR",
     "TIMING_BUDGET",
     "compare",
     "default_steps",
     "error_history",
+    "far_order_warning",
     "fit_order",
     "fitted_order",
     "relative_energy_error",
@@ -76,47 +84,11 @@ DEFAULT_INTEGRATORS = ("euler", "euler-cromer", "rk4", "verlet", "newmark", "rk4
 DEFAULT_STEP_FACTORS = (8.0, 4.0, 2.0, 1.0, 0.5, 0.25)
 #: Relative tolerances of the adaptive methods' sweep.
 DEFAULT_RTOLS = tuple(float(f"1e-{k}") for k in range(3, 11))
-#: Errors below ``ROUNDING_FLOOR * scale`` (``scale = max |x_exact|``) are rounding, not
-#: truncation: accumulated over 1e4 to 1e5 steps it is about 1e-13 to 3e-13 of the
-#: amplitude. Such points are left out of the order fit.
-ROUNDING_FLOOR = 1e-12
 #: Timed repeats stop once they took this long in all [s] (a long run is timed once).
 TIMING_BUDGET = 0.2
-
-
-def fit_order(
-    steps: ArrayLike, errors: ArrayLike, scale: float = 1.0, floor: float = ROUNDING_FLOOR
-) -> OrderFit:
-    """Fit the convergence order: the log-log least-squares slope of error against step.
-
-    Parameters
-    ----------
-    steps, errors : array_like, shape (k,)
-        Step sizes [s] and max errors [m].
-    scale : float
-        Size of the solution [m], e.g. ``max |x_exact|``.
-    floor : float
-        Points with ``error < floor * scale`` are at the rounding floor and are left out, as
-        are non-finite errors and errors ``>= scale`` (no accuracy left: a diverging or
-        pre-asymptotic step).
-    """
-    h = np.asarray(steps, dtype=float)
-    e = np.asarray(errors, dtype=float)
-    if h.shape != e.shape or h.ndim != 1:
-        raise ValueError(
-            f"`steps` and `errors` must be 1-D of one length; got {h.shape}, {e.shape}"
-        )
-    with np.errstate(invalid="ignore"):
-        used = np.isfinite(e) & (e >= floor * scale) & (e < scale) & (e > 0) & (h > 0)
-    if np.unique(h[used]).size < 2:
-        return OrderFit(None, float("nan"), tuple(bool(u) for u in used))
-    slope, intercept = np.polyfit(np.log(h[used]), np.log(e[used]), 1)
-    return OrderFit(float(slope), float(np.exp(intercept)), tuple(bool(u) for u in used))
-
-
-def fitted_order(steps: ArrayLike, errors: ArrayLike, scale: float = 1.0) -> float | None:
-    """The order of :func:`fit_order` alone (``None`` when it cannot be fitted)."""
-    return fit_order(steps, errors, scale).order
+#: The step-by-step loop of a fixed-step method is timed over at most this many steps and
+#: scaled to the whole run (its cost is the same every step): bounded, whatever the run.
+LOOP_TIMING_STEPS = 200
 
 
 def error_history(ts: TimeSeries) -> np.ndarray:
@@ -198,6 +170,23 @@ def _best_time(action, repeats: int) -> float:
         if spent > TIMING_BUDGET:
             break
     return best
+
+
+def _loop_time(method, problem, seconds: float, repeats: int) -> float:
+    """Wall time [s] of a fixed-step method stepping through ``problem`` one step at a time
+    (what scipy's solvers do): the best of ``repeats`` loops over the first
+    :data:`LOOP_TIMING_STEPS` steps, scaled to the whole run. An adaptive method is a step
+    loop already, and a nonlinear run has no fast path: both are their own ``seconds``."""
+    if method.stepping != "fixed" or problem.nonlinear is not None:
+        return seconds
+    n_steps = problem.t.size - 1
+    timed = min(n_steps, LOOP_TIMING_STEPS)
+    prefix = dataclasses.replace(problem, t=problem.t[: timed + 1])
+
+    def loop():
+        method.integrate(prefix, rtol=0.0, atol=0.0, max_evaluations=0, engine="loop")
+
+    return _best_time(loop, repeats) * n_steps / max(timed, 1)
 
 
 def compare(
@@ -291,7 +280,8 @@ def compare(
         def work():  # the method's own work, without the reference: what is timed
             method.integrate(problem, rtol=tol, atol=atol, max_evaluations=budget, engine="map")
 
-        return ts, _best_time(work, repeats)
+        seconds = _best_time(work, repeats)
+        return ts, seconds, _loop_time(method, problem, seconds, repeats)
 
     def failed(ts) -> bool:  # an adaptive solver that gave up leaves nan states behind
         return not np.all(np.isfinite(ts.x))
@@ -301,7 +291,7 @@ def compare(
     for name in names:
         method = get_method(name)
         fixed = method.stepping == "fixed"
-        run, run_time = measure(name, step, rtol)
+        run, run_time, run_loop = measure(name, step, rtol)
         if failed(run):
             warnings += list(run.warnings)
         if scale is None:
@@ -312,25 +302,27 @@ def compare(
                     "forcing): give it an initial state or a forcing to compare integrators"
                 )
         settings = h if fixed else tolerances
-        errors, times, evaluations = [], [], []
+        errors, times, loop_times, evaluations = [], [], [], []
         for value in settings:
             what = f"{name} at step {value:g} s" if fixed else f"{name} at rtol {value:g}"
             same = (value == step) if fixed else (value == rtol)
             try:
-                ts, seconds = (
-                    (run, run_time)
+                ts, seconds, loop_seconds = (
+                    (run, run_time, run_loop)
                     if same
                     else measure(name, value if fixed else step, rtol if fixed else value)
                 )
             except SimulationDiverged as exc:
-                ts, seconds = None, np.nan
+                ts, seconds, loop_seconds = None, np.nan, np.nan
                 warnings.append(f"{what}: {exc}")
             if ts is None or failed(ts):
                 if ts is not None:
                     warnings += [f"{what}: {w}" for w in ts.warnings]
                 errors.append(np.inf), times.append(np.nan), evaluations.append(-1)
+                loop_times.append(np.nan)
                 continue
             errors.append(ts.max_error), times.append(seconds), evaluations.append(ts.evaluations)
+            loop_times.append(loop_seconds)
         errors = np.array(errors)
         results.append(
             MethodResult(
@@ -346,8 +338,11 @@ def compare(
                 fit=fit_order(h, errors, scale) if fixed else None,
                 run=run,
                 run_time=run_time,
+                run_loop_time=run_loop,
+                loop_times=np.array(loop_times),
             )
         )
+    warnings += [w for w in map(far_order_warning, results) if w]
     return Comparison(
         system=system,
         force=force,

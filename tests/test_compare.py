@@ -254,7 +254,7 @@ def rendered(tmp_path_factory):
 
 
 def test_compare_files_produces_every_file(rendered):
-    files, _ = rendered
+    files, _, _ = rendered
     assert set(files) == FILES
     for name, data in files.items():
         if name.endswith(".png"):
@@ -263,7 +263,7 @@ def test_compare_files_produces_every_file(rendered):
 
 def test_compare_csv_is_tidy(rendered):
     lines = rendered[0]["compare.csv"].decode().splitlines()
-    assert lines[0] == "method,step,rtol,max_error,wall_time_s,evaluations"
+    assert lines[0] == "method,step,rtol,max_error,wall_time_s,evaluations,loop_wall_time_s"
     rows = [line.split(",") for line in lines[1:]]
     assert len(rows) == 6 + 6 + 8  # two fixed methods at 6 steps, rk45 at 8 tolerances
     assert rows[0][:3] == ["euler", "0.4", "nan"]
@@ -293,6 +293,7 @@ def test_summary_has_orders_errors_times_per_method(rendered):
             "max_errors",
             "wall_times_s",
             "evaluations",
+            "loop_wall_times_s",
             "at_scenario_step",
         } <= set(entry)
     assert methods["rk4"]["fitted_order"] == pytest.approx(4, abs=0.3)
@@ -309,7 +310,9 @@ def test_table_lists_every_method(rendered):
 
 def test_run_compare_writes_into_the_compare_folder(tmp_path):
     scenario = load_scenario(scenario_file(tmp_path, duration=2.0, step=0.1))
-    paths, table = run_compare(scenario, tmp_path / "out", ["verlet"], steps=[0.2, 0.1], repeats=1)
+    paths, table, _ = run_compare(
+        scenario, tmp_path / "out", ["verlet"], steps=[0.2, 0.1], repeats=1
+    )
     folder = tmp_path / "out" / "short" / COMPARE_FOLDER
     assert {p.name for p in paths} == FILES
     assert all(p.parent == folder and p.stat().st_size > 0 for p in paths)
@@ -339,7 +342,7 @@ def test_figures_label_every_axis_with_units(paper_comparison):
 def test_edge_cases_still_render(tmp_path, integrators, steps):
     """Only adaptive methods (an empty convergence plot), or one step (no order to fit)."""
     scenario = load_scenario(scenario_file(tmp_path, duration=2.0, step=0.1))
-    files, table = compare_files(scenario, integrators, steps, repeats=1)
+    files, table, _ = compare_files(scenario, integrators, steps, repeats=1)
     assert set(files) == FILES
     summary = json.loads(files["summary.json"])
     assert all(m["fitted_order"] is None for m in summary["methods"].values())

@@ -4,11 +4,13 @@ Files go to ``OUT/<name>/compare/`` (:data:`COMPARE_FOLDER`), so that they never
 the ``summary.json`` of ``springmass run``:
 
 ``compare.csv`` (tidy: one row per method and step or tolerance)
-    ``method,step,rtol,max_error,wall_time_s,evaluations``: step [s] (``nan`` for an
-    adaptive method), rtol [-] (``nan`` for a fixed-step one), max error
+    ``method,step,rtol,max_error,wall_time_s,evaluations,loop_wall_time_s``: step [s]
+    (``nan`` for an adaptive method), rtol [-] (``nan`` for a fixed-step one), max error
     ``max |x - x_exact|`` [m] over every time, DOF and initial state, best wall time [s] of
-    the method alone, right-hand-side evaluations (all initial states). A diverged run has
-    ``inf`` error and ``nan`` time and evaluations.
+    the method alone (a fixed-step method's fast path), right-hand-side evaluations (all
+    initial states), and the wall time [s] of stepping one step at a time (see
+    :class:`~springmass.results.MethodResult`'s ``loop_times``). A diverged run has ``inf``
+    error and ``nan`` times and evaluations.
 ``summary.json``
     The scenario header, the settings, and per method its expected and fitted order
     (``null`` for adaptive methods), errors, times and evaluations of the sweep and of the
@@ -69,8 +71,8 @@ def compare_scenario(
 
 def compare_files(
     scenario: Scenario, integrators=None, steps=None, repeats: int = 3, jobs: int = 1
-) -> tuple[dict[str, bytes], str]:
-    """Compare, and render every file in memory: ``({name: bytes}, table)``.
+) -> tuple[dict[str, bytes], str, tuple[str, ...]]:
+    """Compare, and render every file in memory: ``({name: bytes}, table, warnings)``.
 
     Names are relative to ``OUT/<name>/compare/`` (:data:`COMPARE_FOLDER`); the figures are
     drawn by ``jobs`` processes (:func:`springmass.output.render.render_files`).
@@ -90,7 +92,7 @@ def compare_files(
         "summary.json": json_bytes(comparison_summary(scenario, c)),
     }
     files = figure_files(files, scenario.case.plots)
-    return render_files(files, jobs), comparison_table(c, scenario.name)
+    return render_files(files, jobs), comparison_table(c, scenario.name), c.warnings
 
 
 def run_compare(
@@ -100,11 +102,13 @@ def run_compare(
     steps=None,
     repeats: int = 3,
     jobs: int = 1,
-) -> tuple[list[Path], str]:
-    """Compare and write the files into ``out / name / compare``: ``(paths, table)``.
+) -> tuple[list[Path], str, tuple[str, ...]]:
+    """Compare and write the files into ``out / name / compare``: ``(paths, table,
+    warnings)``.
 
     Everything is rendered before the first file is written; each file atomically.
     """
     result_folder(Path(out), scenario.name, COMPARE_FOLDER, create=False)  # before computing
-    files, table = compare_files(scenario, integrators, steps, repeats, jobs)
-    return write_files(result_folder(Path(out), scenario.name, COMPARE_FOLDER), files), table
+    files, table, warnings = compare_files(scenario, integrators, steps, repeats, jobs)
+    paths = write_files(result_folder(Path(out), scenario.name, COMPARE_FOLDER), files)
+    return paths, table, warnings
