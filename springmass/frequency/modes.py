@@ -90,7 +90,25 @@ def sweep_modes(
         modal = modes_without_damping(system) if modes is None else modes
         w, phi, lowest = modal.natural_frequencies, modal.mode_shapes, modal.lowest_frequency
     c_phi = _tridiagonal_product(system.C, phi) if chain else system.C @ phi
-    c_max = float(np.max(np.abs(system.C)))
+    # a chain's own springs say whether a stretch floats: K's rounding can hide a soft
+    # mount under stiff links (w[0] == 0) or make one up
+    rigid = bool(w[0] == 0.0) if system.elements is None else _chain_floats(system.elements)
+    return mode_groups(w, phi, c_phi, float(np.max(np.abs(system.C))), force, lowest, rigid)
+
+
+def mode_groups(
+    w: np.ndarray,
+    phi: np.ndarray,
+    c_phi: np.ndarray,
+    c_max: float,
+    force: np.ndarray,
+    lowest: float,
+    rigid: bool,
+) -> SweepModes:
+    """The :class:`SweepModes` of undamped modes ``w`` (m,) [rad/s] ascending with shapes
+    ``phi`` (n, m), ``C phi`` (n, m) and ``max|C|`` known (of a dense or a sparse ``C``),
+    under ``force`` (n,); ``m`` may be fewer than ``n`` (the lowest modes of a large model)."""
+    n = phi.shape[0]
     modal_c = np.einsum("ij,ij->j", phi, c_phi)  # phi_i^T C phi_i = 2 zeta_i omega_i
     groups, start = [], 0
     for i in range(1, w.size + 1):
@@ -123,13 +141,11 @@ def sweep_modes(
         omega=np.array(omega, dtype=float),
         undamped=np.array(undamped, dtype=bool),
         zeta=np.array(zeta, dtype=float),
-        participates=np.array(participates, dtype=bool).reshape(len(omega), system.n_dof),
+        participates=np.array(participates, dtype=bool).reshape(len(omega), n),
         multiplicity=np.array(multiplicity, dtype=int),
         first=np.array(first, dtype=int),
         peak_dof=np.array(peak_dof, dtype=int),
         lowest=lowest,
         highest=float(w[-1]),
-        # a chain's own springs say whether a stretch floats: K's rounding can hide a soft
-        # mount under stiff links (w[0] == 0) or make one up
-        rigid=bool(w[0] == 0.0) if system.elements is None else _chain_floats(system.elements),
+        rigid=rigid,
     )

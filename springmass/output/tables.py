@@ -180,7 +180,7 @@ def sweep_csv(sw, influence: np.ndarray | None = None) -> bytes:
     DOF unless ``sweep.dofs:`` says otherwise) have columns, numbered as in the model.
     """
     dofs = sw.dofs
-    cols = np.asarray(dofs) - 1
+    cols = sw.dof_columns
     header = [
         "omega",
         "ratio",

@@ -160,6 +160,14 @@ class FrequencySweep:
         searched, and which a table of the sweep holds; default every DOF.
     mode_resonances : tuple of ModeResonance
         One resonance per mode with a non-zero natural frequency, ascending.
+    columns : tuple of int or None
+        The DOF numbers (from 1, ascending) of ``response``'s columns, when it holds only
+        some DOFs of a larger model (a sparse sweep keeps its output DOFs only); ``None``:
+        column ``j`` is DOF ``j + 1`` of every DOF. ``dofs`` are among them.
+    truncation : dict or None
+        How a sparse method computed the response
+        (:meth:`~springmass.results.modal_sweep.ModalSweep.truncation`: the method, the modes
+        superposed and the truncation error); ``None`` for the dense engine.
     """
 
     omega: np.ndarray
@@ -173,6 +181,8 @@ class FrequencySweep:
     supports: SupportForce | None = None
     dofs: tuple[int, ...] | None = None
     mode_resonances: tuple[ModeResonance, ...] = ()
+    columns: tuple[int, ...] | None = None
+    truncation: dict | None = None
 
     def __post_init__(self):
         omega = np.array(self.omega, dtype=float)
@@ -195,15 +205,38 @@ class FrequencySweep:
         object.__setattr__(self, "antiresonances", tuple(self.antiresonances))
         object.__setattr__(self, "mode_resonances", tuple(self.mode_resonances))
         n = response.shape[1]
-        dofs = tuple(range(1, n + 1)) if self.dofs is None else tuple(int(d) for d in self.dofs)
-        if not dofs or list(dofs) != sorted(set(dofs)) or not 1 <= dofs[0] <= dofs[-1] <= n:
-            raise ValueError(f"`dofs` must be ascending distinct DOF numbers from 1 to {n}")
+        columns = tuple(range(1, n + 1))
+        if self.columns is not None:
+            given = tuple(int(d) for d in self.columns)
+            if len(given) != n or list(given) != sorted(set(given)) or given[0] < 1:
+                raise ValueError(
+                    f"`columns` must be {n} ascending distinct DOF numbers from 1, one per "
+                    "column of `response`"
+                )
+            columns = given
+            object.__setattr__(self, "columns", columns)
+        dofs = columns if self.dofs is None else tuple(int(d) for d in self.dofs)
+        if not dofs or list(dofs) != sorted(set(dofs)) or not set(dofs) <= set(columns):
+            raise ValueError(
+                "`dofs` must be ascending distinct DOF numbers among the response's columns"
+            )
         object.__setattr__(self, "dofs", dofs)
 
     @property
     def n_dof(self) -> int:
-        """Number of degrees of freedom ``n``."""
+        """Number of columns of ``response`` (every DOF, unless ``columns`` says otherwise)."""
         return self.response.shape[1]
+
+    @property
+    def dof_columns(self) -> np.ndarray:
+        """The columns (from 0) of ``response`` that hold ``dofs``."""
+        if self.columns is None:
+            return np.asarray(self.dofs, dtype=int) - 1
+        return np.searchsorted(np.asarray(self.columns), np.asarray(self.dofs))
+
+    def column(self, dof: int) -> int:
+        """The column (from 0) of ``response`` of DOF ``dof`` (from 1)."""
+        return dof - 1 if self.columns is None else self.columns.index(dof)
 
     @property
     def amplitude(self) -> np.ndarray:
@@ -235,10 +268,10 @@ class FrequencySweep:
         zeros = [[] for _ in range(self.n_dof)]
         for r in self.resonances:
             if math.isinf(r.amplitude):
-                poles[r.dof - 1].append(r.omega)
+                poles[self.column(r.dof)].append(r.omega)
         for a in self.antiresonances:
             if a.amplitude == 0.0:
-                zeros[a.dof - 1].append(a.omega)
+                zeros[self.column(a.dof)].append(a.omega)
         x = self.response
         for j in range(phase.shape[1]):
             keep = np.flatnonzero(np.isfinite(x[:, j]) & (x[:, j] != 0))

@@ -112,19 +112,33 @@ def ratio_axis(ax, grids) -> None:
     ax.set_xlim(lo, hi)
 
 
-def _dof_curve(ax, j: int, n: int, ratio: np.ndarray, values: np.ndarray):
-    """The line of DOF ``j`` (0-based) of ``n`` in its colour; ``nan`` values leave gaps.
+def _dof_curve(ax, j: int, n: int, ratio: np.ndarray, values: np.ndarray, dof: int | None = None):
+    """The line of column ``j`` (0-based) of ``n``, DOF ``dof`` (default ``j + 1``), in its
+    colour; ``nan`` values leave gaps.
 
     Lower DOFs are drawn wider, so that a line that coincides with a later one still shows.
     """
+    dof = j + 1 if dof is None else dof
     width = 2.0 + 1.6 * (n - 1 - j) / max(n - 1, 1)
-    return ax.plot(ratio, values, color=dof_color(j), lw=width, label=f"DOF {j + 1}")[0]
+    return ax.plot(ratio, values, color=dof_color(dof - 1), lw=width, label=f"DOF {dof}")[0]
 
 
 def _drawn(sweep, n: int) -> list[int]:
     """The columns (0-based) drawn: the sweep's ``dofs`` (1-based), when it has them."""
     dofs = getattr(sweep, "dofs", None)
-    return list(range(n)) if dofs is None else [int(d) - 1 for d in dofs]
+    if dofs is None:
+        return list(range(n))
+    return (
+        [int(j) for j in sweep.dof_columns]
+        if hasattr(sweep, "dof_columns")
+        else [int(d) - 1 for d in dofs]
+    )
+
+
+def _dof_number(sweep, j: int) -> int:
+    """The DOF number (from 1) of column ``j`` of the sweep's response."""
+    columns = getattr(sweep, "columns", None)
+    return j + 1 if columns is None else int(columns[j])
 
 
 def _dof_entries(handles: list) -> list:
@@ -235,13 +249,17 @@ def amplitude_figure(
     n = amplitude.shape[1]
     drawn = _drawn(sweep, n)
     points = [*sweep.resonances, *sweep.antiresonances]
-    curves = [through_extrema(ratio, amplitude[:, j], points, j + 1) for j in drawn]
+    curves = [through_extrema(ratio, amplitude[:, j], points, _dof_number(sweep, j)) for j in drawn]
     notches = [p.amplitude for p in sweep.antiresonances]
     lims = amplitude_limits(np.concatenate([y for _, y in curves]), notches)
-    curves = [through_extrema(ratio, amplitude[:, j], points, j + 1, lims) for j in drawn]
+    curves = [
+        through_extrema(ratio, amplitude[:, j], points, _dof_number(sweep, j), lims) for j in drawn
+    ]
     ax.set_yscale("log")
     ax.set_ylim(*lims)
-    handles = _dof_entries([_dof_curve(ax, j, n, x, y) for j, (x, y) in zip(drawn, curves)])
+    handles = _dof_entries(
+        [_dof_curve(ax, j, n, x, y, _dof_number(sweep, j)) for j, (x, y) in zip(drawn, curves)]
+    )
     handles += _natural_frequency_lines(ax, natural_frequencies, reference)
     width = 0.05 * (ratio[-1] - ratio[0])
     omitted = []
@@ -317,7 +335,10 @@ def phase_response_figure(
     phase = np.asarray(sweep.phase_unwrapped, dtype=float)
     n = phase.shape[1]
     handles = _dof_entries(
-        [_dof_curve(ax, j, n, *break_jumps(ratio, phase[:, j])) for j in _drawn(sweep, n)]
+        [
+            _dof_curve(ax, j, n, *break_jumps(ratio, phase[:, j]), _dof_number(sweep, j))
+            for j in _drawn(sweep, n)
+        ]
     )
     handles += _natural_frequency_lines(ax, natural_frequencies, reference)
     phase_axis(ax, 90, [phase])
