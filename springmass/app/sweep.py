@@ -28,6 +28,8 @@ def sweep(scenario: Scenario, points: int | None = None):
     else:  # another grid (or no sweep: the error of one)
         omega, reference = scenario.sweep_grid(case.system, points, modes=case.modes)
     dofs = None if scenario.sweep is None else scenario.sweep.dofs
+    if case.sparse or scenario.sweep.method in ("direct", "modal"):
+        return _sparse(scenario, omega, reference, points)
     sw = frequency_sweep(
         case.system,
         case.force_amplitude,
@@ -52,3 +54,25 @@ def _with_supports(case, sw):
         return sw
     supports = support_force(case.system, F, sw.omega, case.force_power)
     return dataclasses.replace(sw, supports=supports)
+
+
+def _sparse(scenario: Scenario, omega, reference, points: int | None):
+    """``sweep.method: direct | modal`` (and every sweep of a model above the dense limit):
+    the response at the output DOFs only (:mod:`springmass.frequency.sparse_sweep`);
+    ``points`` overridden is checked against the method's limits before any work."""
+    from ..errors import ConfigError
+    from ..frequency.sparse_sweep import sparse_sweep
+    from ..scenario.sparse_case import method_refusals, output_dofs, output_problems
+    from ..sparse_modal import as_sparse_system
+
+    case = scenario.case
+    system = as_sparse_system(case.system)
+    F = case.force_amplitude
+    dofs = case.output_dofs if case.sparse else output_dofs(scenario, F)
+    if points is not None:
+        problems = method_refusals(scenario, system.n_dof, points)
+        problems += output_problems(scenario, dofs, points)
+        if problems:
+            raise ConfigError(scenario.source, problems)
+    modes = case.basis.modes if case.basis is not None else case.modes
+    return sparse_sweep(system, F, omega, reference, modes, dofs, case.basis)

@@ -45,6 +45,9 @@ def modal_files(scenario: Scenario, modes) -> dict[str, bytes | Deferred]:
     """``modes.csv``, and ``mode_shapes.png`` when there is more than one DOF to draw."""
     from . import figures as plots
 
+    case = scenario.case
+    if case.sparse:  # a large model: its lowest modes at the output DOFs, no figure
+        return {"modes.csv": modes_csv(modes, [int(d) + 1 for d in case.output_dofs])}
     files = {"modes.csv": modes_csv(modes)}
     if modes.natural_frequencies.size > 1:
         title = scenario.title or scenario.name

@@ -38,8 +38,17 @@ def scenario_header(scenario: Scenario) -> dict:
     return header
 
 
-def modal_summary(modes) -> dict:
-    """Modal results as JSON-ready lists, ordered by mode from the lowest frequency up."""
+def modal_summary(modes, dofs=None) -> dict:
+    """Modal results as JSON-ready lists, ordered by mode from the lowest frequency up
+    (``dofs``, numbers from 1: a large model's lowest modes, their shapes at those DOFs)."""
+    if dofs is not None:
+        rows = np.asarray(dofs, dtype=int) - 1
+        return {
+            **modal_summary(modes),
+            "modes_computed": int(modes.natural_frequencies.size),
+            "mode_shape_dofs": [int(d) for d in dofs],
+            "mode_shapes": modes.mode_shapes[rows].T,
+        }
     return {
         "natural_frequencies": modes.natural_frequencies,
         "damping_ratios": modes.damping_ratios,
@@ -129,6 +138,7 @@ def sweep_summary(sw) -> dict:
             "omega_stop": float(sw.omega[-1]),
             "reference": sw.reference,
             "dofs": list(sw.dofs),
+            **({} if sw.truncation is None else {"truncation": sw.truncation}),
         },
         "resonances": [
             {
@@ -247,9 +257,12 @@ def summary(
     (``spectra``: the run's FFT, see :func:`simulation_summary`)."""
     document = {
         **scenario_header(scenario),
-        "n_dof": int(modes.natural_frequencies.size),
+        "n_dof": int(modes.mode_shapes.shape[0]),
         "system": scenario.document.get("system"),  # as written: what the report shows
-        **modal_summary(modes),
+        **modal_summary(
+            modes,
+            [int(d) + 1 for d in scenario.case.output_dofs] if scenario.case.sparse else None,
+        ),
     }
     if ts is not None:
         document.update(simulation_summary(scenario, ts, spectra))

@@ -145,22 +145,24 @@ def _dumps(value, indent: str) -> str:
     return json.dumps(value, allow_nan=False)
 
 
-def modes_csv(modes) -> bytes:
-    """``modes.csv``: one row per mode, lowest first, with its mass-normalised shape."""
-    n = modes.natural_frequencies.size
+def modes_csv(modes, dofs=None) -> bytes:
+    """``modes.csv``: one row per mode, lowest first, with its mass-normalised shape (at
+    ``dofs``, numbers from 1, when given: a large model's output DOFs; default every DOF)."""
+    k = modes.natural_frequencies.size
+    dofs = range(1, modes.mode_shapes.shape[0] + 1) if dofs is None else dofs
     header = [
         "mode",
         "natural_frequency",
         "damping_ratio",
         "damped_frequency",
-        *(f"phi_{j}" for j in range(1, n + 1)),
+        *(f"phi_{j}" for j in dofs),
     ]
     columns = [
-        np.arange(1, n + 1),
+        np.arange(1, k + 1),
         modes.natural_frequencies,
         modes.damping_ratios,
         modes.damped_frequencies,
-        *modes.mode_shapes,
+        *modes.mode_shapes[np.asarray(dofs, dtype=int) - 1],
     ]
     return csv_bytes(header, columns)
 

@@ -17,6 +17,7 @@ from ..simulation import DEFAULT_MAX_EVALUATIONS, MAX_POINTS, MAX_SIMULATION_DOF
 from .nonlinear import Poincare
 from .values import (
     MAX_SWEEP_HARMONICS,
+    MAX_SWEEP_MODES,
     MAX_SWEEP_POINTS,
     Model,
     NonNegative,
@@ -29,6 +30,7 @@ from .values import (
     number_hint,
     tagged,
 )
+from .vector_files import VectorFile
 
 
 class HarmonicFields(Model):
@@ -67,10 +69,27 @@ class HarmonicFields(Model):
         return hertz(self.frequency, self.frequency_hz)
 
 
+def _amplitude_kind(value: Any) -> str:
+    return "amplitude-file" if isinstance(value, (dict, VectorFile)) else "amplitude-list"
+
+
+#: A force vector [N]: a list (one entry per DOF, or ``[0]``) or ``{file: f.npz}``.
+AmplitudeSpec = tagged(
+    _amplitude_kind,
+    "amplitude_form",
+    "must be a list of forces [N] or {file: ..}",
+    amplitude_list=Vector,
+    amplitude_file=VectorFile,
+)
+
+
 class Forcing(HarmonicFields):
     """A ``forcing:`` mapping without ``type``: one harmonic force (the typed loads are in
     :mod:`.loads`). A scenario with only a ``sweep:`` may leave the frequency out: the sweep
-    supplies it."""
+    supplies it. ``amplitude`` may be read from a file (:mod:`.vector_files`): a large
+    model's force vector."""
+
+    amplitude: AmplitudeSpec
 
     def check_frequency(self):
         """The time simulation needs a frequency; a sweep alone does not."""
@@ -276,7 +295,12 @@ class Sweep(Model):
 
     ``harmonics`` and ``method`` are of a sweep with ``nonlinear:`` forces (see
     :mod:`.nonlinear_sweep`): harmonics kept (default 7) and harmonic-balance continuation
-    or the time-domain stepped-sine experiment (default harmonic-balance)."""
+    or the time-domain stepped-sine experiment (default harmonic-balance).
+
+    A linear sweep's ``method`` is the dense engine when left out (models up to
+    :data:`~.values.MAX_DOF` DOF), ``direct`` (one sparse LU per frequency, exact) or
+    ``modal`` (superposition of the lowest ``modes`` modes, the truncation error stated);
+    a model of more DOF must name one (see :mod:`.sparse_case`)."""
 
     ratio: Range | None = None
     frequency: Range | None = None
@@ -285,7 +309,8 @@ class Sweep(Model):
     reference_hz: Positive | None = None
     dofs: SweepDofs | None = None
     harmonics: int | None = Field(default=None, ge=1, le=MAX_SWEEP_HARMONICS)
-    method: Literal["harmonic-balance", "stepped-sine"] | None = None
+    method: Literal["harmonic-balance", "stepped-sine", "direct", "modal"] | None = None
+    modes: int | None = Field(default=None, ge=1, le=MAX_SWEEP_MODES)
 
     def dof_problem(self, n: int) -> str:
         """Why ``dofs`` does not fit a system of ``n`` DOF; ``""`` when it does."""

@@ -26,6 +26,7 @@ from .refusals import Refusals
 from .study import member_label
 from .system import FieldError, FileSystem, MatrixSystem
 from .values import MAX_SWEEP_POINTS
+from .vector_files import VectorFile
 
 
 class CoreObjects(Refusals):
@@ -119,7 +120,16 @@ class CoreObjects(Refusals):
                 self.source,
                 n,
             )
-        return _broadcast(self.forcing.amplitude, n, ("forcing", "amplitude"), self.source)
+        return self._forcing_vector(n)
+
+    def _forcing_vector(self, n: int) -> np.ndarray:
+        """``forcing.amplitude`` [N], shape (n,): a list, or the vector in its file."""
+        a = self.forcing.amplitude
+        if isinstance(a, VectorFile):
+            from .vector_files import read_vector
+
+            return read_vector(a.file, self.source, ("forcing", "amplitude"), n)
+        return _broadcast(a, n, ("forcing", "amplitude"), self.source)
 
     @property
     def force_power(self) -> int:
@@ -158,7 +168,9 @@ class CoreObjects(Refusals):
                     f"got {points!r}"
                 )
             where = f"overridden to {points:,} points, "
-            problems = self._sweep_values(system.n_dof, points, where)
+            problems = []  # a sparse method's limits are its own (app.sweep checks them)
+            if sweep.method not in ("direct", "modal"):
+                problems = self._sweep_values(system.n_dof, points, where)
             if problems:
                 raise ConfigError(self.source, problems)
         if kind == "ratio":
@@ -224,20 +236,21 @@ class CoreObjects(Refusals):
         ``expand_study`` (the loader's :func:`~springmass.scenario.loading.expand_study`)
         builds a study's members, each a scenario checked like a file of its own.
         """
+        from .sparse_case import is_large, large_case, sweep_basis
+
         problems = self._limits()
         if problems:
             raise ConfigError(self.source, problems)
+        if is_large(self, self._dof_count()):  # sparse paths only: nothing dense is built
+            self._case = large_case(self)
+            return
         try:
             system = self.system_model()
         except ConfigError as exc:
             problems, n = list(exc.problems), self._dof_count()
             checks = [lambda: self._initial_arrays(n)]
             if isinstance(self.forcing, Forcing):
-                checks.append(
-                    lambda: _broadcast(
-                        self.forcing.amplitude, n, ("forcing", "amplitude"), self.source
-                    )
-                )
+                checks.append(lambda: self._forcing_vector(n))
             elif self.forcing is not None:
                 from .load_build import load_vectors
 
@@ -270,6 +283,7 @@ class CoreObjects(Refusals):
                 checks += [
                     keep("grid", lambda: self.sweep_grid(system, modes=modes)),
                     lambda: self._check_dofs(system.n_dof),
+                    keep("basis", lambda: sweep_basis(self, system)),
                 ]
             if self.nonlinear is not None:
                 checks.append(keep("nonlinear", lambda: nonlinear_model(self, system)))
@@ -311,6 +325,7 @@ class CoreObjects(Refusals):
             nonlinear=nonlinear,
             nonlinear_warnings=nonlinear_warnings,
             poincare_period=period,
+            basis=built.get("basis"),
         )
 
     @property

@@ -52,6 +52,13 @@ class Case:
         What a run should say of them (a softening spring's well).
     poincare_period : float or None
         The forcing period [s] of ``simulation.poincare`` (one section point per period).
+    basis : ModalBasis or None
+        The lowest ``sweep.modes`` modes of ``sweep.method: modal``; ``None`` otherwise.
+    output_dofs : ndarray of int, shape (d,), or None
+        The output DOFs (from 0) of a model above the dense limit (see
+        :mod:`.sparse_case`), whose ``system`` is then a
+        :class:`~springmass.sparse_system.SparseSystem` and ``modes`` its lowest modes;
+        ``None`` for a dense model.
     """
 
     system: LinearSystem
@@ -69,3 +76,10 @@ class Case:
     nonlinear: NonlinearForces | None = None
     nonlinear_warnings: tuple[str, ...] = ()
     poincare_period: float | None = None
+    basis: object = None
+    output_dofs: np.ndarray | None = None
+
+    @property
+    def sparse(self) -> bool:
+        """Whether the model is above the dense limit (swept by the sparse paths only)."""
+        return self.output_dofs is not None

@@ -153,13 +153,40 @@ class Scenario(Model, CoreObjects):
             raise field_error(
                 "forcing", "is required by `sweep:`: give forcing.amplitude, the force vector [N]"
             )
-        if self.sweep is not None and self.nonlinear is None:
-            for key in ("harmonics", "method"):
-                if getattr(self.sweep, key) is not None:
-                    raise field_error(
-                        "sweep", f"{key} is of a sweep with `nonlinear:` forces; remove it"
-                    )
+        if self.sweep is not None:
+            self._sweep_method()
         return self
+
+    def _sweep_method(self) -> None:
+        """``harmonics`` and the nonlinear methods are of a sweep with ``nonlinear:`` forces;
+        ``direct``, ``modal`` and ``modes`` of a linear one."""
+        sweep, linear = self.sweep, self.nonlinear is None
+        if linear and sweep.harmonics is not None:
+            raise field_error(
+                "sweep", "harmonics is of a sweep with `nonlinear:` forces; remove it"
+            )
+        if linear and sweep.method in ("harmonic-balance", "stepped-sine"):
+            raise field_error(
+                "sweep",
+                f"method: {sweep.method} is of a sweep with `nonlinear:` forces; a linear "
+                "sweep's method is direct or modal, or left out (the dense engine)",
+            )
+        if not linear and (sweep.method in ("direct", "modal") or sweep.modes is not None):
+            key = "method" if sweep.method in ("direct", "modal") else "modes"
+            raise field_error(
+                "sweep",
+                f"{key}: direct and modal sweeps are of a linear model; with `nonlinear:` "
+                "forces use method: harmonic-balance or stepped-sine",
+            )
+        if sweep.method == "modal" and sweep.modes is None:
+            raise field_error(
+                "sweep",
+                "method: modal needs modes: K, the number of lowest modes superposed",
+            )
+        if sweep.modes is not None and sweep.method != "modal":
+            raise field_error(
+                "sweep", "modes is the number of modes of method: modal; add method: modal"
+            )
 
     @property
     def initial_states(self) -> list[InitialState]:

@@ -68,8 +68,12 @@ class Refusals:
 
     def _limits(self) -> list[Problem]:
         """Refusals of work out of proportion to the file (see :data:`MAX_VALUES`)."""
+        from .sparse_case import is_large, large_refusals, method_refusals
+
         n, states = self._dof_count(), len(self.initial_states)
         members = self.study.written_members() if self.study is not None else 1
+        if is_large(self, n):  # sparse paths only (see .sparse_case)
+            return large_refusals(self, n)
         if n > MAX_DOF:  # the matrices are not built: 20,000 masses are 3 GB of them
             chain = isinstance(self.system, ChainSystem)
             return [
@@ -77,16 +81,15 @@ class Refusals:
                     ("system", "chain", "masses") if chain else ("system", "mass"),
                     (f"has {n:,} masses" if chain else f"is {n:,}x{n:,}")
                     + f", more than the limit of {MAX_DOF} DOF (the work grows as n^3); "
-                    + ("model fewer, heavier masses" if chain else "model fewer DOF")
                     + (
-                        "; a larger FE model's modes and sweeps are the Python API's "
-                        "(springmass.modal_basis, springmass.frequency.modal_superposition)"
-                        if isinstance(self.system, FileSystem)
-                        else ""
+                        "model fewer, heavier masses"
+                        if chain
+                        else "model fewer DOF, or give the matrices in files ({file: ..}) "
+                        "and sweep them by sweep.method: direct or modal"
                     ),
                 )
             ]
-        problems = []
+        problems = method_refusals(self, n)
         many = f" x {members} study members" if members > 1 else ""
         sim = self.simulation
         if sim is not None:

@@ -206,9 +206,10 @@ class FileSystem(Model):
 
         return matrix_size(self.mass.file, source, ("system", "mass"))
 
-    def build(self, source: str) -> LinearSystem:
-        """The system; ``ConfigError`` naming the file and field of the first unreadable
-        file, a :class:`FieldError` with every rule the matrices break."""
+    def _matrices(self, source: str):
+        """``(M, C, K)`` read and checked as sparse matrices (:func:`sparse_problems`);
+        ``ConfigError`` naming the file and field of the first unreadable file, a
+        :class:`FieldError` with every rule the matrices break."""
         import scipy.sparse as sp  # here: a plain run must not import scipy
 
         from ..sparse_system import sparse_problems
@@ -245,12 +246,34 @@ class FileSystem(Model):
             )
         if errors:
             raise FieldError(items=errors)
+        return M, C, K
+
+    def build(self, source: str) -> LinearSystem:
+        """The dense system (within the dense limit, checked from the header); errors as
+        :meth:`_matrices`."""
+        M, C, K = self._matrices(source)
+        damping = self.damping
         Md, Kd = M.toarray(), K.toarray()  # within the dense limit (checked from the header)
         if isinstance(damping, ModalDamping):
             Cd = _core(("damping", "modal"), lambda: modal_damping(Md, Kd, damping.modal))
         else:
             Cd = C.toarray()
         return _core((), lambda: LinearSystem(Md, Cd, Kd), names=_MATRIX_FIELDS)
+
+    def build_sparse(self, source: str):
+        """The :class:`~springmass.sparse_system.SparseSystem` of a model above the dense
+        limit (never densified); errors as :meth:`_matrices`, and modal damping refused
+        (its ``C`` is dense)."""
+        from ..sparse_system import SparseSystem
+
+        if isinstance(self.damping, ModalDamping):
+            raise FieldError(
+                ("damping", "modal"),
+                "makes a dense C (every mode's ratio): above the dense limit give "
+                "{rayleigh: {alpha: .., beta: ..}} or a damping matrix {file: ..}",
+            )
+        M, C, K = self._matrices(source)
+        return _core((), lambda: SparseSystem(M, C, K), names=_MATRIX_FIELDS)
 
 
 _CHAIN_FIELDS = {

@@ -309,6 +309,13 @@ MAX_VALUES = 1_000_000
 #: frequency core takes a 1,000-mass chain (``bench/bench_large_sweep.py``), but these
 #: dense steps keep the scenario limit where it was.
 MAX_DOF = 100
+#: Most modes ``sweep.modes`` superposes (the core's
+#: :data:`~springmass.sparse_modal.MAX_SPARSE_MODES`: ARPACK keeps ~2K vectors of n).
+MAX_SWEEP_MODES = 500
+#: Most DOF of a model from files above :data:`MAX_DOF`, swept by ``method: direct`` or
+#: ``modal`` (a 3-D lattice of 10^5 DOF takes ~20 s and 0.4 GB for 20 modes; see
+#: ``bench/bench_fe_model.py``); the file readers allow the core's 10^6.
+MAX_SPARSE_SCENARIO_DOF = 200_000
 #: Longest title, in characters: it is drawn above every figure.
 MAX_TITLE_LENGTH = 200
 
