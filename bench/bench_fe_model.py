@@ -4,6 +4,14 @@ Run by hand from the repository root::
 
     python bench/bench_fe_model.py                 # 1600 x 8 x 8 lattice beam, 102,400 DOF
     python bench/bench_fe_model.py --shape 400 16 16 --modes 20 --points 1000
+    python bench/bench_fe_model.py --scenario      # the same through `springmass sweep`
+
+``--scenario`` runs the target through the scenario and CLI path instead: the generator
+writes ``M.npz``, ``K.npz`` (``scipy.sparse.save_npz``) and ``F.npz`` (the force vector)
+into a temporary folder beside a scenario with ``sweep.method: modal``, ``modes: --modes``
+and 5 output DOFs (``sweep.dofs``), and ``springmass sweep`` runs on it in a child process
+whose wall time and peak RSS (``RUSAGE_CHILDREN``) are reported: reading and checking the
+files, the modes, the sweep, its resonances and writing every output file.
 
 Steps, each timed: generate the lattice (:func:`springmass.lattice.lattice_beam`), check it
 (:class:`~springmass.sparse_system.SparseSystem`: symmetry and definiteness without
@@ -34,12 +42,68 @@ def peak_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
+def scenario_run(shape, modes: int, points: int) -> None:
+    """The target through ``springmass sweep`` on generated files (see the docstring)."""
+    import os
+    import subprocess
+    import sys
+    import tempfile
+    from pathlib import Path
+
+    import scipy.sparse as sp
+
+    with tempfile.TemporaryDirectory(prefix="springmass-fe-") as folder:
+        root = Path(folder)
+        t0 = time.perf_counter()
+        M, K = lattice_beam(*shape)
+        n = M.shape[0]
+        sp.save_npz(root / "M.npz", M)
+        sp.save_npz(root / "K.npz", K)
+        F = np.zeros(n)
+        F[-1] = 1.0  # a unit force at the free end's corner
+        np.savez(root / "F.npz", force=F)
+        dofs = [int(d) + 1 for d in np.linspace(0, n - 1, 5).astype(int)]
+        (root / "lattice.yaml").write_text(
+            f"title: lattice beam {tuple(shape)}, {n:,} DOF\n"
+            "system:\n  mass: {file: M.npz}\n  stiffness: {file: K.npz}\n"
+            "  damping: {rayleigh: {alpha: 0.01, beta: 0.0001}}\n"
+            "forcing: {amplitude: {file: F.npz}}\n"
+            f"sweep:\n  frequency: {{start: 0.0, stop: 60.0, points: {points}}}\n"
+            f"  method: modal\n  modes: {modes}\n  dofs: {dofs}\n"
+        )
+        t1 = time.perf_counter()
+        cli = Path(sys.executable).with_name("springmass")
+        command = [str(cli), "sweep", str(root / "lattice.yaml"), "--out", str(root / "out")]
+        t2 = time.perf_counter()
+        done = subprocess.run(command, capture_output=True, text=True, env=os.environ.copy())
+        t3 = time.perf_counter()
+        rss = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0
+        print(f"model: lattice beam {tuple(shape)}, {n:,} DOF, nnz(K) = {K.nnz:,}")
+        print(f"generate + write files {t1 - t0:7.2f} s")
+        print(f"springmass sweep       {t3 - t2:7.2f} s  (exit {done.returncode})")
+        print(f"peak RSS of the sweep  {rss:7.0f} MB")
+        if done.returncode != 0:
+            print(done.stdout + done.stderr)
+            return
+        import json
+
+        summary = json.loads((root / "out" / "lattice" / "summary.json").read_text())
+        print(f"truncation             {summary['sweep']['truncation']}")
+        print(f"resonances found       {len(summary['resonances'])} at DOF {dofs}")
+        for f in sorted((root / "out" / "lattice").iterdir()):
+            print(f"  {f.name:22s} {f.stat().st_size:>12,} bytes")
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--shape", type=int, nargs=3, default=(1600, 8, 8))
     p.add_argument("--modes", type=int, default=20)
     p.add_argument("--points", type=int, default=1000)
+    p.add_argument("--scenario", action="store_true", help="through `springmass sweep`")
     a = p.parse_args()
+    if a.scenario:
+        scenario_run(a.shape, a.modes, a.points)
+        return
     t0 = time.perf_counter()
     M, K = lattice_beam(*a.shape)
     C = 1e-4 * K + 0.01 * M  # Rayleigh damping, still sparse
