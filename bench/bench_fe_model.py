@@ -42,6 +42,19 @@ def peak_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
+def lattice_frequencies(shape, k: int, mass: float = 1.0, stiffness: float = 1.0e4):
+    """The lowest ``k`` natural frequencies [rad/s] of :func:`lattice_beam` in closed form:
+    the scalar lattice separates into a fixed-free chain along x and free-free ones across,
+    ``lambda = sum of 4 (s/m) sin^2(..)`` of each direction."""
+    nx, ny, nz = shape
+    scale = 4.0 * stiffness / mass
+    lx = scale * np.sin((2 * np.arange(1, nx + 1) - 1) * np.pi / (2 * (2 * nx + 1))) ** 2
+    ly = scale * np.sin(np.arange(ny) * np.pi / (2 * ny)) ** 2
+    lz = scale * np.sin(np.arange(nz) * np.pi / (2 * nz)) ** 2
+    lam = (lx[:, None, None] + ly[None, :, None] + lz[None, None, :]).ravel()
+    return np.sqrt(np.sort(lam)[:k])
+
+
 def scenario_run(shape, modes: int, points: int) -> None:
     """The target through ``springmass sweep`` on generated files (see the docstring)."""
     import os
@@ -63,12 +76,13 @@ def scenario_run(shape, modes: int, points: int) -> None:
         F[-1] = 1.0  # a unit force at the free end's corner
         np.savez(root / "F.npz", force=F)
         dofs = [int(d) + 1 for d in np.linspace(0, n - 1, 5).astype(int)]
+        stop = 1.2 * float(lattice_frequencies(shape, modes)[-1])  # as the API run above
         (root / "lattice.yaml").write_text(
             f"title: lattice beam {tuple(shape)}, {n:,} DOF\n"
             "system:\n  mass: {file: M.npz}\n  stiffness: {file: K.npz}\n"
             "  damping: {rayleigh: {alpha: 0.01, beta: 0.0001}}\n"
             "forcing: {amplitude: {file: F.npz}}\n"
-            f"sweep:\n  frequency: {{start: 0.0, stop: 60.0, points: {points}}}\n"
+            f"sweep:\n  frequency: {{start: 0.0, stop: {stop!r}, points: {points}}}\n"
             f"  method: modal\n  modes: {modes}\n  dofs: {dofs}\n"
         )
         t1 = time.perf_counter()

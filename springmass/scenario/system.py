@@ -206,13 +206,11 @@ class FileSystem(Model):
 
         return matrix_size(self.mass.file, source, ("system", "mass"))
 
-    def _matrices(self, source: str):
-        """``(M, C, K)`` read and checked as sparse matrices (:func:`sparse_problems`);
-        ``ConfigError`` naming the file and field of the first unreadable file, a
-        :class:`FieldError` with every rule the matrices break."""
+    def _read(self, source: str):
+        """``(M, C, K)`` as read (sparse, of one size; ``C`` from Rayleigh coefficients);
+        ``ConfigError`` naming the file and field of the first unreadable file."""
         import scipy.sparse as sp  # here: a plain run must not import scipy
 
-        from ..sparse_system import sparse_problems
         from .matrix_files import read_matrix
 
         read = {name: read_matrix(f.file, source, ("system", name)) for name, f in self.files()}
@@ -229,6 +227,12 @@ class FileSystem(Model):
         C = read.get("damping", sp.csc_matrix((n, n)))
         if isinstance(damping, RayleighDamping):
             C = damping.rayleigh.alpha * M + damping.rayleigh.beta * K
+        return M, C, K
+
+    def _problems(self, M, C, K) -> list[tuple[tuple, str]]:
+        """Every rule the matrices break (:func:`sparse_problems`), located at their files."""
+        from ..sparse_system import sparse_problems
+
         names = {
             f"`{k}`": field for k, field in (("M", "mass"), ("C", "damping"), ("K", "stiffness"))
         }
@@ -237,6 +241,7 @@ class FileSystem(Model):
             path, text = _located((), message, names)
             f = getattr(self, path[0]) if path else None
             errors.append((path, f"{f.file}: {text}" if isinstance(f, MatrixFile) else text))
+        damping, n = self.damping, M.shape[0]
         if isinstance(damping, ModalDamping) and len(damping.modal) not in (1, n):
             errors.append(
                 (
@@ -244,6 +249,13 @@ class FileSystem(Model):
                     f"must be one ratio or {n} (one per mode); got {len(damping.modal)}",
                 )
             )
+        return errors
+
+    def _matrices(self, source: str):
+        """``(M, C, K)`` read and checked; ``ConfigError`` naming the file and field of the
+        first unreadable file, a :class:`FieldError` with every rule the matrices break."""
+        M, C, K = self._read(source)
+        errors = self._problems(M, C, K)
         if errors:
             raise FieldError(items=errors)
         return M, C, K
@@ -272,8 +284,11 @@ class FileSystem(Model):
                 "makes a dense C (every mode's ratio): above the dense limit give "
                 "{rayleigh: {alpha: .., beta: ..}} or a damping matrix {file: ..}",
             )
-        M, C, K = self._matrices(source)
-        return _core((), lambda: SparseSystem(M, C, K), names=_MATRIX_FIELDS)
+        M, C, K = self._read(source)
+        try:  # the system checks itself once; the located messages only when it fails
+            return SparseSystem(M, C, K)
+        except ValueError as exc:
+            raise FieldError(items=self._problems(M, C, K) or [((), str(exc))]) from None
 
 
 _CHAIN_FIELDS = {
