@@ -222,3 +222,52 @@ def test_dense_model_may_name_a_sparse_method():
     sw = sweep(s)
     scale = float(np.max(np.abs(ref.response)))
     np.testing.assert_allclose(sw.response, ref.response[:, [0, 47]], rtol=0, atol=1e-11 * scale)
+
+
+def test_points_override_meets_the_methods_limits_before_any_work():
+    """``--points`` (or the API's ``points``) on a direct sweep of the 720-DOF lattice is
+    held to the direct limit, not to the dense n x points one."""
+    from springmass.scenario import scenario_from_data
+
+    data = load_scenario(CONFIG).document
+    data["sweep"].update(method="direct", modes=None)
+    s = scenario_from_data(data, source=str(CONFIG))
+    assert sweep(s, points=30).response.shape == (30, 3)
+    with pytest.raises(
+        ConfigError,
+        match=r"\[sweep -> method\] direct: 720 DOF x 30,000 frequencies = 21,600,000 "
+        r"DOF-frequencies .* use at most 27,777 points, or method: modal",
+    ):
+        sweep(s, points=30_000)
+
+
+def test_a_study_of_a_dense_model_sweeps_each_member_by_its_method(tmp_path):
+    """Each member of a vary: study is swept by mode superposition too: with every mode
+    kept, member for member the dense engine's response."""
+    from springmass.app.run import run_study_members
+    from springmass.scenario import scenario_from_data
+
+    doc = {
+        "system": {
+            "mass": [[1.0, 0.0], [0.0, 1.0]],
+            "stiffness": [[2000.0, -1000.0], [-1000.0, 1000.0]],
+            "damping": {"rayleigh": {"alpha": 0.1, "beta": 0.001}},
+        },
+        "forcing": {"amplitude": [0.0, 1.0]},
+        "sweep": {
+            "ratio": {"start": 0.2, "stop": 3.0, "points": 60},
+            "method": "modal",
+            "modes": 2,
+        },
+        "study": {"vary": {"system.stiffness.1.1": [1000.0, 1200.0]}},
+    }
+    s = scenario_from_data(doc)
+    members = run_study_members(s, None, None)
+    assert len(members) == 2
+    for (_, member), (_, _, sw) in zip(s.study_members(), members):
+        case = member.case
+        ref = dense_sweep(case.system, case.force_amplitude, case.omega, case.reference)
+        assert sw.truncation["modes"] == 2
+        np.testing.assert_allclose(
+            sw.response, ref.response, rtol=0, atol=1e-12 * np.abs(ref.response).max()
+        )

@@ -198,9 +198,10 @@ def large_case(scenario) -> Case:
     if problems:
         raise ConfigError(source, problems)
     basis = sweep_basis(scenario, system)
-    modes = (
-        basis.modes if basis is not None else lowest_modes(system, min(DIRECT_REPORTED_MODES, n))
-    )
+    try:
+        modes = basis.modes if basis is not None else lowest_modes(system, DIRECT_REPORTED_MODES)
+    except ValueError as exc:  # the eigensolver's own refusal, at the system
+        raise ConfigError(source, [Problem(("system",), str(exc))]) from None
     omega, reference = scenario.sweep_grid(system, modes=modes)
     return Case(
         system=system,
