@@ -35,8 +35,10 @@ class ModalBasis:
         ``omega_n^2`` [rad^2/s^2] as the eigensolver gave them (not clipped at 0).
     sigma : float
         The eigensolver's shift [rad^2/s^2], slightly below 0.
-    factor : SuperLU
-        ``K - sigma M`` factored: the static response ``(K - sigma M)^-1 F``.
+    factor : SuperLU or None
+        ``K - sigma M`` factored: the static response ``(K - sigma M)^-1 F``. A pickled
+        basis (sent to a worker process) leaves it behind; it is factored again when
+        needed (:func:`~springmass.sparse_modal.shifted_factor` gives the same shift).
     """
 
     system: SparseSystem
@@ -44,6 +46,9 @@ class ModalBasis:
     lam: np.ndarray
     sigma: float
     factor: object
+
+    def __getstate__(self) -> dict:
+        return {**self.__dict__, "factor": None}  # SuperLU does not pickle
 
     @property
     def k(self) -> int:
@@ -75,7 +80,12 @@ class ModalBasis:
             error of the truncated superposition (``x_s`` full, ``x_k`` from the modes).
         """
         F = np.asarray(F, dtype=float)
-        full = self.factor.solve(F)
+        factor = self.factor
+        if factor is None:
+            from .sparse_modal import shifted_factor
+
+            factor = shifted_factor(self.system)[1]
+        full = factor.solve(F)
         g = self.shapes.T @ F
         modal_weights = g / (self.lam - self.sigma)
         work = float(F @ full)
