@@ -271,3 +271,15 @@ def test_a_study_of_a_dense_model_sweeps_each_member_by_its_method(tmp_path):
         np.testing.assert_allclose(
             sw.response, ref.response, rtol=0, atol=1e-12 * np.abs(ref.response).max()
         )
+
+
+def test_a_pickled_modal_case_sweeps_the_same():
+    """batch sends scenarios to worker processes: the basis travels without its SuperLU
+    factor and the static error it states is the same to the last bit."""
+    import pickle
+
+    s = load_scenario(CONFIG)
+    here = sweep(s)
+    there = sweep(pickle.loads(pickle.dumps(s)))
+    np.testing.assert_array_equal(here.response, there.response)
+    assert here.truncation == there.truncation
