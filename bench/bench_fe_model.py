@@ -91,10 +91,14 @@ def scenario_run(shape, modes: int, points: int) -> None:
         t2 = time.perf_counter()
         done = subprocess.run(command, capture_output=True, text=True, env=os.environ.copy())
         t3 = time.perf_counter()
-        rss = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0
+        child = resource.getrusage(resource.RUSAGE_CHILDREN)
+        rss = child.ru_maxrss / 1024.0
         print(f"model: lattice beam {tuple(shape)}, {n:,} DOF, nnz(K) = {K.nnz:,}")
         print(f"generate + write files {t1 - t0:7.2f} s")
-        print(f"springmass sweep       {t3 - t2:7.2f} s  (exit {done.returncode})")
+        print(
+            f"springmass sweep       {t3 - t2:7.2f} s  (exit {done.returncode}; CPU "
+            f"{child.ru_utime + child.ru_stime:.2f} s: a busy machine's wall time is longer)"
+        )
         print(f"peak RSS of the sweep  {rss:7.0f} MB")
         if done.returncode != 0:
             print(done.stdout + done.stderr)
