@@ -139,6 +139,10 @@ SWEEP = "sweep: {frequency: {start: 0.1, stop: 2.0, points: 50}"
             r"to write, over the limit of 1,000,000",
         ),
         (
+            "forcing: {amplitude: {file: F.npz}}\n" + SWEEP + ", method: direct, dofs: [151]}\n",
+            r"\[sweep -> dofs\] names DOF 151, but the system has 150 DOF",
+        ),
+        (
             "forcing: {amplitude: {file: G.npz}}\n" + SWEEP + ", method: direct}\n",
             r"\[forcing -> amplitude\] G.npz: cannot be read",
         ),

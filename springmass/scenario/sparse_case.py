@@ -190,11 +190,11 @@ def large_case(scenario) -> Case:
         ) from None
     n = system.n_dof
     F = scenario.force_amplitude(system)
-    dofs = output_dofs(scenario, F)
-    problems = output_problems(scenario, dofs)
     message = scenario.sweep.dof_problem(n)
     if message:
-        problems.append(Problem(("sweep", "dofs"), message))
+        raise ConfigError(source, [Problem(("sweep", "dofs"), message)])
+    dofs = output_dofs(scenario, F)
+    problems = output_problems(scenario, dofs)
     if problems:
         raise ConfigError(source, problems)
     basis = sweep_basis(scenario, system)
