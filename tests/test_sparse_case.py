@@ -287,3 +287,25 @@ def test_a_pickled_modal_case_sweeps_the_same():
     there = sweep(pickle.loads(pickle.dumps(s)))
     np.testing.assert_array_equal(here.response, there.response)
     assert here.truncation == there.truncation
+
+
+def test_a_force_file_mapping_is_checked_like_any_mapping(tmp_path):
+    path = tmp_path / "s.yaml"
+    path.write_text(
+        "system: {mass: 1, stiffness: 100}\nforcing: {amplitude: {fil: f.npz}}\n"
+        "sweep: {ratio: {start: 0.5, stop: 2}}\n"
+    )
+    with pytest.raises(
+        ConfigError, match=r"\[forcing -> amplitude -> fil\] unknown key 'fil'; did you mean 'file'"
+    ):
+        load_scenario(path)
+
+
+def test_a_dense_model_takes_its_force_from_a_file(tmp_path):
+    np.savez(tmp_path / "f.npz", force=np.array([0.0, 2.5]))
+    path = tmp_path / "s.yaml"
+    path.write_text(
+        "system: {mass: [[1, 0], [0, 1]], stiffness: [[200, -100], [-100, 100]]}\n"
+        "forcing: {amplitude: {file: f.npz}}\nsweep: {ratio: {start: 0.5, stop: 2}}\n"
+    )
+    np.testing.assert_array_equal(load_scenario(path).case.force_amplitude, [0.0, 2.5])

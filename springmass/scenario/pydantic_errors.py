@@ -26,6 +26,8 @@ _TAGGED = {
     "initial-one": "InitialState",
     "initial-list": "InitialState",
     "values-list": None,
+    "amplitude-list": None,
+    "amplitude-file": "VectorFile",
     "values-range": "Range",
     **LOAD_TAGS,
     **dict.fromkeys(LIST_TAGS),

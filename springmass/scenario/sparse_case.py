@@ -92,12 +92,13 @@ def large_refusals(scenario, n: int) -> list[Problem]:
 def method_refusals(scenario, n: int, points: int | None = None) -> list[Problem]:
     """The work limits of ``sweep.method`` on a model of ``n`` DOF at ``points``
     frequencies (default the file's), before any work."""
-    from ..frequency.modal_superposition import MAX_MODAL_VALUES
-    from ..frequency.sparse_direct import MAX_DIRECT_WORK
-
     sweep = scenario.sweep
     if sweep is None or sweep.method not in ("direct", "modal"):
         return []
+    # here: a plain run must not import scipy
+    from ..frequency.modal_superposition import MAX_MODAL_VALUES
+    from ..frequency.sparse_direct import MAX_DIRECT_WORK
+
     points = sweep.grid_range[1].points if points is None else points
     if scenario.base is not None or scenario.force_power != 0:
         return [
