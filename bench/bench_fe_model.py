@@ -107,6 +107,9 @@ def scenario_run(shape, modes: int, points: int) -> None:
 
         summary = json.loads((root / "out" / "lattice" / "summary.json").read_text())
         print(f"truncation             {summary['sweep']['truncation']}")
+        closed = lattice_frequencies(shape, modes)
+        worst = float(np.max(np.abs(np.array(summary["natural_frequencies"]) / closed - 1)))
+        print(f"modes vs closed form   max relative difference {worst:.2e}")
         print(f"resonances found       {len(summary['resonances'])} at DOF {dofs}")
         for f in sorted((root / "out" / "lattice").iterdir()):
             print(f"  {f.name:22s} {f.stat().st_size:>12,} bytes")
