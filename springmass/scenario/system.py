@@ -14,8 +14,14 @@ from pydantic import BaseModel, ConfigDict, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
 from ..damping import modal_damping, rayleigh_damping
-from ..system import LinearSystem, matrix_problems
+from ..system import LinearSystem
+from .field_errors import FieldError
+from .field_errors import core_call as _core
+from .field_errors import located as _located
+from .field_errors import matrix_errors as _matrix_errors
 from .values import Matrix, Model, NonNegative, Positive, Vector, tagged
+
+__all__ = ["FieldError", "SystemSpec"]  # FieldError: raised here, caught by the builders
 
 
 class OneDofSystem(Model):
@@ -377,35 +383,3 @@ SystemSpec = tagged(
     system_chain=ChainSystem,
     system_files=FileSystem,
 )
-
-
-class FieldError(ValueError):
-    """Problems of a ``system:`` spec: ``items`` is a list of ``(path, message)``."""
-
-    def __init__(self, path: tuple = (), message: str = "", items=None):
-        self.items = list(items) if items is not None else [(path, message)]
-        super().__init__("; ".join(m for _, m in self.items))
-
-
-def _located(path: tuple, message: str, names: dict | None) -> tuple[tuple, str]:
-    """``(path, message)`` of a core message: ``names`` maps the core's parameter names
-    (the message's first word, e.g. ``"`M`"``) to scenario keys, so that
-    ``"`K` must be symmetric"`` lands on ``stiffness``."""
-    for core_name, field in (names or {}).items():
-        if message.startswith(core_name):
-            field = field if isinstance(field, tuple) else (field,)
-            return path + field, message[len(core_name) :].strip()
-    return path, message
-
-
-def _core(path: tuple, build, names: dict[str, str] | None = None):
-    """Call into the core; turn its ``ValueError`` into a field error at ``path``."""
-    try:
-        return build()
-    except ValueError as exc:
-        raise FieldError(*_located(path, str(exc), names)) from None
-
-
-def _matrix_errors(M, C, K, names: dict) -> list[tuple[tuple, str]]:
-    """Every rule the matrices break (:func:`springmass.system.matrix_problems`), located."""
-    return [_located((), message, names) for message in matrix_problems(M, C, K)]
