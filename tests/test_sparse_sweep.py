@@ -83,3 +83,18 @@ def test_columns_must_hold_the_dofs():
         FrequencySweep(w, w, 1.0, np.ones((3, 2)), columns=(9, 4))
     sw = FrequencySweep(w, w, 1.0, np.ones((3, 2)), columns=(4, 9), dofs=(9,))
     assert list(sw.dof_columns) == [1] and sw.column(4) == 0
+
+
+def test_direct_refines_as_many_peaks_as_its_grid_pays_for():
+    """100 frequencies pay for 4 refined peaks (one sparse LU per evaluation): the 4
+    highest have Q, the rest keep their grid values, and the summary counts both."""
+    dense, sparse, F = damped_chain()
+    omega = np.linspace(0.5, 20.0, 100)
+    got = sparse_sweep(sparse, F, omega, 1.0, modal_analysis(dense), np.array([0, N - 1]))
+    refined = [r for r in got.resonances if r.q is not None]
+    assert got.truncation["peaks_refined"] == len(refined) == 4
+    assert got.truncation["peaks_on_grid"] == len(got.resonances) > 4
+    grid = [r for r in got.resonances if r.q is None]
+    assert all(r.omega in omega for r in grid)
+    lowest = min(r.amplitude for r in refined)
+    assert all(r.amplitude <= lowest for r in grid)  # the highest were refined

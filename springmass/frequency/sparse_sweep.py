@@ -9,8 +9,11 @@ Resonances are the local maxima of ``|X_j|`` on the grid, refined on the method'
 response (:func:`.finders.brent_minimum`, one evaluation of ``X_j`` at a frequency each:
 ``k`` modes for ``modal``, one sparse LU for ``direct``), with the half-power bandwidth
 from the roots of ``|X_j| - peak / sqrt(2)`` (:func:`.finders.illinois_root`) as in the dense
-engine. One resonance per mode (damped peak frequency, Q, the DOF where it is largest)
-comes from the modal terms of the modes known (:func:`.mode_peaks.mode_resonances`).
+engine: the highest :data:`MAX_REFINED_PEAKS` (``direct``: at most ``points / 25``, so that
+the refinement's LUs stay within twice the sweep's), the others at their grid values, the
+counts in ``truncation``. One resonance per mode (damped peak frequency, Q, the DOF where
+it is largest) comes from the modal terms of the modes known
+(:func:`.mode_peaks.mode_resonances`).
 Antiresonances are the dense engine's only.
 
 Pure core: numpy/scipy only.
@@ -34,7 +37,8 @@ from .mode_peaks import mode_resonances
 from .modes import mode_groups
 from .sparse_direct import direct_sweep
 
-#: Most grid peaks refined per sweep (each costs ~10-40 evaluations of the response).
+#: Most grid peaks refined per sweep, the highest first (each costs ~50 evaluations of the
+#: response); the others are reported at their grid values, without Q.
 MAX_REFINED_PEAKS = 200
 
 
@@ -77,24 +81,26 @@ def _direct_point(system: SparseSystem, F: np.ndarray):
     return point
 
 
-def _peaks(w: np.ndarray, amplitude: np.ndarray, columns: np.ndarray, point, ref: float):
-    """The refined resonances of the response's ``columns`` (model DOFs from 0)."""
+def _peaks(w, amplitude, columns, point, ref: float, most: int):
+    """``(resonances, refined)``: every interior grid maximum of the response's ``columns``
+    (model DOFs from 0), the ``most`` highest refined on ``point`` (with Q), the rest at
+    their grid values (no Q); ``refined`` is how many were."""
     tasks = []  # (column, grid index) of each interior local maximum
     for c in range(amplitude.shape[1]):
         a = amplitude[:, c]
         top = np.flatnonzero((a[1:-1] > a[:-2]) & (a[1:-1] >= a[2:])) + 1
         tasks += [(c, int(i)) for i in top]
-    if len(tasks) > MAX_REFINED_PEAKS:  # the highest of each DOF first, then by height
-        tasks.sort(key=lambda t: -amplitude[t[1], t[0]])
-        tasks = sorted(tasks[:MAX_REFINED_PEAKS])
     if not tasks:
-        return ()
+        return (), 0
+    by_height = sorted(range(len(tasks)), key=lambda t: -amplitude[tasks[t][1], tasks[t][0]])
+    refine = np.zeros(len(tasks), dtype=bool)
+    refine[by_height[:most]] = True
     col = np.array([c for c, _ in tasks])
     at = np.array([i for _, i in tasks])
     dofs = columns[col]
-    finite = np.isfinite(amplitude[at, col])
     omega, peak = w[at].astype(float), amplitude[at, col].astype(float)
-    i = np.flatnonzero(finite)
+    refine &= np.isfinite(peak)
+    i = np.flatnonzero(refine)
     if i.size:
 
         def minus(u, idx=None):
@@ -105,7 +111,9 @@ def _peaks(w: np.ndarray, amplitude: np.ndarray, columns: np.ndarray, point, ref
         omega[i], peak[i] = best, -value
     out = []
     for t, (c, g) in enumerate(tasks):
-        bandwidth = _bandwidth(w, amplitude[:, c], g, omega[t], peak[t], dofs[t], point)
+        bandwidth = None
+        if refine[t]:
+            bandwidth = _bandwidth(w, amplitude[:, c], g, omega[t], peak[t], dofs[t], point)
         out.append(
             Resonance(
                 dof=int(dofs[t]) + 1,
@@ -116,7 +124,7 @@ def _peaks(w: np.ndarray, amplitude: np.ndarray, columns: np.ndarray, point, ref
                 q=None if bandwidth is None else float(omega[t]) / bandwidth,
             )
         )
-    return tuple(sorted(out, key=lambda r: (r.dof, r.omega)))
+    return tuple(sorted(out, key=lambda r: (r.dof, r.omega))), int(i.size)
 
 
 def _bandwidth(w, a, g: int, w_peak: float, peak: float, dof: int, point) -> float | None:
@@ -194,7 +202,10 @@ def sparse_sweep(
     else:
         result, point = modal_sweep(basis, F, w, d), _modal_point(basis, F)
     response = result.response
-    resonances = _peaks(w, np.abs(response), d, point, reference)
+    # the refinement's cost is bounded by the sweep's own: ~50 evaluations a peak, each one
+    # sparse LU for direct (at most points / 25 peaks), one k-mode sum for modal
+    most = MAX_REFINED_PEAKS if basis is not None else min(MAX_REFINED_PEAKS, w.size // 25)
+    resonances, refined = _peaks(w, np.abs(response), d, point, reference, most)
     numbers = tuple(int(j) + 1 for j in d)
     return FrequencySweep(
         omega=w,
@@ -206,5 +217,9 @@ def sparse_sweep(
         dofs=numbers,
         mode_resonances=sparse_mode_resonances(system, modes, F, reference),
         columns=numbers,
-        truncation=result.truncation(),
+        truncation={
+            **result.truncation(),
+            "peaks_on_grid": len(resonances),
+            "peaks_refined": refined,
+        },
     )
