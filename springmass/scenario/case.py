@@ -55,6 +55,13 @@ class Case:
         The forcing period [s] of ``simulation.poincare`` (one section point per period).
     plots : PlotOptions
         ``plots:`` (and the command line's ``--format``, ``--dpi``): the figures drawn, how.
+    basis : ModalBasis or None
+        The lowest ``sweep.modes`` modes of ``sweep.method: modal``; ``None`` otherwise.
+    output_dofs : ndarray of int, shape (d,), or None
+        The output DOFs (from 0) of a model above the dense limit (see
+        :mod:`.sparse_case`), whose ``system`` is then a
+        :class:`~springmass.sparse_system.SparseSystem` and ``modes`` its lowest modes;
+        ``None`` for a dense model.
     """
 
     system: LinearSystem
@@ -73,3 +80,10 @@ class Case:
     nonlinear_warnings: tuple[str, ...] = ()
     poincare_period: float | None = None
     plots: PlotOptions = DEFAULT_PLOTS
+    basis: object = None
+    output_dofs: np.ndarray | None = None
+
+    @property
+    def sparse(self) -> bool:
+        """Whether the model is above the dense limit (swept by the sparse paths only)."""
+        return self.output_dofs is not None

@@ -14,8 +14,14 @@ from pydantic import BaseModel, ConfigDict, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
 from ..damping import modal_damping, rayleigh_damping
-from ..system import LinearSystem, matrix_problems
+from ..system import LinearSystem
+from .field_errors import FieldError
+from .field_errors import core_call as _core
+from .field_errors import located as _located
+from .field_errors import matrix_errors as _matrix_errors
 from .values import Matrix, Model, NonNegative, Positive, Vector, tagged
+
+__all__ = ["FieldError", "SystemSpec"]  # FieldError: raised here, caught by the builders
 
 
 class OneDofSystem(Model):
@@ -206,12 +212,11 @@ class FileSystem(Model):
 
         return matrix_size(self.mass.file, source, ("system", "mass"))
 
-    def build(self, source: str) -> LinearSystem:
-        """The system; ``ConfigError`` naming the file and field of the first unreadable
-        file, a :class:`FieldError` with every rule the matrices break."""
+    def _read(self, source: str):
+        """``(M, C, K)`` as read (sparse, of one size; ``C`` from Rayleigh coefficients);
+        ``ConfigError`` naming the file and field of the first unreadable file."""
         import scipy.sparse as sp  # here: a plain run must not import scipy
 
-        from ..sparse_system import sparse_problems
         from .matrix_files import read_matrix
 
         read = {name: read_matrix(f.file, source, ("system", name)) for name, f in self.files()}
@@ -228,6 +233,12 @@ class FileSystem(Model):
         C = read.get("damping", sp.csc_matrix((n, n)))
         if isinstance(damping, RayleighDamping):
             C = damping.rayleigh.alpha * M + damping.rayleigh.beta * K
+        return M, C, K
+
+    def _problems(self, M, C, K) -> list[tuple[tuple, str]]:
+        """Every rule the matrices break (:func:`sparse_problems`), located at their files."""
+        from ..sparse_system import sparse_problems
+
         names = {
             f"`{k}`": field for k, field in (("M", "mass"), ("C", "damping"), ("K", "stiffness"))
         }
@@ -236,6 +247,7 @@ class FileSystem(Model):
             path, text = _located((), message, names)
             f = getattr(self, path[0]) if path else None
             errors.append((path, f"{f.file}: {text}" if isinstance(f, MatrixFile) else text))
+        damping, n = self.damping, M.shape[0]
         if isinstance(damping, ModalDamping) and len(damping.modal) not in (1, n):
             errors.append(
                 (
@@ -243,14 +255,46 @@ class FileSystem(Model):
                     f"must be one ratio or {n} (one per mode); got {len(damping.modal)}",
                 )
             )
+        return errors
+
+    def _matrices(self, source: str):
+        """``(M, C, K)`` read and checked; ``ConfigError`` naming the file and field of the
+        first unreadable file, a :class:`FieldError` with every rule the matrices break."""
+        M, C, K = self._read(source)
+        errors = self._problems(M, C, K)
         if errors:
             raise FieldError(items=errors)
+        return M, C, K
+
+    def build(self, source: str) -> LinearSystem:
+        """The dense system (within the dense limit, checked from the header); errors as
+        :meth:`_matrices`."""
+        M, C, K = self._matrices(source)
+        damping = self.damping
         Md, Kd = M.toarray(), K.toarray()  # within the dense limit (checked from the header)
         if isinstance(damping, ModalDamping):
             Cd = _core(("damping", "modal"), lambda: modal_damping(Md, Kd, damping.modal))
         else:
             Cd = C.toarray()
         return _core((), lambda: LinearSystem(Md, Cd, Kd), names=_MATRIX_FIELDS)
+
+    def build_sparse(self, source: str):
+        """The :class:`~springmass.sparse_system.SparseSystem` of a model above the dense
+        limit (never densified); errors as :meth:`_matrices`, and modal damping refused
+        (its ``C`` is dense)."""
+        from ..sparse_system import SparseSystem
+
+        if isinstance(self.damping, ModalDamping):
+            raise FieldError(
+                ("damping", "modal"),
+                "makes a dense C (every mode's ratio): above the dense limit give "
+                "{rayleigh: {alpha: .., beta: ..}} or a damping matrix {file: ..}",
+            )
+        M, C, K = self._read(source)
+        try:  # the system checks itself once; the located messages only when it fails
+            return SparseSystem(M, C, K)
+        except ValueError as exc:
+            raise FieldError(items=self._problems(M, C, K) or [((), str(exc))]) from None
 
 
 _CHAIN_FIELDS = {
@@ -339,35 +383,3 @@ SystemSpec = tagged(
     system_chain=ChainSystem,
     system_files=FileSystem,
 )
-
-
-class FieldError(ValueError):
-    """Problems of a ``system:`` spec: ``items`` is a list of ``(path, message)``."""
-
-    def __init__(self, path: tuple = (), message: str = "", items=None):
-        self.items = list(items) if items is not None else [(path, message)]
-        super().__init__("; ".join(m for _, m in self.items))
-
-
-def _located(path: tuple, message: str, names: dict | None) -> tuple[tuple, str]:
-    """``(path, message)`` of a core message: ``names`` maps the core's parameter names
-    (the message's first word, e.g. ``"`M`"``) to scenario keys, so that
-    ``"`K` must be symmetric"`` lands on ``stiffness``."""
-    for core_name, field in (names or {}).items():
-        if message.startswith(core_name):
-            field = field if isinstance(field, tuple) else (field,)
-            return path + field, message[len(core_name) :].strip()
-    return path, message
-
-
-def _core(path: tuple, build, names: dict[str, str] | None = None):
-    """Call into the core; turn its ``ValueError`` into a field error at ``path``."""
-    try:
-        return build()
-    except ValueError as exc:
-        raise FieldError(*_located(path, str(exc), names)) from None
-
-
-def _matrix_errors(M, C, K, names: dict) -> list[tuple[tuple, str]]:
-    """Every rule the matrices break (:func:`springmass.system.matrix_problems`), located."""
-    return [_located((), message, names) for message in matrix_problems(M, C, K)]
