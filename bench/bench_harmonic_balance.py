@@ -17,7 +17,11 @@ Each continuation is given a step so that it uses 200 points (``Settings(max_poi
 step_max=...)``; the count is printed). Timed: ``follow`` alone (continuation, corrector,
 fold refinement) and ``frequency_response`` (that plus Hill's stability of every point and
 the result object). Targets: 1-DOF <= 1 s, 2-DOF <= 3 s, for the continuation of 200 points.
-Best of N wall times with ``time.perf_counter`` after a warm-up, garbage collection off.
+Best of N wall times with ``time.perf_counter`` (and the CPU time of that run, by
+``time.process_time``: on a loaded machine the wall time is the CPU time stretched by the
+other processes) after a warm-up, garbage collection off; one BLAS thread, as the
+``springmass`` command sets (its small matrices are fastest on one), unless the environment
+says otherwise; the load average is printed beside.
 
 pyHarm (``pip install pyharm-os``, a bench-only dependency of the ``bench`` extra) solves the
 same 1-DOF S-curve (``nh = 7``, ``nti = 64``, arc-length corrector, tangent predictor, its
@@ -41,12 +45,15 @@ import tempfile
 import time
 from collections.abc import Callable
 
-import numpy as np
+for _variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_variable, "1")  # before numpy loads its BLAS (as the CLI does)
 
-from springmass.nonlinear.continuation import Settings, follow
-from springmass.nonlinear.frequency_response import frequency_response
-from springmass.nonlinear.harmonic_balance import HarmonicBalance
-from springmass.system import LinearSystem
+import numpy as np  # noqa: E402
+
+from springmass.nonlinear.continuation import Settings, follow  # noqa: E402
+from springmass.nonlinear.frequency_response import frequency_response  # noqa: E402
+from springmass.nonlinear.harmonic_balance import HarmonicBalance  # noqa: E402
+from springmass.system import LinearSystem  # noqa: E402
 
 
 class Cubic:
@@ -80,21 +87,27 @@ TWO_DOF = dict(
 )
 
 
-def best_of(fn: Callable[[], object], repeats: int) -> float:
-    """Best wall time [s] of ``repeats`` calls after one warm-up call, gc disabled."""
+def best_of(fn: Callable[[], object], repeats: int) -> tuple[float, float]:
+    """Best wall time [s] of ``repeats`` calls after one warm-up call, gc disabled, and the
+    CPU time [s] of that call."""
     fn()
     gc_was_enabled = gc.isenabled()
     gc.disable()
     try:
         times = []
         for _ in range(repeats):
-            start = time.perf_counter()
+            start, cpu = time.perf_counter(), time.process_time()
             fn()
-            times.append(time.perf_counter() - start)
+            times.append((time.perf_counter() - start, time.process_time() - cpu))
     finally:
         if gc_was_enabled:
             gc.enable()
     return min(times)
+
+
+def load_average() -> str:
+    """The 1-minute load average (``os.getloadavg``) and the core count."""
+    return f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores"
 
 
 def settings_for_200_points(case) -> Settings:
@@ -123,12 +136,13 @@ def bench_springmass(name: str, case, repeats: int) -> dict:
     r = frequency_response(
         case["system"], case["force"], case["amplitude"], *case["omega"], settings=s
     )
-    ok = "yes" if t_follow <= case["target"] else "NO"
+    ok = "yes" if t_full[0] <= case["target"] else "NO"
     print(
         f"{name:6s} points {len(path.omega):4d} (step_max {s.step_max:.4f})  follow "
-        f"{t_follow:7.3f} s  with stability {t_full:7.3f} s  target <= {case['target']:.0f} s "
-        f"{ok}  folds {', '.join(f'{w:.6f}' for w in r.jump_frequencies)} rad/s  "
-        f"unstable points {int((~r.stable).sum())}"
+        f"{t_follow[0]:6.3f} s (cpu {t_follow[1]:.3f})  with stability and result "
+        f"{t_full[0]:6.3f} s (cpu {t_full[1]:.3f})  target <= {case['target']:.0f} s {ok}  "
+        f"folds {', '.join(f'{w:.6f}' for w in r.jump_frequencies)} rad/s  "
+        f"unstable points {int((~r.stable).sum())}  [{load_average()}]"
     )
     return {"settings": s, "result": r, "problem": problem}
 
@@ -204,7 +218,7 @@ def bench_pyharm(case, ours: dict, repeats: int) -> None:
             os.chdir(here)
     if timed is None:
         return
-    X, t, ds_max = timed
+    X, (t, t_cpu), ds_max = timed
     omega = X[:, -1]
     problem = ours["problem"]
     residual = (
@@ -219,7 +233,8 @@ def bench_pyharm(case, ours: dict, repeats: int) -> None:
         max(abs(a - b) / b for a, b in zip(theirs, mine)) if len(theirs) == len(mine) else None
     )
     print(
-        f"pyHarm points {len(X):4d} (ds_max {ds_max})  operate {t:7.3f} s  folds "
+        f"pyHarm points {len(X):4d} (ds_max {ds_max})  operate {t:6.3f} s (cpu {t_cpu:.3f})  "
+        f"[{load_average()}]  folds "
         f"{', '.join(f'{w:.6f}' for w in theirs)} rad/s (its points nearest the folds: "
         f"relative difference {fold_error if fold_error is None else f'{fold_error:.1e}'})"
     )

@@ -33,14 +33,17 @@ def test_project_inverts_synthesis():
     np.testing.assert_allclose(basis.project(basis.synthesis @ Z), Z, atol=1e-14)
 
 
-def test_operator_projection_is_the_galerkin_matrix():
-    basis = FourierBasis(4, 32)
-    N, n = 32, 2
-    A = RNG.normal(size=(N, n, n))
-    Y = RNG.normal(size=(9, n))
-    _, (P,) = basis.project_all([], [A])
-    direct = basis.project(np.einsum("tij,tj->ti", A, basis.synthesis @ Y))
-    np.testing.assert_allclose(P @ Y.ravel(), direct.ravel(), atol=1e-13)
+@pytest.mark.parametrize(("harmonics", "samples"), [(4, 32), (7, 64), (3, 7), (5, 11)])
+def test_galerkin_matrix_is_the_projection_of_the_product(harmonics, samples):
+    # also with N = 2H + 1 and N < 4H + 1, where the product aliases: P keeps it exactly
+    basis = FourierBasis(harmonics, samples)
+    a = RNG.normal(size=(samples, 3))
+    Y = RNG.normal(size=basis.size)
+    P = basis.galerkin(a)
+    assert P.shape == (basis.size, basis.size, 3)
+    for i in range(3):
+        direct = basis.project(a[:, i] * (basis.synthesis @ Y))
+        np.testing.assert_allclose(P[:, :, i] @ Y, direct, atol=1e-13)
 
 
 def test_cubic_projection_is_exact_from_4h_plus_1_samples():

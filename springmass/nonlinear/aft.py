@@ -7,7 +7,7 @@ the ``sin(k omega t)`` coefficient (``k = 1..H``). Flattened (``Z.ravel()``) the
 ``row * n + dof``, the layout of every harmonic-balance vector and matrix in this package.
 
 The nonlinear force is evaluated on ``N`` equally spaced samples of one period,
-``theta_j = 2 pi j / N``, and projected back with ``numpy.fft.rfft``. The projection of a
+``theta_j = 2 pi j / N``, and projected back with ``numpy.fft.fft``. The projection of a
 product is exact (no aliasing onto the retained harmonics) when the product holds harmonics
 up to ``N - H - 1`` at most: a cubic of an ``H``-harmonic signal holds ``3H``, so ``N >= 4H + 1``
 is exact for a cubic spring. The default ``N`` is the power of two ``>= 6H + 1``: that
@@ -51,6 +51,8 @@ class FourierBasis:
         ``Gamma``: time samples ``x_j = Gamma @ Z``.
     derivative : ndarray, shape (2H + 1, 2H + 1)
         ``D``: coefficients of ``d/dtheta``; ``x' = omega * Gamma @ D @ Z``.
+    rate : ndarray, shape (N, 2H + 1)
+        ``Gamma @ D``: time samples of ``d/dtheta``.
     """
 
     harmonics: int
@@ -78,18 +80,38 @@ class FourierBasis:
         # d/dtheta (a cos k theta + b sin k theta) = k b cos k theta - k a sin k theta
         D[2 * k - 1, 2 * k] = k
         D[2 * k, 2 * k - 1] = -k
-        for a in (gamma, D):
+        rate = gamma @ D
+        for a in (gamma, D, rate):
             a.setflags(write=False)
         object.__setattr__(self, "synthesis", gamma)
         object.__setattr__(self, "derivative", D)
+        object.__setattr__(self, "rate", rate)
+        object.__setattr__(self, "_gather", _gather(H, N))
 
     @property
     def size(self) -> int:
         """``2H + 1``, the number of coefficient rows."""
         return 2 * self.harmonics + 1
 
+    def spectrum(self, samples: np.ndarray) -> np.ndarray:
+        """``c_q = sum_j samples_j exp(-i q theta_j) / N``, all ``N`` bins, along axis 0.
+
+        One FFT serves both :meth:`coefficients` and :meth:`galerkin_of` (the harmonic
+        balance transforms its force and its Jacobians together).
+        """
+        return np.fft.fft(samples, axis=0) / self.samples
+
+    def coefficients(self, c: np.ndarray) -> np.ndarray:
+        """The retained coefficients, shape ``(2H + 1, ...)``, of a :meth:`spectrum`."""
+        H = self.harmonics
+        out = np.empty((2 * H + 1, *c.shape[1:]))
+        out[0] = c[0].real
+        out[1::2] = 2 * c[1 : H + 1].real
+        out[2::2] = -2 * c[1 : H + 1].imag
+        return out
+
     def project(self, samples: np.ndarray) -> np.ndarray:
-        """Fourier coefficients of time samples, by ``rfft`` along axis 0.
+        """Fourier coefficients of time samples along axis 0.
 
         Parameters
         ----------
@@ -101,43 +123,69 @@ class FourierBasis:
         ndarray, shape (2H + 1, ...)
             The coefficients of the retained harmonics (layout of the module docstring).
         """
-        H = self.harmonics
-        c = np.fft.rfft(samples, axis=0)[: H + 1] / self.samples
-        out = np.empty((2 * H + 1, *samples.shape[1:]))
-        out[0] = c[0].real
-        out[1::2] = 2 * c[1:].real
-        out[2::2] = -2 * c[1:].imag
-        return out
+        return self.coefficients(self.spectrum(np.asarray(samples, dtype=float)))
 
-    def project_all(
-        self, vectors: list[np.ndarray], fields: list[np.ndarray]
-    ) -> tuple[list[np.ndarray], list[np.ndarray]]:
-        """Coefficients of signals and Galerkin matrices of time-varying maps, in one FFT.
+    def galerkin(self, a: np.ndarray) -> np.ndarray:
+        """Galerkin matrices of time-varying scalars ``y(t) -> a(t) y(t)``.
 
         Parameters
         ----------
-        vectors : list of ndarray, shape (N, n) each
-            Signals sampled on the period.
-        fields : list of ndarray, shape (N, n, n) each
-            Maps ``y(t) -> A(t) y(t)`` sampled on the period (e.g. element Jacobians).
+        a : ndarray, shape (N, ...)
+            One period of each scalar, sampled at ``theta_j``.
 
         Returns
         -------
-        coefficients : list of ndarray, shape ((2H + 1) n,) each
-            ``project(signal).ravel()``.
-        operators : list of ndarray, shape ((2H + 1) n, (2H + 1) n) each
-            ``P`` with ``project(A(t) (Gamma @ Y)).ravel() == P @ Y.ravel()``: column
-            ``(g, j)`` is the projection of ``A[:, :, j] * Gamma[:, g]``.
+        ndarray, shape (2H + 1, 2H + 1, ...)
+            ``P`` with ``project(a * (Gamma @ y)) == P @ y`` for every coefficient vector
+            ``y``. A product of harmonics ``j`` and ``k`` holds harmonics ``j + k`` and
+            ``|j - k|``, so ``P`` is read off the discrete Fourier coefficients ``c_q`` of
+            ``a`` (indices modulo ``N``, so aliasing is kept exactly as in ``project``): two
+            gathers of ``c`` instead of ``(2H + 1)^2 N`` products.
         """
-        N, m = self.samples, self.size
-        gamma = self.synthesis[:, None, :, None]
-        columns = [v for v in vectors] + [(a[:, :, None, :] * gamma).reshape(N, -1) for a in fields]
-        c = self.project(np.concatenate(columns, axis=1))
-        out, start = [], 0
-        for a in columns:
-            out.append(c[:, start : start + a.shape[1]])
-            start += a.shape[1]
-        k = len(vectors)
-        coefficients = [a.ravel() for a in out[:k]]
-        operators = [a.reshape(m * f.shape[1], m * f.shape[1]) for a, f in zip(out[k:], fields)]
-        return coefficients, operators
+        return self.galerkin_of(self.spectrum(np.asarray(a, dtype=float)))
+
+    def galerkin_of(self, c: np.ndarray) -> np.ndarray:
+        """:meth:`galerkin` from the :meth:`spectrum` ``c`` of ``a``."""
+        v = np.concatenate((c.real, c.imag))
+        first, second, w1, w2 = self._gather
+        shape = (self.size, self.size) + (1,) * (c.ndim - 1)
+        return w1.reshape(shape) * v[first] + w2.reshape(shape) * v[second]
+
+
+def _gather(H: int, N: int):
+    """``P[g, h] = w1 v[first] + w2 v[second]``, ``v = [Re c, Im c]`` (length ``2N``).
+
+    With ``c_q = sum_t a_t exp(-i q theta_t) / N`` and the products of the basis functions
+    (``2 cos j cos k = cos(j - k) + cos(j + k)`` and its sine forms)::
+
+        P[0, 0] = Re c_0,    P[0, cos k] = Re c_k,   P[0, sin k] = -Im c_k,
+        P[cos j, 0] = 2 Re c_j,                      P[sin j, 0] = -2 Im c_j,
+        P[cos j, cos k] = Re c_(j-k) + Re c_(j+k),   P[cos j, sin k] = -Im c_(j+k) - Im c_(k-j),
+        P[sin j, cos k] = -Im c_(j+k) - Im c_(j-k),  P[sin j, sin k] = Re c_(j-k) - Re c_(j+k).
+    """
+    m = 2 * H + 1
+    first = np.zeros((m, m), dtype=np.intp)
+    second = np.zeros((m, m), dtype=np.intp)
+    w1, w2 = np.zeros((m, m)), np.zeros((m, m))
+    k = np.arange(1, H + 1)
+    cos, sin = 2 * k - 1, 2 * k
+    w1[0, 0] = 1.0
+    first[0, cos], w1[0, cos] = k, 1.0
+    first[0, sin], w1[0, sin] = N + k, -1.0
+    first[cos, 0], w1[cos, 0] = k, 2.0
+    first[sin, 0], w1[sin, 0] = N + k, -2.0
+    j, kk = np.meshgrid(k, k, indexing="ij")
+    plus, minus = (j + kk) % N, (j - kk) % N
+    rows_c, rows_s = (2 * j - 1), (2 * j)
+    cols_c, cols_s = (2 * kk - 1), (2 * kk)
+    first[rows_c, cols_c], w1[rows_c, cols_c] = minus, 1.0
+    second[rows_c, cols_c], w2[rows_c, cols_c] = plus, 1.0
+    first[rows_c, cols_s], w1[rows_c, cols_s] = N + plus, -1.0
+    second[rows_c, cols_s], w2[rows_c, cols_s] = N + (-minus) % N, -1.0
+    first[rows_s, cols_c], w1[rows_s, cols_c] = N + plus, -1.0
+    second[rows_s, cols_c], w2[rows_s, cols_c] = N + minus, -1.0
+    first[rows_s, cols_s], w1[rows_s, cols_s] = minus, 1.0
+    second[rows_s, cols_s], w2[rows_s, cols_s] = plus, -1.0
+    for a in (first, second, w1, w2):
+        a.setflags(write=False)
+    return first, second, w1, w2

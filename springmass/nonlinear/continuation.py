@@ -3,13 +3,15 @@
 The curve ``R(z, omega) = 0`` is followed in scaled coordinates ``y = (z / z_ref,
 omega / omega_ref)`` (``omega_ref`` the width of the frequency range, ``z_ref`` the largest
 linear response over it), so that a step of length ``s`` means the same on both axes. Each
-step predicts along the unit tangent ``t`` (the null vector of ``dR/dy``, oriented like the
-previous one) and corrects by Newton's method on ``R = 0`` with the hyperplane
-``t . (y - y_i) = s`` (Keller): the bordered Jacobian stays regular through turning points,
-where ``omega`` reverses and the unstable branch of an S-curve is traced. The step grows
-after easy corrections and is halved after a failed one or when the tangent turns by more
-than ``max_angle``; the number of points is bounded and the last point is solved exactly at
-the end of the range.
+step predicts along the cubic through the last two points and their unit tangents ``t``
+(the null vector of ``dR/dy``, oriented like the previous one; the first step along ``t``
+alone), which errs by ``O(s^4)`` where the tangent errs by ``O(s^2)``, so that one Newton
+correction mostly suffices, and corrects by Newton's method on ``R = 0`` with the
+hyperplane ``t . (y - y_i) = s`` (Keller): the bordered Jacobian stays regular through
+turning points, where ``omega`` reverses and the unstable branch of an S-curve is traced.
+The step grows after easy corrections and is halved after a failed one or when the tangent
+turns by more than ``max_angle``; the number of points is bounded and the last point is
+solved exactly at the end of the range.
 
 A turning point (fold) lies where the tangent's ``omega`` component changes sign between two
 points; it is refined by Brent's method on that component along the same hyperplane family.
@@ -17,12 +19,14 @@ points; it is refined by Brent's method on that component along the same hyperpl
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from scipy.optimize import brentq
 
-from .harmonic_balance import HarmonicBalance, NotConverged
+from .harmonic_balance import HarmonicBalance, Linearization, NotConverged
 
 #: The bound on points, checked before any work.
 MAX_POINTS = 100_000
@@ -86,6 +90,8 @@ class Path:
         Whether the end of the range was reached.
     reason : str
         Why the continuation stopped.
+    observed : tuple
+        ``at_point``'s value at each point (empty without ``at_point``; see :func:`follow`).
     """
 
     omega: np.ndarray
@@ -94,13 +100,16 @@ class Path:
     folds: tuple
     complete: bool
     reason: str
+    observed: tuple = ()
 
 
 class _Scaled:
     """``R`` and its bordered Newton steps in scaled coordinates ``y``."""
 
-    def __init__(self, problem: HarmonicBalance, z_ref: float, omega_ref: float, tol: float):
-        self.problem, self.tol = problem, tol
+    def __init__(
+        self, problem: HarmonicBalance, z_ref: float, omega_ref: float, tol: float, hill: bool
+    ):
+        self.problem, self.tol, self.hill = problem, tol, hill
         self.scale = np.append(np.full(problem.size, z_ref), omega_ref)
         self.r = problem.residual_scale
 
@@ -108,40 +117,56 @@ class _Scaled:
         return y[:-1] * self.scale[:-1], float(y[-1] * self.scale[-1])
 
     def jacobian(self, y):
+        """``R / |F|``, ``dR/dy / |F|`` and the :class:`Linearization` at ``y``."""
         z, omega = self.point(y)
-        lin = self.problem.linearize(z, omega)
+        lin = self.problem.linearize(z, omega, hill=self.hill)
         J = np.column_stack((lin.jacobian, lin.omega_derivative)) * self.scale / self.r
-        return lin.residual / self.r, J
+        return lin.residual / self.r, J, lin
 
     def tangent(self, y, reference, J=None):
         """Unit null vector of ``dR/dy`` at ``y`` (``J`` when known), oriented along
         ``reference``."""
         if J is None:
-            _, J = self.jacobian(y)
+            J = self.jacobian(y)[1]
         rhs = np.zeros(len(y))
         rhs[-1] = 1.0
         t = np.linalg.solve(np.vstack((J, reference)), rhs)
         return t / np.linalg.norm(t)
 
     def correct(self, y_pred, normal, offset, max_iter):
-        """Newton on ``R(y) = 0``, ``normal . y = offset``: ``(y, iterations, dR/dy)``, or
-        ``None`` when it fails."""
+        """Newton on ``R(y) = 0``, ``normal . y = offset``: ``(y, iterations, dR/dy,
+        linearization)``, or ``None`` when it fails."""
         y = y_pred.copy()
+        bordered = np.empty((len(y), len(y)))
+        bordered[-1] = normal
         for it in range(max_iter + 1):
-            R, J = self.jacobian(y)
+            R, J, lin = self.jacobian(y)
             error = np.linalg.norm(R)
             if not np.isfinite(error) or y[-1] <= 0:
                 return None
             h = normal @ y - offset
             if error <= self.tol and abs(h) <= 1e-12 * (1 + abs(offset)):
-                return y, it, J
+                return y, it, J, lin
             if it == max_iter:
                 return None
+            bordered[:-1] = J
             try:
-                y = y - np.linalg.solve(np.vstack((J, normal)), np.append(R, h))
+                y = y - np.linalg.solve(bordered, np.append(R, h))
             except np.linalg.LinAlgError:
                 return None
         return None
+
+
+def _hermite(y0, t0, y1, t1, sigma):
+    """The cubic through ``y0`` (slope ``t0``) and ``y1`` (slope ``t1``) in the arclength
+    ``sigma`` from ``y0``, the chord ``|y1 - y0|`` standing for the arclength between them:
+    an interpolant inside, a predictor beyond ``y1`` (error of order ``h^4``, where the
+    tangent alone errs by ``h^2``)."""
+    h = np.linalg.norm(y1 - y0)
+    u = sigma / h
+    h00, h10 = 2 * u**3 - 3 * u**2 + 1, u**3 - 2 * u**2 + u
+    h01, h11 = -2 * u**3 + 3 * u**2, u**3 - u**2
+    return h00 * y0 + h10 * h * t0 + h01 * y1 + h11 * h * t1
 
 
 def reference_amplitude(problem: HarmonicBalance, omega_start: float, omega_end: float) -> float:
@@ -157,13 +182,17 @@ def follow(
     omega_start: float,
     omega_end: float,
     settings: Settings | None = None,
+    at_point: Callable[[np.ndarray, float, Linearization], Any] | None = None,
 ) -> Path:
     """Continue the periodic steady state from ``omega_start`` to ``omega_end`` [rad/s].
 
     The first point is Newton's solution at ``omega_start`` (from the linear response, else
     by a load ramp: :meth:`HarmonicBalance.solve_ramped`); the last
     is solved at exactly ``omega_end`` when the curve reaches it. ``omega_end`` may be below
-    ``omega_start`` (a downward continuation).
+    ``omega_start`` (a downward continuation). ``at_point(z, omega, linearization)`` is
+    called on every point of the path (the linearization at the converged point, with its
+    velocity operator: Hill's method needs nothing more) and its values are kept in
+    :attr:`Path.observed`.
 
     Raises
     ------
@@ -182,19 +211,35 @@ def follow(
         reference_amplitude(problem, omega_start, omega_end),
         abs(omega_end - omega_start),
         s.tol,
+        at_point is not None,
     )
     z0 = problem.solve_ramped(omega_start, tol=s.tol)
     y = np.append(z0 / scaled.scale[:-1], omega_start / scaled.scale[-1])
     e_omega = np.zeros(len(y))
     e_omega[-1] = direction
-    t = scaled.tangent(y, e_omega)
+    _, J, lin = scaled.jacobian(y)
+    t = scaled.tangent(y, e_omega, J)
     end = omega_end / scaled.scale[-1]
-    ys, ts = [y], [t]
+    ys, ts, observed = [y], [t], []
+
+    def keep(y_new, t_new, lin_new):
+        ys.append(y_new)
+        ts.append(t_new)
+        if at_point is not None:
+            observed.append(at_point(*scaled.point(y_new), lin_new))
+
+    if at_point is not None:
+        observed.append(at_point(*scaled.point(y), lin))
     step, reason, complete = s.step, f"max_points ({s.max_points}) reached", False
     while len(ys) < s.max_points:
-        found = scaled.correct(y + step * t, t, t @ y + step, s.max_iter)
+        if len(ys) > 1:  # the cubic through the last two points, onto the step's hyperplane
+            guess = _hermite(ys[-2], ts[-2], y, t, np.linalg.norm(y - ys[-2]) + step)
+            guess = guess + (step - t @ (guess - y)) * t
+        else:
+            guess = y + step * t
+        found = scaled.correct(guess, t, t @ y + step, s.max_iter)
         if found is not None:
-            y_new, iterations, J = found
+            y_new, iterations, J, lin = found
             t_new = scaled.tangent(y_new, t, J)
             if t_new @ t < np.cos(s.max_angle):
                 found = None
@@ -208,25 +253,22 @@ def follow(
         if direction * (y_new[-1] - end) >= 0:
             last = _solve_at(scaled, y, y_new, end, s)
             if last is not None:
-                ys.append(last[0])
-                ts.append(scaled.tangent(last[0], t, last[2]))
+                keep(last[0], scaled.tangent(last[0], t, last[2]), last[3])
                 reason, complete = "end of range", True
             else:
                 reason = "no solution at the end of the range"
             break
+        keep(y_new, t_new, lin)
         if direction * (y_new[-1] - ys[0][-1]) < 0:
-            ys.append(y_new)
-            ts.append(t_new)
             reason = "the curve turned back below the start of the range"
             break
-        ys.append(y_new)
-        ts.append(t_new)
         y, t = y_new, t_new
         step = min(s.step_max, step * (2.0 if iterations <= 2 else 1.0 if iterations <= 4 else 0.5))
     Y, T = np.array(ys), np.array(ts)
     folds = (_refine_fold(scaled, i, Y, T, s) for i in _sign_changes(T[:, -1]))
     z, omega = Y[:, :-1] * scaled.scale[:-1], Y[:, -1] * scaled.scale[-1]
-    return Path(omega, z, T, tuple(f for f in folds if f is not None), complete, reason)
+    folds = tuple(f for f in folds if f is not None)
+    return Path(omega, z, T, folds, complete, reason, tuple(observed))
 
 
 def _sign_changes(values: np.ndarray) -> list[int]:
@@ -245,10 +287,14 @@ def _solve_at(scaled: _Scaled, y0, y1, end, s: Settings):
 def _refine_fold(scaled: _Scaled, i: int, Y, T, s: Settings):
     """Turning point between points ``i`` and ``i + 1``: the zero of the tangent's ``omega``
     part, or ``None`` when the refinement loses the curve."""
-    y0, t0, y1 = Y[i], T[i], Y[i + 1]
+    y0, t0, y1, t1 = Y[i], T[i], Y[i + 1], T[i + 1]
+    chord = np.linalg.norm(y1 - y0)
 
     def corrected(sigma):
-        found = scaled.correct(y0 + sigma * t0, t0, t0 @ y0 + sigma, 4 * s.max_iter)
+        # the cubic through both points, at the arclength where its hyperplane cuts the chord
+        guess = _hermite(y0, t0, y1, t1, chord * sigma / (t0 @ (y1 - y0)))
+        guess = guess + (sigma - t0 @ (guess - y0)) * t0
+        found = scaled.correct(guess, t0, t0 @ y0 + sigma, 4 * s.max_iter)
         if found is None:
             raise NotConverged("turning point refinement lost the curve")
         return found

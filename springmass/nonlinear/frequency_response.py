@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from functools import partial
 from typing import Any
 
 import numpy as np
@@ -51,8 +52,8 @@ def frequency_response(
     NonlinearSweep
     """
     problem = HarmonicBalance(system, force, amplitude, harmonics, samples)
-    path = follow(problem, omega_start, omega_end, settings)
-    exponents = np.array([floquet_exponents(problem, z, w) for z, w in zip(path.z, path.omega)])
+    path = follow(problem, omega_start, omega_end, settings, partial(floquet_exponents, problem))
+    exponents = np.array(path.observed)
     stable = np.array([is_stable(e, w) for e, w in zip(exponents, path.omega)])
     coefficients = np.array([problem.shape(z) for z in path.z])
     turning = []

@@ -11,7 +11,7 @@ algebraic system
 with ``D`` the derivative on the harmonics, ``(x)`` the Kronecker product, and ``f_hat`` the
 Fourier coefficients of ``f_nl`` evaluated on time samples of one period (alternating
 frequency-time, AFT). Its Jacobian is exact: the element Jacobians ``dF/dx``, ``dF/dv`` are
-sampled on the same period and projected (:meth:`FourierBasis.project_all`), so Newton's
+sampled on the same period and projected (:meth:`FourierBasis.galerkin`), so Newton's
 method converges quadratically wherever the forces are smooth.
 """
 
@@ -46,14 +46,15 @@ class Linearization:
         ``dR/dz`` [N/m].
     omega_derivative : ndarray, shape (m n,)
         ``dR/domega`` [N s/rad].
-    velocity_operator : ndarray, shape (m n, m n)
-        Galerkin matrix of ``dF/dv(t)`` [N s/m] (Hill's method needs it).
+    velocity_operator : ndarray, shape (m n, m n), or None
+        Galerkin matrix of ``dF/dv(t)`` [N s/m] (Hill's method needs it; ``None`` unless
+        asked for).
     """
 
     residual: np.ndarray
     jacobian: np.ndarray
     omega_derivative: np.ndarray
-    velocity_operator: np.ndarray
+    velocity_operator: np.ndarray | None
 
 
 @dataclass(frozen=True, eq=False)
@@ -111,6 +112,7 @@ class HarmonicBalance:
         object.__setattr__(self, "_Dn", np.kron(D, np.eye(n)))
         # Hill's method: I (x) M^-1, and Delta1 = omega * _DM2 + _Cb + P_v
         object.__setattr__(self, "_Minv", np.kron(eye, np.linalg.inv(S.M)))
+        object.__setattr__(self, "unit_mass", bool(np.array_equal(S.M, np.eye(n))))
         object.__setattr__(self, "_DM2", 2 * np.kron(D, S.M))
         object.__setattr__(self, "_Cb", np.kron(eye, S.C))
         load = np.zeros((basis.size, n))
@@ -138,8 +140,7 @@ class HarmonicBalance:
     def samples_of(self, z: np.ndarray, omega: float) -> tuple[np.ndarray, np.ndarray]:
         """Displacement [m] and velocity [m/s] on the AFT samples, each shape ``(N, n)``."""
         Z = self.shape(z)
-        gamma = self.basis.synthesis
-        return gamma @ Z, omega * (gamma @ (self.basis.derivative @ Z))
+        return self.basis.synthesis @ Z, omega * (self.basis.rate @ Z)
 
     def _forces(self, x, v):
         f = np.asarray(self.force.force(x, v), dtype=float)
@@ -158,20 +159,48 @@ class HarmonicBalance:
         f = np.asarray(self.force.force(x, v), dtype=float)
         return self.linear_part(omega) @ z + self.basis.project(f).ravel() - self.load
 
-    def linearize(self, z: np.ndarray, omega: float) -> Linearization:
-        """``R`` and its exact derivatives at ``(z, omega)`` (one force evaluation)."""
+    def linearize(self, z: np.ndarray, omega: float, *, hill: bool = False) -> Linearization:
+        """``R`` and its exact derivatives at ``(z, omega)`` (one force evaluation, one FFT).
+
+        ``hill`` also gives the velocity operator (else ``None``): only Hill's method needs it.
+        """
         basis = self.basis
+        m, n = basis.size, self.n_dof
         Z = self.shape(z)
         x = basis.synthesis @ Z
-        dv = basis.synthesis @ (basis.derivative @ Z)  # dv/domega, as v = omega * dv
+        dv = basis.rate @ Z  # dv/domega, as v = omega * dv
         f, jx, jv = self._forces(x, omega * dv)
-        (f_hat, jv_dv), (jx_hat, Jv) = basis.project_all(
-            [f, np.einsum("tij,tj->ti", jv, dv)], [jx, jv]
-        )
-        residual = self.linear_part(omega) @ z + f_hat - self.load
-        jacobian = self.linear_part(omega) + jx_hat + omega * Jv @ self._Dn
-        d_omega = (self._C + 2 * omega * self._M) @ z + jv_dv
-        return Linearization(residual, jacobian, d_omega, Jv)
+        # the DOF pairs where a Jacobian is not identically zero (an element couples few)
+        ix, jx_ = np.nonzero(jx.any(axis=0))
+        iv, jv_ = np.nonzero(jv.any(axis=0))
+        columns = [f, jx[:, ix, jx_], jv[:, iv, jv_]]
+        if len(iv):
+            columns.append(np.einsum("tij,tj->ti", jv, dv))
+        c = basis.spectrum(np.concatenate(columns, axis=1))
+        px, pv = n + len(ix), n + len(ix) + len(iv)
+        lam = self.linear_part(omega)
+        residual = lam @ z + basis.coefficients(c[:, :n]).ravel() - self.load
+        d_omega = (self._C + 2 * omega * self._M) @ z
+        jacobian = lam + self._assemble(basis.galerkin_of(c[:, n:px]), ix, jx_)
+        velocity = np.zeros((m * n, m * n)) if hill else None
+        if len(iv):
+            d_omega = d_omega + basis.coefficients(c[:, pv:]).ravel()
+            blocks = basis.galerkin_of(c[:, px:pv])
+            jacobian = jacobian + self._assemble(blocks, iv, jv_, omega * basis.derivative)
+            if hill:
+                velocity = self._assemble(blocks, iv, jv_)
+        return Linearization(residual, jacobian, d_omega, velocity)
+
+    def _assemble(self, blocks, rows, cols, right=None) -> np.ndarray:
+        """The ``(m n, m n)`` matrix whose ``(rows[p], cols[p])`` DOF block is
+        ``blocks[:, :, p]`` (shape ``(m, m, pairs)``), each times ``right`` (shape ``(m, m)``)
+        when given."""
+        m, n = self.basis.size, self.n_dof
+        out = np.zeros((m, n, m, n))
+        if len(rows):
+            blocks = blocks.transpose(2, 0, 1)
+            out[:, rows, :, cols] = blocks if right is None else blocks @ right
+        return out.reshape(m * n, m * n)
 
     def solve(
         self,

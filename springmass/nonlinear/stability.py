@@ -26,14 +26,22 @@ from __future__ import annotations
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from .harmonic_balance import HarmonicBalance, time_response
+from .harmonic_balance import HarmonicBalance, Linearization, time_response
 
 #: Real parts above ``STABILITY_TOL * omega`` count as growing (unstable).
 STABILITY_TOL = 1e-9
 
 
-def floquet_exponents(problem: HarmonicBalance, z: np.ndarray, omega: float) -> np.ndarray:
+def floquet_exponents(
+    problem: HarmonicBalance,
+    z: np.ndarray,
+    omega: float,
+    linearization: Linearization | None = None,
+) -> np.ndarray:
     """The ``2 n`` Floquet exponents [1/s] of the solution ``z`` at ``omega`` [rad/s].
+
+    ``linearization`` is ``problem.linearize(z, omega, hill=True)`` when the caller has it
+    (the continuation does: :func:`~springmass.nonlinear.continuation.follow`'s ``at_point``).
 
     Returns
     -------
@@ -41,12 +49,18 @@ def floquet_exponents(problem: HarmonicBalance, z: np.ndarray, omega: float) -> 
         Sorted by decreasing real part (the first decides the stability).
     """
     n, size = problem.n_dof, problem.size
-    lin = problem.linearize(z, omega)
+    lin = linearization
+    if lin is None or lin.velocity_operator is None:
+        lin = problem.linearize(z, omega, hill=True)
     delta1 = omega * problem._DM2 + problem._Cb + lin.velocity_operator
     companion = np.zeros((2 * size, 2 * size))
     companion[:size, size:] = np.eye(size)
-    companion[size:, :size] = -problem._Minv @ lin.jacobian
-    companion[size:, size:] = -problem._Minv @ delta1
+    if problem.unit_mass:  # M = I (most scenarios): no products with M^-1
+        companion[size:, :size] = -lin.jacobian
+        companion[size:, size:] = -delta1
+    else:
+        companion[size:, :size] = -problem._Minv @ lin.jacobian
+        companion[size:, size:] = -problem._Minv @ delta1
     eigenvalues = np.linalg.eigvals(companion)
     chosen = eigenvalues[np.argsort(np.abs(eigenvalues.imag), kind="stable")[: 2 * n]]
     return chosen[np.argsort(-chosen.real, kind="stable")]
