@@ -214,6 +214,9 @@ def follow(
         at_point is not None,
     )
     z0 = problem.solve_ramped(omega_start, tol=s.tol)
+    why = problem.invalid(z0, omega_start)
+    if why is not None:
+        raise NotConverged(f"at the start of the range, omega = {omega_start:.6g} rad/s: {why}")
     y = np.append(z0 / scaled.scale[:-1], omega_start / scaled.scale[-1])
     e_omega = np.zeros(len(y))
     e_omega[-1] = direction
@@ -250,9 +253,15 @@ def follow(
                 reason = f"step below step_min ({s.step_min:g}) at omega = {omega:.6g} rad/s"
                 break
             continue
+        why = problem.invalid(*scaled.point(y_new))
+        if why is not None:
+            reason = why
+            break
         if direction * (y_new[-1] - end) >= 0:
             last = _solve_at(scaled, y, y_new, end, s)
-            if last is not None:
+            if last is not None and problem.invalid(*scaled.point(last[0])) is not None:
+                reason = problem.invalid(*scaled.point(last[0]))
+            elif last is not None:
                 keep(last[0], scaled.tangent(last[0], t, last[2]), last[3])
                 reason, complete = "end of range", True
             else:

@@ -12,7 +12,10 @@ with ``D`` the derivative on the harmonics, ``(x)`` the Kronecker product, and `
 Fourier coefficients of ``f_nl`` evaluated on time samples of one period (alternating
 frequency-time, AFT). Its Jacobian is exact: the element Jacobians ``dF/dx``, ``dF/dv`` are
 sampled on the same period and projected (:meth:`FourierBasis.galerkin`), so Newton's
-method converges quadratically wherever the forces are smooth.
+method converges quadratically wherever the forces are smooth. Stops and Coulomb friction
+(elements of a :class:`NonlinearForces`) are projected exactly from their switching phases
+instead (:mod:`springmass.nonlinear.piecewise`); friction is followed only while it slides
+throughout the period (:meth:`HarmonicBalance.invalid` says where it would stick).
 """
 
 from __future__ import annotations
@@ -25,6 +28,8 @@ from numpy.typing import ArrayLike
 
 from ..system import LinearSystem, real_array, require_system
 from .aft import FourierBasis
+from .forces import CoulombFriction, NonlinearForces, Stop
+from .piecewise import piecewise_terms, sticking
 
 #: Largest harmonic-balance system accepted: ``n (2H + 1)`` unknowns (a dense Jacobian).
 MAX_UNKNOWNS = 3000
@@ -99,6 +104,13 @@ class HarmonicBalance:
                 f"at most {MAX_UNKNOWNS}"
             )
         F.setflags(write=False)
+        elements = getattr(self.force, "elements", ())
+        pieces = tuple(e for e in elements if isinstance(e, (CoulombFriction, Stop)))
+        smooth = self.force
+        if pieces:
+            smooth = NonlinearForces(n, tuple(e for e in elements if e not in pieces))
+        object.__setattr__(self, "_smooth", smooth)
+        object.__setattr__(self, "_pieces", pieces)
         object.__setattr__(self, "amplitude", F)
         object.__setattr__(self, "harmonics", basis.harmonics)
         object.__setattr__(self, "samples", basis.samples)
@@ -143,8 +155,8 @@ class HarmonicBalance:
         return self.basis.synthesis @ Z, omega * (self.basis.rate @ Z)
 
     def _forces(self, x, v):
-        f = np.asarray(self.force.force(x, v), dtype=float)
-        jx, jv = (np.asarray(j, dtype=float) for j in self.force.jacobian(x, v))
+        f = np.asarray(self._smooth.force(x, v), dtype=float)
+        jx, jv = (np.asarray(j, dtype=float) for j in self._smooth.jacobian(x, v))
         n = self.n_dof
         if f.shape != x.shape or jx.shape != (*x.shape, n) or jv.shape != (*x.shape, n):
             raise ValueError(
@@ -156,8 +168,11 @@ class HarmonicBalance:
     def residual(self, z: np.ndarray, omega: float) -> np.ndarray:
         """``R(z, omega)``, shape ``(m n,)`` [N]."""
         x, v = self.samples_of(z, omega)
-        f = np.asarray(self.force.force(x, v), dtype=float)
-        return self.linear_part(omega) @ z + self.basis.project(f).ravel() - self.load
+        f = np.asarray(self._smooth.force(x, v), dtype=float)
+        r = self.linear_part(omega) @ z + self.basis.project(f).ravel() - self.load
+        if self._pieces:
+            r = r + self._piecewise(z, omega, False)[0]
+        return r
 
     def linearize(self, z: np.ndarray, omega: float, *, hill: bool = False) -> Linearization:
         """``R`` and its exact derivatives at ``(z, omega)`` (one force evaluation, one FFT).
@@ -189,7 +204,20 @@ class HarmonicBalance:
             jacobian = jacobian + self._assemble(blocks, iv, jv_, omega * basis.derivative)
             if hill:
                 velocity = self._assemble(blocks, iv, jv_)
+        if self._pieces:
+            f_hat, dz, dv_op = self._piecewise(z, omega, True)
+            residual, jacobian = residual + f_hat, jacobian + dz
+            if hill:
+                velocity = velocity + dv_op
         return Linearization(residual, jacobian, d_omega, velocity)
+
+    def _piecewise(self, z, omega, derivatives: bool):
+        return piecewise_terms(self, z, omega, derivatives)
+
+    def invalid(self, z: np.ndarray, omega: float) -> str | None:
+        """Why the solution ``z`` at ``omega`` [rad/s] is not a motion of the system (friction
+        that would stick: :func:`~.piecewise.sticking`), or ``None``."""
+        return sticking(self, z, omega)
 
     def _assemble(self, blocks, rows, cols, right=None) -> np.ndarray:
         """The ``(m n, m n)`` matrix whose ``(rows[p], cols[p])`` DOF block is

@@ -1,0 +1,220 @@
+"""Harmonic balance of the piecewise elements: the exact switching-phase projection, Coulomb
+friction against Den Hartog's exact motion, and a stop against a shooting solution."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from springmass.nonlinear import CoulombFriction, NonlinearForces, Stop
+from springmass.nonlinear.continuation import Settings, follow
+from springmass.nonlinear.den_hartog import den_hartog
+from springmass.nonlinear.harmonic_balance import (
+    HarmonicBalance,
+    NotConverged,
+    peak_amplitudes,
+    time_response,
+)
+from springmass.nonlinear.piecewise import Indicator, basis_at, sign_changes
+from springmass.system import LinearSystem
+
+RNG = np.random.default_rng(41)
+
+
+def test_indicator_against_fine_sampling_and_finite_differences():
+    H = 5
+    c = RNG.normal(size=2 * H + 1)
+    chi = Indicator(c)
+    L = 2**20  # midpoint rule on the indicator: error <= (number of switches) / L
+    theta = 2 * np.pi * (np.arange(L) + 0.5) / L
+    G = basis_at(theta, H)
+    inside = (G @ c > 0).astype(float)
+    w = np.full(2 * H + 1, 2 / L)
+    w[0] = 1 / L
+    np.testing.assert_allclose(chi.coefficients(), (G * w).T @ inside, atol=2e-5)
+    y = RNG.normal(size=2 * H + 1)
+    np.testing.assert_allclose(chi.galerkin() @ y, (G * w).T @ (inside * (G @ y)), atol=2e-5)
+    h = 1e-5  # the coefficients move with the switching phases: exact derivative
+    fd = np.column_stack(
+        [
+            (Indicator(c + h * e).coefficients() - Indicator(c - h * e).coefficients()) / (2 * h)
+            for e in np.eye(2 * H + 1)
+        ]
+    )
+    np.testing.assert_allclose(chi.moving(np.eye(2 * H + 1)), fd, atol=1e-8)
+
+
+def test_a_grazing_pair_of_switches_is_found():
+    # cos(theta) - (1 - 1e-9): positive on |theta| < acos(1 - 1e-9) ~ 4.5e-5, far below the grid
+    c = np.zeros(3)
+    c[0], c[1] = -(1 - 1e-9), 1.0
+    theta, jump, before = sign_changes(c)
+    half = np.arccos(1 - 1e-9)
+    np.testing.assert_allclose(np.sort(np.mod(theta + np.pi, 2 * np.pi) - np.pi), [-half, half])
+    assert before and sorted(jump) == [-1, 1]
+    np.testing.assert_allclose(Indicator(c).coefficients()[0], half / np.pi, rtol=1e-6)
+
+
+def test_den_hartog_without_viscous_damping_is_the_classic_formula():
+    P, F = 1.0, 0.2
+    for r in (0.8, 1.5, 2.5):
+        U = np.tan(np.pi / (2 * r)) / r
+        classic = np.sqrt(1 / (1 - r**2) ** 2 - (F * U / P) ** 2)
+        assert den_hartog(1.0, 0.0, 1.0, F, P, r).amplitude == pytest.approx(classic, rel=1e-12)
+
+
+def _friction(c=0.0, F=0.2, H=15):
+    force = NonlinearForces(1, (CoulombFriction(1, (0,), F),))
+    return HarmonicBalance(LinearSystem.single(1.0, c, 1.0), force, [1.0], harmonics=H)
+
+
+@pytest.mark.parametrize("damping", [0.0, 0.1])
+@pytest.mark.parametrize("omega", [0.8, 1.5])
+def test_friction_converges_to_den_hartog(damping, omega):
+    # x'' jumps at each reversal, so the truncation error falls like 1/H (measured: 0.015-0.022
+    # / H on these cases); the bound 0.03 / H, and halving from H = 15 to H = 31
+    exact = den_hartog(1.0, damping, 1.0, 0.2, 1.0, omega)
+    errors = []
+    for H in (15, 31):
+        hb = _friction(damping, H=H)
+        z, iterations = hb.solve(omega)
+        assert iterations <= 12 and hb.invalid(z, omega) is None
+        peak = peak_amplitudes(hb.shape(z), 4096)[0]
+        errors.append(abs(peak - exact.amplitude) / exact.amplitude)
+        assert errors[-1] < 0.03 / H
+    assert 1.7 < errors[0] / errors[1] < 2.3
+    # the whole period, not just the peak (phase from the load: HB's t = 0 is the load's max)
+    hb = _friction(damping, H=31)
+    Z = hb.shape(hb.solve(omega)[0])
+    t = np.linspace(0, 2 * np.pi / omega, 513)
+    x_hb = time_response(Z, omega * t + exact.phase)[:, 0]
+    np.testing.assert_allclose(x_hb, exact.displacement(t), atol=3e-3 * exact.amplitude)
+
+
+def test_friction_continuation_completes_and_sticking_is_refused():
+    hb = _friction(0.1, H=7)
+    path = follow(hb, 0.7, 3.0)
+    assert path.complete
+    for z, w in zip(path.z, path.omega):
+        assert hb.invalid(z, w) is None
+    with pytest.raises(NotConverged, match="Coulomb friction at DOF 1 sticks"):
+        follow(_friction(0.1, F=0.5, H=7), 0.6, 1.0)
+
+
+@pytest.mark.parametrize(
+    ("friction", "omega", "sticks"),
+    [(0.5, 0.6, True), (0.5, 0.8, False), (0.7, 0.7, True), (0.7, 1.0, False), (0.7, 1.2, True)],
+)
+def test_sticking_verdict_agrees_with_den_hartog(friction, omega, sticks):
+    # strong friction: harmonic balance still finds a sliding solution, which it refuses
+    # exactly where Den Hartog's motion without stops does not exist
+    hb = _friction(0.1, F=friction, H=7)
+    z, _ = hb.solve(omega)
+    why = hb.invalid(z, omega)
+    if sticks:
+        assert f"sticks at omega = {omega:g} rad/s" in why
+        with pytest.raises(ValueError, match="stick"):
+            den_hartog(1.0, 0.1, 1.0, friction, 1.0, omega)
+    else:
+        assert why is None
+        den_hartog(1.0, 0.1, 1.0, friction, 1.0, omega)
+
+
+M, C, K, GAP, K_C, F_STOP = 1.0, 0.02, 1.0, 0.5, 100.0, 0.1  # configs/impact-oscillator.yaml
+
+
+def _stop_rhs(omega):
+    def rhs(t, s):
+        x, v = s
+        contact = K_C * (x - GAP) if x > GAP else 0.0
+        return [v, (F_STOP * np.cos(omega * t) - C * v - K * x - contact) / M]
+
+    return rhs
+
+
+def _period(s0, omega):
+    """One forcing period by DOP853 (rtol 1e-13), restarted at each contact switch."""
+    rhs, T = _stop_rhs(omega), 2 * np.pi / omega
+
+    def edge(t, s):
+        return s[0] - GAP
+
+    t, s = 0.0, np.array(s0, dtype=float)
+    while True:
+        sol = solve_ivp(rhs, (t, T), s, method="DOP853", rtol=1e-13, atol=1e-15, events=edge)
+        hits = sol.t_events[0]
+        if sol.status != 1 or not hits.size:
+            return sol, sol.y[:, -1]
+        t, s = hits[0], sol.y_events[0][0]
+        nudge = solve_ivp(rhs, (t, min(T, t + 1e-9)), s, method="DOP853", rtol=1e-13)
+        t, s = nudge.t[-1], nudge.y[:, -1]
+        if t >= T:
+            return sol, s
+
+
+def _shooting(s0, omega):
+    """The periodic orbit by Newton on the period map (finite-difference Jacobian)."""
+    s = np.array(s0, dtype=float)
+    for _ in range(12):
+        r = _period(s, omega)[1] - s
+        if np.abs(r).max() < 1e-11:
+            return s
+        J = np.column_stack(
+            [
+                (_period(s + 1e-7 * e, omega)[1] - _period(s - 1e-7 * e, omega)[1]) / 2e-7
+                for e in np.eye(2)
+            ]
+        )
+        s = s - np.linalg.solve(J - np.eye(2), r)
+    raise AssertionError("shooting did not converge")
+
+
+@pytest.fixture(scope="module")
+def impact_curve():
+    force = NonlinearForces(1, (Stop(1, (0,), GAP, K_C, "positive"),))
+    hb = HarmonicBalance(LinearSystem.single(M, C, K), force, [F_STOP], harmonics=15)
+    return force, follow(hb, 0.5, 2.0, Settings(max_points=2000))
+
+
+def test_stop_continuation_completes_through_grazing_and_folds(impact_curve):
+    _, path = impact_curve
+    assert path.complete and len(path.folds) == 2
+    peaks = np.abs(time_response(path.z.reshape(len(path.omega), 31, 1), np.linspace(0, 6.3, 256)))
+    assert peaks.max() > 4 * GAP  # the contact branch, bent to the right far past the gap
+
+
+@pytest.mark.parametrize("target", [1.5, 1.6])
+def test_stop_against_the_shooting_solution(impact_curve, target):
+    # measured: H = 31 errs by 8e-5 of the peak over the period, 1e-5 on the peak itself
+    force, path = impact_curve
+    Z15 = path.z.reshape(len(path.omega), 31)
+    peak = np.abs(time_response(Z15[:, :, None], np.linspace(0, 6.3, 256))).max(axis=(1, 2))
+    # the first point near the target on the contact branch (the stable one, reached first)
+    i = int(np.flatnonzero((peak > 1.5) & (np.abs(path.omega - target) < 0.05))[0])
+    omega = float(path.omega[i])
+    hb = HarmonicBalance(LinearSystem.single(M, C, K), force, [F_STOP], harmonics=31)
+    z0 = np.zeros(hb.size)
+    z0[:31] = Z15[i]
+    Z = hb.shape(hb.solve(omega, z0)[0])
+    s0 = [
+        time_response(Z, np.zeros(1))[0, 0],
+        omega * time_response(hb.basis.derivative @ Z, np.zeros(1))[0, 0],
+    ]
+    s = _shooting(s0, omega)
+    T = 2 * np.pi / omega
+    sol = solve_ivp(
+        _stop_rhs(omega),
+        (0, T),
+        s,
+        method="DOP853",
+        rtol=1e-13,
+        atol=1e-15,
+        dense_output=True,
+        max_step=T / 2000,
+    )
+    t = np.linspace(0, T, 1001)
+    x_ref, x_hb = sol.sol(t)[0], time_response(Z, omega * t)[:, 0]
+    scale = np.abs(x_ref).max()
+    assert np.abs(x_hb - x_ref).max() < 2e-4 * scale
+    assert abs(np.abs(x_hb).max() - scale) < 2e-5 * scale
