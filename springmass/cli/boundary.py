@@ -84,6 +84,7 @@ def _run_guarded(action: Callable[[], None]) -> None:
     import warnings
 
     from ..errors import ConfigError, OutputError, SchedulerError
+    from ..nonlinear.harmonic_balance import NotConverged
     from ..simulation import SimulationDiverged
 
     # numpy's overflow/invalid RuntimeWarnings are not for users: every non-finite result is
@@ -95,6 +96,8 @@ def _run_guarded(action: Callable[[], None]) -> None:
     except ConfigError as exc:
         fail(EXIT_BAD_INPUT, [p.format(exc.source) for p in exc.problems])
     except SimulationDiverged as exc:
+        fail(EXIT_NUMERICAL, [str(exc)])
+    except NotConverged as exc:  # a harmonic-balance sweep with no solution to follow
         fail(EXIT_NUMERICAL, [str(exc)])
     except OutputError as exc:
         fail(EXIT_NUMERICAL, [str(exc)])

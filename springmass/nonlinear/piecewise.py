@@ -68,15 +68,19 @@ def _grid(harmonics: int) -> tuple[np.ndarray, np.ndarray]:
     return grid, g
 
 
-def _roots(c: np.ndarray, nodes: np.ndarray | None = None):
-    """Sign changes of ``u`` (coefficients ``c``) between consecutive ``nodes`` (default the
-    search grid), refined; ``(theta, jump, positive_before)`` as :func:`sign_changes`."""
+def _roots(c: np.ndarray, extra: np.ndarray | None = None):
+    """Sign changes of ``u`` (coefficients ``c``) between consecutive phases of the search
+    grid and ``extra`` (in ``[0, 2 pi)``), refined; ``(theta, jump, positive_before)`` as
+    :func:`sign_changes`."""
     H = (len(c) - 1) // 2
     grid, g = _grid(H)
-    if nodes is None:
-        nodes, u = grid, g @ c
-    else:
-        u = basis_at(nodes, H) @ c
+    nodes_u = g @ c
+    if extra is None:
+        nodes, u = grid, nodes_u
+    else:  # the grid (its basis is cached) merged with a few extra phases
+        nodes = np.concatenate((grid, extra))
+        order = np.argsort(nodes, kind="stable")
+        nodes, u = nodes[order], np.concatenate((nodes_u, basis_at(extra, H) @ c))[order]
     nodes = np.append(nodes, 2 * np.pi)
     u = np.append(u, u[0])
     positive = u > 0
@@ -126,9 +130,7 @@ def sign_changes(c: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool]:
         Whether ``u > 0`` just before ``2 pi`` (so also just before 0).
     """
     c = np.asarray(c, dtype=float)
-    extrema = _roots(_derivative(c))[0]
-    nodes = np.unique(np.concatenate((_grid((len(c) - 1) // 2)[0], extrema)))
-    return _roots(c, nodes)
+    return _roots(c, _roots(_derivative(c))[0])
 
 
 def indicator_spectrum(theta, jump, positive_before: bool, harmonics: int) -> np.ndarray:
