@@ -17,6 +17,7 @@ from springmass.nonlinear.harmonic_balance import (
     time_response,
 )
 from springmass.nonlinear.piecewise import Indicator, basis_at, sign_changes
+from springmass.nonlinear.stability import floquet_exponents, multipliers
 from springmass.system import LinearSystem
 
 RNG = np.random.default_rng(41)
@@ -218,3 +219,52 @@ def test_stop_against_the_shooting_solution(impact_curve, target):
     scale = np.abs(x_ref).max()
     assert np.abs(x_hb - x_ref).max() < 2e-4 * scale
     assert abs(np.abs(x_hb).max() - scale) < 2e-5 * scale
+
+
+def _friction_period(s0, omega, damping=0.1, friction=0.2):
+    """One forcing period of the sliding oscillator, restarted at each velocity reversal."""
+    T, t, s = 2 * np.pi / omega, 0.0, np.array(s0, dtype=float)
+
+    def reversal(t, y):
+        return y[1]
+
+    reversal.terminal = True
+    while True:
+        sign = 1.0 if s[1] >= 0 else -1.0
+
+        def rhs(t, y, sign=sign):
+            return [y[1], np.cos(omega * t) - damping * y[1] - y[0] - friction * sign]
+
+        sol = solve_ivp(rhs, (t, T), s, method="DOP853", rtol=1e-13, atol=1e-15, events=reversal)
+        if sol.status != 1:
+            return sol.y[:, -1]
+        t, s = sol.t_events[0][0], sol.y_events[0][0].copy()
+        s[1] = -1e-14 * sign  # it slides on, the other way (it does not stick here)
+
+
+@pytest.mark.parametrize("omega", [0.8, 1.5])
+def test_friction_stability_against_the_time_domain_period_map(omega):
+    # Hill's method takes friction's dF/dv as the delta at each reversal; the period map of
+    # the event-located motion is the reference (measured agreement 5e-5 and 2e-4 at H = 31)
+    hb = _friction(0.1, H=31)
+    z, _ = hb.solve(omega)
+    Z = hb.shape(z)
+    D = hb.basis.derivative
+    s = np.array(
+        [time_response(Z, np.zeros(1))[0, 0], omega * time_response(D @ Z, np.zeros(1))[0, 0]]
+    )
+    h = 1e-6
+
+    def jacobian(s):
+        cols = [
+            (_friction_period(s + h * e, omega) - _friction_period(s - h * e, omega)) / (2 * h)
+            for e in np.eye(2)
+        ]
+        return np.column_stack(cols)
+
+    for _ in range(3):  # shooting from the harmonic-balance state: converged in 3
+        s = s - np.linalg.solve(jacobian(s) - np.eye(2), _friction_period(s, omega) - s)
+    assert np.abs(_friction_period(s, omega) - s).max() < 1e-10
+    reference = np.sort(np.abs(np.linalg.eigvals(jacobian(s))))
+    hill = np.sort(np.abs(multipliers(floquet_exponents(hb, z, omega), omega)))
+    np.testing.assert_allclose(hill, reference, rtol=1e-3)

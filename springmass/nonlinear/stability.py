@@ -18,7 +18,9 @@ integrating the variational equation over a period costs an ODE solve per point;
 turning point ``dR/dz`` is singular, so ``lambda = 0`` is an exact Hill eigenvalue there: the
 stability changes exactly at the continuation's turning points. :func:`monodromy_multipliers`
 integrates the variational equation along the harmonic-balance orbit; the tests use it to
-check Hill's exponents.
+check Hill's exponents. With Coulomb friction ``P_v`` holds the delta of ``dF/dv`` at each
+velocity reversal (:mod:`.piecewise`), the linearization the time-domain period map with
+located reversals has too (tests: the multipliers agree within 1e-3 at ``H = 31``).
 """
 
 from __future__ import annotations
