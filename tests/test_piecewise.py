@@ -8,6 +8,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from springmass.nonlinear import CoulombFriction, NonlinearForces, Stop
+from springmass.nonlinear.backbone import backbone
 from springmass.nonlinear.continuation import Settings, follow
 from springmass.nonlinear.den_hartog import den_hartog
 from springmass.nonlinear.harmonic_balance import (
@@ -268,3 +269,27 @@ def test_friction_stability_against_the_time_domain_period_map(omega):
     reference = np.sort(np.abs(np.linalg.eigvals(jacobian(s))))
     hill = np.sort(np.abs(multipliers(floquet_exponents(hb, z, omega), omega)))
     np.testing.assert_allclose(hill, reference, rtol=1e-3)
+
+
+def _stop_backbone(A):
+    """Exact frequency [rad/s] of the free undamped motion of amplitude ``A`` (its maximum)
+    against a one-sided stop: a contact arc at ``sqrt((k + k_c) / m)`` about the contact
+    equilibrium, and a free arc at ``sqrt(k / m)`` through the rest of the period."""
+    if A <= GAP:
+        return np.sqrt(K / M)
+    w_c, x_e = np.sqrt((K + K_C) / M), K_C * GAP / (K + K_C)
+    t_c = np.arccos((GAP - x_e) / (A - x_e)) / w_c  # from the maximum to the gap
+    v = (A - x_e) * w_c * np.sin(w_c * t_c)
+    w_n = np.sqrt(K / M)
+    R = np.hypot(GAP, v / w_n)
+    return 2 * np.pi / (2 * t_c + (2 * np.pi - 2 * np.arccos(GAP / R)) / w_n)
+
+
+def test_stop_backbone_against_the_exact_piecewise_linear_one():
+    # measured: 1.2e-3 of the frequency at H = 15, 5e-5 at H = 31 (40 amplitudes to 4 m)
+    force = NonlinearForces(1, (Stop(1, (0,), GAP, K_C, "positive"),))
+    A = np.array([0.3, 0.8, 1.5, 3.0])
+    b = backbone(LinearSystem.single(M, 0.0, K), force, A, harmonics=15)
+    exact = np.array([_stop_backbone(a) for a in A])
+    np.testing.assert_allclose(b.omega, exact, rtol=2e-3)
+    assert b.omega[0] == pytest.approx(1.0, abs=1e-12)  # below the gap: linear

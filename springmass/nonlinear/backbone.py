@@ -128,7 +128,17 @@ def backbone(
             u = u + (u - solutions[-2]) * (a - A[i - 1]) / (A[i - 1] - A[i - 2])
         elif i == 1:
             u = u * np.append(np.full(m * n, a / A[0]), [1.0, 1.0])
-        u = _solve(problem, u, a, j, tol * scale * a, max_iter)
+        try:
+            u = _solve(problem, u, a, j, tol * scale * a, max_iter)
+        except NotConverged:
+            if i == 0:
+                raise
+            try:
+                u = _substeps(problem, solutions[-1], A[i - 1], a, j, tol * scale, max_iter)
+            except NotConverged:
+                raise NotConverged(
+                    f"backbone: no free periodic solution found at amplitude {a:.6g} m"
+                ) from None
         solutions.append(u)
     U = np.array(solutions)
     coefficients = U[:, :-2].reshape(len(A), m, n)
@@ -140,6 +150,21 @@ def backbone(
         dof=j,
         harmonics=problem.harmonics,
     )
+
+
+def _substeps(problem: HarmonicBalance, u, a0, a1, j, tol, max_iter, depth: int = 6):
+    """From the solution ``u`` at amplitude ``a0`` to ``a1`` in halved amplitude steps (a
+    contact onset between them bends the backbone beyond the secant's reach)."""
+    middle = 0.5 * (a0 + a1)
+    for a_from, a_to in ((a0, middle), (middle, a1)):
+        guess = u * np.append(np.full(len(u) - 2, a_to / a_from), [1.0, 1.0])
+        try:
+            u = _solve(problem, guess, a_to, j, tol * a_to, max_iter)
+        except NotConverged:
+            if depth == 0:
+                raise
+            u = _substeps(problem, u, a_from, a_to, j, tol, max_iter, depth - 1)
+    return u
 
 
 def _solve(problem: HarmonicBalance, u, a, j, tol, max_iter):
@@ -164,5 +189,17 @@ def _solve(problem: HarmonicBalance, u, a, j, tol, max_iter):
         J[:size, size] = lin.omega_derivative + xi * DM @ z
         J[:size, size + 1] = omega * DM @ z
         J[size, :size], J[size + 1, :size] = phase, level
-        u = u - np.linalg.solve(J, R)
+        step = np.linalg.solve(J, R)
+        # halve the step while it does not reduce |R| (a stop's contact onset between two
+        # amplitudes bends the backbone: the full step can leave the curve)
+        for _ in range(12):
+            trial = u - step
+            z, omega, xi = trial[:-2], trial[-2], trial[-1]
+            if omega > 0:
+                r = problem.residual(z, omega) + xi * omega * DM @ z
+                norm = np.linalg.norm(np.concatenate((r, [phase @ z, level @ z - a])))
+                if np.isfinite(norm) and norm < np.linalg.norm(R):
+                    break
+            step = step / 2
+        u = trial
     raise NotConverged(f"backbone: no free periodic solution found at amplitude {a:.6g} m")
