@@ -102,6 +102,9 @@ def test_friction_continuation_completes_and_sticking_is_refused():
         assert hb.invalid(z, w) is None
     with pytest.raises(NotConverged, match="Coulomb friction at DOF 1 sticks"):
         follow(_friction(0.1, F=0.5, H=7), 0.6, 1.0)
+    # far below: no sliding solution to start from at all
+    with pytest.raises(NotConverged, match="with Coulomb friction the motion may stick"):
+        follow(_friction(0.1, H=7), 0.3, 1.0)
 
 
 @pytest.mark.parametrize(

@@ -213,7 +213,16 @@ def follow(
         s.tol,
         at_point is not None,
     )
-    z0 = problem.solve_ramped(omega_start, tol=s.tol)
+    try:
+        z0 = problem.solve_ramped(omega_start, tol=s.tol)
+    except NotConverged as exc:
+        if problem.has_friction:  # the sliding solution does not exist where it sticks
+            raise NotConverged(
+                f"{exc}; with Coulomb friction the motion may stick at this frequency "
+                "(harmonic balance follows only motion that slides): start the range higher "
+                "or lower the friction"
+            ) from None
+        raise
     why = problem.invalid(z0, omega_start)
     if why is not None:
         raise NotConverged(f"at the start of the range, omega = {omega_start:.6g} rad/s: {why}")

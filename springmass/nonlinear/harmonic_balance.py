@@ -132,6 +132,11 @@ class HarmonicBalance:
         object.__setattr__(self, "load", load.ravel())
 
     @property
+    def has_friction(self) -> bool:
+        """Whether a Coulomb friction element is among the forces."""
+        return any(isinstance(e, CoulombFriction) for e in self._pieces)
+
+    @property
     def n_dof(self) -> int:
         """``n``, the number of DOFs."""
         return self.system.n_dof
