@@ -16,7 +16,9 @@ Problems (SI units), load ``F cos(omega t)``, ``H = 7`` harmonics, 64 AFT sample
 Each continuation is given a step so that it uses 200 points (``Settings(max_points=200,
 step_max=...)``; the count is printed). Timed: ``follow`` alone (continuation, corrector,
 fold refinement) and ``frequency_response`` (that plus Hill's stability of every point and
-the result object). Targets: 1-DOF <= 1 s, 2-DOF <= 3 s, for the continuation of 200 points.
+the result object). Targets: 1-DOF <= 1 s, 2-DOF <= 3 s, for the whole 200-point response
+(continuation, stability and result: what ``springmass sweep`` computes); the verdict is of
+that time.
 Best of N wall times with ``time.perf_counter`` (and the CPU time of that run, by
 ``time.process_time``: on a loaded machine the wall time is the CPU time stretched by the
 other processes) after a warm-up, garbage collection off; one BLAS thread, as the
