@@ -18,7 +18,9 @@ integrating the variational equation over a period costs an ODE solve per point;
 turning point ``dR/dz`` is singular, so ``lambda = 0`` is an exact Hill eigenvalue there: the
 stability changes exactly at the continuation's turning points. :func:`monodromy_multipliers`
 integrates the variational equation along the harmonic-balance orbit; the tests use it to
-check Hill's exponents.
+check Hill's exponents. With Coulomb friction ``P_v`` holds the delta of ``dF/dv`` at each
+velocity reversal (:mod:`.piecewise`), the linearization the time-domain period map with
+located reversals has too (tests: the multipliers agree within 1e-3 at ``H = 31``).
 """
 
 from __future__ import annotations
@@ -26,14 +28,22 @@ from __future__ import annotations
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from .harmonic_balance import HarmonicBalance, time_response
+from .harmonic_balance import HarmonicBalance, Linearization, time_response
 
 #: Real parts above ``STABILITY_TOL * omega`` count as growing (unstable).
 STABILITY_TOL = 1e-9
 
 
-def floquet_exponents(problem: HarmonicBalance, z: np.ndarray, omega: float) -> np.ndarray:
+def floquet_exponents(
+    problem: HarmonicBalance,
+    z: np.ndarray,
+    omega: float,
+    linearization: Linearization | None = None,
+) -> np.ndarray:
     """The ``2 n`` Floquet exponents [1/s] of the solution ``z`` at ``omega`` [rad/s].
+
+    ``linearization`` is ``problem.linearize(z, omega, hill=True)`` when the caller has it
+    (the continuation does: :func:`~springmass.nonlinear.continuation.follow`'s ``at_point``).
 
     Returns
     -------
@@ -41,12 +51,18 @@ def floquet_exponents(problem: HarmonicBalance, z: np.ndarray, omega: float) -> 
         Sorted by decreasing real part (the first decides the stability).
     """
     n, size = problem.n_dof, problem.size
-    lin = problem.linearize(z, omega)
+    lin = linearization
+    if lin is None or lin.velocity_operator is None:
+        lin = problem.linearize(z, omega, hill=True)
     delta1 = omega * problem._DM2 + problem._Cb + lin.velocity_operator
     companion = np.zeros((2 * size, 2 * size))
     companion[:size, size:] = np.eye(size)
-    companion[size:, :size] = -problem._Minv @ lin.jacobian
-    companion[size:, size:] = -problem._Minv @ delta1
+    if problem.unit_mass:  # M = I (most scenarios): no products with M^-1
+        companion[size:, :size] = -lin.jacobian
+        companion[size:, size:] = -delta1
+    else:
+        companion[size:, :size] = -problem._Minv @ lin.jacobian
+        companion[size:, size:] = -problem._Minv @ delta1
     eigenvalues = np.linalg.eigvals(companion)
     chosen = eigenvalues[np.argsort(np.abs(eigenvalues.imag), kind="stable")[: 2 * n]]
     return chosen[np.argsort(-chosen.real, kind="stable")]
