@@ -9,7 +9,9 @@ title: "Hardening Duffing x'' + 0.05 x' + x + x^3 = 0.1 cos(omega t): the S-curv
 # c omega A = F on the backbone, A ~ 1.3 m at omega ~ 1.52 rad/s. Between the two folds
 # (omega ~ 1.17 and ~ 1.52 rad/s) three periodic responses coexist, the middle one
 # unstable: a sweep up follows the upper branch to omega ~ 1.52 and drops; a sweep down
-# follows the lower one to omega ~ 1.17 and leaps up.
+# follows the lower one to omega ~ 1.17 and leaps up. The stepped-sine experiment (time
+# domain, up then down, each step from the last steady state) is run beside the curve and
+# checked against it: jumps within 1 %, amplitudes within 1e-3 away from the jumps.
 system:
   mass: 1.0          # kg
   stiffness: 1.0     # N/m
@@ -22,3 +24,4 @@ sweep:
   ratio: {start: 0.5, stop: 2.0, points: 400}   # omega / omega_n; points bounds the continuation
   harmonics: 7       # odd harmonics 3, 5, 7 of the cubic spring are kept
   method: harmonic-balance
+  stepped_sine: {points: 31}   # the experiment up and down 31 frequencies of the range

@@ -1,5 +1,6 @@
 """``springmass sweep`` of a scenario with ``nonlinear:`` forces: the harmonic-balance
-frequency response (or the stepped-sine experiment up and down) and its backbone."""
+frequency response (or the stepped-sine experiment up and down, or both, the experiment
+checked against the curve) and its backbone."""
 
 from __future__ import annotations
 
@@ -23,6 +24,7 @@ def nonlinear_sweep(scenario: Scenario, points: int | None = None) -> NonlinearF
     from ..nonlinear.continuation import Settings
     from ..nonlinear.frequency_response import frequency_response
     from ..nonlinear.stepped_sine import hysteresis
+    from ..nonlinear.sweep_check import check_stepped_sine
     from ..scenario import nonlinear_sweep as limits
 
     case, sweep = scenario.case, scenario.sweep
@@ -38,21 +40,8 @@ def nonlinear_sweep(scenario: Scenario, points: int | None = None) -> NonlinearF
             raise ConfigError(scenario.source, [problem])
     H = sweep.harmonics or limits.DEFAULT_HARMONICS
     F = case.force_amplitude
-    curve = up = down = None
-    if sweep.method == "stepped-sine":
-        up, down = hysteresis(
-            case.system,
-            case.nonlinear,
-            F,
-            omega,
-            dof=int(np.argmax(np.abs(F))),
-            harmonics=H,
-            tolerance=limits.STEPPED_TOLERANCE,
-            max_periods=limits.STEPPED_MAX_PERIODS,
-            refine=limits.STEPPED_REFINE,
-        )
-        top = max(float(up.peak.max()), float(down.peak.max()))
-    else:
+    curve = up = down = check = None
+    if sweep.method != "stepped-sine":
         settings = Settings(max_points=max(count, 2))
         curve = frequency_response(
             case.system,
@@ -64,6 +53,27 @@ def nonlinear_sweep(scenario: Scenario, points: int | None = None) -> NonlinearF
             settings=settings,
         )
         top = float(curve.peak.max())
+    if sweep.method == "stepped-sine" or sweep.stepped_sine is not None:
+        if curve is not None:  # the experiment beside the curve, on its own grid
+            omega, _ = scenario.sweep_grid(case.system, sweep.stepped_sine.points, case.modes)
+        up, down = hysteresis(
+            case.system,
+            case.nonlinear,
+            F,
+            omega,
+            dof=int(np.argmax(np.abs(F))),
+            harmonics=H,
+            tolerance=limits.STEPPED_TOLERANCE,
+            max_periods=limits.STEPPED_MAX_PERIODS,
+            refine=limits.STEPPED_REFINE,
+            steps_per_period=limits.float_steps(
+                case.system, case.nonlinear, F, float(omega[0]), curve
+            ),
+        )
+        if curve is None:
+            top = max(float(up.peak.max()), float(down.peak.max()))
+        else:
+            check = check_stepped_sine(curve, up, down, case.system, case.nonlinear, F)
     return NonlinearFrequencySweep(
         method=sweep.method or "harmonic-balance",
         reference=float(reference),
@@ -72,6 +82,7 @@ def nonlinear_sweep(scenario: Scenario, points: int | None = None) -> NonlinearF
         down=down,
         backbone=_backbone(case, H, top),
         harmonics=H,
+        check=check,
     )
 
 

@@ -82,6 +82,7 @@ def run_analyses(
         else:
             study = run_study_members(scenario, integrator, points)
     warnings = list(ts.warnings) if ts is not None else []
+    warnings += list(getattr(sw, "warnings", ()))  # a nonlinear sweep's (stepped sine)
     for values, member_ts, _ in study if isinstance(study, list) else []:
         if member_ts is not None:
             warnings += [f"study member {member_label(values)}: {w}" for w in member_ts.warnings]

@@ -1,12 +1,15 @@
 """The stepped-sine experiment in the time domain: the reference for harmonic balance.
 
 At each frequency of a list the system ``M x'' + C x' + K x + f_nl(x, x') = F cos(omega t)``
-is integrated (scipy ``solve_ivp``, DOP853) from the last steady state until the state at the
-start of a forcing period stops changing: with ``d_k`` the change over period ``k`` and
-``rho`` the largest ratio ``d_k / d_{k-1}`` over the last few periods (the transient's decay
-per period), the remaining distance to the steady state is about ``d_k / (1 - rho)``, and the
-step is converged when that is below ``tolerance`` times the state's size. Near a turning
-point the decay slows down (a Floquet multiplier tends to 1), which this estimate sees.
+is integrated (scipy ``solve_ivp``, DOP853; or, for one DOF, the classical RK4 on Python
+floats at a fixed number of steps per period) from the last steady state until the state at
+the start of a forcing period stops changing: with ``d_k`` the change over period ``k`` and
+``rho`` the spectral radius of the period map's Jacobian fitted to the last changes (the
+transient's decay per period), the remaining distance to the steady state is about
+``d_k / (1 - rho)``, and the step is converged when that is below ``tolerance`` times the
+state's size. Near a turning point the decay slows down (a Floquet multiplier tends to 1),
+which this estimate sees. The transient's end is extrapolated from the same fit (see
+:func:`_settle`), and each extrapolation is kept only when the integration confirms it.
 
 A jump is a relative change of the watched DOF's fundamental amplitude by more than
 ``jump_threshold`` between two steps; it is bracketed by bisection (``refine`` halvings),
@@ -18,7 +21,7 @@ shrinks under bisection, a jump does not).
 
 from __future__ import annotations
 
-import itertools
+import math
 from typing import Any
 
 import numpy as np
@@ -37,15 +40,20 @@ MAX_PERIODS = 100_000
 MAX_TOTAL_PERIODS = 10_000_000
 #: Phases sampled on the steady period (for its Fourier coefficients and peak).
 PERIOD_SAMPLES = 256
+#: Bound on the fixed steps per period of the 1-DOF float engine.
+MAX_STEPS_PER_PERIOD = 4096
 
 
-class _Oscillator:
-    """The first-order right-hand side ``y = [x, v]`` at one forcing frequency."""
+class _Adaptive:
+    """Periods of ``M x'' + C x' + K x + f_nl = F cos(omega t)`` by scipy's DOP853 at
+    ``rtol``, ``y = [x, v]``, ``t = 0`` at the start of every period."""
 
-    def __init__(self, system: LinearSystem, force: Any, amplitude: np.ndarray):
+    samples = PERIOD_SAMPLES
+
+    def __init__(self, system: LinearSystem, force: Any, amplitude: np.ndarray, rtol: float):
         self.M_inv = np.linalg.inv(system.M)
         self.C, self.K, self.force, self.F = system.C, system.K, force, amplitude
-        self.n = system.n_dof
+        self.n, self.rtol = system.n_dof, rtol
         # a displacement scale for the absolute tolerance: the static deflection
         stiffness = np.linalg.norm(system.K, 2) or np.linalg.norm(system.M, 2)
         self.scale = float(np.linalg.norm(amplitude)) / stiffness or 1.0
@@ -60,55 +68,137 @@ class _Oscillator:
 
         return f
 
-    def settle(self, y0, omega, tolerance, max_periods, rtol):
-        """``(y, periods, converged)``: the state at the start of a steady period."""
-        T = 2 * np.pi / omega
-        f = self.rhs(omega)
-        y, periods, deltas, chunk = np.array(y0, dtype=float), 0, [], 4
-        while periods < max_periods:
-            chunk = min(chunk, max_periods - periods)
-            sol = solve_ivp(
-                f,
-                (0.0, chunk * T),
-                y,
-                method="DOP853",
-                t_eval=T * np.arange(1, chunk + 1),
-                rtol=rtol,
-                atol=rtol * 1e-3 * max(np.abs(y).max(), self.scale),
-            )
-            if sol.status != 0 or not np.all(np.isfinite(sol.y)):
-                raise ArithmeticError(
-                    f"stepped sine: the time integration failed at omega = {omega:.6g} rad/s"
-                )
-            for y_next in sol.y.T:
-                periods += 1
-                deltas.append(np.linalg.norm(y_next - y))
-                y = y_next
-                recent = deltas[-6:]
-                if len(recent) >= 3:
-                    ratios = [b / a for a, b in itertools.pairwise(recent) if a > 0]
-                    rho = min(max(ratios, default=0.0), 0.999)
-                    if deltas[-1] / (1 - rho) <= tolerance * np.linalg.norm(y):
-                        return y, periods, True
-            chunk = min(2 * chunk, 64)
-        return y, periods, False
-
-    def period(self, y0, omega, rtol, basis: FourierBasis):
-        """Coefficients ``(2H + 1, n)``, peak ``(n,)`` and end state of one period from ``y0``."""
-        T = 2 * np.pi / omega
-        N = basis.samples
-        t = T * np.arange(N + 1) / N
+    def _solve(self, y0, omega, t_eval):
         sol = solve_ivp(
             self.rhs(omega),
-            (0.0, T),
+            (0.0, t_eval[-1]),
             y0,
             method="DOP853",
-            t_eval=t,
-            rtol=rtol,
-            atol=rtol * 1e-3 * max(np.abs(y0).max(), self.scale),
+            t_eval=t_eval,
+            rtol=self.rtol,
+            atol=self.rtol * 1e-3 * max(np.abs(y0).max(), self.scale),
         )
-        x = sol.y[: self.n, :N].T
-        return basis.project(x), np.abs(x).max(axis=0), sol.y[:, -1]
+        if sol.status != 0 or not np.all(np.isfinite(sol.y)):
+            raise ArithmeticError(
+                f"stepped sine: the time integration failed at omega = {omega:.6g} rad/s"
+            )
+        return sol.y
+
+    def periods(self, y0, omega, count: int) -> np.ndarray:
+        """The states at the ends of ``count`` periods from ``y0``, shape (count, 2n)."""
+        return self._solve(y0, omega, (2 * np.pi / omega) * np.arange(1, count + 1)).T
+
+    def period(self, y0, omega) -> tuple[np.ndarray, np.ndarray]:
+        """``x`` on :attr:`samples` phases of one period from ``y0``, shape (N, n), and
+        the end state (2n,)."""
+        N = self.samples
+        y = self._solve(y0, omega, (2 * np.pi / omega) * np.arange(1, N + 1) / N)
+        x = np.concatenate((np.asarray(y0, dtype=float)[None, : self.n], y[: self.n, :-1].T))
+        return x, y[:, -1]
+
+
+class _FloatRK4:
+    """Periods of a 1-DOF system by the classical RK4 on Python floats, ``samples`` fixed
+    steps per period (the phases of the force repeat every period: its values at the
+    half steps are computed once). A 1-DOF state is two numbers, on which numpy's
+    per-call cost dominates; here a period of 64 steps takes some 0.2 ms."""
+
+    def __init__(self, system: LinearSystem, force: Any, amplitude: np.ndarray, steps: int):
+        from .scalar import element_function
+
+        self.m, self.c, self.k = (float(a[0, 0]) for a in (system.M, system.C, system.K))
+        parts = [element_function(e) for e in force.elements] or [lambda d, s: 0.0]
+        self.g = parts[0] if len(parts) == 1 else (lambda d, s: sum(p(d, s) for p in parts))
+        self.samples = steps
+        F = float(amplitude[0])
+        self.load = [F * math.cos(math.pi * j / steps) for j in range(2 * steps + 1)]
+
+    def _run(self, x: float, v: float, omega: float, xs: list | None):
+        """One period from ``(x, v)``; the displacements at the step starts go to ``xs``."""
+        N, g, c, k, load = self.samples, self.g, self.c, self.k, self.load
+        h = 2 * math.pi / (omega * N)
+        h2, h6, im = 0.5 * h, h / 6, 1.0 / self.m
+        for i in range(N):
+            if xs is not None:
+                xs.append(x)
+            f0, f1, f2 = load[2 * i], load[2 * i + 1], load[2 * i + 2]
+            a1 = (f0 - c * v - k * x - g(x, v)) * im
+            x2, v2 = x + h2 * v, v + h2 * a1
+            a2 = (f1 - c * v2 - k * x2 - g(x2, v2)) * im
+            x3, v3 = x + h2 * v2, v + h2 * a2
+            a3 = (f1 - c * v3 - k * x3 - g(x3, v3)) * im
+            x4, v4 = x + h * v3, v + h * a3
+            a4 = (f2 - c * v4 - k * x4 - g(x4, v4)) * im
+            x += h6 * (v + 2 * (v2 + v3) + v4)
+            v += h6 * (a1 + 2 * (a2 + a3) + a4)
+        if not (math.isfinite(x) and math.isfinite(v)):
+            raise ArithmeticError(
+                f"stepped sine: the time integration failed at omega = {omega:.6g} rad/s"
+            )
+        return x, v
+
+    def periods(self, y0, omega, count: int) -> np.ndarray:
+        x, v = float(y0[0]), float(y0[1])
+        out = np.empty((count, 2))
+        try:
+            for i in range(count):
+                x, v = self._run(x, v, omega, None)
+                out[i] = x, v
+        except OverflowError:  # a float power overflowed: the state is no longer finite
+            raise ArithmeticError(
+                f"stepped sine: the time integration failed at omega = {omega:.6g} rad/s"
+            ) from None
+        return out
+
+    def period(self, y0, omega) -> tuple[np.ndarray, np.ndarray]:
+        xs: list[float] = []
+        x, v = self._run(float(y0[0]), float(y0[1]), omega, xs)
+        return np.array(xs)[:, None], np.array([x, v])
+
+
+def _settle(engine, y0, omega, tolerance, max_periods):
+    """``(y, periods, converged)``: the state at the start of a steady period.
+
+    Periods are integrated in cycles of ``m + 1`` (``m = 2n``, the state's size). The
+    cycle's differences ``d_i`` fit the period map's Jacobian ``J`` (``d_{i+1} = J d_i``),
+    whose spectral radius ``rho`` is the transient's decay per period (when a cycle's
+    changes fit no decaying map, at the integrator's noise, the last decay fitted holds);
+    the step is steady when ``|d| / (1 - rho) <= tolerance |y|``. Otherwise, while ``rho < 1``, the
+    transient's end is extrapolated, ``y + (I - J)^-1 J d`` (vector Steffensen), and kept
+    only when the next cycle's first change is smaller than the last one (an
+    extrapolation that overshoots off the branch is undone and the step then iterates
+    plainly): the steady state the experiment would reach, found in tens of periods
+    rather than the hundreds a lightly damped transient takes.
+    """
+    y = np.array(y0, dtype=float)
+    m = y.size
+    periods, last, fallback, accelerate, decay = 0, None, None, True, 0.999
+    while periods < max_periods:
+        count = min(m + 1, max_periods - periods)
+        states = engine.periods(y, omega, count)
+        periods += count
+        d = np.diff(np.vstack((y, states)), axis=0)
+        end, change = states[-1], np.linalg.norm(d[-1])
+        if last is not None and np.linalg.norm(d[0]) >= last:
+            # the extrapolated start is no nearer the steady state: undo it
+            y, last, accelerate = fallback, None, False
+            continue
+        if count < m + 1:
+            return end, periods, False
+        J = np.linalg.lstsq(d[:-1], d[1:], rcond=1e-12)[0].T
+        rho = float(np.abs(np.linalg.eigvals(J)).max())
+        if rho < 1:
+            decay = rho
+        # changes at the integrator's noise fit no map (rho >= 1): the last decay seen holds
+        size = np.linalg.norm(end)
+        if change / (1 - min(decay, 0.999)) <= tolerance * size:
+            return end, periods, True
+        y, last = end, None
+        if accelerate and rho < 1:
+            step = np.linalg.solve(np.eye(m) - J, J @ d[-1])
+            if np.all(np.isfinite(step)) and np.linalg.norm(step) <= size:
+                y, last, fallback = end + step, change, end
+    return y, periods, False
 
 
 def stepped_sine(
@@ -125,6 +215,7 @@ def stepped_sine(
     jump_threshold: float = 0.2,
     refine: int = 6,
     rtol: float = 1e-8,
+    steps_per_period: int | None = None,
 ) -> SteppedSine:
     """One pass of the stepped-sine experiment over ``omegas`` [rad/s], in the given order.
 
@@ -150,6 +241,11 @@ def stepped_sine(
         Bisections of each jump's frequency bracket (0: none).
     rtol : float
         DOP853's relative tolerance.
+    steps_per_period : int, optional
+        Of one DOF: integrate by the classical RK4 on floats with this many fixed steps per
+        forcing period (its error, about ``(2 pi / N)^4 / 30`` of the amplitude
+        per period of the highest harmonic resolved, replaces ``rtol``'s); by
+        default DOP853 at ``rtol``, for any number of DOF.
     """
     require_system(system)
     n = system.n_dof
@@ -184,14 +280,28 @@ def stepped_sine(
     y = np.zeros(2 * n) if initial_state is None else np.array(initial_state, dtype=float)
     if y.shape != (2 * n,):
         raise ValueError(f"`initial_state` must have shape ({2 * n},); got {y.shape}")
-    oscillator = _Oscillator(system, force, F)
-    basis = FourierBasis(harmonics, PERIOD_SAMPLES)
+    if steps_per_period is None:
+        engine = _Adaptive(system, force, F, rtol)
+    else:
+        if n != 1:
+            raise ValueError(
+                f"`steps_per_period` is of a 1-DOF system (the float RK4); this one has {n} DOF"
+            )
+        if not isinstance(steps_per_period, (int, np.integer)) or not (
+            2 * harmonics + 1 <= steps_per_period <= MAX_STEPS_PER_PERIOD
+        ):
+            raise ValueError(
+                f"`steps_per_period` must be a whole number in {2 * harmonics + 1}.."
+                f"{MAX_STEPS_PER_PERIOD} (>= 2 harmonics + 1); got {steps_per_period!r}"
+            )
+        engine = _FloatRK4(system, force, F, int(steps_per_period))
+    basis = FourierBasis(harmonics, engine.samples)
 
     def step(y0, omega):
         """``(Z, peak, y_end, periods, converged, omega)`` of one step from ``y0``."""
-        y_start, periods, converged = oscillator.settle(y0, omega, tolerance, max_periods, rtol)
-        Z, peak, y_end = oscillator.period(y_start, omega, rtol, basis)
-        return Z, peak, y_end, periods + 1, converged, omega
+        y_start, periods, converged = _settle(engine, y0, omega, tolerance, max_periods)
+        x, y_end = engine.period(y_start, omega)
+        return basis.project(x), np.abs(x).max(axis=0), y_end, periods + 1, converged, omega
 
     rows, jumps = [], []
     for omega in w:

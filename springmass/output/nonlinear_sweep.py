@@ -15,6 +15,13 @@ periods``, the pass up (``direction`` 1) then the pass down (-1), in the order r
 ``converged`` 1 when the step reached its steady state within the period budget,
 ``periods`` the forcing periods integrated.
 
+With ``sweep.stepped_sine`` beside harmonic balance, ``stepped_sine.csv`` holds the
+experiment's rows in the stepped-sine layout, and ``summary.json``'s ``stepped_sine`` its
+passes and ``stepped_sine_check`` the agreement: per direction the experiment's and the
+turning points' jump frequencies [rad/s] and their relative errors, the largest relative
+amplitude error away from the jumps, the steps compared / near a jump / unsolved, the
+bounds, ``agrees`` and the problems (also warnings of the run).
+
 ``summary.json``'s ``jump_up`` / ``jump_down``: where a sweep up / down *in frequency*
 jumps (from the turning points, or the experiment's bracketed jumps), ``omega`` [rad/s]
 and ``ratio``.
@@ -40,15 +47,24 @@ def _columns(omega, reference, amplitude, peak) -> tuple[list[str], list]:
 def sweep_csv(nsw) -> bytes:
     """``sweep.csv`` of a nonlinear sweep (see the module docstring)."""
     if nsw.curve is not None:
-        c = nsw.curve
-        header, columns = _columns(c.omega, nsw.reference, c.amplitude, c.peak)
-        header.append("stable")
-        columns.append(c.stable.astype(int))
-        _, H1, n = c.amplitude.shape
-        for k in range(H1):
-            header += [f"harmonic_{k}_{j}" for j in range(1, n + 1)]
-            columns += list(c.amplitude[:, k].T)
-        return csv_bytes(header, columns)
+        return _curve_csv(nsw)
+    return stepped_csv(nsw)
+
+
+def _curve_csv(nsw) -> bytes:
+    c = nsw.curve
+    header, columns = _columns(c.omega, nsw.reference, c.amplitude, c.peak)
+    header.append("stable")
+    columns.append(c.stable.astype(int))
+    _, H1, n = c.amplitude.shape
+    for k in range(H1):
+        header += [f"harmonic_{k}_{j}" for j in range(1, n + 1)]
+        columns += list(c.amplitude[:, k].T)
+    return csv_bytes(header, columns)
+
+
+def stepped_csv(nsw) -> bytes:
+    """The experiment's rows, up then down (see the module docstring)."""
     passes = (nsw.up, nsw.down)
     omega = np.concatenate([p.omega for p in passes])
     amplitude = np.concatenate([p.amplitude for p in passes])
@@ -67,10 +83,13 @@ def nonlinear_sweep_files(scenario: Scenario, nsw) -> dict[str, bytes | Deferred
     from .figures.nonlinear_sweep import nonlinear_sweep_figure
 
     title = scenario.title or scenario.name
-    return {
+    files = {
         "sweep.csv": sweep_csv(nsw),
         "sweep_amplitude.png": png(nonlinear_sweep_figure, nsw, title),
     }
+    if nsw.curve is not None and nsw.up is not None:
+        files["stepped_sine.csv"] = stepped_csv(nsw)
+    return files
 
 
 def _at(omega: float, reference: float) -> dict:
@@ -103,16 +122,15 @@ def nonlinear_sweep_summary(nsw) -> dict:
             jump_down=[_at(p.omega, ref) for p in c.turning_points if p.sweep == -1],
             max_peak=[float(a) for a in c.peak.max(axis=0)],
         )
-    else:
-        for key, p in (("up", nsw.up), ("down", nsw.down)):
-            out[key] = {
-                "points": int(p.omega.size),
-                "unconverged": int(np.count_nonzero(~p.converged)),
-                "periods": int(p.periods.sum()),
-                "max_peak": [float(a) for a in p.peak.max(axis=0)],
-            }
-        out["jump_up"] = [_jump(j, ref) for j in nsw.up.jumps]
-        out["jump_down"] = [_jump(j, ref) for j in nsw.down.jumps]
+    if nsw.up is not None:
+        experiment = _passes(nsw, ref)
+        if nsw.curve is None:
+            out.update(experiment)
+        else:
+            out["stepped_sine"] = experiment
+            out["stepped_sine_check"] = _check(nsw.check)
+    if nsw.warnings:
+        out["warnings"] = list(nsw.warnings)
     b = nsw.backbone
     out["backbone"] = (
         None
@@ -124,6 +142,42 @@ def nonlinear_sweep_summary(nsw) -> dict:
         }
     )
     return {"nonlinear_sweep": out}
+
+
+def _passes(nsw, ref: float) -> dict:
+    out = {}
+    for key, p in (("up", nsw.up), ("down", nsw.down)):
+        out[key] = {
+            "points": int(p.omega.size),
+            "unconverged": int(np.count_nonzero(~p.converged)),
+            "periods": int(p.periods.sum()),
+            "max_peak": [float(a) for a in p.peak.max(axis=0)],
+        }
+    out["jump_up"] = [_jump(j, ref) for j in nsw.up.jumps]
+    out["jump_down"] = [_jump(j, ref) for j in nsw.down.jumps]
+    return out
+
+
+def _check(c) -> dict:
+    return {
+        "agrees": c.agrees,
+        "jumps": {
+            {1: "up", -1: "down"}[j.direction]: {
+                "experiment": [float(w) for w in j.experiment],
+                "harmonic_balance": [float(w) for w in j.harmonic_balance],
+                "relative_error": [float(e) for e in j.relative_error],
+            }
+            for j in c.jumps
+        },
+        "amplitude_error": None if np.isnan(c.amplitude_error) else float(c.amplitude_error),
+        "steps_compared": c.compared,
+        "steps_near_jumps": c.near_jumps,
+        "steps_unsolved": c.unsolved,
+        "jump_tolerance": c.jump_tolerance,
+        "amplitude_tolerance": c.amplitude_tolerance,
+        "margin": c.margin,
+        "problems": list(c.problems),
+    }
 
 
 def _jump(j, reference: float) -> dict:

@@ -200,6 +200,70 @@ class SteppedSine:
 
 
 @dataclass(frozen=True, eq=False)
+class JumpAgreement:
+    """One jump direction of a stepped-sine experiment beside harmonic balance.
+
+    Attributes
+    ----------
+    direction : int
+        ``+1`` for the sweep up in frequency, ``-1`` for the sweep down.
+    experiment, harmonic_balance : tuple of float
+        The experiment's bracketed jump frequencies and the turning points where a sweep in
+        this direction jumps [rad/s], each sorted.
+    relative_error : tuple of float
+        ``|experiment - harmonic_balance| / harmonic_balance`` of each pair (when both
+        counts are equal, else empty).
+    """
+
+    direction: int
+    experiment: tuple[float, ...]
+    harmonic_balance: tuple[float, ...]
+    relative_error: tuple[float, ...]
+
+
+@dataclass(frozen=True, eq=False)
+class SteppedSineCheck:
+    """The stepped-sine experiment checked against the harmonic-balance curve.
+
+    Attributes
+    ----------
+    jumps : tuple of JumpAgreement
+        Up (``+1``) then down (``-1``).
+    amplitude_error : float
+        The largest ``max_j |A_j - A_j^HB| / max_j A_j^HB`` of the fundamental amplitudes
+        over the compared steps (``A^HB`` solved at the step's frequency from the step's own
+        coefficients: the branch it is on) [-]; ``nan`` when none was compared.
+    compared : int
+        Steps compared (both passes).
+    near_jumps : int
+        Steps left out for lying within ``margin`` (relative) of a turning point.
+    unsolved : int
+        Steps whose harmonic balance did not converge from their own coefficients, or that
+        did not reach their steady state (both counted as disagreement).
+    jump_tolerance, amplitude_tolerance, margin : float
+        The bounds [-]: relative error of the jump frequencies and of the amplitudes, and
+        the distance from a turning point inside which amplitudes are not compared.
+    problems : tuple of str
+        Each bound that was not met, in words; empty when the two agree.
+    """
+
+    jumps: tuple[JumpAgreement, ...]
+    amplitude_error: float
+    compared: int
+    near_jumps: int
+    unsolved: int
+    jump_tolerance: float
+    amplitude_tolerance: float
+    margin: float
+    problems: tuple[str, ...]
+
+    @property
+    def agrees(self) -> bool:
+        """Whether every bound is met."""
+        return not self.problems
+
+
+@dataclass(frozen=True, eq=False)
 class NonlinearFrequencySweep:
     """A scenario's ``sweep:`` of a system with ``nonlinear:`` forces: the harmonic-balance
     curve or the stepped-sine experiment up and down, with the backbone beside it.
@@ -213,12 +277,15 @@ class NonlinearFrequencySweep:
     curve : NonlinearSweep or None
         The harmonic-balance continuation (of ``harmonic-balance``).
     up, down : SteppedSine or None
-        The experiment's two passes (of ``stepped-sine``).
+        The experiment's two passes (of ``stepped-sine``, or of ``harmonic-balance`` with
+        ``sweep.stepped_sine``, the experiment run beside the curve).
     backbone : Backbone or None
         The undamped conservative system's backbone of the lowest mode, up to the largest
         response (``None`` when it cannot be followed, e.g. without a conservative force).
     harmonics : int
         ``H``.
+    check : SteppedSineCheck or None
+        The experiment against the curve, when both ran.
     """
 
     method: str
@@ -228,3 +295,19 @@ class NonlinearFrequencySweep:
     down: SteppedSine | None
     backbone: Backbone | None
     harmonics: int
+    check: SteppedSineCheck | None = None
+
+    @property
+    def warnings(self) -> tuple[str, ...]:
+        """What a reader must know: steps short of their steady state, a failed check."""
+        out = []
+        if self.up is not None:
+            unconverged = sum(int(np.count_nonzero(~p.converged)) for p in (self.up, self.down))
+            if unconverged:
+                out.append(
+                    f"stepped sine: {unconverged} steps did not reach their steady state "
+                    "within the period budget"
+                )
+        if self.check is not None and not self.check.agrees:
+            out += [f"stepped sine against harmonic balance: {p}" for p in self.check.problems]
+        return tuple(out)

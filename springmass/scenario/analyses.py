@@ -266,6 +266,14 @@ _DOFS_SCHEMA = {
 SweepDofs = Annotated[Any, PlainValidator(_sweep_dofs), WithJsonSchema(_DOFS_SCHEMA)]
 
 
+class SteppedSineBeside(Model):
+    """``sweep.stepped_sine``: the time-domain stepped-sine experiment run beside a
+    harmonic-balance sweep, up then down ``points`` frequencies spread over the sweep's
+    range, drawn on its figure and checked against its curve (see :mod:`.nonlinear_sweep`)."""
+
+    points: int = Field(ge=3, le=MAX_SWEEP_POINTS)
+
+
 class Sweep(Model):
     """One range of ratios ``omega / reference``, of ``frequency`` [rad/s] or of
     ``frequency_hz`` [Hz]; the reference in rad/s or Hz (default: the lowest mode).
@@ -274,9 +282,10 @@ class Sweep(Model):
     ``sweep.csv`` holds: a list of DOF numbers from 1, or ``all``; default every DOF up to
     20 DOF, above that the DOFs where the load acts.
 
-    ``harmonics`` and ``method`` are of a sweep with ``nonlinear:`` forces (see
-    :mod:`.nonlinear_sweep`): harmonics kept (default 7) and harmonic-balance continuation
-    or the time-domain stepped-sine experiment (default harmonic-balance)."""
+    ``harmonics``, ``method`` and ``stepped_sine`` are of a sweep with ``nonlinear:`` forces
+    (see :mod:`.nonlinear_sweep`): harmonics kept (default 7), harmonic-balance continuation
+    or the time-domain stepped-sine experiment (default harmonic-balance), and the
+    experiment run beside the continuation as its check."""
 
     ratio: Range | None = None
     frequency: Range | None = None
@@ -286,6 +295,7 @@ class Sweep(Model):
     dofs: SweepDofs | None = None
     harmonics: int | None = Field(default=None, ge=1, le=MAX_SWEEP_HARMONICS)
     method: Literal["harmonic-balance", "stepped-sine"] | None = None
+    stepped_sine: SteppedSineBeside | None = None
 
     def dof_problem(self, n: int) -> str:
         """Why ``dofs`` does not fit a system of ``n`` DOF; ``""`` when it does."""

@@ -154,7 +154,7 @@ class Scenario(Model, CoreObjects):
                 "forcing", "is required by `sweep:`: give forcing.amplitude, the force vector [N]"
             )
         if self.sweep is not None and self.nonlinear is None:
-            for key in ("harmonics", "method"):
+            for key in ("harmonics", "method", "stepped_sine"):
                 if getattr(self.sweep, key) is not None:
                     raise field_error(
                         "sweep", f"{key} is of a sweep with `nonlinear:` forces; remove it"

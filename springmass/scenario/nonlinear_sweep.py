@@ -11,11 +11,21 @@ Bounds (so that every accepted file finishes in bounded time):
 
 - harmonic balance: ``points x (2 n (2H + 1))^3 <= MAX_HB_WORK``, the cost of the Hill
   eigenproblem (size ``2 n (2H + 1)``) solved at every point for its stability;
-- stepped sine: the worst case ``2 passes x points x (1 + STEPPED_REFINE) x
-  STEPPED_MAX_PERIODS`` forcing periods, times an estimate of the integrator's steps per
-  period ``STEPS_PER_PERIOD x max(1, omega_max / omega_start)`` (``omega_max`` the
-  system's highest natural frequency: the explicit integrator's step follows it), at
-  most ``MAX_STEPPED_WORK`` steps (about 0.1 ms each for one DOF, measured: a few minutes).
+- stepped sine (``method: stepped-sine``, or ``stepped_sine: {points}`` beside harmonic
+  balance, on its own ``points``): the worst case ``2 passes x points x (1 +
+  STEPPED_REFINE) x STEPPED_MAX_PERIODS`` forcing periods, times an estimate of the
+  integrator's steps per period ``STEPS_PER_PERIOD x max(1, omega_max / omega_start)``
+  (``omega_max`` the system's highest natural frequency: the explicit integrator's step
+  follows it), at most ``MAX_STEPPED_WORK`` steps (about 0.1 ms each for DOP853 on one
+  DOF, measured: a few minutes; the 1-DOF float RK4 of :func:`float_steps` takes some
+  3 us a step). Steps converge in tens of periods (the transient's end is extrapolated,
+  :mod:`springmass.nonlinear.stepped_sine`), so typical runs are far below the bound.
+
+One DOF runs the float RK4 at :func:`float_steps` steps per period when that is at most
+``MAX_FLOAT_STEPS``: ``omega_t h <= 1/2`` at the lowest frequency, ``omega_t`` the
+tangent frequency at the largest amplitude expected (the harmonic-balance curve's peak, or
+the bound ``F / (c omega_start)`` of the power balance ``c omega^2 A^2 <= F omega A``),
+which keeps RK4's error near ``(omega_t h)^4 / 120`` a step; otherwise DOP853.
 """
 
 from __future__ import annotations
@@ -40,6 +50,39 @@ STEPPED_TOLERANCE = 1e-6
 STEPS_PER_PERIOD = 40
 #: Bound on the estimated integrator steps of a stepped-sine sweep (both passes).
 MAX_STEPPED_WORK = 3_000_000
+#: Fewest and most steps per period of the 1-DOF float RK4 (above: DOP853).
+MIN_FLOAT_STEPS = 64
+MAX_FLOAT_STEPS = 1024
+
+
+def float_steps(system: LinearSystem, nonlinear, amplitude, omega_start: float, curve=None):
+    """Steps per forcing period of the 1-DOF float RK4 (a power of two), or ``None`` for
+    DOP853: more than one DOF, no amplitude bound (no curve and no damping) or a step
+    above ``MAX_FLOAT_STEPS`` (see the module docstring). ``curve``: the harmonic-balance
+    result the experiment runs beside, if any."""
+    from ..nonlinear import CubicSpring, Stop
+
+    if system.n_dof != 1:
+        return None
+    m, c, k = (float(a[0, 0]) for a in (system.M, system.C, system.K))
+    F = float(np.abs(amplitude).max())
+    bound = [F / (c * omega_start)] if c > 0 else []
+    if curve is not None:
+        bound.append(float(curve.peak.max()))
+    if not bound:
+        return None
+    A, tangent = min(bound), k
+    for e in nonlinear.elements:
+        if isinstance(e, CubicSpring):
+            tangent += 3 * max(e.coefficient, 0.0) * A * A
+        elif isinstance(e, Stop):
+            tangent += e.stiffness
+    omega_t = math.sqrt(max(tangent, 0.0) / m)
+    needed = 4 * math.pi * omega_t / omega_start
+    steps = MIN_FLOAT_STEPS
+    while steps < needed:
+        steps *= 2
+    return steps if steps <= MAX_FLOAT_STEPS else None
 
 
 def stepped_work(points: int, omega_start: float, omega_max: float) -> int:
@@ -86,6 +129,14 @@ def sweep_problems(scenario, system: LinearSystem) -> list[Problem]:
                 "each case as its own scenario",
             )
         )
+    if sweep.stepped_sine is not None and sweep.method == "stepped-sine":
+        problems.append(
+            Problem(
+                ("sweep", "stepped_sine"),
+                "runs the experiment beside harmonic balance; with method: stepped-sine "
+                "the experiment is the sweep itself (remove stepped_sine)",
+            )
+        )
     kind, grid, _ = sweep.grid_range
     if grid.start <= 0:
         problems.append(
@@ -101,7 +152,12 @@ def sweep_problems(scenario, system: LinearSystem) -> list[Problem]:
     except ConfigError:  # reported by the sweep's own check
         return problems
     problem = budget_problem(scenario, system, grid.points, float(omega[0]))
-    return problems + ([problem] if problem is not None else [])
+    problems += [problem] if problem is not None else []
+    if sweep.stepped_sine is not None and sweep.method != "stepped-sine":
+        where = ("sweep", "stepped_sine", "points")
+        problem = _stepped_problem(system, sweep.stepped_sine.points, float(omega[0]), where)
+        problems += [problem] if problem is not None else []
+    return problems
 
 
 def budget_problem(
@@ -115,21 +171,7 @@ def budget_problem(
     n, H = system.n_dof, sweep.harmonics or DEFAULT_HARMONICS
     where = ("sweep", kind, "points")
     if sweep.method == "stepped-sine":
-        from scipy.linalg import eigh
-
-        w2 = eigh(system.K, system.M, eigvals_only=True)
-        omega_max = float(np.sqrt(max(w2[-1], 0.0)))
-        work = stepped_work(points, omega_start, omega_max)
-        if work > MAX_STEPPED_WORK:
-            return Problem(
-                where,
-                f"{option}({points:,}) gives a stepped-sine sweep of up to {work:,} "
-                f"integrator steps (2 passes x {points} frequencies x "
-                f"{1 + STEPPED_REFINE} x {STEPPED_MAX_PERIODS} periods x "
-                f"{work // (2 * points * (1 + STEPPED_REFINE) * STEPPED_MAX_PERIODS):,} "
-                f"steps per period), over the limit of {MAX_STEPPED_WORK:,}; use fewer "
-                "points, or method: harmonic-balance",
-            )
+        return _stepped_problem(system, points, omega_start, where, option)
     else:
         size = 2 * n * (2 * H + 1)
         work = points * float(size) ** 3
@@ -147,3 +189,25 @@ def budget_problem(
                 ),
             )
     return None
+
+
+def _stepped_problem(
+    system: LinearSystem, points: int, omega_start: float, where: tuple, option: str = ""
+) -> Problem | None:
+    """Why a stepped-sine experiment over ``points`` frequencies is over its work bound."""
+    from scipy.linalg import eigh
+
+    w2 = eigh(system.K, system.M, eigvals_only=True)
+    omega_max = float(np.sqrt(max(w2[-1], 0.0)))
+    work = stepped_work(points, omega_start, omega_max)
+    if work <= MAX_STEPPED_WORK:
+        return None
+    return Problem(
+        where,
+        f"{option}({points:,}) gives a stepped-sine sweep of up to {work:,} "
+        f"integrator steps (2 passes x {points} frequencies x "
+        f"{1 + STEPPED_REFINE} x {STEPPED_MAX_PERIODS} periods x "
+        f"{work // (2 * points * (1 + STEPPED_REFINE) * STEPPED_MAX_PERIODS):,} "
+        f"steps per period), over the limit of {MAX_STEPPED_WORK:,}; use fewer "
+        "points, or method: harmonic-balance",
+    )

@@ -1,7 +1,9 @@
 """The figure of a nonlinear sweep: peak amplitude per DOF against the frequency ratio,
 stable branches solid and unstable dashed, the turning points (where a sweep jumps)
 marked, the backbone dotted; of a stepped-sine experiment the passes up and down as
-markers, each jump as a vertical arrow.
+markers, each jump as a vertical arrow. Beside harmonic balance (``sweep.stepped_sine``)
+both are drawn on one axis, the experiment's jumps replacing the curve's jump arrows, and
+the check's verdict is noted.
 """
 
 from __future__ import annotations
@@ -27,8 +29,13 @@ def nonlinear_sweep_figure(nsw, title: str) -> Figure:
     """``sweep_amplitude.png`` of a :class:`~springmass.results.nonlinear_sweep.
     NonlinearFrequencySweep`."""
     ref = nsw.reference
+    methods = []
+    if nsw.curve is not None:
+        methods.append("harmonic balance")
+    if nsw.up is not None:
+        methods.append("stepped sine (time domain), up then down")
     parts = [
-        "harmonic balance" if nsw.curve is not None else "stepped sine (time domain), up then down",
+        " + ".join(methods),
         f"H = {nsw.harmonics} harmonics",
         f"reference {fmt_number(ref)} rad/s",
     ]
@@ -36,9 +43,9 @@ def nonlinear_sweep_figure(nsw, title: str) -> Figure:
     ax = fig.add_subplot(1, 1, 1)
     handles = []
     if nsw.curve is not None:
-        handles += _curve(ax, nsw.curve, ref)
-    else:
-        handles += _passes(ax, nsw, ref)
+        handles += _curve(ax, nsw.curve, ref, arrows=nsw.up is None)
+    if nsw.up is not None:
+        handles += _passes(ax, nsw, ref, dof_entries=nsw.curve is None)
     b = nsw.backbone
     if b is not None:
         ax.plot(b.omega / ref, b.peak[:, b.dof], color=NEUTRAL, lw=1.5, ls=":")
@@ -50,13 +57,37 @@ def nonlinear_sweep_figure(nsw, title: str) -> Figure:
     style_axes(ax, RATIO_LABEL, r"peak amplitude $\max_t |x_j(t)|$ [m]")
     ax.set_ylim(bottom=0.0)
     add_legend(ax, handles)
+    notes = []
     if nsw.curve is not None and not nsw.curve.complete:
-        add_note(ax, f"continuation stopped early: {nsw.curve.reason}")
+        notes.append(f"continuation stopped early: {nsw.curve.reason}")
+    if nsw.up is not None:
+        unconverged = sum(int(np.count_nonzero(~p.converged)) for p in (nsw.up, nsw.down))
+        if unconverged:
+            notes.append(
+                f"{unconverged} steps did not reach their steady state in the period budget"
+            )
+    if nsw.check is not None:
+        notes.append(_verdict(nsw.check))
+    if notes:
+        add_note(ax, "\n".join(notes))
     return fig
 
 
-def _curve(ax, c, ref: float) -> list:
-    """The continuation's branches and turning points; the legend entries."""
+def _verdict(check) -> str:
+    """One line: how the experiment agrees with harmonic balance."""
+    errors = [e for j in check.jumps for e in j.relative_error]
+    words = []
+    if errors:
+        words.append(f"jumps within {max(errors):.2%}")
+    if np.isfinite(check.amplitude_error):
+        words.append(f"amplitudes within {check.amplitude_error:.1e}")
+    verdict = "agrees" if check.agrees else "DISAGREES"
+    return f"stepped sine {verdict} with harmonic balance: " + ", ".join(words)
+
+
+def _curve(ax, c, ref: float, arrows: bool = True) -> list:
+    """The continuation's branches and turning points (with the jump a sweep makes from
+    each when ``arrows``); the legend entries."""
     ratio = c.omega / ref
     n = c.peak.shape[1]
     for j in range(n):
@@ -77,7 +108,7 @@ def _curve(ax, c, ref: float) -> list:
         for p in c.turning_points:
             for j in range(n):
                 ax.plot(p.omega / ref, p.peak[j], "o", ms=9, mfc="white", mec=dof_color(j), mew=2)
-                landing = _landing(c, p, j)
+                landing = _landing(c, p, j) if arrows else None
                 if landing is not None:  # the jump a sweep makes, onto the far stable branch
                     ax.annotate(
                         "",
@@ -107,7 +138,8 @@ def _curve(ax, c, ref: float) -> list:
                 label="turning point (jump)",
             )
         )
-        handles.append(Line2D([], [], color="0.2", lw=1.5, ls=":", label="jump of a sweep"))
+        if arrows:
+            handles.append(Line2D([], [], color="0.2", lw=1.5, ls=":", label="jump of a sweep"))
     return handles
 
 
@@ -129,8 +161,9 @@ def _landing(c, p, j: int) -> float | None:
     return None if best is None else float(best)
 
 
-def _passes(ax, nsw, ref: float) -> list:
-    """The experiment's two passes and their jumps; the legend entries."""
+def _passes(ax, nsw, ref: float, dof_entries: bool = True) -> list:
+    """The experiment's two passes and their jumps; the legend entries (the DOFs' colours
+    too when ``dof_entries``)."""
     n = nsw.up.peak.shape[1]
     handles = []
     for p, marker, name in ((nsw.up, "^", "sweep up"), (nsw.down, "v", "sweep down")):
@@ -153,7 +186,10 @@ def _passes(ax, nsw, ref: float) -> list:
                 arrowprops=dict(arrowstyle="->", color="0.2", lw=1.5),
             )
         handles.append(Line2D([], [], marker=marker, ms=8, ls="", color=NEUTRAL, label=name))
-    handles += [Line2D([], [], color=dof_color(j), lw=2.0, label=f"DOF {j + 1}") for j in range(n)]
+    if dof_entries:
+        handles += [
+            Line2D([], [], color=dof_color(j), lw=2.0, label=f"DOF {j + 1}") for j in range(n)
+        ]
     handles.append(
         Line2D(
             [],
@@ -163,7 +199,4 @@ def _passes(ax, nsw, ref: float) -> list:
             label="jump, bracketed (fundamental amplitude of the watched DOF)",
         )
     )
-    unconverged = int(np.count_nonzero(~nsw.up.converged) + np.count_nonzero(~nsw.down.converged))
-    if unconverged:
-        add_note(ax, f"{unconverged} steps did not reach their steady state in the period budget")
     return handles
