@@ -10,7 +10,7 @@ import json
 import numpy as np
 import pytest
 
-from springmass.app.run import run_sweep
+from springmass.app.run import run_analyses, run_sweep
 from springmass.app.sweep import sweep
 from springmass.errors import ConfigError
 from springmass.scenario import scenario_from_data
@@ -77,7 +77,6 @@ def test_outputs_are_deterministic(tmp_path):
         assert (tmp_path / "a/hb" / name).read_bytes() == (tmp_path / "b/hb" / name).read_bytes()
 
 
-@pytest.mark.slow  # about 40 s: the time-domain experiment
 def test_stepped_sine_runs_up_then_down_and_jumps_near_the_fold(tmp_path):
     """Heavier damping (zeta = 0.1) keeps the experiment short; the sweep up's jump lies
     within one grid step of harmonic balance's turning point."""
@@ -110,6 +109,47 @@ def test_stepped_sine_runs_up_then_down_and_jumps_near_the_fold(tmp_path):
     (jump,) = doc["jump_up"]  # the sweep up falls off the upper branch at the fold
     assert abs(jump["omega"] - fold) < 0.2
     assert doc["up"]["points"] == doc["down"]["points"] == 6
+
+
+def test_stepped_sine_beside_harmonic_balance_agrees(tmp_path):
+    """``sweep.stepped_sine``: the experiment up and down beside the curve, its jumps within
+    1 % of the turning points and its amplitudes within 1e-3 away from them; its rows in
+    ``stepped_sine.csv``; no warning."""
+    grid = {"ratio": {"start": 0.5, "stop": 2.0, "points": 200}}
+    scenario = build({**grid, "stepped_sine": {"points": 15}})
+    paths, warnings = run_analyses(scenario, tmp_path, ("sweep",))
+    assert warnings == []
+    assert {p.name for p in paths} >= {"sweep.csv", "stepped_sine.csv", "sweep_amplitude.png"}
+    doc = json.loads((tmp_path / "hb/summary.json").read_text())["nonlinear_sweep"]
+    check = doc["stepped_sine_check"]
+    assert check["agrees"] is True and check["problems"] == []
+    for direction in ("up", "down"):
+        (error,) = check["jumps"][direction]["relative_error"]
+        (seen,) = check["jumps"][direction]["experiment"]
+        (fold,) = check["jumps"][direction]["harmonic_balance"]
+        assert error == pytest.approx(abs(seen - fold) / fold, rel=1e-12) and error <= 0.01
+    (jump,) = doc["stepped_sine"]["jump_down"]  # the experiment's own record of its jump
+    assert jump["omega"] == seen
+    assert check["amplitude_error"] <= 1e-3 and check["steps_compared"] >= 20
+    rows = list(csv.reader(io.StringIO((tmp_path / "hb/stepped_sine.csv").read_text())))
+    assert rows[0][:2] == ["direction", "omega"] and len(rows) == 1 + 2 * 15
+    assert doc["jump_up"][0]["omega"] == pytest.approx(check["jumps"]["up"]["harmonic_balance"][0])
+
+
+def test_stepped_sine_that_disagrees_is_warned(tmp_path):
+    """Five steps across the range bracket the jump down too coarsely (about 2 % off):
+    the check fails, says why in summary.json, and the run warns."""
+    scenario = build(
+        {"ratio": {"start": 0.5, "stop": 2.0, "points": 200}, "stepped_sine": {"points": 5}}
+    )
+    _, warnings = run_analyses(scenario, tmp_path, ("sweep",))
+    doc = json.loads((tmp_path / "hb/summary.json").read_text())["nonlinear_sweep"]
+    check = doc["stepped_sine_check"]
+    assert check["agrees"] is False
+    (problem,) = check["problems"]
+    assert problem.startswith("the sweep down jumps at") and "over 1%" in problem
+    assert warnings == [f"stepped sine against harmonic balance: {problem}"]
+    assert doc["warnings"] == warnings
 
 
 @pytest.mark.parametrize(
@@ -145,6 +185,35 @@ def test_stepped_sine_runs_up_then_down_and_jumps_near_the_fold(tmp_path):
                 }
             ),
             "sweep -> ratio -> points",
+            "over the limit of 3,000,000",
+        ),
+        (
+            dict(
+                sweep_section={
+                    "ratio": {"start": 0.5, "stop": 2.0},
+                    "method": "stepped-sine",
+                    "stepped_sine": {"points": 5},
+                }
+            ),
+            "sweep -> stepped_sine",
+            "with method: stepped-sine the experiment is the sweep itself",
+        ),
+        (
+            dict(
+                sweep_section={"ratio": {"start": 0.5, "stop": 2.0}, "stepped_sine": {"points": 5}},
+                nonlinear=None,
+            ),
+            "sweep",
+            "stepped_sine is of a sweep with `nonlinear:` forces",
+        ),
+        (
+            dict(
+                sweep_section={
+                    "ratio": {"start": 0.5, "stop": 2.0},
+                    "stepped_sine": {"points": 900},
+                }
+            ),
+            "sweep -> stepped_sine -> points",
             "over the limit of 3,000,000",
         ),
         (

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 from hb_forces import duffing
 
+from springmass.nonlinear import CubicSpring, NonlinearForces
 from springmass.nonlinear.frequency_response import frequency_response
 from springmass.nonlinear.harmonic_balance import HarmonicBalance
 from springmass.nonlinear.stepped_sine import hysteresis, stepped_sine
@@ -14,6 +15,11 @@ from springmass.system import LinearSystem
 # zeta = 0.15 keeps the transients short; F = 1 still opens a wide hysteresis (1.62..1.86 rad/s)
 SYSTEM = LinearSystem.single(1.0, 0.3, 1.0)
 FORCE, F = duffing(1.0), [1.0]
+
+
+def cubic(k3: float, n: int = 1) -> NonlinearForces:
+    """The package's own elements (the float engine steps their float forms)."""
+    return NonlinearForces(n, (CubicSpring(n, (0,), k3),))
 
 
 @pytest.fixture(scope="module")
@@ -66,6 +72,43 @@ def test_hysteresis_fine(curve):
     _check(curve, up, down)
 
 
+def test_hysteresis_small_on_the_float_rk4(curve):
+    """The 1-DOF float engine (RK4, 64 steps a period) meets the same bounds, quickly."""
+    up, down = hysteresis(
+        SYSTEM, cubic(1.0), F, [1.4, 1.55, 1.7, 2.0], refine=4, tolerance=1e-5, steps_per_period=64
+    )
+    _check(curve, up, down)
+
+
+def test_float_rk4_steady_state_converges_at_order_4():
+    """A linear oscillator's steady state by the float RK4 against the exact frequency
+    response: the error falls 16-fold per halving of the step (slope 4 within 0.3)."""
+    S = LinearSystem.single(1.0, 0.4, 1.0)
+    omega = 1.3
+    X = 1.0 / (1 - omega**2 + 0.4j * omega)
+    errors = []
+    for N in (16, 32, 64):
+        run = stepped_sine(S, cubic(0.0), [1.0], [omega], tolerance=1e-12, steps_per_period=N)
+        Z = run.coefficients[0]
+        errors.append(abs(Z[1, 0] - 1j * Z[2, 0] - X) / abs(X))
+    slopes = -np.diff(np.log2(errors))
+    np.testing.assert_allclose(slopes, 4.0, atol=0.3)
+    assert errors[-1] < 1e-5
+
+
+def test_the_transient_end_is_extrapolated():
+    """Light damping (zeta = 0.02, decay 0.88 a period): plain iteration would need some
+    110 periods to settle to 1e-6; the extrapolated transient settles in a few tens, to the
+    exact steady state."""
+    S = LinearSystem.single(1.0, 0.04, 1.0)
+    omega = 0.9
+    run = stepped_sine(S, cubic(0.0), [1.0], [omega], tolerance=1e-6, steps_per_period=256)
+    X = 1.0 / (1 - omega**2 + 0.04j * omega)
+    Z = run.coefficients[0]
+    assert run.converged.all() and run.periods[0] <= 40
+    assert Z[1, 0] - 1j * Z[2, 0] == pytest.approx(X, rel=1e-6)
+
+
 def test_linear_steady_state_is_the_frequency_response():
     S = LinearSystem.single(1.0, 0.4, 1.0)
     run = stepped_sine(S, duffing(0.0), [1.0], [0.7, 1.3], tolerance=1e-7, rtol=1e-9)
@@ -88,8 +131,18 @@ def test_linear_steady_state_is_the_frequency_response():
         ({"omegas": [1.0], "initial_state": [0.0]}, r"`initial_state` must have shape \(2,\)"),
         ({"omegas": [1.0], "rtol": 0.1}, r"`rtol` must be in \[1e-13, 1e-3\]"),
         ({"omegas": np.linspace(1, 2, 1000), "max_periods": 100_000}, "the limit is 10000000"),
+        (
+            {"omegas": [1.0], "steps_per_period": 8},
+            r"`steps_per_period` must be a whole number in 15..4096",
+        ),
     ],
 )
 def test_input_errors(kwargs, match):
     with pytest.raises(ValueError, match=match):
         stepped_sine(SYSTEM, FORCE, F, **kwargs)
+
+
+def test_the_float_engine_is_of_one_dof():
+    S = LinearSystem(np.eye(2), np.eye(2) * 0.1, np.array([[2.0, -1.0], [-1.0, 2.0]]))
+    with pytest.raises(ValueError, match="`steps_per_period` is of a 1-DOF system"):
+        stepped_sine(S, cubic(0.0, n=2), [1.0, 0.0], [1.0], steps_per_period=64)
