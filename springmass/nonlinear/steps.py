@@ -7,8 +7,12 @@ Velocity Verlet keeps its explicit position update and solves for the new veloci
 ``v1 = v + h/2 (a0 + a1(x1, v1))`` (one Newton solve when a force depends on velocity: the
 damping averaged over the step, as in the linear step). Each trajectory (column) has its own
 Jacobian; a step whose iterations do not reach the tolerance in :data:`NEWTON_ITERATIONS`
-(friction's set-valued force at ``v = 0`` has no root to find) keeps its last iterate and
-is counted in ``p.newton_failures``, which the run reports.
+keeps its last iterate and is counted in ``p.newton_failures``, which the run reports.
+
+Coulomb friction's force is set-valued at zero sliding speed, where Newton's method has no
+root to find: with friction elements each column's step decides stick or slip per element
+(:mod:`.friction_step`), and so does the acceleration at the step's start (a stuck
+element holds the acceleration along it at zero as long as its force stays within ``F``).
 """
 
 from __future__ import annotations
@@ -16,6 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..integrators.second_order import NEWMARK_BETA, NEWMARK_GAMMA
+from .friction_step import Friction
 from .problem import NonlinearProblem
 
 #: Most Newton iterations per step, and their relative tolerance on the unknown.
@@ -44,6 +49,9 @@ def newmark_step(p: NonlinearProblem, t: float, y: np.ndarray, h: float) -> np.n
     beta, gamma = NEWMARK_BETA, NEWMARK_GAMMA
     n = p.n
     x, v = y[:n], y[n:]
+    fr = Friction.of(p)
+    if fr is not None:
+        return fr.step("newmark", p, t, y, h)
     a0 = p.accel(t, x, v)
     x_pred = x + h * v + ((0.5 - beta) * h * h) * a0
     v_pred = v + ((1.0 - gamma) * h) * a0
@@ -72,6 +80,9 @@ def verlet_step(p: NonlinearProblem, t: float, y: np.ndarray, h: float) -> np.nd
     Without forces that depend on velocity it is the explicit, symplectic step."""
     n = p.n
     x, v = y[:n], y[n:]
+    fr = Friction.of(p)
+    if fr is not None:
+        return fr.step("verlet", p, t, y, h)
     a0 = p.accel(t, x, v)
     x1 = x + h * v + (0.5 * h * h) * a0
     f1 = p.force(t + h)

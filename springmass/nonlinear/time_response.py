@@ -1,8 +1,10 @@
 """Every registry method on a nonlinear system, and the reference it is measured against.
 
 - fixed-step methods: the step loop on the general right-hand side (the linear map does not
-  exist), implicit ones in their Newton form (:mod:`.steps`), a one-DOF explicit
-  Runge-Kutta run on floats (:mod:`.scalar`);
+  exist), implicit ones in their Newton form (:mod:`.steps`; stick or slip per step with
+  friction, :mod:`.friction_step`), a one-DOF explicit Runge-Kutta run on floats
+  (:mod:`.scalar`) and a one-DOF friction oscillator's implicit steps on floats
+  (:mod:`.scalar_friction`);
 - adaptive methods: scipy's solver with event location (:mod:`.adaptive`);
 - ``exact``: the reference itself, the closed form where one exists (:mod:`.exact`: the
   free undamped Duffing oscillator, free Coulomb friction), else DOP853 at rtol 1e-12.
@@ -24,7 +26,7 @@ from ..integrators.problem import harmonic_force
 from ..integrators.tableaux import rk_step
 from ..integrators.trajectory import StateOverflow, Trajectory
 from ..system import HarmonicForce
-from . import scalar
+from . import scalar, scalar_friction
 from .adaptive import integrate_events
 from .events import escape_bounds
 from .exact import coulomb_free, duffing_amplitude, duffing_free
@@ -162,6 +164,8 @@ def _fixed_step(method, problem) -> Trajectory:
     if scalar.applies(system, force, problem.nonlinear):
         if tableau is not None:
             y = scalar.rk_run(tableau, system, force, problem.nonlinear, y0, h, n_steps)
+        elif scalar_friction.applies(system, force, problem.nonlinear, method.name):
+            y = scalar_friction.run(method.name, system, force, problem.nonlinear, y0, h, n_steps)
         else:
             y = scalar.semi_implicit_run(
                 method.name, system, force, problem.nonlinear, y0, h, n_steps
@@ -187,8 +191,7 @@ def _fixed_step(method, problem) -> Trajectory:
         warnings = (
             *warnings,
             f"{method.name}'s Newton iterations stopped short of their tolerance in "
-            f"{failures:,} of {n_steps * y0.shape[1]:,} steps (friction's force is "
-            "set-valued at zero velocity: near sticking the steps chatter about it)",
+            f"{failures:,} of {n_steps * y0.shape[1]:,} steps",
         )
     return Trajectory(y, method.evaluations_per_step * n_steps * y0.shape[1], warnings=warnings)
 
