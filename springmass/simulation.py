@@ -12,10 +12,12 @@ from .integrators.divergence import representable_until
 from .integrators.general_load import Load, is_load
 from .integrators.methods import InitialValueProblem, StateOverflow
 from .integrators.step_advice import (
+    STIFFENED,
     coarse_step_warning,
     error_hint,
     fastest_motion,
     stability_hint,
+    stiffened,
 )
 from .loads import load_frequency
 from .modal import modal_analysis
@@ -295,6 +297,8 @@ def solve(
             f"the reference solution diverged: {exc.what}", exc.time, ESCAPE_HINT
         ) from None
     _check_finite(exact, t, system)
+    # the advice on the step is of the system as stiff as its reference motion makes it
+    tangent = stiffened(system, problem.nonlinear, exact[:n].T, exact[n:].T)
     try:
         trajectory = method.integrate(
             problem, rtol=rtol, atol=atol, max_evaluations=max_evaluations, engine=engine
@@ -307,13 +311,15 @@ def solve(
         raise SimulationDiverged(
             f"{integrator} diverged: the state overflowed",
             float(t[exc.reached - 1]),
-            stability_hint(integrator, system, step),
+            stability_hint(integrator, tangent, step),
         ) from None
 
     warnings = [*warnings, *trajectory.failures, *trajectory.warnings]
-    omega_max = float(modes.natural_frequencies[-1])
+    omega_max, natural = float(modes.natural_frequencies[-1]), "highest natural frequency"
+    if tangent is not system:
+        omega_max, natural = float(modal_analysis(tangent).natural_frequencies[-1]), STIFFENED
     omega_force = load_frequency(force)
-    coarse = coarse_step_warning(omega_max, step, integrator, omega_force)
+    coarse = coarse_step_warning(omega_max, step, integrator, omega_force, natural)
     if coarse:
         warnings.append(coarse)
 
@@ -341,7 +347,7 @@ def solve(
     scale = float(np.max(np.abs(exact[:n]), initial=0.0))
     if scale > 0 and ts.max_error > scale:
         hint = (
-            error_hint(integrator, system, step, fastest_motion(omega_max, omega_force))
+            error_hint(integrator, tangent, step, fastest_motion(omega_max, omega_force, natural))
             if method.stepping == "fixed"
             else "tighten rtol/atol or use another method"
         )

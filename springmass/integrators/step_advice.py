@@ -2,6 +2,11 @@
 
 A method's one-step map (:func:`~springmass.integrators.fixed_step.one_step_map`) decides its
 stability: the largest stable step is found by bisection on the map's spectral radius.
+
+A nonlinear system is judged by its tangent at the stiffest state it reaches
+(:func:`stiffened`): a hardening spring's ``k + 3 k3 x_max^2``, a stop's contact stiffness
+once it is touched, a quadratic damper's ``2 c2 |v|_max``. The linear system alone would
+call a step stable or fine that the stiffened motion is not.
 """
 
 from __future__ import annotations
@@ -18,12 +23,46 @@ from .fixed_step import one_step_map
 MIN_STEPS_PER_PERIOD = 20
 
 
-def fastest_motion(omega_max: float, forcing_frequency: float = 0.0) -> tuple[float, str]:
+#: How the highest natural frequency of a stiffened system is named in a sentence.
+STIFFENED = "highest natural frequency of the system stiffened at the amplitudes reached"
+
+
+def fastest_motion(
+    omega_max: float, forcing_frequency: float = 0.0, natural: str = "highest natural frequency"
+) -> tuple[float, str]:
     """``(omega, what)``: the faster of the highest natural frequency ``omega_max`` and the
-    ``forcing_frequency`` [rad/s], and its name in a sentence."""
+    ``forcing_frequency`` [rad/s], and its name in a sentence (``natural`` for the first:
+    :data:`STIFFENED` of a nonlinear system)."""
     if forcing_frequency > omega_max:
         return forcing_frequency, "forcing frequency"
-    return omega_max, "highest natural frequency"
+    return omega_max, natural
+
+
+def stiffened(system: LinearSystem, nonlinear, x: np.ndarray, v: np.ndarray) -> LinearSystem:
+    """``system`` with each nonlinear element's tangent at its stiffest state over the
+    displacements ``x`` [m] and velocities ``v`` [m/s] (each shape (..., n)) added:
+    ``K + sum max(0, dg/dd) b b^T`` and ``C + sum max(0, dg/ds) b b^T``, the slopes taken at
+    the extremes of ``d = b . x`` and ``s = b . v`` (where a cubic spring, a stop and a
+    quadratic damper are stiffest; a softening spring and friction add nothing).
+    ``system`` itself when ``nonlinear`` is ``None`` or adds nothing."""
+    if nonlinear is None or not nonlinear.elements:
+        return system
+    x = np.reshape(np.asarray(x, dtype=float), (-1, system.n_dof))
+    v = np.reshape(np.asarray(v, dtype=float), (-1, system.n_dof))
+    K, C = system.K.copy(), system.C.copy()
+    for e in nonlinear.elements:
+        b = e.b
+        d, s = x @ b, v @ b
+        ends_d = np.array([np.nanmin(d, initial=0.0), np.nanmax(d, initial=0.0)])
+        ends_s = np.array([np.nanmin(s, initial=0.0), np.nanmax(s, initial=0.0)])
+        gd, _ = e.slopes(ends_d, np.zeros(2))
+        _, gs = e.slopes(np.zeros(2), ends_s)
+        bb = np.outer(b, b)
+        K += max(0.0, float(np.max(gd))) * bb
+        C += max(0.0, float(np.max(gs))) * bb
+    if np.array_equal(K, system.K) and np.array_equal(C, system.C):
+        return system
+    return LinearSystem(system.M, C, K)
 
 
 def resolving_step(omega: float) -> float:
@@ -153,12 +192,17 @@ def fastest_rate(system: LinearSystem) -> float:
 
 
 def coarse_step_warning(
-    omega_max: float, step: float, integrator: str, forcing_frequency: float = 0.0
+    omega_max: float,
+    step: float,
+    integrator: str,
+    forcing_frequency: float = 0.0,
+    natural: str = "highest natural frequency",
 ) -> str | None:
     """The warning of a ``step`` [s] too coarse for the fastest motion of a run (fewer than
     :data:`MIN_STEPS_PER_PERIOD` steps per period), or None: the highest natural frequency
-    ``omega_max`` [rad/s] or, when it is higher, the ``forcing_frequency`` [rad/s]."""
-    omega, what = fastest_motion(omega_max, forcing_frequency)
+    ``omega_max`` [rad/s] (named ``natural``, see :func:`fastest_motion`) or, when it is
+    higher, the ``forcing_frequency`` [rad/s]."""
+    omega, what = fastest_motion(omega_max, forcing_frequency, natural)
     if omega <= 0:
         return None
     per_period = 2 * np.pi / (omega * step)

@@ -193,8 +193,9 @@ class CoreObjects(Refusals):
         """The warnings ``run`` gives before simulating (``validate`` prints them too): a
         duration that is not a whole number of steps, a step too coarse for the system or the
         forcing; and each study member's, as ``batch`` gives them."""
-        from ..integrators.step_advice import coarse_step_warning
+        from ..integrators.step_advice import STIFFENED, coarse_step_warning, stiffened
         from ..loads import load_frequency
+        from ..modal import modal_analysis
         from ..simulation import output_grid
 
         members = [
@@ -208,10 +209,22 @@ class CoreObjects(Refusals):
         _, grid = output_grid(sim.duration, sim.step)
         case = self.case
         omega_max = float(case.modes.natural_frequencies[-1])
+        natural = "highest natural frequency"
+        if case.nonlinear is not None:  # stiffened at the initial states' amplitudes
+            tangent = stiffened(case.system, case.nonlinear, *self.initial_arrays(case.system))
+            if tangent is not case.system:
+                omega_max = float(modal_analysis(tangent).natural_frequencies[-1])
+                natural = STIFFENED.replace("amplitudes reached", "initial states")
         omega_force = load_frequency(case.force)
         coarse = None  # mode superposition solves each mode exactly: no step is coarse
         if sim.modes is None:
-            coarse = coarse_step_warning(omega_max, sim.step, sim.integrator, omega_force)
+            coarse = coarse_step_warning(
+                omega_max,
+                sim.step,
+                sim.integrator,
+                omega_force,
+                natural,
+            )
         return [
             w for w in (grid, *case.load_warnings, *case.nonlinear_warnings, coarse) if w
         ] + members
