@@ -316,7 +316,8 @@ def solve(
 
     warnings = [*warnings, *trajectory.failures, *trajectory.warnings]
     omega_max, natural = float(modes.natural_frequencies[-1]), "highest natural frequency"
-    if tangent is not system:
+    if tangent is not system and method.stepping == "fixed":  # an output step resolves
+        # the motion's frequencies, not the tangent's: the stiffened system is the stepper's
         omega_max, natural = float(modal_analysis(tangent).natural_frequencies[-1]), STIFFENED
     omega_force = load_frequency(force)
     coarse = coarse_step_warning(omega_max, step, integrator, omega_force, natural)

@@ -14,16 +14,22 @@ a frame instead of 22). Pillow writes no metadata into a GIF (no date, no softwa
 bytes depend only on the frames.
 
 The mp4 is H.264 from ffmpeg with its encoder tags and metadata off (``bitexact``) and one
-thread, so that it too is the same on every run with the same ffmpeg.
+thread, so that it too is the same on every run with the same ffmpeg. Its frames go to
+ffmpeg from a thread of their own through a short queue (:data:`FEED_DEPTH` frames): a
+frame (1.4 MB) is 22 pipe buffers, and written from the drawing thread every write
+waited for ffmpeg, so that drawing, the GIF and ffmpeg took turns; now they overlap (the
+write releases the GIL), and the bytes are the same.
 """
 
 from __future__ import annotations
 
 import io
 import os
+import queue
 import shutil
 import subprocess
 import tempfile
+import threading
 from collections.abc import Callable, Iterator
 
 import numpy as np
@@ -33,6 +39,38 @@ from PIL import Image
 MAX_FPS = 50
 #: Seconds ffmpeg may take to finish once it has every frame.
 FFMPEG_TIMEOUT = 120
+#: Frames waiting for ffmpeg at most (1.4 MB each at 800 x 450).
+FEED_DEPTH = 16
+
+
+class _Feeder:
+    """Writes frames to ``process``'s stdin from a thread of its own, in order."""
+
+    def __init__(self, process):
+        self.process = process
+        self.queue: queue.Queue = queue.Queue(maxsize=FEED_DEPTH)
+        self.thread = threading.Thread(target=self._run, name="ffmpeg-feeder", daemon=True)
+        self.thread.start()
+
+    def _run(self) -> None:
+        broken = False
+        while (frame := self.queue.get()) is not None:
+            if broken:
+                continue  # keep taking frames so that put() never blocks for good
+            try:
+                self.process.stdin.write(frame)
+            except (BrokenPipeError, OSError, ValueError):
+                broken = True  # ffmpeg stopped: its log says why, _finish reports it
+
+    def put(self, rgba: np.ndarray) -> None:
+        """Queue a copy of ``rgba`` (the caller's buffer is redrawn next frame)."""
+        if self.process.poll() is None:
+            self.queue.put(np.ascontiguousarray(rgba).tobytes())
+
+    def close(self) -> None:
+        """Wait until every queued frame is written."""
+        self.queue.put(None)
+        self.thread.join()
 
 
 def frame_durations(count: int, fps: int) -> list[int]:
@@ -71,7 +109,7 @@ def encode(
     first = frame(0)
     height, width = first.shape[:2]
     with tempfile.TemporaryDirectory(prefix="springmass-movie-") as folder:
-        process = None
+        process = feeder = None
         if ffmpeg is not None:
             target = os.path.join(folder, "animation.mp4")
             log = open(os.path.join(folder, "ffmpeg.log"), "wb")
@@ -81,14 +119,15 @@ def encode(
                 stdout=subprocess.DEVNULL,
                 stderr=log,
             )
+            feeder = _Feeder(process)
 
         def frames() -> Iterator[Image.Image]:
             for i in range(1, count):
-                yield _paletted(frame(i), palette, process)
+                yield _paletted(frame(i), palette, feeder)
 
         try:
             gif = io.BytesIO()
-            head = _paletted(first, palette, process)
+            head = _paletted(first, palette, feeder)
             # Pillow reads the other frames one at a time from the generator, so each is
             # rendered (and sent to ffmpeg) once and only its 1-byte-a-pixel copy is kept
             head.save(
@@ -102,12 +141,17 @@ def encode(
             )
             files = {"animation.gif": gif.getvalue()}
             if process is not None:
+                feeder.close()
+                feeder = None
                 mp4 = _finish(process, target, log)
                 if isinstance(mp4, bytes):
                     files["animation.mp4"] = mp4
                 else:
                     notes.append(f"ffmpeg failed ({mp4}); animation.mp4 not written")
         finally:
+            if feeder is not None:  # an error on the way: let the thread end
+                process.kill()
+                feeder.close()
             if process is not None and process.poll() is None:
                 process.kill()
                 process.wait()
@@ -116,12 +160,9 @@ def encode(
     return files, notes
 
 
-def _paletted(rgba: np.ndarray, palette: Image.Image, process) -> Image.Image:
-    if process is not None and process.poll() is None:
-        try:
-            process.stdin.write(memoryview(np.ascontiguousarray(rgba)).cast("B"))
-        except (BrokenPipeError, OSError):
-            pass  # ffmpeg stopped: its log says why, _finish reports it
+def _paletted(rgba: np.ndarray, palette: Image.Image, feeder: _Feeder | None) -> Image.Image:
+    if feeder is not None:
+        feeder.put(rgba)
     return _rgb(rgba).quantize(palette=palette, dither=Image.Dither.NONE)
 
 

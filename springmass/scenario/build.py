@@ -193,6 +193,7 @@ class CoreObjects(Refusals):
         """The warnings ``run`` gives before simulating (``validate`` prints them too): a
         duration that is not a whole number of steps, a step too coarse for the system or the
         forcing; and each study member's, as ``batch`` gives them."""
+        from ..integrators import get_method
         from ..integrators.step_advice import STIFFENED, coarse_step_warning, stiffened
         from ..loads import load_frequency
         from ..modal import modal_analysis
@@ -210,7 +211,8 @@ class CoreObjects(Refusals):
         case = self.case
         omega_max = float(case.modes.natural_frequencies[-1])
         natural = "highest natural frequency"
-        if case.nonlinear is not None:  # stiffened at the initial states' amplitudes
+        fixed = get_method(sim.integrator).stepping == "fixed"
+        if case.nonlinear is not None and fixed:  # stiffened at the initial states
             tangent = stiffened(case.system, case.nonlinear, *self.initial_arrays(case.system))
             if tangent is not case.system:
                 omega_max = float(modal_analysis(tangent).natural_frequencies[-1])
