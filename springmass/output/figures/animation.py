@@ -3,7 +3,8 @@
 One :class:`AnimationFigure` draws every frame. What does not move (title, axes, ticks,
 labels, the whole run's faint trace, walls and ground when they stand still) is drawn once;
 each frame restores that background and draws only the moving artists on it (blitting, as
-``matplotlib.animation`` does on screen), ~10x less work than drawing the whole figure.
+``matplotlib.animation`` does on screen), ~10x less work than drawing the whole figure; the
+clock is pasted from characters rendered once (:mod:`.clock`).
 The geometry comes from :mod:`springmass.output.scene`; the frames from
 :class:`springmass.app.animate.Motion`.
 """
@@ -21,6 +22,7 @@ from matplotlib.patches import Rectangle
 
 from .. import scene
 from ..decimate import decimate
+from .clock import Clock
 from .style import darker, dof_color, fmt_number
 
 #: Frame size [in] and resolution [dots per inch]: 800 x 450 px.
@@ -205,10 +207,7 @@ class AnimationFigure:
                 color=darker(colour),
                 fontweight="bold",
             )
-        self.clock = self._add(
-            self.fig.text(0.03, self.band, "", ha="left", va="top", fontsize=11),
-            True,
-        )
+        self.clock = Clock(self.fig, 0.03, self.band, self._decimals, float(self.motion.t[-1]))
         self.fig.text(
             0.97,
             self.band,
@@ -325,7 +324,6 @@ class AnimationFigure:
         for block, (cx, cy) in zip(self.blocks, centres):
             block.set_xy((cx - 0.5 * scene.BLOCK_WIDTH, cy - 0.5 * scene.BLOCK_HEIGHT))
         t = float(m.t[i])
-        self.clock.set_text(f"t = {t:.{self._decimals}f} s")
         shown = self.shown
         k = int(np.searchsorted(m.run_t[shown], t, side="right"))
         for j, curve in enumerate(self.curves):
@@ -338,11 +336,14 @@ class AnimationFigure:
     def frame(self, i: int) -> np.ndarray:
         """Frame ``i`` as RGBA pixels, shape (height, width, 4), uint8: a view of the
         canvas, valid until the next frame is drawn (copy it to keep it)."""
+        t = float(self.motion.t[i])
+        self.clock.prepare(self.canvas, self.background, t)
         self.canvas.restore_region(self.background)
         self._update(i)
         renderer = self.canvas.get_renderer()
         for artist in self.animated:
             artist.draw(renderer)
+        self.clock.draw(self.canvas, t)
         return np.asarray(self.canvas.buffer_rgba())
 
     def pixel_of(self, xy) -> np.ndarray:
