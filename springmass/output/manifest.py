@@ -24,7 +24,13 @@ ANALYSIS_FILES = {
         "poincare.csv",
         "poincare.png",
     ),
-    "sweep": ("sweep.csv", "sweep_amplitude.png", "sweep_phase.png", "sweep_supports.png"),
+    "sweep": (
+        "sweep.csv",
+        "sweep_amplitude.png",
+        "sweep_phase.png",
+        "sweep_supports.png",
+        "stepped_sine.csv",  # a nonlinear sweep's experiment beside harmonic balance
+    ),
     "spectrum": ("spectrum.csv", "spectrum.png"),
     "study": (
         "study_sweep.csv",
