@@ -163,10 +163,11 @@ class Scenario(Model, CoreObjects):
         """``harmonics`` and the nonlinear methods are of a sweep with ``nonlinear:`` forces;
         ``direct``, ``modal`` and ``modes`` of a linear one."""
         sweep, linear = self.sweep, self.nonlinear is None
-        if linear and sweep.harmonics is not None:
-            raise field_error(
-                "sweep", "harmonics is of a sweep with `nonlinear:` forces; remove it"
-            )
+        for key in ("harmonics", "stepped_sine"):
+            if linear and getattr(sweep, key) is not None:
+                raise field_error(
+                    "sweep", f"{key} is of a sweep with `nonlinear:` forces; remove it"
+                )
         if linear and sweep.method in ("harmonic-balance", "stepped-sine"):
             raise field_error(
                 "sweep",
