@@ -12,6 +12,9 @@ from ..scenario import Scenario
 
 #: Amplitudes the backbone is followed at, up to the response's largest peak.
 BACKBONE_POINTS = 60
+#: Largest continuation step (scaled arclength, the range's width 1): at least ~50 points
+#: per unit of curve, so that the drawn S-curve is smooth, not a polygon.
+DRAWN_STEP = 0.02
 
 
 def nonlinear_sweep(scenario: Scenario, points: int | None = None) -> NonlinearFrequencySweep:
@@ -42,7 +45,8 @@ def nonlinear_sweep(scenario: Scenario, points: int | None = None) -> NonlinearF
     F = case.force_amplitude
     curve = up = down = check = None
     if sweep.method != "stepped-sine":
-        settings = Settings(max_points=max(count, 2))
+        # a step of at most 1/50 of the scaled range, so that the curve is drawn smooth
+        settings = Settings(max_points=max(count, 2), step_max=DRAWN_STEP)
         curve = frequency_response(
             case.system,
             case.nonlinear,

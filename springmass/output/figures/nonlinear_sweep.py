@@ -196,7 +196,7 @@ def _passes(ax, nsw, ref: float, dof_entries: bool = True) -> list:
             [],
             color="0.2",
             lw=1.5,
-            label="jump, bracketed (fundamental amplitude of the watched DOF)",
+            label="jump of the experiment (bracketed)",
         )
     )
     return handles
