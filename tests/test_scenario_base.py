@@ -461,3 +461,29 @@ def test_a_shaped_ground_motion_is_summed_up_in_summary_json(tmp_path):
     base = json.loads((tmp_path / "shock" / "summary.json").read_text())["base"]
     assert base["form"] == "pulse" and base["acceleration"]["type"] == "pulse"
     assert base["acceleration"]["duration"] == 0.05
+
+
+@pytest.mark.parametrize("figure", ["displacement_figure", "phase_figure", "energy_figure"])
+def test_a_base_run_s_subtitle_names_the_ground_not_its_equivalent_load(figure, tmp_path):
+    """The subtitle names the ground's acceleration (and the load applied beside it), not
+    the equivalent load -M r a_g the run solves with: an earthquake is no 'forced' run."""
+    import matplotlib.pyplot as plt
+
+    from springmass.app.run import simulate
+    from springmass.output import figures as plots
+
+    record = {"acceleration": {"type": "table", "time": [0.0, 0.5, 1.0], "values": [0, 1, 0]}}
+    pulse = {"type": "step", "amplitude": 4.0}
+    for forcing, expected in ((None, ()), (pulse, ("forced: step F = 4 N",))):
+        extra = {} if forcing is None else {"forcing": forcing}
+        s = scenario(record, **extra)
+        ts = simulate(s)
+        words = (s.case.base, s.case.applied)
+        args = (ts, "t", *words) if figure == "energy_figure" else (ts, "t", True, None, *words)
+        fig = getattr(plots, figure)(*args)
+        text = " ".join(t.get_text() for t in fig.texts)
+        plt.close(fig)
+        assert "base: recorded ground acceleration (3 samples, t = 0 to 1 s)" in text
+        assert "recorded load" not in text
+        for phrase in expected:
+            assert phrase in text

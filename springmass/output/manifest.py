@@ -96,15 +96,16 @@ def simulation_files(
     title = scenario.title or scenario.name
     relative = scenario.case.base is not None  # states relative to a moving ground
     dofs = scenario.case.plots.dofs
+    words = (scenario.case.base, scenario.case.applied)  # what moves the run, in words
     files = {
         "timeseries.csv": Deferred(
             timeseries_csv, (ts, relative, scenario.case.applied, scenario.case.nonlinear)
         ),
-        "displacement.png": png(plots.displacement_figure, ts, title, relative, dofs),
+        "displacement.png": png(plots.displacement_figure, ts, title, relative, dofs, *words),
         # energy before phase: render_files deals round-robin, so this process takes the
         # CSV and the heavier two-panel figure, a child the two one-panel ones (balanced)
-        "energy.png": png(plots.energy_figure, ts, title),
-        "phase_portrait.png": png(plots.phase_figure, ts, title, relative, dofs),
+        "energy.png": png(plots.energy_figure, ts, title, *words),
+        "phase_portrait.png": png(plots.phase_figure, ts, title, relative, dofs, *words),
     }
     if spectra is not None:
         files["fft.csv"] = Deferred(fft_csv, (spectra,))

@@ -7,12 +7,19 @@ from typing import TYPE_CHECKING
 
 from ... import loads
 from ...system import HarmonicForce
-from .style import fmt_number, fmt_vector
+from .style import SEPARATOR, fmt_number, fmt_vector
 
 if TYPE_CHECKING:
     from ...results import TimeSeries
 
-__all__ = ["error_text", "forcing_and_regime", "load_label", "method_text", "reference_label"]
+__all__ = [
+    "error_text",
+    "forcing_and_regime",
+    "ground_label",
+    "load_label",
+    "method_text",
+    "reference_label",
+]
 
 
 def reference_label(ts: TimeSeries) -> str:
@@ -37,9 +44,19 @@ def error_text(error: float) -> str:
     return f"max |x − x_exact| = {error:.2e} m"
 
 
-def forcing_and_regime(ts: TimeSeries) -> list[str]:
-    """``["forced: F = .. at ω = ..", "underdamped (ωₙ = .., ζ = ..)"]`` of a run."""
-    if ts.force is None:
+def forcing_and_regime(ts: TimeSeries, ground=None, applied=None) -> list[str]:
+    """``["forced: F = .. at ω = ..", "underdamped (ωₙ = .., ζ = ..)"]`` of a run.
+
+    With a moving ground (``ground``, a :class:`~springmass.base_excitation.BaseExcitation`)
+    the run's load is the ground's equivalent ``-M r a_g`` plus ``applied`` (``forcing:``'s
+    own load, or ``None``): the words name the ground's acceleration, not that load.
+    """
+    if ground is not None:
+        words = [f"base: {ground_label(ground.ground_acceleration)}"]
+        if applied is not None:
+            words.append(f"forced: {load_label(applied)}")
+        forcing = SEPARATOR.join(words)
+    elif ts.force is None:
         forcing = "free vibration"
     elif isinstance(ts.force, HarmonicForce):
         forcing = (
@@ -57,29 +74,46 @@ def forcing_and_regime(ts: TimeSeries) -> list[str]:
     return [forcing, regime]
 
 
-def load_label(load) -> str:
-    """A short description of a load of :mod:`springmass.loads` (a sum: its terms)."""
+def ground_label(acceleration) -> str:
+    """A ground acceleration ``a_g`` (a one-DOF load in m/s^2) in words: a recorded one by its
+    samples, a harmonic by its amplitude and frequency, a shape as :func:`load_label` says it
+    with the ground's quantity and units."""
+    if isinstance(acceleration, loads.Table):
+        return (
+            f"recorded ground acceleration ({acceleration.time.size:,} samples, "
+            f"t = {fmt_number(acceleration.time[0])} to {fmt_number(acceleration.time[-1])} s)"
+        )
+    if isinstance(acceleration, loads.TableRate):
+        return "ground motion from a recorded displacement or velocity"
+    return "ground " + load_label(acceleration, "a_g", "m/s²", "m/s")
+
+
+def load_label(load, quantity: str = "F", unit: str = "N", impulse_unit: str = "N s") -> str:
+    """A short description of a load of :mod:`springmass.loads` (a sum: its terms), its
+    values named ``quantity`` in ``unit`` and its impulses in ``impulse_unit`` (a force [N]
+    by default)."""
+    q = quantity
     if isinstance(load, HarmonicForce):
-        return f"F = {fmt_vector(load.amplitude, 'N')} at ω = {fmt_number(load.omega)} rad/s"
+        return f"{q} = {fmt_vector(load.amplitude, unit)} at ω = {fmt_number(load.omega)} rad/s"
     if isinstance(load, loads.LoadSum):
-        return " + ".join(load_label(term) for term in load.loads)
+        return " + ".join(load_label(term, quantity, unit, impulse_unit) for term in load.loads)
     if isinstance(load, loads.Step):
-        return f"step F = {fmt_vector(load.amplitude, 'N')} at t = {fmt_number(load.start)} s"
+        return f"step {q} = {fmt_vector(load.amplitude, unit)} at t = {fmt_number(load.start)} s"
     if isinstance(load, loads.Ramp):
         return (
-            f"ramp to F = {fmt_vector(load.amplitude, 'N')} over "
+            f"ramp to {q} = {fmt_vector(load.amplitude, unit)} over "
             f"{fmt_number(load.rise_time)} s from t = {fmt_number(load.start)} s"
         )
     if isinstance(load, loads.Pulse):
         return (
-            f"{load.shape} pulse F = {fmt_vector(load.amplitude, 'N')} for "
+            f"{load.shape} pulse {q} = {fmt_vector(load.amplitude, unit)} for "
             f"{fmt_number(load.duration)} s at t = {fmt_number(load.start)} s"
         )
     if isinstance(load, loads.Impulse):
-        return f"impulse {fmt_vector(load.magnitude, 'N s')} at t = {fmt_number(load.at)} s"
+        return f"impulse {fmt_vector(load.magnitude, impulse_unit)} at t = {fmt_number(load.at)} s"
     if isinstance(load, loads.Chirp):
         return (
-            f"chirp F = {fmt_vector(load.amplitude, 'N')}, ω {fmt_number(load.start_frequency)}"
+            f"chirp {q} = {fmt_vector(load.amplitude, unit)}, ω {fmt_number(load.start_frequency)}"
             f" → {fmt_number(load.stop_frequency)} rad/s over {fmt_number(load.sweep_duration)} s"
         )
     if isinstance(load, loads.Table):

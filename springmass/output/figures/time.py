@@ -56,12 +56,14 @@ MAX_DRAWN_POINTS = 50_000
 MIN_RELATIVE_SPAN = 1e-9
 
 
-def _run_subtitle(ts: TimeSeries, extra: tuple[str, ...] = ()) -> str:
-    """Method, step, error against the exact solution, forcing and regime of a run."""
+def _run_subtitle(ts: TimeSeries, extra: tuple[str, ...] = (), ground=None, applied=None) -> str:
+    """Method, step, error against the exact solution, forcing and regime of a run (the
+    ground's motion and ``forcing:``'s load for a base-excited one, see
+    :func:`~.run_text.forcing_and_regime`)."""
     parts = [method_text(ts)]
     if ts.integrator != "exact":
         parts.append(error_text(ts.max_error))
-    return SEPARATOR.join(parts + forcing_and_regime(ts) + list(extra))
+    return SEPARATOR.join(parts + forcing_and_regime(ts, ground, applied) + list(extra))
 
 
 def _time_layout(ts: TimeSeries, chosen=None) -> tuple[np.ndarray, np.ndarray, tuple[str, ...]]:
@@ -124,7 +126,16 @@ def draw_envelope(ax, ts: TimeSeries, i: int, color) -> bool:
     return found is not None
 
 
-def _dof_figure(ts: TimeSeries, title: str, labels, draw, share_time: bool, chosen=None):
+def _dof_figure(
+    ts: TimeSeries,
+    title: str,
+    labels,
+    draw,
+    share_time: bool,
+    chosen=None,
+    ground=None,
+    applied=None,
+):
     """One panel per shown DOF, one colour per shown initial state.
 
     ``draw(ax, i, j, color)`` adds initial state ``i`` to the panel of DOF ``j``;
@@ -133,7 +144,7 @@ def _dof_figure(ts: TimeSeries, title: str, labels, draw, share_time: bool, chos
     legend's style entries.
     """
     states, dofs, notes = _time_layout(ts, chosen)
-    fig = new_figure(title, _run_subtitle(ts, notes))
+    fig = new_figure(title, _run_subtitle(ts, notes, ground, applied))
     axes, bottom, legend_ax = panels(fig, dofs.size, sharex=share_time)
     for ax, j, is_bottom in zip(axes, dofs, bottom):
         colors = [dof_color(j)] if ts.n_initial == 1 else sequence_colors(states.size)
@@ -164,7 +175,12 @@ def _floor_span(axes, which: str, values) -> None:
 
 
 def displacement_figure(
-    ts: TimeSeries, title: str, relative: bool = False, dofs: tuple[int, ...] | None = None
+    ts: TimeSeries,
+    title: str,
+    relative: bool = False,
+    dofs: tuple[int, ...] | None = None,
+    ground=None,
+    applied=None,
 ) -> Figure:
     """Displacement against time: numerical solid, exact dashed, exact envelope dotted.
 
@@ -179,6 +195,9 @@ def displacement_figure(
         Whether the states are relative to a moving ground (``base:``): the axes say so.
     dofs : tuple of int, optional
         The DOFs (1-based) to draw (``plots.dofs``); default an even spread of all.
+    ground, applied : BaseExcitation, load or None, optional
+        ``base:`` and ``forcing:``'s own load, named in the subtitle in place of the
+        ground's equivalent load (:func:`~.run_text.forcing_and_regime`).
 
     Returns
     -------
@@ -196,7 +215,9 @@ def displacement_figure(
         quantity = f"{name} − y" if relative else name  # y: the ground's displacement
         return ("time t [s]" if bottom else None), f"displacement {quantity} [m]"
 
-    fig, axes, legend_ax, states, color = _dof_figure(ts, title, labels, draw, True, dofs)
+    fig, axes, legend_ax, states, color = _dof_figure(
+        ts, title, labels, draw, True, dofs, ground, applied
+    )
     axes[0].set_xlim(ts.t[0], ts.t[-1])
     _floor_span(axes, "y", (ts.x, ts.x_exact))
     extra = ()
@@ -208,7 +229,12 @@ def displacement_figure(
 
 
 def phase_figure(
-    ts: TimeSeries, title: str, relative: bool = False, dofs: tuple[int, ...] | None = None
+    ts: TimeSeries,
+    title: str,
+    relative: bool = False,
+    dofs: tuple[int, ...] | None = None,
+    ground=None,
+    applied=None,
 ) -> Figure:
     """Phase portrait: velocity against displacement, exact dashed, start point marked.
 
@@ -222,6 +248,9 @@ def phase_figure(
         Whether the states are relative to a moving ground (``base:``): the axes say so.
     dofs : tuple of int, optional
         The DOFs (1-based) to draw (``plots.dofs``); default an even spread of all.
+    ground, applied : BaseExcitation, load or None, optional
+        ``base:`` and ``forcing:``'s own load, named in the subtitle in place of the
+        ground's equivalent load (:func:`~.run_text.forcing_and_regime`).
 
     Returns
     -------
@@ -241,7 +270,9 @@ def phase_figure(
             return f"displacement {x} − y [m]", f"velocity {v} − y′ [m/s]"
         return f"displacement {x} [m]", f"velocity {v} [m/s]"
 
-    fig, axes, legend_ax, states, color = _dof_figure(ts, title, labels, draw, False, dofs)
+    fig, axes, legend_ax, states, color = _dof_figure(
+        ts, title, labels, draw, False, dofs, ground, applied
+    )
     for ax in axes:
         ax.axvline(0.0, color="0.5", lw=0.8, zorder=1)
     _floor_span(axes, "x", (ts.x, ts.x_exact))
@@ -251,7 +282,7 @@ def phase_figure(
     return fig
 
 
-def energy_figure(ts: TimeSeries, title: str) -> Figure:
+def energy_figure(ts: TimeSeries, title: str, ground=None, applied=None) -> Figure:
     """Mechanical energy ``(v'Mv + x'Kx)/2`` [J] against time, numerical and exact.
 
     A second panel shows the relative energy error ``(E - E_exact) / max E_exact`` of each
@@ -269,7 +300,7 @@ def energy_figure(ts: TimeSeries, title: str) -> Figure:
     matplotlib.figure.Figure
     """
     states, _, notes = _time_layout(ts)
-    fig = new_figure(title, _run_subtitle(ts, notes))
+    fig = new_figure(title, _run_subtitle(ts, notes, ground, applied))
     numeric = ts.integrator != "exact"
     axes = np.atleast_1d(
         fig.subplots(2 if numeric else 1, 1, sharex=True, height_ratios=[3, 2] if numeric else None)
