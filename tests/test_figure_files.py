@@ -99,6 +99,23 @@ def test_dofs_choose_the_panels(run):
     assert len(displacement_figure(ts, "t").axes) == 2
 
 
+def test_dofs_choose_the_fft_curves(run):
+    """``plots.dofs`` draws the spectra of the DOFs it names in the FFT figure, as in the
+    time figures (its lines are labelled by DOF)."""
+    from springmass.output.figures import fft_figure
+    from springmass.run_fft import run_spectra
+
+    _, ts = run
+    spectra = run_spectra(ts)
+
+    def labels(chosen):
+        fig = fft_figure(spectra, ts, "t", ts.modes.natural_frequencies, chosen)
+        return [line.get_label() for line in fig.axes[0].get_lines() if "DOF" in line.get_label()]
+
+    assert labels(None) == ["DOF 1", "DOF 2"]
+    assert labels((2,)) == ["DOF 2"]
+
+
 def test_sweep_range_scale_dofs_and_wrapped_phase(sw):
     scenario, result = sw
     options = PlotOptions(

@@ -109,7 +109,9 @@ def simulation_files(
     }
     if spectra is not None:
         files["fft.csv"] = Deferred(fft_csv, (spectra,))
-        files["fft.png"] = png(plots.fft_figure, spectra, ts, title, ts.modes.natural_frequencies)
+        files["fft.png"] = png(
+            plots.fft_figure, spectra, ts, title, ts.modes.natural_frequencies, dofs
+        )
         if spectra.frf is not None:
             files["frf_estimate.csv"] = Deferred(frf_csv, (spectra,))
     from .nonlinear import poincare_files

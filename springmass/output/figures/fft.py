@@ -124,7 +124,13 @@ def _frf_panel(ax, frf, band: slice, w: np.ndarray, dofs) -> list:
     ]
 
 
-def fft_figure(spectra: RunSpectra, ts: TimeSeries, title: str, natural_frequencies) -> Figure:
+def fft_figure(
+    spectra: RunSpectra,
+    ts: TimeSeries,
+    title: str,
+    natural_frequencies,
+    chosen: tuple[int, ...] | None = None,
+) -> Figure:
     """Amplitude spectra of a run, one panel (log amplitude) per quantity.
 
     Parameters
@@ -137,6 +143,9 @@ def fft_figure(spectra: RunSpectra, ts: TimeSeries, title: str, natural_frequenc
         Scenario title.
     natural_frequencies : array_like
         Undamped natural frequencies [rad/s], dotted.
+    chosen : tuple of int, optional
+        The DOFs (1-based) whose spectra are drawn (``plots.dofs``); default an even spread
+        of at most :data:`MAX_CURVES`.
 
     Returns
     -------
@@ -163,6 +172,8 @@ def fft_figure(spectra: RunSpectra, ts: TimeSeries, title: str, natural_frequenc
     for ax in axes:
         ax.set_yscale("log")
     dofs = spread_indices(spectra.response.shape[1], MAX_CURVES)
+    if chosen is not None:
+        dofs = np.asarray(chosen, dtype=int) - 1
     handles = []
     ax = axes[0]
     for j in dofs:
@@ -171,7 +182,7 @@ def fft_figure(spectra: RunSpectra, ts: TimeSeries, title: str, natural_frequenc
                 ax, w, spectra.response[band, j], color=dof_color(j), lw=2.0, label=f"DOF {j + 1}"
             )
         )
-    log_limits(ax, [spectra.response[band]], decades=DECADES)
+    log_limits(ax, [spectra.response[band][:, dofs]], decades=DECADES)
     panel_labels = [r"displacement $|X_j|$ [m]"]
     if spectra.loaded:
         ax = axes[1]
