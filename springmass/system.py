@@ -121,6 +121,25 @@ def collect_problems(M, C, K, convert, definite) -> list[str]:
 
 
 @dataclass(frozen=True, eq=False)
+class Tridiagonal:
+    """A symmetric tridiagonal matrix by its diagonals: ``main`` ``A[i, i]``, shape (n,),
+    and ``off`` ``A[i, i + 1] = A[i + 1, i]``, shape (n - 1,); same units as the matrix."""
+
+    main: np.ndarray
+    off: np.ndarray
+
+    def dense(self) -> np.ndarray:
+        """The ``n x n`` matrix."""
+        n = self.main.size
+        out = np.zeros((n, n))
+        idx = np.arange(n)
+        out[idx, idx] = self.main
+        out[idx[:-1], idx[1:]] = self.off
+        out[idx[1:], idx[:-1]] = self.off
+        return out
+
+
+@dataclass(frozen=True, eq=False)
 class ChainElements:
     """The elements of a chain (:meth:`LinearSystem.chain`) as given: ``masses`` [kg], shape
     (n,); ``springs`` [N/m] and ``dampers`` [N s/m], shape (n,) or (n + 1,).
@@ -132,6 +151,22 @@ class ChainElements:
     masses: np.ndarray
     springs: np.ndarray
     dampers: np.ndarray
+
+    def bands(self) -> tuple[Tridiagonal, Tridiagonal, Tridiagonal]:
+        """``M``, ``C``, ``K`` as :class:`Tridiagonal` (the entries :func:`chain_matrix`
+        assembles, to the bit), ``O(n)`` memory."""
+        n = self.masses.size
+        out = [Tridiagonal(self.masses, np.zeros(n - 1))]
+        for values in (self.dampers, self.springs):
+            right = np.zeros(n)
+            right[: n - 1] = values[1:n]
+            if values.size == n + 1:
+                right[n - 1] = values[n]
+            out.append(Tridiagonal(values[:n] + right, -values[1:n]))
+        for band in out:
+            band.main.setflags(write=False)
+            band.off.setflags(write=False)
+        return tuple(out)
 
 
 @dataclass(frozen=True, eq=False)
@@ -205,9 +240,27 @@ class LinearSystem:
             if np.any(a < 0) or not np.all(np.isfinite(a)):
                 raise ValueError(f"`{name}` must be finite and >= 0")
             a.setflags(write=False)
-        system = cls(np.diag(m), chain_matrix(c, n), chain_matrix(k, n))
+        if np.any(m == 0):  # K and C of elements >= 0 are positive semi-definite
+            raise ValueError(
+                f"`M` must be positive definite; its smallest eigenvalue is {float(m.min()):.6g}"
+            )
+        # No n x n matrices: M, C, K are assembled on first access (a dense engine's), the
+        # frequency analyses work on the bands.
+        system = object.__new__(cls)
         object.__setattr__(system, "_elements", ChainElements(m, k, c))
+        object.__setattr__(system, "_bands", system.elements.bands())
         return system
+
+    def __getattr__(self, name: str):
+        # Only called for attributes not yet set: a chain's M, C, K, built from its bands.
+        bands = self.__dict__.get("_bands")
+        if bands is None or name not in ("M", "C", "K"):
+            raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+        for key, band in zip("MCK", bands):
+            a = band.dense()
+            a.setflags(write=False)
+            object.__setattr__(self, key, a)
+        return self.__dict__[name]
 
     @property
     def elements(self) -> ChainElements | None:
@@ -216,9 +269,16 @@ class LinearSystem:
         return self.__dict__.get("_elements")
 
     @property
+    def bands(self) -> tuple[Tridiagonal, Tridiagonal, Tridiagonal] | None:
+        """``M``, ``C``, ``K`` of a chain as :class:`Tridiagonal` (no ``n x n`` array), else
+        ``None``."""
+        return self.__dict__.get("_bands")
+
+    @property
     def n_dof(self) -> int:
         """Number of degrees of freedom ``n``."""
-        return self.M.shape[0]
+        bands = self.bands
+        return self.M.shape[0] if bands is None else bands[0].main.size
 
     def state_matrices(self) -> tuple[np.ndarray, np.ndarray]:
         """First-order form ``y' = A y + B f(t)`` with ``y = [x, v]``.

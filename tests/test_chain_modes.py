@@ -12,6 +12,7 @@ from springmass.frequency.chain_modes import (
     chain_eigenpairs,
     chain_zeros,
     is_chain_like,
+    tridiagonal_bands,
 )
 from springmass.frequency.stiffness import DynamicStiffness
 from springmass.modal import modal_analysis
@@ -26,7 +27,8 @@ def _chain(n, seed=1, walls=2):  # n > LARGE_CHAIN_DOF: the sub-chain rule appli
 
 def test_eigenpairs_are_the_dense_ones():
     system = _chain(30)
-    lam, phi = chain_eigenpairs(system.M, system.K)
+    bands = tridiagonal_bands(system)
+    lam, phi = chain_eigenpairs(bands[0], bands[2])
     dense = modal_analysis(system)
     np.testing.assert_allclose(np.sqrt(lam), dense.natural_frequencies, rtol=1e-12)
     np.testing.assert_allclose(phi.T @ system.M @ phi, np.eye(30), atol=1e-12)
@@ -50,11 +52,11 @@ def test_zeros_are_those_of_the_bordered_pencil(load, dof):
 
 
 def test_rule_does_not_apply_to_a_spread_load_or_a_cut_link():
-    system = _chain(6)
-    assert chain_zeros(system.M, system.K, np.array([1.0, 1.0, 0, 0, 0, 0]), 3) is None
-    cut = LinearSystem.chain(np.ones(4), [1.0, 1.0, 0.0, 1.0, 1.0])
-    assert chain_zeros(cut.M, cut.K, np.array([1.0, 0, 0, 0]), 3) is None
-    assert chain_zeros(cut.M, cut.K, np.array([1.0, 0, 0, 0]), 1) is not None
+    (M, _, K) = tridiagonal_bands(_chain(6))
+    assert chain_zeros(M, K, np.array([1.0, 1.0, 0, 0, 0, 0]), 3) is None
+    (M, _, K) = tridiagonal_bands(LinearSystem.chain(np.ones(4), [1.0, 1.0, 0.0, 1.0, 1.0]))
+    assert chain_zeros(M, K, np.array([1.0, 0, 0, 0]), 3) is None
+    assert chain_zeros(M, K, np.array([1.0, 0, 0, 0]), 1) is not None
 
 
 def test_only_diagonal_mass_and_tridiagonal_stiffness_count():

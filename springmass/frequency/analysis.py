@@ -117,15 +117,19 @@ def _dimensionless_sweep(
     """
     # Powers of two only: the scaled numbers are the system's own digits (dividing by
     # max|K| = 1e12 + 1 rounds a 1 N/m mount under 1e12 N/m links to ~1e-4).
-    e_k = _exponent(system.K)
-    e_m = _exponent(system.M)
+    chain = system.elements
+    if chain is None:
+        e_k, e_m = _exponent(system.K), _exponent(system.M)
+    else:  # max|K| from its bands: no n x n array (K's entries, all of them, are in them)
+        bands = system.bands
+        e_k = _exponent(np.concatenate([bands[2].main, bands[2].off]))
+        e_m = _exponent(bands[0].main)
     e_k += (e_k - e_m) % 2  # even e_k - e_m (and e_k + e_m): omega0 and sqrt(k0 m0) exact
     e_f = _exponent(F)
     f0 = math.ldexp(1.0, e_f)
     w0, gain = math.ldexp(1.0, (e_k - e_m) // 2), math.ldexp(1.0, e_f - e_k)
     gain *= w0**force_power  # F omega^p = (F / f0) (omega / w0)^p f0 w0^p: exact
     e_c = (e_k + e_m) // 2
-    chain = system.elements
     if chain is None:
         unit = LinearSystem(
             np.ldexp(system.M, -e_m), np.ldexp(system.C, -e_c), np.ldexp(system.K, -e_k)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg
 
-from .chain_modes import LARGE_CHAIN_DOF, chain_zeros
+from .chain_modes import LARGE_CHAIN_DOF, chain_zeros, tridiagonal_bands
 from .modes import SweepModes
 from .tasks import Goal, MinimumTask, RootTask
 
@@ -22,7 +22,8 @@ def numerator_zeros(engine, j: int, rot: complex, lo: float, hi: float) -> list[
     misses: the pole cancels) are left to the callers, which check every root on the curve.
     """
     if engine.chain_like and engine.n > LARGE_CHAIN_DOF:  # the sub-chains' natural frequencies
-        zeros = chain_zeros(engine.M, engine.K, engine.force, j)
+        bands = tridiagonal_bands(engine.system)
+        zeros = chain_zeros(bands[0], bands[2], engine.force, j)
         if zeros is not None:
             return [w for w in zeros if lo * (1.0 - 1e-9) <= w <= hi * (1.0 + 1e-9)]
     n = engine.n

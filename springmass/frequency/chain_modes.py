@@ -17,6 +17,7 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg
 
+from ..system import LinearSystem, Tridiagonal
 from .banded import matrix_bandwidth
 
 #: Chain-like systems of more DOF than this take their response zeros from their sub-chains
@@ -31,23 +32,45 @@ def is_chain_like(M: np.ndarray, K: np.ndarray, C: np.ndarray) -> bool:
     return M.shape[0] >= 2 and matrix_bandwidth(M) == 0 and matrix_bandwidth(K, C) <= 1
 
 
-def _scaled(M: np.ndarray, K: np.ndarray, start: int, stop: int):
+def tridiagonal_bands(
+    system: LinearSystem,
+) -> tuple[Tridiagonal, Tridiagonal, Tridiagonal] | None:
+    """``M``, ``C``, ``K`` of a chain-like system (:func:`is_chain_like`) as bands, without
+    an ``n x n`` array for a chain built by :meth:`LinearSystem.chain`; else None."""
+    if system.n_dof < 2:
+        return None
+    if system.bands is not None:
+        return system.bands
+    M, C, K = system.M, system.C, system.K
+    if not is_chain_like(M, K, C):
+        return None
+    return tuple(Tridiagonal(np.diagonal(a).copy(), np.diagonal(a, 1).copy()) for a in (M, C, K))
+
+
+def _scaled(M: Tridiagonal, K: Tridiagonal, start: int, stop: int):
     """Diagonal and off-diagonal of ``D K D`` on rows ``start:stop``."""
-    s = 1.0 / np.sqrt(np.diagonal(M)[start:stop])
-    d = np.diagonal(K)[start:stop] * s * s
-    e = np.diagonal(K, 1)[start : stop - 1] * s[:-1] * s[1:]
+    s = 1.0 / np.sqrt(M.main[start:stop])
+    d = K.main[start:stop] * s * s
+    e = K.off[start : stop - 1] * s[:-1] * s[1:]
     return d, e
 
 
-def chain_eigenpairs(M: np.ndarray, K: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def chain_eigenpairs(M: Tridiagonal, K: Tridiagonal) -> tuple[np.ndarray, np.ndarray]:
     """``(lambda, Phi)``: ``omega_n^2`` [rad^2/s^2] ascending, shape (n,), and mass-normalised
-    mode shapes as columns [kg^-1/2], shape (n, n)."""
-    d, e = _scaled(M, K, 0, M.shape[0])
+    mode shapes as columns [kg^-1/2], shape (n, n), of the bands of a diagonal ``M`` and a
+    tridiagonal ``K``."""
+    d, e = _scaled(M, K, 0, M.main.size)
     lam, y = scipy.linalg.eigh_tridiagonal(d, e, check_finite=False)
-    return lam, y / np.sqrt(np.diagonal(M))[:, None]
+    return lam, y / np.sqrt(M.main)[:, None]
 
 
-def chain_zeros(M: np.ndarray, K: np.ndarray, force: np.ndarray, j: int) -> list[float] | None:
+def chain_eigenvalues(M: Tridiagonal, K: Tridiagonal) -> np.ndarray:
+    """``omega_n^2`` [rad^2/s^2] ascending, shape (n,), of the bands of a diagonal ``M`` and a
+    tridiagonal ``K`` (no eigenvectors)."""
+    return scipy.linalg.eigvalsh_tridiagonal(*_scaled(M, K, 0, M.main.size), check_finite=False)
+
+
+def chain_zeros(M: Tridiagonal, K: Tridiagonal, force: np.ndarray, j: int) -> list[float] | None:
     """The real ``omega >= 0`` [rad/s] (ascending, with repetitions) where the undamped
     ``X_j`` of a load on one DOF is zero, or None when the sub-chain rule does not apply
     (a load on several DOFs, or a link without a spring between the load and ``j``)."""
@@ -55,10 +78,10 @@ def chain_zeros(M: np.ndarray, K: np.ndarray, force: np.ndarray, j: int) -> list
     if loaded.size != 1:
         return None
     lo, hi = sorted((int(loaded[0]), j))
-    if np.any(np.diagonal(K, 1)[lo:hi] == 0):
+    if np.any(K.off[lo:hi] == 0):
         return None
     lam = []
-    for start, stop in ((0, lo), (hi + 1, M.shape[0])):
+    for start, stop in ((0, lo), (hi + 1, M.main.size)):
         if stop - start == 1:
             d, _ = _scaled(M, K, start, stop)
             lam.append(d)

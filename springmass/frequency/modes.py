@@ -9,7 +9,7 @@ import numpy as np
 from ..modal import DAMPING_FREE_RTOL, RIGID_RTOL, SOFT_RTOL, modes_without_damping
 from ..results import ModalResult
 from ..system import LinearSystem
-from .chain_modes import chain_eigenpairs, is_chain_like
+from .chain_modes import chain_eigenpairs, tridiagonal_bands
 
 #: Relative size below which a modal residue ``phi_j (phi^T F)`` counts as zero (the DOF does
 #: not take part in the mode); whether ``C phi`` is zero is :func:`springmass.modal.damping_free`.
@@ -32,22 +32,22 @@ def _chain_floats(chain) -> bool:
     return not (left or right) if gaps == 0 else gaps > 1 or not (left and right)
 
 
-def _chain_modes(system: LinearSystem) -> tuple[np.ndarray, np.ndarray] | None:
-    """``(omega_n, Phi)`` of a chain-like system by :func:`chain_eigenpairs`, or None when a
-    soft mode under stiff links needs the inverse problem of
-    :func:`~springmass.modal.undamped_modes` for its digits."""
-    lam, phi = chain_eigenpairs(system.M, system.K)
+def _chain_modes(bands) -> tuple[np.ndarray, np.ndarray] | None:
+    """``(omega_n, Phi)`` of a chain-like system (its ``M, C, K`` bands) by
+    :func:`chain_eigenpairs`, or None when a soft mode under stiff links needs the inverse
+    problem of :func:`~springmass.modal.undamped_modes` for its digits."""
+    lam, phi = chain_eigenpairs(bands[0], bands[2])
     rigid = np.abs(lam) <= RIGID_RTOL * float(np.max(np.abs(lam)))
     if lam[-1] <= 0 or np.any(~rigid & (lam < SOFT_RTOL * lam[-1])):
         return None
     return np.sqrt(np.where(rigid, 0.0, lam)), phi
 
 
-def _tridiagonal_product(C: np.ndarray, phi: np.ndarray) -> np.ndarray:
-    """``C @ phi`` for a tridiagonal ``C`` (n, n), in ``O(n)`` per column."""
-    out = np.diagonal(C)[:, None] * phi
-    out[:-1] += np.diagonal(C, 1)[:, None] * phi[1:]
-    out[1:] += np.diagonal(C, -1)[:, None] * phi[:-1]
+def _tridiagonal_product(C, phi: np.ndarray) -> np.ndarray:
+    """``C @ phi`` for a symmetric tridiagonal ``C`` (its bands), in ``O(n)`` per column."""
+    out = C.main[:, None] * phi
+    out[:-1] += C.off[:, None] * phi[1:]
+    out[1:] += C.off[:, None] * phi[:-1]
     return out
 
 
@@ -81,16 +81,19 @@ def sweep_modes(
     shapes (which do not depend on ``C``)."""
     # Without them, the undamped copy keeps to the symmetric eigenproblem (no 2n x 2n
     # state-space eigenvalues for non-proportional C).
-    chain = is_chain_like(system.M, system.K, system.C)
-    pairs = _chain_modes(system) if modes is None and chain else None
+    bands = tridiagonal_bands(system)
+    pairs = _chain_modes(bands) if modes is None and bands is not None else None
     if pairs is not None:
         w, phi = pairs
         lowest = float(w[w > 0][0]) if np.any(w > 0) else 0.0
     else:
         modal = modes_without_damping(system) if modes is None else modes
         w, phi, lowest = modal.natural_frequencies, modal.mode_shapes, modal.lowest_frequency
-    c_phi = _tridiagonal_product(system.C, phi) if chain else system.C @ phi
-    c_max = float(np.max(np.abs(system.C)))
+    if bands is None:
+        c_phi, c_max = system.C @ phi, float(np.max(np.abs(system.C)))
+    else:
+        c_phi = _tridiagonal_product(bands[1], phi)
+        c_max = float(max(np.max(np.abs(bands[1].main)), np.max(np.abs(bands[1].off))))
     modal_c = np.einsum("ij,ij->j", phi, c_phi)  # phi_i^T C phi_i = 2 zeta_i omega_i
     groups, start = [], 0
     for i in range(1, w.size + 1):

@@ -9,7 +9,7 @@ from numpy.typing import ArrayLike
 from ..system import HarmonicForce, LinearSystem
 from .banded import band_storage, matrix_bandwidth, solve_banded
 from .chain import chain_residual, solve_chain
-from .chain_modes import is_chain_like
+from .chain_modes import chain_eigenvalues, tridiagonal_bands
 from .checks import as_force, as_omega, check_system
 from .double_double import complex_array, two_product, two_sum
 from .modes import SweepModes, sweep_modes
@@ -52,6 +52,14 @@ def _row_max_abs(x: np.ndarray) -> np.ndarray:
     return biggest
 
 
+def _band_norm(band) -> float:
+    """Infinity norm of a symmetric tridiagonal matrix given by its bands."""
+    rows = np.abs(band.main)
+    rows[:-1] += np.abs(band.off)
+    rows[1:] += np.abs(band.off)
+    return float(np.max(rows))
+
+
 class DynamicStiffness:
     """``A(omega) = K - omega^2 M + i omega C`` of one system, and ``A(omega)^-1 F``.
 
@@ -83,17 +91,24 @@ class DynamicStiffness:
         self._modes = modes  # computed when first needed, when not given
         self._refines = None  # see refines
         self._diagonal_list = None  # see _offsets
-        self.M, self.C, self.K = system.M, system.C, system.K
         self.elements = system.elements  # a chain's masses, springs, dampers, or None
         self.n = n = system.n_dof
         self.force = force = np.asarray(force, dtype=complex)
         self.force_norm = float(np.max(np.abs(force)))
-        self.damped = bool(np.any(self.C != 0))
-        self.norms = tuple(  # infinity norms of K, M, C
-            float(np.max(np.sum(np.abs(a), axis=1))) for a in (self.K, self.M, self.C)
-        )
-        p = matrix_bandwidth(self.M, self.C, self.K)
-        self.chain_like = is_chain_like(self.M, self.K, self.C)
+        bands = tridiagonal_bands(system)
+        self.chain_like = bands is not None
+        if bands is None:
+            M, C, K = system.M, system.C, system.K
+            self.damped = bool(np.any(C != 0))
+            self.norms = tuple(  # infinity norms of K, M, C
+                float(np.max(np.sum(np.abs(a), axis=1))) for a in (K, M, C)
+            )
+            p = matrix_bandwidth(M, C, K)
+        else:  # from the bands: no n x n array for a large chain
+            mb, cb, kb = bands
+            self.damped = bool(np.any(cb.main != 0) or np.any(cb.off != 0))
+            self.norms = tuple(_band_norm(b) for b in (kb, mb, cb))
+            p = int(np.any(kb.off != 0) or np.any(cb.off != 0))
         if n == 1:
             self.kind = "scalar"
         elif p == 0:
@@ -105,14 +120,32 @@ class DynamicStiffness:
         else:
             self.kind = "dense"
         if self.kind in ("diagonal", "tridiagonal"):
-            # (sub, main, super) x (K, M, C)
-            self.diagonals = tuple(
-                tuple(np.diagonal(a, o).copy() for a in (self.K, self.M, self.C))
-                for o in (-1, 0, 1)
-            )
+            if bands is None:  # (sub, main, super) x (K, M, C)
+                self.diagonals = tuple(
+                    tuple(np.diagonal(a, o).copy() for a in (K, M, C)) for o in (-1, 0, 1)
+                )
+            else:
+                mb, cb, kb = bands
+                off = (kb.off, mb.off, cb.off)
+                self.diagonals = (off, (kb.main, mb.main, cb.main), off)
         if self.kind == "banded":
             self.p = p
-            self.bands = tuple(band_storage(a, p) for a in (self.K, self.M, self.C))
+            self.bands = tuple(band_storage(a, p) for a in (K, M, C))
+
+    @property
+    def M(self) -> np.ndarray:
+        """The system's ``M`` [kg], shape (n, n) (assembled on first use for a chain)."""
+        return self.system.M
+
+    @property
+    def C(self) -> np.ndarray:
+        """The system's ``C`` [N s/m], shape (n, n)."""
+        return self.system.C
+
+    @property
+    def K(self) -> np.ndarray:
+        """The system's ``K`` [N/m], shape (n, n)."""
+        return self.system.K
 
     # -- batches ---------------------------------------------------------------------------
     def solve(self, omega: np.ndarray) -> np.ndarray:
@@ -240,12 +273,19 @@ class DynamicStiffness:
             if self._modes is not None:
                 lowest, highest = self._modes.lowest**2, self._modes.highest**2
             else:  # the eigenvalues omega^2 alone: no modes wanted here
-                lam = scipy.linalg.eigh(self.K, self.M, eigvals_only=True)
+                lam = self._eigenvalues()
                 positive = lam[lam > _EPS * max(float(lam[-1]), 0.0) * self.n]
                 lowest = float(positive[0]) if positive.size else 0.0
                 highest = float(lam[-1])
             self._refines = bool(lowest > 0 and highest > REFINE_SPREAD**2 * lowest)
         return self._refines
+
+    def _eigenvalues(self) -> np.ndarray:
+        """``omega_n^2`` [rad^2/s^2] ascending (a chain's from its bands, ``O(n^2)``)."""
+        bands = tridiagonal_bands(self.system) if self.chain_like else None
+        if bands is None:
+            return scipy.linalg.eigh(self.K, self.M, eigvals_only=True)
+        return chain_eigenvalues(bands[0], bands[2])
 
     def residual(self, omega: np.ndarray, x: np.ndarray) -> np.ndarray:
         """``F - A(omega) x`` for ``x`` of shape (k, n), as if in twice the working precision.
