@@ -210,13 +210,43 @@ class DynamicStiffness:
         return near
 
     def entries(self, omega: np.ndarray, dofs: np.ndarray) -> np.ndarray:
-        """``X[dofs[p]]`` at ``omega[p]`` for each ``p``, shape (P,), complex."""
-        out = np.empty(omega.size, dtype=complex)
-        chunk = max(1, _CHUNK_ENTRIES // self.n)
-        for start in range(0, omega.size, chunk):
-            sl = slice(start, start + chunk)
-            x = self.solve(omega[sl])
-            out[sl] = x[np.arange(x.shape[0]), dofs[sl]]
+        """``X[dofs[p]]`` at ``omega[p]`` for each ``p``, shape (P,), complex: the entries
+        of :meth:`solve` (``inf`` at a singular frequency), without its ``(P, n)`` copy."""
+        omega = np.asarray(omega, dtype=float).ravel()
+        out = np.zeros(omega.size, dtype=complex)
+        if omega.size == 0 or self.force_norm == 0.0:
+            return out
+        singular = np.zeros(omega.size, dtype=bool)
+        chunk = max(1, _CHUNK_ENTRIES // (self.n * self.n if self.kind == "dense" else self.n))
+        with np.errstate(all="ignore"):
+            for start in range(0, omega.size, chunk):
+                sl = slice(start, start + chunk)
+                w = omega[sl]
+                x = self._solve(w)
+                if self.refines:
+                    x = self._refined(w, x)
+                out[sl] = x[np.arange(w.size), dofs[sl]]
+                # max_j |x_j| <= max_j (|Re x_j| + |Im x_j|): the exact largest amplitude
+                # only where that bound is suspect (it is costly on (k, n) arrays)
+                bound = np.max(np.abs(x.real) + np.abs(x.imag), axis=1) * (1.0 + 8 * _EPS)
+                if self.force_power:
+                    gain = w**self.force_power
+                    bound *= gain * (1.0 + 8 * _EPS)
+                    out.real[sl] *= gain  # part by part: inf + 0j stays inf + 0j
+                    out.imag[sl] *= gain
+                bad = ~np.isfinite(bound)
+                check = np.flatnonzero(~bad & self.suspect(w, bound))
+                if check.size:
+                    y = x[check]
+                    if self.force_power:
+                        g = gain[check, None]
+                        y.real, y.imag = y.real * g, y.imag * g
+                    biggest = _row_max_abs(y)
+                    bad[check] = ~np.isfinite(biggest) | (
+                        self.suspect(w[check], biggest) & self._at_pole(w[check])
+                    )
+                singular[sl] = bad
+        out[singular] = complex(np.inf, 0.0)
         return out
 
     def _solve(self, omega: np.ndarray, rhs: np.ndarray | None = None) -> np.ndarray:
@@ -232,8 +262,8 @@ class DynamicStiffness:
     def _solve_assembled(self, omega: np.ndarray, rhs: np.ndarray) -> np.ndarray:
         """:meth:`_solve` with the matrices ``M``, ``C``, ``K``."""
         w2 = omega * omega
-        M, C, K = self.M, self.C, self.K
         if self.kind == "scalar":
+            M, C, K = self.M, self.C, self.K
             a = complex_array(K[0, 0] - w2 * M[0, 0], omega * C[0, 0])
             return rhs / a[:, None]
         if self.kind == "diagonal":
@@ -243,6 +273,7 @@ class DynamicStiffness:
             return solve_tridiagonal(self.diagonals, omega, w2, rhs)
         if self.kind == "banded":
             return solve_banded(self.bands, self.p, omega, w2, rhs)
+        M, C, K = self.M, self.C, self.K
         A = K - w2[:, None, None] * M + (1j * omega)[:, None, None] * C
         try:
             return np.linalg.solve(A, rhs[..., None])[..., 0]

@@ -74,15 +74,48 @@ def solve_tridiagonal(diagonals, omega: np.ndarray, w2: np.ndarray, rhs) -> np.n
         du = complex_array(ku[:, None] - col_w2 * mu[:, None], col_w * cu[:, None])
         return _gtsv_batched(dl, d, du, np.array(rhs.T, dtype=complex)).T
     out = np.empty((k, n), dtype=complex)
-    gtsv = lapack.zgtsv
     block = max(1, _BLOCK_ENTRIES // n)  # the diagonals of a few frequencies at a time
     for start in range(0, k, block):  # stay in cache: (k, n) arrays cost more than the solves
         sl = slice(start, start + block)
-        row_w, row_w2 = omega[sl, None], w2[sl, None]
-        dl = complex_array(kl - row_w2 * ml, row_w * cl)
-        d = complex_array(kd - row_w2 * md, row_w * cd)
-        du = complex_array(ku - row_w2 * mu, row_w * cu)
-        for i in range(dl.shape[0]):
-            *_, x, info = gtsv(dl[i], d[i], du[i], rhs[start + i], 1, 1, 1, 0)
-            out[start + i] = x if info == 0 else np.inf
+        out[sl] = _gtsv_stacked(diagonals, omega[sl], w2[sl], rhs[sl])
+    return out
+
+
+def _gtsv_stacked(diagonals, omega: np.ndarray, w2: np.ndarray, rhs) -> np.ndarray:
+    """:func:`solve_tridiagonal` by one LAPACK ``zgtsv`` call for all ``b`` frequencies.
+
+    The ``b`` matrices side by side are one tridiagonal matrix of ``b n`` rows whose
+    couplings between blocks are zero: ``zgtsv`` eliminates nothing across them and
+    exchanges no rows there, so each block gets the operations of its own call (to the
+    bit), without ``b`` calls from Python. A frequency at which the matrix is singular
+    stops the elimination (``info > 0``): the block is then solved one call per frequency.
+    """
+    (kl, ml, cl), (kd, md, cd), (ku, mu, cu) = diagonals
+    b, n = omega.size, kd.size
+    row_w, row_w2 = omega[:, None], w2[:, None]
+    d = complex_array(kd - row_w2 * md, row_w * cd)
+    off = []
+    for k_o, m_o, c_o in ((kl, ml, cl), (ku, mu, cu)):
+        band = np.zeros((b, n), dtype=complex)  # column n - 1: the zero coupling
+        band.real[:, :-1] = k_o - row_w2 * m_o
+        band.imag[:, :-1] = row_w * c_o
+        off.append(band.reshape(-1)[:-1])
+    *_, x, info = lapack.zgtsv(off[0], d.reshape(-1), off[1], rhs.reshape(-1), 1, 1, 1, 0)
+    if info == 0:
+        return x.reshape(b, n)
+    return _gtsv_each(diagonals, omega, w2, rhs)
+
+
+def _gtsv_each(diagonals, omega: np.ndarray, w2: np.ndarray, rhs) -> np.ndarray:
+    """:func:`solve_tridiagonal` by one LAPACK ``zgtsv`` call per frequency (``inf`` where
+    the matrix is singular)."""
+    (kl, ml, cl), (kd, md, cd), (ku, mu, cu) = diagonals
+    row_w, row_w2 = omega[:, None], w2[:, None]
+    dl = complex_array(kl - row_w2 * ml, row_w * cl)
+    d = complex_array(kd - row_w2 * md, row_w * cd)
+    du = complex_array(ku - row_w2 * mu, row_w * cu)
+    out = np.empty(d.shape, dtype=complex)
+    for i in range(d.shape[0]):
+        *_, x, info = lapack.zgtsv(dl[i], d[i], du[i], rhs[i], 1, 1, 1, 0)
+        out[i] = x if info == 0 else np.inf
     return out
