@@ -64,10 +64,18 @@ def chain_eigenpairs(M: Tridiagonal, K: Tridiagonal) -> tuple[np.ndarray, np.nda
     return lam, y / np.sqrt(M.main)[:, None]
 
 
-def chain_eigenvalues(M: Tridiagonal, K: Tridiagonal) -> np.ndarray:
-    """``omega_n^2`` [rad^2/s^2] ascending, shape (n,), of the bands of a diagonal ``M`` and a
-    tridiagonal ``K`` (no eigenvectors)."""
-    return scipy.linalg.eigvalsh_tridiagonal(*_scaled(M, K, 0, M.main.size), check_finite=False)
+def chain_eigenvalues(
+    M: Tridiagonal, K: Tridiagonal, indices: tuple[int, int] | None = None
+) -> np.ndarray:
+    """``omega_n^2`` [rad^2/s^2] ascending of the bands of a diagonal ``M`` and a tridiagonal
+    ``K`` (no eigenvectors): all n, or those of ``indices`` ``(first, last)`` (0-based,
+    inclusive; by bisection, ``O(n)`` each)."""
+    d, e = _scaled(M, K, 0, M.main.size)
+    if indices is None:
+        return scipy.linalg.eigvalsh_tridiagonal(d, e, check_finite=False)
+    return scipy.linalg.eigvalsh_tridiagonal(
+        d, e, select="i", select_range=indices, check_finite=False
+    )
 
 
 def chain_zeros(M: Tridiagonal, K: Tridiagonal, force: np.ndarray, j: int) -> list[float] | None:

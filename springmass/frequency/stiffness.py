@@ -312,11 +312,16 @@ class DynamicStiffness:
         return self._refines
 
     def _eigenvalues(self) -> np.ndarray:
-        """``omega_n^2`` [rad^2/s^2] ascending (a chain's from its bands, ``O(n^2)``)."""
+        """``omega_n^2`` [rad^2/s^2] ascending: all, or for a chain (from its bands) the
+        lowest ones and the highest, which is all :attr:`refines` needs."""
         bands = tridiagonal_bands(self.system) if self.chain_like else None
         if bands is None:
             return scipy.linalg.eigh(self.K, self.M, eigvals_only=True)
-        return chain_eigenvalues(bands[0], bands[2])
+        # the lowest (a zero per stretch the springs cut off, then the lowest positive)
+        # and the highest: bisection, no O(n^2) for all n
+        n, cuts = self.n, int(np.count_nonzero(bands[2].off == 0))
+        low = chain_eigenvalues(bands[0], bands[2], (0, min(n - 1, cuts + 1)))
+        return np.concatenate([low, chain_eigenvalues(bands[0], bands[2], (n - 1, n - 1))])
 
     def residual(self, omega: np.ndarray, x: np.ndarray) -> np.ndarray:
         """``F - A(omega) x`` for ``x`` of shape (k, n), as if in twice the working precision.
