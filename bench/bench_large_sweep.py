@@ -3,7 +3,7 @@
 Run by hand from the repository root (it is not part of CI)::
 
     python bench/bench_large_sweep.py                  # 10, 100, 1,000 DOF
-    python bench/bench_large_sweep.py --dofs 10 100 1000 10000   # 10,000 needs ~2.5 GB
+    python bench/bench_large_sweep.py --dofs 10 100 1000 10000   # 10,000: ~1.5 GB, minutes
 
 The problem (issue 12): a chain of ``n`` unit masses between two walls, springs 1e4 N/m,
 dashpots 0.1 N s/m in the springs (``C = 1e-5 K``: proportional damping), a unit force on
@@ -13,8 +13,8 @@ report: the peaks, half-power points and antiresonances of the default DOFs (eve
 to 20 DOF, the loaded one above) and one resonance per mode.
 
 Each size runs in a fresh process (so that its peak RSS is its own): the wall time of
-``LinearSystem.chain`` (which still assembles dense ``n x n`` matrices and checks them)
-and of one ``sweep`` call, then the peak of Python allocations during a second, traced
+``LinearSystem.chain`` (its tridiagonal bands, checked on the elements; no ``n x n``
+matrix unless a dense engine asks) and of one ``sweep`` call, then the peak of Python allocations during a second, traced
 sweep (tracemalloc, which sees numpy's buffers) and the process's peak resident set
 size. Targets: 1,000 DOF <= 0.5 s, 10,000 DOF <= 5 s, memory linear in DOF x points.
 The machine is shared: the load average is printed with the table, and numbers are one
