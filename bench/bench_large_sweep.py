@@ -14,9 +14,10 @@ to 20 DOF, the loaded one above) and one resonance per mode.
 
 Each size runs in a fresh process (so that its peak RSS is its own): the wall time of
 ``LinearSystem.chain`` (its tridiagonal bands, checked on the elements; no ``n x n``
-matrix unless a dense engine asks) and of one ``sweep`` call, then the peak of Python allocations during a second, traced
-sweep (tracemalloc, which sees numpy's buffers) and the process's peak resident set
-size. Targets: 1,000 DOF <= 0.5 s, 10,000 DOF <= 5 s, memory linear in DOF x points.
+matrix unless a dense engine asks) and of one ``sweep`` call, then the peak of Python
+allocations during a second, traced sweep (tracemalloc, which sees numpy's buffers) and
+the process's peak resident set size. Targets: 1,000 DOF <= 0.5 s, 10,000 DOF <= 5 s,
+memory linear in DOF x points.
 The machine is shared: the load average is printed with the table, and numbers are one
 run, not a best-of.
 """

@@ -40,11 +40,12 @@ def test_stacked_call_is_one_call_per_frequency_to_the_bit(n, damping):
     rng = np.random.default_rng(1)
     omega = np.sort(rng.uniform(0.0, 30.0, 64))
     rhs = np.broadcast_to(rng.normal(size=n) + 1j * rng.normal(size=n), (64, n))
-    diagonals = _diagonals(system)
-    stacked = tridiagonal._gtsv_stacked(diagonals, omega, omega * omega, rhs)
-    each = tridiagonal._gtsv_each(diagonals, omega, omega * omega, rhs)
-    for a, b in zip(_bits(stacked), _bits(each)):
-        np.testing.assert_array_equal(a, b)
+    sub, main, _ = _diagonals(system)
+    each = tridiagonal._gtsv_each((sub, main, sub), omega, omega * omega, rhs)
+    for sup in (sub, tuple(a.copy() for a in sub)):  # one off-diagonal object, or two
+        stacked = tridiagonal._gtsv_stacked((sub, main, sup), omega, omega * omega, rhs)
+        for a, b in zip(_bits(stacked), _bits(each)):
+            np.testing.assert_array_equal(a, b)
 
 
 def test_a_singular_frequency_is_inf_and_the_others_are_solved():

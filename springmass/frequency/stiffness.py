@@ -120,10 +120,9 @@ class DynamicStiffness:
         else:
             self.kind = "dense"
         if self.kind in ("diagonal", "tridiagonal"):
-            if bands is None:  # (sub, main, super) x (K, M, C)
-                self.diagonals = tuple(
-                    tuple(np.diagonal(a, o).copy() for a in (K, M, C)) for o in (-1, 0, 1)
-                )
+            if bands is None:  # (sub, main, super) x (K, M, C); symmetric: super is sub
+                off, main = (tuple(np.diagonal(a, o).copy() for a in (K, M, C)) for o in (-1, 0))
+                self.diagonals = (off, main, off)
             else:
                 mb, cb, kb = bands
                 off = (kb.off, mb.off, cb.off)

@@ -77,12 +77,13 @@ def solve_tridiagonal(diagonals, omega: np.ndarray, w2: np.ndarray, rhs) -> np.n
     block = max(1, _BLOCK_ENTRIES // n)  # the diagonals of a few frequencies at a time
     for start in range(0, k, block):  # stay in cache: (k, n) arrays cost more than the solves
         sl = slice(start, start + block)
-        out[sl] = _gtsv_stacked(diagonals, omega[sl], w2[sl], rhs[sl])
+        _gtsv_stacked(diagonals, omega[sl], w2[sl], rhs[sl], out[sl])
     return out
 
 
-def _gtsv_stacked(diagonals, omega: np.ndarray, w2: np.ndarray, rhs) -> np.ndarray:
-    """:func:`solve_tridiagonal` by one LAPACK ``zgtsv`` call for all ``b`` frequencies.
+def _gtsv_stacked(diagonals, omega: np.ndarray, w2: np.ndarray, rhs, out=None) -> np.ndarray:
+    """:func:`solve_tridiagonal` by one LAPACK ``zgtsv`` call for all ``b`` frequencies,
+    into ``out`` (b, n) (C-contiguous) when given.
 
     The ``b`` matrices side by side are one tridiagonal matrix of ``b n`` rows whose
     couplings between blocks are zero: ``zgtsv`` eliminates nothing across them and
@@ -90,20 +91,39 @@ def _gtsv_stacked(diagonals, omega: np.ndarray, w2: np.ndarray, rhs) -> np.ndarr
     bit), without ``b`` calls from Python. A frequency at which the matrix is singular
     stops the elimination (``info > 0``): the block is then solved one call per frequency.
     """
-    (kl, ml, cl), (kd, md, cd), (ku, mu, cu) = diagonals
+    sub, (kd, md, cd), sup = diagonals
     b, n = omega.size, kd.size
     row_w, row_w2 = omega[:, None], w2[:, None]
-    d = complex_array(kd - row_w2 * md, row_w * cd)
-    off = []
-    for k_o, m_o, c_o in ((kl, ml, cl), (ku, mu, cu)):
-        band = np.zeros((b, n), dtype=complex)  # column n - 1: the zero coupling
-        band.real[:, :-1] = k_o - row_w2 * m_o
-        band.imag[:, :-1] = row_w * c_o
-        off.append(band.reshape(-1)[:-1])
-    *_, x, info = lapack.zgtsv(off[0], d.reshape(-1), off[1], rhs.reshape(-1), 1, 1, 1, 0)
-    if info == 0:
-        return x.reshape(b, n)
-    return _gtsv_each(diagonals, omega, w2, rhs)
+    # Every array is written in place and handed to zgtsv to overwrite: building them
+    # costs more than the solve.
+    d = np.empty((b, n), dtype=complex)
+    _entries_into(d, kd, md, cd, row_w, row_w2)
+    dl = np.empty((b, n), dtype=complex)
+    _entries_into(dl[:, :-1], *sub, row_w, row_w2)
+    dl[:, -1] = 0.0  # the zero coupling to the next block
+    # a symmetric matrix's two off-diagonals are one (DynamicStiffness passes it twice)
+    du = dl.copy() if sup is sub else np.empty((b, n), dtype=complex)
+    if sup is not sub:
+        _entries_into(du[:, :-1], *sup, row_w, row_w2)
+        du[:, -1] = 0.0
+    x = np.empty((b, n), dtype=complex) if out is None else out
+    x[...] = rhs
+    dl, du = dl.reshape(-1)[:-1], du.reshape(-1)[:-1]
+    *_, solved, info = lapack.zgtsv(dl, d.reshape(-1), du, x.reshape(-1), 1, 1, 1, 1)
+    if info != 0:
+        x[...] = _gtsv_each(diagonals, omega, w2, rhs)
+    elif not np.shares_memory(solved, x):  # overwritten in place, unless LAPACK copied
+        x[...] = solved.reshape(b, n)
+    return x
+
+
+def _entries_into(out, k, m, c, row_w, row_w2) -> None:
+    """``out <- (k - omega^2 m) + i (omega c)``, shape (b, len(k)), with the operations
+    (and so the rounding) of :func:`~springmass.frequency.double_double.complex_array`
+    of the same expressions."""
+    np.multiply(row_w2, m, out=out.real)
+    np.subtract(k, out.real, out=out.real)
+    np.multiply(row_w, c, out=out.imag)
 
 
 def _gtsv_each(diagonals, omega: np.ndarray, w2: np.ndarray, rhs) -> np.ndarray:
