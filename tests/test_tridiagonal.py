@@ -73,9 +73,11 @@ def test_chain_from_its_bands_is_dense_lu_with_non_proportional_damping(n, monke
         assert np.max(np.abs(x - exact) / scale) < 1e-10
 
 
+@pytest.mark.parametrize("batched", [False, True])
 @pytest.mark.parametrize(("damping", "power"), [(0.0, 0), (1e-3, 0), (1e-3, 2), (0.0, 2)])
-def test_entries_are_those_of_the_full_solve_to_the_bit(damping, power):
-    """Poles included (undamped: inf at the natural frequencies)."""
+def test_entries_are_those_of_the_full_solve_to_the_bit(damping, power, batched, monkeypatch):
+    """Poles included (undamped: inf at the natural frequencies); both eliminations."""
+    monkeypatch.setattr(tridiagonal, "_batched_thomas_is_cheaper", lambda n, k: batched)
     n = 30
     system = _chain(n, damping, seed=4)
     force = np.zeros(n, dtype=complex)

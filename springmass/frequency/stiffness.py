@@ -60,6 +60,16 @@ def _band_norm(band) -> float:
     return float(np.max(rows))
 
 
+def _row_bound(x: np.ndarray) -> np.ndarray:
+    """``2 max_j max(|Re x_j|, |Im x_j|) >= max_j |x_j|`` of each row of ``x`` (k, n),
+    nan-propagating, by reductions without temporaries."""
+    if x.flags.c_contiguous:  # real and imaginary parts side by side: one (k, 2n) array
+        parts = x.view(float)
+        return 2.0 * np.maximum(np.max(parts, axis=1), -np.min(parts, axis=1))
+    biggest = [np.maximum(np.max(p, axis=1), -np.min(p, axis=1)) for p in (x.real, x.imag)]
+    return 2.0 * np.maximum(*biggest)
+
+
 class DynamicStiffness:
     """``A(omega) = K - omega^2 M + i omega C`` of one system, and ``A(omega)^-1 F``.
 
@@ -225,9 +235,9 @@ class DynamicStiffness:
                 if self.refines:
                     x = self._refined(w, x)
                 out[sl] = x[np.arange(w.size), dofs[sl]]
-                # max_j |x_j| <= max_j (|Re x_j| + |Im x_j|): the exact largest amplitude
-                # only where that bound is suspect (it is costly on (k, n) arrays)
-                bound = np.max(np.abs(x.real) + np.abs(x.imag), axis=1) * (1.0 + 8 * _EPS)
+                # max_j |x_j| <= 2 max(|Re x_j|, |Im x_j|): the exact largest amplitude only
+                # where that bound is suspect (|x_j| over (k, n) costs more than the solve)
+                bound = _row_bound(x)
                 if self.force_power:
                     gain = w**self.force_power
                     bound *= gain * (1.0 + 8 * _EPS)
