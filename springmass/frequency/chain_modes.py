@@ -99,3 +99,11 @@ def chain_zeros(M: Tridiagonal, K: Tridiagonal, force: np.ndarray, j: int) -> li
         return []
     values = np.sort(np.concatenate(lam))
     return [float(w) for w in np.sqrt(np.maximum(values, 0.0))]
+
+
+def band_norm(band) -> float:
+    """Infinity norm of a symmetric tridiagonal matrix given by its bands."""
+    rows = np.abs(band.main)
+    rows[:-1] += np.abs(band.off)
+    rows[1:] += np.abs(band.off)
+    return float(np.max(rows))

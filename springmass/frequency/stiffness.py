@@ -9,10 +9,12 @@ from numpy.typing import ArrayLike
 from ..system import HarmonicForce, LinearSystem
 from .banded import band_storage, matrix_bandwidth, solve_banded
 from .chain import chain_residual, solve_chain
-from .chain_modes import chain_eigenvalues, tridiagonal_bands
+from .chain_modes import band_norm, chain_eigenvalues, tridiagonal_bands
 from .checks import as_force, as_omega, check_system
-from .double_double import complex_array, two_product, two_sum
+from .double_double import complex_array
 from .modes import SweepModes, sweep_modes
+from .residual import diagonal_residual
+from .rows import row_bound, row_max_abs
 from .tridiagonal import solve_tridiagonal
 
 #: A frequency is suspected singular when
@@ -40,34 +42,6 @@ REFINE_STEPS = 4
 _EPS = np.finfo(float).eps
 #: Memory budget (number of complex entries) of one batch of frequencies.
 _CHUNK_ENTRIES = 1 << 20
-
-
-def _row_max_abs(x: np.ndarray) -> np.ndarray:
-    """``max_j |x[:, j]|`` (nan-propagating); a column loop is much faster for few columns."""
-    if x.shape[1] > 8:
-        return np.max(np.abs(x), axis=1)
-    biggest = np.abs(x[:, 0])
-    for j in range(1, x.shape[1]):
-        np.maximum(biggest, np.abs(x[:, j]), out=biggest)
-    return biggest
-
-
-def _band_norm(band) -> float:
-    """Infinity norm of a symmetric tridiagonal matrix given by its bands."""
-    rows = np.abs(band.main)
-    rows[:-1] += np.abs(band.off)
-    rows[1:] += np.abs(band.off)
-    return float(np.max(rows))
-
-
-def _row_bound(x: np.ndarray) -> np.ndarray:
-    """``2 max_j max(|Re x_j|, |Im x_j|) >= max_j |x_j|`` of each row of ``x`` (k, n),
-    nan-propagating, by reductions without temporaries."""
-    if x.flags.c_contiguous:  # real and imaginary parts side by side: one (k, 2n) array
-        parts = x.view(float)
-        return 2.0 * np.maximum(np.max(parts, axis=1), -np.min(parts, axis=1))
-    biggest = [np.maximum(np.max(p, axis=1), -np.min(p, axis=1)) for p in (x.real, x.imag)]
-    return 2.0 * np.maximum(*biggest)
 
 
 class DynamicStiffness:
@@ -117,7 +91,7 @@ class DynamicStiffness:
         else:  # from the bands: no n x n array for a large chain
             mb, cb, kb = bands
             self.damped = bool(np.any(cb.main != 0) or np.any(cb.off != 0))
-            self.norms = tuple(_band_norm(b) for b in (kb, mb, cb))
+            self.norms = tuple(band_norm(b) for b in (kb, mb, cb))
             p = int(np.any(kb.off != 0) or np.any(cb.off != 0))
         if n == 1:
             self.kind = "scalar"
@@ -185,7 +159,7 @@ class DynamicStiffness:
                 if self.force_power:  # part by part: inf + 0j stays inf + 0j
                     gain = omega[sl, None] ** self.force_power
                     x.real, x.imag = x.real * gain, x.imag * gain
-                biggest[sl] = _row_max_abs(x)
+                biggest[sl] = row_max_abs(x)
                 out[sl] = x if columns is None else x[:, columns]
             singular = ~np.isfinite(biggest)
             suspect = ~singular & self.suspect(omega, biggest)
@@ -237,7 +211,7 @@ class DynamicStiffness:
                 out[sl] = x[np.arange(w.size), dofs[sl]]
                 # max_j |x_j| <= 2 max(|Re x_j|, |Im x_j|): the exact largest amplitude only
                 # where that bound is suspect (|x_j| over (k, n) costs more than the solve)
-                bound = _row_bound(x)
+                bound = row_bound(x)
                 if self.force_power:
                     gain = w**self.force_power
                     bound *= gain * (1.0 + 8 * _EPS)
@@ -250,7 +224,7 @@ class DynamicStiffness:
                     if self.force_power:
                         g = gain[check, None]
                         y.real, y.imag = y.real * g, y.imag * g
-                    biggest = _row_max_abs(y)
+                    biggest = row_max_abs(y)
                     bad[check] = ~np.isfinite(biggest) | (
                         self.suspect(w[check], biggest) & self._at_pole(w[check])
                     )
@@ -344,31 +318,7 @@ class DynamicStiffness:
         """
         if self.elements is not None:
             return chain_residual(self.elements, self.force, omega, x)
-        w = omega[:, None]
-        w2, w2_lo = two_product(w, w)
-        acc = [
-            np.repeat(part[None, :], omega.size, axis=0)
-            for part in (self.force.real, self.force.imag)
-        ]
-        low = [np.zeros_like(acc[0]), np.zeros_like(acc[0])]
-        xr, xi = x.real, x.imag
-        for offset, k_o, m_o, c_o in self._offsets():
-            rows = slice(max(0, -offset), self.n - max(0, offset))
-            cols = slice(max(0, offset), self.n - max(0, -offset))
-            product, product_lo = two_product(w2, m_o)
-            real, real_lo = two_sum(k_o, -product)
-            real_lo = real_lo - product_lo - w2_lo * m_o  # A_r = real + real_lo
-            imag, imag_lo = two_product(w, c_o)  # A_i = imag + imag_lo
-            for part, terms in (
-                (0, ((real, real_lo, xr[:, cols], 1.0), (imag, imag_lo, xi[:, cols], -1.0))),
-                (1, ((real, real_lo, xi[:, cols], 1.0), (imag, imag_lo, xr[:, cols], 1.0))),
-            ):
-                for hi, lo, xs, sign in terms:
-                    q, q_lo = two_product(hi, xs)
-                    total, err = two_sum(acc[part][:, rows], -sign * q)
-                    acc[part][:, rows] = total
-                    low[part][:, rows] += err - sign * (q_lo + lo * xs)
-        return complex_array(acc[0] + low[0], acc[1] + low[1])
+        return diagonal_residual(self._offsets(), self.force, omega, x)
 
     def _offsets(self) -> list[tuple]:
         """``(offset, K, M, C diagonals)`` of every non-zero diagonal of ``A``."""
