@@ -9,10 +9,12 @@ from numpy.typing import ArrayLike
 from ..system import HarmonicForce, LinearSystem
 from .banded import band_storage, matrix_bandwidth, solve_banded
 from .chain import chain_residual, solve_chain
-from .chain_modes import is_chain_like
+from .chain_modes import band_norm, chain_eigenvalues, tridiagonal_bands
 from .checks import as_force, as_omega, check_system
-from .double_double import complex_array, two_product, two_sum
+from .double_double import complex_array
 from .modes import SweepModes, sweep_modes
+from .residual import diagonal_residual
+from .rows import row_bound, row_max_abs
 from .tridiagonal import solve_tridiagonal
 
 #: A frequency is suspected singular when
@@ -40,16 +42,6 @@ REFINE_STEPS = 4
 _EPS = np.finfo(float).eps
 #: Memory budget (number of complex entries) of one batch of frequencies.
 _CHUNK_ENTRIES = 1 << 20
-
-
-def _row_max_abs(x: np.ndarray) -> np.ndarray:
-    """``max_j |x[:, j]|`` (nan-propagating); a column loop is much faster for few columns."""
-    if x.shape[1] > 8:
-        return np.max(np.abs(x), axis=1)
-    biggest = np.abs(x[:, 0])
-    for j in range(1, x.shape[1]):
-        np.maximum(biggest, np.abs(x[:, j]), out=biggest)
-    return biggest
 
 
 class DynamicStiffness:
@@ -83,17 +75,24 @@ class DynamicStiffness:
         self._modes = modes  # computed when first needed, when not given
         self._refines = None  # see refines
         self._diagonal_list = None  # see _offsets
-        self.M, self.C, self.K = system.M, system.C, system.K
         self.elements = system.elements  # a chain's masses, springs, dampers, or None
         self.n = n = system.n_dof
         self.force = force = np.asarray(force, dtype=complex)
         self.force_norm = float(np.max(np.abs(force)))
-        self.damped = bool(np.any(self.C != 0))
-        self.norms = tuple(  # infinity norms of K, M, C
-            float(np.max(np.sum(np.abs(a), axis=1))) for a in (self.K, self.M, self.C)
-        )
-        p = matrix_bandwidth(self.M, self.C, self.K)
-        self.chain_like = is_chain_like(self.M, self.K, self.C)
+        bands = tridiagonal_bands(system)
+        self.chain_like = bands is not None
+        if bands is None:
+            M, C, K = system.M, system.C, system.K
+            self.damped = bool(np.any(C != 0))
+            self.norms = tuple(  # infinity norms of K, M, C
+                float(np.max(np.sum(np.abs(a), axis=1))) for a in (K, M, C)
+            )
+            p = matrix_bandwidth(M, C, K)
+        else:  # from the bands: no n x n array for a large chain
+            mb, cb, kb = bands
+            self.damped = bool(np.any(cb.main != 0) or np.any(cb.off != 0))
+            self.norms = tuple(band_norm(b) for b in (kb, mb, cb))
+            p = int(np.any(kb.off != 0) or np.any(cb.off != 0))
         if n == 1:
             self.kind = "scalar"
         elif p == 0:
@@ -105,14 +104,31 @@ class DynamicStiffness:
         else:
             self.kind = "dense"
         if self.kind in ("diagonal", "tridiagonal"):
-            # (sub, main, super) x (K, M, C)
-            self.diagonals = tuple(
-                tuple(np.diagonal(a, o).copy() for a in (self.K, self.M, self.C))
-                for o in (-1, 0, 1)
-            )
+            if bands is None:  # (sub, main, super) x (K, M, C); symmetric: super is sub
+                off, main = (tuple(np.diagonal(a, o).copy() for a in (K, M, C)) for o in (-1, 0))
+                self.diagonals = (off, main, off)
+            else:
+                mb, cb, kb = bands
+                off = (kb.off, mb.off, cb.off)
+                self.diagonals = (off, (kb.main, mb.main, cb.main), off)
         if self.kind == "banded":
             self.p = p
-            self.bands = tuple(band_storage(a, p) for a in (self.K, self.M, self.C))
+            self.bands = tuple(band_storage(a, p) for a in (K, M, C))
+
+    @property
+    def M(self) -> np.ndarray:
+        """The system's ``M`` [kg], shape (n, n) (assembled on first use for a chain)."""
+        return self.system.M
+
+    @property
+    def C(self) -> np.ndarray:
+        """The system's ``C`` [N s/m], shape (n, n)."""
+        return self.system.C
+
+    @property
+    def K(self) -> np.ndarray:
+        """The system's ``K`` [N/m], shape (n, n)."""
+        return self.system.K
 
     # -- batches ---------------------------------------------------------------------------
     def solve(self, omega: np.ndarray) -> np.ndarray:
@@ -143,7 +159,7 @@ class DynamicStiffness:
                 if self.force_power:  # part by part: inf + 0j stays inf + 0j
                     gain = omega[sl, None] ** self.force_power
                     x.real, x.imag = x.real * gain, x.imag * gain
-                biggest[sl] = _row_max_abs(x)
+                biggest[sl] = row_max_abs(x)
                 out[sl] = x if columns is None else x[:, columns]
             singular = ~np.isfinite(biggest)
             suspect = ~singular & self.suspect(omega, biggest)
@@ -177,13 +193,43 @@ class DynamicStiffness:
         return near
 
     def entries(self, omega: np.ndarray, dofs: np.ndarray) -> np.ndarray:
-        """``X[dofs[p]]`` at ``omega[p]`` for each ``p``, shape (P,), complex."""
-        out = np.empty(omega.size, dtype=complex)
-        chunk = max(1, _CHUNK_ENTRIES // self.n)
-        for start in range(0, omega.size, chunk):
-            sl = slice(start, start + chunk)
-            x = self.solve(omega[sl])
-            out[sl] = x[np.arange(x.shape[0]), dofs[sl]]
+        """``X[dofs[p]]`` at ``omega[p]`` for each ``p``, shape (P,), complex: the entries
+        of :meth:`solve` (``inf`` at a singular frequency), without its ``(P, n)`` copy."""
+        omega = np.asarray(omega, dtype=float).ravel()
+        out = np.zeros(omega.size, dtype=complex)
+        if omega.size == 0 or self.force_norm == 0.0:
+            return out
+        singular = np.zeros(omega.size, dtype=bool)
+        chunk = max(1, _CHUNK_ENTRIES // (self.n * self.n if self.kind == "dense" else self.n))
+        with np.errstate(all="ignore"):
+            for start in range(0, omega.size, chunk):
+                sl = slice(start, start + chunk)
+                w = omega[sl]
+                x = self._solve(w)
+                if self.refines:
+                    x = self._refined(w, x)
+                out[sl] = x[np.arange(w.size), dofs[sl]]
+                # max_j |x_j| <= 2 max(|Re x_j|, |Im x_j|): the exact largest amplitude only
+                # where that bound is suspect (|x_j| over (k, n) costs more than the solve)
+                bound = row_bound(x)
+                if self.force_power:
+                    gain = w**self.force_power
+                    bound *= gain * (1.0 + 8 * _EPS)
+                    out.real[sl] *= gain  # part by part: inf + 0j stays inf + 0j
+                    out.imag[sl] *= gain
+                bad = ~np.isfinite(bound)
+                check = np.flatnonzero(~bad & self.suspect(w, bound))
+                if check.size:
+                    y = x[check]
+                    if self.force_power:
+                        g = gain[check, None]
+                        y.real, y.imag = y.real * g, y.imag * g
+                    biggest = row_max_abs(y)
+                    bad[check] = ~np.isfinite(biggest) | (
+                        self.suspect(w[check], biggest) & self._at_pole(w[check])
+                    )
+                singular[sl] = bad
+        out[singular] = complex(np.inf, 0.0)
         return out
 
     def _solve(self, omega: np.ndarray, rhs: np.ndarray | None = None) -> np.ndarray:
@@ -199,8 +245,8 @@ class DynamicStiffness:
     def _solve_assembled(self, omega: np.ndarray, rhs: np.ndarray) -> np.ndarray:
         """:meth:`_solve` with the matrices ``M``, ``C``, ``K``."""
         w2 = omega * omega
-        M, C, K = self.M, self.C, self.K
         if self.kind == "scalar":
+            M, C, K = self.M, self.C, self.K
             a = complex_array(K[0, 0] - w2 * M[0, 0], omega * C[0, 0])
             return rhs / a[:, None]
         if self.kind == "diagonal":
@@ -210,6 +256,7 @@ class DynamicStiffness:
             return solve_tridiagonal(self.diagonals, omega, w2, rhs)
         if self.kind == "banded":
             return solve_banded(self.bands, self.p, omega, w2, rhs)
+        M, C, K = self.M, self.C, self.K
         A = K - w2[:, None, None] * M + (1j * omega)[:, None, None] * C
         try:
             return np.linalg.solve(A, rhs[..., None])[..., 0]
@@ -240,12 +287,24 @@ class DynamicStiffness:
             if self._modes is not None:
                 lowest, highest = self._modes.lowest**2, self._modes.highest**2
             else:  # the eigenvalues omega^2 alone: no modes wanted here
-                lam = scipy.linalg.eigh(self.K, self.M, eigvals_only=True)
+                lam = self._eigenvalues()
                 positive = lam[lam > _EPS * max(float(lam[-1]), 0.0) * self.n]
                 lowest = float(positive[0]) if positive.size else 0.0
                 highest = float(lam[-1])
             self._refines = bool(lowest > 0 and highest > REFINE_SPREAD**2 * lowest)
         return self._refines
+
+    def _eigenvalues(self) -> np.ndarray:
+        """``omega_n^2`` [rad^2/s^2] ascending: all, or for a chain (from its bands) the
+        lowest ones and the highest, which is all :attr:`refines` needs."""
+        bands = tridiagonal_bands(self.system) if self.chain_like else None
+        if bands is None:
+            return scipy.linalg.eigh(self.K, self.M, eigvals_only=True)
+        # the lowest (a zero per stretch the springs cut off, then the lowest positive)
+        # and the highest: bisection, no O(n^2) for all n
+        n, cuts = self.n, int(np.count_nonzero(bands[2].off == 0))
+        low = chain_eigenvalues(bands[0], bands[2], (0, min(n - 1, cuts + 1)))
+        return np.concatenate([low, chain_eigenvalues(bands[0], bands[2], (n - 1, n - 1))])
 
     def residual(self, omega: np.ndarray, x: np.ndarray) -> np.ndarray:
         """``F - A(omega) x`` for ``x`` of shape (k, n), as if in twice the working precision.
@@ -259,31 +318,7 @@ class DynamicStiffness:
         """
         if self.elements is not None:
             return chain_residual(self.elements, self.force, omega, x)
-        w = omega[:, None]
-        w2, w2_lo = two_product(w, w)
-        acc = [
-            np.repeat(part[None, :], omega.size, axis=0)
-            for part in (self.force.real, self.force.imag)
-        ]
-        low = [np.zeros_like(acc[0]), np.zeros_like(acc[0])]
-        xr, xi = x.real, x.imag
-        for offset, k_o, m_o, c_o in self._offsets():
-            rows = slice(max(0, -offset), self.n - max(0, offset))
-            cols = slice(max(0, offset), self.n - max(0, -offset))
-            product, product_lo = two_product(w2, m_o)
-            real, real_lo = two_sum(k_o, -product)
-            real_lo = real_lo - product_lo - w2_lo * m_o  # A_r = real + real_lo
-            imag, imag_lo = two_product(w, c_o)  # A_i = imag + imag_lo
-            for part, terms in (
-                (0, ((real, real_lo, xr[:, cols], 1.0), (imag, imag_lo, xi[:, cols], -1.0))),
-                (1, ((real, real_lo, xi[:, cols], 1.0), (imag, imag_lo, xr[:, cols], 1.0))),
-            ):
-                for hi, lo, xs, sign in terms:
-                    q, q_lo = two_product(hi, xs)
-                    total, err = two_sum(acc[part][:, rows], -sign * q)
-                    acc[part][:, rows] = total
-                    low[part][:, rows] += err - sign * (q_lo + lo * xs)
-        return complex_array(acc[0] + low[0], acc[1] + low[1])
+        return diagonal_residual(self._offsets(), self.force, omega, x)
 
     def _offsets(self) -> list[tuple]:
         """``(offset, K, M, C diagonals)`` of every non-zero diagonal of ``A``."""
