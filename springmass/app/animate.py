@@ -141,12 +141,14 @@ def animate(
     from ..output.movie import encode, find_ffmpeg, palette_of
     from ..output.paths import result_folder
     from .run import simulate
+    from .simulate import simulation_inputs
 
     require_scenario(scenario)
     if scenario.simulation is None:
         raise ValueError(
             f"{scenario.source}: has no `simulation:` section; animate draws a time simulation"
         )
+    simulation_inputs(scenario)  # a large model's run has no whole state to draw
     count = frame_count(scenario.simulation.duration, fps, speed)
     result_folder(Path(out), scenario.name, create=False)  # refuse a bad --out now
     ts = simulate(scenario)

@@ -21,6 +21,16 @@ def simulate(scenario: Scenario, integrator: str | None = None) -> TimeSeries:
         When a fixed-step method overflows (an adaptive one that gives up is a warning).
     """
     require_scenario(scenario)
+    if scenario.simulation is not None and scenario.case.sparse:
+        if integrator is not None:
+            raise ValueError(
+                f"{scenario.source}: a model above the dense limit runs by mode superposition "
+                f"only (simulation.modes); {integrator} would integrate all "
+                f"{scenario.case.system.n_dof:,} DOF"
+            )
+        from .sparse_run import sparse_run
+
+        return sparse_run(scenario)
     system, force, x0, v0 = simulation_inputs(scenario)
     sim = scenario.simulation
     if sim.modes is not None and integrator is None:
@@ -54,6 +64,11 @@ def simulation_inputs(scenario: Scenario):
     if scenario.simulation is None:
         raise ValueError(f"{scenario.source}: has no `simulation:` section to run")
     case = scenario.case
+    if case.sparse:  # compare, animate: of the whole model's states
+        raise ValueError(
+            f"{scenario.source}: a model of {case.system.n_dof:,} DOF (above the dense limit) "
+            "runs by mode superposition only (springmass run), not integrated whole"
+        )
     return case.system, case.force, case.x0, case.v0
 
 

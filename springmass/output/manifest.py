@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..results import TimeSeries
+from ..results import ModalRun, TimeSeries
 from ..run_fft import run_spectra
 from ..scenario import Scenario, member_label
 from .render import Deferred, png
@@ -59,6 +59,8 @@ def scenario_spectra(scenario: Scenario, ts: TimeSeries):
     """The run's :class:`~springmass.run_fft.RunSpectra` (or ``None``), computed once for
     ``fft.csv``, ``fft.png``, ``frf_estimate.csv`` and ``summary.json``."""
     case = scenario.case
+    if isinstance(ts, ModalRun):  # the output DOFs' states only: no spectra of every DOF
+        return None
     at_rest = not (np.any(case.x0[0]) or np.any(case.v0[0]))
     return run_spectra(ts, at_rest)
 
@@ -74,6 +76,10 @@ def simulation_files(
     """
     from . import figures as plots
 
+    if isinstance(ts, ModalRun):  # a large model's: its output DOFs only
+        from .modal_run import modal_run_csv
+
+        return {"timeseries.csv": Deferred(modal_run_csv, (ts,))}
     if spectra is None:
         spectra = scenario_spectra(scenario, ts)
     title = scenario.title or scenario.name

@@ -6,7 +6,7 @@ import numpy as np
 
 from .. import __version__
 from ..comparison import ROUNDING_FLOOR, TIMING_BUDGET
-from ..results import Comparison, TimeSeries
+from ..results import Comparison, ModalRun, TimeSeries
 from ..scenario import Scenario
 from .base_summary import base_summary
 from .load_entry import load_entry
@@ -93,6 +93,10 @@ def frf_summary(spectra, natural_frequencies) -> dict:
 def simulation_summary(scenario: Scenario, ts: TimeSeries, spectra=None) -> dict:
     """The keys of ``summary.json`` that a time simulation owns (``spectra``: its
     :class:`~springmass.run_fft.RunSpectra`, whose FRF estimate is summed up)."""
+    if isinstance(ts, ModalRun):
+        from .modal_run import modal_run_summary
+
+        return modal_run_summary(scenario, ts)
     sim = scenario.simulation
     base = scenario.case.base
     # a base-excited run's load is under "base"; "forcing" is what is applied beside it
@@ -204,6 +208,8 @@ OWNED_KEYS = {
         "reference",
         "max_error",
         "max_error_per_initial_state",
+        "output_dofs",
+        "truncation",
         "evaluations",
         "nonlinear",
         "free_periods",

@@ -5,6 +5,7 @@ time [s], displacement [m], velocity [m/s], energy [J].
 """
 
 from .comparison import Comparison, MethodResult, OrderFit
+from .modal_run import ModalRun
 from .modes import ModalResult
 from .sample import SampleStudy
 from .spectrum import OscillatorResponse, ResponseSpectrum
@@ -17,6 +18,7 @@ __all__ = [
     "FrequencySweep",
     "MethodResult",
     "ModalResult",
+    "ModalRun",
     "ModeResonance",
     "OrderFit",
     "OscillatorResponse",

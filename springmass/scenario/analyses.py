@@ -144,6 +144,39 @@ IntegratorName = Annotated[
 ]
 
 
+def _sweep_dofs(value: Any) -> str | list[int]:
+    """``sweep.dofs``: ``all`` or a non-empty list of distinct DOF numbers from 1."""
+    if value == "all":
+        return value
+    if not isinstance(value, list) or not value:
+        raise PydanticCustomError(
+            "dofs",
+            "must be 'all' or a list of DOF numbers from 1, not {got}",
+            {"got": describe(value)},
+        )
+    for d in value:
+        if isinstance(d, bool) or not isinstance(d, int) or d < 1:
+            raise PydanticCustomError(
+                "dofs",
+                "must list DOF numbers (whole numbers from 1), not {got}",
+                {"got": describe(d) if not isinstance(d, int) or isinstance(d, bool) else d},
+            )
+    twice = sorted({d for d in value if value.count(d) > 1})
+    if twice:
+        raise PydanticCustomError("dofs", "lists DOF {dof} twice", {"dof": twice[0]})
+    return value
+
+
+#: ``all``, or DOF numbers from 1 (distinct: the loader says so; a schema cannot).
+_DOFS_SCHEMA = {
+    "anyOf": [
+        {"const": "all"},
+        {"type": "array", "items": {"type": "integer", "minimum": 1}, "minItems": 1},
+    ]
+}
+SweepDofs = Annotated[Any, PlainValidator(_sweep_dofs), WithJsonSchema(_DOFS_SCHEMA)]
+
+
 class Simulation(Model):
     duration: Positive
     step: Positive
@@ -156,6 +189,10 @@ class Simulation(Model):
     #: (:mod:`springmass.modal_simulation`), instead of ``integrator`` (an integrator asked
     #: for by name, as ``run --integrator`` and ``compare`` do, overrides it).
     modes: int | None = Field(default=None, ge=1, le=MAX_SIMULATION_DOF)
+    #: The DOFs (numbers from 1, or ``all``) whose states ``timeseries.csv`` holds, of a
+    #: file model above the dense limit (default: the loaded DOFs, see :mod:`.sparse_run`);
+    #: a dense run writes every DOF.
+    dofs: SweepDofs | None = None
 
     @model_validator(mode="after")
     def _grid(self):
@@ -250,39 +287,6 @@ class Range(Model):
             f"{what}{close} for {points:,} distinct values in double precision; use at most "
             f"{lo:,} points, or widen the range"
         )
-
-
-def _sweep_dofs(value: Any) -> str | list[int]:
-    """``sweep.dofs``: ``all`` or a non-empty list of distinct DOF numbers from 1."""
-    if value == "all":
-        return value
-    if not isinstance(value, list) or not value:
-        raise PydanticCustomError(
-            "dofs",
-            "must be 'all' or a list of DOF numbers from 1, not {got}",
-            {"got": describe(value)},
-        )
-    for d in value:
-        if isinstance(d, bool) or not isinstance(d, int) or d < 1:
-            raise PydanticCustomError(
-                "dofs",
-                "must list DOF numbers (whole numbers from 1), not {got}",
-                {"got": describe(d) if not isinstance(d, int) or isinstance(d, bool) else d},
-            )
-    twice = sorted({d for d in value if value.count(d) > 1})
-    if twice:
-        raise PydanticCustomError("dofs", "lists DOF {dof} twice", {"dof": twice[0]})
-    return value
-
-
-#: ``all``, or DOF numbers from 1 (distinct: the loader says so; a schema cannot).
-_DOFS_SCHEMA = {
-    "anyOf": [
-        {"const": "all"},
-        {"type": "array", "items": {"type": "integer", "minimum": 1}, "minItems": 1},
-    ]
-}
-SweepDofs = Annotated[Any, PlainValidator(_sweep_dofs), WithJsonSchema(_DOFS_SCHEMA)]
 
 
 class Sweep(Model):

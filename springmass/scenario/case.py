@@ -59,6 +59,9 @@ class Case:
         :mod:`.sparse_case`), whose ``system`` is then a
         :class:`~springmass.sparse_system.SparseSystem` and ``modes`` its lowest modes;
         ``None`` for a dense model.
+    modal_run : ModalRunInputs or None
+        A large model's ``simulation:`` (its modes, force and written DOFs, see
+        :mod:`.sparse_run`); ``None`` otherwise.
     """
 
     system: LinearSystem
@@ -78,6 +81,7 @@ class Case:
     poincare_period: float | None = None
     basis: object = None
     output_dofs: np.ndarray | None = None
+    modal_run: object = None
 
     @property
     def sparse(self) -> bool:

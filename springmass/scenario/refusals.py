@@ -92,6 +92,14 @@ class Refusals:
         problems = method_refusals(self, n)
         many = f" x {members} study members" if members > 1 else ""
         sim = self.simulation
+        if sim is not None and sim.dofs is not None:
+            problems.append(
+                Problem(
+                    ("simulation", "dofs"),
+                    f"selects the written DOFs of a file model above the dense limit of "
+                    f"{MAX_DOF} DOF; a dense run writes every DOF: leave it out",
+                )
+            )
         if sim is not None:
             points = output_count(sim.duration, sim.step)
             values = n * points * states * members

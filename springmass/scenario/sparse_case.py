@@ -7,9 +7,10 @@ A model from matrix files (``system: {mass: {file: ..}, ..}``) of more than
 shift-invert eigensolver, and it is swept by ``direct`` (one sparse LU per frequency) or
 ``modal`` (superposition of the lowest ``sweep.modes`` modes). It must name its method: the
 dense engine's exact resonance search is ``O(n^3)``, and a silent truncation to some number
-of modes is no answer to trust. What needs the dense engines (a time simulation, ``base:``,
-``nonlinear:``, a study, a spectrum, typed loads, modal damping) is refused before any work
-with one line saying what to use instead. A model within the dense limit may name a method
+of modes is no answer to trust. Its time simulation is by mode superposition only
+(:mod:`.sparse_run`). What needs the dense engines (``base:``, ``nonlinear:``, a study, a
+spectrum, typed loads, modal damping) is refused before any work with one line saying what
+to use instead. A model within the dense limit may name a method
 too: the same sparse paths on its matrices (the lesson of ``configs/fe-lattice.yaml``).
 
 Limits, each enforced before any work starts (after the files' headers are read):
@@ -54,10 +55,6 @@ def large_refusals(scenario, n: int) -> list[Problem]:
         ]
     problems = []
     refused = {
-        "simulation": "a time simulation of "
-        + limit
-        + " is not available from a scenario; sweep it (sweep.method: direct or modal), or "
-        "run springmass.modal_simulation from Python",
         "base": "base excitation of " + limit + " is not available; apply forcing: instead",
         "nonlinear": "nonlinear forces on " + limit + " are not available (dense engines only)",
         "study": "a study of " + limit + " is not available; write one scenario per member",
@@ -74,6 +71,9 @@ def large_refusals(scenario, n: int) -> list[Problem]:
                 "are for time runs); a long force vector goes in amplitude: {file: f.npz}",
             )
         )
+    from .sparse_run import run_refusals
+
+    problems += run_refusals(scenario, limit)
     sweep = scenario.sweep
     if sweep is not None and sweep.method is None:
         problems.append(
@@ -191,28 +191,39 @@ def large_case(scenario) -> Case:
         ) from None
     n = system.n_dof
     F = scenario.force_amplitude(system)
-    message = scenario.sweep.dof_problem(n)
-    if message:
-        raise ConfigError(source, [Problem(("sweep", "dofs"), message)])
-    dofs = output_dofs(scenario, F)
-    problems = output_problems(scenario, dofs)
-    if problems:
-        raise ConfigError(source, problems)
+    sweep, dofs = scenario.sweep, None
+    if sweep is not None:
+        message = sweep.dof_problem(n)
+        if message:
+            raise ConfigError(source, [Problem(("sweep", "dofs"), message)])
+        dofs = output_dofs(scenario, F)
+        problems = output_problems(scenario, dofs)
+        if problems:
+            raise ConfigError(source, problems)
+    from .sparse_run import run_inputs
+
+    run = run_inputs(scenario, system, F)  # of simulation: (limits first, then its modes)
     basis = sweep_basis(scenario, system)
     try:
-        modes = basis.modes if basis is not None else lowest_modes(system, DIRECT_REPORTED_MODES)
+        if basis is not None:
+            modes = basis.modes
+        elif run is not None:  # a direct sweep reports the run's modes: no second eigensolve
+            modes = run.basis.modes
+        else:
+            modes = lowest_modes(system, DIRECT_REPORTED_MODES)
     except ValueError as exc:  # the eigensolver's own refusal, at the system
         raise ConfigError(source, [Problem(("system",), str(exc))]) from None
-    omega, reference = scenario.sweep_grid(system, modes=modes)
+    omega, reference = scenario.sweep_grid(system, modes=modes) if sweep else (None, None)
     return Case(
         system=system,
         modes=modes,
-        force=None,
+        force=None if run is None else run.force,
         force_amplitude=F,
         x0=np.zeros((1, n)),
         v0=np.zeros((1, n)),
         omega=omega,
         reference=reference,
         basis=basis,
-        output_dofs=dofs,
+        output_dofs=dofs if run is None or sweep is not None else run.dofs,
+        modal_run=run,
     )
