@@ -169,9 +169,11 @@ def test_size_limits_come_from_the_header(tmp_path):
     (tmp_path / "M.mtx").write_text(
         "%%MatrixMarket matrix coordinate real symmetric\n200 200 1\n1 1 1.0\n"
     )
-    # above the dense limit a file model is swept by the sparse paths only: its time run
-    # is refused before any work, with what to use instead
-    with pytest.raises(ConfigError, match=r"\[simulation\] a time simulation of a model of 200"):
+    # above the dense limit a file model takes the sparse paths only: its time run is by
+    # mode superposition, refused before any work without simulation.modes
+    with pytest.raises(
+        ConfigError, match=r"\[simulation -> modes\] is required for a model of 200 DOF"
+    ):
         load_scenario(scenario_with(tmp_path))
 
 

@@ -112,8 +112,8 @@ SWEEP = "sweep: {frequency: {start: 0.1, stop: 2.0, points: 50}"
         (
             "forcing: {amplitude: {file: F.npz}, frequency: 1.0}\n" + SWEEP + ", method: direct}\n"
             "simulation: {duration: 1.0, step: 0.1}\n",
-            r"\[simulation\] a time simulation of a model of 150 DOF .* not available from a "
-            r"scenario",
+            r"\[simulation -> modes\] is required for a model of 150 DOF \(above the dense "
+            r"limit of 100\): the run superposes the lowest K modes",
         ),
         (
             "forcing: {amplitude: {file: F.npz}}\n" + SWEEP + ", method: modal}\n",

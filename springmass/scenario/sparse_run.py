@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ConfigError, Problem
-from ..simulation import output_count
+from ..simulation import MAX_SIMULATION_DOF, output_count
 from ..system import HarmonicForce
 from .analyses import Forcing
 from .values import MAX_VALUES
@@ -56,7 +56,7 @@ def run_refusals(scenario, limit: str) -> list[Problem]:
             Problem(
                 ("simulation", "modes"),
                 f"is required for {limit}: the run superposes the lowest K modes, each solved "
-                "exactly (modes: K, at most 100)",
+                f"exactly (modes: K, at most {MAX_SIMULATION_DOF})",
             )
         )
     if "integrator" in sim.model_fields_set:
@@ -119,14 +119,11 @@ def run_inputs(scenario, system, F: np.ndarray) -> ModalRunInputs | None:
     source, n = scenario.source, system.n_dof
     problems = []
     if isinstance(sim.dofs, list) and max(sim.dofs) > n:
-        problems.append(
-            Problem(
-                ("simulation", "dofs"),
-                f"names DOF {max(sim.dofs)}, but the system has {n} DOF (numbered 1 to {n})",
-            )
-        )
+        message = f"names DOF {max(sim.dofs)}, but the system has {n} DOF (numbered 1 to {n})"
+        problems.append(Problem(("simulation", "dofs"), message))
     if sim.modes > n:
-        problems.append(Problem(("simulation", "modes"), f"({sim.modes}) must be at most {n}"))
+        message = f"({sim.modes}) must be at most the model's {n} modes"
+        problems.append(Problem(("simulation", "modes"), message))
     if problems:
         raise ConfigError(source, problems)
     dofs = as_dofs(sim.dofs, F)
