@@ -5,11 +5,13 @@ fewer modes err by the stated static residual in the quasi-static limit, and eve
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import numpy as np
 import pytest
 import scipy.sparse as sp
+from cli_runner import invoke
 
 from springmass.app.compare import compare_scenario
 from springmass.app.run import run
@@ -181,11 +183,22 @@ def test_a_run_needs_a_load(tmp_path):
 
 def test_whole_model_integration_is_refused(tmp_path):
     write_chain(tmp_path)
-    s = load_scenario(scenario(tmp_path, "duration: 1.0, step: 0.1, modes: 5"))
-    with pytest.raises(ValueError, match=r"runs by mode superposition only .*; rk4 would"):
+    path = scenario(tmp_path, "duration: 1.0, step: 0.1, modes: 5")
+    s = load_scenario(path)
+    whole = r"a model of 110 DOF \(above the dense limit\) runs by mode superposition at its "
+    with pytest.raises(ValueError, match=r"rk4: " + whole):
         simulate(s, "rk4")
-    with pytest.raises(ValueError, match=r"a model of 110 DOF \(above the dense limit\) runs"):
+    with pytest.raises(ValueError, match=whole):
         compare_scenario(s)
+    for args, lead in (
+        (("run", path, "--integrator", "rk4"), "--integrator: "),
+        (("compare", path), ""),
+        (("animate", path), "animate draws every mass; "),
+    ):
+        result = invoke(*args, "--out", tmp_path / "o")
+        assert result.exit_code == 2, result.output
+        assert re.search(f"error: {re.escape(str(path))}: {lead}{whole}", result.output)
+    assert not (tmp_path / "o").exists()  # before any work
 
 
 def test_a_dense_run_writes_every_dof(tmp_path):

@@ -23,11 +23,7 @@ def simulate(scenario: Scenario, integrator: str | None = None) -> TimeSeries:
     require_scenario(scenario)
     if scenario.simulation is not None and scenario.case.sparse:
         if integrator is not None:
-            raise ValueError(
-                f"{scenario.source}: a model above the dense limit runs by mode superposition "
-                f"only (simulation.modes); {integrator} would integrate all "
-                f"{scenario.case.system.n_dof:,} DOF"
-            )
+            raise ValueError(f"{integrator}: {modal_only(scenario)}")
         from .sparse_run import sparse_run
 
         return sparse_run(scenario)
@@ -56,6 +52,18 @@ def simulate(scenario: Scenario, integrator: str | None = None) -> TimeSeries:
     return dataclasses.replace(ts, warnings=(*notes, *ts.warnings)) if notes else ts
 
 
+def modal_only(scenario: Scenario) -> str:
+    """Why the scenario's run cannot be integrated whole (``""`` when it can): a model
+    above the dense limit runs by mode superposition at its output DOFs only."""
+    case = scenario.case
+    if not case.sparse:
+        return ""
+    return (
+        f"a model of {case.system.n_dof:,} DOF (above the dense limit) runs by mode "
+        "superposition at its output DOFs only (simulation.modes), not integrated whole"
+    )
+
+
 def simulation_inputs(scenario: Scenario):
     """``(system, force, x0, v0)`` of the scenario's ``simulation:`` for the core.
 
@@ -65,10 +73,7 @@ def simulation_inputs(scenario: Scenario):
         raise ValueError(f"{scenario.source}: has no `simulation:` section to run")
     case = scenario.case
     if case.sparse:  # compare, animate: of the whole model's states
-        raise ValueError(
-            f"{scenario.source}: a model of {case.system.n_dof:,} DOF (above the dense limit) "
-            "runs by mode superposition only (springmass run), not integrated whole"
-        )
+        raise ValueError(modal_only(scenario))
     return case.system, case.force, case.x0, case.v0
 
 

@@ -79,6 +79,12 @@ def run(
             ],
         )
     scenarios = load_with(configs, "simulation", "sweep", overrides(sets))
+    if integrator is not None:
+        from ..app.simulate import modal_only
+
+        modal = [f"{s.source}: --integrator: {modal_only(s)}" for s in scenarios if modal_only(s)]
+        if modal:
+            fail(EXIT_BAD_INPUT, modal)
     _write_each(
         "run",
         scenarios,

@@ -54,6 +54,12 @@ def animate(
     (scenario,) = load_all([config])
     if scenario.simulation is None:
         fail(EXIT_BAD_INPUT, [f"{scenario.source}: animate needs a `simulation:` section"])
+    from ..app.simulate import modal_only
+
+    if modal_only(scenario):
+        fail(
+            EXIT_BAD_INPUT, [f"{scenario.source}: animate draws every mass; {modal_only(scenario)}"]
+        )
     try:
         animate_app.frame_count(scenario.simulation.duration, fps, speed)
     except ValueError as exc:
