@@ -21,6 +21,7 @@ from springmass.scenario import load_scenario
 from springmass.simulation import integrate
 from springmass.system import HarmonicForce, LinearSystem
 
+ROOT = Path(__file__).parent.parent
 N = 110  # above the dense scenario limit of 100, within the dense engine's 200
 
 
@@ -212,3 +213,31 @@ def test_a_dense_run_writes_every_dof(tmp_path):
         r"dense limit of 100 DOF; a dense run writes every DOF: leave it out",
     ):
         load_scenario(path)
+
+
+def test_shipped_lattice_run_is_the_axial_chain_within_its_stated_residual():
+    """configs/fe-lattice.yaml's run: the load, uniform over the free end's face, moves each
+    cross-section as one, so the lattice is a fixed-free chain of 80 masses of 9 x 0.5 kg and
+    9 x 2,000 N/m springs, which the dense engine solves exactly (matrix exponential, every
+    mode). 20 of the lattice's 720 modes are the chain's lowest 20; the load F sin(omega t)
+    at 0.5 Hz is slow against the 21st (7.8 Hz) and starts at zero, so the truncated modes
+    follow it quasi-statically: the error is the stated static residual of the static
+    response, amplified by at most 1 / (1 - (omega / omega_21)^2) and their small
+    transients."""
+    scenario = load_scenario(ROOT / "configs" / "fe-lattice.yaml")
+    ts = simulate(scenario)
+    n, m, k = 80, 4.5, 18000.0
+    Kc = k * (2 * np.eye(n) - np.eye(n, k=1) - np.eye(n, k=-1))
+    Kc[-1, -1] = k  # the free end
+    M = m * np.eye(n)
+    F = np.r_[np.zeros(n - 1), 1.0]
+    chain = LinearSystem(M, 0.05 * M + 0.0002 * Kc, Kc)
+    force = HarmonicForce(F, np.pi, -np.pi / 2)
+    zero = np.zeros((1, n))
+    exact = integrate(chain, force, zero, zero, 10.0, 0.01, "exact").x[0][:, [0, 39, 79]]
+    static = np.abs(np.linalg.solve(Kc, F)[[0, 39, 79]]).max()
+    stated = ts.truncation["static_residual"]
+    w21 = 2 * np.sqrt(k / m) * np.sin(41 * np.pi / 322)
+    error = np.abs(ts.x - exact).max() / static
+    assert 0 < stated < 0.01 and ts.x.shape == (1001, 3)
+    assert 0.9 * stated <= error <= 1.05 * stated / (1 - (np.pi / w21) ** 2), (error, stated)

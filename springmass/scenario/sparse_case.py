@@ -200,10 +200,11 @@ def large_case(scenario) -> Case:
         problems = output_problems(scenario, dofs)
         if problems:
             raise ConfigError(source, problems)
-    from .sparse_run import run_inputs
+    from .sparse_run import run_dofs, run_inputs
 
-    run = run_inputs(scenario, system, F)  # of simulation: (limits first, then its modes)
+    time_dofs = run_dofs(scenario, n, F)  # of simulation: its limits before any eigensolve
     basis = sweep_basis(scenario, system)
+    run = None if time_dofs is None else run_inputs(scenario, system, F, time_dofs, basis)
     try:
         if basis is not None:
             modes = basis.modes

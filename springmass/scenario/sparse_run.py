@@ -107,16 +107,15 @@ def _output_problems(scenario, d: int) -> list[Problem]:
     ]
 
 
-def run_inputs(scenario, system, F: np.ndarray) -> ModalRunInputs | None:
-    """The :class:`ModalRunInputs` of ``simulation:`` (``None`` without it) on the sparse
-    ``system`` under the force vector ``F`` (n,) [N]; one ConfigError for its problems."""
+def run_dofs(scenario, n: int, F: np.ndarray) -> np.ndarray | None:
+    """The output DOFs (from 0) of ``simulation:`` (``None`` without it) on a model of
+    ``n`` DOF under the force vector ``F`` (n,) [N], its limits checked before any work;
+    one ConfigError for its problems."""
     sim = scenario.simulation
     if sim is None:
         return None
     from ..frequency.checks import as_dofs
-    from ..modal_basis import modal_basis
 
-    source, n = scenario.source, system.n_dof
     problems = []
     if isinstance(sim.dofs, list) and max(sim.dofs) > n:
         message = f"names DOF {max(sim.dofs)}, but the system has {n} DOF (numbered 1 to {n})"
@@ -125,15 +124,26 @@ def run_inputs(scenario, system, F: np.ndarray) -> ModalRunInputs | None:
         message = f"({sim.modes}) must be at most the model's {n} modes"
         problems.append(Problem(("simulation", "modes"), message))
     if problems:
-        raise ConfigError(source, problems)
+        raise ConfigError(scenario.source, problems)
     dofs = as_dofs(sim.dofs, F)
     problems = _output_problems(scenario, dofs.size)
     if problems:
-        raise ConfigError(source, problems)
-    try:
-        basis = modal_basis(system, sim.modes)
-    except ValueError as exc:
-        raise ConfigError(source, [Problem(("simulation", "modes"), str(exc))]) from None
+        raise ConfigError(scenario.source, problems)
+    return dofs
+
+
+def run_inputs(scenario, system, F: np.ndarray, dofs, basis=None) -> ModalRunInputs:
+    """The :class:`ModalRunInputs` of ``simulation:`` on the sparse ``system`` under ``F``
+    (n,) [N] at the output ``dofs`` of :func:`run_dofs`; ``basis`` is the sweep's, used when
+    it holds ``simulation.modes`` modes (one eigensolve for both)."""
+    from ..modal_basis import modal_basis
+
+    sim, source = scenario.simulation, scenario.source
+    if basis is None or basis.k != sim.modes:
+        try:
+            basis = modal_basis(system, sim.modes)
+        except ValueError as exc:
+            raise ConfigError(source, [Problem(("simulation", "modes"), str(exc))]) from None
     f: Forcing = scenario.forcing
     omega = f.omega
     if omega is None:
