@@ -35,8 +35,9 @@ def test_shipped_scenario_writes_its_files(report, path):
     assert outcome.error is None, outcome.error
     names = {p.name for p in outcome.files}
     assert {"summary.json", "modes.csv"} <= names
-    if scenario.simulation is not None:
-        assert {"timeseries.csv", "displacement.png", "phase_portrait.png", "energy.png"} <= names
+    if scenario.simulation is not None:  # a large model's modal run: its output DOFs only
+        whole = set() if scenario.case.sparse else {"phase_portrait.png", "energy.png"}
+        assert {"timeseries.csv", "displacement.png", *whole} <= names
     if scenario.sweep is not None:  # a nonlinear sweep has no phase figure
         phase = set() if scenario.nonlinear is not None else {"sweep_phase.png"}
         assert {"sweep.csv", "sweep_amplitude.png", *phase} <= names

@@ -99,6 +99,7 @@ def test_files_hold_the_output_dofs_and_the_truncation(tmp_path):
     lines = (folder / "timeseries.csv").read_text().splitlines()
     assert lines[0] == "t,x110,v110" and len(lines) == 12  # default: the loaded DOF
     assert sorted(p.name for p in folder.iterdir()) == [
+        "displacement.png",
         "modes.csv",
         "summary.json",
         "timeseries.csv",

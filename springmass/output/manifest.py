@@ -77,9 +77,13 @@ def simulation_files(
     from . import figures as plots
 
     if isinstance(ts, ModalRun):  # a large model's: its output DOFs only
+        from .figures.modal_run import modal_displacement_figure
         from .modal_run import modal_run_csv
 
-        return {"timeseries.csv": Deferred(modal_run_csv, (ts,))}
+        return {
+            "timeseries.csv": Deferred(modal_run_csv, (ts,)),
+            "displacement.png": png(modal_displacement_figure, ts, scenario.title or scenario.name),
+        }
     if spectra is None:
         spectra = scenario_spectra(scenario, ts)
     title = scenario.title or scenario.name
