@@ -242,3 +242,11 @@ def test_shipped_lattice_run_is_the_axial_chain_within_its_stated_residual():
     error = np.abs(ts.x - exact).max() / static
     assert 0 < stated < 0.01 and ts.x.shape == (1001, 3)
     assert 0.9 * stated <= error <= 1.05 * stated / (1 - (np.pi / w21) ** 2), (error, stated)
+
+
+def test_a_frequency_ratio_is_of_the_lowest_mode(tmp_path):
+    _, K = write_chain(tmp_path)
+    path = scenario(tmp_path, "duration: 1.0, step: 0.1, modes: 3", "frequency_ratio: 0.5")
+    ts = simulate(load_scenario(path))
+    lowest = np.sqrt(np.linalg.eigvalsh(K)[0])  # M = I
+    assert ts.force.omega == pytest.approx(0.5 * lowest, rel=1e-10)
