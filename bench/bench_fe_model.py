@@ -5,13 +5,16 @@ Run by hand from the repository root::
     python bench/bench_fe_model.py                 # 1600 x 8 x 8 lattice beam, 102,400 DOF
     python bench/bench_fe_model.py --shape 400 16 16 --modes 20 --points 1000
     python bench/bench_fe_model.py --scenario      # the same through `springmass sweep`
+    python bench/bench_fe_model.py --run           # a modal time run through `springmass run`
 
 ``--scenario`` runs the target through the scenario and CLI path instead: the generator
 writes ``M.npz``, ``K.npz`` (``scipy.sparse.save_npz``) and ``F.npz`` (the force vector)
 into a temporary folder beside a scenario with ``sweep.method: modal``, ``modes: --modes``
 and 5 output DOFs (``sweep.dofs``), and ``springmass sweep`` runs on it in a child process
 whose wall time and peak RSS (``RUSAGE_CHILDREN``) are reported: reading and checking the
-files, the modes, the sweep, its resonances and writing every output file.
+files, the modes, the sweep, its resonances and writing every output file. ``--run`` does
+the same with ``springmass run`` on a ``simulation:`` of ``--points`` output times (10
+periods of the lowest mode, forced at half its frequency) over the lowest ``--modes`` modes.
 
 Steps, each timed: generate the lattice (:func:`springmass.lattice.lattice_beam`), check it
 (:class:`~springmass.sparse_system.SparseSystem`: symmetry and definiteness without
@@ -55,8 +58,9 @@ def lattice_frequencies(shape, k: int, mass: float = 1.0, stiffness: float = 1.0
     return np.sqrt(np.sort(lam)[:k])
 
 
-def scenario_run(shape, modes: int, points: int) -> None:
-    """The target through ``springmass sweep`` on generated files (see the docstring)."""
+def scenario_run(shape, modes: int, points: int, command: str = "sweep") -> None:
+    """The target through ``springmass sweep`` (or ``run``: a time run of ``points``
+    output times by mode superposition) on generated files (see the docstring)."""
     import os
     import subprocess
     import sys
@@ -85,32 +89,46 @@ def scenario_run(shape, modes: int, points: int) -> None:
             f"sweep:\n  frequency: {{start: 0.0, stop: {stop!r}, points: {points}}}\n"
             f"  method: modal\n  modes: {modes}\n  dofs: {dofs}\n"
         )
+        if command == "run":  # 10 periods of the lowest mode, forced at half its frequency
+            w1 = float(lattice_frequencies(shape, 1)[0])
+            duration = 10 * 2 * np.pi / w1
+            (root / "lattice.yaml").write_text(
+                f"title: lattice beam {tuple(shape)}, {n:,} DOF\n"
+                "system:\n  mass: {file: M.npz}\n  stiffness: {file: K.npz}\n"
+                "  damping: {rayleigh: {alpha: 0.01, beta: 0.0001}}\n"
+                f"forcing: {{amplitude: {{file: F.npz}}, frequency: {0.5 * w1!r}, phase: -90}}\n"
+                f"simulation:\n  duration: {duration!r}\n  step: {duration / (points - 1)!r}\n"
+                f"  modes: {modes}\n  dofs: {dofs}\n"
+            )
         t1 = time.perf_counter()
         cli = Path(sys.executable).with_name("springmass")
-        command = [str(cli), "sweep", str(root / "lattice.yaml"), "--out", str(root / "out")]
+        argv = [str(cli), command, str(root / "lattice.yaml"), "--out", str(root / "out")]
         t2 = time.perf_counter()
-        done = subprocess.run(command, capture_output=True, text=True, env=os.environ.copy())
+        done = subprocess.run(argv, capture_output=True, text=True, env=os.environ.copy())
         t3 = time.perf_counter()
         child = resource.getrusage(resource.RUSAGE_CHILDREN)
         rss = child.ru_maxrss / 1024.0
         print(f"model: lattice beam {tuple(shape)}, {n:,} DOF, nnz(K) = {K.nnz:,}")
         print(f"generate + write files {t1 - t0:7.2f} s")
         print(
-            f"springmass sweep       {t3 - t2:7.2f} s  (exit {done.returncode}; CPU "
+            f"springmass {command:11s} {t3 - t2:7.2f} s  (exit {done.returncode}; CPU "
             f"{child.ru_utime + child.ru_stime:.2f} s: a busy machine's wall time is longer)"
         )
-        print(f"peak RSS of the sweep  {rss:7.0f} MB")
+        print(f"peak RSS of the {command:6s} {rss:7.0f} MB")
         if done.returncode != 0:
             print(done.stdout + done.stderr)
             return
         import json
 
         summary = json.loads((root / "out" / "lattice" / "summary.json").read_text())
-        print(f"truncation             {summary['sweep']['truncation']}")
+        key = "sweep" if command == "sweep" else "simulation"
+        truncation = summary["sweep"]["truncation"] if key == "sweep" else summary["truncation"]
+        print(f"truncation             {truncation}")
         closed = lattice_frequencies(shape, modes)
         worst = float(np.max(np.abs(np.array(summary["natural_frequencies"]) / closed - 1)))
         print(f"modes vs closed form   max relative difference {worst:.2e}")
-        print(f"resonances found       {len(summary['resonances'])} at DOF {dofs}")
+        if command == "sweep":
+            print(f"resonances found       {len(summary['resonances'])} at DOF {dofs}")
         for f in sorted((root / "out" / "lattice").iterdir()):
             print(f"  {f.name:22s} {f.stat().st_size:>12,} bytes")
 
@@ -121,9 +139,10 @@ def main() -> None:
     p.add_argument("--modes", type=int, default=20)
     p.add_argument("--points", type=int, default=1000)
     p.add_argument("--scenario", action="store_true", help="through `springmass sweep`")
+    p.add_argument("--run", action="store_true", help="a modal time run through `springmass run`")
     a = p.parse_args()
-    if a.scenario:
-        scenario_run(a.shape, a.modes, a.points)
+    if a.scenario or a.run:
+        scenario_run(a.shape, a.modes, a.points, "run" if a.run else "sweep")
         return
     t0 = time.perf_counter()
     M, K = lattice_beam(*a.shape)
