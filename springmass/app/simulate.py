@@ -21,6 +21,12 @@ def simulate(scenario: Scenario, integrator: str | None = None) -> TimeSeries:
         When a fixed-step method overflows (an adaptive one that gives up is a warning).
     """
     require_scenario(scenario)
+    if scenario.simulation is not None and scenario.case.sparse:
+        if integrator is not None:
+            raise ValueError(f"{integrator}: {modal_only(scenario)}")
+        from .sparse_run import sparse_run
+
+        return sparse_run(scenario)
     system, force, x0, v0 = simulation_inputs(scenario)
     sim = scenario.simulation
     if sim.modes is not None and integrator is None:
@@ -46,6 +52,18 @@ def simulate(scenario: Scenario, integrator: str | None = None) -> TimeSeries:
     return dataclasses.replace(ts, warnings=(*notes, *ts.warnings)) if notes else ts
 
 
+def modal_only(scenario: Scenario) -> str:
+    """Why the scenario's run cannot be integrated whole (``""`` when it can): a model
+    above the dense limit runs by mode superposition at its output DOFs only."""
+    case = scenario.case
+    if not case.sparse:
+        return ""
+    return (
+        f"a model of {case.system.n_dof:,} DOF (above the dense limit) runs by mode "
+        "superposition at its output DOFs only (simulation.modes), not integrated whole"
+    )
+
+
 def simulation_inputs(scenario: Scenario):
     """``(system, force, x0, v0)`` of the scenario's ``simulation:`` for the core.
 
@@ -54,6 +72,8 @@ def simulation_inputs(scenario: Scenario):
     if scenario.simulation is None:
         raise ValueError(f"{scenario.source}: has no `simulation:` section to run")
     case = scenario.case
+    if case.sparse:  # compare, animate: of the whole model's states
+        raise ValueError(modal_only(scenario))
     return case.system, case.force, case.x0, case.v0
 
 

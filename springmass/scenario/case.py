@@ -62,6 +62,9 @@ class Case:
         :mod:`.sparse_case`), whose ``system`` is then a
         :class:`~springmass.sparse_system.SparseSystem` and ``modes`` its lowest modes;
         ``None`` for a dense model.
+    modal_run : ModalRunInputs or None
+        A large model's ``simulation:`` (its modes, force and written DOFs, see
+        :mod:`.sparse_run`); ``None`` otherwise.
     """
 
     system: LinearSystem
@@ -82,6 +85,7 @@ class Case:
     plots: PlotOptions = DEFAULT_PLOTS
     basis: object = None
     output_dofs: np.ndarray | None = None
+    modal_run: object = None
 
     @property
     def sparse(self) -> bool:
