@@ -16,6 +16,7 @@ from .integrators.step_advice import (
     coarse_step_warning,
     error_hint,
     fastest_motion,
+    meaningless_warning,
     stability_hint,
     stiffened,
 )
@@ -353,15 +354,7 @@ def solve(
             else "tighten rtol/atol or use another method"
         )
         ts = dataclasses.replace(
-            ts,
-            warnings=(
-                *warnings,
-                (
-                    f"{integrator}'s error ({ts.max_error:.3g} m) exceeds the motion itself "
-                    f"(largest |x_exact| {scale:.3g} m): the numerical result is meaningless; "
-                    f"{hint}"
-                ),
-            ),
+            ts, warnings=(*warnings, meaningless_warning(integrator, ts.max_error, scale, hint))
         )
     return ts
 

@@ -185,6 +185,16 @@ def error_hint(
     )
 
 
+def meaningless_warning(integrator: str, error: float, scale: float, hint: str) -> str:
+    """The warning of a run whose largest error ``error`` [m] exceeds the motion itself
+    (its largest exact displacement ``scale`` [m]), with what to change (``hint``: an
+    :func:`error_hint` for a fixed step)."""
+    return (
+        f"{integrator}'s error ({error:.3g} m) exceeds the motion itself "
+        f"(largest |x_exact| {scale:.3g} m): the numerical result is meaningless; {hint}"
+    )
+
+
 def fastest_rate(system: LinearSystem) -> float:
     """Largest ``|s|`` [1/s] over the eigenvalues of the state matrix (0 for a free mass)."""
     A, _ = system.state_matrices()

@@ -33,6 +33,8 @@ from collections.abc import Callable
 
 import numpy as np
 
+from .newton import NEWTON_ITERATIONS, NEWTON_RTOL
+
 #: A sliding speed below this fraction of the step's speed scale counts as stuck.
 STUCK_SPEED = 1e-12
 #: Mode switches per step at most.
@@ -154,8 +156,6 @@ class Friction:
         return p.C @ v + p.K @ x + self.smooth.force(x, v)
 
     def _newton(self, r, j, z):
-        from .steps import NEWTON_ITERATIONS, NEWTON_RTOL
-
         for _ in range(NEWTON_ITERATIONS):
             dz = np.linalg.solve(j(z), r(z))
             z = z - dz

@@ -6,7 +6,7 @@ Newmark (average acceleration) solves for the new acceleration ``a1`` the residu
 Velocity Verlet keeps its explicit position update and solves for the new velocity
 ``v1 = v + h/2 (a0 + a1(x1, v1))`` (one Newton solve when a force depends on velocity: the
 damping averaged over the step, as in the linear step). Each trajectory (column) has its own
-Jacobian; a step whose iterations do not reach the tolerance in :data:`NEWTON_ITERATIONS`
+Jacobian; a step whose iterations do not reach the tolerance in :data:`~.newton.NEWTON_ITERATIONS`
 keeps its last iterate and is counted in ``p.newton_failures``, which the run reports.
 
 Coulomb friction's force is set-valued at zero sliding speed, where Newton's method has no
@@ -21,11 +21,8 @@ import numpy as np
 
 from ..integrators.second_order import NEWMARK_BETA, NEWMARK_GAMMA
 from .friction_step import Friction
+from .newton import NEWTON_ITERATIONS, NEWTON_RTOL
 from .problem import NonlinearProblem
-
-#: Most Newton iterations per step, and their relative tolerance on the unknown.
-NEWTON_ITERATIONS = 30
-NEWTON_RTOL = 1e-13
 
 
 def _newton(p: NonlinearProblem, residual, jacobian, u: np.ndarray) -> np.ndarray:
