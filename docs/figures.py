@@ -24,6 +24,7 @@ FIGURES = {
     "gallery/footbridge-tmd.png": ("footbridge-tmd", "sweep_amplitude.png"),
     "gallery/impact-hammer.png": ("impact-hammer", "fft.png"),
     "gallery/machine-isolation.png": ("machine-isolation", "study_transmissibility.png"),
+    "gallery/duffing-hardening.png": ("duffing-hardening", "sweep_amplitude.png"),
 }
 
 
