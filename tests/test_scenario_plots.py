@@ -68,6 +68,17 @@ def test_every_key_reaches_the_options():
         ({"dpi": 5}, r"\[plots -> dpi\] .*30"),
         ({"dpi": 1000}, r"\[plots -> dpi\] gives PNGs of 16,000 x 10,000 .* lower dpi or size"),
         ({"size": [2, 2]}, r"\[plots -> size\] must be \[width, height\] in inches from \[6, 4\]"),
+        (
+            {"size": [6]},
+            r"\[plots -> size\] must be \[width, height\] in inches, two numbers from "
+            r"\[6, 4\] to \[60, 40\]; got \[6\]",
+        ),
+        ({"size": [8, -5]}, r"\[plots -> size\] must be .*; got \[8, -5\]"),
+        ({"figures": []}, r"\[plots -> figures\] names no figure; leave `figures` out"),
+        (
+            {"time_range": [float("nan"), 1.0]},
+            r"\[plots -> time_range\] must be two finite numbers \[low, high\], not \[nan, 1.0\]",
+        ),
         ({"dofs": [3]}, r"\[plots -> dofs\] names DOF 3, but the system has 2 DOF"),
         ({"dofs": [1, 1]}, r"\[plots -> dofs\] lists a DOF twice"),
         (

@@ -21,7 +21,7 @@ from ..output.plot_options import (
     FORMATS,
     PlotOptions,
 )
-from .values import Model, Positive, describe, field_error
+from .values import Model, describe, field_error
 
 __all__ = ["MAX_PIXELS", "Plots", "plot_options", "plot_problems"]
 
@@ -59,7 +59,11 @@ def _formats(value: Any) -> list[str]:
 
 
 def _names(value: Any) -> list[str]:
-    if not isinstance(value, list) or not value or not all(isinstance(v, str) for v in value):
+    if value == []:
+        raise PydanticCustomError(
+            "figures", "names no figure; leave `figures` out to draw all of them"
+        )
+    if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
         raise PydanticCustomError(
             "figures",
             "must be a list of figure names (the file names without .png, e.g. [displacement, "
@@ -71,12 +75,19 @@ def _names(value: Any) -> list[str]:
     return value
 
 
-def _interval(value: Any) -> list[float]:
+def _two_numbers(value: Any) -> bool:
+    """Whether ``value`` is a list of two finite numbers (booleans are not numbers here)."""
     ok = isinstance(value, list) and len(value) == 2
     ok = ok and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)
-    if not ok or not all(math.isfinite(v) for v in value):
+    return ok and all(math.isfinite(v) for v in value)
+
+
+def _interval(value: Any) -> list[float]:
+    if not _two_numbers(value):
         raise PydanticCustomError(
-            "range", "must be two numbers [low, high], not {got}", {"got": describe(value)}
+            "range",
+            "must be two finite numbers [low, high], not {got}",
+            {"got": str(value) if isinstance(value, list) else describe(value)},
         )
     if not value[0] < value[1]:
         raise PydanticCustomError(
@@ -108,6 +119,32 @@ Interval = Annotated[
     PlainValidator(_interval),
     WithJsonSchema({"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2}),
 ]
+
+
+def _size(value: Any) -> list[float]:
+    if not _two_numbers(value) or min(value) <= 0:
+        (w0, h0), (w1, h1) = MIN_SIZE, MAX_SIZE
+        raise PydanticCustomError(
+            "size",
+            f"must be [width, height] in inches, two numbers from [{w0:g}, {h0:g}] to "
+            f"[{w1:g}, {h1:g}]; got {{got}}",
+            {"got": str(value) if isinstance(value, list) else describe(value)},
+        )
+    return [float(v) for v in value]
+
+
+Size = Annotated[
+    Any,
+    PlainValidator(_size),
+    WithJsonSchema(
+        {
+            "type": "array",
+            "items": {"type": "number", "exclusiveMinimum": 0},
+            "minItems": 2,
+            "maxItems": 2,
+        }
+    ),
+]
 Scale = Literal["linear", "log"]
 
 
@@ -123,7 +160,7 @@ class Plots(Model):
     x_scale: Scale | None = None
     y_scale: Scale | None = None
     phase: Literal["wrapped", "continuous"] | None = None
-    size: list[Positive] | None = Field(default=None, min_length=2, max_length=2)
+    size: Size | None = None
 
     @field_validator("dofs")
     @classmethod
