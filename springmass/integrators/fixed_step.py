@@ -30,6 +30,16 @@ def augment(y0: np.ndarray, force: HarmonicForce | None) -> np.ndarray:
     return np.vstack((y0, np.tile([[1.0], [0.0]], (1, y0.shape[1]))))
 
 
+def forcing_of(force) -> Callable | None:
+    """The step functions' forcing ``f(t)`` of a HarmonicForce (its quadrature form), a
+    general load (:func:`~.general_load.load_column`) or ``None`` (free)."""
+    if force is None:
+        return None
+    if isinstance(force, HarmonicForce):
+        return harmonic_force(force.quadrature, force.omega)
+    return load_column(force)
+
+
 def integrate_loop(
     step: StepFunction,
     system: LinearSystem,
@@ -56,12 +66,7 @@ def integrate_loop(
     completed : int
         Number of steps taken before the state stopped being finite (``n_steps`` on success).
     """
-    if force is None:
-        forcing = None
-    elif isinstance(force, HarmonicForce):
-        forcing = harmonic_force(force.quadrature, force.omega)
-    else:
-        forcing = load_column(force)
+    forcing = forcing_of(force)
     jumps = {} if impulses is None else impulses.by_index()
     p = LinearProblem(system, forcing)
     y = np.full((y0.shape[0], n_steps + 1, y0.shape[1]), np.nan)

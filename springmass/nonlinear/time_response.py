@@ -21,8 +21,8 @@ import numpy as np
 
 from ..integrators.adaptive import REFERENCE_ATOL, REFERENCE_MAX_EVALUATIONS, REFERENCE_RTOL
 from ..integrators.divergence import representable_until
-from ..integrators.general_load import StepLoad, grid_impulses, load_column
-from ..integrators.problem import harmonic_force
+from ..integrators.fixed_step import forcing_of
+from ..integrators.general_load import StepLoad, grid_impulses
 from ..integrators.tableaux import rk_step
 from ..integrators.trajectory import StateOverflow, Trajectory
 from ..system import HarmonicForce
@@ -172,12 +172,8 @@ def _fixed_step(method, problem) -> Trajectory:
             )
     if y is None:
         impulses = None
-        if force is None:
-            forcing = None
-        elif isinstance(force, HarmonicForce):
-            forcing = harmonic_force(force.quadrature, force.omega)
-        else:
-            forcing = load_column(force)
+        forcing = forcing_of(force)
+        if force is not None and not isinstance(force, HarmonicForce):
             impulses = grid_impulses(system, force, h, n_steps)
             warnings = impulses.warnings
         p = NonlinearProblem(system, forcing, problem.nonlinear)
