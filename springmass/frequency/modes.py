@@ -20,6 +20,8 @@ PARTICIPATION_RTOL = 1e-10
 UNRESOLVED_ZETA = 1e-11
 #: Natural frequencies closer than this (relative) are one repeated frequency.
 CLUSTER_RTOL = 1e-9
+#: Entries of the ``(n, modes)`` blocks of mode shapes worked on at once.
+_BLOCK_ENTRIES = 1 << 20
 
 
 def _chain_floats(chain) -> bool:
@@ -114,33 +116,47 @@ def mode_groups(
     under ``force`` (n,); ``m`` may be fewer than ``n`` (the lowest modes of a large model)."""
     n = phi.shape[0]
     modal_c = np.einsum("ij,ij->j", phi, c_phi)  # phi_i^T C phi_i = 2 zeta_i omega_i
-    groups, start = [], 0
-    for i in range(1, w.size + 1):
-        if i == w.size or w[i] - w[start] > CLUSTER_RTOL * w[i]:
-            groups.append(np.arange(start, i))
+    # groups: runs of frequencies each within CLUSTER_RTOL of the run's first
+    starts, start = [0], 0
+    for i in range(1, w.size):
+        if w[i] - w[start] > CLUSTER_RTOL * w[i]:
+            starts.append(i)
             start = i
-    omega, undamped, zeta, participates, multiplicity = [], [], [], [], []
-    first, peak_dof = [], []
-    for idx in groups:
-        w_g = float(np.mean(w[idx]))
-        if w_g <= 0:
-            continue  # rigid-body modes: singular only at omega = 0, never inside a sweep
+    starts = np.array(starts)
+    sizes = np.diff(np.append(starts, w.size))
+    omega = np.add.reduceat(w, starts) / sizes if w.size else np.zeros(0)
+    zeta = np.maximum.reduceat(modal_c, starts) if w.size else np.zeros(0)
+    keep = omega > 0  # rigid-body modes: singular only at omega = 0, never inside a sweep
+    starts, sizes, omega = starts[keep], sizes[keep], omega[keep]
+    zeta = zeta[keep] / (2.0 * omega)
+    g = starts.size
+    undamped = np.zeros(g, dtype=bool)
+    participates = np.zeros((g, n), dtype=bool)
+    peak_dof = np.zeros(g, dtype=int)
+    force_sum = float(np.sum(np.abs(force)))
+    single = np.flatnonzero(sizes == 1)
+    for block in np.array_split(single, max(1, single.size * n // _BLOCK_ENTRIES)):
+        cols = starts[block]  # one mode each: its residue phi_j (phi^T F), column by column
+        shapes = phi[:, cols]
+        shape_max = np.max(np.abs(shapes), axis=0)
+        residue = np.abs(shapes) * np.abs(shapes.T @ force)[None, :]  # |phi_j (phi^T F)|
+        part = residue > PARTICIPATION_RTOL * (shape_max**2 * force_sum)[None, :]
+        participates[block] = part.T
+        weight = np.where(part.any(axis=0)[None, :], residue, np.abs(shapes))
+        peak_dof[block] = np.argmax(weight, axis=0)
+        c_max_shapes = np.max(np.abs(c_phi[:, cols]), axis=0)
+        undamped[block] = c_max_shapes <= DAMPING_FREE_RTOL * (c_max * shape_max)
+    for p in np.flatnonzero(sizes > 1):  # repeated frequencies: the group's own space
+        idx = np.arange(starts[p], starts[p] + sizes[p])
         shapes = phi[:, idx]
-        shape_max = float(np.max(np.abs(shapes)))
-        residue = shapes @ (shapes.T @ force)
-        scale = shape_max**2 * float(np.sum(np.abs(force)))
-        zeta_g = float(np.max(modal_c[idx])) / (2.0 * w_g)
-        omega.append(w_g)
-        undamped.append(  # a peak no double resolves is a pole too
-            _damping_free(c_max, shapes, c_phi[:, idx]) or zeta_g < UNRESOLVED_ZETA
-        )
-        zeta.append(zeta_g)
-        participates.append(np.abs(residue) > PARTICIPATION_RTOL * scale)
-        multiplicity.append(idx.size)
-        first.append(int(idx[0]))
-        # a mode the load misses: where its shape is largest
-        weight = np.abs(residue) if participates[-1].any() else np.max(np.abs(shapes), axis=1)
-        peak_dof.append(int(np.argmax(weight)))
+        residue = np.abs(shapes @ (shapes.T @ force))
+        scale = float(np.max(np.abs(shapes))) ** 2 * force_sum
+        participates[p] = residue > PARTICIPATION_RTOL * scale
+        weight = residue if participates[p].any() else np.max(np.abs(shapes), axis=1)
+        peak_dof[p] = int(np.argmax(weight))  # a mode the load misses: where it is largest
+        undamped[p] = _damping_free(c_max, shapes, c_phi[:, idx])
+    undamped |= zeta < UNRESOLVED_ZETA  # a peak no double resolves is a pole too
+    multiplicity, first = sizes, starts
     return SweepModes(
         omega=np.array(omega, dtype=float),
         undamped=np.array(undamped, dtype=bool),
