@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from springmass.frequency import frequency_response, sweep, tridiagonal
+from springmass.frequency.finders import REFINE_RTOL
 from springmass.frequency.modes import sweep_modes
 from springmass.frequency.stiffness import DynamicStiffness
 from springmass.system import LinearSystem
@@ -96,8 +97,10 @@ def test_entries_are_those_of_the_full_solve_to_the_bit(damping, power, batched,
 
 def test_chain_sweep_is_the_sweep_of_its_matrices_and_assembles_none():
     """A 40-DOF chain with non-proportional damping: peaks, half-power points and notches
-    from its bands equal those of LinearSystem(M, C, K) (the same numbers given as dense
-    matrices); the chain's own M, C, K are never assembled."""
+    from its bands (its entries by continued fractions) equal those of
+    LinearSystem(M, C, K) (the same numbers given as dense matrices): frequencies to the
+    refinement's tolerance, amplitudes to rounding; the chain's own M, C, K are never
+    assembled."""
     chain = _chain(40, 2e-4, seed=5)
     force = np.zeros(40)
     force[0] = 1.0
@@ -109,8 +112,11 @@ def test_chain_sweep_is_the_sweep_of_its_matrices_and_assembles_none():
     assert len(fast.antiresonances) == len(dense.antiresonances) > 20
     for a, b in zip(fast.resonances + fast.antiresonances, dense.resonances + dense.antiresonances):
         assert a.dof == b.dof
-        assert a.omega == pytest.approx(b.omega, rel=1e-12)
+        assert a.omega == pytest.approx(b.omega, rel=2 * REFINE_RTOL)
         assert a.amplitude == pytest.approx(b.amplitude, rel=1e-12)
+    for a, b in zip(fast.resonances, dense.resonances):
+        assert (a.q is None) == (b.q is None)
+        assert a.q is None or a.q == pytest.approx(b.q, rel=4 * REFINE_RTOL)
     np.testing.assert_array_equal(fast.response, dense.response)
 
 

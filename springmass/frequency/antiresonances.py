@@ -124,23 +124,51 @@ def notch_brackets(engine, candidates, samples, barriers) -> list[MinimumTask]:
     with np.errstate(all="ignore"):
         at_zero = np.abs(engine.entries(where, dof))
     tasks = []
-    for j, w_z, a_z in zip(dof, where, at_zero):
-        if int(j) not in samples or not np.isfinite(a_z):
+    for j in np.unique(dof):
+        pick = np.flatnonzero((dof == j) & np.isfinite(at_zero))
+        if int(j) not in samples or pick.size == 0:
             continue
         g, a, _ = samples[int(j)]
-        natural = barriers[int(j)]
-        i = int(np.searchsorted(g, w_z))
-        g, a = np.insert(g, i, w_z), np.insert(a, i, a_z)
-        below, above = natural[natural < w_z], natural[natural > w_z]
-        lo = below[-1] if below.size else -np.inf
-        hi = above[0] if above.size else np.inf
-        while True:
-            if i > 0 and a[i - 1] < a[i]:
-                i -= 1
-            elif i + 1 < g.size and a[i + 1] < a[i]:
-                i += 1
-            else:
-                break
-        if 0 < i < g.size - 1 and lo < g[i - 1] and g[i + 1] < hi:
-            tasks.append(MinimumTask(int(j), g[i - 1], g[i + 1], g[i], Goal.NOTCH))
+        tasks += _downhill(int(j), g, a, where[pick], at_zero[pick], barriers[int(j)])
     return tasks
+
+
+def _downhill(j, g, a, w_z, a_z, natural) -> list[MinimumTask]:
+    """:func:`notch_brackets` of the zeros ``w_z`` (amplitudes ``a_z``), shape (P,), of
+    one DOF ``j`` on its samples ``g``, ``a``, all at once.
+
+    With a zero inserted among the samples, the walk steps left where that is lower, else
+    right, until neither is; having come from the higher side it never turns, so it ends
+    where the samples stop falling in its first direction.
+    """
+    size = g.size
+    idx = np.arange(size)
+    falls_left = np.zeros(size, dtype=bool)  # a[t - 1] < a[t]: a step left goes down
+    falls_left[1:] = a[:-1] < a[1:]
+    falls_right = np.zeros(size, dtype=bool)  # a[t + 1] < a[t]
+    falls_right[:-1] = a[1:] < a[:-1]
+    stop_left = np.maximum.accumulate(np.where(falls_left, 0, idx))
+    stop_right = np.minimum.accumulate(np.where(falls_right, size - 1, idx)[::-1])[::-1]
+    # positions among the samples with the zero inserted at i: g[t] before it, g[t - 1] after
+    i = np.searchsorted(g, w_z)
+    before, after = np.maximum(i - 1, 0), np.minimum(i, size - 1)
+    left = (i > 0) & (a[before] < a_z)
+    right = ~left & (i < size) & (a[after] < a_z)
+    end = np.where(left, stop_left[before], np.where(right, stop_right[after] + 1, i))
+
+    def at(t, values, own):  # the samples with the zero inserted, at position t
+        shifted = values[np.clip(np.where(t > i, t - 1, t), 0, size - 1)]
+        return np.where(t == i, own, shifted)
+
+    ok = (end > 0) & (end < size)
+    lo_w, hi_w, at_w = at(end - 1, g, w_z), at(end + 1, g, w_z), at(end, g, w_z)
+    lo_a, hi_a = at(end - 1, a, a_z), at(end + 1, a, a_z)
+    # no natural frequency (an uncancelled pole) between the zero and the notch
+    padded = np.concatenate([[-np.inf], natural, [np.inf]])
+    lowest = padded[np.searchsorted(natural, w_z, side="left")]  # the last one below w_z
+    highest = padded[np.searchsorted(natural, w_z, side="right") + 1]  # the first above
+    ok &= (lowest < lo_w) & (hi_w < highest)
+    return [
+        MinimumTask(j, float(lw), float(hw), float(aw), Goal.NOTCH, (float(la), float(ha)))
+        for lw, hw, aw, la, ha in zip(lo_w[ok], hi_w[ok], at_w[ok], lo_a[ok], hi_a[ok])
+    ]

@@ -16,17 +16,27 @@ _CGOLD = 0.5 * (3.0 - math.sqrt(5.0))
 
 
 # Not elementwise.find_minimum (scipy): peaks move ~1e-11, not byte-identical; sweeps 20% slower
-def brent_minimum(fun, a, b, x):
+def brent_minimum(fun, a, b, x, ends=None):
     """Batched Brent minimisation (parabolic steps, golden-section fallback).
 
     Each task ``p`` is minimised on ``[a[p], b[p]]`` from the interior point ``x[p]``, whose
     value must not exceed those at the ends; the result is never worse than ``x[p]``.
+    ``ends``, the values ``(fun(a), fun(b))`` when known, make the first step the parabola
+    through the three points instead of a golden section (for evaluations that cost much).
     Converged tasks stop being evaluated. Returns the minimisers and minima.
     """
     a, b, x = (np.array(t, dtype=float) for t in (a, b, x))
     fx = fun(x)
-    v, w, fv, fw = x.copy(), x.copy(), fx.copy(), fx.copy()
+    if ends is None:
+        v, w, fv, fw = x.copy(), x.copy(), fx.copy(), fx.copy()
+    else:  # the better end is w, the other v, as after two steps of the method
+        fa, fb = (np.array(t, dtype=float) for t in ends)
+        a_better = fa <= fb
+        w, fw = np.where(a_better, a, b), np.where(a_better, fa, fb)
+        v, fv = np.where(a_better, b, a), np.where(a_better, fb, fa)
     d, e = np.zeros_like(x), np.zeros_like(x)
+    if ends is not None:
+        e = b - a  # a step "before last" as long as the bracket: the parabola is allowed
     active = np.ones(x.size, dtype=bool)
     for _ in range(200):
         xm = 0.5 * (a + b)
@@ -75,22 +85,29 @@ def brent_minimum(fun, a, b, x):
 
 
 # Not elementwise.find_root (scipy): other last bits of the same roots; sweeps 8% slower
-def illinois_root(fun, lo, hi):
+def illinois_root(fun, lo, hi, rtol=4.0 * _EPS):
     """Batched Illinois (modified regula falsi) root finding in brackets ``[lo, hi]``.
 
-    ``fun`` changes sign in each bracket; the brackets shrink to rounding (superlinearly).
+    ``fun`` changes sign in each bracket; the brackets shrink (superlinearly) to ``rtol``
+    relative, by default to rounding. With a coarser ``rtol``, an estimate within half of it
+    of the last is moved that far towards the bracket's other end (Brent's device), so that
+    the bracket closes on the root rather than only its nearer end converging.
     """
+    nudge = rtol > 4.0 * _EPS
     a, b = np.array(lo, dtype=float), np.array(hi, dtype=float)
     fa, fb = fun(a), fun(b)
     done = (fa == 0) | (fb == 0)
     for _ in range(200):
-        active = ~done & (np.abs(b - a) > 4.0 * _EPS * np.maximum(np.abs(a), np.abs(b)))
+        active = ~done & (np.abs(b - a) > rtol * np.maximum(np.abs(a), np.abs(b)))
         i = np.flatnonzero(active)
         if i.size == 0:
             break
         ai, bi, fai, fbi = a[i], b[i], fa[i], fb[i]
         with np.errstate(all="ignore"):
             c = bi - fbi * (bi - ai) / (fbi - fai)
+        if nudge:
+            step = 0.5 * rtol * np.abs(bi)
+            c = np.where(np.abs(c - bi) < step, bi + np.copysign(step, ai - bi), c)
         inside = (c > np.minimum(ai, bi)) & (c < np.maximum(ai, bi))
         c = np.where(inside, c, 0.5 * (ai + bi))  # rounding: fall back to bisection
         fc = fun(c, i)

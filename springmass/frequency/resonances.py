@@ -28,6 +28,10 @@ ROUNDING_ZONE = 1e-2
 #: DOFs are rounding noise (e.g. a DOF decoupled from the load) and get no peaks or notches.
 NOISE_RTOL = 1e-12
 
+#: Relative tolerance of the half-power frequencies of a large chain (``Q`` then to about
+#: ``HALF_POWER_RTOL / zeta``); smaller systems refine them to rounding.
+HALF_POWER_RTOL = 1e-13
+
 _EPS = np.finfo(float).eps
 
 
@@ -133,7 +137,8 @@ def find_extrema(engine, omega, response, modes, ref, dofs):
         inner = (seg[1:-1] == seg[:-2]) & (seg[1:-1] == seg[2:])
         left, mid, right = a[:-2], a[1:-1], a[2:]
         for i in np.flatnonzero(inner & (mid > left) & (mid >= right)) + 1:
-            minimise.append(MinimumTask(j, g[i - 1], g[i + 1], g[i], Goal.PEAK))
+            ends = (float(a[i - 1]), float(a[i + 1]))
+            minimise.append(MinimumTask(j, g[i - 1], g[i + 1], g[i], Goal.PEAK, ends))
     if real:
         zeros = zero_brackets(engine, rot, candidates, modes.omega)
     else:
@@ -142,11 +147,14 @@ def find_extrema(engine, omega, response, modes, ref, dofs):
     notches = at_poles if real else []
     exact = set(at_poles) if real else set()  # the zeros of an undamped response: |X_j| = 0
     if minimise:
+        # a large chain's evaluations are its cost: the first step is the sampled parabola
+        ends = zip(*(t.end_values() for t in minimise)) if engine.by_fractions else None
         best_x, best_f = brent_minimum(
             Objective(engine, rot, minimise),
             [t.lo for t in minimise],
             [t.hi for t in minimise],
             [t.start for t in minimise],
+            None if ends is None else tuple(ends),
         )
         for task, w_p, f_p in zip(minimise, best_x, best_f):
             j, w_p, f_p = task.dof, float(w_p), float(f_p)
@@ -167,15 +175,19 @@ def find_extrema(engine, omega, response, modes, ref, dofs):
         for side in (-1, 1):
             bracket = _half_power_bracket(g, a, seg, w_p, f_p, side)
             if bracket is not None:
-                level = f_p / math.sqrt(2.0)
-                task = RootTask(j, bracket[0], bracket[1], Goal.LEVEL, level)
+                if engine.by_fractions:  # a large chain: fewer evaluations, each costly
+                    task = RootTask(j, bracket[0], bracket[1], Goal.HALF_POWER, f_p)
+                else:
+                    level = f_p / math.sqrt(2.0)
+                    task = RootTask(j, bracket[0], bracket[1], Goal.LEVEL, level)
                 half_power.append(((p, side), task))
 
     roots = zeros + [task for _, task in half_power]
     edges = {}  # (peak index, side): the half-power frequency on that side
     if roots:
         lows, highs = [t.lo for t in roots], [t.hi for t in roots]
-        found = illinois_root(Objective(engine, rot, roots), lows, highs)
+        rtol = HALF_POWER_RTOL if engine.by_fractions else 4.0 * _EPS
+        found = illinois_root(Objective(engine, rot, roots), lows, highs, rtol)
         for task, w_z in zip(zeros, found[: len(zeros)]):
             notches.append((task.dof, float(w_z)))
             exact.add((task.dof, float(w_z)))

@@ -9,7 +9,8 @@ from numpy.typing import ArrayLike
 from ..system import HarmonicForce, LinearSystem
 from .banded import band_storage, matrix_bandwidth, solve_banded
 from .chain import chain_residual, solve_chain
-from .chain_modes import band_norm, chain_eigenvalues, tridiagonal_bands
+from .chain_entries import chain_entries
+from .chain_modes import LARGE_CHAIN_DOF, band_norm, chain_eigenvalues, tridiagonal_bands
 from .checks import as_force, as_omega, check_system
 from .double_double import complex_array
 from .modes import SweepModes, sweep_modes
@@ -38,6 +39,11 @@ POLE_RTOL = 1e-6
 REFINE_SPREAD = 1e3
 #: Most refinement steps per frequency.
 REFINE_STEPS = 4
+
+#: Fewest frequencies of one :meth:`DynamicStiffness.entries` call computed by continued
+#: fractions: a step costs about 1 us per mass whatever their number, one LAPACK solve about
+#: 50 ns per mass and frequency.
+FRACTIONS_MIN_BATCH = 128
 
 _EPS = np.finfo(float).eps
 #: Memory budget (number of complex entries) of one batch of frequencies.
@@ -74,6 +80,7 @@ class DynamicStiffness:
         self.force_power = int(force_power)
         self._modes = modes  # computed when first needed, when not given
         self._refines = None  # see refines
+        self._by_fractions = None  # see by_fractions
         self._diagonal_list = None  # see _offsets
         self.elements = system.elements  # a chain's masses, springs, dampers, or None
         self.n = n = system.n_dof
@@ -144,6 +151,8 @@ class DynamicStiffness:
         Frequencies are solved in batches, so memory grows as ``k c``, not ``k n``."""
         omega = np.asarray(omega, dtype=float).ravel()
         k, n = omega.size, self.n
+        if columns is not None and self.by_fractions:
+            return self._columns_by_fractions(omega, np.asarray(columns, dtype=int))
         width = n if columns is None else len(columns)
         out = np.zeros((k, width), dtype=complex)
         biggest = np.zeros(k)
@@ -192,10 +201,52 @@ class DynamicStiffness:
             near |= np.abs(omega - pole) <= rtol * pole
         return near
 
+    @property
+    def by_fractions(self) -> bool:
+        """Whether :meth:`entries` come from the continued fractions of
+        :func:`~springmass.frequency.chain_entries.chain_entries`: a chain of more than
+        :data:`~springmass.frequency.chain_modes.LARGE_CHAIN_DOF` masses (smaller ones keep
+        the solves of earlier versions, to the bit) under a load on one mass, never
+        singular (no undamped mode, no rigid-body mode)."""
+        if self._by_fractions is None:
+            self._by_fractions = False
+            if self.elements is not None and self.n > LARGE_CHAIN_DOF:
+                if np.count_nonzero(self.force) == 1:
+                    if self._modes is None:
+                        self._modes = sweep_modes(self.system, self.force)
+                    modes = self._modes
+                    self._by_fractions = not (modes.rigid or bool(modes.undamped.any()))
+        return self._by_fractions
+
+    def _columns_by_fractions(
+        self, omega: np.ndarray, columns: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`solve_columns` of the columns asked for by :meth:`entries`; the largest
+        amplitude is then over those columns only (no other DOF is computed)."""
+        k, width = omega.size, columns.size
+        values = self.entries(np.repeat(omega, width), np.tile(columns, k)).reshape(k, width)
+        biggest = row_max_abs(values) if width else np.zeros(k)
+        return values, biggest
+
     def entries(self, omega: np.ndarray, dofs: np.ndarray) -> np.ndarray:
         """``X[dofs[p]]`` at ``omega[p]`` for each ``p``, shape (P,), complex: the entries
         of :meth:`solve` (``inf`` at a singular frequency), without its ``(P, n)`` copy."""
         omega = np.asarray(omega, dtype=float).ravel()
+        dofs = np.asarray(dofs, dtype=int).ravel()
+        # few frequencies: the fractions' Python loop over the masses costs more than LAPACK
+        if omega.size >= FRACTIONS_MIN_BATCH and self.force_norm != 0.0 and self.by_fractions:
+            load = int(np.flatnonzero(self.force)[0])
+            out, ok = chain_entries(self.elements, load, self.force[load], omega, dofs)
+            if self.force_power:
+                gain = omega**self.force_power
+                out.real, out.imag = out.real * gain, out.imag * gain
+            if not ok.all():  # an exact zero pivot: the solve with row exchanges
+                out[~ok] = self._solved_entries(omega[~ok], dofs[~ok])
+            return out
+        return self._solved_entries(omega, dofs)
+
+    def _solved_entries(self, omega: np.ndarray, dofs: np.ndarray) -> np.ndarray:
+        """:meth:`entries` from solves of the whole response."""
         out = np.zeros(omega.size, dtype=complex)
         if omega.size == 0 or self.force_norm == 0.0:
             return out

@@ -20,18 +20,31 @@ class Goal(IntEnum):
     NOTCH = 1  #: minimum of ``|X_j|^2``
     LEVEL = 2  #: root of ``|X_j|^2 - level^2`` (a half-power point)
     ZERO = 3  #: root of ``Re(X_j rot)`` (a zero of the undamped response)
+    #: root of ``sqrt(1 / |X_j|^2 - 1 / level^2) - 1 / level``, ``level`` the peak's
+    #: amplitude: the half-power point again, of a function linear across a lone mode's
+    #: peak (``1 / |X|^2`` is a parabola in omega there), so that few steps find it
+    HALF_POWER = 4
 
 
 @dataclass(frozen=True)
 class MinimumTask:
     """A minimum sought on ``[lo, hi]`` [rad/s] from ``start``, whose value is no greater
-    than at the ends; ``dof`` is a column index (from 0)."""
+    than at the ends; ``dof`` is a column index (from 0); ``ends`` are the amplitudes
+    ``|X_j|`` [m] sampled at ``lo`` and ``hi``."""
 
     dof: int
     lo: float
     hi: float
     start: float
     goal: Goal
+    ends: tuple[float, float] = (np.nan, np.nan)
+
+    def end_values(self) -> tuple[float, float]:
+        """The task's function (see :class:`Objective`) at ``lo`` and ``hi``."""
+        lo, hi = self.ends
+        if self.goal == Goal.PEAK:
+            return lo**-2, hi**-2
+        return lo * lo, hi * hi
 
 
 @dataclass(frozen=True)
@@ -70,9 +83,11 @@ class Objective:
         with np.errstate(all="ignore"):
             a2 = x.real**2 + x.imag**2
             re = (x * self.rot).real
+            inverse = 1.0 / a2
+            above_peak = np.sqrt(np.maximum(inverse - level**-2, 0.0))  # rounding: >= 0
             value = np.select(
-                [goals == Goal.PEAK, goals == Goal.NOTCH, goals == Goal.LEVEL],
-                [1.0 / a2, a2, a2 - level**2],
-                default=re,
+                [goals == Goal.PEAK, goals == Goal.NOTCH, goals == Goal.LEVEL, goals == Goal.ZERO],
+                [inverse, a2, a2 - level**2, re],
+                default=above_peak - 1.0 / level,
             )
         return np.where(np.isfinite(x), value, np.inf)  # a singular point is never a best

@@ -1,0 +1,205 @@
+"""Single entries of a chain's response by continued fractions
+(springmass.frequency.chain_entries) and the large-chain refinement that uses them."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from test_frequency import exact_chain_response
+
+from springmass.frequency import frequency_response, sweep
+from springmass.frequency.antiresonances import _downhill
+from springmass.frequency.chain_entries import chain_entries
+from springmass.frequency.finders import REFINE_RTOL, brent_minimum, illinois_root
+from springmass.frequency.modes import sweep_modes
+from springmass.frequency.stiffness import DynamicStiffness
+from springmass.frequency.tasks import Goal, MinimumTask
+from springmass.system import LinearSystem
+
+
+@pytest.mark.parametrize("n", [1, 2, 7, 30])
+@pytest.mark.parametrize("right_wall", [True, False])
+def test_entries_are_those_of_the_whole_solve(n, right_wall):
+    """Every loaded mass, entries on both sides of it and on it, random frequencies (some at
+    0): the pivoted solve of the assembled matrices, to 1e-12."""
+    rng = np.random.default_rng(n + 10 * right_wall)
+    springs = rng.uniform(1.0, 10.0, n + right_wall)
+    dampers = rng.uniform(0.0, 0.1, n + right_wall)
+    system = LinearSystem.chain(rng.uniform(0.5, 2.0, n), springs, dampers)
+    omega = np.r_[0.0, rng.uniform(0.0, 5.0, 63)]
+    dofs = rng.integers(0, n, omega.size)
+    for load in range(n):
+        force = np.zeros(n, dtype=complex)
+        force[load] = 1.3 - 0.2j
+        whole = frequency_response(system, force, omega)[np.arange(omega.size), dofs]
+        got, ok = chain_entries(system.elements, load, force[load], omega, dofs)
+        assert ok.all()
+        np.testing.assert_allclose(got, whole, rtol=1e-12)
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_entries_of_stiff_soft_chains_are_exact_in_their_elements(seed):
+    """Springs log-uniform over 1e-6..1e12 (a soft mount under stiff links, where forming
+    ``k_i + k_{i+1} - omega^2 m_i`` rounds the soft spring away): each entry within 1e-9 of
+    the exact rational solve of the chain's own elements, with no refinement."""
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(2, 6))
+    masses = 10.0 ** rng.uniform(-1, 1, n)
+    springs = 10.0 ** rng.uniform(-6, 12, n + int(rng.integers(0, 2)))
+    dampers = 2.0 * np.sqrt(springs) * 10.0 ** rng.uniform(-3, -1, springs.size)
+    system = LinearSystem.chain(masses, springs, dampers)
+    omega = np.sort(np.r_[0.0, sweep_modes(system, np.ones(n, complex)).omega * 1.01])
+    load = int(rng.integers(0, n))
+    force = np.zeros(n)
+    force[load] = 1.0
+    for w in omega:
+        exact = exact_chain_response(masses, springs, dampers, force, w)
+        got, ok = chain_entries(system.elements, load, 1.0, np.full(n, w), np.arange(n))
+        assert ok.all()
+        np.testing.assert_allclose(got, exact, rtol=1e-9)
+
+
+def test_an_exact_zero_pivot_is_flagged_and_the_engine_solves_it_otherwise():
+    """Undamped, a sub-chain at its natural frequency: ``s + R = 0`` exactly. The entry is
+    flagged; the engine's entries fall back to the pivoted solve (a damped chain of 30
+    masses whose dampers are zero but one, so that no mode is undamped)."""
+    system = LinearSystem.chain([1.0, 1.0, 1.0], [1.0, 1.0, 1.0, 1.0])
+    omega = np.array([1.0])  # the last mass alone on its right spring: -1 + 1 = 0
+    _, ok = chain_entries(system.elements, 0, 1.0, omega, np.array([0]))
+    assert not ok.all()
+    n = 30
+    springs, dampers = np.ones(n + 1), np.zeros(n + 1)
+    dampers[0] = 0.05
+    chain = LinearSystem.chain(np.ones(n), springs, dampers)
+    force = np.zeros(n, dtype=complex)
+    force[3] = 1.0
+    engine = DynamicStiffness(chain, force)
+    assert engine.by_fractions
+    omega = np.r_[np.linspace(0.1, 1.9, 200), 1.0]  # 1.0: the right stretch's zero pivot
+    dofs = np.arange(omega.size) % n
+    whole = engine.solve(omega)[np.arange(omega.size), dofs]
+    np.testing.assert_allclose(engine.entries(omega, dofs), whole, rtol=1e-9)
+
+
+@pytest.mark.parametrize(
+    ("elements", "loads", "damped", "expected"),
+    [
+        (30, [0], True, True),
+        (30, [0], False, False),  # undamped: poles, the pivoted solves say where
+        (30, [0, 4], True, False),  # two loads
+        (20, [0], True, False),  # small chains keep their solves, to the bit
+    ],
+)
+def test_which_engines_use_fractions(elements, loads, damped, expected):
+    springs = np.full(elements + 1, 100.0)
+    system = LinearSystem.chain(np.ones(elements), springs, springs * 1e-3 * damped)
+    force = np.zeros(elements, dtype=complex)
+    force[loads] = 1.0
+    assert DynamicStiffness(system, force).by_fractions is expected
+
+
+def test_a_large_chain_sweep_is_that_of_its_matrices():
+    """200 masses, proportional light damping, every mode inside the sweep: the fractions'
+    peaks, Q and notches against the banded LAPACK solves of the same chain given as
+    matrices (frequencies to the refinement's tolerance, amplitudes to rounding)."""
+    n = 200
+    rng = np.random.default_rng(3)
+    springs = rng.uniform(0.9e4, 1.1e4, n + 1)
+    chain = LinearSystem.chain(rng.uniform(0.9, 1.1, n), springs, springs * 1e-5)
+    force = np.zeros(n)
+    force[0] = 1.0
+    omega = np.linspace(0.0, 230.0, 600)
+    fast = sweep(chain, force, omega)
+    dense = sweep(LinearSystem(chain.M, chain.C, chain.K), force, omega)
+    assert len(fast.resonances) == len(dense.resonances) > 100
+    assert len(fast.antiresonances) == len(dense.antiresonances) > 100
+    for a, b in zip(fast.resonances, dense.resonances):
+        assert a.omega == pytest.approx(b.omega, rel=2 * REFINE_RTOL)
+        assert a.amplitude == pytest.approx(b.amplitude, rel=1e-11)
+        assert (a.q is None) == (b.q is None)
+        assert a.q is None or a.q == pytest.approx(b.q, rel=1e-8)
+    for a, b in zip(fast.antiresonances, dense.antiresonances):
+        assert a.omega == pytest.approx(b.omega, rel=2 * REFINE_RTOL)
+        assert a.amplitude == pytest.approx(b.amplitude, rel=1e-9)
+
+
+def test_brent_from_sampled_ends_finds_the_same_minimum_in_fewer_steps():
+    """1 / |X|^2 of one lightly damped DOF, minimum at omega_n sqrt(1 - 2 zeta^2): both
+    variants within the tolerance of it; the first step on the sampled parabola saves
+    evaluations."""
+    zeta = 1e-3
+    peak = np.sqrt(1.0 - 2.0 * zeta**2)
+    counts = []
+
+    def inverse(omega, tasks=None):
+        counts[-1] += omega.size
+        return (1.0 - omega**2) ** 2 + (2.0 * zeta * omega) ** 2
+
+    a, b, x = np.array([0.99]), np.array([1.02]), np.array([1.0])
+    counts.append(0)
+    sampled = (inverse(a), inverse(b))
+    for ends in (None, sampled):
+        counts.append(0)
+        found, _ = brent_minimum(inverse, a, b, x, ends)
+        assert found[0] == pytest.approx(peak, rel=2 * REFINE_RTOL)
+    assert counts[2] < counts[1]  # counts[0]: the samples, which a sweep has already
+
+
+@pytest.mark.parametrize("far", [1.003, 1.1])
+def test_illinois_with_a_tolerance_closes_the_bracket(far):
+    """The half-power function of one DOF (``Goal.HALF_POWER``, nearly linear) from its peak
+    to ``far``: the estimate reaches rounding within a few steps, but the far end stays, and
+    plain Illinois halves its way there (19 to 27 evaluations); with ``rtol`` the next
+    estimate is moved across the root and the bracket closes (at most 8). Both agree."""
+    zeta = 1e-3
+    peak = np.sqrt(1.0 - 2.0 * zeta**2)
+    top = 1.0 / ((1.0 - peak**2) ** 2 + (2.0 * zeta * peak) ** 2)  # |X|^2 at the peak
+    counts = []
+
+    def half_power(omega, tasks=None):
+        counts[-1] += omega.size
+        inverse = (1.0 - omega**2) ** 2 + (2.0 * zeta * omega) ** 2
+        return np.sqrt(np.maximum(inverse - 1.0 / top, 0.0)) - np.sqrt(1.0 / top)
+
+    found = []
+    for rtol in (4.0 * np.finfo(float).eps, 1e-13):
+        counts.append(0)
+        found.append(illinois_root(half_power, [peak], [far], rtol)[0])
+    assert found[1] == pytest.approx(found[0], rel=1e-13)
+    assert counts[0] > 15 and counts[1] <= 8
+
+
+def _walk(g, a, w_z, a_z, natural):
+    """The notch walk one zero at a time, as written first (the reference)."""
+    i = int(np.searchsorted(g, w_z))
+    g, a = np.insert(g, i, w_z), np.insert(a, i, a_z)
+    below, above = natural[natural < w_z], natural[natural > w_z]
+    lo = below[-1] if below.size else -np.inf
+    hi = above[0] if above.size else np.inf
+    while True:
+        if i > 0 and a[i - 1] < a[i]:
+            i -= 1
+        elif i + 1 < g.size and a[i + 1] < a[i]:
+            i += 1
+        else:
+            break
+    if 0 < i < g.size - 1 and lo < g[i - 1] and g[i + 1] < hi:
+        return g[i - 1], g[i + 1], g[i], (a[i - 1], a[i + 1])
+    return None
+
+
+def test_the_vectorised_notch_walk_is_the_walk():
+    """Random samples with ties, zeros on samples and off the sweep, barriers or none."""
+    rng = np.random.default_rng(0)
+    for _ in range(2000):
+        g = np.sort(rng.choice(np.arange(100.0), int(rng.integers(1, 30)), replace=False))
+        a = rng.integers(0, 6, g.size).astype(float)
+        w_z = np.r_[rng.choice(g, int(rng.integers(0, 4))), rng.uniform(-5.0, 105.0, 4)]
+        a_z = rng.integers(0, 6, w_z.size).astype(float)
+        natural = np.sort(rng.uniform(0.0, 100.0, int(rng.integers(0, 4))))
+        expected = [
+            MinimumTask(1, *map(float, t[:3]), Goal.NOTCH, tuple(map(float, t[3])))
+            for t in (_walk(g, a, w, z, natural) for w, z in zip(w_z, a_z))
+            if t is not None
+        ]
+        assert _downhill(1, g, a, w_z, a_z, natural) == expected
