@@ -6,10 +6,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from springmass.frequency import modes as sweep_mode_module
 from springmass.frequency.antiresonances import numerator_zeros
 from springmass.frequency.chain_modes import (
     LARGE_CHAIN_DOF,
     chain_eigenpairs,
+    chain_eigenvalues,
+    chain_mode_shapes,
     chain_zeros,
     is_chain_like,
     tridiagonal_bands,
@@ -66,3 +69,45 @@ def test_only_diagonal_mass_and_tridiagonal_stiffness_count():
     assert not is_chain_like(full, system.K, system.C)
     assert not is_chain_like(system.M, full, system.C)
     assert not is_chain_like(np.eye(1), np.eye(1), np.eye(1))
+
+
+def test_inverse_iteration_gives_the_shapes_of_eigh():
+    """300 random masses and springs: every shape by two steps of inverse iteration equals
+    eigh_tridiagonal's to 1e-11 (up to sign), mass-orthonormal to 1e-12."""
+    system = _chain(300, seed=4)
+    M, _, K = tridiagonal_bands(system)
+    _, phi = chain_eigenpairs(M, K)
+    shapes = chain_mode_shapes(M, K, chain_eigenvalues(M, K))
+    signs = np.sign(np.sum(shapes * phi, axis=0))
+    np.testing.assert_allclose(shapes * signs, phi, atol=1e-11 * np.max(np.abs(phi)))
+    gram = (shapes * M.main[:, None]).T @ shapes
+    np.testing.assert_allclose(gram, np.eye(300), atol=1e-12)
+
+
+def test_inverse_iteration_spans_a_repeated_frequency():
+    """Two identical stretches, no spring between them: every frequency is double. The two
+    shapes of each are mass-orthonormal and satisfy K phi = lambda M phi to 1e-12."""
+    springs = np.r_[np.full(5, 100.0), 0.0, np.full(5, 100.0)]
+    system = LinearSystem.chain(np.ones(10), springs)
+    M, _, K = tridiagonal_bands(system)
+    lam = chain_eigenvalues(M, K)
+    shapes = chain_mode_shapes(M, K, lam)
+    np.testing.assert_allclose(shapes.T @ shapes, np.eye(10), atol=1e-12)
+    residual = K.dense() @ shapes - shapes * lam[None, :]
+    assert np.max(np.abs(residual)) <= 1e-12 * np.max(lam)
+
+
+def test_sweep_modes_of_a_large_chain_by_blocks_are_those_of_all_shapes(monkeypatch):
+    """A 400-DOF chain (non-proportional damping, load inside) by blocks of shapes: the same
+    groups, participation and peak DOFs as with every shape at once; frequencies and
+    damping ratios to 1e-9 (two eigensolvers' rounding of the lowest modes)."""
+    system = _chain(400, seed=6)
+    force = np.zeros(400, dtype=complex)
+    force[150] = 1.0
+    whole = sweep_mode_module.sweep_modes(system, force)
+    monkeypatch.setattr(sweep_mode_module, "BLOCKED_SHAPES_DOF", 100)
+    blocks = sweep_mode_module.sweep_modes(system, force)
+    np.testing.assert_allclose(blocks.omega, whole.omega, rtol=1e-9)
+    np.testing.assert_allclose(blocks.zeta, whole.zeta, rtol=1e-9)
+    for name in ("participates", "peak_dof", "undamped", "multiplicity", "first"):
+        np.testing.assert_array_equal(getattr(blocks, name), getattr(whole, name))

@@ -64,6 +64,48 @@ def chain_eigenpairs(M: Tridiagonal, K: Tridiagonal) -> tuple[np.ndarray, np.nda
     return lam, y / np.sqrt(M.main)[:, None]
 
 
+#: Chains of more masses than this get their mode shapes a block at a time, by inverse
+#: iteration (:func:`chain_mode_shapes`), never as one ``n x n`` array (72 MB at 3,000).
+BLOCKED_SHAPES_DOF = 2000
+#: Steps of inverse iteration: the first leaves ``eps ||T|| / gap`` of the other modes,
+#: the second its square.
+INVERSE_STEPS = 2
+
+
+def chain_mode_shapes(M: Tridiagonal, K: Tridiagonal, lam: np.ndarray) -> np.ndarray:
+    """Mass-normalised mode shapes [kg^-1/2], shape (n, len(lam)), of the eigenvalues
+    ``lam`` [rad^2/s^2] (from :func:`chain_eigenvalues`) of a diagonal ``M`` and a
+    tridiagonal ``K``, by inverse iteration on ``D K D - lam I`` (one stacked LAPACK
+    ``dgtsv`` a step; ``O(n)`` a mode). Eigenvalues closer than 1e-9 (relative) are one
+    repeated eigenvalue: their shapes are made orthogonal (a basis of its space)."""
+    d, e = _scaled(M, K, 0, M.main.size)
+    n, b = d.size, lam.size
+    scale = float(np.max(np.abs(d)) + 2.0 * np.max(np.abs(e), initial=0.0))  # ||T||
+    # a fixed start per mode (never orthogonal to its shape by symmetry, as ones can be)
+    y = np.random.default_rng(0).uniform(0.5, 1.5, (b, n))
+    shift = lam.astype(float).copy()
+    off = np.zeros((b, n))
+    off[:, :-1] = e
+    for _ in range(INVERSE_STEPS):
+        for _attempt in range(3):
+            diag = (d[None, :] - shift[:, None]).reshape(-1)
+            lower, upper = off.reshape(-1)[:-1].copy(), off.reshape(-1)[:-1].copy()
+            *_, x, info = scipy.linalg.lapack.dgtsv(lower, diag, upper, y.reshape(-1))
+            if info == 0:
+                break
+            shift = shift - 4.0 * np.finfo(float).eps * scale  # an exact zero pivot
+        y = x.reshape(b, n)
+        y /= np.max(np.abs(y), axis=1, keepdims=True)
+    start = 0
+    for i in range(1, b + 1):  # repeated eigenvalues: an orthonormal basis of their space
+        if i == b or lam[i] - lam[start] > 2e-9 * abs(lam[i]):
+            if i - start > 1:
+                y[start:i] = np.linalg.qr(y[start:i].T)[0].T
+            start = i
+    y /= np.linalg.norm(y, axis=1, keepdims=True)
+    return y.T / np.sqrt(M.main)[:, None]
+
+
 def chain_eigenvalues(
     M: Tridiagonal, K: Tridiagonal, indices: tuple[int, int] | None = None
 ) -> np.ndarray:

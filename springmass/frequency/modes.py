@@ -9,7 +9,13 @@ import numpy as np
 from ..modal import DAMPING_FREE_RTOL, RIGID_RTOL, SOFT_RTOL, modes_without_damping
 from ..results import ModalResult
 from ..system import LinearSystem
-from .chain_modes import chain_eigenpairs, tridiagonal_bands
+from .chain_modes import (
+    BLOCKED_SHAPES_DOF,
+    chain_eigenpairs,
+    chain_eigenvalues,
+    chain_mode_shapes,
+    tridiagonal_bands,
+)
 
 #: Relative size below which a modal residue ``phi_j (phi^T F)`` counts as zero (the DOF does
 #: not take part in the mode); whether ``C phi`` is zero is :func:`springmass.modal.damping_free`.
@@ -34,15 +40,47 @@ def _chain_floats(chain) -> bool:
     return not (left or right) if gaps == 0 else gaps > 1 or not (left and right)
 
 
-def _chain_modes(bands) -> tuple[np.ndarray, np.ndarray] | None:
-    """``(omega_n, Phi)`` of a chain-like system (its ``M, C, K`` bands) by
-    :func:`chain_eigenpairs`, or None when a soft mode under stiff links needs the inverse
-    problem of :func:`~springmass.modal.undamped_modes` for its digits."""
-    lam, phi = chain_eigenpairs(bands[0], bands[2])
+def _chain_frequencies(lam: np.ndarray) -> np.ndarray | None:
+    """``omega_n`` [rad/s] of a chain's eigenvalues ``lam`` (ascending), or None when a soft
+    mode under stiff links needs the inverse problem of
+    :func:`~springmass.modal.undamped_modes` for its digits."""
     rigid = np.abs(lam) <= RIGID_RTOL * float(np.max(np.abs(lam)))
     if lam[-1] <= 0 or np.any(~rigid & (lam < SOFT_RTOL * lam[-1])):
         return None
-    return np.sqrt(np.where(rigid, 0.0, lam)), phi
+    return np.sqrt(np.where(rigid, 0.0, lam))
+
+
+def _chain_modes(bands):
+    """``(omega_n, shapes)`` of a chain-like system (its ``M, C, K`` bands), ``shapes`` as
+    :func:`_grouped` takes them: all at once by :func:`chain_eigenpairs`, or above
+    :data:`~springmass.frequency.chain_modes.BLOCKED_SHAPES_DOF` a block at a time by
+    :func:`chain_mode_shapes`; None as :func:`_chain_frequencies`."""
+    M, C, K = bands
+    if M.main.size <= BLOCKED_SHAPES_DOF:
+        lam, phi = chain_eigenpairs(M, K)
+        w = _chain_frequencies(lam)
+        return None if w is None else (w, _columns_of(phi, _tridiagonal_product(C, phi)))
+    lam = chain_eigenvalues(M, K)
+    w = _chain_frequencies(lam)
+    if w is None:
+        return None
+
+    def shapes(cols):
+        phi = chain_mode_shapes(M, K, lam[cols])
+        c_phi = _tridiagonal_product(C, phi)
+        return phi, c_phi, np.einsum("ij,ij->j", phi, c_phi)
+
+    return w, shapes
+
+
+def _columns_of(phi: np.ndarray, c_phi: np.ndarray):
+    """``shapes`` for :func:`_grouped` of the mode shapes ``phi`` and ``C phi`` (n, m)."""
+    modal_c = np.einsum("ij,ij->j", phi, c_phi)  # phi_i^T C phi_i = 2 zeta_i omega_i
+
+    def shapes(cols):
+        return phi[:, cols], c_phi[:, cols], modal_c[cols]
+
+    return shapes
 
 
 def _tridiagonal_product(C, phi: np.ndarray) -> np.ndarray:
@@ -86,20 +124,21 @@ def sweep_modes(
     bands = tridiagonal_bands(system)
     pairs = _chain_modes(bands) if modes is None and bands is not None else None
     if pairs is not None:
-        w, phi = pairs
+        w, shapes = pairs
         lowest = float(w[w > 0][0]) if np.any(w > 0) else 0.0
     else:
         modal = modes_without_damping(system) if modes is None else modes
         w, phi, lowest = modal.natural_frequencies, modal.mode_shapes, modal.lowest_frequency
+        c_phi = system.C @ phi if bands is None else _tridiagonal_product(bands[1], phi)
+        shapes = _columns_of(phi, c_phi)
     if bands is None:
-        c_phi, c_max = system.C @ phi, float(np.max(np.abs(system.C)))
+        c_max = float(np.max(np.abs(system.C)))
     else:
-        c_phi = _tridiagonal_product(bands[1], phi)
         c_max = float(max(np.max(np.abs(bands[1].main)), np.max(np.abs(bands[1].off))))
     # a chain's own springs say whether a stretch floats: K's rounding can hide a soft
     # mount under stiff links (w[0] == 0) or make one up
     rigid = bool(w[0] == 0.0) if system.elements is None else _chain_floats(system.elements)
-    return mode_groups(w, phi, c_phi, c_max, force, lowest, rigid)
+    return _grouped(w, shapes, system.n_dof, c_max, force, lowest, rigid)
 
 
 def mode_groups(
@@ -114,8 +153,13 @@ def mode_groups(
     """The :class:`SweepModes` of undamped modes ``w`` (m,) [rad/s] ascending with shapes
     ``phi`` (n, m), ``C phi`` (n, m) and ``max|C|`` known (of a dense or a sparse ``C``),
     under ``force`` (n,); ``m`` may be fewer than ``n`` (the lowest modes of a large model)."""
-    n = phi.shape[0]
-    modal_c = np.einsum("ij,ij->j", phi, c_phi)  # phi_i^T C phi_i = 2 zeta_i omega_i
+    return _grouped(w, _columns_of(phi, c_phi), phi.shape[0], c_max, force, lowest, rigid)
+
+
+def _grouped(w, modes_of, n, c_max, force, lowest, rigid) -> SweepModes:
+    """:func:`mode_groups` with the shapes of modes ``cols`` (indices into ``w``) given by
+    ``shapes(cols) -> (phi, C phi, phi^T C phi)``, shapes (n, c), (n, c), (c,), asked for a
+    block at a time."""
     # groups: runs of frequencies each within CLUSTER_RTOL of the run's first
     starts, start = [0], 0
     for i in range(1, w.size):
@@ -125,11 +169,10 @@ def mode_groups(
     starts = np.array(starts)
     sizes = np.diff(np.append(starts, w.size))
     omega = np.add.reduceat(w, starts) / sizes if w.size else np.zeros(0)
-    zeta = np.maximum.reduceat(modal_c, starts) if w.size else np.zeros(0)
     keep = omega > 0  # rigid-body modes: singular only at omega = 0, never inside a sweep
     starts, sizes, omega = starts[keep], sizes[keep], omega[keep]
-    zeta = zeta[keep] / (2.0 * omega)
     g = starts.size
+    zeta = np.zeros(g)
     undamped = np.zeros(g, dtype=bool)
     participates = np.zeros((g, n), dtype=bool)
     peak_dof = np.zeros(g, dtype=int)
@@ -137,24 +180,26 @@ def mode_groups(
     single = np.flatnonzero(sizes == 1)
     for block in np.array_split(single, max(1, single.size * n // _BLOCK_ENTRIES)):
         cols = starts[block]  # one mode each: its residue phi_j (phi^T F), column by column
-        shapes = phi[:, cols]
+        shapes, c_shapes, modal_c = modes_of(cols)
+        zeta[block] = modal_c / (2.0 * omega[block])
         shape_max = np.max(np.abs(shapes), axis=0)
         residue = np.abs(shapes) * np.abs(shapes.T @ force)[None, :]  # |phi_j (phi^T F)|
         part = residue > PARTICIPATION_RTOL * (shape_max**2 * force_sum)[None, :]
         participates[block] = part.T
         weight = np.where(part.any(axis=0)[None, :], residue, np.abs(shapes))
         peak_dof[block] = np.argmax(weight, axis=0)
-        c_max_shapes = np.max(np.abs(c_phi[:, cols]), axis=0)
+        c_max_shapes = np.max(np.abs(c_shapes), axis=0)
         undamped[block] = c_max_shapes <= DAMPING_FREE_RTOL * (c_max * shape_max)
     for p in np.flatnonzero(sizes > 1):  # repeated frequencies: the group's own space
         idx = np.arange(starts[p], starts[p] + sizes[p])
-        shapes = phi[:, idx]
+        shapes, c_shapes, modal_c = modes_of(idx)
+        zeta[p] = float(np.max(modal_c)) / (2.0 * omega[p])
         residue = np.abs(shapes @ (shapes.T @ force))
         scale = float(np.max(np.abs(shapes))) ** 2 * force_sum
         participates[p] = residue > PARTICIPATION_RTOL * scale
         weight = residue if participates[p].any() else np.max(np.abs(shapes), axis=1)
         peak_dof[p] = int(np.argmax(weight))  # a mode the load misses: where it is largest
-        undamped[p] = _damping_free(c_max, shapes, c_phi[:, idx])
+        undamped[p] = _damping_free(c_max, shapes, c_shapes)
     undamped |= zeta < UNRESOLVED_ZETA  # a peak no double resolves is a pole too
     multiplicity, first = sizes, starts
     return SweepModes(

@@ -233,8 +233,10 @@ class DynamicStiffness:
         of :meth:`solve` (``inf`` at a singular frequency), without its ``(P, n)`` copy."""
         omega = np.asarray(omega, dtype=float).ravel()
         dofs = np.asarray(dofs, dtype=int).ravel()
-        # few frequencies: the fractions' Python loop over the masses costs more than LAPACK
-        if omega.size >= FRACTIONS_MIN_BATCH and self.force_norm != 0.0 and self.by_fractions:
+        # few frequencies: the fractions' Python loop over the masses costs more than LAPACK,
+        # unless the solves would be refined (several solves and residuals each)
+        few = omega.size < FRACTIONS_MIN_BATCH and not self.refines
+        if omega.size and not few and self.force_norm != 0.0 and self.by_fractions:
             load = int(np.flatnonzero(self.force)[0])
             out, ok = chain_entries(self.elements, load, self.force[load], omega, dofs)
             if self.force_power:
