@@ -3,12 +3,15 @@
 
 from __future__ import annotations
 
+import tracemalloc
+from types import SimpleNamespace
+
 import numpy as np
 import pytest
 from test_frequency import exact_chain_response
 
 from springmass.frequency import frequency_response, sweep
-from springmass.frequency.antiresonances import _downhill
+from springmass.frequency.antiresonances import ZERO_POLE_ULPS, _downhill, cancel_poles
 from springmass.frequency.chain_entries import chain_entries
 from springmass.frequency.finders import REFINE_RTOL, brent_minimum, illinois_root
 from springmass.frequency.modes import sweep_modes
@@ -203,3 +206,48 @@ def test_the_vectorised_notch_walk_is_the_walk():
             if t is not None
         ]
         assert _downhill(1, g, a, w_z, a_z, natural) == expected
+
+
+def _cancel_by_table(zeros, modes, j):
+    """cancel_poles with the zeros x poles table of distances, as written first."""
+    lam, lam_p = np.asarray(zeros, dtype=float) ** 2, modes.omega**2
+    biggest = max(modes.highest**2, float(lam.max(initial=0.0)))
+    near = np.abs(lam[:, None] - lam_p[None, :]) <= ZERO_POLE_ULPS * np.finfo(float).eps * biggest
+    excess = near.sum(axis=0) - modes.multiplicity
+    cancelled = np.flatnonzero((excess > 0) & ~modes.participates[:, j])
+    return [z for z, m in zip(zeros, near.any(axis=1)) if not m], [int(g) for g in cancelled]
+
+
+def test_poles_and_zeros_are_paired_as_by_the_table_without_it():
+    """Random poles (some double) and zeros on them, beside them (1e-14, 1e-13) and away:
+    the same cancellations as the table. Regression: the table of a 10,000-DOF chain's
+    zeros and poles was 1.7 GB (the largest allocation of its sweep); now a few MB."""
+    rng = np.random.default_rng(1)
+    for _ in range(2000):
+        w = np.sort(rng.uniform(0.5, 2.0, int(rng.integers(1, 8))))
+        if rng.random() < 0.3:
+            w = np.sort(np.r_[w, w[:1]])
+        near = w[rng.integers(0, w.size, 2)] * (1.0 + rng.choice([0.0, 1e-13, 1e-14, -1e-14], 2))
+        zeros = sorted(np.r_[rng.choice(w, int(rng.integers(0, 4))), rng.uniform(0, 2, 3), near])
+        modes = SimpleNamespace(
+            omega=w,
+            highest=w[-1],
+            multiplicity=np.ones(w.size, dtype=int),
+            participates=rng.random((w.size, 1)) < 0.5,
+        )
+        assert cancel_poles(zeros, modes, 0) == _cancel_by_table(zeros, modes, 0)
+    n = 10_000
+    poles = np.sqrt(np.arange(1.0, n + 1.0))
+    modes = SimpleNamespace(
+        omega=poles,
+        highest=poles[-1],
+        multiplicity=np.ones(n, dtype=int),
+        participates=np.ones((n, 1), dtype=bool),
+    )
+    tracemalloc.start()
+    zeros = np.r_[np.sqrt(np.arange(1.5, n + 1.0)), poles[:100]]  # between poles, on 100
+    free, _ = cancel_poles(list(zeros), modes, 0)
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    assert len(free) == n
+    assert peak < 20 * 2**20

@@ -73,9 +73,17 @@ def cancel_poles(zeros: list[float], modes: SweepModes, j: int) -> tuple[list[fl
     lam = np.asarray(zeros, dtype=float) ** 2
     lam_p = modes.omega**2
     biggest = max(modes.highest**2, float(lam.max(initial=0.0)))
-    near = np.abs(lam[:, None] - lam_p[None, :]) <= ZERO_POLE_ULPS * _EPS * biggest
-    met = near.any(axis=1)
-    excess = near.sum(axis=0) - modes.multiplicity
+    tol = ZERO_POLE_ULPS * _EPS * biggest
+    # the pairs within tol, from the sorted poles (a zeros x poles table is 1.7 GB at 10^4)
+    first = np.searchsorted(lam_p, lam - 2.0 * tol, side="left")
+    last = np.searchsorted(lam_p, lam + 2.0 * tol, side="right")
+    count = last - first
+    zero = np.repeat(np.arange(lam.size), count)
+    rank = np.arange(zero.size) - np.repeat(np.cumsum(count) - count, count)  # within a zero
+    pole = np.repeat(first, count) + rank
+    near = np.abs(lam[zero] - lam_p[pole]) <= tol
+    met = np.bincount(zero[near], minlength=lam.size) > 0
+    excess = np.bincount(pole[near], minlength=lam_p.size) - modes.multiplicity
     cancelled = np.flatnonzero((excess > 0) & ~modes.participates[:, j])
     return [z for z, m in zip(zeros, met) if not m], [int(g) for g in cancelled]
 
