@@ -12,7 +12,7 @@ from test_frequency import exact_chain_response
 
 from springmass.frequency import frequency_response, sweep
 from springmass.frequency.antiresonances import ZERO_POLE_ULPS, _downhill, cancel_poles
-from springmass.frequency.chain_entries import chain_entries
+from springmass.frequency.chain_entries import chain_entries, chain_response
 from springmass.frequency.finders import REFINE_RTOL, brent_minimum, illinois_root
 from springmass.frequency.modes import sweep_modes
 from springmass.frequency.stiffness import DynamicStiffness
@@ -76,12 +76,32 @@ def test_an_exact_zero_pivot_is_flagged_and_the_engine_solves_it_otherwise():
     chain = LinearSystem.chain(np.ones(n), springs, dampers)
     force = np.zeros(n, dtype=complex)
     force[3] = 1.0
-    engine = DynamicStiffness(chain, force)
-    assert engine.by_fractions
+    engine = DynamicStiffness(chain, force, sweep_modes(chain, force))
+    assert engine.by_fractions  # the modes say every mode is damped
     omega = np.r_[np.linspace(0.1, 1.9, 200), 1.0]  # 1.0: the right stretch's zero pivot
     dofs = np.arange(omega.size) % n
     whole = engine.solve(omega)[np.arange(omega.size), dofs]
     np.testing.assert_allclose(engine.entries(omega, dofs), whole, rtol=1e-9)
+
+
+def test_a_chain_response_by_fractions_is_exact_entry_by_entry():
+    """40 masses, non-proportional damping: every entry of the whole response within 1e-13
+    (relative, entry by entry) of the exact rational solve of the chain's elements (the LU
+    of its assembled matrices is 5e-13 off at the first frequency: a back-substitution is
+    accurate only against the largest entry)."""
+    rng = np.random.default_rng(5)
+    springs = rng.uniform(50.0, 150.0, 41)
+    dampers = 2e-4 * rng.uniform(0.0, 150.0, 41)
+    chain = LinearSystem.chain(rng.uniform(0.5, 2.0, 40), springs, dampers)
+    force = np.zeros(40)
+    force[0] = 1.0
+    omega = np.array([0.4, 1.3]) * sweep_modes(chain, force + 0j).lowest * 10.0
+    x, ok = chain_response(chain.elements, 0, 1.0, omega)
+    assert ok.all()
+    el = chain.elements
+    for w, got in zip(omega, x):
+        exact = exact_chain_response(el.masses, el.springs, el.dampers, force, w)
+        np.testing.assert_allclose(got, exact, rtol=1e-13)
 
 
 @pytest.mark.parametrize(

@@ -117,7 +117,11 @@ def test_chain_sweep_is_the_sweep_of_its_matrices_and_assembles_none():
     for a, b in zip(fast.resonances, dense.resonances):
         assert (a.q is None) == (b.q is None)
         assert a.q is None or a.q == pytest.approx(b.q, rel=4 * REFINE_RTOL)
-    np.testing.assert_array_equal(fast.response, dense.response)
+    # the chain's response comes from its continued fractions: more accurate than the LU of
+    # the assembled matrices (2e-12 of the largest entry here; see test_chain_entries)
+    np.testing.assert_allclose(
+        fast.response, dense.response, atol=1e-11 * np.abs(dense.response).max()
+    )
 
 
 @pytest.mark.parametrize(

@@ -22,6 +22,91 @@ from __future__ import annotations
 
 import numpy as np
 
+#: Largest number of (element, frequency) pairs whose ``s`` and inertia are formed at once.
+_WHOLE_ENTRIES = 1 << 19
+
+
+def _through(chain, elements, inertias, ground, iw, w2, depth=None, quotients=None):
+    """The series combinations of a chain's ``elements`` (indices, in the order met) from
+    the dynamic stiffness ``ground`` (P,), each followed by the inertia of the next mass
+    (``None``: the last); ``chain`` is ``(masses, springs, dampers)`` as lists.
+
+    Returns the last combination and the product of the last ``depth[p]`` quotients of each
+    frequency (the response carried along), and writes quotient ``t`` into ``quotients[t]``
+    when given."""
+    _, springs, dampers = chain
+    size, steps = iw.size, len(elements)
+    reach = 0 if depth is None else int(depth.max(initial=0))
+    carried = np.ones(size, dtype=complex)
+    ground = np.array(ground, dtype=complex)
+    pivot = np.empty(size, dtype=complex)
+    # few frequencies: every element's s and inertia at once (a step is then 4 numpy calls,
+    # ~1 us each whatever the size); many: each as it comes (stays in cache)
+    whole = steps * size <= _WHOLE_ENTRIES
+    if whole:
+        idx = np.asarray(elements)
+        s_all = np.empty((steps, size), dtype=complex)
+        s_all.real = np.asarray(springs)[idx][:, None]
+        np.multiply(np.asarray(dampers)[idx][:, None], iw.imag, out=s_all.imag)
+        inertia_all = np.outer([0.0 if m is None else m for m in inertias], w2)
+    else:
+        s = np.empty(size, dtype=complex)
+        lost = np.empty(size)
+    for t, (e, inertia) in enumerate(zip(elements, inertias)):
+        q = pivot if quotients is None else quotients[t]
+        if whole:
+            s = s_all[t]
+        else:
+            np.multiply(iw, dampers[e], out=s)
+            s.real = springs[e]
+        np.add(s, ground, out=q)
+        np.divide(s, q, out=q)  # the quotient q = s / (s + ground)
+        if steps - t <= reach:
+            np.multiply(carried, q, out=carried, where=depth >= steps - t)
+        np.multiply(q, ground, out=ground)
+        if inertia is not None:
+            if whole:
+                np.subtract(ground.real, inertia_all[t], out=ground.real)
+            else:
+                np.multiply(w2, inertia, out=lost)
+                np.subtract(ground.real, lost, out=ground.real)
+    return ground, carried
+
+
+def _driving_point(chain, load, omega, right=None, left=None):
+    """``(left, right, quotients)``: the two sides' dynamic stiffness seen by mass ``load``
+    at ``omega`` (P,), with the carried products of ``right``/``left`` = ``(depth,
+    quotients)`` (either may be None)."""
+    masses, springs, dampers = chain
+    n = len(masses)
+    iw, w2 = 1j * omega, omega * omega  # s_e = k_e + c_e (i omega): each part rounded once
+    depth_r, store_r = (None, None) if right is None else right
+    depth_l, store_l = (None, None) if left is None else left
+    # the right part, from the far end (its wall, if any) to mass load + 1
+    side = np.zeros(omega.size, dtype=complex)
+    if springs[n:]:
+        side.real, side.imag = springs[n], dampers[n] * omega
+    carry = None  # the load on the last mass: its own inertia is added by the caller
+    if load < n - 1:
+        side.real -= masses[n - 1] * w2
+        elements = range(n - 1, load, -1)
+        inertias = [masses[e - 1] for e in elements[:-1]] + [None]
+        side, carry = _through(chain, elements, inertias, side, iw, w2, depth_r, store_r)
+    right_side = side
+    # the left part, from the left wall to mass load - 1
+    side = springs[0] + dampers[0] * iw
+    back = None
+    if load > 0:
+        side.real -= masses[0] * w2
+        elements = range(1, load + 1)
+        inertias = [masses[e] for e in elements[:-1]] + [None]
+        side, back = _through(chain, elements, inertias, side, iw, w2, depth_l, store_l)
+    return side, right_side, carry, back
+
+
+def _lists(chain):
+    return tuple(a.tolist() for a in (chain.masses, chain.springs, chain.dampers))
+
 
 def chain_entries(
     chain, load: int, force: complex, omega: np.ndarray, dofs: np.ndarray
@@ -48,56 +133,43 @@ def chain_entries(
     ok : ndarray, shape (P,), bool
         False where a quotient was not finite (the value is then meaningless).
     """
-    masses, springs, dampers = (a.tolist() for a in (chain.masses, chain.springs, chain.dampers))
-    n, size = len(masses), omega.size
-    iw = 1j * omega  # s_e = k_e + c_e (i omega): the parts k_e and omega c_e, each rounded once
-    w2 = omega * omega
+    elements = _lists(chain)
     right_of, left_of = dofs > load, dofs < load
-    s, pivot = np.empty(size, dtype=complex), np.empty(size, dtype=complex)
-
-    def through(elements, inertias, ground, depth):
-        """The series combinations along ``elements`` (indices, in the order met) from
-        ``ground``, each followed by the inertia of the next mass (``None``: the last), and
-        the product of the last ``depth[p]`` quotients (the response carried along)."""
-        carried = np.ones(size, dtype=complex)
-        steps, reach = len(elements), int(depth.max(initial=0))
-        for t, (e, inertia) in enumerate(zip(elements, inertias)):
-            np.multiply(iw, dampers[e], out=s)
-            s.real = springs[e]
-            np.add(s, ground, out=pivot)
-            np.divide(s, pivot, out=pivot)  # the quotient q = s / (s + ground)
-            if steps - t <= reach:
-                np.multiply(carried, pivot, out=carried, where=depth >= steps - t)
-            ground = pivot * ground
-            if inertia is not None:
-                ground.real -= inertia * w2
-        return ground, carried
-
     with np.errstate(all="ignore"):
-        # the right part, from the far end (its wall, if any) to mass load + 1
-        right = np.zeros(size, dtype=complex)
-        if springs[n:]:
-            right.real, right.imag = springs[n], dampers[n] * omega
-        carry = None  # the load on the last mass: its own inertia is added below
-        if load < n - 1:
-            right.real -= masses[n - 1] * w2
-            elements = range(n - 1, load, -1)
-            inertias = [masses[e - 1] for e in elements[:-1]] + [None]
-            depth = np.where(right_of, dofs - load, 0)
-            right, carry = through(elements, inertias, right, depth)
-        # the left part, from the left wall to mass load - 1
-        left = springs[0] + dampers[0] * iw
-        if load > 0:
-            left.real -= masses[0] * w2
-            elements = range(1, load + 1)
-            inertias = [masses[e] for e in elements[:-1]] + [None]
-            depth = np.where(left_of, load - dofs, 0)
-            left, back = through(elements, inertias, left, depth)
-        else:
-            back = None
-        x = force / (left + right - w2 * masses[load])
+        right = (np.where(right_of, dofs - load, 0), None)
+        left = (np.where(left_of, load - dofs, 0), None)
+        left, right, carry, back = _driving_point(elements, load, omega, right, left)
+        x = force / (left + right - omega * omega * elements[0][load])
         if carry is not None:
             x = np.where(right_of, x * carry, x)
         if back is not None:
             x = np.where(left_of, x * back, x)
     return x, np.isfinite(x)
+
+
+def chain_response(
+    chain, load: int, force: complex, omega: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """The whole response ``X`` (P, n) [m] at ``omega`` (P,) [rad/s] of the chain under
+    ``force`` [N] on mass ``load``, with ``ok`` (P,) as :func:`chain_entries`.
+
+    Each entry is the load's own response times the quotients carried out to it, each
+    relatively accurate: an entry is that of a chain whose elements differ from the given
+    ones by a few units in the last place (a whole solve's back-substitution is accurate
+    only against the largest entry)."""
+    elements = _lists(chain)
+    n = len(elements[0])
+    quotients = np.empty((n, omega.size), dtype=complex)  # row i: X_i / X_{i-1} (right of
+    # the load) or X_{i-1} / X_i (left of it and at it)
+    with np.errstate(all="ignore"):
+        right = (None, quotients[n - 1 : load : -1])  # in the order met: n - 1 down
+        left = (None, quotients[1 : load + 1])
+        left, right, _, _ = _driving_point(elements, load, omega, right, left)
+        x = np.empty((n, omega.size), dtype=complex)
+        x[load] = force / (left + right - omega * omega * elements[0][load])
+        np.multiply(x[load], np.cumprod(quotients[load + 1 :], axis=0), out=x[load + 1 :])
+        if load > 0:
+            outward = np.cumprod(quotients[load:0:-1], axis=0)  # X_{load-1}, ..., X_0
+            np.multiply(x[load], outward[::-1], out=x[:load])
+        x = x.T
+    return x, np.all(np.isfinite(x), axis=1)

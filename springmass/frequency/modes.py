@@ -30,7 +30,7 @@ CLUSTER_RTOL = 1e-9
 _BLOCK_ENTRIES = 1 << 20
 
 
-def _chain_floats(chain) -> bool:
+def chain_floats(chain) -> bool:
     """Whether some stretch of the chain is held by no wall (a rigid-body mode), decided on
     the springs themselves: from ``K``, an eigenvalue below ``16 eps`` of the largest is
     taken for zero (a 1e-3 N/m mount under 1e12 N/m links)."""
@@ -137,7 +137,7 @@ def sweep_modes(
         c_max = float(max(np.max(np.abs(bands[1].main)), np.max(np.abs(bands[1].off))))
     # a chain's own springs say whether a stretch floats: K's rounding can hide a soft
     # mount under stiff links (w[0] == 0) or make one up
-    rigid = bool(w[0] == 0.0) if system.elements is None else _chain_floats(system.elements)
+    rigid = bool(w[0] == 0.0) if system.elements is None else chain_floats(system.elements)
     return _grouped(w, shapes, system.n_dof, c_max, force, lowest, rigid)
 
 

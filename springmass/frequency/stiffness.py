@@ -9,11 +9,11 @@ from numpy.typing import ArrayLike
 from ..system import HarmonicForce, LinearSystem
 from .banded import band_storage, matrix_bandwidth, solve_banded
 from .chain import chain_residual, solve_chain
-from .chain_entries import chain_entries
+from .chain_entries import chain_entries, chain_response
 from .chain_modes import LARGE_CHAIN_DOF, band_norm, chain_eigenvalues, tridiagonal_bands
 from .checks import as_force, as_omega, check_system
 from .double_double import complex_array
-from .modes import SweepModes, sweep_modes
+from .modes import SweepModes, chain_floats, sweep_modes
 from .residual import diagonal_residual
 from .rows import row_bound, row_max_abs
 from .tridiagonal import solve_tridiagonal
@@ -162,9 +162,7 @@ class DynamicStiffness:
         with np.errstate(all="ignore"):
             for start in range(0, k, chunk):
                 sl = slice(start, start + chunk)
-                x = self._solve(omega[sl])
-                if self.refines:
-                    x = self._refined(omega[sl], x)
+                x = self._response(omega[sl])
                 if self.force_power:  # part by part: inf + 0j stays inf + 0j
                     gain = omega[sl, None] ** self.force_power
                     x.real, x.imag = x.real * gain, x.imag * gain
@@ -177,6 +175,24 @@ class DynamicStiffness:
         out[singular] = complex(np.inf, 0.0)
         biggest[singular] = np.inf
         return out, biggest
+
+    def _response(self, omega: np.ndarray) -> np.ndarray:
+        """The whole response (k, n) at ``omega`` (k,): by continued fractions where
+        :attr:`by_fractions` (each entry relatively accurate, so nothing to refine), else
+        solved and, where :attr:`refines`, refined."""
+        if self.by_fractions:
+            load = int(np.flatnonzero(self.force)[0])
+            x, ok = chain_response(self.elements, load, self.force[load], omega)
+            if ok.all():
+                return x
+            x = np.array(x)  # an exact zero pivot: those frequencies with row exchanges
+            x[~ok] = self._response_solved(omega[~ok])
+            return x
+        return self._response_solved(omega)
+
+    def _response_solved(self, omega: np.ndarray) -> np.ndarray:
+        x = self._solve(omega)
+        return self._refined(omega, x) if self.refines else x
 
     def suspect(self, omega: np.ndarray, amplitude: np.ndarray) -> np.ndarray:
         """Whether a response of size ``amplitude`` [m] at ``omega`` (of the force
@@ -207,15 +223,18 @@ class DynamicStiffness:
         :func:`~springmass.frequency.chain_entries.chain_entries`: a chain of more than
         :data:`~springmass.frequency.chain_modes.LARGE_CHAIN_DOF` masses (smaller ones keep
         the solves of earlier versions, to the bit) under a load on one mass, never
-        singular (no undamped mode, no rigid-body mode)."""
+        singular: no undamped and no rigid-body mode among the modes given, or, without
+        them (not computed for this), a damper in every element and a wall."""
         if self._by_fractions is None:
             self._by_fractions = False
             if self.elements is not None and self.n > LARGE_CHAIN_DOF:
                 if np.count_nonzero(self.force) == 1:
-                    if self._modes is None:
-                        self._modes = sweep_modes(self.system, self.force)
-                    modes = self._modes
-                    self._by_fractions = not (modes.rigid or bool(modes.undamped.any()))
+                    if self._modes is not None:
+                        modes = self._modes
+                        self._by_fractions = not (modes.rigid or bool(modes.undamped.any()))
+                    else:  # C positive definite: every mode is damped, A(omega) regular
+                        held = not chain_floats(self.elements)
+                        self._by_fractions = held and bool(np.all(self.elements.dampers > 0))
         return self._by_fractions
 
     def _columns_by_fractions(
