@@ -3,14 +3,17 @@
 Run by hand from the repository root (it is not part of CI)::
 
     python bench/bench_large_sweep.py                  # 10, 100, 1,000 DOF
-    python bench/bench_large_sweep.py --dofs 10 100 1000 10000   # 10,000: ~1.5 GB, minutes
+    python bench/bench_large_sweep.py --dofs 10 100 1000 10000   # 10,000: ~0.6 GB, ~1 min
 
 The problem (issue 12): a chain of ``n`` unit masses between two walls, springs 1e4 N/m,
 dashpots 0.1 N s/m in the springs (``C = 1e-5 K``: proportional damping), a unit force on
 the first mass, 1,000 frequencies from 0 to 1.1 times the band edge 200 rad/s (every mode
 inside the sweep). The sweep is the one ``springmass sweep`` runs, with its resonance
 report: the peaks, half-power points and antiresonances of the default DOFs (every DOF up
-to 20 DOF, the loaded one above) and one resonance per mode.
+to 20 DOF, the loaded one above) and one resonance per mode. It is the hard case: so light
+a damping that nearly every mode is a peak of its own on the loaded DOF (806 of 1,000;
+3,944 of 10,000), each refined on the exact response at ``O(n)`` per evaluation, so that
+the whole costs ``O(n^2)``.
 
 Each size runs in a fresh process (so that its peak RSS is its own): the wall time of
 ``LinearSystem.chain`` (its tridiagonal bands, checked on the elements; no ``n x n``

@@ -137,19 +137,19 @@ def test_a_large_chain_sweep_is_that_of_its_matrices():
     assert len(fast.resonances) == len(dense.resonances) > 100
     assert len(fast.antiresonances) == len(dense.antiresonances) > 100
     for a, b in zip(fast.resonances, dense.resonances):
-        assert a.omega == pytest.approx(b.omega, rel=2 * REFINE_RTOL)
+        assert a.omega == pytest.approx(b.omega, rel=4 * REFINE_RTOL)  # each within 2 tol
         assert a.amplitude == pytest.approx(b.amplitude, rel=1e-11)
         assert (a.q is None) == (b.q is None)
         assert a.q is None or a.q == pytest.approx(b.q, rel=1e-8)
     for a, b in zip(fast.antiresonances, dense.antiresonances):
-        assert a.omega == pytest.approx(b.omega, rel=2 * REFINE_RTOL)
+        assert a.omega == pytest.approx(b.omega, rel=4 * REFINE_RTOL)  # each within 2 tol
         assert a.amplitude == pytest.approx(b.amplitude, rel=1e-9)
 
 
 def test_brent_from_sampled_ends_finds_the_same_minimum_in_fewer_steps():
     """1 / |X|^2 of one lightly damped DOF, minimum at omega_n sqrt(1 - 2 zeta^2): both
-    variants within the tolerance of it; the first step on the sampled parabola saves
-    evaluations."""
+    variants within the tolerance of it; starting from the sampled values (not evaluated
+    again) and their parabola saves evaluations."""
     zeta = 1e-3
     peak = np.sqrt(1.0 - 2.0 * zeta**2)
     counts = []
@@ -160,10 +160,10 @@ def test_brent_from_sampled_ends_finds_the_same_minimum_in_fewer_steps():
 
     a, b, x = np.array([0.99]), np.array([1.02]), np.array([1.0])
     counts.append(0)
-    sampled = (inverse(a), inverse(b))
-    for ends in (None, sampled):
+    sampled = (inverse(a), inverse(x), inverse(b))
+    for known in (None, sampled):
         counts.append(0)
-        found, _ = brent_minimum(inverse, a, b, x, ends)
+        found, _ = brent_minimum(inverse, a, b, x, known)
         assert found[0] == pytest.approx(peak, rel=2 * REFINE_RTOL)
     assert counts[2] < counts[1]  # counts[0]: the samples, which a sweep has already
 
@@ -207,7 +207,7 @@ def _walk(g, a, w_z, a_z, natural):
         else:
             break
     if 0 < i < g.size - 1 and lo < g[i - 1] and g[i + 1] < hi:
-        return g[i - 1], g[i + 1], g[i], (a[i - 1], a[i + 1])
+        return g[i - 1], g[i + 1], g[i], (a[i - 1], a[i], a[i + 1])
     return None
 
 

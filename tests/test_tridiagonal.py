@@ -112,7 +112,7 @@ def test_chain_sweep_is_the_sweep_of_its_matrices_and_assembles_none():
     assert len(fast.antiresonances) == len(dense.antiresonances) > 20
     for a, b in zip(fast.resonances + fast.antiresonances, dense.resonances + dense.antiresonances):
         assert a.dof == b.dof
-        assert a.omega == pytest.approx(b.omega, rel=2 * REFINE_RTOL)
+        assert a.omega == pytest.approx(b.omega, rel=4 * REFINE_RTOL)  # each within 2 tol
         assert a.amplitude == pytest.approx(b.amplitude, rel=1e-12)
     for a, b in zip(fast.resonances, dense.resonances):
         assert (a.q is None) == (b.q is None)

@@ -170,13 +170,13 @@ def _downhill(j, g, a, w_z, a_z, natural) -> list[MinimumTask]:
 
     ok = (end > 0) & (end < size)
     lo_w, hi_w, at_w = at(end - 1, g, w_z), at(end + 1, g, w_z), at(end, g, w_z)
-    lo_a, hi_a = at(end - 1, a, a_z), at(end + 1, a, a_z)
+    lo_a, hi_a, at_a = at(end - 1, a, a_z), at(end + 1, a, a_z), at(end, a, a_z)
     # no natural frequency (an uncancelled pole) between the zero and the notch
     padded = np.concatenate([[-np.inf], natural, [np.inf]])
     lowest = padded[np.searchsorted(natural, w_z, side="left")]  # the last one below w_z
     highest = padded[np.searchsorted(natural, w_z, side="right") + 1]  # the first above
     ok &= (lowest < lo_w) & (hi_w < highest)
     return [
-        MinimumTask(j, float(lw), float(hw), float(aw), Goal.NOTCH, (float(la), float(ha)))
-        for lw, hw, aw, la, ha in zip(lo_w[ok], hi_w[ok], at_w[ok], lo_a[ok], hi_a[ok])
+        MinimumTask(j, float(lw), float(hw), float(w), Goal.NOTCH, (float(la), float(a), float(ha)))
+        for lw, hw, w, la, a, ha in zip(lo_w[ok], hi_w[ok], at_w[ok], lo_a[ok], at_a[ok], hi_a[ok])
     ]

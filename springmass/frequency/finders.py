@@ -16,27 +16,28 @@ _CGOLD = 0.5 * (3.0 - math.sqrt(5.0))
 
 
 # Not elementwise.find_minimum (scipy): peaks move ~1e-11, not byte-identical; sweeps 20% slower
-def brent_minimum(fun, a, b, x, ends=None):
+def brent_minimum(fun, a, b, x, known=None):
     """Batched Brent minimisation (parabolic steps, golden-section fallback).
 
     Each task ``p`` is minimised on ``[a[p], b[p]]`` from the interior point ``x[p]``, whose
     value must not exceed those at the ends; the result is never worse than ``x[p]``.
-    ``ends``, the values ``(fun(a), fun(b))`` when known, make the first step the parabola
-    through the three points instead of a golden section (for evaluations that cost much).
-    Converged tasks stop being evaluated. Returns the minimisers and minima.
+    ``known``, the values ``(fun(a), fun(x), fun(b))`` when the caller has them (samples),
+    saves their evaluation and makes the first step the parabola through the three points
+    instead of a golden section (for evaluations that cost much). Converged tasks stop
+    being evaluated. Returns the minimisers and minima.
     """
     a, b, x = (np.array(t, dtype=float) for t in (a, b, x))
-    fx = fun(x)
-    if ends is None:
+    fx = fun(x) if known is None else np.array(known[1], dtype=float)
+    if known is None:
         v, w, fv, fw = x.copy(), x.copy(), fx.copy(), fx.copy()
     else:  # the better end is w, the other v, as after two steps of the method
-        fa, fb = (np.array(t, dtype=float) for t in ends)
+        fa, fb = (np.array(t, dtype=float) for t in (known[0], known[2]))
         a_better = fa <= fb
         w, fw = np.where(a_better, a, b), np.where(a_better, fa, fb)
         v, fv = np.where(a_better, b, a), np.where(a_better, fb, fa)
     d, e = np.zeros_like(x), np.zeros_like(x)
-    if ends is not None:
-        e = b - a  # a step "before last" as long as the bracket: the parabola is allowed
+    if known is not None:  # the last two steps as long as the bracket: parabolas allowed
+        d, e = b - a, b - a
     active = np.ones(x.size, dtype=bool)
     for _ in range(200):
         xm = 0.5 * (a + b)
@@ -85,8 +86,9 @@ def brent_minimum(fun, a, b, x, ends=None):
 
 
 # Not elementwise.find_root (scipy): other last bits of the same roots; sweeps 8% slower
-def illinois_root(fun, lo, hi, rtol=4.0 * _EPS):
-    """Batched Illinois (modified regula falsi) root finding in brackets ``[lo, hi]``.
+def illinois_root(fun, lo, hi, rtol=4.0 * _EPS, ends=None):
+    """Batched Illinois (modified regula falsi) root finding in brackets ``[lo, hi]``
+    (``ends``: ``(fun(lo), fun(hi))`` when the caller has them).
 
     ``fun`` changes sign in each bracket; the brackets shrink (superlinearly) to ``rtol``
     relative, by default to rounding. With a coarser ``rtol``, an estimate within half of it
@@ -95,7 +97,7 @@ def illinois_root(fun, lo, hi, rtol=4.0 * _EPS):
     """
     nudge = rtol > 4.0 * _EPS
     a, b = np.array(lo, dtype=float), np.array(hi, dtype=float)
-    fa, fb = fun(a), fun(b)
+    fa, fb = (fun(a), fun(b)) if ends is None else (np.array(t, dtype=float) for t in ends)
     done = (fa == 0) | (fb == 0)
     for _ in range(200):
         active = ~done & (np.abs(b - a) > rtol * np.maximum(np.abs(a), np.abs(b)))

@@ -64,7 +64,8 @@ def _seed_frequencies(omega: np.ndarray, modes: SweepModes) -> np.ndarray:
 
 
 def _half_power_bracket(g, a, seg, omega_p, amp_p, side):
-    """Bracket of the first crossing of ``amp_p / sqrt(2)`` on one side of a peak, or None."""
+    """Bracket of the first crossing of ``amp_p / sqrt(2)`` on one side of a peak, with the
+    amplitudes at its ends, ``(lo, hi, a_lo, a_hi)``, or None."""
     target = amp_p / math.sqrt(2.0)
     segment = seg[min(int(np.searchsorted(g, omega_p)), g.size - 1)]
     if side < 0:
@@ -74,7 +75,7 @@ def _half_power_bracket(g, a, seg, omega_p, amp_p, side):
     prev_w, prev_a = omega_p, amp_p
     while 0 <= s < g.size and seg[s] == segment:
         if a[s] <= target:
-            return (g[s], prev_w) if side < 0 else (prev_w, g[s])
+            return (g[s], prev_w, a[s], prev_a) if side < 0 else (prev_w, g[s], prev_a, a[s])
         if a[s] > prev_a:
             return None  # rises again into another peak before reaching half power
         prev_w, prev_a = g[s], a[s]
@@ -137,8 +138,8 @@ def find_extrema(engine, omega, response, modes, ref, dofs):
         inner = (seg[1:-1] == seg[:-2]) & (seg[1:-1] == seg[2:])
         left, mid, right = a[:-2], a[1:-1], a[2:]
         for i in np.flatnonzero(inner & (mid > left) & (mid >= right)) + 1:
-            ends = (float(a[i - 1]), float(a[i + 1]))
-            minimise.append(MinimumTask(j, g[i - 1], g[i + 1], g[i], Goal.PEAK, ends))
+            sampled = (float(a[i - 1]), float(a[i]), float(a[i + 1]))
+            minimise.append(MinimumTask(j, g[i - 1], g[i + 1], g[i], Goal.PEAK, sampled))
     if real:
         zeros = zero_brackets(engine, rot, candidates, modes.omega)
     else:
@@ -147,14 +148,14 @@ def find_extrema(engine, omega, response, modes, ref, dofs):
     notches = at_poles if real else []
     exact = set(at_poles) if real else set()  # the zeros of an undamped response: |X_j| = 0
     if minimise:
-        # a large chain's evaluations are its cost: the first step is the sampled parabola
-        ends = zip(*(t.end_values() for t in minimise)) if engine.by_fractions else None
+        # a large chain's evaluations are its cost: from the samples' values and parabola
+        known = zip(*(t.sampled_values() for t in minimise)) if engine.by_fractions else None
         best_x, best_f = brent_minimum(
             Objective(engine, rot, minimise),
             [t.lo for t in minimise],
             [t.hi for t in minimise],
             [t.start for t in minimise],
-            None if ends is None else tuple(ends),
+            None if known is None else tuple(known),
         )
         for task, w_p, f_p in zip(minimise, best_x, best_f):
             j, w_p, f_p = task.dof, float(w_p), float(f_p)
@@ -176,7 +177,7 @@ def find_extrema(engine, omega, response, modes, ref, dofs):
             bracket = _half_power_bracket(g, a, seg, w_p, f_p, side)
             if bracket is not None:
                 if engine.by_fractions:  # a large chain: fewer evaluations, each costly
-                    task = RootTask(j, bracket[0], bracket[1], Goal.HALF_POWER, f_p)
+                    task = RootTask(j, *bracket[:2], Goal.HALF_POWER, f_p, bracket[2:])
                 else:
                     level = f_p / math.sqrt(2.0)
                     task = RootTask(j, bracket[0], bracket[1], Goal.LEVEL, level)
@@ -186,8 +187,10 @@ def find_extrema(engine, omega, response, modes, ref, dofs):
     edges = {}  # (peak index, side): the half-power frequency on that side
     if roots:
         lows, highs = [t.lo for t in roots], [t.hi for t in roots]
-        rtol = HALF_POWER_RTOL if engine.by_fractions else 4.0 * _EPS
-        found = illinois_root(Objective(engine, rot, roots), lows, highs, rtol)
+        rtol, ends = 4.0 * _EPS, None
+        if engine.by_fractions:  # half-power tasks only (no zeros: damped)
+            rtol, ends = HALF_POWER_RTOL, tuple(zip(*(t.sampled_values() for t in roots)))
+        found = illinois_root(Objective(engine, rot, roots), lows, highs, rtol, ends)
         for task, w_z in zip(zeros, found[: len(zeros)]):
             notches.append((task.dof, float(w_z)))
             exact.add((task.dof, float(w_z)))

@@ -29,34 +29,39 @@ class Goal(IntEnum):
 @dataclass(frozen=True)
 class MinimumTask:
     """A minimum sought on ``[lo, hi]`` [rad/s] from ``start``, whose value is no greater
-    than at the ends; ``dof`` is a column index (from 0); ``ends`` are the amplitudes
-    ``|X_j|`` [m] sampled at ``lo`` and ``hi``."""
+    than at the ends; ``dof`` is a column index (from 0); ``sampled`` are the amplitudes
+    ``|X_j|`` [m] sampled at ``lo``, ``start`` and ``hi``."""
 
     dof: int
     lo: float
     hi: float
     start: float
     goal: Goal
-    ends: tuple[float, float] = (np.nan, np.nan)
+    sampled: tuple[float, float, float] = (np.nan, np.nan, np.nan)
 
-    def end_values(self) -> tuple[float, float]:
-        """The task's function (see :class:`Objective`) at ``lo`` and ``hi``."""
-        lo, hi = self.ends
-        if self.goal == Goal.PEAK:
-            return lo**-2, hi**-2
-        return lo * lo, hi * hi
+    def sampled_values(self) -> tuple[float, float, float]:
+        """The task's function (see :class:`Objective`) at ``lo``, ``start`` and ``hi``."""
+        a = np.array(self.sampled)
+        return tuple(a**-2 if self.goal == Goal.PEAK else a * a)
 
 
 @dataclass(frozen=True)
 class RootTask:
     """A sign change of the task's function on ``[lo, hi]`` [rad/s]; ``level`` [m] is the
-    amplitude a :attr:`Goal.LEVEL` task crosses."""
+    amplitude a :attr:`Goal.LEVEL` task crosses (the peak's, for :attr:`Goal.HALF_POWER`);
+    ``sampled`` are the amplitudes ``|X_j|`` [m] sampled at ``lo`` and ``hi``."""
 
     dof: int
     lo: float
     hi: float
     goal: Goal
     level: float = 0.0
+    sampled: tuple[float, float] = (np.nan, np.nan)
+
+    def sampled_values(self) -> tuple[float, float]:
+        """A :attr:`Goal.HALF_POWER` task's function at ``lo`` and ``hi``."""
+        a = np.array(self.sampled)
+        return tuple(np.sqrt(np.maximum(a**-2 - self.level**-2, 0.0)) - 1.0 / self.level)
 
 
 class Objective:
