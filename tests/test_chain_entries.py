@@ -271,3 +271,21 @@ def test_poles_and_zeros_are_paired_as_by_the_table_without_it():
     tracemalloc.stop()
     assert len(free) == n
     assert peak < 20 * 2**20
+
+
+@pytest.mark.slow  # a traced sweep of 3,000 DOF: tracing slows numpy's small arrays
+def test_a_large_chain_sweep_uses_memory_linear_in_dofs_times_points():
+    """3,000 masses, 1,000 frequencies: the sweep's peak allocation stays within four times
+    its response (n k complex). Regression: the zeros x poles table of the notch search
+    (144 MB here, 1.7 GB at 10,000 DOF), the n x n mode shapes (72 MB) and the refined
+    solves' temporaries (250 MB) had made it 310 MB."""
+    n, k = 3000, 1000
+    chain = LinearSystem.chain(np.ones(n), np.full(n + 1, 1e4), np.full(n + 1, 0.1))
+    force = np.zeros(n)
+    force[0] = 1.0
+    tracemalloc.start()
+    result = sweep(chain, force, np.linspace(0.0, 220.0, k))
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    assert len(result.resonances) > 1500
+    assert peak < 4 * n * k * 16
