@@ -3,18 +3,17 @@
 from __future__ import annotations
 
 import numpy as np
-import scipy.linalg
 from numpy.typing import ArrayLike
 
 from ..system import HarmonicForce, LinearSystem
+from . import refinement
 from .banded import band_storage, matrix_bandwidth, solve_banded
-from .chain import chain_residual, solve_chain
+from .chain import solve_chain
 from .chain_entries import chain_entries, chain_response
-from .chain_modes import LARGE_CHAIN_DOF, band_norm, chain_eigenvalues, tridiagonal_bands
+from .chain_modes import LARGE_CHAIN_DOF, band_norm, tridiagonal_bands
 from .checks import as_force, as_omega, check_system
 from .double_double import complex_array
 from .modes import SweepModes, chain_floats, sweep_modes
-from .residual import diagonal_residual
 from .rows import row_bound, row_max_abs
 from .tridiagonal import solve_tridiagonal
 
@@ -32,14 +31,6 @@ SINGULAR_RTOL = 1e3 * np.finfo(float).eps
 #: frequency is at such a pole when within ``POLE_RTOL`` of it (relative; for ``omega = 0``,
 #: relative to the highest natural frequency).
 POLE_RTOL = 1e-6
-#: Iterative refinement (with residuals in twice the precision) is used when the highest
-#: natural frequency exceeds this many times the lowest: ``K - omega^2 M`` is then formed
-#: with an error up to ``eps (omega_max / omega_min)^2`` relative to the solution (a 1 N/m
-#: mount under 1e12 N/m links loses 1e-4), and each step gains that factor.
-REFINE_SPREAD = 1e3
-#: Most refinement steps per frequency.
-REFINE_STEPS = 4
-
 #: Fewest frequencies of one :meth:`DynamicStiffness.entries` call computed by continued
 #: fractions: a step costs about 1 us per mass whatever their number, one LAPACK solve about
 #: 50 ns per mass and frequency.
@@ -59,11 +50,15 @@ class DynamicStiffness:
     ``zgtsv`` per frequency, whichever the cost model favours); other banded systems with
     ``n >= 64`` by ``scipy.linalg.solve_banded`` per frequency; everything else by batched
     dense LU (``np.linalg.solve``). Systems whose natural frequencies span more than
-    :data:`REFINE_SPREAD` (stiff links on a soft mount) are then refined with residuals
-    computed in twice the working precision (:meth:`residual`), to the digits of the exact
-    solution of the system's own numbers. For a chain (``system.elements``) those numbers
-    are its masses, springs and dampers, not ``K[i, i] = k_i + k_{i+1}`` rounded: it is
-    solved and its residual computed from them (:mod:`springmass.frequency.chain`).
+    :data:`~springmass.frequency.refinement.REFINE_SPREAD` (stiff links on a soft
+    mount) are then refined with residuals computed in twice the working precision
+    (:meth:`residual`), to the digits of the exact solution of the system's own numbers.
+    For a chain (``system.elements``) those numbers are its masses, springs and dampers,
+    not ``K[i, i] = k_i + k_{i+1}`` rounded: it is solved and its residual computed from
+    them (:mod:`springmass.frequency.chain`). A large chain under one load, never singular
+    (:attr:`by_fractions`), has its response and entries by continued fractions of its
+    elements instead (:mod:`springmass.frequency.chain_entries`): each entry relatively
+    accurate, nothing to refine.
 
     A force that grows with the frequency, ``F omega^p`` (``force_power`` p = 2: a rotating
     unbalance's ``m_e omega^2``), scales every response by ``omega^p`` after the solve.
@@ -341,83 +336,21 @@ class DynamicStiffness:
                     out[i] = np.inf
             return out
 
-    # -- iterative refinement --------------------------------------------------------------
+    # -- iterative refinement (springmass.frequency.refinement) ----------------------------
     @property
     def refines(self) -> bool:
-        """Whether :meth:`solve` refines: the natural frequencies span more than
-        :data:`REFINE_SPREAD` (a soft mount under stiff links), so that forming
-        ``K - omega^2 M`` in floating point rounds away digits the solution depends on; or,
-        for a chain, two springs (or dampers) meeting at a mass differ by more than that
-        factor, so that their sum in ``K`` (``C``) rounds the smaller one."""
-        if self._refines is None and self.elements is not None:
-            for values in (self.elements.springs, self.elements.dampers):
-                pairs = np.stack([values[:-1], values[1:]])
-                small, big = np.min(pairs, axis=0), np.max(pairs, axis=0)
-                if np.any((small > 0) & (big > REFINE_SPREAD * small)):
-                    self._refines = True
+        """Whether :meth:`solve` refines (:func:`~springmass.frequency.refinement.refines`)."""
         if self._refines is None:
-            if self._modes is not None:
-                lowest, highest = self._modes.lowest**2, self._modes.highest**2
-            else:  # the eigenvalues omega^2 alone: no modes wanted here
-                lam = self._eigenvalues()
-                positive = lam[lam > _EPS * max(float(lam[-1]), 0.0) * self.n]
-                lowest = float(positive[0]) if positive.size else 0.0
-                highest = float(lam[-1])
-            self._refines = bool(lowest > 0 and highest > REFINE_SPREAD**2 * lowest)
+            self._refines = refinement.refines(self)
         return self._refines
 
-    def _eigenvalues(self) -> np.ndarray:
-        """``omega_n^2`` [rad^2/s^2] ascending: all, or for a chain (from its bands) the
-        lowest ones and the highest, which is all :attr:`refines` needs."""
-        bands = tridiagonal_bands(self.system) if self.chain_like else None
-        if bands is None:
-            return scipy.linalg.eigh(self.K, self.M, eigvals_only=True)
-        # the lowest (a zero per stretch the springs cut off, then the lowest positive)
-        # and the highest: bisection, no O(n^2) for all n
-        n, cuts = self.n, int(np.count_nonzero(bands[2].off == 0))
-        low = chain_eigenvalues(bands[0], bands[2], (0, min(n - 1, cuts + 1)))
-        return np.concatenate([low, chain_eigenvalues(bands[0], bands[2], (n - 1, n - 1))])
-
     def residual(self, omega: np.ndarray, x: np.ndarray) -> np.ndarray:
-        """``F - A(omega) x`` for ``x`` of shape (k, n), as if in twice the working precision.
-
-        ``A = K - omega^2 M + i omega C`` is never rounded: its entries and every product
-        with ``x`` are kept as unevaluated sums ``hi + lo`` (error-free transformations:
-        Dekker's product, Knuth's sum), so the residual is exact to about ``eps |r| +
-        eps^2 |A| |x|``, what iterative refinement needs to give ``x`` the digits of the
-        exact solution wherever the problem is well conditioned. A chain's residual is that
-        of its elements (:func:`~springmass.frequency.chain.chain_residual`).
-        """
-        if self.elements is not None:
-            return chain_residual(self.elements, self.force, omega, x)
-        return diagonal_residual(self._offsets(), self.force, omega, x)
-
-    def _offsets(self) -> list[tuple]:
-        """``(offset, K, M, C diagonals)`` of every non-zero diagonal of ``A``."""
-        if self._diagonal_list is None:
-            p = matrix_bandwidth(self.M, self.C, self.K)
-            self._diagonal_list = [
-                (o, *(np.diagonal(a, o).copy() for a in (self.K, self.M, self.C)))
-                for o in range(-p, p + 1)
-            ]
-        return self._diagonal_list
+        """``F - A(omega) x`` as if in twice the working precision
+        (:func:`~springmass.frequency.refinement.residual`)."""
+        return refinement.residual(self, omega, x)
 
     def _refined(self, omega: np.ndarray, x: np.ndarray) -> np.ndarray:
-        """``x`` after up to :data:`REFINE_STEPS` steps of iterative refinement (finite rows)."""
-        ok = np.all(np.isfinite(x), axis=1)
-        if not ok.any():
-            return x
-        w, y = omega[ok], x[ok]
-        for _ in range(REFINE_STEPS):
-            step = self._solve(w, self.residual(w, y))
-            if not np.all(np.isfinite(step)):
-                break
-            y = y + step
-            if np.max(np.abs(step)) <= 4.0 * _EPS * np.max(np.abs(y)):
-                break
-        x = x.copy()
-        x[ok] = y
-        return x
+        return refinement.refined(self, omega, x)
 
 
 def frequency_response(
@@ -447,7 +380,8 @@ def frequency_response(
     is a direct solve. 1-DOF systems use a closed form vectorised over frequency;
     tridiagonal systems (chains, every 2-DOF system) tridiagonal elimination with partial
     pivoting (never Cramer's rule, whose determinant cancels), refined iteratively when the
-    natural frequencies span more than :data:`REFINE_SPREAD` (or, for a chain, two springs
+    natural frequencies span more than
+    :data:`~springmass.frequency.refinement.REFINE_SPREAD` (or, for a chain, two springs
     meeting at a mass do: a chain is then solved from its own springs, not from ``K``); see
     :class:`DynamicStiffness` for the full dispatch.
     """
