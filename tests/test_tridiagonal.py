@@ -128,12 +128,13 @@ def test_chain_sweep_is_the_sweep_of_its_matrices_and_assembles_none():
     "n",
     [3_000, pytest.param(10_000, marks=pytest.mark.slow)],  # traced loops are slow
 )
-def test_a_large_chain_is_built_and_solved_without_an_n_by_n_array(n):
+@pytest.mark.parametrize("dampers", [0.1, 0.0])
+def test_a_large_chain_is_built_and_solved_without_an_n_by_n_array(n, dampers):
     """An n x n float array alone is 72 MB at 3,000 DOF, 800 MB at 10,000; the chain, its
-    engine and a solve (refined: its spread passes 1e3) stay far below (a memory bound,
-    not a timing test)."""
+    engine and a solve (by continued fractions; without dampers, poles, the pivoted solve,
+    refined: its spread passes 1e3) stay far below (a memory bound, not a timing test)."""
     tracemalloc.start()
-    system = LinearSystem.chain(np.ones(n), np.full(n + 1, 1e4), np.full(n + 1, 0.1))
+    system = LinearSystem.chain(np.ones(n), np.full(n + 1, 1e4), np.full(n + 1, dampers))
     force = np.zeros(n)
     force[0] = 1.0
     x = frequency_response(system, force, np.linspace(1.0, 200.0, 3))
