@@ -1,5 +1,6 @@
-"""Single entries of a chain's response to a load on one mass, from its elements, in ``O(n)``
-per frequency and ``O(1)`` memory per frequency: no ``n``-vector is solved or kept.
+"""A chain's response to a load on one mass from its elements, ``O(n)`` per frequency: one
+entry at each frequency with nothing kept (:func:`chain_entries`), or every entry
+(:func:`chain_response`), without solving a linear system.
 
 Seen from mass ``i``, the part of the chain to its right (mass ``i`` included) is the dynamic
 stiffness ``R_i = -omega^2 m_i + s_{i+1} R_{i+1} / (s_{i+1} + R_{i+1})``, ``s_e = k_e + i omega
@@ -74,9 +75,10 @@ def _through(chain, elements, inertias, ground, iw, w2, depth=None, quotients=No
 
 
 def _driving_point(chain, load, omega, right=None, left=None):
-    """``(left, right, quotients)``: the two sides' dynamic stiffness seen by mass ``load``
-    at ``omega`` (P,), with the carried products of ``right``/``left`` = ``(depth,
-    quotients)`` (either may be None)."""
+    """``(left, right, carry, back)``: the two sides' dynamic stiffness seen by mass
+    ``load`` at ``omega`` (P,), and the products carried to the right and to the left
+    (:func:`_through`; None for a side without masses). ``right`` and ``left`` are each
+    ``(depth, quotients)`` for :func:`_through`, or None."""
     masses, springs, dampers = chain
     n = len(masses)
     iw, w2 = 1j * omega, omega * omega  # s_e = k_e + c_e (i omega): each part rounded once
@@ -105,6 +107,7 @@ def _driving_point(chain, load, omega, right=None, left=None):
 
 
 def _lists(chain):
+    """``(masses, springs, dampers)`` of a ``ChainElements`` as lists (scalars per step)."""
     return tuple(a.tolist() for a in (chain.masses, chain.springs, chain.dampers))
 
 

@@ -51,8 +51,8 @@ def _chain_frequencies(lam: np.ndarray) -> np.ndarray | None:
 
 
 def _chain_modes(bands):
-    """``(omega_n, shapes)`` of a chain-like system (its ``M, C, K`` bands), ``shapes`` as
-    :func:`_grouped` takes them: all at once by :func:`chain_eigenpairs`, or above
+    """``(omega_n, modes_of)`` of a chain-like system (its ``M, C, K`` bands), ``modes_of``
+    as :func:`_grouped` takes it: all at once by :func:`chain_eigenpairs`, or above
     :data:`~springmass.frequency.chain_modes.BLOCKED_SHAPES_DOF` a block at a time by
     :func:`chain_mode_shapes`; None as :func:`_chain_frequencies`."""
     M, C, K = bands
@@ -74,7 +74,7 @@ def _chain_modes(bands):
 
 
 def _columns_of(phi: np.ndarray, c_phi: np.ndarray):
-    """``shapes`` for :func:`_grouped` of the mode shapes ``phi`` and ``C phi`` (n, m)."""
+    """``modes_of`` for :func:`_grouped` of the mode shapes ``phi`` and ``C phi`` (n, m)."""
     modal_c = np.einsum("ij,ij->j", phi, c_phi)  # phi_i^T C phi_i = 2 zeta_i omega_i
 
     def shapes(cols):
@@ -158,8 +158,8 @@ def mode_groups(
 
 def _grouped(w, modes_of, n, c_max, force, lowest, rigid) -> SweepModes:
     """:func:`mode_groups` with the shapes of modes ``cols`` (indices into ``w``) given by
-    ``shapes(cols) -> (phi, C phi, phi^T C phi)``, shapes (n, c), (n, c), (c,), asked for a
-    block at a time."""
+    ``modes_of(cols) -> (phi, C phi, phi^T C phi)``, shapes (n, c), (n, c), (c,), asked for
+    a block at a time."""
     # groups: runs of frequencies each within CLUSTER_RTOL of the run's first
     starts, start = [0], 0
     for i in range(1, w.size):

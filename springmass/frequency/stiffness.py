@@ -142,7 +142,8 @@ class DynamicStiffness:
     ) -> tuple[np.ndarray, np.ndarray]:
         """``(X[:, columns], max_j |X[:, j]|)``, shapes (k, c) [m] and (k,) [m], at
         ``omega`` of shape (k,) [rad/s]; ``columns`` (0-based, default all) are the DOFs
-        kept, the largest amplitude is over every DOF (``inf`` at a singular frequency).
+        kept, the largest amplitude is over every DOF (``inf`` at a singular frequency;
+        over the columns kept where :attr:`by_fractions`, which computes no other DOF).
         Frequencies are solved in batches, so memory grows as ``k c``, not ``k n``."""
         omega = np.asarray(omega, dtype=float).ravel()
         k, n = omega.size, self.n
@@ -186,6 +187,7 @@ class DynamicStiffness:
         return self._response_solved(omega)
 
     def _response_solved(self, omega: np.ndarray) -> np.ndarray:
+        """:meth:`_response` by the solves, refined where :attr:`refines`."""
         x = self._solve(omega)
         return self._refined(omega, x) if self.refines else x
 

@@ -60,8 +60,13 @@ class RootTask:
 
     def sampled_values(self) -> tuple[float, float]:
         """A :attr:`Goal.HALF_POWER` task's function at ``lo`` and ``hi``."""
-        a = np.array(self.sampled)
-        return tuple(np.sqrt(np.maximum(a**-2 - self.level**-2, 0.0)) - 1.0 / self.level)
+        return tuple(half_power_value(np.square(self.sampled), self.level))
+
+
+def half_power_value(a2, level):
+    """The :attr:`Goal.HALF_POWER` function of ``|X_j|^2 = a2`` [m^2] for a peak of
+    amplitude ``level`` [m]: zero at its half-power points, ``-1 / level`` at the peak."""
+    return np.sqrt(np.maximum(1.0 / a2 - level**-2, 0.0)) - 1.0 / level  # rounding: >= 0
 
 
 class Objective:
@@ -88,11 +93,9 @@ class Objective:
         with np.errstate(all="ignore"):
             a2 = x.real**2 + x.imag**2
             re = (x * self.rot).real
-            inverse = 1.0 / a2
-            above_peak = np.sqrt(np.maximum(inverse - level**-2, 0.0))  # rounding: >= 0
             value = np.select(
                 [goals == Goal.PEAK, goals == Goal.NOTCH, goals == Goal.LEVEL, goals == Goal.ZERO],
-                [inverse, a2, a2 - level**2, re],
-                default=above_peak - 1.0 / level,
+                [1.0 / a2, a2, a2 - level**2, re],
+                default=half_power_value(a2, level),
             )
         return np.where(np.isfinite(x), value, np.inf)  # a singular point is never a best
