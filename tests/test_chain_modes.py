@@ -15,6 +15,7 @@ from springmass.frequency.chain_modes import (
     chain_mode_shapes,
     chain_zeros,
     is_chain_like,
+    soft_eigenvalues,
     tridiagonal_bands,
 )
 from springmass.frequency.stiffness import DynamicStiffness
@@ -111,3 +112,48 @@ def test_sweep_modes_of_a_large_chain_by_blocks_are_those_of_all_shapes(monkeypa
     np.testing.assert_allclose(blocks.zeta, whole.zeta, rtol=1e-9)
     for name in ("participates", "peak_dof", "undamped", "multiplicity", "first"):
         np.testing.assert_array_equal(getattr(blocks, name), getattr(whole, name))
+
+
+def test_soft_eigenvalues_are_those_of_the_exact_inertia():
+    """A soft mount (1e-6 to 1 N/m) under stiff links (1e8 to 1e12 N/m): the tridiagonal
+    eigenvalues of the lowest modes are up to 25% off; from the elements, each within
+    4e-15 of the exact rational bisection."""
+    from test_frequency import exact_chain_frequencies
+
+    rng = np.random.default_rng(0)
+    for _ in range(6):
+        n = int(rng.integers(2, 7))
+        masses = 10.0 ** rng.uniform(-1, 1, n)
+        links = 10.0 ** rng.uniform(8, 12, n - 1 + int(rng.integers(0, 2)))
+        springs = np.r_[10.0 ** rng.uniform(-6, 0), links]
+        system = LinearSystem.chain(masses, springs)
+        M, _, K = tridiagonal_bands(system)
+        exact = exact_chain_frequencies(masses, springs) ** 2
+        found = soft_eigenvalues(system.elements, chain_eigenvalues(M, K), n)
+        np.testing.assert_allclose(found, exact, rtol=4e-15)
+
+
+#: The lowest natural frequency [rad/s] of 60 unit masses on a 1 N/m mount under 1e10 N/m
+#: links, free at the other end: bisection on the inertia of K - lambda M in 80-digit
+#: decimal arithmetic (the rigid bounce sqrt(1/60) = 0.12909944487... less the links' give).
+SOFT_BOUNCE = 0.12909944474769067374
+
+
+@pytest.mark.parametrize("blocks", [False, True])
+def test_a_soft_chain_keeps_to_its_bands_and_its_digits(monkeypatch, blocks):
+    """The soft mode from the elements, with shapes all at once or by blocks: its frequency
+    to 1e-14 of the exact one, and no M, C, K assembled. Regression: the dense inverse
+    problem, the fallback until now (and O(n^3) at any size), gave 0.1290993220, 9.5e-7
+    off; the other modes are those of the tridiagonal problem, to 1e-12."""
+    n = 60
+    springs = np.r_[1.0, np.full(n - 1, 1e10)]  # a free end: the soft mode bounces
+    chain = LinearSystem.chain(np.ones(n), springs, 1e-6 * springs)
+    force = np.zeros(n, dtype=complex)
+    force[0] = 1.0
+    if blocks:
+        monkeypatch.setattr(sweep_mode_module, "BLOCKED_SHAPES_DOF", 50)
+    modes = sweep_mode_module.sweep_modes(chain, force)
+    assert not {"M", "C", "K"} & set(chain.__dict__)
+    assert modes.omega[0] == pytest.approx(SOFT_BOUNCE, rel=1e-14)
+    M, _, K = tridiagonal_bands(chain)
+    np.testing.assert_allclose(modes.omega[1:], np.sqrt(chain_eigenvalues(M, K)[1:]), rtol=1e-12)

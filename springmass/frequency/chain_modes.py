@@ -106,6 +106,52 @@ def chain_mode_shapes(M: Tridiagonal, K: Tridiagonal, lam: np.ndarray) -> np.nda
     return y.T / np.sqrt(M.main)[:, None]
 
 
+def soft_eigenvalues(chain, lam: np.ndarray, count: int) -> np.ndarray:
+    """The lowest ``count`` of a held chain's eigenvalues ``lam`` [rad^2/s^2] (ascending,
+    from :func:`chain_eigenvalues`) to the chain's own digits, by multisection on
+    Sylvester's inertia of ``K - lambda M`` from its elements.
+
+    The pivots of ``K - lambda M`` are ``g_i + k_{i+1}``, with ``g_0 = k_0 - lambda m_0`` and
+    ``g_i = k_i g_{i-1} / (g_{i-1} + k_i) - lambda m_i`` (the series form of
+    :mod:`~springmass.frequency.chain_entries`): their negative count is the number of
+    eigenvalues below ``lambda``, decided on the springs themselves, where ``K``'s
+    ``k_i + k_{i+1}`` rounds a soft mount under stiff links away (an eigenvalue of the
+    tridiagonal problem is then off by ``eps lambda_max``). ``chain`` is the chain's
+    ``ChainElements``, held by a wall (every eigenvalue positive)."""
+    masses, springs = chain.masses, chain.springs
+    n, walls = masses.size, springs.size > masses.size
+    points = 32  # a round cuts each bracket 33-fold; ~10 rounds to rounding
+
+    def below(x: np.ndarray) -> np.ndarray:  # eigenvalues below each x, shape as x
+        g = springs[0] - x * masses[0]
+        count_ = np.zeros(x.shape, dtype=int)
+        for i in range(1, n):
+            pivot = g + springs[i]
+            count_ += pivot < 0
+            pivot = np.where(pivot == 0, np.finfo(float).tiny, pivot)
+            g = springs[i] * g / pivot - x * masses[i]
+        return count_ + ((g + springs[n] if walls else g) < 0)
+
+    # brackets: the tridiagonal eigenvalues are within a few n eps lambda_max of these
+    slack = 8.0 * n * np.finfo(float).eps * float(lam[-1])
+    lo = np.zeros(count)
+    hi = np.maximum(lam[:count], 0.0) + slack
+    order = np.arange(count)
+    while np.any(below(hi) < order + 1):  # widen a bracket that misses its eigenvalue
+        hi = np.where(below(hi) < order + 1, 2.0 * hi, hi)
+    for _ in range(60):
+        if np.all(hi - lo <= 4.0 * np.finfo(float).eps * hi):
+            break
+        x = lo[:, None] + (hi - lo)[:, None] * np.linspace(0.0, 1.0, points + 2)[None, 1:-1]
+        counts = below(x)  # (count, points)
+        # the last point with at most i eigenvalues below it, and the first with more
+        last = np.sum(counts <= order[:, None], axis=1) - 1
+        rows = np.arange(count)
+        lo = np.where(last >= 0, x[rows, np.maximum(last, 0)], lo)
+        hi = np.where(last + 1 < points, x[rows, np.minimum(last + 1, points - 1)], hi)
+    return 0.5 * (lo + hi)
+
+
 def chain_eigenvalues(
     M: Tridiagonal, K: Tridiagonal, indices: tuple[int, int] | None = None
 ) -> np.ndarray:

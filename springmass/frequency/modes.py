@@ -14,6 +14,7 @@ from .chain_modes import (
     chain_eigenpairs,
     chain_eigenvalues,
     chain_mode_shapes,
+    soft_eigenvalues,
     tridiagonal_bands,
 )
 
@@ -50,20 +51,28 @@ def _chain_frequencies(lam: np.ndarray) -> np.ndarray | None:
     return np.sqrt(np.where(rigid, 0.0, lam))
 
 
-def _chain_modes(bands):
-    """``(omega_n, modes_of)`` of a chain-like system (its ``M, C, K`` bands), ``modes_of``
-    as :func:`_grouped` takes it: all at once by :func:`chain_eigenpairs`, or above
+def _chain_modes(bands, elements):
+    """``(omega_n, modes_of)`` of a chain-like system (its ``M, C, K`` bands, and its
+    elements or None), ``modes_of`` as :func:`_grouped` takes it: all at once by
+    :func:`chain_eigenpairs`, or above
     :data:`~springmass.frequency.chain_modes.BLOCKED_SHAPES_DOF` a block at a time by
-    :func:`chain_mode_shapes`; None as :func:`_chain_frequencies`."""
+    :func:`chain_mode_shapes`; None as :func:`_chain_frequencies`. A held chain's soft
+    modes get their digits from its elements (:func:`soft_eigenvalues`), not from the
+    dense inverse problem (``O(n^3)``, and less accurate)."""
     M, C, K = bands
-    if M.main.size <= BLOCKED_SHAPES_DOF:
-        lam, phi = chain_eigenpairs(M, K)
-        w = _chain_frequencies(lam)
-        return None if w is None else (w, _columns_of(phi, _tridiagonal_product(C, phi)))
-    lam = chain_eigenvalues(M, K)
+    whole = M.main.size <= BLOCKED_SHAPES_DOF
+    lam, phi = chain_eigenpairs(M, K) if whole else (chain_eigenvalues(M, K), None)
     w = _chain_frequencies(lam)
+    if w is None and elements is not None and not chain_floats(elements):
+        # a held chain's soft modes from its elements: exact to rounding, where the dense
+        # inverse problem of a 1 N/m mount under 1e10 N/m links was 1e-6 off
+        soft = int(np.count_nonzero(lam < SOFT_RTOL * lam[-1]))
+        lam = np.r_[soft_eigenvalues(elements, lam, soft), lam[soft:]]
+        w = np.sqrt(lam)
     if w is None:
         return None
+    if whole:
+        return w, _columns_of(phi, _tridiagonal_product(C, phi))
 
     def shapes(cols):
         phi = chain_mode_shapes(M, K, lam[cols])
@@ -122,7 +131,7 @@ def sweep_modes(
     # Without them, the undamped copy keeps to the symmetric eigenproblem (no 2n x 2n
     # state-space eigenvalues for non-proportional C).
     bands = tridiagonal_bands(system)
-    pairs = _chain_modes(bands) if modes is None and bands is not None else None
+    pairs = _chain_modes(bands, system.elements) if modes is None and bands is not None else None
     if pairs is not None:
         w, shapes = pairs
         lowest = float(w[w > 0][0]) if np.any(w > 0) else 0.0
