@@ -94,6 +94,8 @@ def chain_mode_shapes(M: Tridiagonal, K: Tridiagonal, lam: np.ndarray) -> np.nda
             if info == 0:
                 break
             shift = shift - 4.0 * np.finfo(float).eps * scale  # an exact zero pivot
+        else:  # three shifts, each an exact zero pivot: no shape, rather than a wrong one
+            raise ValueError("inverse iteration met an exact zero pivot at every shift")
         y = x.reshape(b, n)
         y /= np.max(np.abs(y), axis=1, keepdims=True)
     start = 0
@@ -137,8 +139,10 @@ def soft_eigenvalues(chain, lam: np.ndarray, count: int) -> np.ndarray:
     lo = np.zeros(count)
     hi = np.maximum(lam[:count], 0.0) + slack
     order = np.arange(count)
-    while np.any(below(hi) < order + 1):  # widen a bracket that misses its eigenvalue
-        hi = np.where(below(hi) < order + 1, 2.0 * hi, hi)
+    short = below(hi) < order + 1
+    while np.any(short):  # widen a bracket that misses its eigenvalue
+        hi = np.where(short, 2.0 * hi, hi)
+        short = below(hi) < order + 1
     for _ in range(60):
         if np.all(hi - lo <= 4.0 * np.finfo(float).eps * hi):
             break
