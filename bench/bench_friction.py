@@ -15,9 +15,9 @@ from __future__ import annotations
 
 import argparse
 import math
-import time
 
 import numpy as np
+from timing import best  # bench/timing.py: the scripts run from bench/ on sys.path
 
 from springmass.integrators import get_method
 from springmass.nonlinear import CoulombFriction, NonlinearForces
@@ -27,15 +27,6 @@ from springmass.system import LinearSystem
 
 M, K, F = 1.0, (2 * math.pi) ** 2, 1.0
 H, STEPS = 0.001, 12_000
-
-
-def best(work, repeats: int) -> tuple[float, object]:
-    times, result = [], None
-    for _ in range(repeats):
-        start = time.process_time()
-        result = work()
-        times.append(time.process_time() - start)
-    return min(times), result
 
 
 def main() -> None:

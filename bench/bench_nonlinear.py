@@ -19,9 +19,9 @@ from __future__ import annotations
 
 import argparse
 import math
-import time
 
 import numpy as np
+from timing import best  # bench/timing.py: the scripts run from bench/ on sys.path
 
 from springmass.integrators import get_method
 from springmass.nonlinear import CubicSpring, NonlinearForces
@@ -49,15 +49,6 @@ def plain() -> list[float]:
         xs.append(x)
         vs.append(v)
     return xs
-
-
-def best(work, repeats: int) -> tuple[float, object]:
-    times, result = [], None
-    for _ in range(repeats):
-        start = time.process_time()
-        result = work()
-        times.append(time.process_time() - start)
-    return min(times), result
 
 
 def main() -> None:
